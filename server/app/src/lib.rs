@@ -1,0 +1,5 @@
+//! Aerobat application: the command-line interface (and, later, the HTTP
+//! server) over the simulator library.
+
+pub mod cli;
+pub mod summary;

@@ -1,0 +1,88 @@
+//! Run summaries for the terminal: a table and a JSON object. Every figure
+//! is a simulation result and is labelled so.
+
+use aerobat_sim::{Run, RunConfig};
+use serde_json::{Value, json};
+
+/// The summary as a plain-text table.
+pub fn table(cfg: &RunConfig, run: &Run) -> String {
+    let m = &run.metrics;
+    let mut s = String::new();
+    s.push_str(&format!(
+        "{} — {} maneuver(s), plant {}, sensors {:?}, seed {} (simulation)\n",
+        if cfg.title.is_empty() {
+            &cfg.maneuver.name
+        } else {
+            &cfg.title
+        },
+        m.maneuvers.len(),
+        cfg.plant.actuator.short_name(),
+        cfg.sensors.mode,
+        cfg.seed
+    ));
+    s.push_str(&format!("{:<28}{:>14}\n", "metric", "value"));
+    let row = |s: &mut String, k: &str, v: String| s.push_str(&format!("{k:<28}{v:>14}\n"));
+    row(&mut s, "rho (2.75) [rad]", format!("{:.4}", m.rho_rad));
+    row(
+        &mut s,
+        "RMS rho (4.49) [rad/s^0.5]",
+        format!("{:.4}", m.rho_rms),
+    );
+    row(
+        &mut s,
+        "rho discrete (4.48) [rad]",
+        format!("{:.4}", m.rho_discrete_rad),
+    );
+    row(
+        &mut s,
+        "Theta max [deg]",
+        format!("{:.2}", m.theta_max_rad.to_degrees()),
+    );
+    row(
+        &mut s,
+        "max |e_omega| [rad/s]",
+        format!("{:.3}", m.e_omega_max_rad_s),
+    );
+    row(
+        &mut s,
+        "altitude lost [m]",
+        format!("{:.3}", m.altitude_lost_m),
+    );
+    row(
+        &mut s,
+        "min altitude [m]",
+        format!("{:.3}", m.min_altitude_m),
+    );
+    row(
+        &mut s,
+        "crash",
+        if m.crashed { "YES".into() } else { "no".into() },
+    );
+    let sat: f64 = m.motor_saturated_s.iter().sum();
+    row(&mut s, "motor saturation [s, sum]", format!("{sat:.3}"));
+    if m.maneuvers.len() > 1 {
+        s.push_str("per maneuver: rho [rad]\n");
+        for x in &m.maneuvers {
+            s.push_str(&format!("  #{:<3} {:.4}\n", x.index + 1, x.rho_rad));
+        }
+    }
+    for w in &run.warnings {
+        s.push_str(&format!("warning: {w}\n"));
+    }
+    s
+}
+
+/// The summary as JSON.
+pub fn json(cfg: &RunConfig, run: &Run) -> Value {
+    json!({
+        "kind": "simulation",
+        "title": cfg.title,
+        "plant": cfg.plant.actuator.short_name(),
+        "sensors": cfg.sensors.mode,
+        "seed": cfg.seed,
+        "exit": run.exit,
+        "crash": run.crash,
+        "metrics": run.metrics,
+        "warnings": run.warnings,
+    })
+}

@@ -1,0 +1,87 @@
+//! Controllers. The aerobatic (rate) controllers implement [`Controller`];
+//! the simulation loop only knows the trait, so new designs (backstepping,
+//! adaptive, geometric) plug in without touching it. A controller sees the
+//! sensor outputs, the state estimate, the reference and its own parameters
+//! — never the truth model.
+
+mod gains;
+mod linear;
+mod regular;
+
+pub use gains::{ControllerInfo, GainSpec, controller_catalog};
+pub use linear::{LinearController, LinearGains};
+pub use regular::{HoldTarget, RegularController, RegularGains};
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::FieldResult;
+use crate::estimator::StateEstimate;
+use crate::maneuver::Reference;
+use crate::math::{Quat, Vec3};
+use crate::phases::Phase;
+use crate::sensors::SensorReading;
+use crate::vehicle::Vehicle;
+
+/// Everything a controller may look at in one control period.
+#[derive(Debug, Clone, Copy)]
+pub struct ControlInput<'a> {
+    /// Time since the start of the run, s.
+    pub t_s: f64,
+    /// Control period, s.
+    pub dt_s: f64,
+    pub phase: Phase,
+    pub sensors: &'a SensorReading,
+    pub estimate: &'a StateEstimate,
+    /// ω_d, ω̇_d, ω̈_d in B and the flip axis (zero ω_d in DR-1).
+    pub reference: &'a Reference,
+    /// Attitude of the ideal frame I driven by ω_d from the maneuver start (2.65).
+    pub q_ideal: Quat,
+}
+
+/// An aerobatic (angular-velocity) controller: torque command from the input.
+pub trait Controller: Send {
+    /// Name as used by the CLI and the API.
+    fn name(&self) -> &'static str;
+    /// Called once at the start of each maneuver phase: clears internal state.
+    fn reset(&mut self, input: &ControlInput);
+    /// Torque command in B, N·m.
+    fn update(&mut self, input: &ControlInput) -> Vec3;
+    /// Names of internal signals exposed for plotting (may be empty).
+    fn internal_names(&self) -> &'static [&'static str] {
+        &[]
+    }
+    /// Current values of the internal signals, same order as `internal_names`.
+    fn internals(&self, _out: &mut Vec<f64>) {}
+}
+
+/// A serialisable choice of aerobatic controller with its gains.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ControllerConfig {
+    /// The linear controller (2.12).
+    Linear(LinearGains),
+}
+
+impl ControllerConfig {
+    pub fn validate(&self) -> FieldResult<()> {
+        match self {
+            ControllerConfig::Linear(g) => g.validate(),
+        }
+    }
+
+    /// Builds the controller with the vehicle's nominal parameters.
+    pub fn build(&self, nominal: &Vehicle) -> FieldResult<Box<dyn Controller>> {
+        self.validate()?;
+        Ok(match self {
+            ControllerConfig::Linear(g) => {
+                Box::new(LinearController::new(g.clone(), nominal.inertia_kg_m2))
+            }
+        })
+    }
+
+    pub fn kind(&self) -> &'static str {
+        match self {
+            ControllerConfig::Linear(_) => "linear",
+        }
+    }
+}

@@ -1,0 +1,228 @@
+//! Small fixed-size linear algebra for the simulator: 3-vectors, diagonal
+//! matrices and scalar-first Hamilton quaternions. Stack-only, no allocation.
+
+/// A 3-vector `[x, y, z]`.
+pub type Vec3 = [f64; 3];
+
+/// Component-wise sum.
+#[inline]
+pub fn add(a: Vec3, b: Vec3) -> Vec3 {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+/// Component-wise difference `a − b`.
+#[inline]
+pub fn sub(a: Vec3, b: Vec3) -> Vec3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+/// Scalar multiple.
+#[inline]
+pub fn scale(a: Vec3, s: f64) -> Vec3 {
+    [a[0] * s, a[1] * s, a[2] * s]
+}
+
+/// `a + s·b`.
+#[inline]
+pub fn axpy(a: Vec3, s: f64, b: Vec3) -> Vec3 {
+    [a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]]
+}
+
+/// Component-wise product (a diagonal matrix times a vector).
+#[inline]
+pub fn hadamard(a: Vec3, b: Vec3) -> Vec3 {
+    [a[0] * b[0], a[1] * b[1], a[2] * b[2]]
+}
+
+/// Dot product.
+#[inline]
+pub fn dot(a: Vec3, b: Vec3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// Cross product `a × b`.
+#[inline]
+pub fn cross(a: Vec3, b: Vec3) -> Vec3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// Euclidean norm.
+#[inline]
+pub fn norm(a: Vec3) -> f64 {
+    dot(a, a).sqrt()
+}
+
+/// `a / |a|`, or `None` for a (near-)zero vector — never a NaN.
+#[inline]
+pub fn normalized(a: Vec3) -> Option<Vec3> {
+    let n = norm(a);
+    if n > 1e-12 && n.is_finite() {
+        Some(scale(a, 1.0 / n))
+    } else {
+        None
+    }
+}
+
+/// True when every component is finite.
+#[inline]
+pub fn is_finite(a: Vec3) -> bool {
+    a.iter().all(|x| x.is_finite())
+}
+
+/// Scalar-first Hamilton quaternion `[q0, q1, q2, q3]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Quat(pub [f64; 4]);
+
+impl Quat {
+    pub const IDENTITY: Quat = Quat([1.0, 0.0, 0.0, 0.0]);
+
+    /// Rotation by `angle_rad` about the unit vector `axis`.
+    pub fn from_axis_angle(axis: Vec3, angle_rad: f64) -> Quat {
+        let (s, c) = (0.5 * angle_rad).sin_cos();
+        Quat([c, axis[0] * s, axis[1] * s, axis[2] * s])
+    }
+
+    /// Hamilton product `self ⊗ r`.
+    #[inline]
+    pub fn mul(self, r: Quat) -> Quat {
+        let [a0, a1, a2, a3] = self.0;
+        let [b0, b1, b2, b3] = r.0;
+        Quat([
+            a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3,
+            a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2,
+            a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1,
+            a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0,
+        ])
+    }
+
+    /// Conjugate (the inverse of a unit quaternion).
+    #[inline]
+    pub fn conj(self) -> Quat {
+        let [a, b, c, d] = self.0;
+        Quat([a, -b, -c, -d])
+    }
+
+    #[inline]
+    pub fn norm(self) -> f64 {
+        self.0.iter().map(|x| x * x).sum::<f64>().sqrt()
+    }
+
+    /// Unit quaternion in the same direction; identity if degenerate.
+    #[inline]
+    pub fn normalized(self) -> Quat {
+        let n = self.norm();
+        if n > 1e-12 && n.is_finite() {
+            let s = 1.0 / n;
+            Quat(self.0.map(|x| x * s))
+        } else {
+            Quat::IDENTITY
+        }
+    }
+
+    /// Rotates `v` from the body frame to the world frame: `q ⊗ [0,v] ⊗ q*`.
+    #[inline]
+    pub fn rotate(self, v: Vec3) -> Vec3 {
+        let [w, x, y, z] = self.0;
+        let u = [x, y, z];
+        let t = scale(cross(u, v), 2.0);
+        add(add(v, scale(t, w)), cross(u, t))
+    }
+
+    /// Rotates `v` from the world frame into the body frame.
+    #[inline]
+    pub fn rotate_inv(self, v: Vec3) -> Vec3 {
+        self.conj().rotate(v)
+    }
+
+    /// Quaternion kinematics (2.2): q̇ = ½ q ⊗ [0, ω], ω in the body frame.
+    #[inline]
+    pub fn derivative(self, omega_body: Vec3) -> [f64; 4] {
+        let d = self.mul(Quat([0.0, omega_body[0], omega_body[1], omega_body[2]]));
+        d.0.map(|x| 0.5 * x)
+    }
+
+    /// Third column of the rotation matrix: b3 expressed in the world frame.
+    #[inline]
+    pub fn b3_world(self) -> Vec3 {
+        let [w, x, y, z] = self.0;
+        [
+            2.0 * (x * z + w * y),
+            2.0 * (y * z - w * x),
+            w * w - x * x - y * y + z * z,
+        ]
+    }
+
+    /// Rotation angle in [0, π] of this unit quaternion.
+    #[inline]
+    pub fn angle(self) -> f64 {
+        let v = (self.0[1] * self.0[1] + self.0[2] * self.0[2] + self.0[3] * self.0[3]).sqrt();
+        2.0 * v.atan2(self.0[0].abs())
+    }
+
+    /// Z-Y-X Euler angles `[φ, θ, ψ]` (roll, pitch, yaw), rad.
+    pub fn euler_zyx(self) -> Vec3 {
+        let [w, x, y, z] = self.0;
+        let roll = (2.0 * (w * x + y * z)).atan2(1.0 - 2.0 * (x * x + y * y));
+        let sp = (2.0 * (w * y - z * x)).clamp(-1.0, 1.0);
+        let pitch = sp.asin();
+        let yaw = (2.0 * (w * z + x * y)).atan2(1.0 - 2.0 * (y * y + z * z));
+        [roll, pitch, yaw]
+    }
+
+    /// Quaternion from Z-Y-X Euler angles.
+    pub fn from_euler_zyx(e: Vec3) -> Quat {
+        let qz = Quat::from_axis_angle([0.0, 0.0, 1.0], e[2]);
+        let qy = Quat::from_axis_angle([0.0, 1.0, 0.0], e[1]);
+        let qx = Quat::from_axis_angle([1.0, 0.0, 0.0], e[0]);
+        qz.mul(qy).mul(qx)
+    }
+
+    /// Exact integration of q̇ = ½ q ⊗ [0, ω] for constant body rate ω over `dt`.
+    #[inline]
+    pub fn integrate_body_rate(self, omega_body: Vec3, dt: f64) -> Quat {
+        let w = norm(omega_body);
+        let angle = w * dt;
+        let dq = if angle > 1e-12 {
+            Quat::from_axis_angle(scale(omega_body, 1.0 / w), angle)
+        } else {
+            Quat([
+                1.0,
+                0.5 * omega_body[0] * dt,
+                0.5 * omega_body[1] * dt,
+                0.5 * omega_body[2] * dt,
+            ])
+        };
+        self.mul(dq).normalized()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rotation_matches_axis_angle() {
+        let q = Quat::from_axis_angle([1.0, 0.0, 0.0], std::f64::consts::FRAC_PI_2);
+        let v = q.rotate([0.0, 1.0, 0.0]);
+        assert!((v[2] - 1.0).abs() < 1e-15 && v[1].abs() < 1e-15);
+        let b3 = q.b3_world();
+        let r = q.rotate([0.0, 0.0, 1.0]);
+        for i in 0..3 {
+            assert!((b3[i] - r[i]).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn euler_round_trip() {
+        let e = [0.3, -0.2, 1.1];
+        let q = Quat::from_euler_zyx(e);
+        let back = q.euler_zyx();
+        for i in 0..3 {
+            assert!((e[i] - back[i]).abs() < 1e-12);
+        }
+    }
+}

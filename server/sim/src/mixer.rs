@@ -1,0 +1,117 @@
+//! X-quadrotor geometry and the allocator (MODEL.md §1, "Mixing"):
+//! [f, τ1, τ2, τ3]ᵀ = M [T1..T4]ᵀ, and its inverse with clipping of each
+//! rotor thrust to [0, T_max].
+//!
+//! Body frame: b1 forward, b2 left, b3 up. Rotors at 45° from the axes,
+//! at distance `l` from the centre, moment arm d = l/√2 about b1 and b2:
+//! rotor 1 front-right (d, −d), rotor 2 back-right (−d, −d),
+//! rotor 3 back-left (−d, d), rotor 4 front-left (d, d).
+//! Rotors 1 and 3 spin clockwise seen from above (their drag reaction on the
+//! body is +b3), rotors 2 and 4 counter-clockwise (−b3).
+
+use crate::math::Vec3;
+
+/// Position of rotor hubs in B, as multiples of the moment arm d.
+pub const ROTOR_XY: [[f64; 2]; 4] = [[1.0, -1.0], [-1.0, -1.0], [-1.0, 1.0], [1.0, 1.0]];
+/// Sign of each rotor's drag-moment reaction on the body about b3.
+pub const YAW_SIGN: [f64; 4] = [1.0, -1.0, 1.0, -1.0];
+
+/// The X-layout mixing matrix and its exact inverse.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mixer {
+    /// Moment arm d = l/√2, m.
+    pub arm_m: f64,
+    /// Drag-moment to thrust ratio k_m, m.
+    pub km_m: f64,
+    /// Per-rotor thrust limit, N.
+    pub max_rotor_thrust_n: f64,
+}
+
+/// Result of an allocation.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Allocation {
+    /// Rotor thrusts after clipping, N.
+    pub thrust_n: [f64; 4],
+    /// Which rotors were clipped.
+    pub saturated: [bool; 4],
+}
+
+impl Mixer {
+    /// Hub positions in B, m.
+    pub fn hub_positions(&self) -> [Vec3; 4] {
+        ROTOR_XY.map(|[x, y]| [x * self.arm_m, y * self.arm_m, 0.0])
+    }
+
+    /// Forward map M: rotor thrusts → (collective thrust, body torque).
+    pub fn wrench(&self, t: [f64; 4]) -> (f64, Vec3) {
+        let d = self.arm_m;
+        let mut f = 0.0;
+        let mut tau = [0.0; 3];
+        for i in 0..4 {
+            let [x, y] = ROTOR_XY[i];
+            f += t[i];
+            tau[0] += y * d * t[i];
+            tau[1] -= x * d * t[i];
+            tau[2] += YAW_SIGN[i] * self.km_m * t[i];
+        }
+        (f, tau)
+    }
+
+    /// Exact inverse M⁻¹ (no clipping).
+    pub fn unclipped(&self, f: f64, tau: Vec3) -> [f64; 4] {
+        let d = self.arm_m;
+        let k = self.km_m;
+        let mut t = [0.0; 4];
+        for i in 0..4 {
+            let [x, y] = ROTOR_XY[i];
+            // M has orthogonal rows; M⁻¹ = Mᵀ diag(1/4, 1/(4d²), 1/(4d²), 1/(4k²)).
+            t[i] = 0.25 * (f + y * tau[0] / d - x * tau[1] / d + YAW_SIGN[i] * tau[2] / k);
+        }
+        t
+    }
+
+    /// Inverts the mixing and clips each rotor to [0, T_max]; reports saturation.
+    pub fn allocate(&self, f: f64, tau: Vec3) -> Allocation {
+        let raw = self.unclipped(f, tau);
+        let mut out = Allocation::default();
+        for i in 0..4 {
+            let c = raw[i].clamp(0.0, self.max_rotor_thrust_n);
+            out.saturated[i] = c != raw[i];
+            out.thrust_n[i] = c;
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inverse_is_exact() {
+        let m = Mixer {
+            arm_m: 0.0325,
+            km_m: 0.006,
+            max_rotor_thrust_n: 1.0,
+        };
+        let (f, tau) = (0.3, [1e-3, -2e-3, 5e-4]);
+        let t = m.unclipped(f, tau);
+        let (f2, tau2) = m.wrench(t);
+        assert!((f - f2).abs() < 1e-15);
+        for i in 0..3 {
+            assert!((tau[i] - tau2[i]).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn clipping_is_reported() {
+        let m = Mixer {
+            arm_m: 0.0325,
+            km_m: 0.006,
+            max_rotor_thrust_n: 0.1,
+        };
+        let a = m.allocate(0.2, [0.01, 0.0, 0.0]);
+        assert!(a.saturated.iter().any(|s| *s));
+        assert!(a.thrust_n.iter().all(|t| (0.0..=0.1).contains(t)));
+    }
+}

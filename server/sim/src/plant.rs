@@ -1,0 +1,620 @@
+//! The truth plant: the rigid body (2.1)–(2.3) plus the selected actuator
+//! model (MODEL.md §1), integrated by fixed-step RK4 with quaternion
+//! renormalisation after every step. Controllers never see this module's
+//! state or parameters; they see [`crate::sensors`] outputs only.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{FieldError, FieldResult, check_positive, check_range};
+use crate::math::{Quat, Vec3, cross, hadamard};
+use crate::mixer::{Mixer, YAW_SIGN};
+use crate::rotor::{MotorModel, RotorAero, hub_climb_velocities};
+use crate::vehicle::Vehicle;
+
+/// Which actuator model is the truth.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ActuatorConfig {
+    /// τ = commanded torque, f = commanded thrust.
+    Ideal,
+    /// LTI lag (4.15): τ̇ = −A τ + B u per axis (1/s).
+    Lti { a_per_s: Vec3, b_per_s: Vec3 },
+    /// LTV Chapter-4 form (4.4)–(4.6): a_i = θ_i1 + θ_i2 ω_di + θ_i3 ω̇_di,
+    /// b_i = θ_i4 + θ_i5 ω_di + θ_i6 ω̇_di, clipped below at a_min, b_min.
+    Ltv4 {
+        theta: [[f64; 6]; 3],
+        a_min_per_s: f64,
+        b_min_per_s: f64,
+    },
+    /// LTV Chapter-5 form (5.4)–(5.7): per axis a = θ1 + θ2 ψ1(ω_a) + θ3 ψ2(ω̇_a),
+    /// b = θ4 + θ5 ψ1(ω_a) + θ6 ψ2(ω̇_a), ψ_k(x) = x/√(1 + ε_k² x²),
+    /// ω_a = ωᵀ a_f, ω̇_a = ω̇ᵀ a_f (true values), clipped below at a_min, b_min.
+    Ltv5 {
+        theta: [f64; 6],
+        eps1: f64,
+        eps2: f64,
+        a_min_per_s: f64,
+        b_min_per_s: f64,
+    },
+    /// Four rotors with inflow-dependent aerodynamics and motor dynamics
+    /// ([`crate::rotor`]). The default truth.
+    Rotor,
+}
+
+impl ActuatorConfig {
+    /// Short name used by the CLI (`ideal|lti|ltv4|ltv5|rotor`).
+    pub fn short_name(&self) -> &'static str {
+        match self {
+            ActuatorConfig::Ideal => "ideal",
+            ActuatorConfig::Lti { .. } => "lti",
+            ActuatorConfig::Ltv4 { .. } => "ltv4",
+            ActuatorConfig::Ltv5 { .. } => "ltv5",
+            ActuatorConfig::Rotor => "rotor",
+        }
+    }
+
+    /// The model with this short name and default parameters for `v`.
+    pub fn default_named(name: &str, v: &Vehicle) -> FieldResult<ActuatorConfig> {
+        let a = 1.0 / v.motor_time_constant_s;
+        Ok(match name {
+            "ideal" => ActuatorConfig::Ideal,
+            "lti" => ActuatorConfig::Lti {
+                a_per_s: [a; 3],
+                b_per_s: [a; 3],
+            },
+            // Defaults: the lag slows with flipping speed and the gain drops
+            // (rotor thrust coefficients fall with the inflow), Chapter 4.1.3.
+            "ltv4" => ActuatorConfig::Ltv4 {
+                theta: [
+                    [a, -0.25, -2e-4, a, -0.4, 0.0],
+                    [a, -0.25, -2e-4, a, -0.4, 0.0],
+                    [a, 0.0, 0.0, a, 0.0, 0.0],
+                ],
+                a_min_per_s: 0.3 * a,
+                b_min_per_s: 0.3 * a,
+            },
+            "ltv5" => ActuatorConfig::Ltv5 {
+                theta: [a, -8.0, -0.002, a, -12.0, 0.0],
+                eps1: 0.05,
+                eps2: 0.002,
+                a_min_per_s: 0.3 * a,
+                b_min_per_s: 0.3 * a,
+            },
+            "rotor" => ActuatorConfig::Rotor,
+            other => {
+                return Err(FieldError::new(
+                    "plant.actuator.kind",
+                    format!("{other:?}"),
+                    "one of ideal, lti, ltv4, ltv5, rotor",
+                ));
+            }
+        })
+    }
+
+    fn validate(&self) -> FieldResult<()> {
+        let pos = |f: &str, x: f64| check_positive(f, x, 1e4, "1/s").map(|_| ());
+        match self {
+            ActuatorConfig::Ideal | ActuatorConfig::Rotor => Ok(()),
+            ActuatorConfig::Lti { a_per_s, b_per_s } => {
+                for i in 0..3 {
+                    pos(&format!("a_per_s[{i}]"), a_per_s[i])?;
+                    pos(&format!("b_per_s[{i}]"), b_per_s[i])?;
+                }
+                Ok(())
+            }
+            ActuatorConfig::Ltv4 {
+                theta,
+                a_min_per_s,
+                b_min_per_s,
+            } => {
+                for (i, row) in theta.iter().enumerate() {
+                    for (j, x) in row.iter().enumerate() {
+                        check_range(&format!("theta[{i}][{j}]"), *x, -1e4, 1e4, "")?;
+                    }
+                }
+                pos("a_min_per_s", *a_min_per_s)?;
+                pos("b_min_per_s", *b_min_per_s)
+            }
+            ActuatorConfig::Ltv5 {
+                theta,
+                eps1,
+                eps2,
+                a_min_per_s,
+                b_min_per_s,
+            } => {
+                for (j, x) in theta.iter().enumerate() {
+                    check_range(&format!("theta[{j}]"), *x, -1e4, 1e4, "")?;
+                }
+                check_positive("eps1", *eps1, 100.0, "s/rad")?;
+                check_positive("eps2", *eps2, 100.0, "s^2/rad")?;
+                pos("a_min_per_s", *a_min_per_s)?;
+                pos("b_min_per_s", *b_min_per_s)
+            }
+        }
+    }
+}
+
+/// Physical settings of the truth plant.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlantConfig {
+    #[serde(default = "default_actuator")]
+    pub actuator: ActuatorConfig,
+    /// g, m/s² (the seed uses 9.8).
+    #[serde(default = "default_gravity")]
+    pub gravity_m_s2: f64,
+    #[serde(default = "default_air_density")]
+    pub air_density_kg_m3: f64,
+    /// RK4 step, s (default 0.5 ms).
+    #[serde(default = "default_dt")]
+    pub physics_dt_s: f64,
+    /// Touching the ground faster than this is a crash, m/s.
+    #[serde(default = "default_touchdown")]
+    pub touchdown_speed_m_s: f64,
+}
+
+fn default_actuator() -> ActuatorConfig {
+    ActuatorConfig::Rotor
+}
+fn default_gravity() -> f64 {
+    9.8
+}
+fn default_air_density() -> f64 {
+    1.225
+}
+fn default_dt() -> f64 {
+    0.0005
+}
+fn default_touchdown() -> f64 {
+    1.0
+}
+
+impl Default for PlantConfig {
+    fn default() -> Self {
+        PlantConfig {
+            actuator: default_actuator(),
+            gravity_m_s2: default_gravity(),
+            air_density_kg_m3: default_air_density(),
+            physics_dt_s: default_dt(),
+            touchdown_speed_m_s: default_touchdown(),
+        }
+    }
+}
+
+impl PlantConfig {
+    pub fn validate(&self) -> FieldResult<()> {
+        self.actuator.validate().map_err(|e| e.within("actuator"))?;
+        check_range("gravity_m_s2", self.gravity_m_s2, 0.0, 30.0, "m/s^2")?;
+        check_positive("air_density_kg_m3", self.air_density_kg_m3, 10.0, "kg/m^3")?;
+        check_range("physics_dt_s", self.physics_dt_s, 1e-5, 0.01, "s")?;
+        check_positive(
+            "touchdown_speed_m_s",
+            self.touchdown_speed_m_s,
+            100.0,
+            "m/s",
+        )?;
+        Ok(())
+    }
+}
+
+/// Length of the flat state vector.
+pub const STATE_LEN: usize = 17;
+/// Index of the first actuator state (τ for lag models, Ω for rotors).
+const ACT: usize = 13;
+
+/// Rigid body plus actuator state. Flat inside the integrator, named here.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlantState(pub [f64; STATE_LEN]);
+
+impl PlantState {
+    pub fn pos_world_m(&self) -> Vec3 {
+        [self.0[0], self.0[1], self.0[2]]
+    }
+    pub fn vel_world_m_s(&self) -> Vec3 {
+        [self.0[3], self.0[4], self.0[5]]
+    }
+    pub fn q_world_from_body(&self) -> Quat {
+        Quat([self.0[6], self.0[7], self.0[8], self.0[9]])
+    }
+    pub fn omega_body_rad_s(&self) -> Vec3 {
+        [self.0[10], self.0[11], self.0[12]]
+    }
+    /// Rotor speeds (rotor model), rad/s.
+    pub fn rotor_speed_rad_s(&self) -> [f64; 4] {
+        [self.0[13], self.0[14], self.0[15], self.0[16]]
+    }
+    /// Lagged torque (LTI/LTV models), N·m.
+    pub fn lag_torque_nm(&self) -> Vec3 {
+        [self.0[13], self.0[14], self.0[15]]
+    }
+    pub fn is_finite(&self) -> bool {
+        self.0.iter().all(|x| x.is_finite())
+    }
+}
+
+/// What the plant receives from the control side for one physics step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ActuatorInput {
+    /// Commanded collective thrust, N.
+    pub thrust_n: f64,
+    /// Commanded body torque, N·m.
+    pub torque_nm: Vec3,
+    /// Rotor speed commands after allocation and clipping (rotor model), rad/s.
+    pub rotor_speed_cmd_rad_s: [f64; 4],
+    /// Reference ω_d and ω̇_d (for the LTV-4 truth only: its coefficients are
+    /// scheduled on the reference, (4.5)–(4.6)).
+    pub omega_d: Vec3,
+    pub omega_d_dot: Vec3,
+    /// Flip axis a_f (for the LTV-5 truth).
+    pub axis: Vec3,
+}
+
+/// Forces and torques acting on the body at one state.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AppliedWrench {
+    pub thrust_n: f64,
+    pub torque_nm: Vec3,
+    pub rotor_thrust_n: [f64; 4],
+}
+
+/// The truth plant: parameters and the step function.
+#[derive(Debug, Clone)]
+pub struct Plant {
+    pub mass_kg: f64,
+    pub inertia: Vec3,
+    inertia_inv: Vec3,
+    pub gravity: f64,
+    pub actuator: ActuatorConfig,
+    pub mixer: Mixer,
+    aero: RotorAero,
+    motor: Option<MotorModel>,
+    hubs: [Vec3; 4],
+    /// Per-rotor loads held over the current step (rotor model).
+    loads: [(f64, f64); 4],
+    lambda_i: [f64; 4],
+    pub dt: f64,
+}
+
+impl Plant {
+    pub fn new(v: &Vehicle, cfg: &PlantConfig) -> FieldResult<Plant> {
+        cfg.validate()?;
+        let mixer = Mixer {
+            arm_m: v.moment_arm_m(),
+            km_m: v.drag_torque_ratio_m,
+            max_rotor_thrust_n: v.max_rotor_thrust_n(cfg.gravity_m_s2),
+        };
+        let motor = MotorModel::new(v, cfg.gravity_m_s2);
+        if matches!(cfg.actuator, ActuatorConfig::Rotor) && motor.is_none() {
+            return Err(FieldError::new(
+                "vehicle.rotor_inertia.value",
+                v.rotor_inertia_kg_m2,
+                "large enough that the motor's damping is positive: rotor_inertia/motor_time_constant > 2*Q_hover/Omega_hover",
+            ));
+        }
+        Ok(Plant {
+            mass_kg: v.mass_kg,
+            inertia: v.inertia_kg_m2,
+            inertia_inv: v.inertia_kg_m2.map(|j| 1.0 / j),
+            gravity: cfg.gravity_m_s2,
+            actuator: cfg.actuator.clone(),
+            hubs: mixer.hub_positions(),
+            mixer,
+            aero: RotorAero::new(v, cfg.air_density_kg_m3),
+            motor,
+            loads: [(0.0, 0.0); 4],
+            lambda_i: [0.0; 4],
+            dt: cfg.physics_dt_s,
+        })
+    }
+
+    /// Rotor speed that gives thrust `t` in hover, rad/s.
+    pub fn hover_speed_for_thrust(&self, t: f64) -> f64 {
+        let kf = self.aero.rho_a_r2 * self.aero.ct_hover;
+        (t.max(0.0) / kf).sqrt()
+    }
+
+    /// The maximum rotor speed, rad/s (rotor model).
+    pub fn max_rotor_speed(&self) -> f64 {
+        self.motor.map_or(f64::INFINITY, |m| m.max_speed_rad_s)
+    }
+
+    /// Initial state: at rest at `pos`, level, actuators in equilibrium with
+    /// hover thrust.
+    pub fn hover_state(&mut self, pos: Vec3) -> PlantState {
+        let mut x = [0.0; STATE_LEN];
+        x[0..3].copy_from_slice(&pos);
+        x[6] = 1.0;
+        if matches!(self.actuator, ActuatorConfig::Rotor) {
+            let w = self.hover_speed_for_thrust(self.mass_kg * self.gravity / 4.0);
+            x[ACT..ACT + 4].copy_from_slice(&[w; 4]);
+        }
+        let s = PlantState(x);
+        self.update_loads(&s);
+        s
+    }
+
+    /// Recomputes the inflow-dependent rotor coefficients at the step's start.
+    pub fn update_loads(&mut self, s: &PlantState) {
+        if !matches!(self.actuator, ActuatorConfig::Rotor) {
+            return;
+        }
+        let q = s.q_world_from_body();
+        let vb = q.rotate_inv(s.vel_world_m_s());
+        let vc = hub_climb_velocities(vb, s.omega_body_rad_s(), &self.hubs);
+        let w = s.rotor_speed_rad_s();
+        for i in 0..4 {
+            let (l, li) = self.aero.load(w[i], vc[i], self.lambda_i[i]);
+            self.lambda_i[i] = li;
+            self.loads[i] = (l.thrust_per_omega2, l.torque_per_omega2);
+        }
+    }
+
+    /// Wrench on the body and the rotor accelerations at state `x`.
+    #[inline]
+    fn wrench(
+        &self,
+        x: &[f64; STATE_LEN],
+        u: &ActuatorInput,
+        omega_dot_hint: Vec3,
+    ) -> (AppliedWrench, [f64; 4]) {
+        match &self.actuator {
+            ActuatorConfig::Ideal => (
+                AppliedWrench {
+                    thrust_n: u.thrust_n,
+                    torque_nm: u.torque_nm,
+                    ..Default::default()
+                },
+                [0.0; 4],
+            ),
+            ActuatorConfig::Lti { .. }
+            | ActuatorConfig::Ltv4 { .. }
+            | ActuatorConfig::Ltv5 { .. } => {
+                let _ = omega_dot_hint;
+                (
+                    AppliedWrench {
+                        thrust_n: u.thrust_n,
+                        torque_nm: [x[ACT], x[ACT + 1], x[ACT + 2]],
+                        ..Default::default()
+                    },
+                    [0.0; 4],
+                )
+            }
+            ActuatorConfig::Rotor => {
+                let mut t = [0.0; 4];
+                let mut wdot = [0.0; 4];
+                let mut yaw = 0.0;
+                // The motor exists whenever the actuator is Rotor (checked in new()).
+                let m = self.motor.unwrap_or(MotorModel {
+                    rotor_inertia_kg_m2: 1.0,
+                    damping: 0.0,
+                    hover_torque_per_omega2: 0.0,
+                    max_speed_rad_s: 0.0,
+                });
+                for i in 0..4 {
+                    let w = x[ACT + i].max(0.0);
+                    let (ct, cq) = self.loads[i];
+                    t[i] = ct * w * w;
+                    let q = cq * w * w;
+                    wdot[i] = m.acceleration(w, u.rotor_speed_cmd_rad_s[i], q);
+                    yaw += YAW_SIGN[i] * (q + m.rotor_inertia_kg_m2 * wdot[i]);
+                }
+                let (f, mut tau) = self.mixer.wrench(t);
+                // Mixer's yaw uses k_m·T; replace by the aerodynamic moments.
+                tau[2] = yaw;
+                (
+                    AppliedWrench {
+                        thrust_n: f,
+                        torque_nm: tau,
+                        rotor_thrust_n: t,
+                    },
+                    wdot,
+                )
+            }
+        }
+    }
+
+    /// The wrench applied at state `s` (for telemetry).
+    pub fn applied(&self, s: &PlantState, u: &ActuatorInput) -> AppliedWrench {
+        let (mut w, _) = self.wrench(&s.0, u, [0.0; 3]);
+        if !matches!(self.actuator, ActuatorConfig::Rotor) {
+            w.rotor_thrust_n = self.mixer.unclipped(w.thrust_n, w.torque_nm);
+        }
+        w
+    }
+
+    /// ẋ of the full state (2.1)–(2.3) plus the actuator model.
+    fn derivative(&self, x: &[f64; STATE_LEN], u: &ActuatorInput) -> [f64; STATE_LEN] {
+        let q = Quat([x[6], x[7], x[8], x[9]]);
+        let w = [x[10], x[11], x[12]];
+        let (wr, rotor_dot) = self.wrench(x, u, [0.0; 3]);
+        let mut d = [0.0; STATE_LEN];
+        // (2.1) m r̈ = −m g n3 + f b3
+        let b3 = q.b3_world();
+        let acc = wr.thrust_n / self.mass_kg;
+        d[0] = x[3];
+        d[1] = x[4];
+        d[2] = x[5];
+        d[3] = acc * b3[0];
+        d[4] = acc * b3[1];
+        d[5] = acc * b3[2] - self.gravity;
+        // (2.2)
+        let qd = q.derivative(w);
+        d[6..10].copy_from_slice(&qd);
+        // (2.3) J ω̇ = −ω × Jω + τ
+        let jw = hadamard(self.inertia, w);
+        let c = cross(w, jw);
+        let wdot = [
+            (wr.torque_nm[0] - c[0]) * self.inertia_inv[0],
+            (wr.torque_nm[1] - c[1]) * self.inertia_inv[1],
+            (wr.torque_nm[2] - c[2]) * self.inertia_inv[2],
+        ];
+        d[10..13].copy_from_slice(&wdot);
+        match &self.actuator {
+            ActuatorConfig::Ideal => {}
+            ActuatorConfig::Lti { a_per_s, b_per_s } => {
+                for i in 0..3 {
+                    d[ACT + i] = -a_per_s[i] * x[ACT + i] + b_per_s[i] * u.torque_nm[i];
+                }
+            }
+            ActuatorConfig::Ltv4 {
+                theta,
+                a_min_per_s,
+                b_min_per_s,
+            } => {
+                for i in 0..3 {
+                    let t = &theta[i];
+                    let a =
+                        (t[0] + t[1] * u.omega_d[i] + t[2] * u.omega_d_dot[i]).max(*a_min_per_s);
+                    let b =
+                        (t[3] + t[4] * u.omega_d[i] + t[5] * u.omega_d_dot[i]).max(*b_min_per_s);
+                    d[ACT + i] = -a * x[ACT + i] + b * u.torque_nm[i];
+                }
+            }
+            ActuatorConfig::Ltv5 {
+                theta,
+                eps1,
+                eps2,
+                a_min_per_s,
+                b_min_per_s,
+            } => {
+                let wa = crate::math::dot(w, u.axis);
+                let wda = crate::math::dot(wdot, u.axis);
+                let p1 = wa / (1.0 + eps1 * eps1 * wa * wa).sqrt();
+                let p2 = wda / (1.0 + eps2 * eps2 * wda * wda).sqrt();
+                let a = (theta[0] + theta[1] * p1 + theta[2] * p2).max(*a_min_per_s);
+                let b = (theta[3] + theta[4] * p1 + theta[5] * p2).max(*b_min_per_s);
+                for i in 0..3 {
+                    d[ACT + i] = -a * x[ACT + i] + b * u.torque_nm[i];
+                }
+            }
+            ActuatorConfig::Rotor => {
+                d[ACT..ACT + 4].copy_from_slice(&rotor_dot);
+            }
+        }
+        d
+    }
+
+    /// One RK4 step of `dt` with the input held; renormalises the quaternion
+    /// and refreshes the rotor loads for the next step.
+    pub fn step(&mut self, s: &mut PlantState, u: &ActuatorInput) {
+        let h = self.dt;
+        let x = s.0;
+        let k1 = self.derivative(&x, u);
+        let k2 = self.derivative(&add_scaled(&x, 0.5 * h, &k1), u);
+        let k3 = self.derivative(&add_scaled(&x, 0.5 * h, &k2), u);
+        let k4 = self.derivative(&add_scaled(&x, h, &k3), u);
+        let mut out = [0.0; STATE_LEN];
+        for i in 0..STATE_LEN {
+            out[i] = x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+        let q = Quat([out[6], out[7], out[8], out[9]]).normalized();
+        out[6..10].copy_from_slice(&q.0);
+        if matches!(self.actuator, ActuatorConfig::Rotor) {
+            let wmax = self.max_rotor_speed() * 1.05;
+            for w in &mut out[ACT..ACT + 4] {
+                *w = w.clamp(0.0, wmax);
+            }
+        }
+        s.0 = out;
+        self.update_loads(s);
+    }
+}
+
+#[inline]
+fn add_scaled(x: &[f64; STATE_LEN], h: f64, k: &[f64; STATE_LEN]) -> [f64; STATE_LEN] {
+    let mut o = [0.0; STATE_LEN];
+    for i in 0..STATE_LEN {
+        o[i] = x[i] + h * k[i];
+    }
+    o
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::{dot, norm};
+    use crate::vehicle::builtin;
+
+    fn plant(act: ActuatorConfig) -> Plant {
+        let v = builtin("crazyflie2").unwrap();
+        Plant::new(
+            &v,
+            &PlantConfig {
+                actuator: act,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn torque_free_body_conserves_momentum_and_energy() {
+        let mut p = plant(ActuatorConfig::Ideal);
+        p.gravity = 0.0;
+        let mut s = p.hover_state([0.0, 0.0, 0.0]);
+        // Spin mostly about the intermediate axis region: a tumbling, non-trivial motion.
+        s.0[10..13].copy_from_slice(&[3.0, 20.0, -7.0]);
+        let j = p.inertia;
+        let energy =
+            |s: &PlantState| 0.5 * dot(s.omega_body_rad_s(), hadamard(j, s.omega_body_rad_s()));
+        let momentum = |s: &PlantState| {
+            s.q_world_from_body()
+                .rotate(hadamard(j, s.omega_body_rad_s()))
+        };
+        let (e0, h0) = (energy(&s), momentum(&s));
+        let u = ActuatorInput::default();
+        for _ in 0..20_000 {
+            p.step(&mut s, &u);
+            assert!((s.q_world_from_body().norm() - 1.0).abs() < 1e-14);
+        }
+        let (e1, h1) = (energy(&s), momentum(&s));
+        assert!((e1 - e0).abs() < 1e-9 * e0, "energy {e0} -> {e1}");
+        let dh = norm(crate::math::sub(h1, h0));
+        assert!(dh < 1e-9 * norm(h0), "momentum drift {dh}");
+    }
+
+    #[test]
+    fn free_fall_is_a_parabola() {
+        let mut p = plant(ActuatorConfig::Ideal);
+        let mut s = p.hover_state([0.0, 0.0, 10.0]);
+        s.0[3] = 1.5;
+        s.0[5] = 2.0;
+        let u = ActuatorInput::default();
+        let n = 2000;
+        for _ in 0..n {
+            p.step(&mut s, &u);
+        }
+        let t = n as f64 * p.dt;
+        let z = 10.0 + 2.0 * t - 0.5 * 9.8 * t * t;
+        assert!((s.pos_world_m()[2] - z).abs() < 1e-10);
+        assert!((s.pos_world_m()[0] - 1.5 * t).abs() < 1e-10);
+    }
+
+    #[test]
+    fn rotor_model_balances_hover() {
+        let mut p = plant(ActuatorConfig::Rotor);
+        let mut s = p.hover_state([0.0, 0.0, 1.0]);
+        let w = s.rotor_speed_rad_s()[0];
+        let u = ActuatorInput {
+            rotor_speed_cmd_rad_s: [w; 4],
+            ..Default::default()
+        };
+        let applied = p.applied(&s, &u);
+        let weight = p.mass_kg * p.gravity;
+        assert!(
+            (applied.thrust_n - weight).abs() < 1e-9 * weight,
+            "{} vs {weight}",
+            applied.thrust_n
+        );
+        for _ in 0..2000 {
+            p.step(&mut s, &u);
+        }
+        // One second later it is still hovering (within numerical drift).
+        assert!(
+            (s.pos_world_m()[2] - 1.0).abs() < 1e-6,
+            "{:?}",
+            s.pos_world_m()
+        );
+        assert!(norm(s.omega_body_rad_s()) < 1e-9);
+    }
+}

@@ -1,0 +1,312 @@
+//! Rotor-level actuator truth (MODEL.md §1, Chapter 4.1.3): thrust and drag
+//! moment from blade-element/momentum theory driven by each rotor's own axial
+//! inflow, an empirical induced-velocity model in the vortex-ring state, and
+//! the motor dynamics (4.12)–(4.13).
+//!
+//! # Aerodynamics
+//! For a rotor of radius R at speed Ω with axial climb velocity V (velocity of
+//! the hub along +b3 relative to still air; V > 0 means air enters the disk
+//! from above), write λ_c = V/(ΩR) and λ_i = v_i/(ΩR).
+//!
+//! * Blade element (untwisted blade, solidity σ, lift slope a, pitch θ₀):
+//!   C_T = (σa/2)(θ₀/3 − (λ_c + λ_i)/2),  C_Q = (λ_c + λ_i) C_T + σ C_d0/8.
+//! * Momentum theory, climb and hover (V ≥ 0), the axial case of (4.7)–(4.10):
+//!   C_T = 2 λ_i (λ_c + λ_i), i.e. T = 2ρA v_i (V + v_i). Combined with the
+//!   blade element relation it gives a quadratic in λ_i, solved in closed form.
+//! * Descent (V < 0): with v_h = √(T/(2ρA)) and x = V/v_h,
+//!   - windmill-brake state (x ≤ −2): v_i/v_h = −x/2 − √(x²/4 − 1) (momentum theory);
+//!   - vortex-ring and turbulent-wake states (−2 < x < 0), where momentum
+//!     theory fails: Leishman's empirical fit (Principles of Helicopter
+//!     Aerodynamics, 2nd ed., §2.14) v_i/v_h = κ + k1 x + k2 x² + k3 x³ + k4 x⁴ with
+//!     κ = 1.15, k1 = −1.125, k2 = −1.372, k3 = −1.718, k4 = −0.655, minus the linear
+//!     correction 0.15 + 0.013·(−x) that makes it meet momentum theory (v_i = v_h)
+//!     at both ends x = 0 and x = −2. It peaks near x ≈ −1 at v_i ≈ 1.8 v_h, which
+//!     is the thrust loss of the vortex-ring state.
+//!   The coupling with the blade-element thrust is solved by a short
+//!   fixed-point iteration warm-started from the previous step.
+//!
+//! θ₀ and C_d0 are calibrated so that in hover T = k_f Ω² and Q = k_m T
+//! exactly (the vehicle file's k_f and k_m). Negative thrust (a propeller
+//! driven into reverse loading) is clipped to zero.
+//!
+//! The coefficients T/Ω² and Q/Ω² are recomputed once per physics step from
+//! the inflow at its start and held over the step (inflow changes on a 10 ms
+//! scale, the step is 0.5 ms); the rotor speed itself is integrated by RK4.
+//!
+//! # Motor (4.12)
+//! J_r Ω̇ = τ_M − B Ω − Q, with the drive torque of a speed command Ω_c
+//! τ_M = max(0, B_e (Ω_c − Ω) + B Ω_c + Q_hover(Ω_c)) — the electromagnetic torque
+//! of a voltage command that holds Ω_c in hover (B_e: back-EMF damping), which
+//! cannot brake actively (brushed motors on a unidirectional driver). We lump
+//! B_e + B into one damping B_eff chosen so that the linearised time constant
+//! at hover equals the vehicle's motor time constant:
+//! T_m = J_r / (B_eff + 2 Q_h/Ω_h). Ω_c is clipped to [0, Ω_max].
+//! The reaction on the body about b3 is −s_i (Q_i + J_r Ω̇_i) (s_i the spin sign).
+
+use crate::math::Vec3;
+use crate::vehicle::Vehicle;
+
+const LEISHMAN: [f64; 5] = [1.15, -1.125, -1.372, -1.718, -0.655];
+
+/// Constants of one rotor type, derived from the vehicle and the air density.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RotorAero {
+    /// ρ π R⁴, kg·m (T = ρπR⁴ Ω² C_T).
+    pub rho_a_r2: f64,
+    pub radius_m: f64,
+    /// σa/4.
+    pub half_sigma_a_over_2: f64,
+    /// Collective pitch θ₀, rad (calibrated).
+    pub theta0_rad: f64,
+    /// σ C_d0 / 8 (calibrated).
+    pub profile_cq: f64,
+    /// Hover thrust coefficient C_T0 = k_f/(ρπR⁴).
+    pub ct_hover: f64,
+    /// Hover inflow ratio λ_h = √(C_T0/2).
+    pub lambda_hover: f64,
+}
+
+/// Aerodynamic state of a rotor at one inflow.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RotorLoad {
+    /// Thrust coefficient T/Ω², N/(rad/s)².
+    pub thrust_per_omega2: f64,
+    /// Drag-moment coefficient Q/Ω², N·m/(rad/s)².
+    pub torque_per_omega2: f64,
+    /// Induced velocity, m/s.
+    pub induced_velocity_m_s: f64,
+}
+
+impl RotorAero {
+    /// Calibrates θ₀ and C_d0 to the vehicle's hover k_f and k_m.
+    pub fn new(v: &Vehicle, air_density_kg_m3: f64) -> RotorAero {
+        let r = v.rotor_radius_m;
+        let rho_a_r2 = air_density_kg_m3 * std::f64::consts::PI * r.powi(4);
+        let ct0 = v.thrust_coefficient_n_per_rad2_s2 / rho_a_r2;
+        let lh = (ct0 / 2.0).sqrt();
+        let sa = v.rotor_solidity * v.blade_lift_slope_per_rad;
+        let theta0 = 3.0 * (2.0 * ct0 / sa + lh / 2.0);
+        let cq0 = v.drag_torque_ratio_m * ct0 / r;
+        RotorAero {
+            rho_a_r2,
+            radius_m: r,
+            half_sigma_a_over_2: sa / 4.0,
+            theta0_rad: theta0,
+            profile_cq: cq0 - lh * ct0,
+            ct_hover: ct0,
+            lambda_hover: lh,
+        }
+    }
+
+    /// Blade-element thrust coefficient for a total inflow ratio λ.
+    #[inline]
+    fn blade_ct(&self, lambda: f64) -> f64 {
+        let a = self.half_sigma_a_over_2;
+        a * (2.0 * self.theta0_rad / 3.0 - lambda)
+    }
+
+    /// Loads at rotor speed `omega` (rad/s) and axial climb velocity `v_climb`
+    /// (m/s). `lambda_i_guess` warm-starts the descent iteration; the returned
+    /// induced inflow ratio can be fed back next step.
+    pub fn load(&self, omega: f64, v_climb: f64, lambda_i_guess: f64) -> (RotorLoad, f64) {
+        if omega < 1.0 {
+            return (RotorLoad::default(), lambda_i_guess);
+        }
+        let tip = omega * self.radius_m;
+        let lc = v_climb / tip;
+        let a = self.half_sigma_a_over_2;
+        let (ct, li) = if lc >= 0.0 {
+            // 2λ_i² + (2λ_c + A)λ_i + A(λ_c − 2θ₀/3) = 0, A = σa/4.
+            let b = 2.0 * lc + a;
+            let c = a * (lc - 2.0 * self.theta0_rad / 3.0);
+            let disc = (b * b - 8.0 * c).max(0.0);
+            let li = ((-b + disc.sqrt()) / 4.0).max(0.0);
+            let ct = 2.0 * li * (lc + li);
+            (ct.max(0.0), li)
+        } else {
+            let mut li = if lambda_i_guess > 0.0 {
+                lambda_i_guess
+            } else {
+                self.lambda_hover
+            };
+            let mut ct = 0.0;
+            for _ in 0..4 {
+                ct = self.blade_ct(lc + li).max(0.0);
+                let lh = (ct / 2.0).sqrt();
+                if lh < 1e-9 {
+                    li = 0.0;
+                    break;
+                }
+                let x = lc / lh;
+                let next = lh * induced_ratio_descent(x);
+                li = 0.5 * (li + next);
+            }
+            (ct, li)
+        };
+        let lambda = lc + li;
+        let cq = lambda * ct + self.profile_cq;
+        let load = RotorLoad {
+            thrust_per_omega2: self.rho_a_r2 * ct,
+            torque_per_omega2: self.rho_a_r2 * self.radius_m * cq,
+            induced_velocity_m_s: li * tip,
+        };
+        (load, li)
+    }
+}
+
+/// v_i/v_h in descent as a function of x = V/v_h < 0 (see module docs).
+pub fn induced_ratio_descent(x: f64) -> f64 {
+    if x <= -2.0 {
+        -x / 2.0 - (x * x / 4.0 - 1.0).max(0.0).sqrt()
+    } else if x < 0.0 {
+        let [k0, k1, k2, k3, k4] = LEISHMAN;
+        let poly = k0 + x * (k1 + x * (k2 + x * (k3 + x * k4)));
+        poly - 0.15 - 0.013 * (-x)
+    } else {
+        -x / 2.0 + (x * x / 4.0 + 1.0).sqrt()
+    }
+}
+
+/// Motor constants (4.12) of one rotor, derived from the vehicle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotorModel {
+    pub rotor_inertia_kg_m2: f64,
+    /// Lumped damping B_eff, N·m·s/rad.
+    pub damping: f64,
+    /// k_m k_f: hover drag moment per Ω², N·m/(rad/s)².
+    pub hover_torque_per_omega2: f64,
+    pub max_speed_rad_s: f64,
+}
+
+impl MotorModel {
+    /// Derives B_eff from the motor time constant at hover; `None` when the
+    /// rotor inertia is too small for that time constant (B_eff ≤ 0).
+    pub fn new(v: &Vehicle, gravity_m_s2: f64) -> Option<MotorModel> {
+        let kf = v.thrust_coefficient_n_per_rad2_s2;
+        let hover_t = v.weight_n(gravity_m_s2) / 4.0;
+        let omega_h = (hover_t / kf).sqrt();
+        let q_h = v.drag_torque_ratio_m * hover_t;
+        let damping = v.rotor_inertia_kg_m2 / v.motor_time_constant_s - 2.0 * q_h / omega_h;
+        (damping > 0.0).then_some(MotorModel {
+            rotor_inertia_kg_m2: v.rotor_inertia_kg_m2,
+            damping,
+            hover_torque_per_omega2: v.drag_torque_ratio_m * kf,
+            max_speed_rad_s: v.max_rotor_speed_rad_s(gravity_m_s2),
+        })
+    }
+
+    /// Ω̇ for speed Ω, command Ω_c (already clipped) and drag moment Q.
+    #[inline]
+    pub fn acceleration(&self, omega: f64, omega_cmd: f64, drag_nm: f64) -> f64 {
+        let drive = (self.damping * (omega_cmd - omega)
+            + self.hover_torque_per_omega2 * omega_cmd * omega_cmd)
+            .max(0.0);
+        (drive - drag_nm) / self.rotor_inertia_kg_m2
+    }
+}
+
+/// Axial climb velocity of each hub: (Rᵀ v + ω × p_i) · b3, m/s.
+#[inline]
+pub fn hub_climb_velocities(vel_body: Vec3, omega_body: Vec3, hubs: &[Vec3; 4]) -> [f64; 4] {
+    let mut out = [0.0; 4];
+    for i in 0..4 {
+        let p = hubs[i];
+        // z-component of ω × p: ω1 p2 − ω2 p1.
+        out[i] = vel_body[2] + omega_body[0] * p[1] - omega_body[1] * p[0];
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vehicle::builtin;
+
+    fn aero() -> (RotorAero, Vehicle) {
+        let v = builtin("crazyflie2").unwrap();
+        (RotorAero::new(&v, 1.225), v)
+    }
+
+    #[test]
+    fn hover_matches_vehicle_constants() {
+        let (a, v) = aero();
+        let (l, _) = a.load(2000.0, 0.0, 0.0);
+        let kf = v.thrust_coefficient_n_per_rad2_s2;
+        assert!(
+            (l.thrust_per_omega2 - kf).abs() < 1e-12 * 1e4 * kf,
+            "{} vs {kf}",
+            l.thrust_per_omega2
+        );
+        let km = l.torque_per_omega2 / l.thrust_per_omega2;
+        assert!((km - v.drag_torque_ratio_m).abs() < 1e-9);
+    }
+
+    #[test]
+    fn hover_induced_velocity_is_momentum_closed_form() {
+        let (a, v) = aero();
+        let omega = 2300.0;
+        let (l, _) = a.load(omega, 0.0, 0.0);
+        let thrust = l.thrust_per_omega2 * omega * omega;
+        let area = std::f64::consts::PI * v.rotor_radius_m.powi(2);
+        let vh = (thrust / (2.0 * 1.225 * area)).sqrt();
+        assert!(
+            (l.induced_velocity_m_s - vh).abs() < 1e-9 * vh,
+            "{} vs {vh}",
+            l.induced_velocity_m_s
+        );
+    }
+
+    #[test]
+    fn thrust_falls_in_climb_as_momentum_theory_says() {
+        let (a, v) = aero();
+        let omega = 2300.0;
+        let area = std::f64::consts::PI * v.rotor_radius_m.powi(2);
+        let mut last = f64::INFINITY;
+        for k in 0..20 {
+            let vc = 0.25 * k as f64;
+            let (l, _) = a.load(omega, vc, 0.0);
+            let t = l.thrust_per_omega2 * omega * omega;
+            assert!(t < last || k == 0, "thrust must fall with climb inflow");
+            // Momentum theory holds at every climb speed: T = 2ρA v_i (V + v_i).
+            let vi = l.induced_velocity_m_s;
+            let mt = 2.0 * 1.225 * area * vi * (vc + vi);
+            assert!((t - mt).abs() < 1e-9 * t.max(1e-6), "{t} vs {mt}");
+            last = t;
+        }
+    }
+
+    #[test]
+    fn vortex_ring_loses_thrust_and_curve_is_continuous() {
+        assert!((induced_ratio_descent(0.0) - 1.0).abs() < 1e-12);
+        assert!((induced_ratio_descent(-2.0) - 1.0).abs() < 2e-3);
+        let peak = induced_ratio_descent(-1.0);
+        assert!(peak > 1.6 && peak < 2.0, "{peak}");
+        let (a, _) = aero();
+        let (hover, _) = a.load(2300.0, 0.0, 0.0);
+        let (vrs, _) = a.load(2300.0, -4.0, 0.0);
+        assert!(vrs.thrust_per_omega2 < hover.thrust_per_omega2);
+        // Small descent and small climb give nearly the same thrust.
+        let (up, _) = a.load(2300.0, 1e-4, 0.0);
+        let (down, _) = a.load(2300.0, -1e-4, 0.0);
+        assert!(
+            (up.thrust_per_omega2 - down.thrust_per_omega2).abs() < 1e-3 * up.thrust_per_omega2
+        );
+    }
+
+    #[test]
+    fn motor_time_constant_at_hover() {
+        let v = builtin("crazyflie2").unwrap();
+        let m = MotorModel::new(&v, 9.81).unwrap();
+        let kf = v.thrust_coefficient_n_per_rad2_s2;
+        let wh = (v.weight_n(9.81) / 4.0 / kf).sqrt();
+        // Linearised: δΩ̇ = −(B + 2 k_m k_f Ω_h)/J_r δΩ.
+        let eps = 1e-3;
+        let q = |w: f64| m.hover_torque_per_omega2 * w * w;
+        let a0 = m.acceleration(wh + eps, wh, q(wh + eps));
+        let tm = -eps / a0;
+        assert!(
+            (tm - v.motor_time_constant_s).abs() < 1e-4 * v.motor_time_constant_s,
+            "{tm}"
+        );
+    }
+}

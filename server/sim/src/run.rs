@@ -1,0 +1,314 @@
+//! The output of one simulation: column-oriented telemetry, phase spans,
+//! metrics and the reason the run ended. Every number in a [`Run`] is a
+//! simulation result (`Run::kind == "simulation"`), never a measured or
+//! quoted figure.
+
+use serde::{Deserialize, Serialize};
+
+use crate::math::Vec3;
+use crate::metrics::Metrics;
+use crate::phases::Phase;
+use crate::plant::{ActuatorInput, AppliedWrench, PlantState};
+use crate::sensors::SensorReading;
+
+/// Version of the [`Run`] JSON schema. Bump on any breaking change.
+pub const RUN_SCHEMA_VERSION: u32 = 1;
+
+/// One telemetry column: a name (with its unit in the name), the unit alone,
+/// and a description. The CSV header is `name`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ColumnInfo {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub doc: &'static str,
+}
+
+/// Time series sampled at the telemetry rate, column-oriented: every vector
+/// has the same length (`t_s.len()`). Frames: `_world` is the inertial frame
+/// N (n3 up), `_body` the body frame B.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Telemetry {
+    /// Time since the start of the run, s.
+    pub t_s: Vec<f64>,
+    /// Position of the centre of mass in N, m (`[n1, n2, n3]`, n3 = altitude).
+    pub pos_world_m: [Vec<f64>; 3],
+    /// Velocity of the centre of mass in N, m/s.
+    pub vel_world_m_s: [Vec<f64>; 3],
+    /// Attitude quaternion rotating body to world, scalar first `[q0, q1, q2, q3]`.
+    pub q_world_from_body: [Vec<f64>; 4],
+    /// True angular velocity in B, rad/s.
+    pub omega_body_rad_s: [Vec<f64>; 3],
+    /// Gyro reading as the controller saw it (after clipping and noise), rad/s.
+    pub gyro_body_rad_s: [Vec<f64>; 3],
+    /// Reference angular velocity ω_d in B, rad/s (zero outside the maneuver).
+    pub omega_d_body_rad_s: [Vec<f64>; 3],
+    /// |e_ω| = |ω − ω_d|₂ from the true ω, rad/s.
+    pub e_omega_norm_rad_s: Vec<f64>,
+    /// Generalized flipping angle θ_g (2.73)–(2.74) of the current sub-rotation, unwrapped, rad.
+    pub flip_angle_rad: Vec<f64>,
+    /// Attitude error angle Θ to the ideal frame (2.64)–(2.70), rad (zero outside maneuvers).
+    pub attitude_error_rad: Vec<f64>,
+    /// Torque commanded by the controller, body frame, N·m.
+    pub torque_cmd_body_nm: [Vec<f64>; 3],
+    /// Torque applied to the rigid body by the actuator truth model, N·m.
+    pub torque_applied_body_nm: [Vec<f64>; 3],
+    /// Collective thrust commanded, N.
+    pub thrust_cmd_n: Vec<f64>,
+    /// Collective thrust applied, N.
+    pub thrust_applied_n: Vec<f64>,
+    /// Per-rotor thrust, N (rotor-level model: aerodynamic thrust; other models:
+    /// the allocation of the applied wrench).
+    pub rotor_thrust_n: [Vec<f64>; 4],
+    /// 1 where rotor i's command was clipped by the allocator at this sample, else 0.
+    pub rotor_saturated: [Vec<u8>; 4],
+    /// Flight phase code at each sample ([`Phase::code`]).
+    pub phase: Vec<u8>,
+}
+
+impl Telemetry {
+    /// Empty telemetry with room for `n` samples in every column.
+    pub fn with_capacity(n: usize) -> Telemetry {
+        let v = || Vec::with_capacity(n);
+        Telemetry {
+            t_s: v(),
+            pos_world_m: [v(), v(), v()],
+            vel_world_m_s: [v(), v(), v()],
+            q_world_from_body: [v(), v(), v(), v()],
+            omega_body_rad_s: [v(), v(), v()],
+            gyro_body_rad_s: [v(), v(), v()],
+            omega_d_body_rad_s: [v(), v(), v()],
+            e_omega_norm_rad_s: v(),
+            flip_angle_rad: v(),
+            attitude_error_rad: v(),
+            torque_cmd_body_nm: [v(), v(), v()],
+            torque_applied_body_nm: [v(), v(), v()],
+            thrust_cmd_n: v(),
+            thrust_applied_n: v(),
+            rotor_thrust_n: [v(), v(), v(), v()],
+            rotor_saturated: std::array::from_fn(|_| Vec::with_capacity(n)),
+            phase: Vec::with_capacity(n),
+        }
+    }
+
+    /// Appends one sample (no allocation while within capacity).
+    #[allow(clippy::too_many_arguments)]
+    pub fn push_sample(
+        &mut self,
+        t: f64,
+        s: &PlantState,
+        reading: &SensorReading,
+        omega_d: Vec3,
+        e_norm: f64,
+        flip: f64,
+        theta: f64,
+        cmd: &ActuatorInput,
+        applied: &AppliedWrench,
+        saturated: [bool; 4],
+        phase: Phase,
+    ) {
+        self.t_s.push(t);
+        let (p, v, q, w) = (
+            s.pos_world_m(),
+            s.vel_world_m_s(),
+            s.q_world_from_body().0,
+            s.omega_body_rad_s(),
+        );
+        for i in 0..3 {
+            self.pos_world_m[i].push(p[i]);
+            self.vel_world_m_s[i].push(v[i]);
+            self.omega_body_rad_s[i].push(w[i]);
+            self.gyro_body_rad_s[i].push(reading.gyro_rad_s[i]);
+            self.omega_d_body_rad_s[i].push(omega_d[i]);
+            self.torque_cmd_body_nm[i].push(cmd.torque_nm[i]);
+            self.torque_applied_body_nm[i].push(applied.torque_nm[i]);
+        }
+        for i in 0..4 {
+            self.q_world_from_body[i].push(q[i]);
+            self.rotor_thrust_n[i].push(applied.rotor_thrust_n[i]);
+            self.rotor_saturated[i].push(u8::from(saturated[i]));
+        }
+        self.e_omega_norm_rad_s.push(e_norm);
+        self.flip_angle_rad.push(flip);
+        self.attitude_error_rad.push(theta);
+        self.thrust_cmd_n.push(cmd.thrust_n);
+        self.thrust_applied_n.push(applied.thrust_n);
+        self.phase.push(phase.code());
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.t_s.len()
+    }
+
+    /// True when there are no samples.
+    pub fn is_empty(&self) -> bool {
+        self.t_s.is_empty()
+    }
+
+    /// Names, units and meaning of every scalar column, in CSV order.
+    pub fn columns() -> Vec<ColumnInfo> {
+        let mut out = Vec::with_capacity(48);
+        let c = |name, unit, doc| ColumnInfo { name, unit, doc };
+        out.push(c("t_s", "s", "time since the start of the run"));
+        for (n, d) in [
+            ("pos_n1_m", "n1"),
+            ("pos_n2_m", "n2"),
+            ("pos_n3_m", "n3 (altitude)"),
+        ] {
+            out.push(c(n, "m", d));
+        }
+        for n in ["vel_n1_m_s", "vel_n2_m_s", "vel_n3_m_s"] {
+            out.push(c(n, "m/s", "velocity in N"));
+        }
+        for n in ["q0", "q1", "q2", "q3"] {
+            out.push(c(n, "1", "quaternion world_from_body, scalar first"));
+        }
+        for n in ["omega_b1_rad_s", "omega_b2_rad_s", "omega_b3_rad_s"] {
+            out.push(c(n, "rad/s", "true angular velocity in B"));
+        }
+        for n in ["gyro_b1_rad_s", "gyro_b2_rad_s", "gyro_b3_rad_s"] {
+            out.push(c(n, "rad/s", "gyro reading seen by the controller"));
+        }
+        for n in ["omega_d_b1_rad_s", "omega_d_b2_rad_s", "omega_d_b3_rad_s"] {
+            out.push(c(n, "rad/s", "reference angular velocity in B"));
+        }
+        out.push(c("e_omega_norm_rad_s", "rad/s", "|omega - omega_d|"));
+        out.push(c(
+            "flip_angle_rad",
+            "rad",
+            "generalized flipping angle (2.74), unwrapped",
+        ));
+        out.push(c(
+            "attitude_error_rad",
+            "rad",
+            "attitude error to the ideal frame (2.70)",
+        ));
+        for n in ["tau_cmd_b1_nm", "tau_cmd_b2_nm", "tau_cmd_b3_nm"] {
+            out.push(c(n, "N*m", "commanded torque"));
+        }
+        for n in [
+            "tau_applied_b1_nm",
+            "tau_applied_b2_nm",
+            "tau_applied_b3_nm",
+        ] {
+            out.push(c(n, "N*m", "applied torque"));
+        }
+        out.push(c("thrust_cmd_n", "N", "commanded collective thrust"));
+        out.push(c("thrust_applied_n", "N", "applied collective thrust"));
+        for n in [
+            "rotor1_thrust_n",
+            "rotor2_thrust_n",
+            "rotor3_thrust_n",
+            "rotor4_thrust_n",
+        ] {
+            out.push(c(n, "N", "rotor thrust"));
+        }
+        for n in [
+            "rotor1_saturated",
+            "rotor2_saturated",
+            "rotor3_saturated",
+            "rotor4_saturated",
+        ] {
+            out.push(c(n, "1", "1 when the allocator clipped this rotor"));
+        }
+        out.push(c(
+            "phase",
+            "code",
+            "0 hover, 1 climb, 2 maneuver, 3 DR-1, 4 DR-2",
+        ));
+        out
+    }
+
+    /// Values of sample `k` in the order of [`Telemetry::columns`].
+    pub fn row(&self, k: usize, out: &mut Vec<f64>) {
+        out.clear();
+        out.push(self.t_s[k]);
+        out.extend(self.pos_world_m.iter().map(|c| c[k]));
+        out.extend(self.vel_world_m_s.iter().map(|c| c[k]));
+        out.extend(self.q_world_from_body.iter().map(|c| c[k]));
+        out.extend(self.omega_body_rad_s.iter().map(|c| c[k]));
+        out.extend(self.gyro_body_rad_s.iter().map(|c| c[k]));
+        out.extend(self.omega_d_body_rad_s.iter().map(|c| c[k]));
+        out.push(self.e_omega_norm_rad_s[k]);
+        out.push(self.flip_angle_rad[k]);
+        out.push(self.attitude_error_rad[k]);
+        out.extend(self.torque_cmd_body_nm.iter().map(|c| c[k]));
+        out.extend(self.torque_applied_body_nm.iter().map(|c| c[k]));
+        out.push(self.thrust_cmd_n[k]);
+        out.push(self.thrust_applied_n[k]);
+        out.extend(self.rotor_thrust_n.iter().map(|c| c[k]));
+        out.extend(self.rotor_saturated.iter().map(|c| f64::from(c[k])));
+        out.push(f64::from(self.phase[k]));
+    }
+
+    /// Writes the whole table as CSV (header with units in the names).
+    pub fn write_csv<W: std::io::Write>(&self, mut w: W) -> std::io::Result<()> {
+        let cols = Self::columns();
+        let header: Vec<&str> = cols.iter().map(|c| c.name).collect();
+        writeln!(w, "{}", header.join(","))?;
+        let mut row = Vec::with_capacity(cols.len());
+        let mut line = String::with_capacity(cols.len() * 12);
+        for k in 0..self.len() {
+            self.row(k, &mut row);
+            line.clear();
+            for (i, v) in row.iter().enumerate() {
+                if i > 0 {
+                    line.push(',');
+                }
+                use std::fmt::Write as _;
+                let _ = write!(line, "{v}");
+            }
+            writeln!(w, "{line}")?;
+        }
+        Ok(())
+    }
+}
+
+/// A contiguous stretch of one flight phase.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PhaseSpan {
+    pub phase: Phase,
+    /// Index of the maneuver in a consecutive series (0-based).
+    pub maneuver_index: u32,
+    pub start_s: f64,
+    pub end_s: f64,
+}
+
+/// Why the run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ExitStatus {
+    /// Every phase of every maneuver completed.
+    Completed,
+    /// The vehicle hit the ground faster than the touch-down threshold.
+    Crashed,
+    /// The state became non-finite (diverged).
+    Diverged,
+}
+
+/// Where and when the vehicle hit the ground.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Crash {
+    pub t_s: f64,
+    pub pos_world_m: [f64; 3],
+    /// Vertical speed at impact (negative: downwards), m/s.
+    pub vertical_speed_m_s: f64,
+    pub phase: Phase,
+    pub maneuver_index: u32,
+}
+
+/// The result of one simulation run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Run {
+    pub schema_version: u32,
+    /// Always `"simulation"`: these numbers are computed, not measured.
+    pub kind: String,
+    pub exit: ExitStatus,
+    pub crash: Option<Crash>,
+    pub telemetry_rate_hz: f64,
+    pub telemetry: Telemetry,
+    pub phases: Vec<PhaseSpan>,
+    pub metrics: Metrics,
+    /// Non-fatal findings (feasibility warnings, saturation, estimator resets).
+    pub warnings: Vec<String>,
+}

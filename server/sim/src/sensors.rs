@@ -1,0 +1,306 @@
+//! Sensors (Chapter 2.3.1, 4.3.1): a 3-axis gyro clipped at its range with
+//! white noise and a bias random walk, an accelerometer (specific force in
+//! B), a barometer, sampled and held at the control rate with an optional
+//! latency. All randomness comes from one seeded generator. The "ideal"
+//! mode returns the truth exactly (no noise, clipping or latency) for
+//! analysis runs.
+
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::StandardNormal;
+use serde::{Deserialize, Serialize};
+
+use crate::error::{FieldResult, check_range};
+use crate::math::Vec3;
+
+/// Ideal or realistic sensors.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SensorMode {
+    Ideal,
+    Real,
+}
+
+/// Sensor settings. Noise figures are standard deviations per sample at the
+/// control rate.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SensorConfig {
+    #[serde(default = "default_mode")]
+    pub mode: SensorMode,
+    /// Gyro white noise per sample, rad/s (includes frame vibration).
+    #[serde(default = "default_gyro_noise")]
+    pub gyro_noise_rad_s: f64,
+    /// Gyro bias random walk, rad/s/√s.
+    #[serde(default = "default_gyro_bias_walk")]
+    pub gyro_bias_walk_rad_s_sqrt_s: f64,
+    /// Standard deviation of the initial gyro bias, rad/s.
+    #[serde(default = "default_gyro_bias_init")]
+    pub gyro_bias_init_rad_s: f64,
+    /// Accelerometer white noise per sample, m/s².
+    #[serde(default = "default_accel_noise")]
+    pub accel_noise_m_s2: f64,
+    /// Barometer white noise per sample, m.
+    #[serde(default = "default_baro_noise")]
+    pub baro_noise_m: f64,
+    /// Delay from the physical quantity to the controller's sample, s
+    /// (rounded to whole physics steps).
+    #[serde(default)]
+    pub latency_s: f64,
+}
+
+fn default_mode() -> SensorMode {
+    SensorMode::Real
+}
+fn default_gyro_noise() -> f64 {
+    0.02
+}
+fn default_gyro_bias_walk() -> f64 {
+    2e-4
+}
+fn default_gyro_bias_init() -> f64 {
+    0.005
+}
+fn default_accel_noise() -> f64 {
+    0.08
+}
+fn default_baro_noise() -> f64 {
+    0.05
+}
+
+impl Default for SensorConfig {
+    fn default() -> Self {
+        SensorConfig {
+            mode: default_mode(),
+            gyro_noise_rad_s: default_gyro_noise(),
+            gyro_bias_walk_rad_s_sqrt_s: default_gyro_bias_walk(),
+            gyro_bias_init_rad_s: default_gyro_bias_init(),
+            accel_noise_m_s2: default_accel_noise(),
+            baro_noise_m: default_baro_noise(),
+            latency_s: 0.0,
+        }
+    }
+}
+
+impl SensorConfig {
+    /// Ideal sensors.
+    pub fn ideal() -> Self {
+        SensorConfig {
+            mode: SensorMode::Ideal,
+            ..Default::default()
+        }
+    }
+
+    pub fn validate(&self) -> FieldResult<()> {
+        check_range(
+            "gyro_noise_rad_s",
+            self.gyro_noise_rad_s,
+            0.0,
+            10.0,
+            "rad/s",
+        )?;
+        check_range(
+            "gyro_bias_walk_rad_s_sqrt_s",
+            self.gyro_bias_walk_rad_s_sqrt_s,
+            0.0,
+            1.0,
+            "rad/s/sqrt(s)",
+        )?;
+        check_range(
+            "gyro_bias_init_rad_s",
+            self.gyro_bias_init_rad_s,
+            0.0,
+            1.0,
+            "rad/s",
+        )?;
+        check_range(
+            "accel_noise_m_s2",
+            self.accel_noise_m_s2,
+            0.0,
+            50.0,
+            "m/s^2",
+        )?;
+        check_range("baro_noise_m", self.baro_noise_m, 0.0, 10.0, "m")?;
+        check_range("latency_s", self.latency_s, 0.0, 0.05, "s")?;
+        Ok(())
+    }
+}
+
+/// The physical quantities the sensors respond to, at one physics step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SensedTruth {
+    pub omega_body_rad_s: Vec3,
+    /// Specific force (acceleration minus gravity) in B, m/s².
+    pub specific_force_body_m_s2: Vec3,
+    pub altitude_m: f64,
+}
+
+/// One sample as the controller sees it.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SensorReading {
+    /// Gyro, rad/s, clipped at the range.
+    pub gyro_rad_s: Vec3,
+    /// Accelerometer, m/s² (specific force in B).
+    pub accel_m_s2: Vec3,
+    /// Barometric altitude, m.
+    pub baro_altitude_m: f64,
+    /// True when any gyro axis was clipped.
+    pub gyro_clipped: bool,
+}
+
+/// Sensor suite with a latency buffer at physics resolution.
+#[derive(Debug, Clone)]
+pub struct Sensors {
+    cfg: SensorConfig,
+    gyro_range: f64,
+    bias: Vec3,
+    rng: ChaCha8Rng,
+    ring: Vec<SensedTruth>,
+    head: usize,
+    filled: usize,
+    delay_steps: usize,
+}
+
+impl Sensors {
+    /// `physics_dt_s` sets the latency resolution; the buffer is allocated once.
+    pub fn new(
+        cfg: &SensorConfig,
+        gyro_range_rad_s: f64,
+        physics_dt_s: f64,
+        mut rng: ChaCha8Rng,
+    ) -> Sensors {
+        let ideal = cfg.mode == SensorMode::Ideal;
+        let delay_steps = if ideal {
+            0
+        } else {
+            (cfg.latency_s / physics_dt_s).round() as usize
+        };
+        let bias = if ideal {
+            [0.0; 3]
+        } else {
+            let s = cfg.gyro_bias_init_rad_s;
+            [
+                s * gauss(&mut rng),
+                s * gauss(&mut rng),
+                s * gauss(&mut rng),
+            ]
+        };
+        Sensors {
+            cfg: cfg.clone(),
+            gyro_range: gyro_range_rad_s,
+            bias,
+            rng,
+            ring: vec![SensedTruth::default(); delay_steps + 1],
+            head: 0,
+            filled: 0,
+            delay_steps,
+        }
+    }
+
+    /// Records the truth at one physics step (call every step).
+    #[inline]
+    pub fn record(&mut self, truth: SensedTruth) {
+        self.head = (self.head + 1) % self.ring.len();
+        self.ring[self.head] = truth;
+        self.filled = (self.filled + 1).min(self.ring.len());
+    }
+
+    /// Samples all sensors (call at the control rate); `dt` is the control period.
+    pub fn sample(&mut self, dt: f64) -> SensorReading {
+        let lag = self.delay_steps.min(self.filled.saturating_sub(1));
+        let idx = (self.head + self.ring.len() - lag) % self.ring.len();
+        let t = self.ring[idx];
+        if self.cfg.mode == SensorMode::Ideal {
+            return SensorReading {
+                gyro_rad_s: t.omega_body_rad_s,
+                accel_m_s2: t.specific_force_body_m_s2,
+                baro_altitude_m: t.altitude_m,
+                gyro_clipped: false,
+            };
+        }
+        let walk = self.cfg.gyro_bias_walk_rad_s_sqrt_s * dt.sqrt();
+        let mut gyro = [0.0; 3];
+        let mut clipped = false;
+        for i in 0..3 {
+            self.bias[i] += walk * gauss(&mut self.rng);
+            let raw = t.omega_body_rad_s[i]
+                + self.bias[i]
+                + self.cfg.gyro_noise_rad_s * gauss(&mut self.rng);
+            gyro[i] = raw.clamp(-self.gyro_range, self.gyro_range);
+            clipped |= gyro[i] != raw;
+        }
+        let mut accel = t.specific_force_body_m_s2;
+        for a in &mut accel {
+            *a += self.cfg.accel_noise_m_s2 * gauss(&mut self.rng);
+        }
+        let baro = t.altitude_m + self.cfg.baro_noise_m * gauss(&mut self.rng);
+        SensorReading {
+            gyro_rad_s: gyro,
+            accel_m_s2: accel,
+            baro_altitude_m: baro,
+            gyro_clipped: clipped,
+        }
+    }
+
+    pub fn is_ideal(&self) -> bool {
+        self.cfg.mode == SensorMode::Ideal
+    }
+}
+
+#[inline]
+fn gauss(rng: &mut ChaCha8Rng) -> f64 {
+    rng.sample(StandardNormal)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    #[test]
+    fn gyro_clips_at_range_and_latency_delays() {
+        let cfg = SensorConfig {
+            gyro_noise_rad_s: 0.0,
+            gyro_bias_init_rad_s: 0.0,
+            gyro_bias_walk_rad_s_sqrt_s: 0.0,
+            latency_s: 0.002,
+            ..Default::default()
+        };
+        let range = 2000f64.to_radians();
+        let mut s = Sensors::new(&cfg, range, 0.0005, ChaCha8Rng::seed_from_u64(1));
+        for k in 0..10 {
+            s.record(SensedTruth {
+                omega_body_rad_s: [k as f64 * 10.0, 0.0, 0.0],
+                ..Default::default()
+            });
+        }
+        // Four physics steps of latency: the sample is the value recorded at k = 5.
+        let r = s.sample(0.002);
+        assert_eq!(r.gyro_rad_s[0], range.min(50.0));
+        s.record(SensedTruth {
+            omega_body_rad_s: [100.0, 0.0, 0.0],
+            ..Default::default()
+        });
+        for _ in 0..4 {
+            s.record(SensedTruth {
+                omega_body_rad_s: [100.0, 0.0, 0.0],
+                ..Default::default()
+            });
+        }
+        let r = s.sample(0.002);
+        assert_eq!(r.gyro_rad_s[0], range);
+        assert!(r.gyro_clipped);
+    }
+
+    #[test]
+    fn same_seed_same_noise() {
+        let cfg = SensorConfig::default();
+        let mut a = Sensors::new(&cfg, 35.0, 0.0005, ChaCha8Rng::seed_from_u64(7));
+        let mut b = Sensors::new(&cfg, 35.0, 0.0005, ChaCha8Rng::seed_from_u64(7));
+        for _ in 0..100 {
+            a.record(SensedTruth::default());
+            b.record(SensedTruth::default());
+            assert_eq!(a.sample(0.002), b.sample(0.002));
+        }
+    }
+}

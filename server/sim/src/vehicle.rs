@@ -1,0 +1,336 @@
+//! Vehicle parameters as data (`assets/vehicles/*.toml`, VEHICLES.md): every
+//! value with its unit and its source. [`VehicleFile`] is the file as
+//! written; [`Vehicle`] is the validated, SI-only form the simulator uses.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{FieldError, FieldResult};
+use crate::math::Vec3;
+
+/// A scalar with its unit and where it comes from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Quantity {
+    pub value: f64,
+    pub unit: String,
+    pub source: String,
+}
+
+/// A 3-vector with its unit and where it comes from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Quantity3 {
+    pub value: Vec3,
+    pub unit: String,
+    pub source: String,
+}
+
+/// A vehicle file as written (TOML or JSON).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleFile {
+    pub id: String,
+    pub name: String,
+    pub mass: Quantity,
+    pub tip_to_tip: Quantity,
+    pub arm_length: Quantity,
+    pub inertia_diag: Quantity3,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inertia_products: Option<Quantity3>,
+    pub thrust_coefficient: Quantity,
+    pub drag_torque_ratio: Quantity,
+    pub thrust_to_weight: Quantity,
+    pub motor_time_constant: Quantity,
+    pub rotor_inertia: Quantity,
+    pub rotor_radius: Quantity,
+    pub rotor_solidity: Quantity,
+    pub blade_lift_slope: Quantity,
+    pub gyro_range: Quantity,
+    pub control_rate: Quantity,
+}
+
+/// Validated vehicle parameters, SI units.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Vehicle {
+    pub id: String,
+    pub name: String,
+    pub mass_kg: f64,
+    pub tip_to_tip_m: f64,
+    /// Centre of mass to motor axis, m.
+    pub arm_length_m: f64,
+    /// Principal moments of inertia, kg·m².
+    pub inertia_kg_m2: Vec3,
+    /// k_f in T = k_f Ω² at hover, N/(rad/s)².
+    pub thrust_coefficient_n_per_rad2_s2: f64,
+    /// k_m = Q/T at hover, m.
+    pub drag_torque_ratio_m: f64,
+    pub thrust_to_weight: f64,
+    pub motor_time_constant_s: f64,
+    pub rotor_inertia_kg_m2: f64,
+    pub rotor_radius_m: f64,
+    pub rotor_solidity: f64,
+    pub blade_lift_slope_per_rad: f64,
+    pub gyro_range_rad_s: f64,
+    pub control_rate_hz: f64,
+}
+
+/// The vehicles shipped under `assets/vehicles/`.
+const BUILTIN: &[(&str, &str)] = &[
+    (
+        "crazyflie1",
+        include_str!("../../../assets/vehicles/crazyflie1.toml"),
+    ),
+    (
+        "crazyflie2",
+        include_str!("../../../assets/vehicles/crazyflie2.toml"),
+    ),
+];
+
+/// Ids of the shipped vehicles.
+pub fn builtin_ids() -> Vec<&'static str> {
+    BUILTIN.iter().map(|(id, _)| *id).collect()
+}
+
+/// The shipped vehicle file with this id.
+pub fn builtin_file(id: &str) -> FieldResult<VehicleFile> {
+    let (_, text) = BUILTIN.iter().find(|(k, _)| *k == id).ok_or_else(|| {
+        FieldError::new(
+            "vehicle",
+            format!("{id:?}"),
+            format!("one of {:?}", builtin_ids()),
+        )
+    })?;
+    VehicleFile::from_toml(text)
+}
+
+/// The shipped vehicle with this id, validated.
+pub fn builtin(id: &str) -> FieldResult<Vehicle> {
+    builtin_file(id)?.validate()
+}
+
+impl VehicleFile {
+    /// Parses TOML; unknown fields and missing ones are errors naming the field.
+    pub fn from_toml(text: &str) -> FieldResult<VehicleFile> {
+        toml::from_str(text).map_err(|e| {
+            let msg = e.message().to_string();
+            FieldError::new(field_from_toml_error(&msg), "(file)", msg)
+        })
+    }
+
+    /// Checks units and ranges; returns the SI form.
+    pub fn validate(&self) -> FieldResult<Vehicle> {
+        fn q(name: &str, x: &Quantity, unit: &str, lo: f64, hi: f64) -> FieldResult<f64> {
+            if x.unit != unit {
+                return Err(FieldError::new(
+                    format!("{name}.unit"),
+                    format!("{:?}", x.unit),
+                    format!("\"{unit}\""),
+                ));
+            }
+            if !(x.value.is_finite() && x.value > lo && x.value <= hi) {
+                return Err(FieldError::new(
+                    format!("{name}.value"),
+                    x.value,
+                    format!("greater than {lo} and at most {hi} {unit}"),
+                ));
+            }
+            Ok(x.value)
+        }
+        if self.id.is_empty()
+            || !self
+                .id
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
+        {
+            return Err(FieldError::new(
+                "id",
+                format!("{:?}", self.id),
+                "non-empty, letters, digits, '-' and '_'",
+            ));
+        }
+        let mass = q("mass", &self.mass, "kg", 0.0, 100.0)?;
+        let tip = q("tip_to_tip", &self.tip_to_tip, "m", 0.0, 10.0)?;
+        let arm = q("arm_length", &self.arm_length, "m", 0.0, 5.0)?;
+        if self.inertia_diag.unit != "kg*m^2" {
+            return Err(FieldError::new(
+                "inertia_diag.unit",
+                format!("{:?}", self.inertia_diag.unit),
+                "\"kg*m^2\"",
+            ));
+        }
+        for (i, j) in self.inertia_diag.value.iter().enumerate() {
+            if !(j.is_finite() && *j > 0.0 && *j < 100.0) {
+                return Err(FieldError::new(
+                    format!("inertia_diag.value[{i}]"),
+                    j,
+                    "greater than 0 and below 100 kg*m^2",
+                ));
+            }
+        }
+        let [j1, j2, j3] = self.inertia_diag.value;
+        if j1 + j2 < j3 || j1 + j3 < j2 || j2 + j3 < j1 {
+            return Err(FieldError::new(
+                "inertia_diag.value",
+                format!("{:?}", self.inertia_diag.value),
+                "principal moments satisfying the triangle inequality (J_i + J_j >= J_k)",
+            ));
+        }
+        if let Some(p) = &self.inertia_products {
+            if p.unit != "kg*m^2" {
+                return Err(FieldError::new(
+                    "inertia_products.unit",
+                    format!("{:?}", p.unit),
+                    "\"kg*m^2\"",
+                ));
+            }
+            if p.value.iter().any(|x| !x.is_finite()) {
+                return Err(FieldError::new(
+                    "inertia_products.value",
+                    format!("{:?}", p.value),
+                    "finite numbers",
+                ));
+            }
+        }
+        let kf = q(
+            "thrust_coefficient",
+            &self.thrust_coefficient,
+            "N/(rad/s)^2",
+            0.0,
+            1.0,
+        )?;
+        let km = q("drag_torque_ratio", &self.drag_torque_ratio, "m", 0.0, 1.0)?;
+        let tw = q("thrust_to_weight", &self.thrust_to_weight, "1", 1.0, 20.0)?;
+        let tm = q(
+            "motor_time_constant",
+            &self.motor_time_constant,
+            "s",
+            0.0,
+            1.0,
+        )?;
+        let jr = q("rotor_inertia", &self.rotor_inertia, "kg*m^2", 0.0, 1.0)?;
+        let r = q("rotor_radius", &self.rotor_radius, "m", 0.0, 2.0)?;
+        let sigma = q("rotor_solidity", &self.rotor_solidity, "1", 0.0, 1.0)?;
+        let a = q(
+            "blade_lift_slope",
+            &self.blade_lift_slope,
+            "1/rad",
+            0.0,
+            7.0,
+        )?;
+        let gyro = q("gyro_range", &self.gyro_range, "deg/s", 0.0, 20000.0)?;
+        let rate = q("control_rate", &self.control_rate, "Hz", 0.0, 10000.0)?;
+        if 2.0 * r > tip {
+            return Err(FieldError::new(
+                "rotor_radius.value",
+                r,
+                format!("at most half of tip_to_tip ({} m)", tip / 2.0),
+            ));
+        }
+        Ok(Vehicle {
+            id: self.id.clone(),
+            name: self.name.clone(),
+            mass_kg: mass,
+            tip_to_tip_m: tip,
+            arm_length_m: arm,
+            inertia_kg_m2: self.inertia_diag.value,
+            thrust_coefficient_n_per_rad2_s2: kf,
+            drag_torque_ratio_m: km,
+            thrust_to_weight: tw,
+            motor_time_constant_s: tm,
+            rotor_inertia_kg_m2: jr,
+            rotor_radius_m: r,
+            rotor_solidity: sigma,
+            blade_lift_slope_per_rad: a,
+            gyro_range_rad_s: gyro.to_radians(),
+            control_rate_hz: rate,
+        })
+    }
+}
+
+fn field_from_toml_error(msg: &str) -> String {
+    // toml's messages look like "unknown field `foo`, expected ..." or "missing field `bar`".
+    if let Some(start) = msg.find('`') {
+        if let Some(len) = msg[start + 1..].find('`') {
+            return msg[start + 1..start + 1 + len].to_string();
+        }
+    }
+    "vehicle".to_string()
+}
+
+impl Vehicle {
+    /// Weight m·g, N.
+    pub fn weight_n(&self, gravity_m_s2: f64) -> f64 {
+        self.mass_kg * gravity_m_s2
+    }
+
+    /// Maximum collective thrust f_max = (T/W)·m·g, N.
+    pub fn max_thrust_n(&self, gravity_m_s2: f64) -> f64 {
+        self.thrust_to_weight * self.weight_n(gravity_m_s2)
+    }
+
+    /// Maximum thrust of one rotor, N.
+    pub fn max_rotor_thrust_n(&self, gravity_m_s2: f64) -> f64 {
+        self.max_thrust_n(gravity_m_s2) / 4.0
+    }
+
+    /// Rotor speed limit from T_max = k_f Ω_max², rad/s.
+    pub fn max_rotor_speed_rad_s(&self, gravity_m_s2: f64) -> f64 {
+        (self.max_rotor_thrust_n(gravity_m_s2) / self.thrust_coefficient_n_per_rad2_s2).sqrt()
+    }
+
+    /// Moment arm of each rotor about b1 and b2 in the X layout, m (l/√2).
+    pub fn moment_arm_m(&self) -> f64 {
+        self.arm_length_m * std::f64::consts::FRAC_1_SQRT_2
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn builtins_parse_and_validate() {
+        for id in builtin_ids() {
+            let v = builtin(id).unwrap();
+            assert_eq!(v.id, id);
+        }
+        let v = builtin("crazyflie2").unwrap();
+        // VEHICLES.md: rotor speed limit ≈ 3190 rad/s from 1.9·m·g/4 and k_f.
+        let w = v.max_rotor_speed_rad_s(9.81);
+        assert!((w - 3190.0).abs() < 15.0, "{w}");
+        assert!((v.moment_arm_m() - 0.0325).abs() < 1e-4);
+    }
+
+    #[test]
+    fn negative_value_is_rejected_naming_the_field() {
+        let text = include_str!("../../../assets/vehicles/crazyflie2.toml")
+            .replace("value = 0.028", "value = -0.028");
+        let err = VehicleFile::from_toml(&text)
+            .unwrap()
+            .validate()
+            .unwrap_err();
+        assert_eq!(err.field, "mass.value");
+        assert!(err.allowed.contains("greater than 0"));
+    }
+
+    #[test]
+    fn unknown_field_is_rejected_naming_it() {
+        let text = format!(
+            "{}\n[wingspan]\nvalue = 1.0\nunit = \"m\"\nsource = \"x\"\n",
+            include_str!("../../../assets/vehicles/crazyflie2.toml")
+        );
+        let err = VehicleFile::from_toml(&text).unwrap_err();
+        assert_eq!(err.field, "wingspan", "{err}");
+    }
+
+    #[test]
+    fn wrong_unit_is_rejected() {
+        let text = include_str!("../../../assets/vehicles/crazyflie2.toml")
+            .replace("unit = \"kg\"\n", "unit = \"g\"\n");
+        let err = VehicleFile::from_toml(&text)
+            .unwrap()
+            .validate()
+            .unwrap_err();
+        assert_eq!(err.field, "mass.unit");
+    }
+}
