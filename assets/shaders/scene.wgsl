@@ -1,0 +1,146 @@
+// Aerobat headless renderer: all three pipelines (mesh, ground, overlay).
+// Colours in and out are *linear*; the render target is Rgba8UnormSrgb, so
+// the hardware encodes to sRGB on write and MSAA resolves in linear space.
+// World frame N: n1 = x, n2 = y, n3 = z up; metres.
+
+struct Globals {
+    view_proj: mat4x4<f32>,
+    // xyz: camera position in N, m.
+    eye_world: vec4<f32>,
+    // xyz: unit direction towards the key light, in N.
+    light_dir: vec4<f32>,
+    // x: grid spacing (m), y: line width (px), z: axis line width (px), w: unused.
+    grid: vec4<f32>,
+    // Ground rectangle in N: (n1_min, n2_min, n1_max, n2_max), m.
+    grid_rect: vec4<f32>,
+    // (width, height, 1/width, 1/height), px.
+    viewport: vec4<f32>,
+    // Ground base colour (rgb, linear) and grid-line colour.
+    ground_color: vec4<f32>,
+    line_color: vec4<f32>,
+};
+
+@group(0) @binding(0) var<uniform> globals: Globals;
+
+// ---------------------------------------------------------------- mesh ----
+
+struct MeshIn {
+    @location(0) pos_world: vec3<f32>,
+    @location(1) normal_world: vec3<f32>,
+    @location(2) color: vec4<f32>,
+};
+
+struct MeshOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) pos_world: vec3<f32>,
+    @location(1) normal_world: vec3<f32>,
+    @location(2) color: vec4<f32>,
+};
+
+@vertex
+fn vs_mesh(v: MeshIn) -> MeshOut {
+    var out: MeshOut;
+    out.clip = globals.view_proj * vec4<f32>(v.pos_world, 1.0);
+    out.pos_world = v.pos_world;
+    out.normal_world = v.normal_world;
+    out.color = v.color;
+    return out;
+}
+
+@fragment
+fn fs_mesh(f: MeshOut) -> @location(0) vec4<f32> {
+    var n = normalize(f.normal_world);
+    let to_eye = normalize(globals.eye_world.xyz - f.pos_world);
+    // Two-sided lighting: meshes are not required to be consistently wound.
+    if (dot(n, to_eye) < 0.0) {
+        n = -n;
+    }
+    let l = globals.light_dir.xyz;
+    let diffuse = max(dot(n, l), 0.0);
+    let sky = vec3<f32>(0.60, 0.64, 0.70);
+    let ground = vec3<f32>(0.30, 0.28, 0.26);
+    let ambient = mix(ground, sky, 0.5 + 0.5 * n.z);
+    let h = normalize(l + to_eye);
+    let spec = pow(max(dot(n, h), 0.0), 32.0) * 0.15;
+    let rgb = f.color.rgb * (0.75 * diffuse + 0.55 * ambient) + vec3<f32>(spec);
+    return vec4<f32>(rgb, 1.0);
+}
+
+// -------------------------------------------------------------- ground ----
+
+struct GroundOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) pos_world: vec2<f32>,
+};
+
+@vertex
+fn vs_ground(@builtin(vertex_index) i: u32) -> GroundOut {
+    // Two triangles covering grid_rect at n3 = 0.
+    var corners = array<vec2<f32>, 6>(
+        vec2<f32>(0.0, 0.0), vec2<f32>(1.0, 0.0), vec2<f32>(1.0, 1.0),
+        vec2<f32>(0.0, 0.0), vec2<f32>(1.0, 1.0), vec2<f32>(0.0, 1.0),
+    );
+    let r = globals.grid_rect;
+    let c = corners[i];
+    let xy = vec2<f32>(mix(r.x, r.z, c.x), mix(r.y, r.w, c.y));
+    var out: GroundOut;
+    out.clip = globals.view_proj * vec4<f32>(xy, 0.0, 1.0);
+    out.pos_world = xy;
+    return out;
+}
+
+// Coverage in [0, 1] of lines at integer values of `c`, `width_px` wide.
+fn line_coverage(c: vec2<f32>, width_px: f32) -> f32 {
+    let fw = max(fwidthFine(c), vec2<f32>(1e-6));
+    let dist_px = abs(fract(c - 0.5) - 0.5) / fw;
+    let d = min(dist_px.x, dist_px.y);
+    // Fade lines that would be denser than ~3 px apart (grazing views).
+    let density = clamp(1.5 - 0.25 / max(fw.x, fw.y), 0.0, 1.0);
+    return (1.0 - clamp(d - 0.5 * width_px + 0.5, 0.0, 1.0)) * (1.0 - density);
+}
+
+@fragment
+fn fs_ground(f: GroundOut) -> @location(0) vec4<f32> {
+    let spacing = globals.grid.x;
+    let c = f.pos_world / spacing;
+    var rgb = globals.ground_color.rgb;
+    rgb = mix(rgb, globals.line_color.rgb, line_coverage(c, globals.grid.y));
+    // n1 axis (the line n2 = 0) in red, n2 axis (n1 = 0) in green.
+    let fw = max(fwidthFine(f.pos_world), vec2<f32>(1e-6));
+    let w = globals.grid.z;
+    let ax_n1 = 1.0 - clamp(abs(f.pos_world.y) / fw.y - 0.5 * w + 0.5, 0.0, 1.0);
+    let ax_n2 = 1.0 - clamp(abs(f.pos_world.x) / fw.x - 0.5 * w + 0.5, 0.0, 1.0);
+    rgb = mix(rgb, vec3<f32>(0.60, 0.06, 0.05), ax_n1);
+    rgb = mix(rgb, vec3<f32>(0.05, 0.40, 0.08), ax_n2);
+    return vec4<f32>(rgb, 1.0);
+}
+
+// ------------------------------------------------------------- overlay ----
+
+struct OverlayIn {
+    // Pixel coordinates, origin top-left, y down.
+    @location(0) pos_px: vec2<f32>,
+    @location(1) color: vec4<f32>,
+};
+
+struct OverlayOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) color: vec4<f32>,
+};
+
+@vertex
+fn vs_overlay(v: OverlayIn) -> OverlayOut {
+    var out: OverlayOut;
+    let ndc = vec2<f32>(
+        v.pos_px.x * globals.viewport.z * 2.0 - 1.0,
+        1.0 - v.pos_px.y * globals.viewport.w * 2.0,
+    );
+    out.clip = vec4<f32>(ndc, 0.0, 1.0);
+    out.color = v.color;
+    return out;
+}
+
+@fragment
+fn fs_overlay(f: OverlayOut) -> @location(0) vec4<f32> {
+    return f.color;
+}

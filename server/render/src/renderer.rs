@@ -1,0 +1,707 @@
+//! The wgpu side: adapter choice, pipelines, offscreen targets, readback.
+
+use std::sync::{Arc, Mutex};
+
+use aerobat_sim::Run;
+
+use crate::error::{RenderError, RenderResult};
+use crate::image::RgbaImage;
+use crate::request::{FrameRequest, POSES_RANGE, TimelapseRequest};
+use crate::scene::{MeshVertex, OverlayVertex, SceneBuilder, SceneSpec, time_range};
+
+/// The WGSL source of all pipelines (compiled into the binary).
+const SCENE_WGSL: &str = include_str!("../../../assets/shaders/scene.wgsl");
+
+const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// Which graphics API to use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum BackendChoice {
+    /// `WGPU_BACKEND` if set (`vulkan`, `gl`, …), else Vulkan then GL.
+    #[default]
+    FromEnv,
+    Vulkan,
+    Gl,
+}
+
+/// How to set up the renderer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RenderOptions {
+    pub backend: BackendChoice,
+    /// Samples per pixel wanted (1 or 4); 4 falls back to 1 where the adapter
+    /// cannot multisample the colour and depth formats.
+    pub msaa_samples: u32,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        RenderOptions {
+            backend: BackendChoice::FromEnv,
+            msaa_samples: 4,
+        }
+    }
+}
+
+/// What the renderer runs on.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct AdapterSummary {
+    /// `"vulkan"` or `"gl"`.
+    pub backend: String,
+    /// Adapter name, e.g. `llvmpipe (LLVM 15.0.6, 256 bits)`.
+    pub name: String,
+    pub driver: String,
+    /// `"cpu"`, `"discrete_gpu"`, …
+    pub device_type: String,
+    /// MSAA samples in use (1 or 4).
+    pub msaa_samples: u32,
+}
+
+/// The Debian packages providing a software driver for `backends`.
+pub(crate) fn driver_hint(backends: wgpu::Backends) -> String {
+    let mut parts = Vec::new();
+    if backends.contains(wgpu::Backends::VULKAN) {
+        parts.push("for Vulkan (lavapipe) install `libvulkan1 mesa-vulkan-drivers`");
+    }
+    if backends.contains(wgpu::Backends::GL) {
+        parts.push("for GL (llvmpipe) install `libegl1 libegl-mesa0 libgl1-mesa-dri`");
+    }
+    if parts.is_empty() {
+        return "WGPU_BACKEND selects no backend this build supports: use `vulkan` or `gl`".into();
+    }
+    format!(
+        "{} (apt-get install -y …; a GPU driver works too; set XDG_RUNTIME_DIR)",
+        parts.join("; ")
+    )
+}
+
+fn backend_name(b: wgpu::Backend) -> String {
+    match b {
+        wgpu::Backend::Vulkan => "vulkan".into(),
+        wgpu::Backend::Gl => "gl".into(),
+        other => format!("{other:?}").to_lowercase(),
+    }
+}
+
+struct Targets {
+    width: u32,
+    height: u32,
+    msaa: Option<wgpu::TextureView>,
+    resolve: wgpu::Texture,
+    resolve_view: wgpu::TextureView,
+    depth_view: wgpu::TextureView,
+    readback: wgpu::Buffer,
+    padded_row_bytes: u32,
+}
+
+/// A GPU buffer that grows (by powers of two) and is never shrunk.
+struct GrowBuffer {
+    buffer: wgpu::Buffer,
+    usage: wgpu::BufferUsages,
+    label: &'static str,
+}
+
+impl GrowBuffer {
+    fn new(device: &wgpu::Device, label: &'static str, usage: wgpu::BufferUsages) -> Self {
+        let usage = usage | wgpu::BufferUsages::COPY_DST;
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size: 4096,
+            usage,
+            mapped_at_creation: false,
+        });
+        GrowBuffer {
+            buffer,
+            usage,
+            label,
+        }
+    }
+
+    fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) {
+        let need = (bytes.len() as u64).next_multiple_of(wgpu::COPY_BUFFER_ALIGNMENT);
+        if need > self.buffer.size() {
+            self.buffer = device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(self.label),
+                size: need.next_power_of_two(),
+                usage: self.usage,
+                mapped_at_creation: false,
+            });
+        }
+        if bytes.len().is_multiple_of(4) {
+            queue.write_buffer(&self.buffer, 0, bytes);
+        } else {
+            let mut padded = bytes.to_vec();
+            padded.resize(need as usize, 0);
+            queue.write_buffer(&self.buffer, 0, &padded);
+        }
+    }
+}
+
+struct FrameState {
+    scene: SceneBuilder,
+    targets: Option<Targets>,
+    vertices: GrowBuffer,
+    indices: GrowBuffer,
+    overlay: GrowBuffer,
+}
+
+/// Offscreen renderer of runs. Create once and reuse: it keeps its device,
+/// pipelines, targets (for the last size used) and buffers between frames.
+/// `Send + Sync`; frames are rendered one at a time (an internal lock).
+pub struct Renderer {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    summary: AdapterSummary,
+    uniforms: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+    mesh_pipeline: wgpu::RenderPipeline,
+    ground_pipeline: wgpu::RenderPipeline,
+    overlay_pipeline: wgpu::RenderPipeline,
+    state: Mutex<FrameState>,
+    uncaptured: Arc<Mutex<Option<String>>>,
+}
+
+impl std::fmt::Debug for Renderer {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Renderer")
+            .field("adapter", &self.summary)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Renderer {
+    /// Finds an adapter (respecting `WGPU_BACKEND` unless `options.backend`
+    /// names one), creates the device and compiles the pipelines.
+    ///
+    /// # Errors
+    /// [`RenderError::NoAdapter`] with the Debian packages to install when no
+    /// adapter exists; [`RenderError::Device`] when the device cannot be created.
+    pub fn new(options: RenderOptions) -> RenderResult<Renderer> {
+        if options.msaa_samples != 1 && options.msaa_samples != 4 {
+            return Err(RenderError::bad_field(
+                "msaa_samples",
+                options.msaa_samples,
+                "1 or 4",
+            ));
+        }
+        let backends = match options.backend {
+            BackendChoice::FromEnv => {
+                wgpu::Backends::from_env().unwrap_or(wgpu::Backends::VULKAN | wgpu::Backends::GL)
+            }
+            BackendChoice::Vulkan => wgpu::Backends::VULKAN,
+            BackendChoice::Gl => wgpu::Backends::GL,
+        };
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+        desc.backends = backends;
+        desc.flags = wgpu::InstanceFlags::default().with_env();
+        desc.backend_options = wgpu::BackendOptions::from_env_or_default();
+        let instance = wgpu::Instance::new(desc);
+        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::HighPerformance,
+            force_fallback_adapter: false,
+            compatible_surface: None,
+            ..Default::default()
+        }))
+        .map_err(|e| RenderError::NoAdapter {
+            backends: format!("{backends:?}"),
+            hint: format!("{}; wgpu said: {e}", driver_hint(backends)),
+        })?;
+        let info = adapter.get_info();
+        let supports = |f: wgpu::TextureFormat, n: u32| {
+            adapter
+                .get_texture_format_features(f)
+                .flags
+                .sample_count_supported(n)
+        };
+        let samples = if options.msaa_samples == 4
+            && supports(COLOR_FORMAT, 4)
+            && supports(DEPTH_FORMAT, 4)
+        {
+            4
+        } else {
+            1
+        };
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("aerobat-render"),
+            required_features: wgpu::Features::empty(),
+            required_limits: adapter.limits(),
+            ..Default::default()
+        }))
+        .map_err(|e| RenderError::Device {
+            adapter: info.name.clone(),
+            message: e.to_string(),
+        })?;
+        let uncaptured: Arc<Mutex<Option<String>>> = Arc::new(Mutex::new(None));
+        {
+            let slot = Arc::clone(&uncaptured);
+            device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+                if let Ok(mut s) = slot.lock() {
+                    s.get_or_insert_with(|| e.to_string());
+                }
+            }));
+        }
+        let summary = AdapterSummary {
+            backend: backend_name(info.backend),
+            name: info.name.clone(),
+            driver: format!("{} {}", info.driver, info.driver_info)
+                .trim()
+                .to_owned(),
+            device_type: format!("{:?}", info.device_type).to_lowercase(),
+            msaa_samples: samples,
+        };
+
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("scene.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(SCENE_WGSL.into()),
+        });
+        let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("globals"),
+            size: std::mem::size_of::<crate::scene::Globals>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bgl = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("globals"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("globals"),
+            layout: &bgl,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniforms.as_entire_binding(),
+            }],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("scene"),
+            bind_group_layouts: &[Some(&bgl)],
+            immediate_size: 0,
+        });
+        let mesh_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4];
+        let overlay_attrs = wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x4];
+        let pipeline = |label: &str,
+                        vs: &str,
+                        fs: &str,
+                        buffers: &[Option<wgpu::VertexBufferLayout<'_>>],
+                        depth_write: bool,
+                        depth_compare: wgpu::CompareFunction,
+                        blend: Option<wgpu::BlendState>| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &shader,
+                    entry_point: Some(vs),
+                    compilation_options: Default::default(),
+                    buffers,
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology: wgpu::PrimitiveTopology::TriangleList,
+                    cull_mode: None,
+                    ..Default::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(depth_write),
+                    depth_compare: Some(depth_compare),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState {
+                    count: samples,
+                    mask: !0,
+                    alpha_to_coverage_enabled: false,
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: &shader,
+                    entry_point: Some(fs),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: COLOR_FORMAT,
+                        blend,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let mesh_pipeline = pipeline(
+            "mesh",
+            "vs_mesh",
+            "fs_mesh",
+            &[Some(wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<MeshVertex>() as u64,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &mesh_attrs,
+            })],
+            true,
+            wgpu::CompareFunction::Less,
+            None,
+        );
+        let ground_pipeline = pipeline(
+            "ground",
+            "vs_ground",
+            "fs_ground",
+            &[],
+            true,
+            wgpu::CompareFunction::Less,
+            None,
+        );
+        let overlay_pipeline = pipeline(
+            "overlay",
+            "vs_overlay",
+            "fs_overlay",
+            &[Some(wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<OverlayVertex>() as u64,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &overlay_attrs,
+            })],
+            false,
+            wgpu::CompareFunction::Always,
+            Some(wgpu::BlendState::ALPHA_BLENDING),
+        );
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(format!("pipeline creation: {e}")));
+        }
+        let state = FrameState {
+            scene: SceneBuilder::new()?,
+            targets: None,
+            vertices: GrowBuffer::new(&device, "mesh vertices", wgpu::BufferUsages::VERTEX),
+            indices: GrowBuffer::new(&device, "mesh indices", wgpu::BufferUsages::INDEX),
+            overlay: GrowBuffer::new(&device, "overlay vertices", wgpu::BufferUsages::VERTEX),
+        };
+        Ok(Renderer {
+            device,
+            queue,
+            summary,
+            uniforms,
+            bind_group,
+            mesh_pipeline,
+            ground_pipeline,
+            overlay_pipeline,
+            state: Mutex::new(state),
+            uncaptured,
+        })
+    }
+
+    /// The adapter in use and the MSAA sample count.
+    pub fn adapter(&self) -> &AdapterSummary {
+        &self.summary
+    }
+
+    /// One frame: the whole trajectory and the vehicle at `req.t_s`.
+    ///
+    /// # Errors
+    /// [`RenderError::BadField`] naming the field for out-of-range requests,
+    /// [`RenderError::BadRun`] for unusable telemetry, [`RenderError::Gpu`].
+    pub fn render_frame(&self, run: &Run, req: &FrameRequest) -> RenderResult<RgbaImage> {
+        crate::scene::validate_run(run)?;
+        let (t0, t1) = time_range(run);
+        let t = req.t_s.unwrap_or(t1);
+        if !t.is_finite() || t < t0 || t > t1 {
+            return Err(RenderError::bad_field(
+                "t_s",
+                t,
+                format!("{t0}..={t1} s (the run's time span)"),
+            ));
+        }
+        self.render_spec(
+            run,
+            &SceneSpec {
+                size: req.size,
+                camera: req.camera,
+                color_by: req.color_by,
+                layers: req.layers,
+                pose_times_s: vec![t],
+                vehicle_scale: req.vehicle_scale,
+            },
+        )
+    }
+
+    /// A time-lapse composite of `req.poses` evenly spaced poses.
+    ///
+    /// # Errors
+    /// As [`Renderer::render_frame`]; `poses`, `start_s` and `end_s` are validated.
+    pub fn render_timelapse(&self, run: &Run, req: &TimelapseRequest) -> RenderResult<RgbaImage> {
+        crate::scene::validate_run(run)?;
+        if !POSES_RANGE.contains(&req.poses) {
+            return Err(RenderError::bad_field(
+                "poses",
+                req.poses,
+                format!("{}..={}", POSES_RANGE.start(), POSES_RANGE.end()),
+            ));
+        }
+        let (t0, t1) = time_range(run);
+        let span = format!("{t0}..={t1} s (the run's time span)");
+        let start = req.start_s.unwrap_or(t0);
+        let end = req.end_s.unwrap_or(t1);
+        if !start.is_finite() || start < t0 || start > t1 {
+            return Err(RenderError::bad_field("start_s", start, span));
+        }
+        if !end.is_finite() || end < start || end > t1 {
+            return Err(RenderError::bad_field(
+                "end_s",
+                end,
+                format!("start_s..={t1} s"),
+            ));
+        }
+        let n = req.poses;
+        let times = (0..n)
+            .map(|i| {
+                if n == 1 {
+                    start
+                } else {
+                    start + (end - start) * f64::from(i) / f64::from(n - 1)
+                }
+            })
+            .collect();
+        self.render_spec(
+            run,
+            &SceneSpec {
+                size: req.size,
+                camera: req.camera,
+                color_by: req.color_by,
+                layers: req.layers,
+                pose_times_s: times,
+                vehicle_scale: req.vehicle_scale,
+            },
+        )
+    }
+
+    fn render_spec(&self, run: &Run, spec: &SceneSpec) -> RenderResult<RgbaImage> {
+        spec.size.validate()?;
+        let mut guard = self
+            .state
+            .lock()
+            .map_err(|_| RenderError::Gpu("renderer lock poisoned".into()))?;
+        let st = &mut *guard;
+        st.scene.build(run, spec)?;
+        let (w, h) = (spec.size.width, spec.size.height);
+        if st
+            .targets
+            .as_ref()
+            .is_none_or(|t| t.width != w || t.height != h)
+        {
+            st.targets = None; // free the old targets before allocating new ones
+            st.targets = Some(self.create_targets(w, h));
+        }
+        let Some(targets) = st.targets.as_ref() else {
+            return Err(RenderError::Gpu("render targets missing".into()));
+        };
+
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let oom = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        self.queue
+            .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&st.scene.globals));
+        st.vertices.write(
+            &self.device,
+            &self.queue,
+            bytemuck::cast_slice(&st.scene.mesh_vertices),
+        );
+        st.indices.write(
+            &self.device,
+            &self.queue,
+            bytemuck::cast_slice(&st.scene.mesh_indices),
+        );
+        st.overlay.write(
+            &self.device,
+            &self.queue,
+            bytemuck::cast_slice(&st.scene.overlay),
+        );
+
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("frame"),
+            });
+        {
+            let bg = crate::color::background();
+            let (view, resolve_target) = match &targets.msaa {
+                Some(msaa) => (msaa, Some(&targets.resolve_view)),
+                None => (&targets.resolve_view, None),
+            };
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("scene"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view,
+                    depth_slice: None,
+                    resolve_target,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color {
+                            r: f64::from(bg[0]),
+                            g: f64::from(bg[1]),
+                            b: f64::from(bg[2]),
+                            a: 1.0,
+                        }),
+                        store: if targets.msaa.is_some() {
+                            wgpu::StoreOp::Discard
+                        } else {
+                            wgpu::StoreOp::Store
+                        },
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &targets.depth_view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            let n_idx = st.scene.mesh_indices.len() as u32;
+            if n_idx > 0 {
+                pass.set_pipeline(&self.mesh_pipeline);
+                let vb = (std::mem::size_of_val(st.scene.mesh_vertices.as_slice()) as u64).max(4);
+                let ib = (std::mem::size_of_val(st.scene.mesh_indices.as_slice()) as u64).max(4);
+                pass.set_vertex_buffer(0, st.vertices.buffer.slice(..vb));
+                pass.set_index_buffer(st.indices.buffer.slice(..ib), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(0..n_idx, 0, 0..1);
+            }
+            if st.scene.draw_ground {
+                pass.set_pipeline(&self.ground_pipeline);
+                pass.draw(0..6, 0..1);
+            }
+            let n_ov = st.scene.overlay.len() as u32;
+            if n_ov > 0 {
+                pass.set_pipeline(&self.overlay_pipeline);
+                let ob = std::mem::size_of_val(st.scene.overlay.as_slice()) as u64;
+                pass.set_vertex_buffer(0, st.overlay.buffer.slice(..ob));
+                pass.draw(0..n_ov, 0..1);
+            }
+        }
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture: &targets.resolve,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &targets.readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(targets.padded_row_bytes),
+                    rows_per_image: Some(h),
+                },
+            },
+            wgpu::Extent3d {
+                width: w,
+                height: h,
+                depth_or_array_layers: 1,
+            },
+        );
+        self.queue.submit([encoder.finish()]);
+
+        let (tx, rx) = std::sync::mpsc::channel();
+        targets
+            .readback
+            .map_async(wgpu::MapMode::Read, .., move |r| {
+                let _ = tx.send(r);
+            });
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| RenderError::Gpu(format!("poll: {e}")))?;
+        let mapped = rx
+            .recv()
+            .map_err(|_| RenderError::Gpu("readback callback dropped".into()))?;
+        mapped.map_err(|e| RenderError::Gpu(format!("readback map: {e}")))?;
+        let row = (w * 4) as usize;
+        let mut data = Vec::with_capacity(row * h as usize);
+        {
+            let view = targets
+                .readback
+                .get_mapped_range(..)
+                .map_err(|e| RenderError::Gpu(format!("readback range: {e}")))?;
+            for y in 0..h as usize {
+                let start = y * targets.padded_row_bytes as usize;
+                data.extend_from_slice(&view[start..start + row]);
+            }
+        }
+        targets.readback.unmap();
+        if let Some(e) = pollster::block_on(oom.pop()) {
+            return Err(RenderError::Gpu(format!("out of memory: {e}")));
+        }
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(e.to_string()));
+        }
+        if let Some(e) = self.uncaptured.lock().ok().and_then(|mut s| s.take()) {
+            return Err(RenderError::Gpu(e));
+        }
+        Ok(RgbaImage::from_raw(w, h, data))
+    }
+
+    fn create_targets(&self, width: u32, height: u32) -> Targets {
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
+        let samples = self.summary.msaa_samples;
+        let tex = |label, format, sample_count, usage| {
+            self.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size,
+                mip_level_count: 1,
+                sample_count,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let resolve = tex(
+            "colour",
+            COLOR_FORMAT,
+            1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        );
+        let msaa = (samples > 1).then(|| {
+            tex(
+                "colour msaa",
+                COLOR_FORMAT,
+                samples,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+            )
+            .create_view(&Default::default())
+        });
+        let depth = tex(
+            "depth",
+            DEPTH_FORMAT,
+            samples,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        );
+        let padded_row_bytes = (width * 4).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+        let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: u64::from(padded_row_bytes) * u64::from(height),
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        Targets {
+            width,
+            height,
+            msaa,
+            resolve_view: resolve.create_view(&Default::default()),
+            resolve,
+            depth_view: depth.create_view(&Default::default()),
+            readback,
+            padded_row_bytes,
+        }
+    }
+}

@@ -1,0 +1,960 @@
+//! Builds the CPU-side scene of a run: triangles in N (linear colours),
+//! overlay quads in pixels (legend, scale numbers) and the uniform block.
+//! Buffers are reused between frames so repeated renders do not allocate.
+
+use aerobat_sim::Run;
+use bytemuck::{Pod, Zeroable};
+
+use crate::camera::{self, Bounds, Camera, FollowTarget};
+use crate::color::{self, Rgba, phase_style, plasma, srgb8, viridis};
+use crate::error::{RenderError, RenderResult};
+use crate::font;
+use crate::math::{M4, Quat, V3, v3};
+use crate::mesh::{ARROW_OBJ, Mesh, QUADROTOR_X_OBJ};
+use crate::request::{CameraPreset, CameraSpec, ColorBy, ImageSize, Layers, VEHICLE_SCALE_RANGE};
+
+/// Rotor hub positions in the body frame B (b1 forward, b2 left), m, in the
+/// order of `Telemetry::rotor_thrust_n`: Crazyflie firmware numbering, M1
+/// front-right, M2 rear-right, M3 rear-left, M4 front-left; arm 0.046 m at ±45°.
+pub const ROTOR_POSITIONS_BODY_M: [[f64; 3]; 4] = [
+    [0.032_526_911, -0.032_526_911, 0.0],
+    [-0.032_526_911, -0.032_526_911, 0.0],
+    [-0.032_526_911, 0.032_526_911, 0.0],
+    [0.032_526_911, 0.032_526_911, 0.0],
+];
+
+/// Tip-to-tip size of the drawn vehicle at scale 1, m (Crazyflie 2.0).
+pub(crate) const VEHICLE_SPAN_M: f64 = 0.14;
+
+/// Vertex of the lit mesh pipeline (world position, normal, linear colour).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+pub(crate) struct MeshVertex {
+    pub pos: [f32; 3],
+    pub normal: [f32; 3],
+    pub color: [f32; 4],
+}
+
+/// Vertex of the overlay pipeline (pixels from the top-left, linear colour, alpha).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+pub(crate) struct OverlayVertex {
+    pub pos_px: [f32; 2],
+    pub color: [f32; 4],
+}
+
+/// The uniform block; layout matches `Globals` in `assets/shaders/scene.wgsl`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+pub(crate) struct Globals {
+    pub view_proj: [[f32; 4]; 4],
+    pub eye_world: [f32; 4],
+    pub light_dir: [f32; 4],
+    pub grid: [f32; 4],
+    pub grid_rect: [f32; 4],
+    pub viewport: [f32; 4],
+    pub ground_color: [f32; 4],
+    pub line_color: [f32; 4],
+}
+
+/// Everything the GPU needs for one image, independent of wgpu.
+#[derive(Debug, Clone)]
+pub(crate) struct SceneSpec {
+    pub size: ImageSize,
+    pub camera: CameraSpec,
+    pub color_by: ColorBy,
+    pub layers: Layers,
+    pub pose_times_s: Vec<f64>,
+    pub vehicle_scale: Option<f64>,
+}
+
+/// Sizes and colour of an arrow (m, linear RGBA).
+#[derive(Debug, Clone, Copy)]
+struct ArrowStyle {
+    shaft_r: f64,
+    head_r: f64,
+    head_len: f64,
+    color: Rgba,
+}
+
+/// The ground grid as the scale labels need it.
+#[derive(Debug, Clone, Copy)]
+struct GroundScale {
+    /// (n1_min, n2_min, n1_max, n2_max), m.
+    rect: (f64, f64, f64, f64),
+    /// Top of the altitude scale, m.
+    z_max: f64,
+    /// Grid spacing, m.
+    step: f64,
+    /// Text pixel size, px.
+    px: f64,
+    /// A box (x0, y0, x1, y1) in pixels labels must not overlap (the legend).
+    keep_clear: Option<(f64, f64, f64, f64)>,
+}
+
+/// Reusable scene buffers.
+pub(crate) struct SceneBuilder {
+    quad: Mesh,
+    arrow: Mesh,
+    quad_part_colors: Vec<Rgba>,
+    pub mesh_vertices: Vec<MeshVertex>,
+    pub mesh_indices: Vec<u32>,
+    pub overlay: Vec<OverlayVertex>,
+    pub globals: Globals,
+    pub draw_ground: bool,
+    // Scratch.
+    valid: Vec<usize>,
+    tube_points: Vec<(V3, Rgba)>,
+}
+
+/// Linearly interpolated state at a time.
+#[derive(Debug, Clone, Copy)]
+struct Pose {
+    pos: V3,
+    q: Quat,
+    rotor_thrust_n: [f64; 4],
+    rotor_saturated: [bool; 4],
+}
+
+fn check_len(name: &str, len: usize, n: usize) -> RenderResult<()> {
+    if len == n {
+        Ok(())
+    } else {
+        Err(RenderError::BadRun(format!(
+            "telemetry column {name} has {len} samples, t_s has {n}"
+        )))
+    }
+}
+
+/// Checks that the columns the renderer reads all have `t_s.len()` samples.
+pub(crate) fn validate_run(run: &Run) -> RenderResult<()> {
+    let tel = &run.telemetry;
+    let n = tel.t_s.len();
+    if n == 0 {
+        return Err(RenderError::BadRun("telemetry has no samples".into()));
+    }
+    for (i, c) in tel.pos_world_m.iter().enumerate() {
+        check_len(&format!("pos_world_m[{i}]"), c.len(), n)?;
+    }
+    for (i, c) in tel.q_world_from_body.iter().enumerate() {
+        check_len(&format!("q_world_from_body[{i}]"), c.len(), n)?;
+    }
+    for (i, c) in tel.rotor_thrust_n.iter().enumerate() {
+        check_len(&format!("rotor_thrust_n[{i}]"), c.len(), n)?;
+    }
+    for (i, c) in tel.rotor_saturated.iter().enumerate() {
+        check_len(&format!("rotor_saturated[{i}]"), c.len(), n)?;
+    }
+    check_len("e_omega_norm_rad_s", tel.e_omega_norm_rad_s.len(), n)?;
+    check_len("phase", tel.phase.len(), n)?;
+    if tel.t_s.iter().any(|t| !t.is_finite()) || tel.t_s.windows(2).any(|w| w[1] < w[0]) {
+        return Err(RenderError::BadRun(
+            "t_s must be finite and non-decreasing".into(),
+        ));
+    }
+    let pos_ok = |k: usize| tel.pos_world_m.iter().all(|c| c[k].is_finite());
+    if !(0..n).any(pos_ok) {
+        return Err(RenderError::BadRun(
+            "no sample has a finite position".into(),
+        ));
+    }
+    Ok(())
+}
+
+/// Time range `[first, last]` of the run's samples, s.
+pub(crate) fn time_range(run: &Run) -> (f64, f64) {
+    let t = &run.telemetry.t_s;
+    (
+        t.first().copied().unwrap_or(0.0),
+        t.last().copied().unwrap_or(0.0),
+    )
+}
+
+fn nice_step(raw: f64) -> f64 {
+    let raw = raw.max(1e-6);
+    let p = 10f64.powf(raw.log10().floor());
+    let m = raw / p;
+    let k = if m < 1.5 {
+        1.0
+    } else if m < 3.5 {
+        2.0
+    } else if m < 7.5 {
+        5.0
+    } else {
+        10.0
+    };
+    k * p
+}
+
+/// Largest of 1, 1.5, 2, 3, 4, 5, 6, 8 × 10^k not above `raw` (at least 1).
+fn nice_scale(raw: f64) -> f64 {
+    if !raw.is_finite() || raw <= 1.0 {
+        return 1.0;
+    }
+    let p = 10f64.powf(raw.log10().floor());
+    let m = raw / p;
+    let k = [8.0, 6.0, 5.0, 4.0, 3.0, 2.0, 1.5, 1.0]
+        .into_iter()
+        .find(|&k| k <= m + 1e-9)
+        .unwrap_or(1.0);
+    k * p
+}
+
+/// Formats `v` with as many decimals as `step` needs.
+fn format_number(v: f64, step: f64) -> String {
+    let decimals = if step >= 1.0 {
+        0
+    } else {
+        (-step.log10().floor()) as usize
+    };
+    let v = if v.abs() < step * 1e-6 { 0.0 } else { v };
+    format!("{v:.decimals$}")
+}
+
+impl SceneBuilder {
+    pub fn new() -> RenderResult<Self> {
+        let quad = Mesh::parse_obj(QUADROTOR_X_OBJ)
+            .map_err(|e| RenderError::Gpu(format!("quadrotor_x.obj: {e}")))?;
+        let arrow =
+            Mesh::parse_obj(ARROW_OBJ).map_err(|e| RenderError::Gpu(format!("arrow.obj: {e}")))?;
+        let quad_part_colors = quad.parts.iter().map(|p| color::part_color(p)).collect();
+        Ok(SceneBuilder {
+            quad,
+            arrow,
+            quad_part_colors,
+            mesh_vertices: Vec::new(),
+            mesh_indices: Vec::new(),
+            overlay: Vec::new(),
+            globals: Globals::zeroed(),
+            draw_ground: false,
+            valid: Vec::new(),
+            tube_points: Vec::new(),
+        })
+    }
+
+    fn pose_at(run: &Run, t: f64) -> Pose {
+        let tel = &run.telemetry;
+        let ts = &tel.t_s;
+        let n = ts.len();
+        // Bracketing samples a <= b (equal for a single-sample run).
+        let b = ts
+            .partition_point(|&x| x <= t)
+            .clamp(1, n.max(2) - 1)
+            .min(n - 1);
+        let a = b.saturating_sub(1).min(b);
+        let (a, b) = if n == 1 { (0, 0) } else { (a, b) };
+        let s = if b > a && ts[b] > ts[a] {
+            ((t - ts[a]) / (ts[b] - ts[a])).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let p = |k: usize| {
+            v3(
+                tel.pos_world_m[0][k],
+                tel.pos_world_m[1][k],
+                tel.pos_world_m[2][k],
+            )
+        };
+        let q = |k: usize| {
+            Quat::from_scalar_first([
+                tel.q_world_from_body[0][k],
+                tel.q_world_from_body[1][k],
+                tel.q_world_from_body[2][k],
+                tel.q_world_from_body[3][k],
+            ])
+        };
+        let nearest = if s < 0.5 { a } else { b };
+        let (pa, pb) = (p(a), p(b));
+        let pos = match (pa.is_finite(), pb.is_finite()) {
+            (true, true) => pa.lerp(pb, s),
+            (true, false) => pa,
+            _ => pb,
+        };
+        let mut thrust = [0.0; 4];
+        let mut sat = [false; 4];
+        for i in 0..4 {
+            let (ta, tb) = (tel.rotor_thrust_n[i][a], tel.rotor_thrust_n[i][b]);
+            thrust[i] = if ta.is_finite() && tb.is_finite() {
+                ta + (tb - ta) * s
+            } else {
+                0.0
+            };
+            sat[i] = tel.rotor_saturated[i][nearest] != 0;
+        }
+        Pose {
+            pos,
+            q: q(a).nlerp(q(b), s),
+            rotor_thrust_n: thrust,
+            rotor_saturated: sat,
+        }
+    }
+
+    /// Builds the scene for `spec`; returns the resolved camera.
+    pub fn build(&mut self, run: &Run, spec: &SceneSpec) -> RenderResult<Camera> {
+        validate_run(run)?;
+        self.mesh_vertices.clear();
+        self.mesh_indices.clear();
+        self.overlay.clear();
+        let tel = &run.telemetry;
+        let n = tel.t_s.len();
+        let (t0, t1) = time_range(run);
+        self.valid.clear();
+        self.valid
+            .extend((0..n).filter(|&k| tel.pos_world_m.iter().all(|c| c[k].is_finite())));
+        let pos_of = |k: usize| {
+            v3(
+                tel.pos_world_m[0][k],
+                tel.pos_world_m[1][k],
+                tel.pos_world_m[2][k],
+            )
+        };
+
+        let poses: Vec<Pose> = spec
+            .pose_times_s
+            .iter()
+            .map(|&t| Self::pose_at(run, t))
+            .collect();
+
+        // Bounds of the trajectory, the poses and the ground (n3 = 0).
+        let mut lo = pos_of(self.valid[0]);
+        let mut hi = lo;
+        for &k in &self.valid {
+            lo = lo.min(pos_of(k));
+            hi = hi.max(pos_of(k));
+        }
+        lo.z = lo.z.min(0.0);
+        hi.z = hi.z.max(0.0);
+        let pad = 0.5 * ((hi - lo).length().max(0.5) - (hi - lo).length()).max(0.0);
+        let lo = lo - v3(pad, pad, 0.0);
+        let hi = hi + v3(pad, pad, pad);
+        let extent = (hi - lo).length().max(0.5);
+
+        let scale = match spec.vehicle_scale {
+            Some(s) if VEHICLE_SCALE_RANGE.contains(&s) => s,
+            Some(s) => {
+                return Err(RenderError::bad_field(
+                    "vehicle_scale",
+                    s,
+                    format!(
+                        "{}..={}",
+                        VEHICLE_SCALE_RANGE.start(),
+                        VEHICLE_SCALE_RANGE.end()
+                    ),
+                ));
+            }
+            None => nice_scale(0.1 * extent / VEHICLE_SPAN_M).min(*VEHICLE_SCALE_RANGE.end()),
+        };
+        let vehicle_reach = 0.5 * VEHICLE_SPAN_M * scale * 1.3;
+        let mut bounds = Bounds { min: lo, max: hi };
+        for p in &poses {
+            bounds.min = bounds
+                .min
+                .min(p.pos - v3(vehicle_reach, vehicle_reach, vehicle_reach));
+            bounds.max = bounds
+                .max
+                .max(p.pos + v3(vehicle_reach, vehicle_reach, vehicle_reach));
+        }
+
+        let aspect = f64::from(spec.size.width) / f64::from(spec.size.height);
+        let follow = poses.get(poses.len() / 2).map(|p| {
+            let b1 = p.q.rotate(V3::X);
+            let horiz = v3(b1.x, b1.y, 0.0);
+            let heading = if horiz.length() > 0.3 {
+                horiz.normalized_or(V3::X)
+            } else {
+                V3::X
+            };
+            FollowTarget {
+                pos: p.pos,
+                heading,
+                distance: VEHICLE_SPAN_M * scale * 6.0,
+            }
+        });
+        let cam = camera::resolve(&spec.camera, &bounds, aspect, follow)?;
+        let view_proj = cam.view_proj(aspect);
+
+        // Ground rectangle snapped to the grid spacing.
+        let step = nice_step(extent / 8.0);
+        let margin = (0.12 * extent).max(step);
+        let gx0 = ((bounds.min.x - margin) / step).floor() * step;
+        let gy0 = ((bounds.min.y - margin) / step).floor() * step;
+        let gx1 = ((bounds.max.x + margin) / step).ceil() * step;
+        let gy1 = ((bounds.max.y + margin) / step).ceil() * step;
+        self.draw_ground = spec.layers.grid;
+        let px = (f64::from(spec.size.height) / 360.0).round().max(1.0);
+
+        let tube_r = 0.0045 * extent;
+        if spec.layers.trajectory {
+            self.trajectory(run, spec.color_by, tube_r, t0, t1);
+        }
+        for p in &poses {
+            if spec.layers.vehicle {
+                self.vehicle(p, scale);
+            }
+            if spec.layers.thrust {
+                self.thrust_arrows(run, p, scale);
+            }
+            if spec.layers.body_axes {
+                self.body_axes(p, scale);
+            }
+        }
+
+        self.globals = Globals {
+            view_proj: view_proj.to_f32(),
+            eye_world: [cam.eye.x as f32, cam.eye.y as f32, cam.eye.z as f32, 1.0],
+            light_dir: {
+                let l = v3(-0.35, -0.55, 0.75).normalized_or(V3::Z);
+                [l.x as f32, l.y as f32, l.z as f32, 0.0]
+            },
+            grid: [step as f32, (1.0 * px) as f32, (2.0 * px) as f32, 0.0],
+            grid_rect: [gx0 as f32, gy0 as f32, gx1 as f32, gy1 as f32],
+            viewport: [
+                spec.size.width as f32,
+                spec.size.height as f32,
+                1.0 / spec.size.width as f32,
+                1.0 / spec.size.height as f32,
+            ],
+            ground_color: srgb8(228, 231, 236, 1.0),
+            line_color: srgb8(160, 166, 178, 1.0),
+        };
+
+        // The legend first: scale labels keep clear of its panel.
+        let legend_box = if spec.layers.legend {
+            Some(self.legend(run, spec, step, scale, px))
+        } else {
+            None
+        };
+        if spec.layers.grid {
+            let ground = GroundScale {
+                rect: (gx0, gy0, gx1, gy1),
+                z_max: bounds.max.z,
+                step,
+                px,
+                keep_clear: legend_box,
+            };
+            self.scale_labels(&view_proj, spec, &ground, &cam);
+        }
+        Ok(cam)
+    }
+
+    fn push_tri(&mut self, p: [V3; 3], n: V3, c: Rgba) {
+        let base = self.mesh_vertices.len() as u32;
+        for q in p {
+            self.mesh_vertices.push(MeshVertex {
+                pos: q.to_f32(),
+                normal: n.to_f32(),
+                color: c,
+            });
+        }
+        self.mesh_indices
+            .extend_from_slice(&[base, base + 1, base + 2]);
+    }
+
+    fn trajectory(&mut self, run: &Run, color_by: ColorBy, radius: f64, t0: f64, t1: f64) {
+        let tel = &run.telemetry;
+        let e_max = tel
+            .e_omega_norm_rad_s
+            .iter()
+            .copied()
+            .filter(|e| e.is_finite())
+            .fold(0.0f64, f64::max)
+            .max(1e-9);
+        let span = (t1 - t0).max(1e-9);
+        let color_of = |k: usize| -> Rgba {
+            match color_by {
+                ColorBy::Time => viridis((tel.t_s[k] - t0) / span),
+                ColorBy::EOmega => plasma(tel.e_omega_norm_rad_s[k] / e_max),
+                ColorBy::Phase => phase_style(tel.phase[k]).0,
+            }
+        };
+        // Decimate to at most ~2000 points, dropping points closer than a
+        // fraction of the radius (hover) but keeping every phase change.
+        let stride = self.valid.len().div_ceil(2000).max(1);
+        self.tube_points.clear();
+        let mut last: Option<(V3, u8)> = None;
+        for (i, &k) in self.valid.iter().enumerate() {
+            let p = v3(
+                tel.pos_world_m[0][k],
+                tel.pos_world_m[1][k],
+                tel.pos_world_m[2][k],
+            );
+            let ph = tel.phase[k];
+            let is_last = i + 1 == self.valid.len();
+            let keep = match last {
+                None => true,
+                Some((lp, lph)) => {
+                    let far_enough = (p - lp).length() > 0.25 * radius;
+                    (far_enough && (i % stride == 0 || ph != lph))
+                        || (is_last && (p - lp).length() > 1e-9)
+                }
+            };
+            if keep {
+                self.tube_points.push((p, color_of(k)));
+                last = Some((p, ph));
+            }
+        }
+        let pts = std::mem::take(&mut self.tube_points);
+        if pts.len() >= 2 {
+            self.tube(&pts, radius);
+            self.shadow(&pts, radius);
+        }
+        self.tube_points = pts;
+    }
+
+    fn tube(&mut self, pts: &[(V3, Rgba)], radius: f64) {
+        const SIDES: u32 = 8;
+        let m = pts.len();
+        let tangent = |i: usize| {
+            let a = pts[i.saturating_sub(1)].0;
+            let b = pts[(i + 1).min(m - 1)].0;
+            (b - a).normalized_or(V3::Z)
+        };
+        let mut normal = tangent(0).any_perpendicular();
+        let base = self.mesh_vertices.len() as u32;
+        for (i, &(p, c)) in pts.iter().enumerate() {
+            let t = tangent(i);
+            normal = (normal - t * normal.dot(t)).normalized_or(t.any_perpendicular());
+            let binormal = t.cross(normal);
+            for s in 0..SIDES {
+                let a = std::f64::consts::TAU * f64::from(s) / f64::from(SIDES);
+                let d = normal * a.cos() + binormal * a.sin();
+                self.mesh_vertices.push(MeshVertex {
+                    pos: (p + d * radius).to_f32(),
+                    normal: d.to_f32(),
+                    color: c,
+                });
+            }
+        }
+        for i in 0..(m as u32 - 1) {
+            for s in 0..SIDES {
+                let a = base + i * SIDES + s;
+                let b = base + i * SIDES + (s + 1) % SIDES;
+                let c = a + SIDES;
+                let d = b + SIDES;
+                self.mesh_indices.extend_from_slice(&[a, b, d, a, d, c]);
+            }
+        }
+    }
+
+    fn shadow(&mut self, pts: &[(V3, Rgba)], radius: f64) {
+        let c = srgb8(175, 179, 188, 1.0);
+        let z = (0.15 * radius).max(1e-4);
+        let w = 0.8 * radius;
+        for pair in pts.windows(2) {
+            let a = v3(pair[0].0.x, pair[0].0.y, z);
+            let b = v3(pair[1].0.x, pair[1].0.y, z);
+            let d = b - a;
+            if d.length() < 1e-9 {
+                continue;
+            }
+            let side = V3::Z.cross(d).normalized_or(V3::X) * w;
+            self.push_tri([a - side, b - side, b + side], V3::Z, c);
+            self.push_tri([a - side, b + side, a + side], V3::Z, c);
+        }
+    }
+
+    fn vehicle(&mut self, pose: &Pose, scale: f64) {
+        let tris = std::mem::take(&mut self.quad.tris);
+        for t in &tris {
+            let p = t.p.map(|v| pose.pos + pose.q.rotate(v * scale));
+            let c = self.quad_part_colors[t.part];
+            self.push_tri(p, pose.q.rotate(t.n), c);
+        }
+        self.quad.tris = tris;
+    }
+
+    /// An arrow from `from` along unit `dir`, `len` long (head included).
+    fn arrow(&mut self, from: V3, dir: V3, len: f64, style: ArrowStyle) {
+        let ArrowStyle {
+            shaft_r,
+            head_r,
+            head_len,
+            color: c,
+        } = style;
+        let head_len = head_len.min(0.6 * len);
+        let shaft_len = len - head_len;
+        let x = dir.any_perpendicular();
+        let y = dir.cross(x);
+        let shaft = self.arrow.part("shaft");
+        let tris = std::mem::take(&mut self.arrow.tris);
+        for t in &tris {
+            let (r, l, z0) = if Some(t.part) == shaft {
+                (shaft_r, shaft_len, 0.0)
+            } else {
+                (head_r, head_len, shaft_len)
+            };
+            let map = |v: V3| from + x * (v.x * r) + y * (v.y * r) + dir * (z0 + v.z * l);
+            let n = (x * t.n.x * l + y * t.n.y * l + dir * t.n.z * r).normalized_or(dir);
+            self.push_tri(t.p.map(map), n, c);
+        }
+        self.arrow.tris = tris;
+    }
+
+    /// A cylinder from `from` along unit `dir`, `len` long.
+    fn arrow_shaft(&mut self, from: V3, dir: V3, len: f64, r: f64, c: Rgba) {
+        let x = dir.any_perpendicular();
+        let y = dir.cross(x);
+        let Some(shaft) = self.arrow.part("shaft") else {
+            return;
+        };
+        let tris = std::mem::take(&mut self.arrow.tris);
+        for t in tris.iter().filter(|t| t.part == shaft) {
+            let map = |v: V3| from + x * (v.x * r) + y * (v.y * r) + dir * (v.z * len);
+            let n = (x * t.n.x + y * t.n.y).normalized_or(x);
+            self.push_tri(t.p.map(map), n, c);
+        }
+        self.arrow.tris = tris;
+    }
+
+    fn thrust_arrows(&mut self, run: &Run, pose: &Pose, scale: f64) {
+        let t_ref = run
+            .telemetry
+            .rotor_thrust_n
+            .iter()
+            .flat_map(|c| c.iter().copied())
+            .filter(|t| t.is_finite())
+            .fold(0.0f64, f64::max);
+        if t_ref <= 0.0 {
+            return;
+        }
+        let b3 = pose.q.rotate(V3::Z);
+        let normal_c = srgb8(255, 176, 0, 1.0);
+        let sat_c = srgb8(220, 20, 60, 1.0);
+        for (i, hub) in ROTOR_POSITIONS_BODY_M.iter().enumerate() {
+            let thrust = pose.rotor_thrust_n[i];
+            if thrust <= 0.0 {
+                continue;
+            }
+            let from = pose.pos
+                + pose
+                    .q
+                    .rotate((V3::from_array(*hub) + v3(0.0, 0.0, 0.009)) * scale);
+            let len = 0.07 * scale * (thrust / t_ref);
+            let c = if pose.rotor_saturated[i] {
+                sat_c
+            } else {
+                normal_c
+            };
+            let style = ArrowStyle {
+                shaft_r: 0.0018 * scale,
+                head_r: 0.0045 * scale,
+                head_len: 0.014 * scale,
+                color: c,
+            };
+            self.arrow(from, b3, len, style);
+        }
+    }
+
+    fn body_axes(&mut self, pose: &Pose, scale: f64) {
+        let axes = [
+            (V3::X, srgb8(220, 40, 40, 1.0)),
+            (V3::Y, srgb8(40, 170, 60, 1.0)),
+            (V3::Z, srgb8(40, 90, 220, 1.0)),
+        ];
+        for (axis, c) in axes {
+            let d = pose.q.rotate(axis);
+            let style = ArrowStyle {
+                shaft_r: 0.0012 * scale,
+                head_r: 0.003 * scale,
+                head_len: 0.01 * scale,
+                color: c,
+            };
+            self.arrow(pose.pos, d, 0.065 * scale, style);
+        }
+    }
+
+    // ---------------------------------------------------------- overlay ----
+
+    fn rect(&mut self, x0: f64, y0: f64, x1: f64, y1: f64, c0: Rgba, c1: Rgba) {
+        // c0 on the left edge, c1 on the right (horizontal gradients).
+        let v = |x: f64, y: f64, c: Rgba| OverlayVertex {
+            pos_px: [x as f32, y as f32],
+            color: c,
+        };
+        self.overlay.extend_from_slice(&[
+            v(x0, y0, c0),
+            v(x1, y0, c1),
+            v(x1, y1, c1),
+            v(x0, y0, c0),
+            v(x1, y1, c1),
+            v(x0, y1, c0),
+        ]);
+    }
+
+    fn text(&mut self, s: &str, x: f64, y: f64, px: f64, c: Rgba) {
+        let mut cells = Vec::new();
+        font::for_each_pixel(s, |col, row| cells.push((col, row)));
+        for (col, row) in cells {
+            let (cx, cy) = (x + f64::from(col) * px, y + f64::from(row) * px);
+            self.rect(cx, cy, cx + px, cy + px, c, c);
+        }
+    }
+
+    fn scale_labels(&mut self, vp: &M4, spec: &SceneSpec, ground: &GroundScale, cam: &Camera) {
+        let (w, h) = (f64::from(spec.size.width), f64::from(spec.size.height));
+        let (gx0, gy0, gx1, gy1) = ground.rect;
+        let GroundScale {
+            z_max,
+            step,
+            px,
+            keep_clear,
+            ..
+        } = *ground;
+        let ink = srgb8(70, 74, 84, 1.0);
+        let th = f64::from(font::GLYPH_H) * px;
+        let project = |p: V3| -> Option<(f64, f64)> {
+            let c = vp.transform_point4(p);
+            (c[3] > 1e-6).then(|| ((c[0] / c[3] * 0.5 + 0.5) * w, (0.5 - c[1] / c[3] * 0.5) * h))
+        };
+        let inside = |b: &(f64, f64, f64, f64)| b.0 >= 0.0 && b.1 >= 0.0 && b.2 <= w && b.3 <= h;
+        // Candidate labels (top-left corner, text) under each grid line,
+        // along one edge of the ground; the edge with more labels in view wins.
+        let labels_along =
+            |points: &mut dyn Iterator<Item = (V3, String)>| -> Vec<(f64, f64, String)> {
+                points
+                    .filter_map(|(p, label)| {
+                        let (sx, sy) = project(p)?;
+                        let tw = f64::from(font::text_width(&label)) * px;
+                        let (x0, y0) = (sx - 0.5 * tw, sy + 2.0 * px);
+                        inside(&(x0, y0, x0 + tw, y0 + th)).then_some((x0, y0, label))
+                    })
+                    .collect()
+            };
+        let nx = ((gx1 - gx0) / step).round() as i64;
+        let ny = ((gy1 - gy0) / step).round() as i64;
+        let xs = |edge_y: f64| {
+            (0..=nx).map(move |i| {
+                let x = gx0 + step * i as f64;
+                (v3(x, edge_y, 0.0), format_number(x, step))
+            })
+        };
+        let ys = |edge_x: f64| {
+            (0..=ny).map(move |j| {
+                let y = gy0 + step * j as f64;
+                (v3(edge_x, y, 0.0), format_number(y, step))
+            })
+        };
+        let best = |a: Vec<(f64, f64, String)>, b: Vec<(f64, f64, String)>| {
+            if b.len() > a.len() { b } else { a }
+        };
+        let mut all = best(labels_along(&mut xs(gy0)), labels_along(&mut xs(gy1)));
+        let side = matches!(spec.camera, CameraSpec::Preset(CameraPreset::Side));
+        let top = matches!(spec.camera, CameraSpec::Preset(CameraPreset::Top));
+        if !side {
+            all.extend(best(labels_along(&mut ys(gx0)), labels_along(&mut ys(gx1))));
+        }
+        // Altitude scale: a pole at the far ground corner that is leftmost on screen.
+        if !top && z_max > 0.5 * step {
+            let corners = [
+                v3(gx0, gy0, 0.0),
+                v3(gx1, gy0, 0.0),
+                v3(gx0, gy1, 0.0),
+                v3(gx1, gy1, 0.0),
+            ];
+            let mut by_dist: Vec<V3> = corners.to_vec();
+            by_dist.sort_by(|a, b| (*b - cam.eye).length().total_cmp(&(*a - cam.eye).length()));
+            let far = &by_dist[..2];
+            let sx = |p: V3| project(p).map_or(f64::INFINITY, |s| s.0);
+            let base = if sx(far[0]) <= sx(far[1]) {
+                far[0]
+            } else {
+                far[1]
+            };
+            let nz = (z_max / step + 1e-6).floor() as i64;
+            let top_p = base + v3(0.0, 0.0, step * nz as f64);
+            self.pole(base, top_p, 0.012 * step);
+            for k in 0..=nz {
+                let z = step * k as f64;
+                let Some((px0, py0)) = project(base + v3(0.0, 0.0, z)) else {
+                    continue;
+                };
+                let label = format_number(z, step);
+                let tw = f64::from(font::text_width(&label)) * px;
+                let (x0, y0) = (px0 - tw - 5.0 * px, py0 - 0.5 * th);
+                self.rect(
+                    px0 - 3.0 * px,
+                    py0 - 0.5 * px,
+                    px0 + 3.0 * px,
+                    py0 + 0.5 * px,
+                    ink,
+                    ink,
+                );
+                if inside(&(x0, y0, x0 + tw, y0 + th)) {
+                    all.push((x0, y0, label));
+                }
+            }
+        }
+        let mut placed: Vec<(f64, f64, f64, f64)> = keep_clear.into_iter().collect();
+        for (x0, y0, label) in all {
+            let tw = f64::from(font::text_width(&label)) * px;
+            let bx = (x0 - 2.0 * px, y0 - px, x0 + tw + 2.0 * px, y0 + th + px);
+            if placed
+                .iter()
+                .any(|o| bx.0 < o.2 && o.0 < bx.2 && bx.1 < o.3 && o.1 < bx.3)
+            {
+                continue;
+            }
+            placed.push(bx);
+            self.text(&label, x0, y0, px, ink);
+        }
+    }
+
+    /// A thin grey vertical pole (altitude scale) from `a` to `b`.
+    fn pole(&mut self, a: V3, b: V3, radius: f64) {
+        let c = srgb8(110, 114, 124, 1.0);
+        let len = (b - a).length();
+        if len > 0.0 {
+            self.arrow_shaft(a, (b - a).normalized_or(V3::Z), len, radius, c);
+        }
+    }
+
+    /// Draws the legend panel; returns its box (x0, y0, x1, y1) in pixels.
+    fn legend(
+        &mut self,
+        run: &Run,
+        spec: &SceneSpec,
+        step: f64,
+        scale: f64,
+        px: f64,
+    ) -> (f64, f64, f64, f64) {
+        let tel = &run.telemetry;
+        let (t0, t1) = time_range(run);
+        let ink = srgb8(30, 32, 38, 1.0);
+        let line_h = f64::from(font::GLYPH_H + 4) * px;
+        let pad = 4.0 * px;
+        let bar_w = 96.0 * px;
+        let bar_h = 6.0 * px;
+        let mut lines: Vec<String> = Vec::new();
+        let mut phases: Vec<u8> = Vec::new();
+        let (title, lo, hi) = match spec.color_by {
+            ColorBy::Time => ("time [s]", t0, t1),
+            ColorBy::EOmega => {
+                let e = tel
+                    .e_omega_norm_rad_s
+                    .iter()
+                    .copied()
+                    .filter(|e| e.is_finite())
+                    .fold(0.0, f64::max);
+                ("|eω| [rad/s]", 0.0, e)
+            }
+            ColorBy::Phase => {
+                for &p in &tel.phase {
+                    if !phases.contains(&p) {
+                        phases.push(p);
+                    }
+                }
+                phases.sort_unstable();
+                ("phase", 0.0, 0.0)
+            }
+        };
+        lines.push(format!("grid {} m", format_number(step, step)));
+        if (scale - 1.0).abs() > 1e-9 {
+            lines.push(format!(
+                "vehicle ×{}",
+                format_number(scale, if scale.fract() == 0.0 { 1.0 } else { 0.1 })
+            ));
+        }
+        let tick_step = nice_step((hi - lo).abs().max(1e-6) / 4.0);
+        let tick = |v: f64| format_number(v, tick_step);
+        let (lo_s, hi_s) = (tick(lo), tick(hi));
+        // Layout, top to bottom.
+        let mut height = line_h; // title
+        let mut width = f64::from(font::text_width(title)) * px;
+        if phases.is_empty() {
+            height += bar_h + px + line_h;
+            width = width.max(bar_w);
+        } else {
+            for &p in &phases {
+                height += line_h;
+                width = width.max(line_h + f64::from(font::text_width(phase_style(p).1)) * px);
+            }
+        }
+        for l in &lines {
+            height += line_h;
+            width = width.max(f64::from(font::text_width(l)) * px);
+        }
+        let (x0, y0) = (6.0 * px, 6.0 * px);
+        let panel = [1.0, 1.0, 1.0, 0.82];
+        let panel_box = (
+            x0,
+            y0,
+            x0 + width + 2.0 * pad,
+            y0 + height + 2.0 * pad - 3.0 * px,
+        );
+        self.rect(
+            panel_box.0,
+            panel_box.1,
+            panel_box.2,
+            panel_box.3,
+            panel,
+            panel,
+        );
+        let (x, mut y) = (x0 + pad, y0 + pad);
+        self.text(title, x, y, px, ink);
+        y += line_h;
+        if phases.is_empty() {
+            const SEGMENTS: u32 = 32;
+            let map = |s: f64| match spec.color_by {
+                ColorBy::EOmega => plasma(s),
+                _ => viridis(s),
+            };
+            for i in 0..SEGMENTS {
+                let (s0, s1) = (
+                    f64::from(i) / f64::from(SEGMENTS),
+                    f64::from(i + 1) / f64::from(SEGMENTS),
+                );
+                self.rect(
+                    x + bar_w * s0,
+                    y,
+                    x + bar_w * s1,
+                    y + bar_h,
+                    map(s0),
+                    map(s1),
+                );
+            }
+            y += bar_h + px;
+            self.text(&lo_s, x, y, px, ink);
+            let hw = f64::from(font::text_width(&hi_s)) * px;
+            self.text(&hi_s, x + bar_w - hw, y, px, ink);
+            y += line_h;
+        } else {
+            for &p in &phases {
+                let (c, label) = phase_style(p);
+                let sw = f64::from(font::GLYPH_H) * px;
+                self.rect(x, y, x + sw, y + sw, c, c);
+                self.text(label, x + line_h, y, px, ink);
+                y += line_h;
+            }
+        }
+        for l in &lines {
+            self.text(l, x, y, px, ink);
+            y += line_h;
+        }
+        panel_box
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nice_numbers() {
+        assert_eq!(nice_step(0.43), 0.5);
+        assert_eq!(nice_step(0.12), 0.1);
+        assert_eq!(nice_step(2.6), 2.0);
+        assert_eq!(nice_scale(0.4), 1.0);
+        assert_eq!(nice_scale(2.7), 2.0);
+        assert_eq!(nice_scale(13.0), 10.0);
+        assert_eq!(format_number(1.5, 0.5), "1.5");
+        assert_eq!(format_number(-0.0, 0.5), "0.0");
+        assert_eq!(format_number(2.0, 1.0), "2");
+    }
+
+    #[test]
+    fn rotor_positions_match_the_crazyflie_arm() {
+        for p in ROTOR_POSITIONS_BODY_M {
+            assert!((V3::from_array(p).length() - 0.046).abs() < 1e-6);
+        }
+    }
+}
