@@ -1,0 +1,85 @@
+//! Criterion benchmarks: one certificate, one sub-problem (3.8) by both
+//! methods, and a small slice of the Table 3.1 grid.
+
+use aerobat_lmi::{
+    CertificateInput, CertifySettings, GainPoint, Margins, Method, Plant, SubproblemSettings,
+    certify, solve_subproblem,
+};
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+
+fn crazyflie() -> CertificateInput {
+    CertificateInput {
+        inertia_kg_m2: [1.395e-5, 1.436e-5, 2.173e-5],
+        flip_axis: [1.0, 0.0, 0.0],
+        k_p: [2e-3, 2e-3, 1e-3],
+        k_i: [4e-5, 4e-5, 4e-5],
+        lambda_per_s: 150.0,
+        gamma_per_s: 170.0,
+        omega_max_rad_s: 32.0,
+        omega_min_rad_s: 0.0,
+    }
+}
+
+fn settings() -> SubproblemSettings {
+    SubproblemSettings {
+        gamma0_s: 0.01,
+        b_s: 10.0,
+        k_p_min: [1e-4; 3],
+        k_p_max: [4e-3; 3],
+        omega_max_lo_rad_s: 10.0,
+        omega_max_hi_rad_s: 32.0,
+        tau_max_n_m: [5.14e-3, 5.14e-3, 1.5e-3],
+        e_omega_max_rad_s: 2.0,
+        e_alpha_max_rad_s2: 60.0,
+        rho3_min_kg_m2_s: 1e-5,
+        k_p_free: false,
+        omega_free: false,
+        margins: Margins::default(),
+    }
+}
+
+fn bench_certificate(c: &mut Criterion) {
+    let inp = crazyflie();
+    c.bench_function("certificate/b1", |b| {
+        b.iter(|| certify(black_box(&inp), &CertifySettings::default()))
+    });
+    let mut oblique = crazyflie();
+    oblique.flip_axis = [1.0, 1.0, 0.0];
+    c.bench_function("certificate/45deg", |b| {
+        b.iter(|| certify(black_box(&oblique), &CertifySettings::default()))
+    });
+}
+
+fn bench_subproblem(c: &mut Criterion) {
+    let plant = Plant {
+        inertia_kg_m2: [1.395e-5, 1.436e-5, 2.173e-5],
+        flip_axis: [1.0, 0.0, 0.0],
+        omega_min_rad_s: 0.0,
+    };
+    let pt = GainPoint {
+        k_i: [2e-5, 2e-5, 1.2e-5],
+        lambda_per_s: 90.0,
+        gamma_per_s: 170.0,
+    };
+    let s = settings();
+    c.bench_function("subproblem/charnes_cooper", |b| {
+        b.iter(|| solve_subproblem(&plant, black_box(&pt), &s, Method::CharnesCooper))
+    });
+    let mut g = c.benchmark_group("subproblem_bisection");
+    g.sample_size(10);
+    g.bench_function("bisection_1e-6", |b| {
+        b.iter(|| {
+            solve_subproblem(
+                &plant,
+                black_box(&pt),
+                &s,
+                Method::Bisection { rel_tol: 1e-6 },
+            )
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench_certificate, bench_subproblem);
+criterion_main!(benches);

@@ -1,0 +1,74 @@
+//! Quick wall-clock timing of one certificate and one sub-problem (3.8).
+//! `cargo run -p aerobat-lmi --release --example timing`
+
+use aerobat_lmi::{
+    CertificateInput, CertifySettings, GainPoint, Margins, Method, Plant, SubproblemSettings,
+    certify, solve_subproblem,
+};
+use std::time::Instant;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let input = CertificateInput {
+        inertia_kg_m2: [1.395e-5, 1.436e-5, 2.173e-5],
+        flip_axis: [1.0, 0.0, 0.0],
+        k_p: [2e-3, 2e-3, 1e-3],
+        k_i: [4e-5, 4e-5, 4e-5],
+        lambda_per_s: 150.0,
+        gamma_per_s: 170.0,
+        omega_max_rad_s: 32.0,
+        omega_min_rad_s: 0.0,
+    };
+    let n = 300;
+    let t = Instant::now();
+    for _ in 0..n {
+        std::hint::black_box(certify(&input, &CertifySettings::default())?);
+    }
+    println!(
+        "certificate: {:.1} µs",
+        t.elapsed().as_secs_f64() / n as f64 * 1e6
+    );
+    let plant = Plant {
+        inertia_kg_m2: input.inertia_kg_m2,
+        flip_axis: input.flip_axis,
+        omega_min_rad_s: 0.0,
+    };
+    let s = SubproblemSettings {
+        gamma0_s: 0.01,
+        b_s: 10.0,
+        k_p_min: [1e-4; 3],
+        k_p_max: [4e-3; 3],
+        omega_max_lo_rad_s: 10.0,
+        omega_max_hi_rad_s: 32.0,
+        tau_max_n_m: [5.14e-3, 5.14e-3, 1.5e-3],
+        e_omega_max_rad_s: 2.0,
+        e_alpha_max_rad_s2: 60.0,
+        rho3_min_kg_m2_s: 1e-5,
+        k_p_free: false,
+        omega_free: false,
+        margins: Margins::default(),
+    };
+    let pt = GainPoint {
+        k_i: [2e-5, 2e-5, 1.2e-5],
+        lambda_per_s: 90.0,
+        gamma_per_s: 170.0,
+    };
+    let t = Instant::now();
+    for _ in 0..n {
+        std::hint::black_box(solve_subproblem(&plant, &pt, &s, Method::CharnesCooper)?);
+    }
+    println!(
+        "sub-problem, Charnes-Cooper: {:.1} µs",
+        t.elapsed().as_secs_f64() / n as f64 * 1e6
+    );
+    let t = Instant::now();
+    let m = 20;
+    let mut solves = 0;
+    for _ in 0..m {
+        solves = solve_subproblem(&plant, &pt, &s, Method::Bisection { rel_tol: 1e-6 })?.sdp_solves;
+    }
+    println!(
+        "sub-problem, bisection: {:.1} µs ({solves} SDPs)",
+        t.elapsed().as_secs_f64() / m as f64 * 1e6
+    );
+    Ok(())
+}

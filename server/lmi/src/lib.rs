@@ -1,0 +1,36 @@
+//! Aerobat stability certificates, bounds and gain optimizer (clarabel).
+//!
+//! Chapter 2.2.3 and Chapter 3 of the seed dissertation (MODEL.md §4–5) as a
+//! library: the Proposition 2.5 certificate of the linear aerobatic controller
+//! (2.12) with its bounds (2.63), (2.72), (3.2); an infeasibility diagnosis;
+//! the backstepping/adaptive conditions (4.26)–(4.27) and (5.40); the gain
+//! optimizer of sub-problem (3.8) (Charnes–Cooper SDP and the seed's
+//! bisection); and a resumable, sharded parallel sweep over a grid such as
+//! Table 3.1. All inputs and outputs are SI and serde-serialisable; the
+//! solver works in scaled units ([`SCALE`]). See `docs/lmi.md`.
+
+mod backstepping;
+mod certificate;
+mod diagnosis;
+mod error;
+mod formulation;
+mod model;
+mod optimizer;
+mod sdp;
+mod verify;
+
+pub use backstepping::{
+    BacksteppingInput, HULL_REL_MARGIN, HullCheck, ModularWeights, VertexEig, check_backstepping,
+    check_modular,
+};
+pub use certificate::{
+    Bounds, BoundsQuery, Certificate, CertificateObjective, CertifySettings, Rhos, certify,
+    verify_certificate,
+};
+pub use diagnosis::{BlockMargin, Diagnosis, diagnose};
+pub use error::{LmiError, LmiResult};
+pub use model::{CertificateInput, SCALE, flip_jacobian, flip_jacobian_sym};
+pub use optimizer::{
+    GainPoint, Method, Plant, PointStatus, SubproblemSettings, SubproblemSolution, solve_subproblem,
+};
+pub use verify::{BLOCK_NAMES, BlockEig, Margins, Verification};

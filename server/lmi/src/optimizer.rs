@@ -1,0 +1,469 @@
+//! Sub-problem (3.8) of the gain optimizer (Chapter 3, MODEL.md §5): for fixed
+//! `(k_I, λ, γ)` minimise `f0 = ρ2 / (ρ1 + γ0 ρ3)` (3.4) over
+//! `z_op = (k_P, ω_max, P_z, B_z, B_e)` under the Proposition 2.5 LMIs,
+//! `ρ2 − b_s ρ1 ≤ 0`, box bounds on `k_P` and `ω_max`, and the torque guard
+//! `ē_ω,max k_P + ē_α,max k_I ≤ τ_max` (componentwise).
+//!
+//! Two exact methods:
+//! - [`Method::CharnesCooper`] (production): one SDP, the perspective
+//!   transformation of the linear-fractional objective (see
+//!   [`crate::formulation`]);
+//! - [`Method::Bisection`] (the seed's, kept as a test oracle): bisection on
+//!   the level `s`, each step a convex feasibility problem "is `f0 ≤ s`
+//!   reachable", decided by the sign of `min ρ2 − s(ρ1 + γ0 ρ3)`; a feasible
+//!   step also lowers the upper end to the `f0` of the point it found.
+//!
+//! Two exact reductions keep the production SDP small:
+//! - `k_P` enters only `A_e,1` and `A_e,2`, each with coefficient `+I`, so any
+//!   feasible point stays feasible with the same `ρ`s when `k_P` grows: the
+//!   optimum is attained at the largest allowed
+//!   `k_P = min(u_kP, (τ_max − ē_α k_I)/ē_ω)` (componentwise). `k_P` is fixed
+//!   there unless [`SubproblemSettings::k_p_free`] asks to keep it a variable
+//!   (the bisection oracle does, and the tests check both give one answer).
+//! - `ω_max` is not rewarded by `f0` and a larger `ω_max` only adds
+//!   constraints (Proposition 2.1), so left free it would sit at its lower
+//!   bound: a slower maneuver. It is fixed at its upper bound `u_ω` (the
+//!   maneuver's speed) unless [`SubproblemSettings::omega_free`] is set.
+
+use crate::certificate::{Rhos, read_candidate};
+use crate::error::{LmiError, LmiResult};
+use crate::formulation::{Form, Formulation, KpMode, OmegaMode, R1, R2, R3, Ratio};
+use crate::model::{Data, SCALE, arr3};
+use crate::verify::{Margins, Verification, check};
+use serde::{Deserialize, Serialize};
+
+/// The vehicle and maneuver a sweep is for.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Plant {
+    /// Diagonal of `J`, kg·m².
+    pub inertia_kg_m2: [f64; 3],
+    /// Body-fixed flip axis (normalised here).
+    pub flip_axis: [f64; 3],
+    /// Smallest reference speed of the maneuver, rad/s (0 for a flip).
+    #[serde(default)]
+    pub omega_min_rad_s: f64,
+}
+
+/// The fixed parameters `(k_I, λ, γ)` of one sub-problem (one grid point).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct GainPoint {
+    /// Diagonal of `K_I`, N·m·s²/rad.
+    pub k_i: [f64; 3],
+    /// `λ`, 1/s.
+    pub lambda_per_s: f64,
+    /// `γ`, 1/s.
+    pub gamma_per_s: f64,
+}
+
+/// Constants of sub-problem (3.8).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SubproblemSettings {
+    /// Weight `γ0` of (3.4), seconds (ρ1 is kg·m², ρ3 kg·m²/s).
+    pub gamma0_s: f64,
+    /// Upper bound `b_s` on `ρ2/ρ1` (3.8).
+    pub b_s: f64,
+    /// Lower bounds `l_kP`, N·m·s/rad.
+    pub k_p_min: [f64; 3],
+    /// Upper bounds `u_kP`, N·m·s/rad.
+    pub k_p_max: [f64; 3],
+    /// `l_ω`, rad/s.
+    pub omega_max_lo_rad_s: f64,
+    /// `u_ω`, rad/s (the maneuver's `ω_max`).
+    pub omega_max_hi_rad_s: f64,
+    /// `τ_max`, N·m, per axis.
+    pub tau_max_n_m: [f64; 3],
+    /// `ē_ω,max`, rad/s.
+    pub e_omega_max_rad_s: f64,
+    /// `ē_α,max`, rad/s².
+    pub e_alpha_max_rad_s2: f64,
+    /// Floor on the guaranteed decay term `ρ3`, kg·m²/s (keeps the optimum
+    /// off `ρ3 = 0` for small `γ0`).
+    pub rho3_min_kg_m2_s: f64,
+    /// Keep `k_P` a decision variable instead of fixing it at its cap.
+    #[serde(default)]
+    pub k_p_free: bool,
+    /// Let `ω_max` float in `[l_ω, u_ω]` instead of fixing it at `u_ω`.
+    #[serde(default)]
+    pub omega_free: bool,
+    /// Strictness margins of the re-verification.
+    #[serde(default)]
+    pub margins: Margins,
+}
+
+impl SubproblemSettings {
+    /// Checks ranges; errors name the field.
+    pub fn validate(&self) -> LmiResult<()> {
+        let bad = |field: &'static str, reason: String| Err(LmiError::BadInput { field, reason });
+        let pos = |x: f64| x.is_finite() && x > 0.0;
+        if !pos(self.gamma0_s) {
+            return bad("gamma0_s", format!("must be > 0 s, got {}", self.gamma0_s));
+        }
+        if !(self.b_s.is_finite() && self.b_s >= 1.0) {
+            return bad(
+                "b_s",
+                format!("must be ≥ 1 (it bounds ρ2/ρ1), got {}", self.b_s),
+            );
+        }
+        for i in 0..3 {
+            if !(self.k_p_min[i].is_finite()
+                && self.k_p_min[i] >= 0.0
+                && self.k_p_min[i] <= self.k_p_max[i]
+                && self.k_p_max[i].is_finite())
+            {
+                return bad(
+                    "k_p_min",
+                    format!("need 0 ≤ k_p_min ≤ k_p_max (finite), axis {i}"),
+                );
+            }
+            if !pos(self.tau_max_n_m[i]) {
+                return bad("tau_max_n_m", format!("must be > 0, axis {i}"));
+            }
+        }
+        if !(self.omega_max_lo_rad_s.is_finite()
+            && self.omega_max_hi_rad_s.is_finite()
+            && 0.0 <= self.omega_max_lo_rad_s
+            && self.omega_max_lo_rad_s <= self.omega_max_hi_rad_s)
+        {
+            return bad(
+                "omega_max_lo_rad_s",
+                "need 0 ≤ omega_max_lo ≤ omega_max_hi".into(),
+            );
+        }
+        if !pos(self.e_omega_max_rad_s) {
+            return bad("e_omega_max_rad_s", "must be > 0".into());
+        }
+        if !(self.e_alpha_max_rad_s2.is_finite() && self.e_alpha_max_rad_s2 >= 0.0) {
+            return bad("e_alpha_max_rad_s2", "must be ≥ 0".into());
+        }
+        if !(self.rho3_min_kg_m2_s.is_finite() && self.rho3_min_kg_m2_s >= 0.0) {
+            return bad("rho3_min_kg_m2_s", "must be ≥ 0".into());
+        }
+        Ok(())
+    }
+
+    /// Largest `k_P` the box and the torque guard allow, N·m·s/rad.
+    pub fn k_p_cap(&self, k_i: [f64; 3]) -> [f64; 3] {
+        [0, 1, 2].map(|i| {
+            let guard =
+                (self.tau_max_n_m[i] - self.e_alpha_max_rad_s2 * k_i[i]) / self.e_omega_max_rad_s;
+            self.k_p_max[i].min(guard)
+        })
+    }
+
+    /// The cheap pre-screen: `false` when the torque guard leaves no `k_P ≥
+    /// l_kP` on some axis, or `b_s` is below the floor `λ_max(J)/λ_min(J)`
+    /// that `ρ2/ρ1` can never go under. Both rule the point out exactly.
+    pub fn prescreen(&self, plant: &Plant, k_i: [f64; 3]) -> Result<(), &'static str> {
+        let cap = self.k_p_cap(k_i);
+        if (0..3).any(|i| cap[i] < self.k_p_min[i]) {
+            return Err("torque guard");
+        }
+        let j = plant.inertia_kg_m2;
+        let ratio =
+            j.iter().copied().fold(0.0, f64::max) / j.iter().copied().fold(f64::INFINITY, f64::min);
+        if self.b_s < ratio {
+            return Err("b_s below J condition number");
+        }
+        Ok(())
+    }
+}
+
+/// How to solve sub-problem (3.8).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Method {
+    /// One Charnes–Cooper SDP.
+    CharnesCooper,
+    /// Bisection over convex feasibility problems until `(hi − lo) ≤ rel_tol·hi`.
+    Bisection {
+        /// Relative width at which to stop.
+        rel_tol: f64,
+    },
+}
+
+/// Outcome class of one sub-problem.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PointStatus {
+    /// Solved and the optimum passed the independent check.
+    Optimal,
+    /// Ruled out before any SDP (torque guard or `b_s`).
+    Screened,
+    /// The constraints of (3.8) have no solution.
+    Infeasible,
+    /// The solver found a point but it failed the independent check.
+    NotVerified,
+    /// The solver stopped without an answer.
+    SolverFailed,
+}
+
+impl PointStatus {
+    /// Stable lower-case name (CSV column).
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            PointStatus::Optimal => "optimal",
+            PointStatus::Screened => "screened",
+            PointStatus::Infeasible => "infeasible",
+            PointStatus::NotVerified => "not_verified",
+            PointStatus::SolverFailed => "solver_failed",
+        }
+    }
+
+    /// Inverse of [`PointStatus::as_str`].
+    pub fn parse(s: &str) -> Option<Self> {
+        Some(match s {
+            "optimal" => PointStatus::Optimal,
+            "screened" => PointStatus::Screened,
+            "infeasible" => PointStatus::Infeasible,
+            "not_verified" => PointStatus::NotVerified,
+            "solver_failed" => PointStatus::SolverFailed,
+            _ => return None,
+        })
+    }
+}
+
+/// The optimum of one sub-problem.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SubproblemSolution {
+    /// Outcome class.
+    pub status: PointStatus,
+    /// Why, for `Screened`, `SolverFailed`, `NotVerified`.
+    pub detail: Option<String>,
+    /// Optimal `K_P`, N·m·s/rad.
+    pub k_p: Option<[f64; 3]>,
+    /// `ω_max` of the certificate, rad/s.
+    pub omega_max_rad_s: Option<f64>,
+    /// Verified `ρ`s.
+    pub rhos: Option<Rhos>,
+    /// `f0 = ρ2/(ρ1 + γ0ρ3)` of the verified `ρ`s.
+    pub f0: Option<f64>,
+    /// `P_z`, kg·m².
+    pub p_z: Option<[[f64; 3]; 3]>,
+    /// `B_z`, kg·m²/s.
+    pub b_z: Option<[[f64; 3]; 3]>,
+    /// `B_e`, kg·m²/s.
+    pub b_e: Option<[[f64; 3]; 3]>,
+    /// The independent check.
+    pub verification: Option<Verification>,
+    /// `ρ3` sits at its floor (within 1e-6 relative).
+    pub rho3_at_floor: bool,
+    /// `ρ2/ρ1` sits at `b_s` (within 1e-6 relative).
+    pub b_s_active: bool,
+    /// Number of SDPs solved.
+    pub sdp_solves: u32,
+}
+
+impl SubproblemSolution {
+    fn empty(status: PointStatus, detail: Option<String>, solves: u32) -> Self {
+        Self {
+            status,
+            detail,
+            k_p: None,
+            omega_max_rad_s: None,
+            rhos: None,
+            f0: None,
+            p_z: None,
+            b_z: None,
+            b_e: None,
+            verification: None,
+            rho3_at_floor: false,
+            b_s_active: false,
+            sdp_solves: solves,
+        }
+    }
+}
+
+/// Solves sub-problem (3.8) for one grid point.
+pub fn solve_subproblem(
+    plant: &Plant,
+    point: &GainPoint,
+    settings: &SubproblemSettings,
+    method: Method,
+) -> LmiResult<SubproblemSolution> {
+    settings.validate()?;
+    let data = Data::new(
+        plant.inertia_kg_m2,
+        plant.flip_axis,
+        point.k_i,
+        point.lambda_per_s,
+        point.gamma_per_s,
+        plant.omega_min_rad_s,
+        settings.omega_max_hi_rad_s,
+    )?;
+    if let Err(why) = settings.prescreen(plant, point.k_i) {
+        return Ok(SubproblemSolution::empty(
+            PointStatus::Screened,
+            Some(why.into()),
+            0,
+        ));
+    }
+    let cap = settings.k_p_cap(point.k_i);
+    let k_p = if settings.k_p_free {
+        KpMode::Free {
+            lo: settings.k_p_min.map(|k| k * SCALE),
+            hi: settings.k_p_max.map(|k| k * SCALE),
+            e_omega: settings.e_omega_max_rad_s,
+            torque_cap: [0, 1, 2].map(|i| {
+                (settings.tau_max_n_m[i] - settings.e_alpha_max_rad_s2 * point.k_i[i]) * SCALE
+            }),
+        }
+    } else {
+        KpMode::Fixed(cap.map(|k| k * SCALE))
+    };
+    let omega = if settings.omega_free {
+        OmegaMode::Free {
+            lo: settings.omega_max_lo_rad_s,
+            hi: settings.omega_max_hi_rad_s,
+        }
+    } else {
+        OmegaMode::Fixed
+    };
+    let f = Formulation {
+        data: &data,
+        k_p,
+        omega,
+        b_s: Some(settings.b_s),
+        rho1_min: settings.margins.inertia_kg_m2 * SCALE,
+        rho3_min: settings.margins.rate_kg_m2_s.max(settings.rho3_min_kg_m2_s) * SCALE,
+    };
+    let ratio = Ratio {
+        w1: 1.0,
+        w3: settings.gamma0_s,
+    };
+    match method {
+        Method::CharnesCooper => {
+            let prog = f.build(Form::Homogeneous(ratio));
+            let out = prog.solve();
+            if out.infeasible() {
+                return Ok(SubproblemSolution::empty(PointStatus::Infeasible, None, 1));
+            }
+            if !out.solved() {
+                return Ok(SubproblemSolution::empty(
+                    PointStatus::SolverFailed,
+                    Some(format!("{:?}", out.status)),
+                    1,
+                ));
+            }
+            Ok(finish(&f, settings, &out.x, true, 1))
+        }
+        Method::Bisection { rel_tol } => {
+            if !(rel_tol.is_finite() && rel_tol > 0.0) {
+                return Err(LmiError::BadInput {
+                    field: "rel_tol",
+                    reason: "must be > 0".into(),
+                });
+            }
+            let mut lo = 0.0;
+            let mut hi = settings.b_s;
+            let mut best: Option<Vec<f64>> = None;
+            let mut solves = 0;
+            let mut first = true;
+            while first || hi - lo > rel_tol * hi {
+                // The first problem (level 0: just `min ρ2`) decides whether
+                // the constraints of (3.8) can be met at all; any point that
+                // meets them has f0 ≤ ρ2/ρ1 ≤ b_s, so it also starts `hi`.
+                let s = if first { 0.0 } else { 0.5 * (lo + hi) };
+                let prog = f.build(Form::Level(ratio, s));
+                let out = prog.solve();
+                solves += 1;
+                if first && out.infeasible() {
+                    return Ok(SubproblemSolution::empty(
+                        PointStatus::Infeasible,
+                        None,
+                        solves,
+                    ));
+                }
+                if first && !out.solved() {
+                    let why = format!("first level problem: {:?}", out.status);
+                    return Ok(SubproblemSolution::empty(
+                        PointStatus::SolverFailed,
+                        Some(why),
+                        solves,
+                    ));
+                }
+                let x = &out.x;
+                let value = x[R2] / (x[R1] + settings.gamma0_s * x[R3]);
+                if out.solved() && value.is_finite() && (first || value <= s || out.obj <= 0.0) {
+                    hi = if first { value.min(hi) } else { s.min(value) };
+                    best = Some(out.x.clone());
+                } else {
+                    lo = s;
+                }
+                first = false;
+                if solves > 200 {
+                    break;
+                }
+            }
+            match best {
+                Some(x) => Ok(finish(&f, settings, &x, false, solves)),
+                None => Ok(SubproblemSolution::empty(
+                    PointStatus::SolverFailed,
+                    Some("bisection found no point".into()),
+                    solves,
+                )),
+            }
+        }
+    }
+}
+
+/// Reads, verifies and reports a solution vector.
+fn finish(
+    f: &Formulation<'_>,
+    settings: &SubproblemSettings,
+    x: &[f64],
+    homogeneous: bool,
+    solves: u32,
+) -> SubproblemSolution {
+    let Some(c) = read_candidate(f, x, homogeneous) else {
+        return SubproblemSolution::empty(PointStatus::SolverFailed, Some("τ = 0".into()), solves);
+    };
+    let k_p = match (&f.k_p, c.k_p) {
+        (_, Some(k)) => k,
+        (KpMode::Fixed(k), None) => *k,
+        (KpMode::Free { .. }, None) => {
+            return SubproblemSolution::empty(PointStatus::SolverFailed, None, solves);
+        }
+    };
+    let omega = c.omega.unwrap_or(f.data.omega_hi);
+    let chk = check(f.data, k_p, omega, &c.p, &c.bz, &c.be, settings.margins);
+    let rhos = Rhos {
+        rho1: chk.rho1 / SCALE,
+        rho2: chk.rho2 / SCALE,
+        rho3: chk.rho3 / SCALE,
+    };
+    let f0 = rhos.rho2 / (rhos.rho1 + settings.gamma0_s * rhos.rho3);
+    // the constraints of (3.8) beyond the LMIs, on the verified values
+    let bs_ok = rhos.rho2 <= settings.b_s * rhos.rho1 * (1.0 + 1e-6);
+    let floor_ok = rhos.rho3 >= settings.rho3_min_kg_m2_s * (1.0 - 1e-6);
+    let passed = chk.verification.passed && bs_ok && floor_ok;
+    let status = if passed {
+        PointStatus::Optimal
+    } else {
+        PointStatus::NotVerified
+    };
+    let detail = if passed {
+        None
+    } else if !chk.verification.passed {
+        chk.verification.failed_block.clone()
+    } else if !bs_ok {
+        Some("rho2/rho1 > b_s".into())
+    } else {
+        Some("rho3 below floor".into())
+    };
+    SubproblemSolution {
+        status,
+        detail,
+        k_p: Some(k_p.map(|k| k / SCALE)),
+        omega_max_rad_s: Some(omega),
+        rhos: Some(rhos),
+        f0: Some(f0),
+        p_z: Some(arr3(&chk.p, 1.0 / SCALE)),
+        b_z: Some(arr3(&chk.bz, 1.0 / SCALE)),
+        b_e: Some(arr3(&chk.be, 1.0 / SCALE)),
+        verification: Some(chk.verification),
+        rho3_at_floor: settings.rho3_min_kg_m2_s > 0.0
+            && rhos.rho3 <= settings.rho3_min_kg_m2_s * (1.0 + 1e-6),
+        b_s_active: rhos.rho2 >= settings.b_s * rhos.rho1 * (1.0 - 1e-6),
+        sdp_solves: solves,
+    }
+}

@@ -1,0 +1,149 @@
+//! Sub-problem (3.8): the Charnes–Cooper SDP against the seed's bisection.
+
+use aerobat_lmi::{
+    GainPoint, Margins, Method, Plant, PointStatus, SubproblemSettings, solve_subproblem,
+};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+fn plant(axis: [f64; 3]) -> Plant {
+    Plant {
+        inertia_kg_m2: [1.395e-5, 1.436e-5, 2.173e-5],
+        flip_axis: axis,
+        omega_min_rad_s: 0.0,
+    }
+}
+
+fn settings() -> SubproblemSettings {
+    SubproblemSettings {
+        gamma0_s: 0.01,
+        b_s: 10.0,
+        k_p_min: [1e-4; 3],
+        k_p_max: [4e-3; 3],
+        omega_max_lo_rad_s: 10.0,
+        omega_max_hi_rad_s: 32.0,
+        tau_max_n_m: [5.14e-3, 5.14e-3, 1.5e-3],
+        e_omega_max_rad_s: 2.0,
+        e_alpha_max_rad_s2: 60.0,
+        rho3_min_kg_m2_s: 1e-5,
+        k_p_free: false,
+        omega_free: false,
+        margins: Margins::default(),
+    }
+}
+
+const BISECT: Method = Method::Bisection { rel_tol: 1e-7 };
+
+#[test]
+fn both_methods_agree_on_random_instances() {
+    let mut rng = ChaCha8Rng::seed_from_u64(3_08);
+    let mut optimal = 0;
+    for case in 0..12 {
+        let axis = if case % 2 == 0 {
+            [1.0, 0.0, 0.0]
+        } else {
+            [1.0, 1.0, 0.0]
+        };
+        let pt = GainPoint {
+            k_i: [0, 1, 2].map(|i| 4e-6 * rng.random_range(2..=if i == 2 { 5 } else { 20 }) as f64),
+            lambda_per_s: 30.0 * rng.random_range(1..=11) as f64,
+            gamma_per_s: 10.0 * rng.random_range(11..=23) as f64,
+        };
+        let mut s = settings();
+        s.gamma0_s = [0.003, 0.01, 0.05][case % 3];
+        let cc = solve_subproblem(&plant(axis), &pt, &s, Method::CharnesCooper).unwrap();
+        // the oracle keeps k_P as a decision variable (no monotonicity shortcut)
+        let mut s_free = s.clone();
+        s_free.k_p_free = true;
+        let bi = solve_subproblem(&plant(axis), &pt, &s_free, BISECT).unwrap();
+        eprintln!(
+            "case {case}: {:?} {:?} f0 {:?} {:?} solves {}",
+            cc.status, bi.status, cc.f0, bi.f0, bi.sdp_solves
+        );
+        assert_eq!(cc.status, bi.status, "case {case} {pt:?}: {cc:?} vs {bi:?}");
+        if cc.status == PointStatus::Optimal {
+            optimal += 1;
+            let (a, b) = (cc.f0.unwrap(), bi.f0.unwrap());
+            assert!(
+                (a - b).abs() <= 1e-4 * a,
+                "case {case}: cc {a} vs bisection {b} ({} solves)",
+                bi.sdp_solves
+            );
+            assert!(bi.sdp_solves > 1);
+        }
+    }
+    assert!(
+        optimal >= 8,
+        "only {optimal} optimal cases: instance generator too harsh"
+    );
+}
+
+#[test]
+fn free_omega_goes_to_its_lower_bound_and_is_no_worse() {
+    let pt = GainPoint {
+        k_i: [2e-5; 3],
+        lambda_per_s: 60.0,
+        gamma_per_s: 150.0,
+    };
+    let mut s = settings();
+    s.gamma0_s = 0.05;
+    let fixed = solve_subproblem(&plant([1.0, 1.0, 0.0]), &pt, &s, Method::CharnesCooper).unwrap();
+    s.omega_free = true;
+    let free = solve_subproblem(&plant([1.0, 1.0, 0.0]), &pt, &s, Method::CharnesCooper).unwrap();
+    assert_eq!(fixed.status, PointStatus::Optimal);
+    assert_eq!(free.status, PointStatus::Optimal);
+    assert!(free.f0.unwrap() <= fixed.f0.unwrap() * (1.0 + 1e-6));
+    assert_eq!(fixed.omega_max_rad_s, Some(32.0));
+    let w = free.omega_max_rad_s.unwrap();
+    assert!((10.0..=32.0).contains(&w));
+}
+
+#[test]
+fn torque_guard_screens_before_any_sdp() {
+    let pt = GainPoint {
+        k_i: [8e-5, 8e-5, 8e-5],
+        lambda_per_s: 60.0,
+        gamma_per_s: 150.0,
+    };
+    let s = settings(); // yaw: 60·8e-5 = 4.8e-3 > 1.5e-3
+    let r = solve_subproblem(&plant([1.0, 0.0, 0.0]), &pt, &s, Method::CharnesCooper).unwrap();
+    assert_eq!(r.status, PointStatus::Screened);
+    assert_eq!(r.sdp_solves, 0);
+}
+
+#[test]
+fn optimum_respects_the_constraints_of_3_8() {
+    let pt = GainPoint {
+        k_i: [1.2e-5, 1.2e-5, 1.2e-5],
+        lambda_per_s: 90.0,
+        gamma_per_s: 170.0,
+    };
+    let s = settings();
+    let r = solve_subproblem(&plant([1.0, 0.0, 0.0]), &pt, &s, Method::CharnesCooper).unwrap();
+    assert_eq!(r.status, PointStatus::Optimal, "{r:?}");
+    let k = r.k_p.unwrap();
+    let rh = r.rhos.unwrap();
+    for (i, &ki) in k.iter().enumerate() {
+        assert!(ki >= s.k_p_min[i] && ki <= s.k_p_max[i] * (1.0 + 1e-12));
+        let torque = s.e_omega_max_rad_s * ki + s.e_alpha_max_rad_s2 * pt.k_i[i];
+        assert!(torque <= s.tau_max_n_m[i] * (1.0 + 1e-12));
+    }
+    assert!(rh.rho2 <= s.b_s * rh.rho1 * (1.0 + 1e-6));
+    assert!(rh.rho3 >= s.rho3_min_kg_m2_s * (1.0 - 1e-6));
+    assert!(r.verification.unwrap().passed);
+    let f0 = rh.rho2 / (rh.rho1 + s.gamma0_s * rh.rho3);
+    assert!((f0 - r.f0.unwrap()).abs() < 1e-12);
+}
+
+#[test]
+fn invalid_settings_name_the_field() {
+    let mut s = settings();
+    s.b_s = 0.5;
+    let pt = GainPoint {
+        k_i: [1e-5; 3],
+        lambda_per_s: 90.0,
+        gamma_per_s: 170.0,
+    };
+    let e = solve_subproblem(&plant([1.0, 0.0, 0.0]), &pt, &s, Method::CharnesCooper).unwrap_err();
+    assert!(e.to_string().contains("b_s"), "{e}");
+}
