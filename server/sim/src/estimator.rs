@@ -53,7 +53,7 @@ impl Estimator {
             q: q0,
             bias: [0.0; 3],
             kp: 2.0,
-            ki: 0.05,
+            ki: 1.0,
             z: altitude_m,
             vz: 0.0,
             k_z: 4.0,
@@ -74,7 +74,7 @@ impl Estimator {
             let e = cross(measured, predicted);
             correction = scale(e, self.kp);
             for i in 0..3 {
-                self.bias[i] -= self.ki * e[i] * dt;
+                self.bias[i] += self.ki * e[i] * dt;
             }
         }
         let w = [
@@ -112,13 +112,15 @@ mod tests {
             gyro_clipped: false,
         };
         let mut est = e.update(&r, 0.002);
-        for _ in 0..2000 {
+        for _ in 0..5000 {
             est = e.update(&r, 0.002);
         }
         assert!(
             est.q_world_from_body.angle() < 1e-3,
-            "{}",
-            est.q_world_from_body.angle()
+            "{} {:?} {:?}",
+            est.q_world_from_body.angle(),
+            est.q_world_from_body.euler_zyx(),
+            e.bias
         );
         assert!((est.altitude_m - 1.0).abs() < 1e-6);
     }

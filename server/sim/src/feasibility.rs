@@ -15,7 +15,7 @@ use crate::vehicle::Vehicle;
 /// One check.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FeasibilityCheck {
-    /// `angular_acceleration`, `gyro_range` or `altitude`.
+    /// `angular_acceleration`, `gyro_range`, `ends_upright` or `altitude`.
     pub check: &'static str,
     /// Sub-rotation the check is about, if any.
     pub segment: Option<usize>,
@@ -104,6 +104,29 @@ pub fn check(
             ),
         });
     }
+    // Definition 5.1: the maneuver ends with the thrust pointing up again.
+    let net = plan
+        .segments
+        .iter()
+        .fold(crate::math::Quat::IDENTITY, |q, s| {
+            q.mul(crate::math::Quat::from_axis_angle(
+                s.axis,
+                s.profile.theta_g.iter().sum(),
+            ))
+        });
+    let tilt = net.b3_world()[2].clamp(-1.0, 1.0).acos();
+    checks.push(FeasibilityCheck {
+        check: "ends_upright",
+        segment: None,
+        ok: tilt < 5f64.to_radians(),
+        value: tilt,
+        limit: 5f64.to_radians(),
+        unit: "rad",
+        message: format!(
+            "the sub-rotations compose to a final thrust-axis tilt of {:.1} deg (body-fixed axes: a half turn about b2 reverses b1)",
+            tilt.to_degrees()
+        ),
+    });
     let z_min = min_altitude_estimate(plan, v, gravity, flight);
     checks.push(FeasibilityCheck {
         check: "altitude",

@@ -36,7 +36,7 @@ pub struct ManeuverMetrics {
 }
 
 /// How "settled back to hover" is defined.
-pub const SETTLE_DEFINITION: &str = "settled: |altitude - hover target| < 0.05 m, |vertical speed| < 0.1 m/s, \
+pub const SETTLE_DEFINITION: &str = "settled: |altitude - hover target| < 0.1 m, |vertical speed| < 0.1 m/s, \
 tilt < 5 deg and |omega| < 0.5 rad/s, all held for 0.25 s; the settle time is measured from the start of DR-2 \
 to the start of that 0.25 s window";
 

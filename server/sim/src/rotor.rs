@@ -282,9 +282,21 @@ mod tests {
         let peak = induced_ratio_descent(-1.0);
         assert!(peak > 1.6 && peak < 2.0, "{peak}");
         let (a, _) = aero();
-        let (hover, _) = a.load(2300.0, 0.0, 0.0);
-        let (vrs, _) = a.load(2300.0, -4.0, 0.0);
-        assert!(vrs.thrust_per_omega2 < hover.thrust_per_omega2);
+        let omega = 2300.0;
+        let (hover, _) = a.load(omega, 0.0, 0.0);
+        let vh = hover.induced_velocity_m_s;
+        // In the vortex-ring state (V ≈ −v_h) the induced velocity far exceeds
+        // v_h, so the fixed-pitch rotor gains much less thrust from the descent
+        // than the total inflow V + v_h alone would give.
+        let (vrs, _) = a.load(omega, -vh, 0.0);
+        assert!(
+            vrs.induced_velocity_m_s > 1.5 * vh,
+            "{} vs {vh}",
+            vrs.induced_velocity_m_s
+        );
+        let naive = a.rho_a_r2 * a.blade_ct((-vh + vh) / (omega * a.radius_m));
+        assert!(vrs.thrust_per_omega2 < naive);
+        assert!(vrs.thrust_per_omega2 > 0.0);
         // Small descent and small climb give nearly the same thrust.
         let (up, _) = a.load(2300.0, 1e-4, 0.0);
         let (down, _) = a.load(2300.0, -1e-4, 0.0);

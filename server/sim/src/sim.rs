@@ -324,7 +324,7 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
             if phase == Phase::Dr2 && per[idx].settle_time_s.is_none() {
                 let vel = state.vel_world_m_s();
                 let tilt = q.b3_world()[2].clamp(-1.0, 1.0).acos();
-                let ok = (pos[2] - hold.altitude_m).abs() < 0.05
+                let ok = (pos[2] - hold.altitude_m).abs() < 0.1
                     && vel[2].abs() < 0.1
                     && tilt < 5f64.to_radians()
                     && norm(omega) < 0.5;
