@@ -14,9 +14,11 @@ mod certificate;
 mod diagnosis;
 mod error;
 mod formulation;
+mod grid;
 mod model;
 mod optimizer;
 mod sdp;
+mod sweep;
 mod verify;
 
 pub use backstepping::{
@@ -29,8 +31,13 @@ pub use certificate::{
 };
 pub use diagnosis::{BlockMargin, Diagnosis, diagnose};
 pub use error::{LmiError, LmiResult};
+pub use grid::{Axis, BoundsSettings, Grid, GridAxes, GridCoords, GridFile, MAX_AXIS_POINTS};
 pub use model::{CertificateInput, SCALE, flip_jacobian, flip_jacobian_sym};
 pub use optimizer::{
     GainPoint, Method, Plant, PointStatus, SubproblemSettings, SubproblemSolution, solve_subproblem,
+};
+pub use sweep::{
+    BestPoint, COLUMNS, PointHook, Progress, Shard, StatusCounts, SweepOptions, SweepRow,
+    SweepSummary, read_sweep, run_sweep,
 };
 pub use verify::{BLOCK_NAMES, BlockEig, Margins, Verification};

@@ -34,6 +34,7 @@ use serde::{Deserialize, Serialize};
 
 /// The vehicle and maneuver a sweep is for.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Plant {
     /// Diagonal of `J`, kg·m².
     pub inertia_kg_m2: [f64; 3],
@@ -57,6 +58,7 @@ pub struct GainPoint {
 
 /// Constants of sub-problem (3.8).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SubproblemSettings {
     /// Weight `γ0` of (3.4), seconds (ρ1 is kg·m², ρ3 kg·m²/s).
     pub gamma0_s: f64,

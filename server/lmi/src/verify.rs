@@ -20,6 +20,7 @@ pub const BLOCK_NAMES: [&str; 5] = ["P_z", "coupling", "A_e1-B_e", "A_e2-B_e", "
 
 /// Strictness margins of the re-verification, SI units.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Margins {
     /// `λ_min(P_z)` must exceed this, kg·m². Default 1e-12 (1e-7 of a
     /// Crazyflie's inertia).

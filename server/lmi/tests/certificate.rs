@@ -1,5 +1,10 @@
 //! Known answers for the Proposition 2.5 certificate (MODEL.md §4).
 
+#![allow(
+    clippy::unwrap_used,
+    reason = "test helpers outside #[test] fns: a panic there is a test failure"
+)]
+
 use aerobat_lmi::{
     BoundsQuery, CertificateInput, CertificateObjective, CertifySettings, Margins, certify,
     diagnose, flip_jacobian_sym, verify_certificate,

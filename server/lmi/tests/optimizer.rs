@@ -1,5 +1,10 @@
 //! Sub-problem (3.8): the Charnes–Cooper SDP against the seed's bisection.
 
+#![allow(
+    clippy::unwrap_used,
+    reason = "test helpers outside #[test] fns: a panic there is a test failure"
+)]
+
 use aerobat_lmi::{
     GainPoint, Margins, Method, Plant, PointStatus, SubproblemSettings, solve_subproblem,
 };

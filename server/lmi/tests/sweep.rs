@@ -1,0 +1,268 @@
+//! Grid files and the sweep engine: Table 3.1, validation, determinism,
+//! resume after a kill, shards, hooks.
+
+#![allow(
+    clippy::unwrap_used,
+    reason = "test helpers outside #[test] fns: a panic there is a test failure"
+)]
+
+use aerobat_lmi::{
+    GainPoint, Grid, LmiError, PointHook, PointStatus, Shard, SubproblemSolution, SweepOptions,
+    read_sweep, run_sweep,
+};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
+
+fn table_3_1_text() -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/grids/table-3-1.toml");
+    std::fs::read_to_string(path).unwrap()
+}
+
+/// A 108-point grid with the Table 3.1 settings (k_I = 6e-5 is screened by
+/// the torque guard).
+fn small_grid() -> Grid {
+    let text = table_3_1_text()
+        .replace(
+            "k_i = { start = 8e-6, stop = 8e-5, step = 4e-6 }",
+            "k_i = { values = [1.2e-5, 2.4e-5, 6e-5] }",
+        )
+        .replace(
+            "lambda_per_s = { start = 30.0, stop = 330.0, step = 30.0 }",
+            "lambda_per_s = { values = [60.0, 150.0] }",
+        )
+        .replace(
+            "gamma_per_s = { start = 110.0, stop = 230.0, step = 10.0 }",
+            "gamma_per_s = { start = 150.0, stop = 200.0, step = 50.0 }",
+        );
+    Grid::from_toml_str(&text).unwrap()
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("aerobat-lmi-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    let _ = std::fs::remove_file(&p);
+    p
+}
+
+fn opts(threads: usize) -> SweepOptions<'static> {
+    SweepOptions {
+        threads,
+        progress_every: Duration::ZERO,
+        ..SweepOptions::default()
+    }
+}
+
+fn reference(grid: &Grid, name: &str) -> String {
+    let out = tmp(&format!("reference-{name}.csv"));
+    let s = run_sweep(grid, &out, &opts(2), None, &mut |_| {}).unwrap();
+    assert!(s.complete);
+    std::fs::read_to_string(out).unwrap()
+}
+
+#[test]
+fn table_3_1_has_980837_points() {
+    let g = Grid::from_toml_str(&table_3_1_text()).unwrap();
+    assert_eq!(g.len(), 980_837);
+    assert_eq!(g.k_i.len(), 19);
+    assert_eq!(g.lambda.len(), 11);
+    assert_eq!(g.gamma.len(), 13);
+    assert_eq!(g.k_i[0], 8e-6);
+    assert_eq!(g.k_i[18], 8e-5);
+    assert!((g.k_i[9] - 4.4e-5).abs() < 1e-18);
+    assert_eq!((g.lambda[0], g.lambda[10]), (30.0, 330.0));
+    assert_eq!((g.gamma[0], g.gamma[12]), (110.0, 230.0));
+    // index layout: γ fastest, k_I,1 slowest
+    let last = g.point(g.len() - 1);
+    assert_eq!(last.k_i, [8e-5; 3]);
+    assert_eq!((last.lambda_per_s, last.gamma_per_s), (330.0, 230.0));
+    let p = g.point(13);
+    assert_eq!((p.lambda_per_s, p.gamma_per_s), (60.0, 110.0));
+    assert!(g.edges(0).contains(&"gamma=min".to_string()));
+    assert_eq!(g.edges(g.len() - 1).len(), 5);
+}
+
+#[test]
+fn bad_grid_values_are_rejected_naming_the_field() {
+    let text = table_3_1_text();
+    let cases = [
+        ("step = 30.0 }", "step = -30.0 }", "grid.lambda_per_s"),
+        ("stop = 230.0", "stop = 235.0", "grid.gamma_per_s"),
+        ("start = 8e-6", "start = -8e-6", "grid.k_i"),
+        ("b_s = 10.0", "b_s = 0.5", "subproblem.b_s"),
+        ("gamma0_s = 0.01", "gamma0_s = 0.0", "subproblem.gamma0_s"),
+        ("horizon_s = 0.8378", "horizon_s = -1.0", "bounds.horizon_s"),
+        (
+            "flip_axis = [1.0, 0.0, 0.0]",
+            "flip_axis = [0.0, 0.0, 0.0]",
+            "plant.flip_axis",
+        ),
+    ];
+    for (from, to, field) in cases {
+        assert!(text.contains(from), "{from}");
+        let e = Grid::from_toml_str(&text.replacen(from, to, 1)).unwrap_err();
+        match &e {
+            LmiError::BadInput { field: f, reason } => {
+                assert_eq!(*f, field, "{to}: {reason}");
+                assert!(!reason.is_empty());
+            }
+            other => panic!("{to}: {other}"),
+        }
+    }
+    // unknown keys are errors, not silently ignored
+    let e = Grid::from_toml_str(&text.replace("b_s = 10.0", "b_s = 10.0\nbs = 3.0")).unwrap_err();
+    assert!(e.to_string().contains("bs"), "{e}");
+}
+
+#[test]
+fn output_is_deterministic_across_thread_counts() {
+    let g = small_grid();
+    let a = reference(&g, "det");
+    let out = tmp("one-thread.csv");
+    let s = run_sweep(&g, &out, &opts(1), None, &mut |_| {}).unwrap();
+    let b = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(a, b);
+    assert_eq!(s.rows, 108);
+    assert!(
+        s.counts.screened > 0 && s.counts.optimal > 0,
+        "{:?}",
+        s.counts
+    );
+    assert!(s.prescreen_pass_rate > 0.0 && s.prescreen_pass_rate < 1.0);
+    let best = s.best.unwrap();
+    assert_eq!(best.row.status, PointStatus::Optimal);
+    // rows are sorted, one per index
+    let (_, _, rows) = read_sweep(&out).unwrap();
+    let idx: Vec<u64> = rows.iter().map(|r| r.index).collect();
+    assert_eq!(idx, (0..108).collect::<Vec<_>>());
+}
+
+#[test]
+fn resume_after_a_torn_write_loses_and_duplicates_nothing() {
+    let g = small_grid();
+    let want = reference(&g, "torn");
+    let lines: Vec<&str> = want.split_inclusive('\n').collect();
+    // cut points: inside the header, after the header, mid-row, just after a row
+    let mut cuts = vec![10, lines[0].len() + lines[1].len()];
+    let upto = |n: usize| lines[..n].iter().map(|l| l.len()).sum::<usize>();
+    cuts.push(upto(2 + 17) + lines[2 + 17].len() / 2);
+    cuts.push(upto(2 + 60));
+    cuts.push(upto(lines.len() - 1) + 3);
+    for cut in cuts {
+        let out = tmp(&format!("cut-{cut}.csv"));
+        std::fs::write(&out, &want.as_bytes()[..cut]).unwrap();
+        let s = run_sweep(&g, &out, &opts(2), None, &mut |_| {}).unwrap();
+        let got = std::fs::read_to_string(&out).unwrap();
+        assert_eq!(got, want, "cut at byte {cut}");
+        assert_eq!(s.resumed + s.computed, 108, "cut at byte {cut}");
+    }
+}
+
+#[test]
+fn cancelled_then_killed_mid_line_sweep_resumes_exactly() {
+    let g = small_grid();
+    let want = reference(&g, "cancel");
+    let out = tmp("cancelled.csv");
+    let cancel = AtomicBool::new(false);
+    let o = SweepOptions {
+        cancel: Some(&cancel),
+        ..opts(2)
+    };
+    let s = run_sweep(&g, &out, &o, None, &mut |p| {
+        if p.done >= 40 {
+            cancel.store(true, Ordering::Relaxed);
+        }
+    })
+    .unwrap();
+    assert!(!s.complete);
+    assert!(s.rows >= 40 && s.rows < 108, "{}", s.rows);
+    // a kill in the middle of writing the next row
+    let mut text = std::fs::read_to_string(&out).unwrap();
+    text.push_str("77,1.2e-5,2.4e-");
+    std::fs::write(&out, text).unwrap();
+    let mut last = None;
+    let s2 = run_sweep(&g, &out, &opts(2), None, &mut |p| last = Some(*p)).unwrap();
+    assert_eq!(s2.resumed, s.rows);
+    assert_eq!(s2.resumed + s2.computed, 108);
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), want);
+    let p = last.unwrap();
+    assert_eq!((p.done, p.total), (108, 108));
+    // a finished sweep run again computes nothing and changes nothing
+    let s3 = run_sweep(&g, &out, &opts(2), None, &mut |_| {}).unwrap();
+    assert_eq!(s3.computed, 0);
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), want);
+}
+
+#[test]
+fn shards_partition_the_grid() {
+    let g = small_grid();
+    let want = reference(&g, "shards");
+    let want_rows: Vec<&str> = want.lines().skip(2).collect();
+    let mut got: Vec<String> = Vec::new();
+    for i in 1..=3 {
+        let shard = Shard::parse(&format!("{i}/3")).unwrap();
+        let out = tmp(&format!("shard-{i}.csv"));
+        let s = run_sweep(
+            &g,
+            &out,
+            &SweepOptions { shard, ..opts(2) },
+            None,
+            &mut |_| {},
+        )
+        .unwrap();
+        assert_eq!(s.total, 36);
+        got.extend(
+            std::fs::read_to_string(&out)
+                .unwrap()
+                .lines()
+                .skip(2)
+                .map(str::to_string),
+        );
+    }
+    got.sort_by_key(|l| l.split(',').next().unwrap().parse::<u64>().unwrap());
+    assert_eq!(got, want_rows);
+    assert!(Shard::parse("0/3").is_err());
+    assert!(Shard::parse("4/3").is_err());
+    assert!(Shard::parse("x").is_err());
+}
+
+struct RhoSim;
+impl PointHook for RhoSim {
+    fn columns(&self) -> Vec<String> {
+        vec!["rho_sim_rad".into()]
+    }
+    fn evaluate(&self, index: u64, _p: &GainPoint, s: &SubproblemSolution) -> Vec<String> {
+        match s.f0 {
+            Some(f) => vec![format!("{}", f * 0.5 + index as f64)],
+            None => vec![String::new()],
+        }
+    }
+}
+
+#[test]
+fn hook_adds_a_column_and_other_grids_are_refused() {
+    let g = small_grid();
+    let out = tmp("hook.csv");
+    run_sweep(&g, &out, &opts(2), Some(&RhoSim), &mut |_| {}).unwrap();
+    let (_, cols, rows) = read_sweep(&out).unwrap();
+    assert_eq!(cols.last().map(String::as_str), Some("rho_sim_rad"));
+    let r = rows
+        .iter()
+        .find(|r| r.status == PointStatus::Optimal)
+        .unwrap();
+    assert_eq!(
+        r.extra[0],
+        format!("{}", r.f0.unwrap() * 0.5 + r.index as f64)
+    );
+    // the same file without the hook, or for another grid, is refused
+    assert!(matches!(
+        run_sweep(&g, &out, &opts(2), None, &mut |_| {}),
+        Err(LmiError::ResumeMismatch { .. })
+    ));
+    let other = Grid::from_toml_str(&table_3_1_text()).unwrap();
+    assert!(matches!(
+        run_sweep(&other, &out, &opts(2), Some(&RhoSim), &mut |_| {}),
+        Err(LmiError::ResumeMismatch { .. })
+    ));
+}
