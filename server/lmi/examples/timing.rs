@@ -1,5 +1,6 @@
-//! Quick wall-clock timing of one certificate and one sub-problem (3.8).
-//! `cargo run -p aerobat-lmi --release --example timing`
+//! Quick timing of one certificate and one sub-problem (3.8), wall clock and
+//! this thread's CPU time (the latter is not inflated when other processes
+//! share the cores). `cargo run -p aerobat-lmi --release --example timing`
 
 use aerobat_lmi::{
     CertificateInput, CertifySettings, GainPoint, Margins, Method, Plant, SubproblemSettings,
@@ -7,7 +8,29 @@ use aerobat_lmi::{
 };
 use std::time::Instant;
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
+/// CPU time of this thread, s (Linux `/proc/thread-self/schedstat`).
+fn cpu_s() -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| {
+            s.split_whitespace()
+                .next()
+                .and_then(|v| v.parse::<f64>().ok())
+        })
+        .map_or(f64::NAN, |ns| ns * 1e-9)
+}
+
+fn time<T>(label: &str, n: usize, mut f: impl FnMut() -> T) {
+    let (t, c) = (Instant::now(), cpu_s());
+    for _ in 0..n {
+        std::hint::black_box(f());
+    }
+    let wall = t.elapsed().as_secs_f64() / n as f64 * 1e6;
+    let cpu = (cpu_s() - c) / n as f64 * 1e6;
+    println!("{label}: wall {wall:.1} µs, cpu {cpu:.1} µs");
+}
+
+fn main() {
     let input = CertificateInput {
         inertia_kg_m2: [1.395e-5, 1.436e-5, 2.173e-5],
         flip_axis: [1.0, 0.0, 0.0],
@@ -18,15 +41,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         omega_max_rad_s: 32.0,
         omega_min_rad_s: 0.0,
     };
-    let n = 300;
-    let t = Instant::now();
-    for _ in 0..n {
-        std::hint::black_box(certify(&input, &CertifySettings::default())?);
-    }
-    println!(
-        "certificate: {:.1} µs",
-        t.elapsed().as_secs_f64() / n as f64 * 1e6
-    );
+    let mut oblique = input.clone();
+    oblique.flip_axis = [1.0, 1.0, 0.0];
+    time("certificate b1", 300, || {
+        certify(&input, &CertifySettings::default())
+    });
+    time("certificate 45deg", 300, || {
+        certify(&oblique, &CertifySettings::default())
+    });
     let plant = Plant {
         inertia_kg_m2: input.inertia_kg_m2,
         flip_axis: input.flip_axis,
@@ -52,23 +74,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         lambda_per_s: 90.0,
         gamma_per_s: 170.0,
     };
-    let t = Instant::now();
-    for _ in 0..n {
-        std::hint::black_box(solve_subproblem(&plant, &pt, &s, Method::CharnesCooper)?);
-    }
-    println!(
-        "sub-problem, Charnes-Cooper: {:.1} µs",
-        t.elapsed().as_secs_f64() / n as f64 * 1e6
+    time("sub-problem b1, Charnes-Cooper", 300, || {
+        solve_subproblem(&plant, &pt, &s, Method::CharnesCooper)
+    });
+    let solves = solve_subproblem(&plant, &pt, &s, Method::Bisection { rel_tol: 1e-6 })
+        .map(|r| r.sdp_solves);
+    time(
+        &format!("sub-problem b1, bisection ({solves:?} SDPs)"),
+        20,
+        || solve_subproblem(&plant, &pt, &s, Method::Bisection { rel_tol: 1e-6 }),
     );
-    let t = Instant::now();
-    let m = 20;
-    let mut solves = 0;
-    for _ in 0..m {
-        solves = solve_subproblem(&plant, &pt, &s, Method::Bisection { rel_tol: 1e-6 })?.sdp_solves;
-    }
-    println!(
-        "sub-problem, bisection: {:.1} µs ({solves} SDPs)",
-        t.elapsed().as_secs_f64() / m as f64 * 1e6
-    );
-    Ok(())
 }

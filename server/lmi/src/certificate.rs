@@ -294,3 +294,31 @@ pub fn verify_certificate(
     };
     Ok((chk.verification, rhos))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Restricting P_z, B_z, B_e to the block pattern of ½(D_f + D_fᵀ)
+    /// (Data::mask) loses nothing: the full 3×3 unknowns give the same best
+    /// decay, for the b1 flip (blocks {1}, {2,3}) and an isotropic-ish case.
+    #[test]
+    fn block_pattern_restriction_is_exact() {
+        for (j, axis) in [
+            ([1.395e-5, 1.436e-5, 2.173e-5], [1.0, 0.0, 0.0]),
+            ([1.6e-5, 1.6e-5, 2.9e-5], [0.0, 0.0, 1.0]),
+        ] {
+            let data = Data::new(j, axis, [3e-5, 5e-5, 2e-5], 120.0, 160.0, 0.0, 31.0).unwrap();
+            assert!(data.mask.iter().flatten().any(|m| !m));
+            let mut full = data.clone();
+            full.mask = [[true; 3]; 3];
+            let kp = [1.5e-3 * SCALE, 8e-4 * SCALE, 6e-4 * SCALE];
+            let s = CertifySettings::default();
+            let a = certify_data(&data, kp, &s);
+            let b = certify_data(&full, kp, &s);
+            assert!(a.certified && b.certified);
+            let (da, db) = (a.decay_rate_per_s.unwrap(), b.decay_rate_per_s.unwrap());
+            assert!((da - db).abs() <= 1e-6 * db, "{da} vs {db}");
+        }
+    }
+}

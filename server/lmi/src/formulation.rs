@@ -123,7 +123,7 @@ impl Formulation<'_> {
                 }
             }
         }
-        m.add_sym_var(0, BE_BASE, -1.0);
+        m.add_sym_var(0, BE_BASE, -1.0, &d.mask);
         m.add_identity_var(R3, -1.0);
     }
 
@@ -134,18 +134,20 @@ impl Formulation<'_> {
         let d = self.data;
         let mut m = SymAffine::new(6);
         if bz_eliminated {
-            m.add_sym_var(0, P_BASE, d.lambda);
+            m.add_sym_var(0, P_BASE, d.lambda, &d.mask);
             for i in 0..3 {
                 m.add_var(i, i, R3, -1.0);
             }
         } else {
-            m.add_sym_var(0, BZ_BASE, 1.0);
+            m.add_sym_var(0, BZ_BASE, 1.0, &d.mask);
         }
-        m.add_sym_var(3, BE_BASE, 1.0);
+        m.add_sym_var(3, BE_BASE, 1.0, &d.mask);
         for i in 0..3 {
             for j in 0..3 {
                 // A_ze[i][j] = P[i][j] c_j + δ_ij k_inv_j
-                m.add_var(i, 3 + j, sym_var(P_BASE, i, j), -0.5 * d.c[j]);
+                if d.mask[i][j] {
+                    m.add_var(i, 3 + j, sym_var(P_BASE, i, j), -0.5 * d.c[j]);
+                }
             }
             m.add_var(i, 3 + i, TAU, -0.5 * d.k_inv[i]);
         }
@@ -178,14 +180,14 @@ impl Formulation<'_> {
         }
         // ρ1 (2.59): ½P_z ⪰ r1 I, ½λ_min(J) ≥ r1, r1 ≥ ρ1_min.
         let mut m = SymAffine::new(3);
-        m.add_sym_var(0, P_BASE, 0.5);
+        m.add_sym_var(0, P_BASE, 0.5, &d.mask);
         m.add_identity_var(R1, -1.0);
         p.add_lmi(&m);
         p.add_ge0(0.0, &[(TAU, 0.5 * d.j_min()), (R1, -1.0)]);
         p.add_ge0(0.0, &[(R1, 1.0), (TAU, -self.rho1_min)]);
         // ρ2 (2.60): r2 I ⪰ ½P_z, r2 ≥ ½λ_max(J).
         let mut m = SymAffine::new(3);
-        m.add_sym_var(0, P_BASE, -0.5);
+        m.add_sym_var(0, P_BASE, -0.5, &d.mask);
         m.add_identity_var(R2, 1.0);
         p.add_lmi(&m);
         p.add_ge0(0.0, &[(R2, 1.0), (TAU, -0.5 * d.j_max())]);
@@ -254,7 +256,7 @@ pub(crate) fn margin_program(
     p.add_eq0(0.0, &[(R2, 1.0)]); // unused here
     p.set_cost(t, -1.0);
     let mut m = SymAffine::new(3);
-    m.add_sym_var(0, P_BASE, 1.0);
+    m.add_sym_var(0, P_BASE, 1.0, &data.mask);
     m.add_identity_var(t, -sc.inertia);
     let id_p = p.add_lmi(&m);
     let mut m = f.coupling(false);
@@ -268,8 +270,8 @@ pub(crate) fn margin_program(
     f.a_e_block(&mut m, None);
     let id_e2 = p.add_lmi(&m);
     let mut m = SymAffine::new(3);
-    m.add_sym_var(0, P_BASE, data.lambda);
-    m.add_sym_var(0, BZ_BASE, -1.0);
+    m.add_sym_var(0, P_BASE, data.lambda, &data.mask);
+    m.add_sym_var(0, BZ_BASE, -1.0, &data.mask);
     m.add_identity_var(R3, -1.0);
     let id_z = p.add_lmi(&m);
     p.add_eq0(0.0, &[(R3, 1.0), (t, -sc.rate)]);

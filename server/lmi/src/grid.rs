@@ -60,7 +60,7 @@ impl Axis {
                         if i == n {
                             *stop
                         } else {
-                            start + i as f64 * step
+                            round12(start + i as f64 * step)
                         }
                     })
                     .collect()
@@ -335,4 +335,10 @@ fn subproblem_field(field: &'static str) -> &'static str {
         "rho3_min_kg_m2_s" => "subproblem.rho3_min_kg_m2_s",
         other => other,
     }
+}
+
+/// Rounds to 12 significant digits, so that `8e-6 + 10·4e-6` is `4.8e-5`
+/// and not `4.7999999999999994e-5` (grid values are decimal by intent).
+fn round12(x: f64) -> f64 {
+    format!("{x:.11e}").parse().unwrap_or(x)
 }

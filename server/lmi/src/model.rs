@@ -86,6 +86,16 @@ pub(crate) struct Data {
     pub c: [f64; 3],
     /// Scaled `K⁻¹ = γJ` (diagonal), (2.34).
     pub k_inv: [f64; 3],
+    /// `mask[i][j]`: axes `i` and `j` are coupled through `½(D_f + D_fᵀ)`
+    /// (same connected component of its sparsity graph). `J`, `K_P`, `K_I`
+    /// are diagonal, so the LMIs are invariant under flipping the sign of all
+    /// axes of one component; averaging any certificate over those flips
+    /// keeps it feasible with no worse `ρ1, ρ2, ρ3` (they are concave,
+    /// convex, concave) and zeroes the entries of `P_z, B_z, B_e` between
+    /// components. Restricting the unknowns to this pattern is therefore
+    /// exact, and splits the LMIs into smaller blocks (for a flip about `b1`:
+    /// axis 1 alone and axes 2–3 together).
+    pub mask: [[bool; 3]; 3],
 }
 
 fn finite3(name: &'static str, v: [f64; 3]) -> LmiResult<()> {
@@ -163,6 +173,19 @@ impl Data {
         let k_i = k_i.map(|x| x * SCALE);
         let k_inv = [gamma * j[0], gamma * j[1], gamma * j[2]];
         let c = [0, 1, 2].map(|i| lambda * lambda * k_i[i] / k_inv[i]);
+        let mut comp = [0usize, 1, 2];
+        for _ in 0..3 {
+            for i in 0..3 {
+                for j in 0..3 {
+                    if s[i][j] != 0.0 {
+                        let m = comp[i].min(comp[j]);
+                        comp[i] = m;
+                        comp[j] = m;
+                    }
+                }
+            }
+        }
+        let mask = [0, 1, 2].map(|i| [0, 1, 2].map(|j| comp[i] == comp[j]));
         Ok(Self {
             j,
             s,
@@ -173,6 +196,7 @@ impl Data {
             omega_hi,
             c,
             k_inv,
+            mask,
         })
     }
 

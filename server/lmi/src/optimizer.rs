@@ -324,9 +324,15 @@ pub fn solve_subproblem(
         data: &data,
         k_p,
         omega,
-        b_s: Some(settings.b_s),
+        // a hair inside b_s and above the ρ3 floor, so the verified values
+        // (after the coupling repair of `verify::check`) still meet them
+        b_s: Some(settings.b_s * (1.0 - 1e-7)),
         rho1_min: settings.margins.inertia_kg_m2 * SCALE,
-        rho3_min: settings.margins.rate_kg_m2_s.max(settings.rho3_min_kg_m2_s) * SCALE,
+        rho3_min: settings
+            .margins
+            .rate_kg_m2_s
+            .max(settings.rho3_min_kg_m2_s * (1.0 + 1e-6))
+            * SCALE,
     };
     let ratio = Ratio {
         w1: 1.0,

@@ -66,11 +66,14 @@ impl SymAffine {
 
     /// Adds `coef · X` at offset `(r0, r0)` where `X` is the symmetric 3×3
     /// matrix variable whose upper triangle starts at variable `base`
-    /// (see [`sym_var`]).
-    pub(crate) fn add_sym_var(&mut self, r0: usize, base: usize, coef: f64) {
-        for c in 0..3 {
-            for r in 0..=c {
-                self.add_var(r0 + r, r0 + c, sym_var(base, r, c), coef);
+    /// (see [`sym_var`]). Only the entries with `mask[r][c]` exist; the others
+    /// are structurally zero (see `Data::mask`).
+    pub(crate) fn add_sym_var(&mut self, r0: usize, base: usize, coef: f64, mask: &[[bool; 3]; 3]) {
+        for (r, row) in mask.iter().enumerate() {
+            for (c, &on) in row.iter().enumerate().skip(r) {
+                if on {
+                    self.add_var(r0 + r, r0 + c, sym_var(base, r, c), coef);
+                }
             }
         }
     }
@@ -118,7 +121,7 @@ struct Rows {
 
 /// Handle of a constraint block, to read its dual afterwards.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) struct BlockId(usize);
+pub(crate) struct BlockId(usize, usize);
 
 /// A linear program over LMI, linear-inequality and equality constraints.
 #[derive(Debug, Clone, Default)]
@@ -157,13 +160,18 @@ impl Outcome {
         )
     }
 
-    /// Trace of the dual matrix of an LMI block (sum for a linear block).
+    /// Trace of the dual matrix of an LMI block (sum for a linear block),
+    /// over all the cones the block was split into.
     pub(crate) fn dual_trace(&self, id: BlockId) -> f64 {
-        let z = &self.duals[id.0];
-        match self.kinds[id.0] {
-            ConeKind::Psd(n) => (0..n).map(|i| z[svec_index(i, i)]).sum(),
-            _ => z.iter().sum(),
-        }
+        (id.0..id.1)
+            .map(|k| {
+                let z = &self.duals[k];
+                match self.kinds[k] {
+                    ConeKind::Psd(n) => (0..n).map(|i| z[svec_index(i, i)]).sum::<f64>(),
+                    _ => z.iter().sum(),
+                }
+            })
+            .sum()
     }
 }
 
@@ -181,38 +189,87 @@ impl Program {
         self.c[var] = coef;
     }
 
-    /// `M(x) ⪰ 0`.
+    /// `M(x) ⪰ 0`, split into one cone per connected component of the
+    /// sparsity graph of `M` (a block-diagonal matrix, up to a permutation, is
+    /// PSD iff each block is); a 1×1 block becomes a nonnegative row.
     pub(crate) fn add_lmi(&mut self, m: &SymAffine) -> BlockId {
         let n = m.dim();
+        let mut rc = vec![(0, 0); tri(n)];
+        for c in 0..n {
+            for r in 0..=c {
+                rc[svec_index(r, c)] = (r, c);
+            }
+        }
+        // union-find over the n indices
+        let mut parent: Vec<usize> = (0..n).collect();
+        fn find(p: &mut [usize], mut i: usize) -> usize {
+            while p[i] != i {
+                p[i] = p[p[i]];
+                i = p[i];
+            }
+            i
+        }
+        let join = |idx: usize, parent: &mut Vec<usize>| {
+            let (r, c) = rc[idx];
+            let (a, b) = (find(parent, r), find(parent, c));
+            if a != b {
+                parent[a.max(b)] = a.min(b);
+            }
+        };
+        for (idx, &v) in m.constant.iter().enumerate() {
+            if v != 0.0 {
+                join(idx, &mut parent);
+            }
+        }
+        for &(idx, _, _) in &m.terms {
+            join(idx, &mut parent);
+        }
+        let roots: Vec<usize> = (0..n).map(|i| find(&mut parent, i)).collect();
+        let start = self.rows.len();
         let sqrt2 = std::f64::consts::SQRT_2;
-        let mut scales = vec![sqrt2; tri(n)];
+        let mut seen = vec![false; n];
         for i in 0..n {
-            scales[svec_index(i, i)] = 1.0;
+            let root = roots[i];
+            if seen[root] {
+                continue;
+            }
+            seen[root] = true;
+            let members: Vec<usize> = (0..n).filter(|&k| roots[k] == root).collect();
+            let k = members.len();
+            let mut pos = vec![usize::MAX; n];
+            for (p, &g) in members.iter().enumerate() {
+                pos[g] = p;
+            }
+            // map a global svec index of this component to (local index, scale)
+            let local = |idx: usize| {
+                let (r, c) = rc[idx];
+                let (lr, lc) = (pos[r], pos[c]);
+                (svec_index(lr, lc), if lr == lc { 1.0 } else { sqrt2 })
+            };
+            let mut b = vec![0.0; tri(k)];
+            for (idx, &v) in m.constant.iter().enumerate() {
+                if v != 0.0 && roots[rc[idx].0] == root {
+                    let (li, sc) = local(idx);
+                    b[li] += v * sc;
+                }
+            }
+            let a: Vec<(usize, usize, f64)> = m
+                .terms
+                .iter()
+                .filter(|t| roots[rc[t.0].0] == root)
+                .map(|&(idx, v, coef)| {
+                    let (li, sc) = local(idx);
+                    (li, v, -coef * sc)
+                })
+                .collect();
+            let kind = if k == 1 {
+                ConeKind::Nonneg
+            } else {
+                ConeKind::Psd(k)
+            };
+            self.rows.push(Rows { kind, b, a });
         }
-        let scale = |idx: usize| scales[idx];
-        if n == 1 {
-            return self.push(Rows {
-                kind: ConeKind::Nonneg,
-                b: vec![m.constant[0]],
-                a: m.terms.iter().map(|&(_, v, k)| (0, v, -k)).collect(),
-            });
-        }
-        let b = m
-            .constant
-            .iter()
-            .enumerate()
-            .map(|(i, &v)| v * scale(i))
-            .collect();
-        let a = m
-            .terms
-            .iter()
-            .map(|&(i, v, k)| (i, v, -k * scale(i)))
-            .collect();
-        self.push(Rows {
-            kind: ConeKind::Psd(n),
-            b,
-            a,
-        })
+        BlockId(start, self.rows.len())
     }
 
     /// `constant + Σ coef·x ≥ 0`.
@@ -235,37 +292,81 @@ impl Program {
 
     fn push(&mut self, rows: Rows) -> BlockId {
         self.rows.push(rows);
-        BlockId(self.rows.len() - 1)
+        BlockId(self.rows.len() - 1, self.rows.len())
     }
 
     /// Solves with quiet, default-tolerance settings. A solver that refuses
     /// the data (dimension errors, which would be a bug here) is reported as
     /// a `NumericalError` outcome rather than a panic.
     pub(crate) fn solve(&self) -> Outcome {
+        // Variables no constraint or cost mentions (structural zeros, e.g.
+        // the off-block entries of P_z) are left out of the solver and read
+        // back as 0.
+        let mut col = vec![usize::MAX; self.n_vars];
+        for rows in &self.rows {
+            for &(_, v, _) in &rows.a {
+                col[v] = 0;
+            }
+        }
+        for (v, &c) in self.c.iter().enumerate() {
+            if c != 0.0 {
+                col[v] = 0;
+            }
+        }
+        let mut n_used = 0;
+        for c in col.iter_mut() {
+            if *c == 0 {
+                *c = n_used;
+                n_used += 1;
+            }
+        }
+        // Rows grouped by kind: all equalities, all inequalities, then each
+        // PSD block; `offsets` is where each block's rows start.
+        let mut order: Vec<usize> = (0..self.rows.len()).collect();
+        order.sort_by_key(|&k| match self.rows[k].kind {
+            ConeKind::Zero => 0,
+            ConeKind::Nonneg => 1,
+            ConeKind::Psd(_) => 2,
+        });
         let mut ii = Vec::new();
         let mut jj = Vec::new();
         let mut vv = Vec::new();
         let mut b = Vec::new();
         let mut cones = Vec::new();
-        let mut offsets = Vec::new();
+        let mut offsets = vec![0; self.rows.len()];
         let mut row0 = 0;
-        for rows in &self.rows {
-            offsets.push(row0);
-            for &(r, v, k) in &rows.a {
+        let (mut n_zero, mut n_nonneg) = (0, 0);
+        for &k in &order {
+            let rows = &self.rows[k];
+            offsets[k] = row0;
+            for &(r, v, a) in &rows.a {
                 ii.push(row0 + r);
-                jj.push(v);
-                vv.push(k);
+                jj.push(col[v]);
+                vv.push(a);
             }
             b.extend_from_slice(&rows.b);
-            cones.push(match rows.kind {
-                ConeKind::Zero => SupportedConeT::ZeroConeT(rows.b.len()),
-                ConeKind::Nonneg => SupportedConeT::NonnegativeConeT(rows.b.len()),
-                ConeKind::Psd(n) => SupportedConeT::PSDTriangleConeT(n),
-            });
+            match rows.kind {
+                ConeKind::Zero => n_zero += rows.b.len(),
+                ConeKind::Nonneg => n_nonneg += rows.b.len(),
+                ConeKind::Psd(n) => cones.push(SupportedConeT::PSDTriangleConeT(n)),
+            }
             row0 += rows.b.len();
         }
-        let a = CscMatrix::new_from_triplets(row0, self.n_vars, ii, jj, vv);
-        let p = CscMatrix::zeros((self.n_vars, self.n_vars));
+        let mut all_cones = Vec::new();
+        if n_zero > 0 {
+            all_cones.push(SupportedConeT::ZeroConeT(n_zero));
+        }
+        if n_nonneg > 0 {
+            all_cones.push(SupportedConeT::NonnegativeConeT(n_nonneg));
+        }
+        all_cones.extend(cones);
+        let cones = all_cones;
+        let cost: Vec<f64> = (0..self.n_vars)
+            .filter(|&v| col[v] != usize::MAX)
+            .map(|v| self.c[v])
+            .collect();
+        let a = CscMatrix::new_from_triplets(row0, n_used, ii, jj, vv);
+        let p = CscMatrix::zeros((n_used, n_used));
         let settings = DefaultSettings::<f64> {
             verbose: false,
             chordal_decomposition_enable: false,
@@ -285,7 +386,7 @@ impl Program {
             obj: f64::NAN,
             iterations: 0,
         };
-        let Ok(mut solver) = DefaultSolver::new(&p, &self.c, &a, &b, &cones, settings) else {
+        let Ok(mut solver) = DefaultSolver::new(&p, &cost, &a, &b, &cones, settings) else {
             return failed();
         };
         solver.solve();
@@ -296,9 +397,13 @@ impl Program {
             .zip(&offsets)
             .map(|(r, &o)| sol.z[o..o + r.b.len()].to_vec())
             .collect();
+        let x = col
+            .iter()
+            .map(|&c| if c == usize::MAX { 0.0 } else { sol.x[c] })
+            .collect();
         Outcome {
             status: sol.status,
-            x: sol.x.clone(),
+            x,
             duals,
             kinds,
             obj: sol.obj_val,
