@@ -257,10 +257,20 @@ pub struct AppliedWrench {
     pub rotor_thrust_n: [f64; 4],
 }
 
+/// Motor constants of (4.12) laid out for the inner loop ([`MotorModel`]).
+#[derive(Debug, Clone, Copy, Default)]
+struct MotorFast {
+    damping: f64,
+    hover_torque_per_omega2: f64,
+    rotor_inertia: f64,
+    inv_rotor_inertia: f64,
+}
+
 /// The truth plant: parameters and the step function.
 #[derive(Debug, Clone)]
 pub struct Plant {
     pub mass_kg: f64,
+    inv_mass: f64,
     pub inertia: Vec3,
     inertia_inv: Vec3,
     pub gravity: f64,
@@ -268,6 +278,7 @@ pub struct Plant {
     pub mixer: Mixer,
     aero: RotorAero,
     motor: Option<MotorModel>,
+    motor_fast: MotorFast,
     hubs: [Vec3; 4],
     /// Per-rotor loads held over the current step (rotor model).
     loads: [(f64, f64); 4],
@@ -293,6 +304,7 @@ impl Plant {
         }
         Ok(Plant {
             mass_kg: v.mass_kg,
+            inv_mass: 1.0 / v.mass_kg,
             inertia: v.inertia_kg_m2,
             inertia_inv: v.inertia_kg_m2.map(|j| 1.0 / j),
             gravity: cfg.gravity_m_s2,
@@ -300,6 +312,12 @@ impl Plant {
             hubs: mixer.hub_positions(),
             mixer,
             aero: RotorAero::new(v, cfg.air_density_kg_m3),
+            motor_fast: motor.map_or(MotorFast::default(), |m| MotorFast {
+                damping: m.damping,
+                hover_torque_per_omega2: m.hover_torque_per_omega2,
+                rotor_inertia: m.rotor_inertia_kg_m2,
+                inv_rotor_inertia: 1.0 / m.rotor_inertia_kg_m2,
+            }),
             motor,
             loads: [(0.0, 0.0); 4],
             lambda_i: [0.0; 4],
@@ -350,7 +368,7 @@ impl Plant {
     }
 
     /// Wrench on the body and the rotor accelerations at state `x`.
-    #[inline]
+    #[inline(always)]
     fn wrench(
         &self,
         x: &[f64; STATE_LEN],
@@ -380,30 +398,33 @@ impl Plant {
                 )
             }
             ActuatorConfig::Rotor => {
+                let m = &self.motor_fast;
                 let mut t = [0.0; 4];
                 let mut wdot = [0.0; 4];
                 let mut yaw = 0.0;
-                // The motor exists whenever the actuator is Rotor (checked in new()).
-                let m = self.motor.unwrap_or(MotorModel {
-                    rotor_inertia_kg_m2: 1.0,
-                    damping: 0.0,
-                    hover_torque_per_omega2: 0.0,
-                    max_speed_rad_s: 0.0,
-                });
                 for i in 0..4 {
                     let w = x[ACT + i].max(0.0);
                     let (ct, cq) = self.loads[i];
-                    t[i] = ct * w * w;
-                    let q = cq * w * w;
-                    wdot[i] = m.acceleration(w, u.rotor_speed_cmd_rad_s[i], q);
-                    yaw += YAW_SIGN[i] * (q + m.rotor_inertia_kg_m2 * wdot[i]);
+                    let w2 = w * w;
+                    t[i] = ct * w2;
+                    let q = cq * w2;
+                    let wc = u.rotor_speed_cmd_rad_s[i];
+                    let drive =
+                        (m.damping * (wc - w) + m.hover_torque_per_omega2 * wc * wc).max(0.0);
+                    wdot[i] = (drive - q) * m.inv_rotor_inertia;
+                    // Reaction of rotor i on the body about b3, (4.12).
+                    yaw += YAW_SIGN[i] * (q + m.rotor_inertia * wdot[i]);
                 }
-                let (f, mut tau) = self.mixer.wrench(t);
-                // Mixer's yaw uses k_m·T; replace by the aerodynamic moments.
-                tau[2] = yaw;
+                // X layout (crate::mixer): τ1 = d(−T1 − T2 + T3 + T4), τ2 = d(−T1 + T2 + T3 − T4).
+                let d = self.mixer.arm_m;
+                let tau = [
+                    d * (-t[0] - t[1] + t[2] + t[3]),
+                    d * (-t[0] + t[1] + t[2] - t[3]),
+                    yaw,
+                ];
                 (
                     AppliedWrench {
-                        thrust_n: f,
+                        thrust_n: t[0] + t[1] + t[2] + t[3],
                         torque_nm: tau,
                         rotor_thrust_n: t,
                     },
@@ -423,14 +444,14 @@ impl Plant {
     }
 
     /// ẋ of the full state (2.1)–(2.3) plus the actuator model.
-    fn derivative(&self, x: &[f64; STATE_LEN], u: &ActuatorInput) -> [f64; STATE_LEN] {
+    #[inline(always)]
+    fn derivative(&self, x: &[f64; STATE_LEN], u: &ActuatorInput, d: &mut [f64; STATE_LEN]) {
         let q = Quat([x[6], x[7], x[8], x[9]]);
         let w = [x[10], x[11], x[12]];
         let (wr, rotor_dot) = self.wrench(x, u, [0.0; 3]);
-        let mut d = [0.0; STATE_LEN];
         // (2.1) m r̈ = −m g n3 + f b3
         let b3 = q.b3_world();
-        let acc = wr.thrust_n / self.mass_kg;
+        let acc = wr.thrust_n * self.inv_mass;
         d[0] = x[3];
         d[1] = x[4];
         d[2] = x[5];
@@ -491,7 +512,6 @@ impl Plant {
                 d[ACT..ACT + 4].copy_from_slice(&rotor_dot);
             }
         }
-        d
     }
 
     /// One RK4 step of `dt` with the input held; renormalises the quaternion
@@ -499,13 +519,29 @@ impl Plant {
     pub fn step(&mut self, s: &mut PlantState, u: &ActuatorInput) {
         let h = self.dt;
         let x = s.0;
-        let k1 = self.derivative(&x, u);
-        let k2 = self.derivative(&add_scaled(&x, 0.5 * h, &k1), u);
-        let k3 = self.derivative(&add_scaled(&x, 0.5 * h, &k2), u);
-        let k4 = self.derivative(&add_scaled(&x, h, &k3), u);
+        let mut k = [0.0; STATE_LEN];
+        let mut acc = [0.0; STATE_LEN];
+        let mut stage = [0.0; STATE_LEN];
+        // Classic RK4, accumulating k1 + 2k2 + 2k3 + k4 as it goes.
+        self.derivative(&x, u, &mut k);
+        for i in 0..STATE_LEN {
+            acc[i] = k[i];
+            stage[i] = x[i] + 0.5 * h * k[i];
+        }
+        self.derivative(&stage, u, &mut k);
+        for i in 0..STATE_LEN {
+            acc[i] += 2.0 * k[i];
+            stage[i] = x[i] + 0.5 * h * k[i];
+        }
+        self.derivative(&stage, u, &mut k);
+        for i in 0..STATE_LEN {
+            acc[i] += 2.0 * k[i];
+            stage[i] = x[i] + h * k[i];
+        }
+        self.derivative(&stage, u, &mut k);
         let mut out = [0.0; STATE_LEN];
         for i in 0..STATE_LEN {
-            out[i] = x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            out[i] = x[i] + h / 6.0 * (acc[i] + k[i]);
         }
         let q = Quat([out[6], out[7], out[8], out[9]]).normalized();
         out[6..10].copy_from_slice(&q.0);
@@ -518,15 +554,6 @@ impl Plant {
         s.0 = out;
         self.update_loads(s);
     }
-}
-
-#[inline]
-fn add_scaled(x: &[f64; STATE_LEN], h: f64, k: &[f64; STATE_LEN]) -> [f64; STATE_LEN] {
-    let mut o = [0.0; STATE_LEN];
-    for i in 0..STATE_LEN {
-        o[i] = x[i] + h * k[i];
-    }
-    o
 }
 
 #[cfg(test)]

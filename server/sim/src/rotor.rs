@@ -130,7 +130,7 @@ impl RotorAero {
                 self.lambda_hover
             };
             let mut ct = 0.0;
-            for _ in 0..4 {
+            for _ in 0..2 {
                 ct = self.blade_ct(lc + li).max(0.0);
                 let lh = (ct / 2.0).sqrt();
                 if lh < 1e-9 {

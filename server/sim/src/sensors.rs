@@ -6,8 +6,8 @@
 //! analysis runs.
 
 use rand::Rng;
-use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
+use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{FieldResult, check_range};
@@ -154,7 +154,7 @@ pub struct Sensors {
     cfg: SensorConfig,
     gyro_range: f64,
     bias: Vec3,
-    rng: ChaCha8Rng,
+    rng: Pcg64Mcg,
     ring: Vec<SensedTruth>,
     head: usize,
     filled: usize,
@@ -167,7 +167,7 @@ impl Sensors {
         cfg: &SensorConfig,
         gyro_range_rad_s: f64,
         physics_dt_s: f64,
-        mut rng: ChaCha8Rng,
+        mut rng: Pcg64Mcg,
     ) -> Sensors {
         let ideal = cfg.mode == SensorMode::Ideal;
         let delay_steps = if ideal {
@@ -242,13 +242,19 @@ impl Sensors {
         }
     }
 
+    /// True when samples are delayed, so the truth must be recorded at every
+    /// physics step (otherwise only the latest record is ever read).
+    pub fn records_every_step(&self) -> bool {
+        self.delay_steps > 0
+    }
+
     pub fn is_ideal(&self) -> bool {
         self.cfg.mode == SensorMode::Ideal
     }
 }
 
 #[inline]
-fn gauss(rng: &mut ChaCha8Rng) -> f64 {
+fn gauss(rng: &mut Pcg64Mcg) -> f64 {
     rng.sample(StandardNormal)
 }
 
@@ -267,7 +273,7 @@ mod tests {
             ..Default::default()
         };
         let range = 2000f64.to_radians();
-        let mut s = Sensors::new(&cfg, range, 0.0005, ChaCha8Rng::seed_from_u64(1));
+        let mut s = Sensors::new(&cfg, range, 0.0005, Pcg64Mcg::seed_from_u64(1));
         for k in 0..10 {
             s.record(SensedTruth {
                 omega_body_rad_s: [k as f64 * 10.0, 0.0, 0.0],
@@ -295,8 +301,8 @@ mod tests {
     #[test]
     fn same_seed_same_noise() {
         let cfg = SensorConfig::default();
-        let mut a = Sensors::new(&cfg, 35.0, 0.0005, ChaCha8Rng::seed_from_u64(7));
-        let mut b = Sensors::new(&cfg, 35.0, 0.0005, ChaCha8Rng::seed_from_u64(7));
+        let mut a = Sensors::new(&cfg, 35.0, 0.0005, Pcg64Mcg::seed_from_u64(7));
+        let mut b = Sensors::new(&cfg, 35.0, 0.0005, Pcg64Mcg::seed_from_u64(7));
         for _ in 0..100 {
             a.record(SensedTruth::default());
             b.record(SensedTruth::default());

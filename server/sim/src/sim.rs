@@ -5,7 +5,7 @@
 //! is sized before it starts.
 
 use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
+use rand_pcg::Pcg64Mcg;
 
 use crate::config::{ResolvedConfig, RunConfig};
 use crate::controller::{ControlInput, Controller, HoldTarget, RegularController};
@@ -121,7 +121,7 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
     }
 
     let mut state = plant.hover_state([0.0, 0.0, z0]);
-    let rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+    let rng = Pcg64Mcg::seed_from_u64(cfg.seed);
     let mut sensors = Sensors::new(&cfg.sensors, v.gyro_range_rad_s, dt, rng);
     let mut estimator = Estimator::new(Quat::IDENTITY, z0, g);
     let mut regular = RegularController::new(r.regular.clone(), v, g);
@@ -182,6 +182,8 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
         thrust_override_n: None,
     };
     let mut q_ideal = Quat::IDENTITY;
+    let mut theta = 0.0;
+    let mut applied = plant.applied(&state, &cmd);
     let mut q_seg_start = Quat::IDENTITY;
     let mut q_u = axis_alignment([1.0, 0.0, 0.0]);
     let mut seg = usize::MAX;
@@ -198,7 +200,12 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
         let q = state.q_world_from_body();
         let omega = state.omega_body_rad_s();
         let pos = state.pos_world_m();
-        let applied = plant.applied(&state, &cmd);
+        let control_tick = step % r.control_div == 0;
+        let telemetry_tick = step % r.telemetry_div == 0;
+        // The wrench is needed for the accelerometer and the telemetry only.
+        if control_tick || telemetry_tick || sensors.records_every_step() {
+            applied = plant.applied(&state, &cmd);
+        }
         sensors.record(SensedTruth {
             omega_body_rad_s: omega,
             specific_force_body_m_s2: [0.0, 0.0, applied.thrust_n / v.mass_kg],
@@ -214,7 +221,7 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
             [0.0; 3]
         };
 
-        if step % r.control_div == 0 {
+        if control_tick {
             let (new_phase, new_idx) = schedule.phase_at(t);
             if new_phase != phase || new_idx != idx {
                 phases.push(PhaseSpan {
@@ -341,11 +348,26 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
 
         // Continuous metrics (trapezoid on the physics step).
         let e = norm(sub(omega, w_d));
-        let theta = if in_window {
-            q_ideal.conj().mul(q).angle()
-        } else {
-            0.0
-        };
+        if control_tick {
+            // Θ (2.70) against the ideal frame I (2.65), on control ticks; then
+            // advance I to the next tick with ω_d at the interval's midpoint
+            // (q̇_d = ½ q_d ⊗ [0, ω_d]).
+            theta = if phase.is_aerobatic() {
+                q_ideal.conj().mul(q).angle()
+            } else {
+                0.0
+            };
+            if phase.is_aerobatic() {
+                let mt = schedule.maneuvers[idx];
+                let t_mid = t + 0.5 * tc;
+                let w_mid = if t_mid < mt.maneuver_end {
+                    plan.reference(t_mid - mt.maneuver_start).omega_d
+                } else {
+                    [0.0; 3]
+                };
+                q_ideal = q_ideal.integrate_body_rate(w_mid, tc);
+            }
+        }
         if in_window {
             let m = &mut per[idx];
             if t > m.t0_s + 1e-12 {
@@ -363,23 +385,13 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
         }
         min_alt = min_alt.min(pos[2]);
 
-        if step % r.telemetry_div == 0 {
+        if telemetry_tick {
             tel.push_sample(
                 t, &state, &reading, w_d, e, flip, theta, &cmd, &applied, saturated, phase,
             );
         }
         if step == n_steps {
             break;
-        }
-        // Ideal frame (2.65): q̇_d = ½ q_d ⊗ [0, ω_d] at the step's midpoint.
-        if in_window {
-            let w_mid = if t + 0.5 * dt < m_times.maneuver_end {
-                plan.reference(t + 0.5 * dt - m_times.maneuver_start)
-                    .omega_d
-            } else {
-                [0.0; 3]
-            };
-            q_ideal = q_ideal.integrate_body_rate(w_mid, dt);
         }
         plant.step(&mut state, &cmd);
         if !state.is_finite() {

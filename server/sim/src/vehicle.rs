@@ -103,9 +103,19 @@ pub fn builtin_file(id: &str) -> FieldResult<VehicleFile> {
     VehicleFile::from_toml(text)
 }
 
-/// The shipped vehicle with this id, validated.
+/// The shipped vehicle with this id, validated (parsed once per process).
 pub fn builtin(id: &str) -> FieldResult<Vehicle> {
-    builtin_file(id)?.validate()
+    static PARSED: std::sync::OnceLock<Vec<FieldResult<Vehicle>>> = std::sync::OnceLock::new();
+    let all = PARSED.get_or_init(|| {
+        BUILTIN
+            .iter()
+            .map(|(k, _)| builtin_file(k).and_then(|f| f.validate()))
+            .collect()
+    });
+    match BUILTIN.iter().position(|(k, _)| *k == id) {
+        Some(i) => all[i].clone(),
+        None => builtin_file(id)?.validate(),
+    }
 }
 
 impl VehicleFile {

@@ -1,0 +1,46 @@
+//! Runs a preset file N times and prints its metrics: a quick way to
+//! profile (`valgrind --tool=callgrind`) or compare settings without the app.
+//! Usage: run_preset <preset.json> [times] [plant] [sensors] [settle_s]
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let path = args
+        .get(1)
+        .map(String::as_str)
+        .unwrap_or("assets/presets/triple-flip.json");
+    let times: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
+    let text = std::fs::read_to_string(path).expect("readable preset");
+    let mut cfg = aerobat_sim::RunConfig::from_json(&text).expect("valid preset");
+    if let Some(p) = args.get(3) {
+        let v = cfg.vehicle.resolve().expect("vehicle");
+        cfg.plant.actuator =
+            aerobat_sim::plant::ActuatorConfig::default_named(p, &v).expect("plant");
+    }
+    if let Some(s) = args.get(4) {
+        cfg.sensors.mode = if s == "ideal" {
+            aerobat_sim::sensors::SensorMode::Ideal
+        } else {
+            aerobat_sim::sensors::SensorMode::Real
+        };
+    }
+    if let Some(s) = args.get(5).and_then(|s| s.parse().ok()) {
+        cfg.flight.settle_s = s;
+    }
+    let mut last = None;
+    for _ in 0..times {
+        last = Some(aerobat_sim::simulate(&cfg).expect("runs"));
+    }
+    if let Some(run) = last {
+        let m = &run.metrics;
+        println!(
+            "rho={:.4} rms={:.4} theta_max={:.2}deg emax={:.3} lost={:.3} crash={} samples={}",
+            m.rho_rad,
+            m.rho_rms,
+            m.theta_max_rad.to_degrees(),
+            m.e_omega_max_rad_s,
+            m.altitude_lost_m,
+            m.crashed,
+            run.telemetry.len()
+        );
+    }
+}
