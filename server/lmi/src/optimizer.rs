@@ -324,14 +324,15 @@ pub fn solve_subproblem(
         data: &data,
         k_p,
         omega,
-        // a hair inside b_s and above the ρ3 floor, so the verified values
-        // (after the coupling repair of `verify::check`) still meet them
+        // a hair inside b_s and above the ρ3 floor (1e-4 relative: the
+        // coupling repair of `verify::check` takes up to ~1e-5 of ρ3 off),
+        // so the verified values still meet them
         b_s: Some(settings.b_s * (1.0 - 1e-7)),
         rho1_min: settings.margins.inertia_kg_m2 * SCALE,
         rho3_min: settings
             .margins
             .rate_kg_m2_s
-            .max(settings.rho3_min_kg_m2_s * (1.0 + 1e-6))
+            .max(settings.rho3_min_kg_m2_s * (1.0 + 1e-4))
             * SCALE,
     };
     let ratio = Ratio {

@@ -107,6 +107,10 @@ pub(crate) fn read_sym(x: &[f64], base: usize, scale: f64) -> [[f64; 3]; 3] {
 enum ConeKind {
     Zero,
     Nonneg,
+    /// A 2×2 LMI `[[a, b], [b, c]] ⪰ 0` written as the second-order cone
+    /// `(a + c, a − c, 2b)`: `(a + c)² ≥ (a − c)² + 4b²` ⇔ `ac ≥ b²`, and
+    /// `a + c ≥ 0`. Clarabel's SOC avoids the eigendecompositions of its PSD cone.
+    Soc3,
     Psd(usize),
 }
 
@@ -168,6 +172,8 @@ impl Outcome {
                 let z = &self.duals[k];
                 match self.kinds[k] {
                     ConeKind::Psd(n) => (0..n).map(|i| z[svec_index(i, i)]).sum::<f64>(),
+                    // Z = [[y0 + y1, y2/√2·…], [·, y0 − y1]]: trace 2 y0
+                    ConeKind::Soc3 => 2.0 * z[0],
                     _ => z.iter().sum(),
                 }
             })
@@ -262,6 +268,27 @@ impl Program {
                     (li, v, -coef * sc)
                 })
                 .collect();
+            if k == 2 {
+                // svec rows (a, √2 b, c) → SOC rows (a + c, a − c, 2b)
+                let soc = |v: [f64; 3]| [v[0] + v[2], v[0] - v[2], sqrt2 * v[1]];
+                let b = soc([b[0], b[1], b[2]]).to_vec();
+                let mut a2 = Vec::with_capacity(a.len() * 2);
+                for &(li, v, coef) in &a {
+                    let mut e = [0.0; 3];
+                    e[li] = coef;
+                    for (row, val) in soc(e).into_iter().enumerate() {
+                        if val != 0.0 {
+                            a2.push((row, v, val));
+                        }
+                    }
+                }
+                self.rows.push(Rows {
+                    kind: ConeKind::Soc3,
+                    b,
+                    a: a2,
+                });
+                continue;
+            }
             let kind = if k == 1 {
                 ConeKind::Nonneg
             } else {
@@ -326,7 +353,8 @@ impl Program {
         order.sort_by_key(|&k| match self.rows[k].kind {
             ConeKind::Zero => 0,
             ConeKind::Nonneg => 1,
-            ConeKind::Psd(_) => 2,
+            ConeKind::Soc3 => 2,
+            ConeKind::Psd(_) => 3,
         });
         let mut ii = Vec::new();
         let mut jj = Vec::new();
@@ -348,6 +376,7 @@ impl Program {
             match rows.kind {
                 ConeKind::Zero => n_zero += rows.b.len(),
                 ConeKind::Nonneg => n_nonneg += rows.b.len(),
+                ConeKind::Soc3 => cones.push(SupportedConeT::SecondOrderConeT(3)),
                 ConeKind::Psd(n) => cones.push(SupportedConeT::PSDTriangleConeT(n)),
             }
             row0 += rows.b.len();
