@@ -89,29 +89,23 @@ fn vs_ground(@builtin(vertex_index) i: u32) -> GroundOut {
     return out;
 }
 
-// Coverage in [0, 1] of lines at integer values of `c`, `width_px` wide.
-fn line_coverage(c: vec2<f32>, width_px: f32) -> f32 {
-    let fw = max(fwidthFine(c), vec2<f32>(1e-6));
-    let dist_px = abs(fract(c - 0.5) - 0.5) / fw;
-    let d = min(dist_px.x, dist_px.y);
-    // Fade lines that would be denser than ~3 px apart (grazing views).
-    let density = clamp(1.5 - 0.25 / max(fw.x, fw.y), 0.0, 1.0);
-    return (1.0 - clamp(d - 0.5 * width_px + 0.5, 0.0, 1.0)) * (1.0 - density);
-}
-
 @fragment
 fn fs_ground(f: GroundOut) -> @location(0) vec4<f32> {
+    // Distances in pixels to the nearest grid line and to the axes, from one
+    // screen-space derivative (cheap on software rasterizers).
+    let fw = max(fwidthFine(f.pos_world), vec2<f32>(1e-6));
     let spacing = globals.grid.x;
     let c = f.pos_world / spacing;
-    var rgb = globals.ground_color.rgb;
-    rgb = mix(rgb, globals.line_color.rgb, line_coverage(c, globals.grid.y));
+    let line_px = abs(fract(c - 0.5) - 0.5) * spacing / fw;
+    let d = min(line_px.x, line_px.y);
+    // Fade the grid where lines would be closer than ~4 px (grazing views).
+    let fade = clamp(spacing / max(fw.x, fw.y) * 0.25 - 1.0, 0.0, 1.0);
+    let grid = (1.0 - clamp(d - 0.5 * globals.grid.y + 0.5, 0.0, 1.0)) * fade;
+    var rgb = mix(globals.ground_color.rgb, globals.line_color.rgb, grid);
     // n1 axis (the line n2 = 0) in red, n2 axis (n1 = 0) in green.
-    let fw = max(fwidthFine(f.pos_world), vec2<f32>(1e-6));
-    let w = globals.grid.z;
-    let ax_n1 = 1.0 - clamp(abs(f.pos_world.y) / fw.y - 0.5 * w + 0.5, 0.0, 1.0);
-    let ax_n2 = 1.0 - clamp(abs(f.pos_world.x) / fw.x - 0.5 * w + 0.5, 0.0, 1.0);
-    rgb = mix(rgb, vec3<f32>(0.60, 0.06, 0.05), ax_n1);
-    rgb = mix(rgb, vec3<f32>(0.05, 0.40, 0.08), ax_n2);
+    let axis_px = abs(f.pos_world) / fw - 0.5 * globals.grid.z + 0.5;
+    rgb = mix(rgb, vec3<f32>(0.60, 0.06, 0.05), 1.0 - clamp(axis_px.y, 0.0, 1.0));
+    rgb = mix(rgb, vec3<f32>(0.05, 0.40, 0.08), 1.0 - clamp(axis_px.x, 0.0, 1.0));
     return vec4<f32>(rgb, 1.0);
 }
 

@@ -358,19 +358,39 @@ impl Renderer {
             wgpu::CompareFunction::Less,
             None,
         );
-        let overlay_pipeline = pipeline(
-            "overlay",
-            "vs_overlay",
-            "fs_overlay",
-            &[Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<OverlayVertex>() as u64,
-                step_mode: wgpu::VertexStepMode::Vertex,
-                attributes: &overlay_attrs,
-            })],
-            false,
-            wgpu::CompareFunction::Always,
-            Some(wgpu::BlendState::ALPHA_BLENDING),
-        );
+        // The overlay (legend, numbers) is drawn after the MSAA resolve, into
+        // the single-sampled target: pixel-aligned text needs no
+        // antialiasing, and single-sampled triangles are much cheaper on
+        // software rasterizers.
+        let overlay_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("overlay"),
+            layout: Some(&layout),
+            vertex: wgpu::VertexState {
+                module: &shader,
+                entry_point: Some("vs_overlay"),
+                compilation_options: Default::default(),
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: std::mem::size_of::<OverlayVertex>() as u64,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &overlay_attrs,
+                })],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &shader,
+                entry_point: Some("fs_overlay"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: COLOR_FORMAT,
+                    blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Gpu(format!("pipeline creation: {e}")));
         }
@@ -577,13 +597,30 @@ impl Renderer {
                 pass.set_pipeline(&self.ground_pipeline);
                 pass.draw(0..6, 0..1);
             }
-            let n_ov = st.scene.overlay.len() as u32;
-            if n_ov > 0 {
-                pass.set_pipeline(&self.overlay_pipeline);
-                let ob = std::mem::size_of_val(st.scene.overlay.as_slice()) as u64;
-                pass.set_vertex_buffer(0, st.overlay.buffer.slice(..ob));
-                pass.draw(0..n_ov, 0..1);
-            }
+        }
+        let n_ov = st.scene.overlay.len() as u32;
+        if n_ov > 0 {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("overlay"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &targets.resolve_view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Load,
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            pass.set_pipeline(&self.overlay_pipeline);
+            let ob = std::mem::size_of_val(st.scene.overlay.as_slice()) as u64;
+            pass.set_vertex_buffer(0, st.overlay.buffer.slice(..ob));
+            pass.draw(0..n_ov, 0..1);
         }
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {

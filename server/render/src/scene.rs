@@ -82,6 +82,9 @@ struct ArrowStyle {
 struct GroundScale {
     /// (n1_min, n2_min, n1_max, n2_max), m.
     rect: (f64, f64, f64, f64),
+    /// Grid lines just outside the data's footprint (same layout), where
+    /// scale numbers and the altitude pole go.
+    label_rect: (f64, f64, f64, f64),
     /// Top of the altitude scale, m.
     z_max: f64,
     /// Grid spacing, m.
@@ -104,6 +107,7 @@ pub(crate) struct SceneBuilder {
     pub draw_ground: bool,
     // Scratch.
     valid: Vec<usize>,
+    keep: Vec<bool>,
     tube_points: Vec<(V3, Rgba)>,
 }
 
@@ -228,6 +232,7 @@ impl SceneBuilder {
             globals: Globals::zeroed(),
             draw_ground: false,
             valid: Vec::new(),
+            keep: Vec::new(),
             tube_points: Vec::new(),
         })
     }
@@ -427,6 +432,12 @@ impl SceneBuilder {
         if spec.layers.grid {
             let ground = GroundScale {
                 rect: (gx0, gy0, gx1, gy1),
+                label_rect: (
+                    (bounds.min.x / step).floor() * step,
+                    (bounds.min.y / step).floor() * step,
+                    (bounds.max.x / step).ceil() * step,
+                    (bounds.max.y / step).ceil() * step,
+                ),
                 z_max: bounds.max.z,
                 step,
                 px,
@@ -467,31 +478,80 @@ impl SceneBuilder {
                 ColorBy::Phase => phase_style(tel.phase[k]).0,
             }
         };
-        // Decimate to at most ~2000 points, dropping points closer than a
-        // fraction of the radius (hover) but keeping every phase change.
-        let stride = self.valid.len().div_ceil(2000).max(1);
-        self.tube_points.clear();
-        let mut last: Option<(V3, u8)> = None;
-        for (i, &k) in self.valid.iter().enumerate() {
-            let p = v3(
+        // Keep only the samples the tube's shape and colour need (few
+        // triangles matter on software rasterizers): anchors every 1/64 of
+        // the run and at every phase change (bounding the colour error), and
+        // in between a Douglas–Peucker simplification to 0.1 tube radius.
+        let pos = |k: usize| {
+            v3(
                 tel.pos_world_m[0][k],
                 tel.pos_world_m[1][k],
                 tel.pos_world_m[2][k],
-            );
-            let ph = tel.phase[k];
-            let is_last = i + 1 == self.valid.len();
-            let keep = match last {
-                None => true,
-                Some((lp, lph)) => {
-                    let far_enough = (p - lp).length() > 0.25 * radius;
-                    (far_enough && (i % stride == 0 || ph != lph))
-                        || (is_last && (p - lp).length() > 1e-9)
+            )
+        };
+        let m = self.valid.len();
+        self.keep.clear();
+        self.keep.resize(m, false);
+        let chunk = m.div_ceil(64).max(1);
+        let mut anchors: Vec<usize> = Vec::with_capacity(2 * 64 + 8);
+        for i in 0..m {
+            let phase_change = i > 0 && tel.phase[self.valid[i]] != tel.phase[self.valid[i - 1]];
+            if i % chunk == 0 || i + 1 == m || phase_change {
+                if phase_change && anchors.last() != Some(&(i - 1)) {
+                    anchors.push(i - 1);
                 }
-            };
-            if keep {
-                self.tube_points.push((p, color_of(k)));
-                last = Some((p, ph));
+                anchors.push(i);
             }
+        }
+        let tol = 0.1 * radius;
+        let mut stack: Vec<(usize, usize)> = Vec::new();
+        for w in anchors.windows(2) {
+            stack.push((w[0], w[1]));
+        }
+        for &a in &anchors {
+            self.keep[a] = true;
+        }
+        while let Some((a, b)) = stack.pop() {
+            if b <= a + 1 {
+                continue;
+            }
+            let (pa, pb) = (pos(self.valid[a]), pos(self.valid[b]));
+            let ab = pb - pa;
+            let len2 = ab.dot(ab);
+            let mut worst = (0.0, a);
+            for i in a + 1..b {
+                let p = pos(self.valid[i]);
+                let s = if len2 > 0.0 {
+                    ((p - pa).dot(ab) / len2).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                let d = (p - (pa + ab * s)).length();
+                if d > worst.0 {
+                    worst = (d, i);
+                }
+            }
+            if worst.0 > tol {
+                self.keep[worst.1] = true;
+                stack.push((a, worst.1));
+                stack.push((worst.1, b));
+            }
+        }
+        self.tube_points.clear();
+        for i in 0..m {
+            if !self.keep[i] {
+                continue;
+            }
+            let k = self.valid[i];
+            let p = pos(k);
+            if self
+                .tube_points
+                .last()
+                .is_some_and(|(lp, _)| (p - *lp).length() < 1e-9)
+            {
+                continue;
+            }
+            self.tube_points.push((p, color_of(k)));
         }
         let pts = std::mem::take(&mut self.tube_points);
         if pts.len() >= 2 {
@@ -682,11 +742,15 @@ impl SceneBuilder {
     }
 
     fn text(&mut self, s: &str, x: f64, y: f64, px: f64, c: Rgba) {
-        let mut cells = Vec::new();
-        font::for_each_pixel(s, |col, row| cells.push((col, row)));
-        for (col, row) in cells {
-            let (cx, cy) = (x + f64::from(col) * px, y + f64::from(row) * px);
-            self.rect(cx, cy, cx + px, cy + px, c, c);
+        // One quad per horizontal run of lit glyph pixels.
+        let mut runs: Vec<(u32, u32, u32)> = Vec::new(); // (row, first col, last col)
+        font::for_each_pixel(s, |col, row| match runs.last_mut() {
+            Some(r) if r.0 == row && r.2 + 1 == col => r.2 = col,
+            _ => runs.push((row, col, col)),
+        });
+        for (row, c0, c1) in runs {
+            let (x0, y0) = (x + f64::from(c0) * px, y + f64::from(row) * px);
+            self.rect(x0, y0, x + f64::from(c1 + 1) * px, y0 + px, c, c);
         }
     }
 
@@ -734,31 +798,55 @@ impl SceneBuilder {
                 (v3(edge_x, y, 0.0), format_number(y, step))
             })
         };
-        let best = |a: Vec<(f64, f64, String)>, b: Vec<(f64, f64, String)>| {
-            if b.len() > a.len() { b } else { a }
+        let (lx0, ly0, lx1, ly1) = ground.label_rect;
+        // Prefer the edge nearer the camera unless the far one shows many more labels.
+        let best = |near: Vec<(f64, f64, String)>, far: Vec<(f64, f64, String)>| {
+            if 2 * far.len() > 3 * near.len() {
+                far
+            } else {
+                near
+            }
         };
-        let mut all = best(labels_along(&mut xs(gy0)), labels_along(&mut xs(gy1)));
+        let near_first = |a: f64, b: f64, eye: f64| {
+            if (eye - a).abs() <= (eye - b).abs() {
+                (a, b)
+            } else {
+                (b, a)
+            }
+        };
+        let (ny_edge, fy_edge) = near_first(ly0, ly1, cam.eye.y);
+        let (nx_edge, fx_edge) = near_first(lx0, lx1, cam.eye.x);
+        let mut all = best(
+            labels_along(&mut xs(ny_edge)),
+            labels_along(&mut xs(fy_edge)),
+        );
         let side = matches!(spec.camera, CameraSpec::Preset(CameraPreset::Side));
         let top = matches!(spec.camera, CameraSpec::Preset(CameraPreset::Top));
         if !side {
-            all.extend(best(labels_along(&mut ys(gx0)), labels_along(&mut ys(gx1))));
+            all.extend(best(
+                labels_along(&mut ys(nx_edge)),
+                labels_along(&mut ys(fx_edge)),
+            ));
         }
-        // Altitude scale: a pole at the far ground corner that is leftmost on screen.
+        // Altitude scale: a pole at a back-left corner of the data's footprint.
+        // Its labels take precedence over the ground's where they overlap.
+        let mut pole_labels: Vec<(f64, f64, String)> = Vec::new();
         if !top && z_max > 0.5 * step {
             let corners = [
-                v3(gx0, gy0, 0.0),
-                v3(gx1, gy0, 0.0),
-                v3(gx0, gy1, 0.0),
-                v3(gx1, gy1, 0.0),
+                v3(lx0, ly0, 0.0),
+                v3(lx1, ly0, 0.0),
+                v3(lx0, ly1, 0.0),
+                v3(lx1, ly1, 0.0),
             ];
-            let mut by_dist: Vec<V3> = corners.to_vec();
-            by_dist.sort_by(|a, b| (*b - cam.eye).length().total_cmp(&(*a - cam.eye).length()));
-            let far = &by_dist[..2];
+            // Of the two corners leftmost on screen, the farther from the camera.
             let sx = |p: V3| project(p).map_or(f64::INFINITY, |s| s.0);
-            let base = if sx(far[0]) <= sx(far[1]) {
-                far[0]
+            let mut by_x: Vec<V3> = corners.to_vec();
+            by_x.sort_by(|a, b| sx(*a).total_cmp(&sx(*b)));
+            let dist = |p: V3| (p - cam.eye).length();
+            let base = if dist(by_x[0]) >= dist(by_x[1]) {
+                by_x[0]
             } else {
-                far[1]
+                by_x[1]
             };
             let nz = (z_max / step + 1e-6).floor() as i64;
             let top_p = base + v3(0.0, 0.0, step * nz as f64);
@@ -780,12 +868,12 @@ impl SceneBuilder {
                     ink,
                 );
                 if inside(&(x0, y0, x0 + tw, y0 + th)) {
-                    all.push((x0, y0, label));
+                    pole_labels.push((x0, y0, label));
                 }
             }
         }
         let mut placed: Vec<(f64, f64, f64, f64)> = keep_clear.into_iter().collect();
-        for (x0, y0, label) in all {
+        for (x0, y0, label) in pole_labels.into_iter().chain(all) {
             let tw = f64::from(font::text_width(&label)) * px;
             let bx = (x0 - 2.0 * px, y0 - px, x0 + tw + 2.0 * px, y0 + th + px);
             if placed

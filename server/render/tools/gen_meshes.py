@@ -103,10 +103,10 @@ def quadrotor():
         a = math.radians(deg)
         c = (ARM * math.cos(a), ARM * math.sin(a))
         o.mtl("motor")
-        o.cylinder(c, 0.0042, -0.004, 0.006, 10)
+        o.cylinder(c, 0.0042, -0.004, 0.006, 8)
         # M1 and M4 are the front rotors (b1 > 0).
         o.mtl("rotor_front" if i in (0, 3) else "rotor_rear")
-        o.cylinder(c, ROTOR_R, 0.0065, 0.0080, 24)
+        o.cylinder(c, ROTOR_R, 0.0065, 0.0080, 16)
     # Forward marker: a wedge on top of the body pointing along +b1.
     o.mtl("nose")
     tip = (0.030, 0.0, 0.0045)
