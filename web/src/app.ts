@@ -1,0 +1,113 @@
+// Application state shared by the views: the config store, the live socket,
+// the latest and previous runs, pinned runs and the catalogue.
+
+import type { ApiErrorBody, CompactRun, ControllerInfo, LibraryPreset, RunConfig, VehicleInfo } from './api/types';
+import { ConfigStore } from './state/store';
+import { LiveClient, type LiveStatus } from './api/live';
+import { ChartGroup } from './plots/chart';
+
+type Handler<T> = (v: T) => void;
+
+export class Emitter<E extends Record<string, unknown>> {
+  private map = new Map<keyof E, Set<Handler<never>>>();
+  on<K extends keyof E>(k: K, fn: Handler<E[K]>): () => void {
+    let s = this.map.get(k);
+    if (!s) this.map.set(k, (s = new Set()));
+    s.add(fn);
+    return () => s.delete(fn);
+  }
+  emit<K extends keyof E>(k: K, v: E[K]): void {
+    for (const fn of this.map.get(k) ?? []) (fn as Handler<E[K]>)(v);
+  }
+}
+
+export interface Pin {
+  key: number;
+  label: string;
+  config: RunConfig;
+  run: CompactRun;
+  /** Saved preset id, once shared. */
+  presetId?: string;
+}
+
+export interface AppEvents extends Record<string, unknown> {
+  run: CompactRun;
+  error: ApiErrorBody | null;
+  status: { status: LiveStatus; detail: string };
+  busy: boolean;
+  pins: Pin[];
+  scrub: number;
+  catalog: ControllerInfo[];
+  theme: boolean;
+  notice: string;
+  loaded: { presetId: string | null };
+}
+
+export function vehicleId(c: RunConfig): string {
+  if (typeof c.vehicle === 'string') return c.vehicle;
+  const id = c.vehicle.id;
+  return typeof id === 'string' ? id : 'crazyflie2';
+}
+
+export class App {
+  readonly ev = new Emitter<AppEvents>();
+  readonly store: ConfigStore;
+  readonly group = new ChartGroup('aerobat');
+  live!: LiveClient;
+  run: CompactRun | null = null;
+  prev: CompactRun | null = null;
+  runConfig: RunConfig | null = null;
+  pins: Pin[] = [];
+  private pinKey = 1;
+  controllers: ControllerInfo[] = [];
+  vehicles: VehicleInfo[] = [];
+  library: LibraryPreset[] = [];
+  /** The saved preset the editor was loaded from (for fork and the permalink). */
+  preset: { id: string; revision: number; title: string; description: string } | null = null;
+  dark: boolean;
+  lastElapsedMs = NaN;
+  lastRoundTripMs = NaN;
+
+  constructor(initial: RunConfig, dark: boolean) {
+    this.store = new ConfigStore(initial);
+    this.dark = dark;
+  }
+
+  startLive(): void {
+    const proto = location.protocol === 'https:' ? 'wss:' : 'ws:';
+    this.live = new LiveClient(`${proto}//${location.host}/api/live`, {
+      result: (run, info) => {
+        if (this.run) {
+          this.prev = this.run;
+        }
+        this.run = run;
+        this.runConfig = info.config;
+        this.lastElapsedMs = info.elapsedMs;
+        this.lastRoundTripMs = info.roundTripMs;
+        this.ev.emit('error', null);
+        this.ev.emit('run', run);
+      },
+      error: (err) => this.ev.emit('error', err),
+      status: (status, detail) => this.ev.emit('status', { status, detail }),
+      busy: (b) => this.ev.emit('busy', b),
+    });
+    this.live.request(this.store.config);
+  }
+
+  pin(run: CompactRun, config: RunConfig, label: string, presetId?: string): Pin {
+    const p: Pin = { key: this.pinKey++, label, config, run, ...(presetId ? { presetId } : {}) };
+    this.pins = [...this.pins, p];
+    this.ev.emit('pins', this.pins);
+    return p;
+  }
+
+  unpin(key: number): void {
+    this.pins = this.pins.filter((p) => p.key !== key);
+    this.ev.emit('pins', this.pins);
+  }
+
+  setScrub(t: number): void {
+    this.group.setScrub(t);
+    this.ev.emit('scrub', t);
+  }
+}

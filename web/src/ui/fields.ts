@@ -1,0 +1,147 @@
+// Labelled numeric controls (slider + number entry) and the registry that
+// puts a server error next to the control of the field it names.
+
+import { h, nextId } from './dom';
+import { STEPS, sliderToValue, tidy, valueToSlider } from './scale';
+
+export interface NumberFieldOpts {
+  /** Config path, the server's error `field` syntax (e.g. `controller.kp[0]`). */
+  path: string;
+  label: string;
+  unit?: string;
+  min?: number;
+  max?: number;
+  log?: boolean;
+  slider?: boolean;
+  value: number;
+  title?: string;
+  /** Called on every change; `final` is true on commit (change event, slider release). */
+  onValue(v: number, final: boolean): void;
+}
+
+const registry = new Map<string, Set<HTMLElement>>();
+
+function register(path: string, out: HTMLElement): void {
+  let s = registry.get(path);
+  if (!s) registry.set(path, (s = new Set()));
+  s.add(out);
+}
+
+/** Removes registrations whose elements left the document. */
+export function pruneRegistry(): void {
+  for (const [k, s] of registry) {
+    for (const el of s) if (!el.isConnected) s.delete(el);
+    if (s.size === 0) registry.delete(k);
+  }
+}
+
+/** The registered path that best matches a server field (exact, else longest prefix either way). */
+export function matchField(field: string, paths: Iterable<string>): string | undefined {
+  let best: string | undefined;
+  for (const p of paths) {
+    if (p === field) return p;
+    const related = field.startsWith(p + '.') || field.startsWith(p + '[') || p.startsWith(field + '.') || p.startsWith(field + '[');
+    if (related && (!best || p.length > best.length)) best = p;
+  }
+  return best;
+}
+
+/** Shows `message` at the control for `field`; false when no control shows that field. */
+export function showFieldError(field: string, message: string): boolean {
+  pruneRegistry();
+  const p = matchField(field, registry.keys());
+  if (!p) return false;
+  for (const out of registry.get(p) ?? []) {
+    out.textContent = message;
+    out.hidden = false;
+    out.closest('.field')?.querySelectorAll('input').forEach((i) => i.setAttribute('aria-invalid', 'true'));
+  }
+  return true;
+}
+
+export function clearFieldErrors(): void {
+  for (const s of registry.values()) {
+    for (const out of s) {
+      out.textContent = '';
+      out.hidden = true;
+      out.closest('.field')?.querySelectorAll('input').forEach((i) => i.removeAttribute('aria-invalid'));
+    }
+  }
+}
+
+/** A labelled number input, with a slider when a range is known. */
+export function numberField(o: NumberFieldOpts): HTMLElement {
+  const id = nextId('num');
+  const errId = `${id}-err`;
+  const hasSlider = o.slider !== false && o.min !== undefined && o.max !== undefined;
+  const log = Boolean(o.log);
+  const num = h('input', {
+    id,
+    type: 'number',
+    step: 'any',
+    value: String(o.value),
+    'aria-describedby': errId,
+    'data-field': o.path,
+    title: o.title,
+  });
+  const err = h('output.err', { id: errId, role: 'alert', hidden: true });
+  register(o.path, err);
+  let range: HTMLInputElement | null = null;
+  if (hasSlider) {
+    range = h('input', {
+      type: 'range',
+      min: 0,
+      max: STEPS,
+      step: 1,
+      value: String(valueToSlider(o.value, o.min!, o.max!, log)),
+      'aria-label': `${o.label} slider${log ? ' (logarithmic)' : ''}`,
+      'data-field-slider': o.path,
+    });
+    range.addEventListener('input', () => {
+      const v = tidy(sliderToValue(Number(range!.value), o.min!, o.max!, log));
+      num.value = String(v);
+      o.onValue(v, false);
+    });
+    range.addEventListener('change', () => o.onValue(Number(num.value), true));
+  }
+  num.addEventListener('input', () => {
+    const v = num.valueAsNumber;
+    if (Number.isNaN(v)) return;
+    if (range) range.value = String(valueToSlider(v, o.min!, o.max!, log));
+    o.onValue(v, false);
+  });
+  num.addEventListener('change', () => {
+    const v = num.valueAsNumber;
+    if (!Number.isNaN(v)) o.onValue(v, true);
+  });
+  const unit = o.unit ? h('span.unit', {}, o.unit) : null;
+  const range_ = o.min !== undefined && o.max !== undefined ? `allowed ${o.min} to ${o.max}${o.unit ? ' ' + o.unit : ''}` : '';
+  return h(
+    'div.field',
+    { title: [o.title, range_].filter(Boolean).join(' — ') || null },
+    h('label', { for: id }, o.label),
+    h('div.field-row', {}, range, num, unit),
+    err,
+  );
+}
+
+/** A labelled select. */
+export function selectField(
+  path: string,
+  label: string,
+  options: { value: string; label: string }[],
+  value: string,
+  onChange: (v: string) => void,
+): HTMLElement {
+  const id = nextId('sel');
+  const errId = `${id}-err`;
+  const sel = h(
+    'select',
+    { id, 'data-field': path, 'aria-describedby': errId },
+    options.map((o) => h('option', { value: o.value, selected: o.value === value }, o.label)),
+  );
+  sel.addEventListener('change', () => onChange(sel.value));
+  const err = h('output.err', { id: errId, role: 'alert', hidden: true });
+  register(path, err);
+  return h('div.field', {}, h('label', { for: id }, label), sel, err);
+}

@@ -1,0 +1,211 @@
+// Live results: the metrics table (with change from the previous run) and
+// the plot grid (current run, previous run as a ghost, pinned runs).
+
+import type { App, Pin } from '../app';
+import type { CompactRun, Metrics } from '../api/types';
+import { Chart, type ChartSpec, type SeriesStyle } from '../plots/chart';
+import { PLOTS, palette, type PlotDef, type Palette } from '../plots/defs';
+import { column, flagSpans, mergeTables, phaseBands, type Table } from '../plots/data';
+import { fmtNum } from '../state/diff';
+import { fill, h } from '../ui/dom';
+
+export interface MetricRow {
+  key: string;
+  label: string;
+  unit: string;
+  get(m: Metrics): number | boolean | null;
+  /** Lower is better (for colouring the change). */
+  lowerBetter: boolean;
+}
+
+const DEG = 180 / Math.PI;
+
+export const METRIC_ROWS: MetricRow[] = [
+  { key: 'rho', label: 'ρ = ∫|e_ω| dt (2.75)', unit: 'rad', get: (m) => m.rho_rad, lowerBetter: true },
+  { key: 'rho_rms', label: 'RMS ρ (4.49)', unit: 'rad/√s', get: (m) => m.rho_rms, lowerBetter: true },
+  { key: 'theta_max', label: 'Θ max (2.70)', unit: 'deg', get: (m) => m.theta_max_rad * DEG, lowerBetter: true },
+  { key: 'e_max', label: 'max |e_ω|', unit: 'rad/s', get: (m) => m.e_omega_max_rad_s, lowerBetter: true },
+  { key: 'alt_lost', label: 'altitude lost', unit: 'm', get: (m) => m.altitude_lost_m, lowerBetter: true },
+  { key: 'min_alt', label: 'lowest altitude', unit: 'm', get: (m) => m.min_altitude_m, lowerBetter: false },
+  {
+    key: 'settle',
+    label: 'settle time (DR-2)',
+    unit: 's',
+    get: (m) => m.maneuvers[0]?.settle_time_s ?? null,
+    lowerBetter: true,
+  },
+  {
+    key: 'sat',
+    label: 'motor saturation (sum)',
+    unit: 's',
+    get: (m) => m.motor_saturated_s.reduce((a, b) => a + b, 0),
+    lowerBetter: true,
+  },
+  { key: 'crash', label: 'crash', unit: '', get: (m) => m.crashed, lowerBetter: true },
+];
+
+export function showMetric(v: number | boolean | null): string {
+  if (v === null) return 'never';
+  if (typeof v === 'boolean') return v ? 'yes' : 'no';
+  return fmtNum(v, 4);
+}
+
+/** The change from `before` to `after` as text and a better/worse class. */
+export function metricChange(row: MetricRow, before: Metrics | null, after: Metrics): { text: string; cls: string } {
+  if (!before) return { text: '', cls: '' };
+  const a = row.get(before);
+  const b = row.get(after);
+  if (typeof a === 'boolean' || typeof b === 'boolean') {
+    return a === b ? { text: '=', cls: 'same' } : { text: b ? 'now crashes' : 'no longer crashes', cls: b ? 'worse' : 'better' };
+  }
+  if (a === null || b === null) return a === b ? { text: '=', cls: 'same' } : { text: b === null ? 'no settle' : 'settles', cls: '' };
+  const d = b - a;
+  if (Math.abs(d) <= 1e-12 * Math.max(1, Math.abs(a))) return { text: '=', cls: 'same' };
+  const pct = a !== 0 ? ` (${d > 0 ? '+' : ''}${((d / Math.abs(a)) * 100).toFixed(1)} %)` : '';
+  const better = row.lowerBetter ? d < 0 : d > 0;
+  return { text: `${d > 0 ? '+' : ''}${fmtNum(d, 3)}${pct}`, cls: better ? 'better' : 'worse' };
+}
+
+function runTable(def: PlotDef, run: CompactRun, overlayOnly: boolean): Table {
+  const series = overlayOnly ? def.series.filter((s) => s.overlay) : def.series;
+  return {
+    x: column(run, 't_s'),
+    ys: series.map((s) => {
+      const c = column(run, s.col);
+      return s.scale ? c.map((v) => v * s.scale!) : c;
+    }),
+  };
+}
+
+function specFor(def: PlotDef, pal: Palette, ghost: boolean, pins: Pin[]): ChartSpec {
+  const series: SeriesStyle[] = def.series.map((s) => ({
+    label: s.label,
+    stroke: pal[s.color],
+    ...(s.dash ? { dash: s.dash } : {}),
+  }));
+  const overlays = def.series.filter((s) => s.overlay);
+  if (ghost) for (const s of overlays) series.push({ label: `${s.label} (previous)`, stroke: pal.ghost, width: 1.25, dash: [3, 3] });
+  pins.forEach((p, i) => {
+    const color = pal.pins[i % pal.pins.length]!;
+    for (const s of overlays) series.push({ label: `${s.label} [${p.label}]`, stroke: color, width: 1.25, dash: i % 2 ? [8, 3] : [] });
+  });
+  return { title: def.title, unit: def.unit, series, text: pal.text, grid: pal.grid };
+}
+
+export class ResultsView {
+  readonly el: HTMLElement;
+  readonly metricsSection: HTMLElement;
+  private metricsEl: HTMLElement;
+  private grid: HTMLElement;
+  private charts = new Map<string, Chart>();
+  private app: App;
+  showGhost = true;
+
+  constructor(app: App) {
+    this.app = app;
+    this.metricsEl = h('div.metrics', { 'aria-live': 'polite' });
+    const ghostBox = h('input', { type: 'checkbox', id: 'ghost-toggle', checked: true });
+    ghostBox.addEventListener('change', () => {
+      this.showGhost = ghostBox.checked;
+      this.render();
+    });
+    this.grid = h('div.plots', { id: 'plots' });
+    this.metricsSection = h(
+      'section.results',
+      { 'aria-label': 'Metrics' },
+      h('h2', {}, 'Metrics ', h('small.sim-label', {}, 'simulation results — computed, not measured')),
+      this.metricsEl,
+    );
+    this.el = h(
+      'section.plots-section',
+      { 'aria-label': 'Plots' },
+      h(
+        'div.plot-tools',
+        {},
+        h('label', { for: 'ghost-toggle' }, ghostBox, ' show previous run as a ghost'),
+        h('button', { type: 'button', onclick: () => app.group.resetZoom(), title: 'or double-click a plot' }, 'Reset zoom'),
+        h('span.hint', {}, 'Drag on a plot to zoom (all plots follow); click to set the time; phase bands: climb, maneuver, DR-1, DR-2.'),
+      ),
+      this.grid,
+    );
+    app.ev.on('run', () => this.render());
+    app.ev.on('pins', () => this.render());
+    app.ev.on('theme', () => {
+      for (const c of this.charts.values()) c.destroy();
+      this.charts.clear();
+      this.render();
+    });
+  }
+
+  render(): void {
+    const run = this.app.run;
+    if (!run) return;
+    this.renderMetrics(run);
+    const pal = palette(this.app.dark);
+    const ghost = this.showGhost && this.app.prev ? this.app.prev : null;
+    const pins = this.app.pins;
+    const bands = phaseBands(run.phases);
+    const t = column(run, 't_s');
+    for (const def of PLOTS) {
+      let chart = this.charts.get(def.id);
+      const spec = specFor(def, pal, ghost !== null, pins);
+      if (!chart) {
+        chart = new Chart(this.grid, spec, this.app.group);
+        chart.el.dataset.plot = def.id;
+        this.charts.set(def.id, chart);
+      } else chart.setSpec(spec);
+      chart.setDecor({
+        bands,
+        bandColors: pal.phase,
+        ...(def.ground ? { ground: pal.ground } : {}),
+        ...(def.saturation
+          ? {
+              flags: [1, 2, 3, 4].map((i) => ({
+                label: `rotor ${i} saturated`,
+                color: pal[`r${i}` as 'r1'],
+                spans: flagSpans(t, column(run, `rotor${i}_saturated`)),
+              })),
+            }
+          : {}),
+      });
+      const tables = [runTable(def, run, false)];
+      if (ghost) tables.push(runTable(def, ghost, true));
+      for (const p of pins) tables.push(runTable(def, p.run, true));
+      chart.setData(mergeTables(tables));
+    }
+  }
+
+  private renderMetrics(run: CompactRun): void {
+    const m = run.metrics;
+    const prev = this.app.prev?.metrics ?? null;
+    const rows = METRIC_ROWS.map((r) => {
+      const ch = metricChange(r, prev, m);
+      return h(
+        'tr',
+        { 'data-metric': r.key },
+        h('th', { scope: 'row' }, r.label),
+        h('td.num', {}, showMetric(r.get(m))),
+        h('td.unit', {}, r.unit),
+        h(`td.delta.${ch.cls || 'none'}`, {}, ch.text),
+      );
+    });
+    const exit = run.exit === 'completed' ? 'completed' : run.exit === 'crashed' ? `crashed at t = ${fmtNum(run.crash?.t_s ?? NaN)} s` : 'diverged';
+    const warn = run.warnings.length ? h('ul.warnings', {}, run.warnings.map((w) => h('li', {}, w))) : null;
+    fill(
+      this.metricsEl,
+      h(
+        'table.metrics-table',
+        {},
+        h('caption', {}, `Run (simulation): ${exit}; ${fmtNum(m.duration_s)} s simulated`),
+        h('thead', {}, h('tr', {}, h('th', { scope: 'col' }, 'metric'), h('th', { scope: 'col' }, 'value'), h('th', { scope: 'col' }, 'unit'), h('th', { scope: 'col' }, 'change from previous run'))),
+        h('tbody', {}, rows),
+      ),
+      warn,
+    );
+  }
+
+  /** The chart for a plot id (tests and the 3D link). */
+  chart(id: string): Chart | undefined {
+    return this.charts.get(id);
+  }
+}
