@@ -79,6 +79,8 @@ pub(crate) enum Form {
     Homogeneous(Ratio),
     /// Minimise `r2 − s (w1 r1 + w3 r3)` with `τ = 1`.
     Level(Ratio, f64),
+    /// Pure feasibility (no objective) with `τ = 1`.
+    Feasibility,
 }
 
 impl Formulation<'_> {
@@ -176,6 +178,9 @@ impl Formulation<'_> {
                 p.set_cost(R2, 1.0);
                 p.set_cost(R1, -s * r.w1);
                 p.set_cost(R3, -s * r.w3);
+            }
+            Form::Feasibility => {
+                p.add_eq0(-1.0, &[(TAU, 1.0)]);
             }
         }
         // ρ1 (2.59): ½P_z ⪰ r1 I, ½λ_min(J) ≥ r1, r1 ≥ ρ1_min.

@@ -382,6 +382,20 @@ pub fn solve_subproblem(
                         solves,
                     ));
                 }
+                let out = if first && !out.solved() && !out.infeasible() {
+                    // retry the phase-I question without an objective
+                    solves += 1;
+                    f.build(Form::Feasibility).solve()
+                } else {
+                    out
+                };
+                if first && out.infeasible() {
+                    return Ok(SubproblemSolution::empty(
+                        PointStatus::Infeasible,
+                        None,
+                        solves,
+                    ));
+                }
                 if first && !out.solved() {
                     let why = format!("first level problem: {:?}", out.status);
                     return Ok(SubproblemSolution::empty(

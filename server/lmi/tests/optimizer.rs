@@ -43,7 +43,7 @@ const BISECT: Method = Method::Bisection { rel_tol: 1e-7 };
 fn both_methods_agree_on_random_instances() {
     let mut rng = ChaCha8Rng::seed_from_u64(3_08);
     let mut optimal = 0;
-    for case in 0..12 {
+    for case in 0..24 {
         let axis = if case % 2 == 0 {
             [1.0, 0.0, 0.0]
         } else {
