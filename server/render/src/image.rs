@@ -61,7 +61,8 @@ impl RgbaImage {
             enc.set_color(png::ColorType::Rgba);
             enc.set_depth(png::BitDepth::Eight);
             enc.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
-            enc.set_compression(png::Compression::Balanced);
+            // Fast (fdeflate): several times quicker than the default at about 20 % larger files.
+            enc.set_compression(png::Compression::Fast);
             let mut w = enc
                 .write_header()
                 .map_err(|e| RenderError::Png(e.to_string()))?;

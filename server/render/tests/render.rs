@@ -26,6 +26,21 @@ fn field_of(e: RenderError) -> &'static str {
 }
 
 #[test]
+fn renderer_can_be_shared_between_threads() {
+    fn assert_send_sync<T: Send + Sync>() {}
+    assert_send_sync::<Renderer>();
+    let run = common::helix_run();
+    let req = FrameRequest::thumbnail(CameraPreset::Top);
+    let images: Vec<_> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..3)
+            .map(|_| s.spawn(|| renderer().render_frame(&run, &req).unwrap()))
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    assert!(images.windows(2).all(|w| w[0] == w[1]));
+}
+
+#[test]
 fn out_of_range_requests_name_the_field() {
     let run = common::helix_run();
     let r = renderer();
