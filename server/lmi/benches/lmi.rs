@@ -2,8 +2,8 @@
 //! methods, and a small slice of the Table 3.1 grid.
 
 use aerobat_lmi::{
-    CertificateInput, CertifySettings, GainPoint, Margins, Method, Plant, SubproblemSettings,
-    certify, solve_subproblem,
+    CertificateInput, CertifySettings, GainPoint, Grid, Margins, Method, Plant, Shard,
+    SubproblemSettings, SweepOptions, certify, run_sweep, solve_subproblem,
 };
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -35,6 +35,7 @@ fn settings() -> SubproblemSettings {
         rho3_min_kg_m2_s: 1e-5,
         k_p_free: false,
         omega_free: false,
+        no_prescreen: false,
         margins: Margins::default(),
     }
 }
@@ -81,5 +82,41 @@ fn bench_subproblem(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_certificate, bench_subproblem);
+/// Shard 1/2000 of the Table 3.1 grid (491 interleaved points, the same mix
+/// of screened, infeasible and optimal points as the whole grid), 2 threads.
+fn bench_grid_slice(c: &mut Criterion) {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/grids/table-3-1.toml");
+    let Ok(grid) = Grid::from_path(&path) else {
+        eprintln!("grid file missing: {}", path.display());
+        return;
+    };
+    let out = std::env::temp_dir().join(format!("aerobat-lmi-bench-{}.csv", std::process::id()));
+    let opts = SweepOptions {
+        threads: 2,
+        shard: Shard {
+            number: 1,
+            count: 2000,
+        },
+        ..SweepOptions::default()
+    };
+    let mut g = c.benchmark_group("grid_slice");
+    g.sample_size(10);
+    g.throughput(criterion::Throughput::Elements(opts.shard.size(grid.len())));
+    g.bench_function("table_3_1_shard_1_of_2000", |b| {
+        b.iter(|| {
+            let _ = std::fs::remove_file(&out);
+            run_sweep(&grid, &out, &opts, None, &mut |_| {})
+        })
+    });
+    g.finish();
+    let _ = std::fs::remove_file(&out);
+}
+
+criterion_group!(
+    benches,
+    bench_certificate,
+    bench_subproblem,
+    bench_grid_slice
+);
 criterion_main!(benches);

@@ -67,6 +67,7 @@ fn main() {
         rho3_min_kg_m2_s: 1e-5,
         k_p_free: false,
         omega_free: false,
+        no_prescreen: false,
         margins: Margins::default(),
     };
     let pt = GainPoint {

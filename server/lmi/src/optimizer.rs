@@ -87,6 +87,10 @@ pub struct SubproblemSettings {
     /// Let `ω_max` float in `[l_ω, u_ω]` instead of fixing it at `u_ω`.
     #[serde(default)]
     pub omega_free: bool,
+    /// Skip the pre-screen and send every point to the SDP (to test the
+    /// screen; results are the same, only slower).
+    #[serde(default)]
+    pub no_prescreen: bool,
     /// Strictness margins of the re-verification.
     #[serde(default)]
     pub margins: Margins,
@@ -152,19 +156,54 @@ impl SubproblemSettings {
         })
     }
 
-    /// The cheap pre-screen: `false` when the torque guard leaves no `k_P ≥
-    /// l_kP` on some axis, or `b_s` is below the floor `λ_max(J)/λ_min(J)`
-    /// that `ρ2/ρ1` can never go under. Both rule the point out exactly.
-    pub fn prescreen(&self, plant: &Plant, k_i: [f64; 3]) -> Result<(), &'static str> {
-        let cap = self.k_p_cap(k_i);
+    /// The cheap pre-screen, run before any SDP; every test is a necessary
+    /// condition of (3.8), so a point it rules out is infeasible:
+    /// - the torque guard leaves no `k_P ≥ l_kP` on some axis;
+    /// - `b_s` is below `λ_max(J)/λ_min(J)`, under which `ρ2/ρ1` never goes;
+    /// - the *diagonal test* fails on some axis `i`. The 2×2 principal minor
+    ///   `(z_i, e_i)` of the coupling block (2.37) is PSD, `(B_z)_ii ≤ λ(P_z)_ii − ρ3`
+    ///   by (2.43), `(B_e)_ii ≤ k_P,i + λk_I,i − ρ3` by (2.41) (`D_f` has a zero
+    ///   diagonal), and `ρ2 ≤ b_s ρ1` forces every eigenvalue, hence every
+    ///   diagonal entry `p = (P_z)_ii`, into `[λ_max(J)/b_s, b_s λ_min(J)]`. So
+    ///   some such `p` must have `λp − ρ3 ≥ 0`, `A − ρ3 ≥ 0` and
+    ///   `(λp − ρ3)(A − ρ3) ≥ ¼(p c_i + γ j_i)²` with `A = cap_i + λk_I,i`,
+    ///   `c_i = λ²k_I,i/(γ j_i)`, `ρ3 = rho3_min`: a concave quadratic in `p`,
+    ///   maximised in closed form.
+    pub fn prescreen(&self, plant: &Plant, point: &GainPoint) -> Result<(), String> {
+        let cap = self.k_p_cap(point.k_i);
         if (0..3).any(|i| cap[i] < self.k_p_min[i]) {
-            return Err("torque guard");
+            return Err("torque guard".into());
         }
         let j = plant.inertia_kg_m2;
-        let ratio =
-            j.iter().copied().fold(0.0, f64::max) / j.iter().copied().fold(f64::INFINITY, f64::min);
-        if self.b_s < ratio {
-            return Err("b_s below J condition number");
+        let j_max = j.iter().copied().fold(0.0, f64::max);
+        let j_min = j.iter().copied().fold(f64::INFINITY, f64::min);
+        if self.b_s < j_max / j_min {
+            return Err("b_s below J condition number".into());
+        }
+        // scaled units for the quadratic test
+        let (l, g) = (point.lambda_per_s, point.gamma_per_s);
+        let r = self.rho3_min_kg_m2_s * SCALE;
+        let (p_lo, p_hi) = (j_max / self.b_s * SCALE, self.b_s * j_min * SCALE);
+        for i in 0..3 {
+            let ji = j[i] * SCALE;
+            let a = (cap[i] + l * point.k_i[i]) * SCALE - r;
+            let c = l * l * point.k_i[i] * SCALE / (g * ji);
+            let k_inv = g * ji;
+            let lo = p_lo.max(r / l);
+            if a < 0.0 || lo > p_hi {
+                return Err(format!("diagonal test axis {}", i + 1));
+            }
+            let q = |p: f64| (l * p - r) * a - 0.25 * (p * c + k_inv).powi(2);
+            let p_star = if c > 0.0 {
+                (2.0 * l * a / c - k_inv) / c
+            } else {
+                p_hi
+            };
+            let best = q(p_star.clamp(lo, p_hi));
+            // a clear violation only (relative to the size of the terms)
+            if best < -1e-9 * ((l * p_hi + r) * (a + r)).abs().max(1e-300) {
+                return Err(format!("diagonal test axis {}", i + 1));
+            }
         }
         Ok(())
     }
@@ -292,10 +331,10 @@ pub fn solve_subproblem(
         plant.omega_min_rad_s,
         settings.omega_max_hi_rad_s,
     )?;
-    if let Err(why) = settings.prescreen(plant, point.k_i) {
+    if let (false, Err(why)) = (settings.no_prescreen, settings.prescreen(plant, point)) {
         return Ok(SubproblemSolution::empty(
             PointStatus::Screened,
-            Some(why.into()),
+            Some(why),
             0,
         ));
     }

@@ -33,6 +33,7 @@ fn settings() -> SubproblemSettings {
         rho3_min_kg_m2_s: 1e-5,
         k_p_free: false,
         omega_free: false,
+        no_prescreen: false,
         margins: Margins::default(),
     }
 }
@@ -151,4 +152,40 @@ fn invalid_settings_name_the_field() {
     };
     let e = solve_subproblem(&plant([1.0, 0.0, 0.0]), &pt, &s, Method::CharnesCooper).unwrap_err();
     assert!(e.to_string().contains("b_s"), "{e}");
+}
+
+/// The pre-screen only rules out points the SDP also finds infeasible: on
+/// every Table 3.1 point of a sample that it screens (all three tests), the
+/// SDP with the screen switched off is not optimal; and it never screens a
+/// point the SDP solves.
+#[test]
+fn prescreen_is_safe_on_table_3_1_samples() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/grids/table-3-1.toml");
+    let g = aerobat_lmi::Grid::from_path(&path).unwrap();
+    let mut s = g.file.subproblem.clone();
+    s.no_prescreen = true;
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let (mut diag, mut checked) = (0, 0);
+    while diag < 12 || checked < 60 {
+        let i = rng.random_range(0..g.len());
+        let pt = g.point(i);
+        let screen = g.file.subproblem.prescreen(&g.file.plant, &pt);
+        if screen.as_ref().is_err_and(|w| w == "torque guard") && rng.random_range(0..10) > 0 {
+            continue; // most torque-guard points: trivially safe, sample a few
+        }
+        let full = solve_subproblem(&g.file.plant, &pt, &s, Method::CharnesCooper).unwrap();
+        if let Err(why) = &screen {
+            assert_ne!(
+                full.status,
+                PointStatus::Optimal,
+                "point {i} screened ({why}) but solvable: {full:?}"
+            );
+            if why.starts_with("diagonal") {
+                diag += 1;
+            }
+        }
+        checked += 1;
+        assert!(checked < 5000, "too few diagonal-screened points found");
+    }
 }
