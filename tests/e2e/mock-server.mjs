@@ -4,7 +4,7 @@
 // (`AEROBAT_BIN=mock`). Its "simulation" is a toy (first-order tracking of
 // the reference, a crude altitude model) — it is a fixture, not physics.
 //
-//   node tests/e2e/mock-server.mjs --port 8099 --web-dir web/dist
+//   node tests/e2e/mock-server.mjs serve --addr 127.0.0.1:8099 --web-dir web/dist
 
 import http from 'node:http';
 import fs from 'node:fs';
@@ -24,7 +24,9 @@ const arg = (/** @type {string} */ k, /** @type {string} */ d) => {
   const i = args.indexOf(k);
   return i >= 0 && args[i + 1] ? args[i + 1] : d;
 };
-const port = Number(arg('--port', '8099'));
+// Same flags as `aerobat serve`: --addr host:port (port 0: any free one), --web-dir.
+const [host, portText] = arg('--addr', `127.0.0.1:${arg('--port', '8099')}`).split(':');
+const port = Number(portText);
 const webDir = path.resolve(arg('--web-dir', path.join(repo, 'web/dist')));
 
 // ---- catalogue ----
@@ -418,4 +420,7 @@ server.on('upgrade', (req, socket, head) => {
   });
 });
 
-server.listen(port, '127.0.0.1', () => console.log(`mock aerobat on http://127.0.0.1:${port} (web ${webDir})`));
+server.listen(port, host, () => {
+  const a = /** @type {import('node:net').AddressInfo} */ (server.address());
+  console.log(`aerobat serve: listening on http://${a.address}:${a.port}`);
+});

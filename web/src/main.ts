@@ -176,6 +176,8 @@ async function boot(): Promise<void> {
       t.el.hidden = !on;
     }
     if (id === 'json') fillJson();
+    if (id === 'gains') gains.show();
+    if (id === 'maneuver') maneuver.show();
   };
   tabs.forEach((t, i) => {
     const b = h('button', { type: 'button', role: 'tab', id: `tab-${t.id}`, 'aria-controls': `panel-${t.id}` }, t.label);

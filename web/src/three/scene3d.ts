@@ -66,6 +66,7 @@ export class Scene3D {
   frames = 0;
   private readonly arm = 0.25;
   private lastTarget = new THREE.Vector3();
+  private size: [number, number] = [0, 0];
 
   constructor(parent: HTMLElement, colors: SceneColors) {
     this.colors = colors;
@@ -114,15 +115,21 @@ export class Scene3D {
     const [x, y, z] = ['pos_n1_m', 'pos_n2_m', 'pos_n3_m'].map((n) => column(run, n)) as [number[], number[], number[]];
     const pts = new Float32Array(t.length * 3);
     for (let i = 0; i < t.length; i++) pts.set(toThree(x[i]!, y[i]!, z[i]!), i * 3);
-    if (this.path) {
-      this.scene.remove(this.path);
-      this.path.geometry.dispose();
-      (this.path.material as THREE.Material).dispose();
+    // One line object for the life of the view; only its vertex buffer changes.
+    if (!this.path) {
+      this.path = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: this.colors.path }));
+      this.path.frustumCulled = false;
+      this.scene.add(this.path);
     }
-    const geo = new THREE.BufferGeometry();
-    geo.setAttribute('position', new THREE.BufferAttribute(pts, 3));
-    this.path = new THREE.Line(geo, new THREE.LineBasicMaterial({ color: this.colors.path }));
-    this.scene.add(this.path);
+    const geo = this.path.geometry;
+    const attr = geo.getAttribute('position') as THREE.BufferAttribute | undefined;
+    if (attr && attr.array.length === pts.length) {
+      (attr.array as Float32Array).set(pts);
+      attr.needsUpdate = true;
+    } else {
+      geo.setAttribute('position', new THREE.BufferAttribute(pts, 3));
+    }
+    geo.setDrawRange(0, t.length);
     this.dirty = true;
   }
 
@@ -205,6 +212,8 @@ export class Scene3D {
     if (!p) return;
     const w = Math.max(100, p.clientWidth);
     const hgt = Math.max(160, Math.min(420, Math.round(w * 0.56)));
+    if (w === this.size[0] && hgt === this.size[1]) return;
+    this.size = [w, hgt];
     this.renderer.setSize(w, hgt, true);
     this.camera.aspect = w / hgt;
     this.camera.updateProjectionMatrix();

@@ -100,7 +100,10 @@ export class GainsPanel extends Panel {
 
   constructor(app: App) {
     super(app, h('section.panel', { 'aria-label': 'Controller and gains', id: 'gains-panel' }));
-    app.ev.on('catalog', () => this.rerender());
+    app.ev.on('catalog', () => {
+      if (this.el.hidden) this.markStale();
+      else this.rerender();
+    });
   }
 
   render(): void {

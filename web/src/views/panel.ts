@@ -14,8 +14,25 @@ export abstract class Panel {
     this.app = app;
     this.el = el;
     app.store.subscribe(() => {
-      if (!this.editing) this.rerender();
+      if (this.editing) return;
+      // A hidden tab re-renders when it is shown again (show()).
+      if (this.el.hidden) this.stale = true;
+      else this.rerender();
     });
+  }
+
+  private stale = false;
+
+  protected markStale(): void {
+    this.stale = true;
+  }
+
+  /** Called when the panel's tab is shown. */
+  show(): void {
+    if (this.stale) {
+      this.stale = false;
+      this.rerender();
+    }
   }
 
   protected edit(fn: (c: RunConfig) => void, opts: EditOptions): void {
