@@ -49,6 +49,13 @@ impl Bounds {
     }
 }
 
+/// True when the side preset looks along n1 (the data spread more along n2
+/// than along n1); otherwise it looks along +n2.
+pub(crate) fn side_looks_along_n1(bounds: &Bounds) -> bool {
+    let e = bounds.max - bounds.min;
+    e.y > e.x * 1.05
+}
+
 /// Where the follow camera looks: the vehicle position and heading at the frame time.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct FollowTarget {
@@ -124,7 +131,13 @@ pub(crate) fn resolve(
     };
     match spec {
         CameraSpec::Preset(CameraPreset::Side) => {
-            Ok(preset(dir_from_az_el(-90.0, 5.0), V3::Z, target))
+            // From −n2 (n1 to the right), or from +n1 (n2 to the right).
+            let az = if side_looks_along_n1(bounds) {
+                0.0
+            } else {
+                -90.0
+            };
+            Ok(preset(dir_from_az_el(az, 5.0), V3::Z, target))
         }
         CameraSpec::Preset(CameraPreset::Oblique) => {
             Ok(preset(dir_from_az_el(-120.0, 25.0), V3::Z, target))
@@ -235,6 +248,17 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn side_view_turns_to_look_across_the_wider_spread() {
+        let b = Bounds {
+            min: v3(-0.2, -2.0, 0.0),
+            max: v3(0.2, 2.0, 1.0),
+        };
+        let cam = resolve(&CameraPreset::Side.into(), &b, 16.0 / 9.0, None).unwrap();
+        let f = (cam.target - cam.eye).normalized_or(V3::ZERO);
+        assert!(f.x < -0.99, "{f:?}");
     }
 
     #[test]

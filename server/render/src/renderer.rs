@@ -444,6 +444,7 @@ impl Renderer {
                 color_by: req.color_by,
                 layers: req.layers,
                 pose_times_s: vec![t],
+                frame_window_s: None,
                 vehicle_scale: req.vehicle_scale,
             },
         )
@@ -494,6 +495,7 @@ impl Renderer {
                 color_by: req.color_by,
                 layers: req.layers,
                 pose_times_s: times,
+                frame_window_s: Some((start, end)),
                 vehicle_scale: req.vehicle_scale,
             },
         )

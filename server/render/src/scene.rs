@@ -65,6 +65,9 @@ pub(crate) struct SceneSpec {
     pub color_by: ColorBy,
     pub layers: Layers,
     pub pose_times_s: Vec<f64>,
+    /// Frame the camera on the trajectory between these times (time-lapse),
+    /// instead of the whole run and the ground.
+    pub frame_window_s: Option<(f64, f64)>,
     pub vehicle_scale: Option<f64>,
 }
 
@@ -82,6 +85,9 @@ struct ArrowStyle {
 struct GroundScale {
     /// (n1_min, n2_min, n1_max, n2_max), m.
     rect: (f64, f64, f64, f64),
+    /// Whether to print the n1 values and the n2 values of the grid lines
+    /// (a side view shows only the axis across the image).
+    labels: (bool, bool),
     /// Grid lines just outside the data's footprint (same layout), where
     /// scale numbers and the altitude pole go.
     label_rect: (f64, f64, f64, f64),
@@ -320,15 +326,28 @@ impl SceneBuilder {
             .map(|&t| Self::pose_at(run, t))
             .collect();
 
-        // Bounds of the trajectory, the poses and the ground (n3 = 0).
-        let mut lo = pos_of(self.valid[0]);
-        let mut hi = lo;
-        for &k in &self.valid {
+        // Bounds of the trajectory (within the frame window, if any), the
+        // poses and, without a window, the ground (n3 = 0).
+        let in_window = |k: usize| {
+            spec.frame_window_s
+                .is_none_or(|(a, b)| (a..=b).contains(&tel.t_s[k]))
+        };
+        let framed = if self.valid.iter().any(|&k| in_window(k)) {
+            spec.frame_window_s
+        } else {
+            None
+        };
+        let in_frame = |k: usize| framed.is_none_or(|(a, b)| (a..=b).contains(&tel.t_s[k]));
+        let mut lo = V3::from_array([f64::INFINITY; 3]);
+        let mut hi = -lo;
+        for &k in self.valid.iter().filter(|&&k| in_frame(k)) {
             lo = lo.min(pos_of(k));
             hi = hi.max(pos_of(k));
         }
-        lo.z = lo.z.min(0.0);
-        hi.z = hi.z.max(0.0);
+        if framed.is_none() {
+            lo.z = lo.z.min(0.0);
+            hi.z = hi.z.max(0.0);
+        }
         let pad = 0.5 * ((hi - lo).length().max(0.5) - (hi - lo).length()).max(0.0);
         let lo = lo - v3(pad, pad, 0.0);
         let hi = hi + v3(pad, pad, pad);
@@ -432,6 +451,13 @@ impl SceneBuilder {
         if spec.layers.grid {
             let ground = GroundScale {
                 rect: (gx0, gy0, gx1, gy1),
+                labels: if !matches!(spec.camera, CameraSpec::Preset(CameraPreset::Side)) {
+                    (true, true)
+                } else if camera::side_looks_along_n1(&bounds) {
+                    (false, true)
+                } else {
+                    (true, false)
+                },
                 label_rect: (
                     (bounds.min.x / step).floor() * step,
                     (bounds.min.y / step).floor() * step,
@@ -816,13 +842,15 @@ impl SceneBuilder {
         };
         let (ny_edge, fy_edge) = near_first(ly0, ly1, cam.eye.y);
         let (nx_edge, fx_edge) = near_first(lx0, lx1, cam.eye.x);
-        let mut all = best(
-            labels_along(&mut xs(ny_edge)),
-            labels_along(&mut xs(fy_edge)),
-        );
-        let side = matches!(spec.camera, CameraSpec::Preset(CameraPreset::Side));
+        let mut all = Vec::new();
+        if ground.labels.0 {
+            all = best(
+                labels_along(&mut xs(ny_edge)),
+                labels_along(&mut xs(fy_edge)),
+            );
+        }
         let top = matches!(spec.camera, CameraSpec::Preset(CameraPreset::Top));
-        if !side {
+        if ground.labels.1 {
             all.extend(best(
                 labels_along(&mut ys(nx_edge)),
                 labels_along(&mut ys(fx_edge)),
