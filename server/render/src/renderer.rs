@@ -75,6 +75,26 @@ pub(crate) fn driver_hint(backends: wgpu::Backends) -> String {
     )
 }
 
+/// `"vulkan, gl"` for the requested backends.
+fn backends_list(backends: wgpu::Backends) -> String {
+    let names: Vec<&str> = [
+        (wgpu::Backends::VULKAN, "vulkan"),
+        (wgpu::Backends::GL, "gl"),
+        (wgpu::Backends::METAL, "metal"),
+        (wgpu::Backends::DX12, "dx12"),
+        (wgpu::Backends::BROWSER_WEBGPU, "webgpu"),
+    ]
+    .into_iter()
+    .filter(|(b, _)| backends.contains(*b))
+    .map(|(_, n)| n)
+    .collect();
+    if names.is_empty() {
+        "none".into()
+    } else {
+        names.join(", ")
+    }
+}
+
 fn backend_name(b: wgpu::Backend) -> String {
     match b {
         wgpu::Backend::Vulkan => "vulkan".into(),
@@ -203,7 +223,7 @@ impl Renderer {
             ..Default::default()
         }))
         .map_err(|e| RenderError::NoAdapter {
-            backends: format!("{backends:?}"),
+            backends: backends_list(backends),
             hint: format!("{}; wgpu said: {e}", driver_hint(backends)),
         })?;
         let info = adapter.get_info();

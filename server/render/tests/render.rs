@@ -256,7 +256,10 @@ fn no_adapter_error_names_the_package() {
             .unwrap_or_default()
     };
     let both = child(None);
-    assert!(both.contains("no GPU adapter"), "{both}");
+    assert!(
+        both.contains("no GPU adapter for backend(s) vulkan, gl"),
+        "{both}"
+    );
     assert!(
         both.contains("mesa-vulkan-drivers") && both.contains("libegl-mesa0 libgl1-mesa-dri"),
         "{both}"
