@@ -205,6 +205,37 @@ pub fn check_modular(inp: &BacksteppingInput, mw: &ModularWeights) -> LmiResult<
     Ok(hull(inp, build, pre))
 }
 
+/// The best diagonal `Q1` for given `K1, K2, λ`: `q_i = 1/|k2_i|`.
+///
+/// By the Schur complement on the `λQ1 ≻ 0` block, `G_k ≻ 0` iff
+/// `K1 + ½(D_f + D_fᵀ)ω_k − diag(d_i(q_i)) ≻ 0` with
+/// `d_i(q) = (1 + k2_i q)² / (4λq)`. Each `d_i` depends only on `q_i` and the
+/// same `diag(d)` enters both vertices, so the `q` that minimises every
+/// `d_i` is best in the Loewner order for both at once: `q_i = 1/k2_i` gives
+/// `d_i = k2_i/λ` for `k2_i > 0` (the seed's case), `q_i = −1/k2_i` gives
+/// `d_i = 0` for `k2_i < 0`. For `k2_i = 0`, `d_i = 1/(4λq)` has no minimiser;
+/// `q_i = 1e6/λ` is returned (`d_i = 2.5e-7`). So (4.26)–(4.27) hold for
+/// *some* diagonal `Q1` iff they hold for this one.
+pub fn best_q1(inp: &BacksteppingInput) -> [f64; 3] {
+    inp.k2.map(|k| {
+        if k != 0.0 {
+            1.0 / k.abs()
+        } else {
+            1e6 / inp.lambda_per_s.abs().max(1e-300)
+        }
+    })
+}
+
+/// Searches the diagonal `Q1` (ignoring `inp.q1`) that satisfies
+/// (4.26)–(4.27) if any does ([`best_q1`]), and checks it. Returns the `Q1`
+/// and the check.
+pub fn certify_backstepping(inp: &BacksteppingInput) -> LmiResult<([f64; 3], HullCheck)> {
+    let mut with = inp.clone();
+    with.q1 = best_q1(inp);
+    let check = check_backstepping(&with)?;
+    Ok((with.q1, check))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -249,5 +280,52 @@ mod tests {
         assert!(check_modular(&inp, &strong).unwrap().certified);
         inp.q1 = [-1.0; 3];
         assert!(!check_backstepping(&inp).unwrap().certified);
+    }
+
+    /// Any diagonal Q1 that certifies implies best_q1 certifies, with a
+    /// margin at least as large after the Schur reduction; and best_q1 meets
+    /// the closed form K1 + Sω − diag(k2/λ) ≻ 0.
+    #[test]
+    fn best_q1_dominates_random_q1() {
+        let mut inp = base();
+        inp.flip_axis = [1.0, 1.0, 0.0];
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64) / ((1u64 << 53) as f64)
+        };
+        let mut any = 0;
+        for _ in 0..300 {
+            inp.k1 = [0, 1, 2].map(|_| 5e-3 + 3e-2 * rnd());
+            inp.k2 = [0, 1, 2].map(|_| 0.1 + 2.0 * rnd());
+            let k2 = inp.k2;
+            inp.q1 = [0, 1, 2].map(|i| 10f64.powf(-0.5 + rnd()) / k2[i]);
+            let (q, best) = certify_backstepping(&inp).unwrap();
+            let given = check_backstepping(&inp).unwrap();
+            if given.certified {
+                any += 1;
+                assert!(
+                    best.certified,
+                    "{inp:?} certified with q1 but not with {q:?}"
+                );
+            }
+            // closed form at both vertices
+            let s = flip_jacobian_sym(inp.inertia_kg_m2, unit_axis(inp.flip_axis).unwrap());
+            let closed = [inp.omega_min_rad_s, inp.omega_max_rad_s].iter().all(|&w| {
+                let m = nalgebra::Matrix3::from_fn(|i, j| {
+                    s[i][j] * w
+                        + if i == j {
+                            inp.k1[i] - inp.k2[i] / inp.lambda_per_s
+                        } else {
+                            0.0
+                        }
+                });
+                SymmetricEigen::new(m).eigenvalues.min() > 1e-12
+            });
+            assert_eq!(closed, best.certified, "{inp:?}");
+        }
+        assert!(any > 10, "{any}");
     }
 }

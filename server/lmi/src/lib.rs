@@ -22,8 +22,8 @@ mod sweep;
 mod verify;
 
 pub use backstepping::{
-    BacksteppingInput, HULL_REL_MARGIN, HullCheck, ModularWeights, VertexEig, check_backstepping,
-    check_modular,
+    BacksteppingInput, HULL_REL_MARGIN, HullCheck, ModularWeights, VertexEig, best_q1,
+    certify_backstepping, check_backstepping, check_modular,
 };
 pub use certificate::{
     Bounds, BoundsQuery, Certificate, CertificateObjective, CertifySettings, Rhos, certify,
