@@ -102,9 +102,13 @@ const figures = [];
 const shots = [];
 
 /** Compares a screenshot with its golden (creates it when missing or UPDATE_GOLDENS=1). */
-async function golden(/** @type {import('playwright-core').Page} */ page, /** @type {string} */ name) {
-  const masks = [page.locator('#rate'), page.locator('#busy'), page.locator('.saved-list'), page.locator('#three-box')];
-  const buf = await page.screenshot({ animations: 'disabled', caret: 'hide', mask: masks });
+async function golden(/** @type {import('playwright-core').Page} */ page, /** @type {string} */ name, /** @type {import('playwright-core').Locator | null} */ element = null) {
+  // Timings and the software-rendered 3D canvas are masked on full-page shots;
+  // the 3D view has its own element golden.
+  const masks = [page.locator('#rate'), page.locator('#busy'), page.locator('#saved-list'), page.locator('#three-box')];
+  const buf = element
+    ? await element.screenshot({ animations: 'disabled', caret: 'hide' })
+    : await page.screenshot({ animations: 'disabled', caret: 'hide', mask: masks });
   const out = path.join(OUT, `${name}.png`);
   fs.writeFileSync(out, buf);
   shots.push(out);
@@ -203,6 +207,27 @@ const scenarios = [
       assert(series >= 4, `ghost series present (${series} legend rows)`);
       await settle(page);
       await golden(page, 'gain-edit-ghost-1280x720');
+      // Drag the λ slider for a while: live re-simulations per second.
+      const slider = page.locator('input[data-field-slider="controller.lambda"]');
+      const sb = await slider.boundingBox();
+      assert(sb !== null, 'λ slider visible');
+      const r0 = await page.evaluate(() => window.aerobat?.app.live.results.length ?? 0);
+      const t0 = Date.now();
+      await page.mouse.move(sb.x + sb.width * 0.5, sb.y + sb.height / 2);
+      await page.mouse.down();
+      let i = 0;
+      while (Date.now() - t0 < 4000) {
+        const f = 0.3 + 0.4 * Math.abs(Math.sin(i++ / 25));
+        await page.mouse.move(sb.x + sb.width * f, sb.y + sb.height / 2);
+        await page.waitForTimeout(8);
+      }
+      await page.mouse.up();
+      const secs = (Date.now() - t0) / 1000;
+      const r1 = await page.evaluate(() => window.aerobat?.app.live.results.length ?? 0);
+      const lat = await page.evaluate(() => [window.aerobat?.app.lastElapsedMs, window.aerobat?.app.lastRoundTripMs]);
+      figures.push(`gain slider drag: ${((r1 - r0) / secs).toFixed(1)} live re-simulations/s over ${secs.toFixed(1)} s (${i} pointer moves; last run ${Number(lat[0]).toFixed(1)} ms on the server, ${Number(lat[1]).toFixed(0)} ms round trip)`);
+      await settle(page);
+      assert(r1 - r0 >= 2, `several runs while dragging (${r1 - r0})`);
       assert(problems.length === 0, `console: ${problems.join(' | ')}`);
       await ctx.close();
     },
@@ -431,6 +456,11 @@ const scenarios = [
       await page.check('.controls3d input[type="checkbox"]');
       await page.waitForTimeout(300);
       await golden(page, 'view3d-timelapse-1280x720');
+      await golden(page, 'view3d-canvas-timelapse', page.locator('#three-box'));
+      await page.uncheck('.controls3d input[type="checkbox"]');
+      await page.selectOption('.controls3d select >> nth=1', 'follow');
+      await page.waitForTimeout(300);
+      await golden(page, 'view3d-canvas-follow', page.locator('#three-box'));
       assert(problems.length === 0, `console: ${problems.join(' | ')}`);
       if (noise.length) figures.push(`console: ${noise.length} Chromium GPU read-back notices ignored in the 3D test`);
       await ctx.close();

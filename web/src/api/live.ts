@@ -43,7 +43,7 @@ export class LiveClient {
   private pending: RunConfig | null = null;
   private retry = 0;
   private retryTimer: number | undefined;
-  private lastSend = 0;
+  private lastSend = -Infinity;
   private sendTimer: number | undefined;
   private stopped = false;
   /** Never more than this many messages a second (the server allows 60). */

@@ -115,7 +115,23 @@ export class GainsPanel extends Panel {
       h('div.row', {}, h('label.inline', { for: linkId }, linkBox, ' link roll and pitch (b1 = b2)')),
     ];
     if (this.app.controllers.length === 0) sections.push(h('p.hint', {}, 'Loading the controller catalogue…'));
-    for (const info of this.app.controllers) {
+    const aerobatic = this.app.controllers.filter((i) => i.role !== 'regular');
+    const kindNow = typeof c.controller?.kind === 'string' ? c.controller.kind : aerobatic[0]?.kind;
+    if (aerobatic.length > 1) {
+      sections.push(
+        selectField(
+          'controller.kind',
+          'aerobatic controller',
+          aerobatic.map((i) => ({ value: i.kind, label: `${i.label} ${i.equation}` })),
+          kindNow ?? '',
+          (v) => {
+            const info = aerobatic.find((i) => i.kind === v);
+            if (info) this.app.store.update((d) => (d.controller = fullGains({ ...d, controller: { kind: v } }, info)), { label: 'controller' });
+          },
+        ),
+      );
+    }
+    for (const info of this.app.controllers.filter((i) => i.role === 'regular' || i.kind === kindNow)) {
       sections.push(
         h(
           'fieldset',

@@ -5,7 +5,7 @@ import type { App, Pin } from '../app';
 import type { CompactRun, Metrics } from '../api/types';
 import { Chart, type ChartSpec, type SeriesStyle } from '../plots/chart';
 import { PLOTS, palette, type PlotDef, type Palette } from '../plots/defs';
-import { column, flagSpans, mergeTables, phaseBands, type Table } from '../plots/data';
+import { column, flagSpans, mergeTables, minMaxIndices, phaseBands, pick, type Table } from '../plots/data';
 import { fmtNum } from '../state/diff';
 import { fill, h } from '../ui/dom';
 
@@ -66,15 +66,20 @@ export function metricChange(row: MetricRow, before: Metrics | null, after: Metr
   return { text: `${d > 0 ? '+' : ''}${fmtNum(d, 3)}${pct}`, cls: better ? 'better' : 'worse' };
 }
 
+/** Samples per run drawn per plot; longer runs (e.g. a full-rate POST /api/simulate) are decimated keeping extremes. */
+export const MAX_DRAWN = 4000;
+
 function runTable(def: PlotDef, run: CompactRun, overlayOnly: boolean): Table {
   const series = overlayOnly ? def.series.filter((s) => s.overlay) : def.series;
-  return {
-    x: column(run, 't_s'),
-    ys: series.map((s) => {
-      const c = column(run, s.col);
-      return s.scale ? c.map((v) => v * s.scale!) : c;
-    }),
-  };
+  const t = column(run, 't_s');
+  let ys = series.map((s) => {
+    const c = column(run, s.col);
+    return s.scale ? c.map((v) => v * s.scale!) : c;
+  });
+  if (t.length <= MAX_DRAWN) return { x: t, ys };
+  const idx = minMaxIndices(ys, t.length, MAX_DRAWN);
+  ys = ys.map((c) => pick(c, idx));
+  return { x: pick(t, idx), ys };
 }
 
 function specFor(def: PlotDef, pal: Palette, ghost: boolean, pins: Pin[]): ChartSpec {
