@@ -266,3 +266,70 @@ fn hook_adds_a_column_and_other_grids_are_refused() {
         Err(LmiError::ResumeMismatch { .. })
     ));
 }
+
+/// Deterministic hook that makes each point take a few milliseconds, so a
+/// sweep lasts long enough to be killed part-way.
+struct Slow;
+impl PointHook for Slow {
+    fn columns(&self) -> Vec<String> {
+        vec!["slow".into()]
+    }
+    fn evaluate(&self, index: u64, _p: &GainPoint, _s: &SubproblemSolution) -> Vec<String> {
+        std::thread::sleep(Duration::from_millis(15));
+        vec![format!("{}", index * 7)]
+    }
+}
+
+/// Runs only as the child of `sigkill_mid_sweep_then_resume`.
+#[test]
+fn child_sweep_for_kill_test() {
+    let Ok(out) = std::env::var("AEROBAT_LMI_KILL_CHILD_OUT") else {
+        return;
+    };
+    let g = small_grid();
+    let _ = run_sweep(&g, Path::new(&out), &opts(2), Some(&Slow), &mut |_| {});
+}
+
+/// A real SIGKILL in the middle of a sweep (the child process is this test
+/// binary running `child_sweep_for_kill_test`), then a resume: the result
+/// is byte-identical to an uninterrupted sweep.
+#[test]
+fn sigkill_mid_sweep_then_resume() {
+    if std::env::var("AEROBAT_LMI_KILL_CHILD_OUT").is_ok() {
+        return;
+    }
+    let g = small_grid();
+    let want_path = tmp("kill-reference.csv");
+    run_sweep(&g, &want_path, &opts(2), Some(&Slow), &mut |_| {}).unwrap();
+    let want = std::fs::read_to_string(&want_path).unwrap();
+    let out = tmp("killed.csv");
+    let mut child = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["--exact", "child_sweep_for_kill_test", "--test-threads=1"])
+        .env("AEROBAT_LMI_KILL_CHILD_OUT", &out)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let t0 = std::time::Instant::now();
+    loop {
+        let rows = std::fs::read_to_string(&out)
+            .map(|t| t.lines().count())
+            .unwrap_or(0);
+        if rows >= 2 + 30 || t0.elapsed() > Duration::from_secs(30) {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    child.kill().unwrap(); // SIGKILL on Unix
+    child.wait().unwrap();
+    let partial = std::fs::read_to_string(&out).unwrap();
+    let n_partial = partial.lines().count().saturating_sub(2);
+    assert!(
+        (30..108).contains(&n_partial),
+        "killed too late or too early: {n_partial} rows"
+    );
+    let s = run_sweep(&g, &out, &opts(2), Some(&Slow), &mut |_| {}).unwrap();
+    assert!(s.complete);
+    assert_eq!(s.resumed + s.computed, 108);
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), want);
+}
