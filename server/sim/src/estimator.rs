@@ -9,9 +9,12 @@
 //! * Altitude: a two-state complementary filter (altitude, vertical speed)
 //!   driven by the world-frame vertical acceleration (accelerometer rotated
 //!   by the attitude estimate, minus g) and corrected by the barometer.
-//! * Horizontal position is not observable from these sensors; in the seed
-//!   it is held manually. With real sensors the estimator reports none and
-//!   the regular controller holds level attitude instead.
+//! * Horizontal position is not observable from the IMU and barometer (the
+//!   accelerometer of a drag-free quadrotor only ever measures thrust along
+//!   b3). In the seed a pilot held it by hand; here an optional position fix
+//!   ([`crate::sensors::SensorConfig::position_fix`]) stands in for the pilot,
+//!   fused with the accelerometer like the altitude. Without it the
+//!   estimator reports none and the regular controller holds level attitude.
 //!
 //! With ideal sensors the truth is passed through (an external positioning
 //! system with no error), used for analysis runs.
@@ -42,22 +45,35 @@ pub struct Estimator {
     vz: f64,
     k_z: f64,
     k_vz: f64,
+    xy: [f64; 2],
+    vxy: [f64; 2],
+    k_xy: f64,
+    k_vxy: f64,
     gravity: f64,
 }
 
 impl Estimator {
+    /// Gains: k_p = 0.4 rad/s, k_i = 0.05 rad/s² — the Crazyflie firmware's
+    /// proportional gain. It must stay slow: a drag-free quadrotor's
+    /// accelerometer reads thrust along b3 whatever its tilt, so a fast
+    /// correction would pull the estimate level while the position loop tilts
+    /// the vehicle, and that loop would go unstable (it did at k_p = 2).
     /// Starts from a known level attitude and altitude (the vehicle is
     /// initialised on the ground station before take-off).
     pub fn new(q0: Quat, altitude_m: f64, gravity: f64) -> Estimator {
         Estimator {
             q: q0,
             bias: [0.0; 3],
-            kp: 2.0,
-            ki: 1.0,
+            kp: 0.4,
+            ki: 0.05,
             z: altitude_m,
             vz: 0.0,
             k_z: 4.0,
             k_vz: 4.0,
+            xy: [0.0; 2],
+            vxy: [0.0; 2],
+            k_xy: 3.0,
+            k_vxy: 3.0,
             gravity,
         }
     }
@@ -89,11 +105,21 @@ impl Estimator {
         let innov = r.baro_altitude_m - self.z;
         self.z += dt * (self.vz + self.k_z * innov);
         self.vz += dt * (az + self.k_vz * innov);
+        // Horizontal channel, when a position fix exists: the same
+        // complementary structure as the vertical one.
+        let horizontal = r.position_m.map(|p| {
+            for i in 0..2 {
+                let innov = p[i] - self.xy[i];
+                self.xy[i] += dt * (self.vxy[i] + self.k_xy * innov);
+                self.vxy[i] += dt * (acc_world[i] + self.k_vxy * innov);
+            }
+            (self.xy, self.vxy)
+        });
         StateEstimate {
             q_world_from_body: self.q,
             altitude_m: self.z,
             vertical_speed_m_s: self.vz,
-            horizontal: None,
+            horizontal,
         }
     }
 }
@@ -110,9 +136,10 @@ mod tests {
             accel_m_s2: [0.0, 0.0, 9.8],
             baro_altitude_m: 1.0,
             gyro_clipped: false,
+            position_m: None,
         };
         let mut est = e.update(&r, 0.002);
-        for _ in 0..5000 {
+        for _ in 0..20_000 {
             est = e.update(&r, 0.002);
         }
         assert!(
@@ -134,6 +161,7 @@ mod tests {
             accel_m_s2: [0.0, 0.0, 0.5],
             baro_altitude_m: 1.0,
             gyro_clipped: false,
+            position_m: None,
         };
         let est = e.update(&r, 0.002);
         assert!((est.q_world_from_body.angle() - 0.3).abs() < 1e-12);

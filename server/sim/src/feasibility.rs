@@ -109,7 +109,7 @@ pub fn check(
         .segments
         .iter()
         .fold(crate::math::Quat::IDENTITY, |q, s| {
-            q.mul(crate::math::Quat::from_axis_angle(
+            q.hamilton(crate::math::Quat::from_axis_angle(
                 s.axis,
                 s.profile.theta_g.iter().sum(),
             ))
@@ -221,7 +221,11 @@ mod tests {
             name: "x".into(),
             segments: vec![SubRotation {
                 axis: [1.0, 0.0, 0.0],
-                theta_g_rad: [3.14, 12.5, 3.14],
+                theta_g_rad: [
+                    std::f64::consts::PI,
+                    4.0 * std::f64::consts::PI,
+                    std::f64::consts::PI,
+                ],
                 omega_max_rad_s: 30.0,
             }],
         };

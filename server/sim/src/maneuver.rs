@@ -240,7 +240,7 @@ impl SubRotation {
             ));
         }
         let w = self.omega_max_rad_s;
-        if !(w.is_finite() && w >= 0.1 && w <= MAX_OMEGA_RAD_S) {
+        if !(w.is_finite() && (0.1..=MAX_OMEGA_RAD_S).contains(&w)) {
             return Err(FieldError::new(
                 "omega_max_rad_s",
                 w,
@@ -308,7 +308,7 @@ pub fn axis_alignment(a: Vec3) -> Quat {
 /// θ_g = atan2(2(q0'q1' + q2'q3'), q0'² − q1'² − q2'² + q3'²).
 /// The caller unwraps it over time.
 pub fn flipping_angle(q_rel: Quat, q_u: Quat) -> f64 {
-    let [q0, q1, q2, q3] = q_u.conj().mul(q_rel).mul(q_u).0;
+    let [q0, q1, q2, q3] = q_u.conj().hamilton(q_rel).hamilton(q_u).0;
     (2.0 * (q0 * q1 + q2 * q3)).atan2(q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3)
 }
 

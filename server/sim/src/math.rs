@@ -88,7 +88,7 @@ impl Quat {
 
     /// Hamilton product `self ⊗ r`.
     #[inline]
-    pub fn mul(self, r: Quat) -> Quat {
+    pub fn hamilton(self, r: Quat) -> Quat {
         let [a0, a1, a2, a3] = self.0;
         let [b0, b1, b2, b3] = r.0;
         Quat([
@@ -141,7 +141,7 @@ impl Quat {
     /// Quaternion kinematics (2.2): q̇ = ½ q ⊗ [0, ω], ω in the body frame.
     #[inline]
     pub fn derivative(self, omega_body: Vec3) -> [f64; 4] {
-        let d = self.mul(Quat([0.0, omega_body[0], omega_body[1], omega_body[2]]));
+        let d = self.hamilton(Quat([0.0, omega_body[0], omega_body[1], omega_body[2]]));
         d.0.map(|x| 0.5 * x)
     }
 
@@ -178,7 +178,7 @@ impl Quat {
         let qz = Quat::from_axis_angle([0.0, 0.0, 1.0], e[2]);
         let qy = Quat::from_axis_angle([0.0, 1.0, 0.0], e[1]);
         let qx = Quat::from_axis_angle([1.0, 0.0, 0.0], e[0]);
-        qz.mul(qy).mul(qx)
+        qz.hamilton(qy).hamilton(qx)
     }
 
     /// Exact integration of q̇ = ½ q ⊗ [0, ω] for constant body rate ω over `dt`.
@@ -196,7 +196,7 @@ impl Quat {
                 0.5 * omega_body[2] * dt,
             ])
         };
-        self.mul(dq).normalized()
+        self.hamilton(dq).normalized()
     }
 }
 

@@ -74,7 +74,7 @@ impl ActuatorConfig {
                 b_min_per_s: 0.3 * a,
             },
             "ltv5" => ActuatorConfig::Ltv5 {
-                theta: [a, -8.0, -0.002, a, -12.0, 0.0],
+                theta: [a, -0.8, -0.002, a, -1.2, 0.0],
                 eps1: 0.05,
                 eps2: 0.002,
                 a_min_per_s: 0.3 * a,

@@ -20,10 +20,12 @@
 //!     Aerodynamics, 2nd ed., §2.14) v_i/v_h = κ + k1 x + k2 x² + k3 x³ + k4 x⁴ with
 //!     κ = 1.15, k1 = −1.125, k2 = −1.372, k3 = −1.718, k4 = −0.655, minus the linear
 //!     correction 0.15 + 0.013·(−x) that makes it meet momentum theory (v_i = v_h)
-//!     at both ends x = 0 and x = −2. It peaks near x ≈ −1 at v_i ≈ 1.8 v_h, which
-//!     is the thrust loss of the vortex-ring state.
+//!     at both ends x = 0 and x = −2. It peaks near x ≈ −1 at v_i ≈ 1.8 v_h: the
+//!     induced flow eats most of the inflow a descent would otherwise remove,
+//!     the vortex-ring state's loss of thrust against a naive momentum estimate.
+//!
 //!   The coupling with the blade-element thrust is solved by a short
-//!   fixed-point iteration warm-started from the previous step.
+//!   fixed-point iteration (two passes) warm-started from the previous step.
 //!
 //! θ₀ and C_d0 are calibrated so that in hover T = k_f Ω² and Q = k_m T
 //! exactly (the vehicle file's k_f and k_m). Negative thrust (a propeller

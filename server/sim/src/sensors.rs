@@ -47,6 +47,22 @@ pub struct SensorConfig {
     /// (rounded to whole physics steps).
     #[serde(default)]
     pub latency_s: f64,
+    /// A horizontal position fix (n1, n2) each control period. It stands in
+    /// for the pilot of the seed's experiments, who held position in the
+    /// n1–n2 plane by hand (Chapter 2.3.1): without it, horizontal drift is
+    /// unobservable from the IMU and barometer.
+    #[serde(default = "default_position_fix")]
+    pub position_fix: bool,
+    /// White noise of the position fix per sample, m.
+    #[serde(default = "default_position_noise")]
+    pub position_noise_m: f64,
+}
+
+fn default_position_fix() -> bool {
+    true
+}
+fn default_position_noise() -> f64 {
+    0.02
 }
 
 fn default_mode() -> SensorMode {
@@ -78,6 +94,8 @@ impl Default for SensorConfig {
             accel_noise_m_s2: default_accel_noise(),
             baro_noise_m: default_baro_noise(),
             latency_s: 0.0,
+            position_fix: default_position_fix(),
+            position_noise_m: default_position_noise(),
         }
     }
 }
@@ -122,6 +140,7 @@ impl SensorConfig {
         )?;
         check_range("baro_noise_m", self.baro_noise_m, 0.0, 10.0, "m")?;
         check_range("latency_s", self.latency_s, 0.0, 0.05, "s")?;
+        check_range("position_noise_m", self.position_noise_m, 0.0, 10.0, "m")?;
         Ok(())
     }
 }
@@ -133,6 +152,8 @@ pub struct SensedTruth {
     /// Specific force (acceleration minus gravity) in B, m/s².
     pub specific_force_body_m_s2: Vec3,
     pub altitude_m: f64,
+    /// Horizontal position in N, m.
+    pub horizontal_m: [f64; 2],
 }
 
 /// One sample as the controller sees it.
@@ -146,6 +167,8 @@ pub struct SensorReading {
     pub baro_altitude_m: f64,
     /// True when any gyro axis was clipped.
     pub gyro_clipped: bool,
+    /// Horizontal position fix in N, m (when configured).
+    pub position_m: Option<[f64; 2]>,
 }
 
 /// Sensor suite with a latency buffer at physics resolution.
@@ -216,6 +239,7 @@ impl Sensors {
                 accel_m_s2: t.specific_force_body_m_s2,
                 baro_altitude_m: t.altitude_m,
                 gyro_clipped: false,
+                position_m: Some(t.horizontal_m),
             };
         }
         let walk = self.cfg.gyro_bias_walk_rad_s_sqrt_s * dt.sqrt();
@@ -234,11 +258,19 @@ impl Sensors {
             *a += self.cfg.accel_noise_m_s2 * gauss(&mut self.rng);
         }
         let baro = t.altitude_m + self.cfg.baro_noise_m * gauss(&mut self.rng);
+        let position_m = self.cfg.position_fix.then(|| {
+            let n = self.cfg.position_noise_m;
+            [
+                t.horizontal_m[0] + n * gauss(&mut self.rng),
+                t.horizontal_m[1] + n * gauss(&mut self.rng),
+            ]
+        });
         SensorReading {
             gyro_rad_s: gyro,
             accel_m_s2: accel,
             baro_altitude_m: baro,
             gyro_clipped: clipped,
+            position_m,
         }
     }
 

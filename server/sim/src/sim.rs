@@ -210,6 +210,7 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
             omega_body_rad_s: omega,
             specific_force_body_m_s2: [0.0, 0.0, applied.thrust_n / v.mass_kg],
             altitude_m: pos[2],
+            horizontal_m: [pos[0], pos[1]],
         });
 
         // ω_d at physics resolution (continuous-time reference for the metrics).
@@ -323,7 +324,7 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
                 per[idx].rho_discrete_rad += e * tc;
             }
             if phase.is_aerobatic() {
-                flip = unwrap_angle(flip, flipping_angle(q_seg_start.conj().mul(q), q_u));
+                flip = unwrap_angle(flip, flipping_angle(q_seg_start.conj().hamilton(q), q_u));
             } else {
                 flip = 0.0;
             }
@@ -353,7 +354,7 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
             // advance I to the next tick with ω_d at the interval's midpoint
             // (q̇_d = ½ q_d ⊗ [0, ω_d]).
             theta = if phase.is_aerobatic() {
-                q_ideal.conj().mul(q).angle()
+                q_ideal.conj().hamilton(q).angle()
             } else {
                 0.0
             };

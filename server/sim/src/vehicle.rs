@@ -259,10 +259,10 @@ impl VehicleFile {
 
 fn field_from_toml_error(msg: &str) -> String {
     // toml's messages look like "unknown field `foo`, expected ..." or "missing field `bar`".
-    if let Some(start) = msg.find('`') {
-        if let Some(len) = msg[start + 1..].find('`') {
-            return msg[start + 1..start + 1 + len].to_string();
-        }
+    if let Some(start) = msg.find('`')
+        && let Some(len) = msg[start + 1..].find('`')
+    {
+        return msg[start + 1..start + 1 + len].to_string();
     }
     "vehicle".to_string()
 }

@@ -8,8 +8,8 @@
 //!
 //! The horizontal loops run only when the estimate includes horizontal
 //! position (ideal sensors); otherwise φ_des = θ_des = 0, as in the seed,
-//! where drift in n1–n2 is corrected by hand. Integrators are clamped
-//! (anti-windup) and the outputs are limited to the vehicle's capability.
+//! where drift in n1–n2 is corrected by hand. Integrators are clamped, and
+//! the altitude integrator only runs within 0.25 m of the target (anti-windup) and the outputs are limited to the vehicle's capability.
 
 use serde::{Deserialize, Serialize};
 
@@ -196,7 +196,11 @@ impl RegularController {
                 } else {
                     0.0
                 };
-                self.int_z = (self.int_z + ez * dt).clamp(-lim, lim);
+                // Conditional integration (anti-windup): only near the target, so
+                // the large errors of a DR-2 recovery do not wind it up.
+                if ez.abs() < 0.25 {
+                    self.int_z = (self.int_z + ez * dt).clamp(-lim, lim);
+                }
                 g.z_kp * ez - g.z_kd * est.vertical_speed_m_s
                     + g.z_ki * self.int_z
                     + self.mass * self.gravity

@@ -1,0 +1,253 @@
+//! System tests of whole flights: every shipped preset, every plant, the
+//! seed's qualitative findings, determinism and crash detection.
+
+#![allow(clippy::unwrap_used)] // test helpers outside #[test] fns may unwrap too
+
+use aerobat_sim::plant::ActuatorConfig;
+use aerobat_sim::sensors::SensorMode;
+use aerobat_sim::{ExitStatus, RunConfig, simulate};
+
+fn presets() -> Vec<(String, RunConfig)> {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/presets");
+    let mut out = Vec::new();
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().and_then(|x| x.to_str()) == Some("json") {
+            let cfg = RunConfig::from_json(&std::fs::read_to_string(&p).unwrap()).unwrap();
+            out.push((p.file_stem().unwrap().to_string_lossy().into_owned(), cfg));
+        }
+    }
+    out.sort_by(|a, b| a.0.cmp(&b.0));
+    assert!(
+        out.len() >= 9,
+        "the six Chapter 2.3 flips, the triple flip, the cobra and the mixed flip"
+    );
+    out
+}
+
+fn preset(name: &str) -> RunConfig {
+    presets().into_iter().find(|(n, _)| n == name).unwrap().1
+}
+
+fn nominal(mut cfg: RunConfig) -> RunConfig {
+    cfg.plant.actuator = ActuatorConfig::Ideal;
+    cfg.sensors.mode = SensorMode::Ideal;
+    cfg
+}
+
+/// Bound stated in docs/simulator.md: with ideal actuators, ideal sensors and
+/// the nominal model the linear controller keeps ρ ≤ 0.03 rad, Θ ≤ 0.5° and
+/// |e_ω| ≤ 0.15 rad/s on every shipped maneuver, and lands nothing.
+#[test]
+fn every_shipped_maneuver_is_tracked_on_the_nominal_model() {
+    for (name, cfg) in presets() {
+        let run = simulate(&nominal(cfg)).unwrap();
+        let m = &run.metrics;
+        assert_eq!(run.exit, ExitStatus::Completed, "{name}");
+        assert!(!m.crashed, "{name}");
+        assert!(m.rho_rad <= 0.03, "{name}: ρ = {}", m.rho_rad);
+        assert!(
+            m.theta_max_rad.to_degrees() <= 0.5,
+            "{name}: Θ = {}°",
+            m.theta_max_rad.to_degrees()
+        );
+        assert!(
+            m.e_omega_max_rad_s <= 0.15,
+            "{name}: max |e| = {}",
+            m.e_omega_max_rad_s
+        );
+        // The maneuver ends upright: thrust axis within 5° of vertical at the end of DR-1.
+        let k = run
+            .telemetry
+            .t_s
+            .iter()
+            .position(|t| *t >= m.maneuvers[0].tf_s)
+            .unwrap();
+        let q: Vec<f64> = (0..4)
+            .map(|i| run.telemetry.q_world_from_body[i][k])
+            .collect();
+        let b3z = q[0] * q[0] - q[1] * q[1] - q[2] * q[2] + q[3] * q[3];
+        assert!(b3z > 5f64.to_radians().cos(), "{name}: b3·n3 = {b3z}");
+    }
+}
+
+#[test]
+fn flip_angle_accumulates_the_commanded_rotation() {
+    let run = simulate(&nominal(preset("triple-flip"))).unwrap();
+    let tel = &run.telemetry;
+    let maneuver_end = run
+        .phases
+        .iter()
+        .find(|p| p.phase == aerobat_sim::Phase::Maneuver)
+        .unwrap()
+        .end_s;
+    let k = tel.t_s.iter().position(|t| *t >= maneuver_end).unwrap();
+    let total = 6.0 * std::f64::consts::PI;
+    assert!(
+        (tel.flip_angle_rad[k] - total).abs() < 0.02,
+        "{} vs {total}",
+        tel.flip_angle_rad[k]
+    );
+}
+
+/// The seed's observation (Chapter 4.1.3): on the rotor-level plant the
+/// time-varying actuator dynamics make the error grow.
+#[test]
+fn rotor_level_plant_makes_the_error_grow() {
+    for name in ["triple-flip", "cobra", "mixed-flip", "flip2-b1"] {
+        let ideal = simulate(&nominal(preset(name))).unwrap().metrics.rho_rad;
+        let mut cfg = preset(name);
+        cfg.plant.actuator = ActuatorConfig::Rotor;
+        cfg.sensors.mode = SensorMode::Ideal;
+        let rotor = simulate(&cfg).unwrap().metrics.rho_rad;
+        assert!(
+            rotor > 5.0 * ideal,
+            "{name}: rotor {rotor} vs ideal {ideal}"
+        );
+        // The lag models sit in between.
+        let v = cfg.vehicle.resolve().unwrap();
+        cfg.plant.actuator = ActuatorConfig::default_named("lti", &v).unwrap();
+        let lti = simulate(&cfg).unwrap().metrics.rho_rad;
+        assert!(lti > ideal, "{name}: lti {lti} vs ideal {ideal}");
+    }
+}
+
+#[test]
+fn too_short_a_climb_crashes_and_the_crash_is_recorded() {
+    let mut cfg = preset("triple-flip");
+    cfg.flight.climb_s = 0.0;
+    cfg.flight.start_altitude_m = 1.0;
+    let run = simulate(&cfg).unwrap();
+    assert_eq!(run.exit, ExitStatus::Crashed);
+    let c = run.crash.expect("crash recorded");
+    assert!(c.pos_world_m[2] <= 0.0 && c.vertical_speed_m_s < -1.0);
+    assert!(c.t_s > 0.2 && c.t_s < 4.0, "{}", c.t_s);
+    assert!(run.metrics.crashed);
+    // The feasibility check saw it coming.
+    assert!(
+        run.warnings.iter().any(|w| w.contains("altitude")),
+        "{:?}",
+        run.warnings
+    );
+    // With the preset's climb and altitude it does not crash.
+    let ok = simulate(&preset("triple-flip")).unwrap();
+    assert_eq!(ok.exit, ExitStatus::Completed);
+}
+
+#[test]
+fn same_seed_gives_bit_identical_runs() {
+    let cfg = preset("triple-flip");
+    let a = serde_json::to_string(&simulate(&cfg).unwrap()).unwrap();
+    let b = serde_json::to_string(&simulate(&cfg).unwrap()).unwrap();
+    assert_eq!(a, b);
+    let mut other = cfg.clone();
+    other.seed = 2;
+    let c = serde_json::to_string(&simulate(&other).unwrap()).unwrap();
+    assert_ne!(a, c, "the seed must matter with real sensors");
+}
+
+/// The seed flies 13 triple flips in a row with the linear controller.
+#[test]
+fn thirteen_consecutive_triple_flips_on_the_rotor_plant() {
+    let mut cfg = preset("triple-flip");
+    cfg.flight.consecutive = 13;
+    let run = simulate(&cfg).unwrap();
+    assert_eq!(run.exit, ExitStatus::Completed, "{:?}", run.crash);
+    assert_eq!(run.metrics.maneuvers.len(), 13);
+    let first = run.metrics.maneuvers[0].rho_rad;
+    for m in &run.metrics.maneuvers {
+        assert!(
+            (m.rho_rad - first).abs() < 0.5 * first,
+            "maneuver {} ρ {} vs {first}",
+            m.index,
+            m.rho_rad
+        );
+    }
+    // Phase spans tile the run without gaps.
+    for w in run.phases.windows(2) {
+        assert!((w[0].end_s - w[1].start_s).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn discrete_and_continuous_pfm_agree() {
+    let run = simulate(&preset("triple-flip")).unwrap();
+    let m = &run.metrics;
+    assert!(
+        (m.rho_rad - m.rho_discrete_rad).abs() < 0.05 * m.rho_rad,
+        "{} vs {}",
+        m.rho_rad,
+        m.rho_discrete_rad
+    );
+    // Cauchy–Schwarz: ρ ≤ √T · RMS ρ over the window.
+    let w = &m.maneuvers[0];
+    assert!(m.rho_rad <= (w.tf_s - w.t0_s).sqrt() * m.rho_rms + 1e-9);
+}
+
+#[test]
+fn telemetry_is_rectangular_and_csv_names_carry_units() {
+    let run = simulate(&preset("cobra")).unwrap();
+    let tel = &run.telemetry;
+    let n = tel.len();
+    assert!(n > 100);
+    let mut row = Vec::new();
+    for k in [0, n / 2, n - 1] {
+        tel.row(k, &mut row);
+        assert_eq!(row.len(), aerobat_sim::Telemetry::columns().len());
+        assert!(row.iter().all(|x| x.is_finite()));
+    }
+    let mut csv = Vec::new();
+    tel.write_csv(&mut csv).unwrap();
+    let text = String::from_utf8(csv).unwrap();
+    let header = text.lines().next().unwrap();
+    assert!(header.starts_with("t_s,pos_n1_m"));
+    assert!(header.contains("omega_b1_rad_s") && header.contains("tau_applied_b1_nm"));
+    assert_eq!(text.lines().count(), n + 1);
+    assert_eq!(run.kind, "simulation");
+    assert_eq!(run.metrics.kind, "simulation");
+}
+
+#[test]
+fn every_plant_model_flies_the_triple_flip() {
+    let base = preset("triple-flip");
+    let v = base.vehicle.resolve().unwrap();
+    for name in ["ideal", "lti", "ltv4", "ltv5", "rotor"] {
+        let mut cfg = base.clone();
+        cfg.plant.actuator = ActuatorConfig::default_named(name, &v).unwrap();
+        let run = simulate(&cfg).unwrap();
+        assert_eq!(run.exit, ExitStatus::Completed, "{name}: {:?}", run.crash);
+        assert!(
+            run.metrics.maneuvers[0].settle_time_s.is_some(),
+            "{name} settles back to hover"
+        );
+    }
+}
+
+#[test]
+fn bad_configurations_name_the_field() {
+    let mut cfg = preset("triple-flip");
+    cfg.sim.control_rate_hz = 300.0;
+    assert_eq!(cfg.resolve().unwrap_err().field, "sim.control_rate_hz");
+    let mut cfg = preset("triple-flip");
+    cfg.flight.consecutive = 0;
+    assert_eq!(cfg.resolve().unwrap_err().field, "flight.consecutive");
+    let mut cfg = preset("triple-flip");
+    cfg.maneuver.segments[0].theta_g_rad[0] = f64::NAN;
+    assert_eq!(
+        cfg.resolve().unwrap_err().field,
+        "maneuver.segments[0].theta_g_rad[0]"
+    );
+    let mut cfg = preset("triple-flip");
+    cfg.plant.physics_dt_s = 1.0;
+    assert_eq!(cfg.resolve().unwrap_err().field, "plant.physics_dt_s");
+    let mut cfg = preset("triple-flip");
+    cfg.flight.settle_s = 60.0;
+    cfg.flight.consecutive = 100;
+    let e = cfg.resolve().unwrap_err();
+    assert!(e.allowed.contains("600"), "{e}");
+    let e = RunConfig::from_json(
+        r#"{"vehicle": "crazyflie2", "maneuver": {"name": "x", "segments": []}, "bogus": 1}"#,
+    )
+    .unwrap_err();
+    assert!(e.field.contains("bogus"), "{e}");
+}
