@@ -19,6 +19,8 @@ export interface ChartSpec {
   series: SeriesStyle[];
   text: string;
   grid: string;
+  /** Series (after x) listed in the legend; the rest (ghost, pins) are explained once outside the chart. */
+  legendCount?: number;
 }
 
 export interface Decor {
@@ -162,7 +164,11 @@ export class Chart {
         drag: { x: true, y: false, setScale: true },
         points: { show: false },
       },
-      scales: { x: { time: false } },
+      scales: {
+        x: { time: false },
+        // A flat signal (e.g. ω about an axis that does not turn) gets ±1 instead of uPlot's 0..100.
+        y: { range: (_u, min, max) => (min === max ? [min - 1, max + 1] : uPlot.rangeNum(min, max, 0.1, true)) },
+      },
       axes: [
         { stroke: spec.text, grid: { stroke: spec.grid }, ticks: { stroke: spec.grid }, label: 'time (s)', labelSize: 18, size: 36 },
         { stroke: spec.text, grid: { stroke: spec.grid }, ticks: { stroke: spec.grid }, label: spec.unit, labelSize: 18, size: 56 },
@@ -205,6 +211,11 @@ export class Chart {
       group.onScrub?.(t);
     });
     this.u.over.addEventListener('dblclick', () => group.resetZoom());
+    if (spec.legendCount !== undefined) {
+      this.u.root.querySelectorAll<HTMLElement>('.u-legend .u-series').forEach((row, i) => {
+        if (i > spec.legendCount!) row.style.display = 'none';
+      });
+    }
     if (group.zoom) this.applyZoom(group.zoom);
   }
 

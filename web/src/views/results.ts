@@ -94,7 +94,7 @@ function specFor(def: PlotDef, pal: Palette, ghost: boolean, pins: Pin[]): Chart
     const color = pal.pins[i % pal.pins.length]!;
     for (const s of overlays) series.push({ label: `${s.label} [${p.label}]`, stroke: color, width: 1.25, dash: i % 2 ? [8, 3] : [] });
   });
-  return { title: def.title, unit: def.unit, series, text: pal.text, grid: pal.grid };
+  return { title: def.title, unit: def.unit, series, text: pal.text, grid: pal.grid, legendCount: def.series.length };
 }
 
 export class ResultsView {
@@ -103,6 +103,7 @@ export class ResultsView {
   private metricsEl: HTMLElement;
   private grid: HTMLElement;
   private charts = new Map<string, Chart>();
+  private key: HTMLElement;
   private app: App;
   showGhost = true;
 
@@ -115,6 +116,7 @@ export class ResultsView {
       this.render();
     });
     this.grid = h('div.plots', { id: 'plots' });
+    this.key = h('div.overlay-key', { id: 'overlay-key', 'aria-live': 'polite' });
     this.metricsSection = h(
       'section.results',
       { 'aria-label': 'Metrics' },
@@ -131,6 +133,7 @@ export class ResultsView {
         h('button', { type: 'button', onclick: () => app.group.resetZoom(), title: 'or double-click a plot' }, 'Reset zoom'),
         h('span.hint', {}, 'Drag on a plot to zoom (all plots follow); click to set the time; phase bands: climb, maneuver, DR-1, DR-2.'),
       ),
+      this.key,
       this.grid,
     );
     app.ev.on('run', () => this.render());
@@ -150,6 +153,11 @@ export class ResultsView {
     const ghost = this.showGhost && this.app.prev ? this.app.prev : null;
     const pins = this.app.pins;
     const bands = phaseBands(run.phases);
+    fill(
+      this.key,
+      ghost ? h('span', {}, h('span.swatch.dashed', { style: `border-color:${pal.ghost}`, 'aria-hidden': 'true' }), ' previous run') : null,
+      ...pins.map((p, i) => h('span', {}, h('span.swatch', { style: `background:${pal.pins[i % pal.pins.length]}`, 'aria-hidden': 'true' }), ` ${p.label} (pinned)`)),
+    );
     const t = column(run, 't_s');
     for (const def of PLOTS) {
       let chart = this.charts.get(def.id);
