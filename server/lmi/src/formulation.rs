@@ -183,13 +183,18 @@ impl Formulation<'_> {
                 p.add_eq0(-1.0, &[(TAU, 1.0)]);
             }
         }
-        // ρ1 (2.59): ½P_z ⪰ r1 I, ½λ_min(J) ≥ r1, r1 ≥ ρ1_min.
-        let mut m = SymAffine::new(3);
-        m.add_sym_var(0, P_BASE, 0.5, &d.mask);
-        m.add_identity_var(R1, -1.0);
-        p.add_lmi(&m);
-        p.add_ge0(0.0, &[(TAU, 0.5 * d.j_min()), (R1, -1.0)]);
-        p.add_ge0(0.0, &[(R1, 1.0), (TAU, -self.rho1_min)]);
+        // ρ1 (2.59): ½P_z ⪰ r1 I, ½λ_min(J) ≥ r1, r1 ≥ ρ1_min. Left out when
+        // nothing uses r1 (max-decay certificate without b_s): P_z ≻ 0 then
+        // still follows from the coupling block's λP_z − r3 I ⪰ 0, r3 > 0.
+        let r1_unused = matches!(form, Form::Homogeneous(r) if r.w1 == 0.0) && self.b_s.is_none();
+        if !r1_unused {
+            let mut m = SymAffine::new(3);
+            m.add_sym_var(0, P_BASE, 0.5, &d.mask);
+            m.add_identity_var(R1, -1.0);
+            p.add_lmi(&m);
+            p.add_ge0(0.0, &[(TAU, 0.5 * d.j_min()), (R1, -1.0)]);
+            p.add_ge0(0.0, &[(R1, 1.0), (TAU, -self.rho1_min)]);
+        }
         // ρ2 (2.60): r2 I ⪰ ½P_z, r2 ≥ ½λ_max(J).
         let mut m = SymAffine::new(3);
         m.add_sym_var(0, P_BASE, -0.5, &d.mask);

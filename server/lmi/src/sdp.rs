@@ -304,7 +304,11 @@ impl Program {
         self.push(Rows {
             kind: ConeKind::Nonneg,
             b: vec![constant],
-            a: terms.iter().map(|&(v, k)| (0, v, -k)).collect(),
+            a: terms
+                .iter()
+                .filter(|t| t.1 != 0.0)
+                .map(|&(v, k)| (0, v, -k))
+                .collect(),
         })
     }
 
@@ -313,7 +317,11 @@ impl Program {
         self.push(Rows {
             kind: ConeKind::Zero,
             b: vec![constant],
-            a: terms.iter().map(|&(v, k)| (0, v, -k)).collect(),
+            a: terms
+                .iter()
+                .filter(|t| t.1 != 0.0)
+                .map(|&(v, k)| (0, v, -k))
+                .collect(),
         })
     }
 
