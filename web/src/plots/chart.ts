@@ -254,7 +254,8 @@ export class Chart {
     for (const b of this.decor.bands) {
       const x0 = u.valToPos(b.start, 'x', true);
       const x1 = u.valToPos(b.end, 'x', true);
-      if (x1 - x0 > 24 * dpr) ctx.fillText(b.label, x0 + 3 * dpr, top + 11 * dpr);
+      // Only where the label fits inside its band (narrow climbs stay unlabelled).
+      if (x1 - x0 > ctx.measureText(b.label).width + 6 * dpr) ctx.fillText(b.label, x0 + 3 * dpr, top + 11 * dpr);
     }
     ctx.globalAlpha = 1;
     const rowH = 3 * dpr;

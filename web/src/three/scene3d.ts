@@ -67,6 +67,7 @@ export class Scene3D {
   private readonly arm = 0.25;
   private lastTarget = new THREE.Vector3();
   private size: [number, number] = [0, 0];
+  private framed = false;
 
   constructor(parent: HTMLElement, colors: SceneColors) {
     this.colors = colors;
@@ -130,6 +131,10 @@ export class Scene3D {
       geo.setAttribute('position', new THREE.BufferAttribute(pts, 3));
     }
     geo.setDrawRange(0, t.length);
+    if (!this.framed) {
+      this.framed = true;
+      this.resetCamera();
+    }
     this.dirty = true;
   }
 
@@ -171,11 +176,18 @@ export class Scene3D {
   resetCamera(): void {
     const run = this.run;
     let center = new THREE.Vector3(0, 2, 0);
-    if (run) {
-      const z = column(run, 'pos_n3_m');
-      center = new THREE.Vector3(0, Math.max(...z, 1) * 0.6, 0);
+    let r = 1.5;
+    const geo = this.path?.geometry;
+    if (run && geo) {
+      // Frame the whole trajectory.
+      geo.computeBoundingSphere();
+      const s = geo.boundingSphere;
+      if (s && Number.isFinite(s.radius)) {
+        center = s.center.clone();
+        r = Math.max(1.2, s.radius);
+      }
     }
-    this.camera.position.set(center.x + 2.6, center.y + 0.9, center.z + 2.6);
+    this.camera.position.set(center.x + r * 1.5, center.y + r * 0.5, center.z + r * 1.5);
     this.controls.target.copy(center);
     this.lastTarget.copy(this.quad.position);
     this.controls.update();

@@ -40,7 +40,7 @@ export class ManeuverPanel extends Panel {
   private checksEl: HTMLElement;
   private listEl: HTMLElement;
   private drag: { handle: Handle; seg: ProfileSegment; sub: SubRotation; el: HTMLElement } | null = null;
-  private handles: { h: Handle; el: HTMLElement }[] = [];
+  private handles: { h: Handle; el: HTMLElement; dx: number; dy: number }[] = [];
   private ro: ResizeObserver;
   /** Profile checks answered (for the e2e fps/latency figures). */
   checks = 0;
@@ -339,7 +339,7 @@ export class ManeuverPanel extends Panel {
       });
       el.addEventListener('pointerdown', (e) => this.startDrag(e, hd, el));
       el.addEventListener('keydown', (e) => this.keyDrag(e, hd));
-      return { h: hd, el };
+      return { h: hd, el, dx: 0, dy: 0 };
     });
     this.handleLayer.replaceChildren(...this.handles.map((x) => x.el));
     this.placeHandles();
@@ -348,10 +348,25 @@ export class ManeuverPanel extends Panel {
   private placeHandles(): void {
     const u = this.u;
     if (!u) return;
-    for (const { h: hd, el } of this.handles) {
+    // Handles that would sit on top of each other (no plateau: θ_g2 = 0) are
+    // drawn a little apart; a drag subtracts that offset again.
+    for (const hx of this.handles) {
+      const { h: hd, el } = hx;
       if (this.drag?.el === el) continue;
-      el.style.left = `${u.valToPos(hd.t, 'x')}px`;
-      el.style.top = `${u.valToPos(hd.w, 'y')}px`;
+      const x = u.valToPos(hd.t, 'x');
+      const y = u.valToPos(hd.w, 'y');
+      hx.dx = 0;
+      hx.dy = 0;
+      if (hd.kind === 'plateau-end' || hd.kind === 'height') {
+        const start = this.handles.find((o) => o.h.segment === hd.segment && o.h.kind === 'accel');
+        const gap = start ? x - u.valToPos(start.h.t, 'x') : 99;
+        if (gap < 16) {
+          if (hd.kind === 'plateau-end') hx.dx = 12;
+          else hx.dy = -18;
+        }
+      }
+      el.style.left = `${x + hx.dx}px`;
+      el.style.top = `${y + hx.dy}px`;
     }
   }
 
@@ -364,13 +379,14 @@ export class ManeuverPanel extends Panel {
     el.setPointerCapture(e.pointerId);
     el.classList.add('dragging');
     this.drag = { handle: hd, seg, sub, el };
+    const off = this.handles.find((x) => x.el === el) ?? { dx: 0, dy: 0 };
     const move = (ev: PointerEvent) => {
       if (!this.u || !this.drag) return;
       const r = this.u.over.getBoundingClientRect();
       const x = Math.min(r.width, Math.max(0, ev.clientX - r.left));
       const y = Math.min(r.height, Math.max(0, ev.clientY - r.top));
-      const t = this.u.posToVal(x, 'x');
-      const w = this.u.posToVal(y, 'y');
+      const t = this.u.posToVal(x - off.dx, 'x');
+      const w = this.u.posToVal(y - off.dy, 'y');
       if (hd.kind === 'height') el.style.top = `${y}px`;
       else el.style.left = `${x}px`;
       const next = dragSegment(sub, seg, hd.kind, t, w);

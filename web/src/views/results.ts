@@ -199,7 +199,7 @@ export class ResultsView {
         h('th', { scope: 'row' }, r.label),
         h('td.num', {}, showMetric(r.get(m))),
         h('td.unit', {}, r.unit),
-        h(`td.delta.${ch.cls || 'none'}`, {}, ch.text),
+        h(`td.delta.${ch.cls || 'none'}`, { title: ch.cls === 'better' || ch.cls === 'worse' ? `${ch.cls} than the previous run` : null }, ch.text, ch.cls === 'better' || ch.cls === 'worse' ? h('span.sr-only', {}, ` (${ch.cls})`) : null),
       );
     });
     const exit = run.exit === 'completed' ? 'completed' : run.exit === 'crashed' ? `crashed at t = ${fmtNum(run.crash?.t_s ?? NaN)} s` : 'diverged';
