@@ -19,6 +19,24 @@ fn rss_kib() -> Option<u64> {
     line.split_whitespace().nth(1)?.parse().ok()
 }
 
+/// CPU time of the whole process so far (all threads, llvmpipe's too), ms.
+/// On a shared machine this is steadier than wall time.
+fn cpu_ms() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/self/stat").ok()?;
+    let f: Vec<&str> = s.rsplit(')').next()?.split_whitespace().collect();
+    // utime and stime (fields 14 and 15 of stat, 11 and 12 after the name), in 10 ms ticks.
+    let ticks: f64 = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
+    Some(ticks * 10.0)
+}
+
+fn cpu_per_frame(n: u32, mut f: impl FnMut()) -> f64 {
+    let c0 = cpu_ms().unwrap_or(0.0);
+    for _ in 0..n {
+        f();
+    }
+    (cpu_ms().unwrap_or(0.0) - c0) / f64::from(n)
+}
+
 fn bench(c: &mut Criterion) {
     let renderer = match Renderer::new(RenderOptions::default()) {
         Ok(r) => r,
@@ -61,6 +79,23 @@ fn bench(c: &mut Criterion) {
         });
     }
     g.finish();
+
+    // CPU time per frame (all threads), with 4× and 1× MSAA.
+    let single = Renderer::new(RenderOptions {
+        msaa_samples: 1,
+        ..RenderOptions::default()
+    });
+    for (name, req) in [("1280x720", &hd), ("320x180", &thumb)] {
+        let msaa4 = cpu_per_frame(100, || {
+            let _ = black_box(renderer.render_frame(&run, req));
+        });
+        let msaa1 = single.as_ref().map_or(f64::NAN, |r| {
+            cpu_per_frame(100, || {
+                let _ = black_box(r.render_frame(&run, req));
+            })
+        });
+        eprintln!("CPU per frame {name}: 4x MSAA {msaa4:.1} ms, 1x {msaa1:.1} ms (all threads)");
+    }
 
     // Memory: RSS before/after 1,000 renders alternating two sizes.
     let _ = renderer.render_frame(&run, &thumb);
