@@ -111,6 +111,35 @@ pub struct BoundsSettings {
     pub horizon_s: f64,
 }
 
+/// Vehicle data the constants of (3.8) were derived from (informational;
+/// [`VehicleInfo::roll_pitch_torque_max_n_m`] recomputes `τ_max`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleInfo {
+    /// Mass, kg.
+    pub mass_kg: f64,
+    /// Maximum thrust over weight.
+    pub thrust_to_weight: f64,
+    /// Moment arm of each rotor about the roll and pitch axes, m.
+    pub arm_moment_m: f64,
+    /// Gravity, m/s².
+    pub gravity_m_s2: f64,
+    /// Collective thrust during the maneuver as a fraction of the maximum.
+    pub maneuver_thrust_fraction: f64,
+}
+
+impl VehicleInfo {
+    /// Largest roll/pitch torque with the collective at
+    /// `maneuver_thrust_fraction`: each rotor can move by
+    /// `min(f, 1 − f)·T_max` with `T_max = (T/W)·m·g/4`, four rotors, moment
+    /// arm `d`: `4·min(f, 1 − f)·T_max·d`, N·m.
+    pub fn roll_pitch_torque_max_n_m(&self) -> f64 {
+        let t_max = self.thrust_to_weight * self.mass_kg * self.gravity_m_s2 / 4.0;
+        let f = self.maneuver_thrust_fraction;
+        4.0 * f.min(1.0 - f) * t_max * self.arm_moment_m
+    }
+}
+
 /// A grid file, as written.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -124,6 +153,9 @@ pub struct GridFile {
     pub grid: GridAxes,
     /// Vehicle inertia and maneuver axis.
     pub plant: Plant,
+    /// Where `τ_max` comes from (optional, informational).
+    #[serde(default)]
+    pub vehicle: Option<VehicleInfo>,
     /// Constants of (3.8).
     pub subproblem: SubproblemSettings,
     /// Bound settings.

@@ -31,7 +31,9 @@ pub use certificate::{
 };
 pub use diagnosis::{BlockMargin, Diagnosis, diagnose};
 pub use error::{LmiError, LmiResult};
-pub use grid::{Axis, BoundsSettings, Grid, GridAxes, GridCoords, GridFile, MAX_AXIS_POINTS};
+pub use grid::{
+    Axis, BoundsSettings, Grid, GridAxes, GridCoords, GridFile, MAX_AXIS_POINTS, VehicleInfo,
+};
 pub use model::{CertificateInput, SCALE, flip_jacobian, flip_jacobian_sym};
 pub use optimizer::{
     GainPoint, Method, Plant, PointStatus, SubproblemSettings, SubproblemSolution, solve_subproblem,

@@ -592,6 +592,7 @@ pub fn run_sweep(
             });
         }
         drop(tx);
+        let rx = rx; // owned here, so it can be dropped to stop the workers
         let mut last = Instant::now();
         let mut report = |computed: u64, force: bool| {
             if force || last.elapsed() >= opts.progress_every {
@@ -635,7 +636,12 @@ pub fn run_sweep(
             new_rows.push(row);
             computed += 1;
             report(computed, false);
+            if stop(opts.cancel) {
+                // rows still in flight are dropped unwritten (redone on resume)
+                break;
+            }
         }
+        drop(rx);
         report(computed, true);
     });
     w.flush().map_err(io_err(out))?;

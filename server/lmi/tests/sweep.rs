@@ -333,3 +333,16 @@ fn sigkill_mid_sweep_then_resume() {
     assert_eq!(s.resumed + s.computed, 108);
     assert_eq!(std::fs::read_to_string(&out).unwrap(), want);
 }
+
+#[test]
+fn table_3_1_torque_bound_matches_the_vehicle() {
+    let g = Grid::from_toml_str(&table_3_1_text()).unwrap();
+    let v = g.file.vehicle.unwrap();
+    let tau = v.roll_pitch_torque_max_n_m();
+    assert!((tau - 5.144e-3).abs() < 1e-6, "{tau}");
+    for t in g.file.subproblem.tau_max_n_m {
+        assert!((t - tau).abs() <= 1e-3 * tau, "{t} vs {tau}");
+    }
+    assert_eq!(g.file.subproblem.omega_max_hi_rad_s, 30.0);
+    assert!(g.file.subproblem.omega_max_hi_rad_s < 2000f64.to_radians());
+}
