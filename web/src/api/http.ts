@@ -79,6 +79,11 @@ export const api = {
     request<{ items: Omit<Preset, 'config'>[]; total: number }>('GET', `/api/presets?q=${encodeURIComponent(q)}&limit=${limit}&offset=0`),
   savePreset: (title: string, description: string, config: RunConfig) =>
     request<Preset>('POST', '/api/presets', { title, description, config }),
+  updatePreset: (id: string, token: string, revision: number, title: string, description: string, config: RunConfig) =>
+    request<Preset>('PUT', `/api/presets/${encodeURIComponent(id)}`, { title, description, config }, {
+      authorization: `Bearer ${token}`,
+      'if-match': String(revision),
+    }),
   forkPreset: (id: string, title?: string) =>
     request<Preset>('POST', `/api/presets/${encodeURIComponent(id)}/fork`, title ? { title } : {}),
   importPreset: (file: PresetFile) => request<Preset>('POST', '/api/presets/import', file),

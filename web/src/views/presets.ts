@@ -130,6 +130,17 @@ export class PresetsPanel {
           'div.row',
           {},
           h('button.primary', { type: 'button', id: 'save-preset', onclick: () => void this.save(title.value, desc.value) }, 'Save → permalink'),
+          h(
+            'button',
+            {
+              type: 'button',
+              id: 'save-revision',
+              disabled: !app.preset || !localStorage.getItem(`aerobat-token-${app.preset.id}`),
+              title: 'Only the browser that saved a preset holds its owner token',
+              onclick: () => void this.saveRevision(title.value, desc.value),
+            },
+            'Save as new revision',
+          ),
           h('button', { type: 'button', id: 'fork-preset', disabled: !app.preset, onclick: () => void this.fork(title.value) }, 'Fork'),
           h('button', { type: 'button', id: 'export-preset', onclick: () => this.export() }, 'Export JSON'),
           h('label.button', { for: fileId }, 'Import JSON…'),
@@ -170,6 +181,20 @@ export class PresetsPanel {
       this.say('Saved. Permalink: ', permalink(location.origin, { kind: 'preset', id: p.id }));
     } catch (e) {
       this.say(`Could not save: ${toApiError(e).message}`);
+    }
+  }
+
+  private async saveRevision(title: string, description: string): Promise<void> {
+    const cur = this.app.preset;
+    const token = cur ? localStorage.getItem(`aerobat-token-${cur.id}`) : null;
+    if (!cur || !token) return;
+    try {
+      const p = await api.updatePreset(cur.id, token, cur.revision, title.trim() || cur.title, description, this.app.store.config);
+      this.app.preset = { id: p.id, revision: p.revision, title: p.title, description: p.description };
+      this.render();
+      this.say(`Saved revision ${p.revision}. Permalink: `, permalink(location.origin, { kind: 'preset', id: p.id }));
+    } catch (e) {
+      this.say(`Could not save the revision: ${toApiError(e).message}`);
     }
   }
 

@@ -126,6 +126,7 @@ export class ResultsView {
     this.el = h(
       'section.plots-section',
       { 'aria-label': 'Plots' },
+      h('h2', {}, 'Plots ', h('small.sim-label', {}, 'simulated telemetry')),
       h(
         'div.plot-tools',
         {},
