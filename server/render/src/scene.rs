@@ -797,15 +797,26 @@ impl SceneBuilder {
             (c[3] > 1e-6).then(|| ((c[0] / c[3] * 0.5 + 0.5) * w, (0.5 - c[1] / c[3] * 0.5) * h))
         };
         let inside = |b: &(f64, f64, f64, f64)| b.0 >= 0.0 && b.1 >= 0.0 && b.2 <= w && b.3 <= h;
-        // Candidate labels (top-left corner, text) under each grid line,
-        // along one edge of the ground; the edge with more labels in view wins.
+        // Candidate labels (top-left corner, text) at the end of each grid
+        // line on one edge of the data's footprint, set outwards from the
+        // footprint's centre on screen (below, above, left or right).
+        let (lx0, ly0, lx1, ly1) = ground.label_rect;
+        let centre = project(v3(0.5 * (lx0 + lx1), 0.5 * (ly0 + ly1), 0.0));
         let labels_along =
             |points: &mut dyn Iterator<Item = (V3, String)>| -> Vec<(f64, f64, String)> {
                 points
                     .filter_map(|(p, label)| {
                         let (sx, sy) = project(p)?;
                         let tw = f64::from(font::text_width(&label)) * px;
-                        let (x0, y0) = (sx - 0.5 * tw, sy + 2.0 * px);
+                        let (dx, dy) = centre.map_or((0.0, 1.0), |(cx, cy)| (sx - cx, sy - cy));
+                        let gap = 3.0 * px;
+                        let (x0, y0) = if dx.abs() > 1.5 * dy.abs() {
+                            let x0 = if dx < 0.0 { sx - tw - gap } else { sx + gap };
+                            (x0, sy - 0.5 * th)
+                        } else {
+                            let y0 = if dy < 0.0 { sy - th - gap } else { sy + gap };
+                            (sx - 0.5 * tw, y0)
+                        };
                         inside(&(x0, y0, x0 + tw, y0 + th)).then_some((x0, y0, label))
                     })
                     .collect()
@@ -824,7 +835,6 @@ impl SceneBuilder {
                 (v3(edge_x, y, 0.0), format_number(y, step))
             })
         };
-        let (lx0, ly0, lx1, ly1) = ground.label_rect;
         // Prefer the edge nearer the camera unless the far one shows many more labels.
         let best = |near: Vec<(f64, f64, String)>, far: Vec<(f64, f64, String)>| {
             if 2 * far.len() > 3 * near.len() {
