@@ -2,7 +2,7 @@
 //! overlay quads in pixels (legend, scale numbers) and the uniform block.
 //! Buffers are reused between frames so repeated renders do not allocate.
 
-use aerobat_sim::Run;
+use aerobat_sim::{ExitStatus, Run};
 use bytemuck::{Pod, Zeroable};
 
 use crate::camera::{self, Bounds, Camera, FollowTarget};
@@ -410,6 +410,12 @@ impl SceneBuilder {
         let tube_r = 0.0045 * extent;
         if spec.layers.trajectory {
             self.trajectory(run, spec.color_by, tube_r, t0, t1);
+            if let Some(crash) = &run.crash {
+                self.crash_mark(
+                    V3::from_array(crash.pos_world_m),
+                    (0.8 * VEHICLE_SPAN_M * scale).max(6.0 * tube_r),
+                );
+            }
         }
         for p in &poses {
             if spec.layers.vehicle {
@@ -634,6 +640,23 @@ impl SceneBuilder {
                 continue;
             }
             let side = V3::Z.cross(d).normalized_or(V3::X) * w;
+            self.push_tri([a - side, b - side, b + side], V3::Z, c);
+            self.push_tri([a - side, b + side, a + side], V3::Z, c);
+        }
+    }
+
+    /// A red cross flat on the ground where the vehicle hit it.
+    fn crash_mark(&mut self, at: V3, half: f64) {
+        if !at.is_finite() {
+            return;
+        }
+        let c = srgb8(200, 20, 20, 1.0);
+        let z = 0.05 * half;
+        let w = 0.18 * half;
+        for d in [v3(1.0, 1.0, 0.0), v3(1.0, -1.0, 0.0)] {
+            let d = d.normalized_or(V3::X);
+            let side = V3::Z.cross(d) * w;
+            let (a, b) = (v3(at.x, at.y, z) - d * half, v3(at.x, at.y, z) + d * half);
             self.push_tri([a - side, b - side, b + side], V3::Z, c);
             self.push_tri([a - side, b + side, a + side], V3::Z, c);
         }
@@ -974,6 +997,12 @@ impl SceneBuilder {
             }
         };
         lines.push(format!("grid {} m", format_number(step, step)));
+        match (run.exit, &run.crash) {
+            (ExitStatus::Crashed, Some(c)) => lines.push(format!("crash (×) t={:.2} s", c.t_s)),
+            (ExitStatus::Crashed, None) => lines.push("crashed".into()),
+            (ExitStatus::Diverged, _) => lines.push("diverged".into()),
+            (ExitStatus::Completed, _) => {}
+        }
         if (scale - 1.0).abs() > 1e-9 {
             lines.push(format!(
                 "vehicle ×{}",

@@ -208,3 +208,18 @@ fn helix_explicit_camera_timelapse() {
         &renderer().render_timelapse(&run, &req).unwrap(),
     );
 }
+
+#[test]
+fn flip_crash_oblique_frame() {
+    let mut run = common::flip_run();
+    common::crash_at(&mut run, 1.3);
+    let req = FrameRequest {
+        size: ImageSize::new(640, 360),
+        color_by: ColorBy::Phase,
+        ..FrameRequest::default()
+    };
+    check(
+        "flip_crash_oblique_frame",
+        &renderer().render_frame(&run, &req).unwrap(),
+    );
+}

@@ -3,7 +3,7 @@
 //! simulator does. Every number is made up for drawing, not a result.
 #![allow(dead_code)]
 
-use aerobat_sim::{ExitStatus, Metrics, Run, Telemetry};
+use aerobat_sim::{Crash, ExitStatus, Metrics, Phase, Run, Telemetry};
 
 const G: f64 = 9.81;
 
@@ -217,4 +217,64 @@ pub fn helix_run() -> Run {
     }
     run.metrics.duration_s = (n - 1) as f64 / rate;
     run
+}
+
+/// Turns `run` into a crash at `t_s`: from then on the vehicle falls
+/// straight down to the ground (n3 = 0), where the run ends.
+pub fn crash_at(run: &mut Run, t_s: f64) {
+    let tel = &mut run.telemetry;
+    let k0 = tel.t_s.partition_point(|&t| t < t_s).min(tel.len() - 1);
+    let z0 = tel.pos_world_m[2][k0];
+    let mut end = tel.len();
+    for k in k0..tel.len() {
+        let dt = tel.t_s[k] - tel.t_s[k0];
+        let z = z0 - 0.5 * G * dt * dt;
+        if z <= 0.0 {
+            tel.pos_world_m[2][k] = 0.0;
+            end = k + 1;
+            break;
+        }
+        tel.pos_world_m[2][k] = z;
+        tel.pos_world_m[0][k] = tel.pos_world_m[0][k0];
+        tel.pos_world_m[1][k] = tel.pos_world_m[1][k0];
+    }
+    let last = end - 1;
+    let (x, y) = (tel.pos_world_m[0][k0], tel.pos_world_m[1][k0]);
+    tel.pos_world_m[0][last] = x;
+    tel.pos_world_m[1][last] = y;
+    let truncate = |t: &mut Telemetry| {
+        t.t_s.truncate(end);
+        t.pos_world_m.iter_mut().for_each(|c| c.truncate(end));
+        t.vel_world_m_s.iter_mut().for_each(|c| c.truncate(end));
+        t.q_world_from_body.iter_mut().for_each(|c| c.truncate(end));
+        t.omega_body_rad_s.iter_mut().for_each(|c| c.truncate(end));
+        t.gyro_body_rad_s.iter_mut().for_each(|c| c.truncate(end));
+        t.omega_d_body_rad_s
+            .iter_mut()
+            .for_each(|c| c.truncate(end));
+        t.e_omega_norm_rad_s.truncate(end);
+        t.flip_angle_rad.truncate(end);
+        t.attitude_error_rad.truncate(end);
+        t.torque_cmd_body_nm
+            .iter_mut()
+            .for_each(|c| c.truncate(end));
+        t.torque_applied_body_nm
+            .iter_mut()
+            .for_each(|c| c.truncate(end));
+        t.thrust_cmd_n.truncate(end);
+        t.thrust_applied_n.truncate(end);
+        t.rotor_thrust_n.iter_mut().for_each(|c| c.truncate(end));
+        t.rotor_saturated.iter_mut().for_each(|c| c.truncate(end));
+        t.phase.truncate(end);
+    };
+    truncate(tel);
+    run.exit = ExitStatus::Crashed;
+    run.crash = Some(Crash {
+        t_s: tel.t_s[last],
+        pos_world_m: [x, y, 0.0],
+        vertical_speed_m_s: -G * (tel.t_s[last] - tel.t_s[k0]),
+        phase: Phase::Dr2,
+        maneuver_index: 0,
+    });
+    run.metrics.crashed = true;
 }
