@@ -24,8 +24,8 @@ use aerobat_render::{
 };
 
 const CHANNEL_THRESHOLD: u8 = 24;
-const MAX_DIFFERING_SHARE: f64 = 0.01;
-const MAX_MEAN_ABS_DIFF: f64 = 1.5;
+const MAX_DIFFERING_SHARE: f64 = 0.005;
+const MAX_MEAN_ABS_DIFF: f64 = 0.5;
 
 fn renderer() -> &'static Renderer {
     static R: OnceLock<Renderer> = OnceLock::new();
