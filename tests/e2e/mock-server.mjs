@@ -97,6 +97,13 @@ function range(f, x, lo, hi, unit, strictLo = false) {
     throw fieldErr(f, x, `${strictLo ? '>' : ''}${lo} to ${hi}${unit ? ' ' + unit : ''}`);
 }
 
+/** Like the real server, request errors name the field inside the request (`config.…`, `patch.…`). */
+function nestErr(/** @type {any} */ body, /** @type {string} */ prefix) {
+  if (!body.field) return body;
+  const field = `${prefix}.${body.field}`;
+  return { ...body, field, message: body.message.replace(body.field, field) };
+}
+
 // ---- profile (fixture copy of (2.6)–(2.9)) ----
 /** @param {any} m */
 function plan(m) {
@@ -356,7 +363,12 @@ const server = http.createServer(async (req, res) => {
     if (p === '/api/maneuvers/check' && req.method === 'POST') return send(res, 200, check(await readJson(req)));
     if (p === '/api/simulate' && req.method === 'POST') {
       const b = await readJson(req);
-      return send(res, 200, toFullRun(simulate(b.config, b.max_points ?? 5000)));
+      try {
+        return send(res, 200, toFullRun(simulate(b.config, b.max_points ?? 5000)));
+      } catch (e) {
+        if (e instanceof ApiErr) e.body = nestErr(e.body, 'config');
+        throw e;
+      }
     }
     if (p === '/api/presets' && req.method === 'POST') return send(res, 201, createPreset(await readJson(req)));
     if (p === '/api/presets/import' && req.method === 'POST') return send(res, 201, createPreset(await readJson(req)));
@@ -413,7 +425,7 @@ server.on('upgrade', (req, socket, head) => {
         config = next;
         ws.send(JSON.stringify({ v: 1, type: 'result', id: m.id, elapsed_ms: performance.now() - t0, run }));
       } catch (e) {
-        const body = e instanceof ApiErr ? e.body : { status: 500, code: 'internal', message: String(e) };
+        const body = e instanceof ApiErr ? nestErr(e.body, m.type) : { status: 500, code: 'internal', message: String(e) };
         ws.send(JSON.stringify({ v: 1, type: 'error', id: m.id, error: body }));
       }
     });

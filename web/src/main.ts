@@ -6,7 +6,7 @@ import { App, vehicleId } from './app';
 import { api, toApiError } from './api/http';
 import type { ApiErrorBody, RunConfig } from './api/types';
 import { parseRoute } from './state/codec';
-import { clearFieldErrors, showFieldError } from './ui/fields';
+import { clearFieldErrors, configPath, showFieldError } from './ui/fields';
 import { fill, h, nextId } from './ui/dom';
 import { ResultsView } from './views/results';
 import { GainsPanel } from './views/gains';
@@ -124,7 +124,7 @@ async function boot(): Promise<void> {
     errBanner.hidden = false;
     fill(errBanner,
       h('strong', {}, 'The server refused this configuration'),
-      err.field ? h('span', {}, ' — field ', h('code', {}, err.field)) : null,
+      err.field ? h('span', {}, ' — field ', h('code', {}, configPath(err.field))) : null,
       `: ${err.message}`,
       placed ? h('span.hint', {}, ' (shown next to the field)') : null,
     );

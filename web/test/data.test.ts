@@ -158,6 +158,8 @@ describe('gains', () => {
     expect(matchField('maneuver.segments[0].omega_max_rad_s', paths)).toBe('maneuver.segments[0].omega_max_rad_s');
     expect(matchField('controller.kp', paths)).toBeDefined();
     expect(matchField('plant.physics_dt_s', paths)).toBeUndefined();
+    expect(matchField('patch.maneuver.segments[0].omega_max_rad_s', paths)).toBe('maneuver.segments[0].omega_max_rad_s');
+    expect(matchField('config.controller.kp[0]', paths)).toBe('controller.kp[0]');
   });
 });
 

@@ -35,8 +35,14 @@ export function pruneRegistry(): void {
   }
 }
 
+/** A server error field as a RunConfig path: requests nest it under `config.` (HTTP, socket) or `patch.` (socket). */
+export function configPath(field: string): string {
+  return field.replace(/^(config|patch)\./, '');
+}
+
 /** The registered path that best matches a server field (exact, else longest prefix either way). */
-export function matchField(field: string, paths: Iterable<string>): string | undefined {
+export function matchField(rawField: string, paths: Iterable<string>): string | undefined {
+  const field = configPath(rawField);
   let best: string | undefined;
   for (const p of paths) {
     if (p === field) return p;
