@@ -91,6 +91,27 @@ impl SpeedProfile {
         [0.75 * w2 / self.theta_g[0], 0.75 * w2 / self.theta_g[2]]
     }
 
+    /// ω_d alone at `t` seconds after the start, rad/s (zero outside).
+    #[inline]
+    pub fn speed(&self, t: f64) -> f64 {
+        let [t1, t2, _] = self.tau;
+        let total = self.duration();
+        if t <= 0.0 || t >= total {
+            0.0
+        } else if t <= t1 {
+            let (a, b) = (self.alpha1, self.beta1);
+            let d = t - b;
+            a / 3.0 * d * d * d - a * b * b * t + a / 3.0 * b * b * b
+        } else if t <= t1 + t2 {
+            self.omega_max
+        } else {
+            let (a, b) = (self.alpha3, self.beta3);
+            let s = total - t;
+            let d = s - b;
+            a / 3.0 * d * d * d - a * b * b * s + a / 3.0 * b * b * b
+        }
+    }
+
     /// Samples the profile at `t` seconds after its start (zero outside).
     pub fn sample(&self, t: f64) -> ProfileSample {
         let [t1, t2, _] = self.tau;
@@ -273,6 +294,19 @@ impl ManeuverPlan {
         }
     }
 
+    /// ω_d alone at `t` (the physics-rate metrics need nothing else): the
+    /// same values as [`ManeuverPlan::reference`], without the derivatives.
+    #[inline]
+    pub fn omega_d(&self, t: f64) -> Vec3 {
+        let mut seg = &self.segments[0];
+        for s in &self.segments[1..] {
+            if t >= s.start_s {
+                seg = s;
+            }
+        }
+        scale(seg.axis, seg.profile.speed(t - seg.start_s))
+    }
+
     /// Total angle of every sub-rotation, rad.
     pub fn total_angle_rad(&self) -> f64 {
         self.segments
@@ -369,6 +403,15 @@ mod tests {
         assert_eq!(p.sample(0.0).w, 0.0);
         let end = p.sample(p.duration() - 1e-12);
         assert!(end.w.abs() < 1e-9 && end.w_dot.abs() < 1e-6);
+    }
+
+    #[test]
+    fn fast_speed_path_matches_full_sample() {
+        let p = triple();
+        for k in 0..=1000 {
+            let t = p.duration() * (k as f64 / 1000.0) * 1.01 - 0.001;
+            assert_eq!(p.speed(t), p.sample(t).w, "t = {t}");
+        }
     }
 
     #[test]

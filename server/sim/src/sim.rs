@@ -217,7 +217,7 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
         let m_times = schedule.maneuvers[idx];
         let in_window = phase.is_aerobatic();
         let w_d = if in_window && t < m_times.maneuver_end + 1e-12 {
-            plan.reference(t - m_times.maneuver_start).omega_d
+            plan.omega_d(t - m_times.maneuver_start)
         } else {
             [0.0; 3]
         };
@@ -362,7 +362,7 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
                 let mt = schedule.maneuvers[idx];
                 let t_mid = t + 0.5 * tc;
                 let w_mid = if t_mid < mt.maneuver_end {
-                    plan.reference(t_mid - mt.maneuver_start).omega_d
+                    plan.omega_d(t_mid - mt.maneuver_start)
                 } else {
                     [0.0; 3]
                 };
