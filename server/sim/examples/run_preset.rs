@@ -1,6 +1,6 @@
 //! Runs a preset file N times and prints its metrics: a quick way to
 //! profile (`valgrind --tool=callgrind`) or compare settings without the app.
-//! Usage: run_preset <preset.json> [times] [plant] [sensors] [settle_s]
+//! Usage: run_preset <preset.json> [times] [plant] [sensors] [settle_s] [controller]
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -25,6 +25,15 @@ fn main() {
     }
     if let Some(s) = args.get(5).and_then(|s| s.parse().ok()) {
         cfg.flight.settle_s = s;
+    }
+    if let Some(c) = args.get(6) {
+        let v = cfg.vehicle.resolve().expect("vehicle");
+        cfg.controller = Some(
+            aerobat_sim::controller::ControllerConfig::default_named(c, &v).expect("controller"),
+        );
+    }
+    if let Ok(json) = std::env::var("CONTROLLER_JSON") {
+        cfg.controller = Some(serde_json::from_str(&json).expect("controller JSON"));
     }
     let mut last = None;
     for _ in 0..times {

@@ -6,6 +6,7 @@
 //! [`controller::Controller`]s at the control rate) → [`Run`] (telemetry,
 //! phases, [`Metrics`]).
 
+pub mod bakeoff;
 pub mod config;
 pub mod controller;
 pub mod error;

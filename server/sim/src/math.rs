@@ -73,6 +73,34 @@ pub fn is_finite(a: Vec3) -> bool {
     a.iter().all(|x| x.is_finite())
 }
 
+/// A 3×3 matrix stored by rows.
+pub type Mat3 = [[f64; 3]; 3];
+
+/// `Aᵀ B`.
+pub fn mat_tmul(a: &Mat3, b: &Mat3) -> Mat3 {
+    let mut m = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            m[i][j] = a[0][i] * b[0][j] + a[1][i] * b[1][j] + a[2][i] * b[2][j];
+        }
+    }
+    m
+}
+
+/// `A v`.
+pub fn mat_vec(a: &Mat3, v: Vec3) -> Vec3 {
+    [dot(a[0], v), dot(a[1], v), dot(a[2], v)]
+}
+
+/// The vee map of the skew part: ((A − Aᵀ)/2)^∨.
+pub fn vee_skew(a: &Mat3) -> Vec3 {
+    [
+        0.5 * (a[2][1] - a[1][2]),
+        0.5 * (a[0][2] - a[2][0]),
+        0.5 * (a[1][0] - a[0][1]),
+    ]
+}
+
 /// Scalar-first Hamilton quaternion `[q0, q1, q2, q3]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Quat(pub [f64; 4]);
@@ -156,6 +184,28 @@ impl Quat {
         ]
     }
 
+    /// Rotation matrix (rows), R·v_body = v_world.
+    pub fn to_matrix(self) -> Mat3 {
+        let [w, x, y, z] = self.0;
+        [
+            [
+                1.0 - 2.0 * (y * y + z * z),
+                2.0 * (x * y - w * z),
+                2.0 * (x * z + w * y),
+            ],
+            [
+                2.0 * (x * y + w * z),
+                1.0 - 2.0 * (x * x + z * z),
+                2.0 * (y * z - w * x),
+            ],
+            [
+                2.0 * (x * z - w * y),
+                2.0 * (y * z + w * x),
+                1.0 - 2.0 * (x * x + y * y),
+            ],
+        ]
+    }
+
     /// Rotation angle in [0, π] of this unit quaternion.
     #[inline]
     pub fn angle(self) -> f64 {
@@ -213,6 +263,18 @@ mod tests {
         let r = q.rotate([0.0, 0.0, 1.0]);
         for i in 0..3 {
             assert!((b3[i] - r[i]).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn matrix_matches_rotate() {
+        let q = Quat::from_euler_zyx([0.4, -0.7, 2.0]);
+        let m = q.to_matrix();
+        let v = [0.3, -1.2, 0.8];
+        let a = mat_vec(&m, v);
+        let b = q.rotate(v);
+        for i in 0..3 {
+            assert!((a[i] - b[i]).abs() < 1e-14);
         }
     }
 

@@ -3,7 +3,7 @@
 
 #![allow(clippy::unwrap_used)] // test helpers outside #[test] fns may unwrap too
 
-use aerobat_sim::controller::{ControlInput, ControllerConfig, LinearGains};
+use aerobat_sim::controller::{ControlInput, ControllerConfig};
 use aerobat_sim::estimator::StateEstimate;
 use aerobat_sim::maneuver::Reference;
 use aerobat_sim::math::Quat;
@@ -12,7 +12,7 @@ use aerobat_sim::{Phase, vehicle};
 
 fn every_controller() -> Vec<ControllerConfig> {
     let v = vehicle::builtin("crazyflie2").unwrap();
-    vec![ControllerConfig::Linear(LinearGains::default_for(&v))]
+    ControllerConfig::defaults_for(&v)
 }
 
 #[test]

@@ -251,3 +251,32 @@ fn bad_configurations_name_the_field() {
     .unwrap_err();
     assert!(e.field.contains("bogus"), "{e}");
 }
+
+/// The bake-off flies every controller on the same seeds; on the rotor
+/// plant backstepping beats the linear controller on the mixed flip (the
+/// case where it gains most in our simulations), and nothing crashes on a
+/// single triple flip except what the table reports.
+#[test]
+fn bakeoff_runs_every_controller_on_the_same_seeds() {
+    let v = aerobat_sim::vehicle::builtin("crazyflie2").unwrap();
+    let ctrls = aerobat_sim::controller::ControllerConfig::defaults_for(&v);
+    let table = aerobat_sim::bakeoff::compare(&preset("mixed-flip"), &ctrls, 3, 1).unwrap();
+    assert_eq!(table.kind, "simulation");
+    assert_eq!(table.seeds, vec![1, 2, 3]);
+    assert_eq!(table.results.len(), ctrls.len());
+    let lin = &table.results[0];
+    let bs = table
+        .results
+        .iter()
+        .find(|r| r.controller == "backstepping")
+        .unwrap();
+    assert_eq!(lin.crashes, 0);
+    assert!(
+        bs.rho_rad.mean < lin.rho_rad.mean,
+        "backstepping {} vs linear {}",
+        bs.rho_rad.mean,
+        lin.rho_rad.mean
+    );
+    assert!(lin.rho_rad.std > 0.0, "different seeds give different runs");
+    assert_eq!(lin.rho_change_pct, 0.0);
+}

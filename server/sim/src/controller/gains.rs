@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use super::{LinearGains, RegularGains};
+use super::{BacksteppingGains, GeometricGains, LinearGains, RegularGains};
 use crate::vehicle::Vehicle;
 
 /// One gain (scalar or per-axis vector) with its unit and allowed range.
@@ -52,6 +52,19 @@ impl LinearGains {
 /// Every controller with its gains and the defaults for `v`.
 pub fn controller_catalog(v: &Vehicle, gravity_m_s2: f64) -> Vec<ControllerInfo> {
     let lin = LinearGains::default_for(v);
+    let bs = BacksteppingGains::default_for(v.inertia_kg_m2, v.motor_time_constant_s);
+    let geo = GeometricGains::default_for(v.inertia_kg_m2);
+    let g3 = |name, label, unit, min, max, default: [f64; 3], log_scale, doc| GainSpec {
+        name,
+        label,
+        unit,
+        len: 3,
+        min,
+        max,
+        default: default.to_vec(),
+        log_scale,
+        doc,
+    };
     let reg = RegularGains::for_vehicle(v, gravity_m_s2);
     vec![
         ControllerInfo {
@@ -93,6 +106,113 @@ pub fn controller_catalog(v: &Vehicle, gravity_m_s2: f64) -> Vec<ControllerInfo>
                     log_scale: true,
                     doc: "pole of the filter λs/(s+λ); must be > 0",
                 },
+            ],
+        },
+        ControllerInfo {
+            kind: "backstepping",
+            label: "Backstepping (LTI lag)",
+            role: "aerobatic",
+            equation: "(4.28)",
+            gains: vec![
+                g3(
+                    "k1",
+                    "K1",
+                    "N*m*s/rad",
+                    0.0,
+                    1.0,
+                    bs.k1,
+                    true,
+                    "angular-velocity error gain",
+                ),
+                g3(
+                    "k2",
+                    "K2",
+                    "N*m/rad",
+                    0.0,
+                    100.0,
+                    bs.k2,
+                    true,
+                    "filter-state input gain",
+                ),
+                GainSpec {
+                    name: "lambda",
+                    label: "λ",
+                    unit: "1/s",
+                    len: 1,
+                    min: 0.0,
+                    max: 5000.0,
+                    default: vec![bs.lambda],
+                    log_scale: true,
+                    doc: "filter pole; must be > 0",
+                },
+                g3(
+                    "q2_inv",
+                    "Q2⁻¹",
+                    "N*m/rad",
+                    0.0,
+                    100.0,
+                    bs.q2_inv,
+                    true,
+                    "coupling of e_ω into the torque loop",
+                ),
+                g3(
+                    "k3",
+                    "K3",
+                    "1/s",
+                    0.0,
+                    10000.0,
+                    bs.k3,
+                    true,
+                    "torque-error gain",
+                ),
+                g3(
+                    "a_nominal",
+                    "A (nominal)",
+                    "1/s",
+                    0.0,
+                    10000.0,
+                    bs.a_nominal,
+                    true,
+                    "identified actuator lag; must be > 0",
+                ),
+                g3(
+                    "b_nominal",
+                    "B (nominal)",
+                    "1/s",
+                    0.0,
+                    10000.0,
+                    bs.b_nominal,
+                    true,
+                    "identified actuator gain; must be > 0",
+                ),
+            ],
+        },
+        ControllerInfo {
+            kind: "geometric",
+            label: "Geometric tracking on SO(3) (Lee et al. 2010)",
+            role: "aerobatic",
+            equation: "Lee, Leok, McClamroch (CDC 2010), eq. (16)",
+            gains: vec![
+                g3(
+                    "k_r",
+                    "k_R",
+                    "N*m/rad",
+                    0.0,
+                    100.0,
+                    geo.k_r,
+                    true,
+                    "attitude error gain",
+                ),
+                g3(
+                    "k_omega",
+                    "k_Ω",
+                    "N*m*s/rad",
+                    0.0,
+                    100.0,
+                    geo.k_omega,
+                    true,
+                    "angular-velocity error gain",
+                ),
             ],
         },
         ControllerInfo {

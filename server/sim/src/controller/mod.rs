@@ -4,11 +4,15 @@
 //! sensor outputs, the state estimate, the reference and its own parameters
 //! — never the truth model.
 
+mod backstepping;
 mod gains;
+mod geometric;
 mod linear;
 mod regular;
 
+pub use backstepping::{BacksteppingController, BacksteppingGains};
 pub use gains::{ControllerInfo, GainSpec, controller_catalog};
+pub use geometric::{GeometricController, GeometricGains};
 pub use linear::{LinearController, LinearGains};
 pub use regular::{HoldTarget, RegularController, RegularGains};
 
@@ -60,12 +64,18 @@ pub trait Controller: Send {
 pub enum ControllerConfig {
     /// The linear controller (2.12).
     Linear(LinearGains),
+    /// Backstepping for the LTI lag (4.28), with its nominal torque model.
+    Backstepping(BacksteppingGains),
+    /// Geometric tracking on SO(3) (Lee, Leok, McClamroch 2010).
+    Geometric(GeometricGains),
 }
 
 impl ControllerConfig {
     pub fn validate(&self) -> FieldResult<()> {
         match self {
             ControllerConfig::Linear(g) => g.validate(),
+            ControllerConfig::Backstepping(g) => g.validate(),
+            ControllerConfig::Geometric(g) => g.validate(),
         }
     }
 
@@ -76,12 +86,47 @@ impl ControllerConfig {
             ControllerConfig::Linear(g) => {
                 Box::new(LinearController::new(g.clone(), nominal.inertia_kg_m2))
             }
+            ControllerConfig::Backstepping(g) => Box::new(BacksteppingController::new(
+                g.clone(),
+                nominal.inertia_kg_m2,
+            )),
+            ControllerConfig::Geometric(g) => {
+                Box::new(GeometricController::new(g.clone(), nominal.inertia_kg_m2))
+            }
         })
+    }
+
+    /// Every controller kind with its default gains for `v`.
+    pub fn defaults_for(v: &Vehicle) -> Vec<ControllerConfig> {
+        vec![
+            ControllerConfig::Linear(LinearGains::default_for(v)),
+            ControllerConfig::Backstepping(BacksteppingGains::default_for(
+                v.inertia_kg_m2,
+                v.motor_time_constant_s,
+            )),
+            ControllerConfig::Geometric(GeometricGains::default_for(v.inertia_kg_m2)),
+        ]
+    }
+
+    /// The default configuration of the controller called `kind`.
+    pub fn default_named(kind: &str, v: &Vehicle) -> FieldResult<ControllerConfig> {
+        Self::defaults_for(v)
+            .into_iter()
+            .find(|c| c.kind() == kind)
+            .ok_or_else(|| {
+                crate::error::FieldError::new(
+                    "controller.kind",
+                    format!("{kind:?}"),
+                    "one of linear, backstepping, geometric",
+                )
+            })
     }
 
     pub fn kind(&self) -> &'static str {
         match self {
             ControllerConfig::Linear(_) => "linear",
+            ControllerConfig::Backstepping(_) => "backstepping",
+            ControllerConfig::Geometric(_) => "geometric",
         }
     }
 }
