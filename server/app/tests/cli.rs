@@ -18,10 +18,20 @@ fn out_dir() -> std::path::PathBuf {
 
 #[test]
 fn simulate_prints_the_summary_table() {
-    let o = aerobat().args(["simulate", "--preset", "assets/presets/triple-flip.json"]).output().unwrap();
+    let o = aerobat()
+        .args(["simulate", "--preset", "assets/presets/triple-flip.json"])
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = String::from_utf8(o.stdout).unwrap();
-    for key in ["rho (2.75)", "RMS rho (4.49)", "Theta max", "altitude lost", "crash", "(simulation)"] {
+    for key in [
+        "rho (2.75)",
+        "RMS rho (4.49)",
+        "Theta max",
+        "altitude lost",
+        "crash",
+        "(simulation)",
+    ] {
         assert!(text.contains(key), "missing {key:?} in\n{text}");
     }
 }
@@ -29,7 +39,19 @@ fn simulate_prints_the_summary_table() {
 #[test]
 fn json_summary_and_overrides() {
     let o = aerobat()
-        .args(["simulate", "--preset", "assets/presets/cobra.json", "--plant", "ideal", "--sensors", "ideal", "--seed", "7", "--summary", "json"])
+        .args([
+            "simulate",
+            "--preset",
+            "assets/presets/cobra.json",
+            "--plant",
+            "ideal",
+            "--sensors",
+            "ideal",
+            "--seed",
+            "7",
+            "--summary",
+            "json",
+        ])
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -43,7 +65,18 @@ fn json_summary_and_overrides() {
 
 #[test]
 fn consecutive_maneuvers_are_listed() {
-    let o = aerobat().args(["simulate", "--preset", "assets/presets/triple-flip.json", "--consecutive", "3", "--summary", "json"]).output().unwrap();
+    let o = aerobat()
+        .args([
+            "simulate",
+            "--preset",
+            "assets/presets/triple-flip.json",
+            "--consecutive",
+            "3",
+            "--summary",
+            "json",
+        ])
+        .output()
+        .unwrap();
     assert!(o.status.success());
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["metrics"]["maneuvers"].as_array().unwrap().len(), 3);
@@ -55,13 +88,25 @@ fn exports_csv_with_units_and_json_run() {
     let csv = d.join("run.csv");
     let json = d.join("run.json");
     for f in [&csv, &json] {
-        let o = aerobat().args(["simulate", "--preset", "assets/presets/flip1-b1.json", "--out"]).arg(f).output().unwrap();
+        let o = aerobat()
+            .args([
+                "simulate",
+                "--preset",
+                "assets/presets/flip1-b1.json",
+                "--out",
+            ])
+            .arg(f)
+            .output()
+            .unwrap();
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     }
     let text = std::fs::read_to_string(&csv).unwrap();
     let header = text.lines().next().unwrap();
-    assert!(header.contains("t_s") && header.contains("omega_b1_rad_s") && header.contains("pos_n3_m"));
-    let run: aerobat_sim::Run = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert!(
+        header.contains("t_s") && header.contains("omega_b1_rad_s") && header.contains("pos_n3_m")
+    );
+    let run: aerobat_sim::Run =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(run.kind, "simulation");
     assert_eq!(run.telemetry.len() + 1, text.lines().count());
 }
@@ -70,17 +115,62 @@ fn exports_csv_with_units_and_json_run() {
 fn bad_input_exits_2_naming_the_field() {
     let d = out_dir();
     // An out-of-range field inside the preset.
-    let mut cfg: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/presets/triple-flip.json")).unwrap()).unwrap();
+    let mut cfg: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../assets/presets/triple-flip.json"
+        ))
+        .unwrap(),
+    )
+    .unwrap();
     cfg["maneuver"]["segments"][0]["omega_max_rad_s"] = serde_json::json!(-5.0);
     let bad = d.join("bad.json");
     std::fs::write(&bad, cfg.to_string()).unwrap();
     let cases: Vec<(Vec<String>, &str)> = vec![
-        (vec!["--preset".into(), bad.display().to_string()], "maneuver.segments[0].omega_max_rad_s"),
-        (vec!["--preset".into(), "assets/presets/triple-flip.json".into(), "--vehicle".into(), "crazyflie9".into()], "vehicle"),
-        (vec!["--preset".into(), "assets/presets/triple-flip.json".into(), "--consecutive".into(), "0".into()], "flight.consecutive"),
-        (vec!["--preset".into(), "assets/presets/triple-flip.json".into(), "--plant".into(), "warp".into()], "--plant"),
-        (vec!["--preset".into(), "assets/presets/triple-flip.json".into(), "--out".into(), d.join("x.txt").display().to_string()], "--out"),
-        (vec!["--preset".into(), "does/not/exist.json".into()], "--preset"),
+        (
+            vec!["--preset".into(), bad.display().to_string()],
+            "maneuver.segments[0].omega_max_rad_s",
+        ),
+        (
+            vec![
+                "--preset".into(),
+                "assets/presets/triple-flip.json".into(),
+                "--vehicle".into(),
+                "crazyflie9".into(),
+            ],
+            "vehicle",
+        ),
+        (
+            vec![
+                "--preset".into(),
+                "assets/presets/triple-flip.json".into(),
+                "--consecutive".into(),
+                "0".into(),
+            ],
+            "flight.consecutive",
+        ),
+        (
+            vec![
+                "--preset".into(),
+                "assets/presets/triple-flip.json".into(),
+                "--plant".into(),
+                "warp".into(),
+            ],
+            "--plant",
+        ),
+        (
+            vec![
+                "--preset".into(),
+                "assets/presets/triple-flip.json".into(),
+                "--out".into(),
+                d.join("x.txt").display().to_string(),
+            ],
+            "--out",
+        ),
+        (
+            vec!["--preset".into(), "does/not/exist.json".into()],
+            "--preset",
+        ),
     ];
     for (args, field) in cases {
         let o = aerobat().arg("simulate").args(&args).output().unwrap();
