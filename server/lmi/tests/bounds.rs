@@ -1,7 +1,9 @@
 //! The bounds hold: for random certified gain sets, the exact closed-loop
 //! angular-velocity error dynamics (2.21)–(2.22), integrated here with RK4
 //! along the seed's flip profile (2.6)–(2.9), stay below the (2.63)
-//! envelope at every sample, and `∫|e_ω| dt` stays below `ρ_bound` (3.2).
+//! envelope at every sample, `∫|e_ω| dt` stays below `ρ_bound` (3.2), and the
+//! attitude error angle `Θ` between the body frame (driven by `ω = ω_d + e_ω`)
+//! and the ideal frame (driven by `ω_d`), (2.64)–(2.66), stays below (2.72).
 //!
 //! This is the error model itself, not `aerobat-sim`'s full plant (this crate
 //! does not depend on it): `J ė = −(D_f ω_d(t) + K_P + λK_I) e + v − e × Je`,
@@ -36,6 +38,28 @@ fn omega_d(t: f64, th: [f64; 3], w: f64) -> f64 {
         let s = tot - t;
         a3 / 3.0 * (s - b3).powi(3) - a3 * b3 * b3 * s + a3 / 3.0 * b3.powi(3)
     }
+}
+
+/// `q ⊗ exp(½ w dt)` for a body-rate `w` held over `dt` (scalar-first).
+fn advance(q: [f64; 4], w: [f64; 3], dt: f64) -> [f64; 4] {
+    let n = norm(w);
+    let half = 0.5 * n * dt;
+    let (c, s) = (half.cos(), if n > 0.0 { half.sin() / n } else { 0.5 * dt });
+    let r = [c, w[0] * s, w[1] * s, w[2] * s];
+    let p = [
+        q[0] * r[0] - q[1] * r[1] - q[2] * r[2] - q[3] * r[3],
+        q[0] * r[1] + q[1] * r[0] + q[2] * r[3] - q[3] * r[2],
+        q[0] * r[2] - q[1] * r[3] + q[2] * r[0] + q[3] * r[1],
+        q[0] * r[3] + q[1] * r[2] - q[2] * r[1] + q[3] * r[0],
+    ];
+    let m = (p.iter().map(|x| x * x).sum::<f64>()).sqrt();
+    p.map(|x| x / m)
+}
+
+/// Rotation angle between two attitudes, rad: `2 acos |⟨q_d, q⟩|`.
+fn angle_between(qd: [f64; 4], q: [f64; 4]) -> f64 {
+    let dot: f64 = (0..4).map(|i| qd[i] * q[i]).sum();
+    2.0 * dot.abs().min(1.0).acos()
 }
 
 fn norm(v: [f64; 3]) -> f64 {
@@ -132,6 +156,11 @@ fn simulated_error_stays_below_the_certified_bounds() {
         let dt = 1e-5;
         let steps = (horizon / dt) as usize;
         let mut integral = 0.0;
+        let theta0 = rng.random_range(0.0..0.2);
+        let tilt = [0, 1, 2].map(|_| rng.random_range(-1.0..1.0));
+        let mut qd = [1.0, 0.0, 0.0, 0.0];
+        let mut q = advance(qd, tilt.map(|x| x / norm(tilt)), theta0);
+        assert!((angle_between(qd, q) - theta0).abs() < 1e-9);
         let mut worst: f64 = 0.0;
         let mut prev = norm([x[0], x[1], x[2]]);
         for k in 0..steps {
@@ -143,10 +172,24 @@ fn simulated_error_stays_below_the_certified_bounds() {
             let k2 = rhs(t + dt / 2.0, add(x, k1, dt / 2.0));
             let k3 = rhs(t + dt / 2.0, add(x, k2, dt / 2.0));
             let k4 = rhs(t + dt, add(x, k3, dt));
+            let e_before = [x[0], x[1], x[2]];
             x = std::array::from_fn(|i| {
                 x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
             });
             let en = norm([x[0], x[1], x[2]]);
+            // attitudes over the step with midpoint rates
+            let wd = omega_d(t + dt / 2.0, th, 30.0);
+            let wd_v = a.map(|c| c * wd);
+            let w = std::array::from_fn::<f64, 3, _>(|i| wd_v[i] + 0.5 * (e_before[i] + x[i]));
+            qd = advance(qd, wd_v, dt);
+            q = advance(q, w, dt);
+            let theta = angle_between(qd, q);
+            let theta_bound = r.attitude_bound_rad(theta0, e0n, t + dt);
+            assert!(
+                theta <= theta_bound + 1e-6,
+                "case {case}: Θ {theta} > (2.72) {theta_bound} at t = {}",
+                t + dt
+            );
             integral += 0.5 * (prev + en) * dt;
             prev = en;
             let env = r.envelope_rad_s(e0n, t + dt);
