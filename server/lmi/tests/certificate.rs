@@ -259,3 +259,25 @@ fn bad_inputs_are_errors_naming_the_field() {
         .to_string();
     assert!(e.contains("lambda_per_s"), "{e}");
 }
+
+#[test]
+fn inputs_and_outputs_round_trip_through_json() {
+    let inp = crazyflie_b1();
+    let json = serde_json::to_string(&inp).unwrap();
+    let back: CertificateInput = serde_json::from_str(&json).unwrap();
+    assert_eq!(back, inp);
+    // omega_min_rad_s may be left out
+    let short = json.replace(",\"omega_min_rad_s\":0.0", "");
+    assert_ne!(short, json);
+    assert_eq!(
+        serde_json::from_str::<CertificateInput>(&short).unwrap(),
+        inp
+    );
+    let s: CertifySettings =
+        serde_json::from_str(r#"{"objective": {"kind": "min_f0", "gamma0_s": 0.02}}"#).unwrap();
+    assert_eq!(s.objective, CertificateObjective::MinF0 { gamma0_s: 0.02 });
+    let cert = certify(&inp, &CertifySettings::default()).unwrap();
+    let text = serde_json::to_string(&cert).unwrap();
+    let back: aerobat_lmi::Certificate = serde_json::from_str(&text).unwrap();
+    assert_eq!(back, cert);
+}
