@@ -203,6 +203,14 @@ pub(crate) fn read_candidate(
 /// certified give `certified = false` with a [`Diagnosis`].
 pub fn certify(input: &CertificateInput, settings: &CertifySettings) -> LmiResult<Certificate> {
     let data = Data::from_input(input)?;
+    if let CertificateObjective::MinF0 { gamma0_s } = settings.objective
+        && !(gamma0_s.is_finite() && gamma0_s > 0.0)
+    {
+        return Err(crate::error::LmiError::BadInput {
+            field: "objective.gamma0_s",
+            reason: format!("must be finite and > 0 s, got {gamma0_s}"),
+        });
+    }
     let k_p = input.k_p.map(|k| k * SCALE);
     Ok(certify_data(&data, k_p, settings))
 }
@@ -242,22 +250,20 @@ pub(crate) fn certify_data(data: &Data, k_p: [f64; 3], settings: &CertifySetting
     if out.solved()
         && let Some(c) = read_candidate(&f, &out.x, true)
     {
-        {
-            let chk = check(data, k_p, data.omega_hi, &c.p, &c.bz, &c.be, margins);
-            let rhos = Rhos {
-                rho1: chk.rho1 / SCALE,
-                rho2: chk.rho2 / SCALE,
-                rho3: chk.rho3 / SCALE,
-            };
-            cert.certified = chk.verification.passed;
-            cert.rhos = Some(rhos);
-            cert.decay_rate_per_s = Some(rhos.decay_rate_per_s());
-            cert.overshoot = Some(rhos.overshoot());
-            cert.p_z = Some(arr3(&chk.p, 1.0 / SCALE));
-            cert.b_z = Some(arr3(&chk.bz, 1.0 / SCALE));
-            cert.b_e = Some(arr3(&chk.be, 1.0 / SCALE));
-            cert.verification = Some(chk.verification);
-        }
+        let chk = check(data, k_p, data.omega_hi, &c.p, &c.bz, &c.be, margins);
+        let rhos = Rhos {
+            rho1: chk.rho1 / SCALE,
+            rho2: chk.rho2 / SCALE,
+            rho3: chk.rho3 / SCALE,
+        };
+        cert.certified = chk.verification.passed;
+        cert.rhos = Some(rhos);
+        cert.decay_rate_per_s = Some(rhos.decay_rate_per_s());
+        cert.overshoot = Some(rhos.overshoot());
+        cert.p_z = Some(arr3(&chk.p, 1.0 / SCALE));
+        cert.b_z = Some(arr3(&chk.bz, 1.0 / SCALE));
+        cert.b_e = Some(arr3(&chk.be, 1.0 / SCALE));
+        cert.verification = Some(chk.verification);
     }
     if !cert.certified {
         cert.diagnosis = Some(diagnose_data(data, k_p));
