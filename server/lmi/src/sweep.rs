@@ -24,6 +24,7 @@ use crate::optimizer::{GainPoint, Method, PointStatus, SubproblemSolution, solve
 use serde::{Deserialize, Serialize};
 use std::fs::{File, OpenOptions};
 use std::io::{BufWriter, Read, Write};
+use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc;
@@ -571,16 +572,30 @@ pub fn run_sweep(
                     }
                     for &index in &pending[k..(k + CHUNK).min(pending.len())] {
                         let point = grid.point(index);
-                        let sol = match solve_subproblem(plant, &point, settings, opts.method) {
-                            Ok(s) => s,
-                            Err(e) => SubproblemSolution {
+                        // one bad point (a panic in the solver or the hook)
+                        // must not end a million-point sweep: it gets a
+                        // `solver_failed` row, or empty hook columns
+                        let solved = catch_unwind(AssertUnwindSafe(|| {
+                            solve_subproblem(plant, &point, settings, opts.method)
+                        }));
+                        let sol = match solved {
+                            Ok(Ok(s)) => s,
+                            Ok(Err(e)) => SubproblemSolution {
                                 status: PointStatus::SolverFailed,
                                 detail: Some(e.to_string()),
                                 ..failed_solution()
                             },
+                            Err(_) => SubproblemSolution {
+                                status: PointStatus::SolverFailed,
+                                detail: Some("panic in the solver".into()),
+                                ..failed_solution()
+                            },
                         };
                         let mut extra = hook
-                            .map(|h| h.evaluate(index, &point, &sol))
+                            .map(|h| {
+                                catch_unwind(AssertUnwindSafe(|| h.evaluate(index, &point, &sol)))
+                                    .unwrap_or_default()
+                            })
                             .unwrap_or_default();
                         extra.resize(n_extra, String::new());
                         let row = solution_row(grid, index, point, &sol, extra);

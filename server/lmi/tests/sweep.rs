@@ -346,3 +346,30 @@ fn table_3_1_torque_bound_matches_the_vehicle() {
     assert_eq!(g.file.subproblem.omega_max_hi_rad_s, 30.0);
     assert!(g.file.subproblem.omega_max_hi_rad_s < 2000f64.to_radians());
 }
+
+/// A hook that panics on some points: the sweep goes on, those rows get
+/// empty hook columns.
+struct Flaky;
+impl PointHook for Flaky {
+    fn columns(&self) -> Vec<String> {
+        vec!["flaky".into()]
+    }
+    fn evaluate(&self, index: u64, _p: &GainPoint, _s: &SubproblemSolution) -> Vec<String> {
+        assert!(!index.is_multiple_of(5), "hook failure on purpose");
+        vec!["ok".into()]
+    }
+}
+
+#[test]
+fn a_panicking_hook_does_not_end_the_sweep() {
+    let g = small_grid();
+    let out = tmp("flaky.csv");
+    let s = run_sweep(&g, &out, &opts(2), Some(&Flaky), &mut |_| {}).unwrap();
+    assert!(s.complete);
+    let (_, _, rows) = read_sweep(&out).unwrap();
+    assert_eq!(rows.len(), 108);
+    for r in rows {
+        let want = if r.index.is_multiple_of(5) { "" } else { "ok" };
+        assert_eq!(r.extra[0], want, "row {}", r.index);
+    }
+}
