@@ -211,7 +211,7 @@ const scenarios = [
       const slider = page.locator('input[data-field-slider="controller.lambda"]');
       const sb = await slider.boundingBox();
       assert(sb !== null, 'λ slider visible');
-      const r0 = await page.evaluate(() => window.aerobat?.app.live.results.length ?? 0);
+      const r0 = await page.evaluate(() => window.aerobat?.app.live.received ?? 0);
       const t0 = Date.now();
       await page.mouse.move(sb.x + sb.width * 0.5, sb.y + sb.height / 2);
       await page.mouse.down();
@@ -223,7 +223,7 @@ const scenarios = [
       }
       await page.mouse.up();
       const secs = (Date.now() - t0) / 1000;
-      const r1 = await page.evaluate(() => window.aerobat?.app.live.results.length ?? 0);
+      const r1 = await page.evaluate(() => window.aerobat?.app.live.received ?? 0);
       const lat = await page.evaluate(() => [window.aerobat?.app.lastElapsedMs, window.aerobat?.app.lastRoundTripMs]);
       figures.push(`gain slider drag: ${((r1 - r0) / secs).toFixed(1)} live re-simulations/s over ${secs.toFixed(1)} s (${i} pointer moves; last run ${Number(lat[0]).toFixed(1)} ms on the server, ${Number(lat[1]).toFixed(0)} ms round trip)`);
       await settle(page);
@@ -245,7 +245,7 @@ const scenarios = [
       assert(box !== null, 'handle visible');
       const x = box.x + box.width / 2;
       const y = box.y + box.height / 2;
-      const results0 = await page.evaluate(() => window.aerobat?.app.live.results.length ?? 0);
+      const results0 = await page.evaluate(() => window.aerobat?.app.live.received ?? 0);
       await page.evaluate(() => {
         const w = /** @type {any} */ (window);
         w.__frames = [];
@@ -254,7 +254,7 @@ const scenarios = [
           if (w.__frames.length < 100000) w.__raf = requestAnimationFrame(loop);
         };
         w.__raf = requestAnimationFrame(loop);
-        w.__runs0 = window.aerobat?.app.live.results.length;
+        w.__runs0 = window.aerobat?.app.live.received;
         w.__t0 = performance.now();
       });
       await page.mouse.move(x, y);
@@ -274,7 +274,7 @@ const scenarios = [
           fps: (f.length - 1) / span,
           p95: gaps[Math.floor(gaps.length * 0.95)] ?? 0,
           seconds: (performance.now() - w.__t0) / 1000,
-          runs: (window.aerobat?.app.live.results.length ?? 0) - w.__runs0,
+          runs: (window.aerobat?.app.live.received ?? 0) - w.__runs0,
           checks: window.aerobat?.maneuver.checks ?? 0,
         };
       });
@@ -453,13 +453,16 @@ const scenarios = [
       const t3d = await page.locator('#scrub-time').textContent();
       const tp = await page.evaluate(() => window.aerobat?.app.group.scrub ?? NaN);
       assert(t3d === `t = ${tp.toFixed(3)} s`, `3D scrubber follows the plot click (${t3d}, ${tp})`);
+      // A fixed time for the goldens: the scrubber at 30 % of the run.
+      await page.locator('.controls3d input[type="range"]').fill('300');
+      await page.waitForTimeout(200);
       await page.check('.controls3d input[type="checkbox"]');
       await page.waitForTimeout(300);
       await golden(page, 'view3d-timelapse-1280x720');
       await golden(page, 'view3d-canvas-timelapse', page.locator('#three-box'));
       await page.uncheck('.controls3d input[type="checkbox"]');
       await page.selectOption('.controls3d select >> nth=1', 'follow');
-      await page.waitForTimeout(300);
+      await page.waitForTimeout(600);
       await golden(page, 'view3d-canvas-follow', page.locator('#three-box'));
       assert(problems.length === 0, `console: ${problems.join(' | ')}`);
       if (noise.length) figures.push(`console: ${noise.length} Chromium GPU read-back notices ignored in the 3D test`);

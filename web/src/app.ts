@@ -5,6 +5,7 @@ import type { ApiErrorBody, CompactRun, ControllerInfo, LibraryPreset, RunConfig
 import { ConfigStore } from './state/store';
 import { LiveClient, type LiveStatus } from './api/live';
 import { ChartGroup } from './plots/chart';
+import { jsonEqual } from './state/patch';
 
 type Handler<T> = (v: T) => void;
 
@@ -77,7 +78,9 @@ export class App {
     const proto = location.protocol === 'https:' ? 'wss:' : 'ws:';
     this.live = new LiveClient(`${proto}//${location.host}/api/live`, {
       result: (run, info) => {
-        if (this.run) {
+        // A re-run of the same configuration (full resolution after a drag)
+        // keeps the ghost of the last *different* configuration.
+        if (this.run && !(this.runConfig && jsonEqual(this.runConfig, info.config))) {
           this.prev = this.run;
         }
         this.run = run;

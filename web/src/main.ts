@@ -233,9 +233,12 @@ async function boot(): Promise<void> {
       showError(toApiError(e).body);
     }
   };
+  // While a control is dragged, runs come at 600 samples (about 240 kB instead
+  // of 800 kB a message); the gesture's end asks again at full resolution.
+  app.store.onGestureEnd(() => app.live.request(app.store.config));
   app.store.subscribe((c) => {
     syncUndo();
-    app.live.request(c);
+    app.live.request(c, app.store.inGesture ? 600 : app.live.maxPoints);
     void loadCatalog(vehicleId(c));
     if (!tabs[3]!.el.hidden) fillJson();
   });

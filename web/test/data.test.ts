@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { column, evenTimes, flagSpans, fromFullRun, indexAt, mergeTables, minMaxIndices, phaseBands, pick, valueAt } from '../src/plots/data';
+import { alignTables, column, evenTimes, flagSpans, fromFullRun, indexAt, mergeTables, minMaxIndices, phaseBands, pick, valueAt } from '../src/plots/data';
 import type { CompactRun, FullRun } from '../src/api/types';
 import { STEPS, logFloor, sliderToValue, tidy, valueToSlider } from '../src/ui/scale';
 import { absJoints, axisId, dragSegment, handlesFor, speedColumn } from '../src/views/profile';
@@ -198,3 +198,18 @@ describe('preset files and 3D helpers', () => {
 });
 
 export type { CompactRun };
+
+describe('alignTables', () => {
+  it('interpolates overlays onto the first table and appends their longer tail', () => {
+    const d = alignTables([
+      { x: [0, 1, 2], ys: [[10, 11, 12]] },
+      { x: [0.5, 1.5, 3], ys: [[0, 10, 40]] },
+    ]);
+    expect(d[0]).toEqual([0, 1, 2, 3]);
+    expect(d[1]).toEqual([10, 11, 12, null]);
+    expect(d[2]).toEqual([null, 5, 20, 40]);
+  });
+  it('passes one table through', () => {
+    expect(alignTables([{ x: [0, 1], ys: [[1, 2]] }])).toEqual([[0, 1], [1, 2]]);
+  });
+});

@@ -113,6 +113,22 @@ describe('LiveClient', () => {
     expect(ws.sent).toHaveLength(2);
   });
 
+  it('asks again at full resolution after a drag, with an empty patch', () => {
+    const ws = FakeWS.all[0]!;
+    ws.open();
+    client.request(cfg(1), 600);
+    expect(ws.sent[0]).toMatchObject({ type: 'config', max_points: 600 });
+    ws.reply({ type: 'result', id: 1, run });
+    vi.advanceTimersByTime(50);
+    client.request(cfg(1), 2000);
+    expect(ws.sent[1]).toEqual({ v: 1, type: 'patch', id: 2, patch: {}, max_points: 2000 });
+    ws.reply({ type: 'result', id: 2, run });
+    vi.advanceTimersByTime(50);
+    client.request(cfg(1), 2000);
+    expect(ws.sent).toHaveLength(2);
+    expect(client.received).toBe(2);
+  });
+
   it('reconnects after a lost socket, says so, and re-sends the whole config', () => {
     const ws = FakeWS.all[0]!;
     ws.open();

@@ -21,12 +21,15 @@ export function nextMessage(
   base: RunConfig | null,
   next: RunConfig,
   maxPoints: number,
+  baseMaxPoints: number | null = maxPoints,
 ): { msg: Record<string, Json>; kind: 'config' | 'patch' | 'none' } {
   if (base) {
-    const patch = buildMergePatch(base as unknown as Json, next as unknown as Json);
+    const samePoints = baseMaxPoints === maxPoints;
+    const patch = buildMergePatch(base as unknown as Json, next as unknown as Json) ?? (samePoints ? undefined : {});
     if (patch === undefined) return { msg: {}, kind: 'none' };
     if (!containsNull(next as unknown as Json) && typeof patch === 'object' && patch !== null && !Array.isArray(patch)) {
-      return { msg: { v: 1, type: 'patch', id, patch }, kind: 'patch' };
+      // The server takes max_points on patches too; sent only when it changes.
+      return { msg: { v: 1, type: 'patch', id, patch, ...(samePoints ? {} : { max_points: maxPoints }) }, kind: 'patch' };
     }
   }
   return { msg: { v: 1, type: 'config', id, config: next as unknown as Json, max_points: maxPoints }, kind: 'config' };
@@ -41,6 +44,11 @@ export class LiveClient {
   private base: RunConfig | null = null;
   private inFlight: { id: number; config: RunConfig; sentAt: number; prevBase: RunConfig | null } | null = null;
   private pending: RunConfig | null = null;
+  private pendingPoints = 0;
+  /** max_points the server holds for this connection. */
+  private basePoints: number | null = null;
+  /** Results received since the start (cumulative). */
+  received = 0;
   private retry = 0;
   private retryTimer: number | undefined;
   private lastSend = -Infinity;
@@ -59,9 +67,10 @@ export class LiveClient {
     this.connect();
   }
 
-  /** Asks for a run of `config` (replaces any edit not yet sent). */
-  request(config: RunConfig): void {
+  /** Asks for a run of `config` (replaces any edit not yet sent); `maxPoints` defaults to the client's. */
+  request(config: RunConfig, maxPoints = this.maxPoints): void {
     this.pending = clone(config);
+    this.pendingPoints = maxPoints;
     this.pump();
   }
 
@@ -98,6 +107,7 @@ export class LiveClient {
     ws.onopen = () => {
       this.retry = 0;
       this.base = null;
+      this.basePoints = null;
       this.ev.status('open', 'live');
       // Whatever was in flight on the old socket is lost: ask again.
       if (this.inFlight && !this.pending) this.pending = this.inFlight.config;
@@ -138,14 +148,16 @@ export class LiveClient {
       return;
     }
     const config = this.pending;
+    const points = this.pendingPoints || this.maxPoints;
     this.pending = null;
     const id = this.nextId++;
-    const { msg, kind } = nextMessage(id, this.base, config, this.maxPoints);
+    const { msg, kind } = nextMessage(id, this.base, config, points, this.base ? this.basePoints : null);
     if (kind === 'none') return;
     this.inFlight = { id, config, sentAt: performance.now(), prevBase: this.base };
     this.lastSend = performance.now();
     // Assume the server takes it; on error we fall back to the previous base.
     this.base = config;
+    this.basePoints = points;
     this.ev.busy(true);
     this.ws.send(JSON.stringify(msg));
   }
@@ -164,6 +176,7 @@ export class LiveClient {
     if (m.type === 'result' && m.run) {
       const now = performance.now();
       this.results.push(now);
+      this.received += 1;
       this.ev.result(m.run, { id: f.id, elapsedMs: m.elapsed_ms ?? NaN, roundTripMs: now - f.sentAt, config: f.config });
     } else if (m.type === 'error' && m.error) {
       // The server kept the configuration it had before the bad request.

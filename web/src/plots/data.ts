@@ -119,6 +119,58 @@ export function mergeTables(tables: Table[]): Aligned {
   return out;
 }
 
+/**
+ * Puts overlay tables (ghost, pins) on the first table's x grid by linear
+ * interpolation, so a plot draws one x column of about the current run's
+ * length instead of the union of every run's samples. x values of overlays
+ * beyond the first table's end are appended (the first table is null there);
+ * an overlay is null outside its own time span.
+ */
+export function alignTables(tables: Table[]): Aligned {
+  const [first, ...rest] = tables;
+  if (!first) return [[]];
+  if (rest.length === 0) return mergeTables([first]);
+  const x0 = Array.from(first.x);
+  const last = x0.length ? x0[x0.length - 1]! : -Infinity;
+  const tail: number[] = [];
+  for (const t of rest) for (let i = 0; i < t.x.length; i++) if (t.x[i]! > last) tail.push(t.x[i]!);
+  tail.sort((a, b) => a - b);
+  const x = x0.slice();
+  for (const v of tail) if (v !== x[x.length - 1]) x.push(v);
+  const n = x.length;
+  const out: Aligned = [x];
+  for (const y of first.ys) {
+    const c = new Array<number | null>(n).fill(null);
+    for (let i = 0; i < x0.length; i++) c[i] = y[i] ?? null;
+    out.push(c);
+  }
+  for (const t of rest) {
+    const tx = t.x;
+    const m = tx.length;
+    const cols = t.ys.map(() => new Array<number | null>(n).fill(null));
+    if (m > 0) {
+      const lo = tx[0]!;
+      const hi = tx[m - 1]!;
+      let j = 0;
+      for (let i = 0; i < n; i++) {
+        const xv = x[i]!;
+        if (xv < lo || xv > hi) continue;
+        while (j < m - 2 && tx[j + 1]! < xv) j++;
+        const a = tx[j]!;
+        const b = tx[j + 1] ?? a;
+        const f = b > a ? Math.min(1, Math.max(0, (xv - a) / (b - a))) : 0;
+        t.ys.forEach((y, k) => {
+          const ya = y[j] ?? 0;
+          const yb = y[j + 1] ?? ya;
+          cols[k]![i] = ya + (yb - ya) * f;
+        });
+      }
+    }
+    out.push(...cols);
+  }
+  return out;
+}
+
 export interface Band {
   phase: PhaseName;
   label: string;

@@ -20,6 +20,7 @@ export class ConfigStore {
   private redoStack: { config: RunConfig; label: string }[] = [];
   private lastKey: string | undefined;
   private listeners = new Set<Listener>();
+  private gestureListeners = new Set<() => void>();
   /** Largest number of undo steps kept. */
   readonly limit: number;
 
@@ -75,9 +76,22 @@ export class ConfigStore {
     return this.set(draft, opts);
   }
 
+  /** True between the edits of one gesture (a drag) and its endGesture(). */
+  get inGesture(): boolean {
+    return this.lastKey !== undefined;
+  }
+
+  /** Called when a gesture ends (e.g. to ask for a full-resolution run). */
+  onGestureEnd(fn: () => void): () => void {
+    this.gestureListeners.add(fn);
+    return () => this.gestureListeners.delete(fn);
+  }
+
   /** Ends a gesture: the next edit starts a new undo step. */
   endGesture(): void {
+    const was = this.lastKey !== undefined;
     this.lastKey = undefined;
+    if (was) for (const fn of this.gestureListeners) fn();
   }
 
   undo(): boolean {

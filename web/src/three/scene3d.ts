@@ -222,8 +222,9 @@ export class Scene3D {
   private resize(): void {
     const p = this.canvas.parentElement;
     if (!p) return;
+    // The box's size is set by CSS (16:9, at most 420 px high); the canvas fills it.
     const w = Math.max(100, p.clientWidth);
-    const hgt = Math.max(160, Math.min(420, Math.round(w * 0.56)));
+    const hgt = Math.max(100, p.clientHeight);
     if (w === this.size[0] && hgt === this.size[1]) return;
     this.size = [w, hgt];
     this.renderer.setSize(w, hgt, true);

@@ -76,6 +76,7 @@ export class ManeuverPanel extends Panel {
     const nameId = nextId('mname');
     const name = h('input', { id: nameId, type: 'text', value: m.name, 'data-field': 'maneuver.name' });
     name.addEventListener('input', () => this.edit((d) => (d.maneuver.name = name.value), { coalesce: 'maneuver.name', label: 'maneuver name' }));
+    name.addEventListener('change', () => this.app.store.endGesture());
     const segs = m.segments.map((s, k) => this.segmentRow(s, k, m.segments.length));
     this.listEl.replaceChildren(
       h('div.field', {}, h('label', { for: nameId }, 'maneuver name'), name),

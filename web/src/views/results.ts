@@ -5,7 +5,7 @@ import type { App, Pin } from '../app';
 import type { CompactRun, Metrics } from '../api/types';
 import { Chart, type ChartSpec, type SeriesStyle } from '../plots/chart';
 import { PLOTS, palette, type PlotDef, type Palette } from '../plots/defs';
-import { column, flagSpans, mergeTables, minMaxIndices, phaseBands, pick, type Table } from '../plots/data';
+import { alignTables, column, flagSpans, minMaxIndices, phaseBands, pick, type Table } from '../plots/data';
 import { fmtNum } from '../state/diff';
 import { fill, h } from '../ui/dom';
 
@@ -185,7 +185,7 @@ export class ResultsView {
       const tables = [runTable(def, run, false)];
       if (ghost) tables.push(runTable(def, ghost, true));
       for (const p of pins) tables.push(runTable(def, p.run, true));
-      chart.setData(mergeTables(tables));
+      chart.setData(alignTables(tables));
     }
   }
 

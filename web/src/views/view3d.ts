@@ -104,12 +104,18 @@ export class View3D {
         h('button', { type: 'button', onclick: () => this.scene?.resetCamera() }, 'Reset camera'),
       ),
     );
-    app.ev.on('run', (run) => {
-      void this.ensure().then(() => {
-        this.scene?.setRun(run);
-        this.updateLapse();
-        this.apply(false);
-      });
+    // New runs reach the scene at most once per frame, and only while the view is on screen.
+    const io = new IntersectionObserver((entries) => {
+      this.visible = entries.some((e) => e.isIntersecting);
+      if (this.visible && this.stale) this.queueRun();
+    });
+    io.observe(this.box);
+    app.ev.on('run', () => {
+      this.stale = true;
+      if (this.visible) this.queueRun();
+    });
+    app.store.onGestureEnd(() => {
+      if (this.stale && this.visible) this.queueRun();
     });
     app.ev.on('scrub', (t) => {
       if (Math.abs(t - this.t) > 1e-9) {
@@ -121,9 +127,35 @@ export class View3D {
       this.scene?.dispose();
       this.scene = null;
       this.loading = null;
-      const run = app.run;
-      if (run) app.ev.emit('run', run);
+      this.stale = true;
+      this.queueRun();
     });
+  }
+
+  private visible = true;
+  private stale = false;
+  private queued = false;
+
+  private lastRunAt = 0;
+
+  private queueRun(): void {
+    if (this.queued) return;
+    this.queued = true;
+    // While a control is dragged the (software-rendered) scene follows at 4 Hz;
+    // the plots take every run.
+    const wait = this.app.store.inGesture ? Math.max(0, this.lastRunAt + 250 - performance.now()) : 0;
+    window.setTimeout(() => requestAnimationFrame(() => {
+      this.queued = false;
+      this.lastRunAt = performance.now();
+      void this.ensure().then(() => {
+        const run = this.app.run;
+        if (!run || !this.stale) return;
+        this.stale = false;
+        this.scene?.setRun(run);
+        this.updateLapse();
+        this.apply(false);
+      });
+    }), wait);
   }
 
   /** The live Scene3D, once loaded (tests read its frame counter). */
