@@ -249,13 +249,16 @@ export class Chart {
     ctx.rect(left, top, width, height);
     ctx.clip();
     ctx.font = `${Math.round(10 * dpr)}px system-ui, sans-serif`;
+    // uPlot leaves its axis text alignment on the context.
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'alphabetic';
     ctx.fillStyle = this.spec.text;
     ctx.globalAlpha = 0.75;
     for (const b of this.decor.bands) {
       const x0 = u.valToPos(b.start, 'x', true);
       const x1 = u.valToPos(b.end, 'x', true);
       // Only where the label fits inside its band (narrow climbs stay unlabelled).
-      if (x1 - x0 > ctx.measureText(b.label).width + 6 * dpr) ctx.fillText(b.label, x0 + 3 * dpr, top + 11 * dpr);
+      if (x1 - x0 > ctx.measureText(b.label).width + 12 * dpr) ctx.fillText(b.label, x0 + 3 * dpr, top + 11 * dpr);
     }
     ctx.globalAlpha = 1;
     const rowH = 3 * dpr;

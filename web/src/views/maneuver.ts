@@ -251,7 +251,18 @@ export class ManeuverPanel extends Panel {
           ...this.size(),
           cursor: { drag: { x: false, y: false }, points: { show: false } },
           legend: { show: true, live: false },
-          scales: { x: { time: false } },
+          scales: {
+            x: { time: false },
+            // Keep the gyro range in view: it is the ceiling ω_max should stay under.
+            y: {
+              range: (_u, min, max) => {
+                const g = this.check?.report.checks.find((c) => c.check === 'gyro_range')?.limit;
+                const hi = g !== undefined && Number.isFinite(g) ? Math.max(max, g * 1.08) : max;
+                const lo = Math.min(min, 0);
+                return hi === lo ? [lo - 1, hi + 1] : [lo - 0.05 * (hi - lo), hi + 0.02 * (hi - lo)];
+              },
+            },
+          },
           axes: [
             { ...axis, label: 'time in maneuver (s)', labelSize: 18, size: 36 },
             { ...axis, label: 'rad/s', labelSize: 18, size: 48 },
@@ -264,8 +275,8 @@ export class ManeuverPanel extends Panel {
             { label: '|ω_d|', stroke: pal.ref, width: 1, dash: [4, 3] },
           ],
           hooks: {
-            drawClear: [(u) => this.drawFeasibility(u)],
-            draw: [() => this.placeHandles()],
+            drawClear: [(u) => this.drawFeasibility(u, false)],
+            draw: [(u) => this.drawFeasibility(u, true), () => this.placeHandles()],
           },
         },
         data,
@@ -283,7 +294,8 @@ export class ManeuverPanel extends Panel {
     this.renderNumbers();
   }
 
-  private drawFeasibility(u: uPlot): void {
+  /** Shading under the curves (over = false); gyro-range lines and labels on top (over = true). */
+  private drawFeasibility(u: uPlot, over: boolean): void {
     const ch = this.check;
     if (!ch) return;
     const ctx = u.ctx;
@@ -293,7 +305,7 @@ export class ManeuverPanel extends Panel {
     ctx.rect(left, top, width, height);
     ctx.clip();
     ctx.fillStyle = 'rgba(213,94,0,0.22)';
-    for (const s of ch.profile.segments) {
+    for (const s of over ? [] : ch.profile.segments) {
       const [j0, j1, j2] = s.joints_s[2] <= s.start_s && s.start_s > 0 ? s.joints_s.map((x) => x + s.start_s) : s.joints_s;
       const spans: [number, number][] = [];
       if ((s.peak_accel_rad_s2[0] ?? 0) > s.max_accel_rad_s2) spans.push([s.start_s, j0!]);
@@ -305,7 +317,7 @@ export class ManeuverPanel extends Panel {
       }
     }
     const gyro = ch.report.checks.find((c) => c.check === 'gyro_range');
-    if (gyro && Number.isFinite(gyro.limit)) {
+    if (over && gyro && Number.isFinite(gyro.limit)) {
       const pal = palette(this.app.dark);
       ctx.strokeStyle = pal.sat;
       ctx.lineWidth = devicePixelRatio;
@@ -319,7 +331,10 @@ export class ManeuverPanel extends Panel {
         ctx.stroke();
         ctx.fillStyle = pal.sat;
         ctx.font = `${Math.round(10 * devicePixelRatio)}px system-ui, sans-serif`;
-        ctx.fillText(`gyro range ±${fmtNum(gyro.limit)} ${gyro.unit}`, left + 4, py - 3);
+        ctx.textAlign = 'left';
+        ctx.textBaseline = 'alphabetic';
+        const label = `gyro range ±${fmtNum(gyro.limit)} ${gyro.unit}`;
+        ctx.fillText(label, left + 4 * devicePixelRatio, py - 14 * devicePixelRatio < top ? py + 12 * devicePixelRatio : py - 3 * devicePixelRatio);
       }
     }
     ctx.restore();
@@ -403,7 +418,8 @@ export class ManeuverPanel extends Panel {
       this.drag = null;
       this.app.store.endGesture();
       this.rerender();
-      this.buildHandles();
+      // Axes were held still during the drag: rescale to the latest profile.
+      this.draw();
     };
     el.addEventListener('pointermove', move);
     el.addEventListener('pointerup', up);
