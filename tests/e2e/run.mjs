@@ -505,6 +505,37 @@ const scenarios = [
   },
 ];
 
+/** Live re-simulations per second the socket sustains for the triple flip without a browser (one in flight). */
+async function socketRate(/** @type {string} */ url, /** @type {number} */ maxPoints) {
+  /** @type {any} */
+  const WebSocket = require('ws');
+  const lib = await (await fetch(`${url}/api/presets/library`)).json();
+  const config = lib.find((/** @type {any} */ p) => p.id === 'triple-flip')?.config ?? lib[0].config;
+  const ws = new WebSocket(url.replace(/^http/, 'ws') + '/api/live');
+  await new Promise((r) => ws.on('open', r));
+  let id = 1;
+  const ask = (/** @type {any} */ msg) =>
+    new Promise((resolve) => {
+      ws.once('message', (/** @type {Buffer} */ d) => resolve(JSON.parse(d.toString())));
+      ws.send(JSON.stringify({ v: 1, id: id++, ...msg }));
+    });
+  await ask({ type: 'config', config, max_points: maxPoints });
+  const t0 = Date.now();
+  let n = 0;
+  let simMs = 0;
+  while (Date.now() - t0 < 3000) {
+    const m = /** @type {any} */ (await ask({ type: 'patch', patch: { controller: { kind: 'linear', kp: [0.0033, 0.0033, 0.0058], ki: [1.66e-5, 1.66e-5, 2.93e-5], lambda: 100 + (n % 40) } } }));
+    if (m.type === 'result') {
+      n++;
+      simMs += m.elapsed_ms;
+    }
+    await new Promise((r) => setTimeout(r, 1000 / 55 - 0)); // stay under the server's 60 messages/s
+  }
+  ws.close();
+  const secs = (Date.now() - t0) / 1000;
+  return `socket alone (Node client, ${maxPoints} samples): ${(n / secs).toFixed(1)} triple-flip re-simulations/s, ${(simMs / Math.max(1, n)).toFixed(1)} ms mean server time per run`;
+}
+
 // ---------- main ----------
 const server = await startServer();
 const browser = await chromium.launch({ executablePath: CHROMIUM, args: ARGS });
@@ -523,6 +554,7 @@ try {
       console.log(`FAIL ${s.name}: ${e instanceof Error ? e.message : String(e)}`);
     }
   }
+  if (!ONLY || ONLY.includes('socket')) for (const mp of [600, 2000]) figures.push(await socketRate(server.url, mp));
 } finally {
   await browser.close();
   server.stop();
