@@ -3,7 +3,7 @@
 
 #![allow(clippy::unwrap_used)] // test helpers outside #[test] fns may unwrap too
 
-use aerobat_sim::controller::{ControlInput, ControllerConfig};
+use aerobat_sim::controller::{Axes, ControlInput, ControllerConfig};
 use aerobat_sim::estimator::StateEstimate;
 use aerobat_sim::maneuver::Reference;
 use aerobat_sim::math::Quat;
@@ -12,7 +12,32 @@ use aerobat_sim::{Phase, vehicle};
 
 fn every_controller() -> Vec<ControllerConfig> {
     let v = vehicle::builtin("crazyflie2").unwrap();
-    ControllerConfig::defaults_for(&v)
+    let mut all = ControllerConfig::defaults_for(&v);
+    // The designs with an `axes` option, also in their other setting.
+    for c in ControllerConfig::defaults_for(&v) {
+        let other = match c {
+            ControllerConfig::Backstepping(mut g) => {
+                g.axes = Axes::Flip;
+                ControllerConfig::Backstepping(g)
+            }
+            ControllerConfig::Adaptive(mut g) => {
+                g.axes = Axes::All;
+                ControllerConfig::Adaptive(g)
+            }
+            ControllerConfig::Lyapunov(mut g) => {
+                g.axes = Axes::All;
+                ControllerConfig::Lyapunov(g)
+            }
+            ControllerConfig::Modular(mut g) => {
+                g.axes = Axes::All;
+                ControllerConfig::Modular(g)
+            }
+            _ => continue,
+        };
+        all.push(other);
+    }
+    assert_eq!(all.len(), 10, "six kinds, four with an axes option");
+    all
 }
 
 #[test]

@@ -15,7 +15,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{ControlInput, Controller, LinearController};
+use super::{Axes, ControlInput, Controller, LinearController};
 use crate::error::{FieldResult, check_positive, check_range};
 use crate::math::{Vec3, add, cross, hadamard, sub};
 
@@ -37,6 +37,10 @@ pub struct BacksteppingGains {
     pub a_nominal: Vec3,
     /// Nominal input gain B = diag(b), 1/s.
     pub b_nominal: Vec3,
+    /// All three axes (default) or only the flip axis, with the linear
+    /// controller (2.12) — τ = τ_a, the same K1, K2, λ — on the others.
+    #[serde(default)]
+    pub axes: Axes,
 }
 
 impl BacksteppingGains {
@@ -55,6 +59,7 @@ impl BacksteppingGains {
             k3: [80.0; 3],
             a_nominal: [a; 3],
             b_nominal: [a; 3],
+            axes: Axes::All,
         }
     }
 
@@ -142,6 +147,7 @@ impl Controller for BacksteppingController {
         let e_dot = sub(sub(sub(self.tau_hat, tau_d), a_f_e), h);
         let dt = input.dt_s;
         let phi_v = (-g.lambda * dt).exp();
+        let active = g.axes.active(r);
         let mut u = [0.0; 3];
         for i in 0..3 {
             let tau_a = -g.k1[i] * e[i] + self.v[i] + tau_d[i];
@@ -151,6 +157,9 @@ impl Controller for BacksteppingController {
                 - g.q2_inv[i] * e[i]
                 - g.k3[i] * (self.tau_hat[i] - tau_a))
                 / g.b_nominal[i];
+            if !active[i] {
+                u[i] = tau_a;
+            }
             // Exact ZOH updates of v̇ = −λv + K2 e and τ̂̇ = −aτ̂ + bu.
             self.v[i] = phi_v * self.v[i] + (1.0 - phi_v) * g.k2[i] / g.lambda * e[i];
             let phi_t = (-g.a_nominal[i] * dt).exp();

@@ -4,16 +4,27 @@
 //! sensor outputs, the state estimate, the reference and its own parameters
 //! — never the truth model.
 
+mod adaptive;
 mod backstepping;
+mod estimation;
+pub mod excitation;
 mod gains;
 mod geometric;
 mod linear;
+mod lyapunov;
+mod modular;
+mod observer;
 mod regular;
 
+pub use adaptive::{AdaptiveController, AdaptiveGains};
 pub use backstepping::{BacksteppingController, BacksteppingGains};
+pub use estimation::{Axes, Rls, project_box, psi};
 pub use gains::{ControllerInfo, GainSpec, controller_catalog};
 pub use geometric::{GeometricController, GeometricGains};
 pub use linear::{LinearController, LinearGains};
+pub use lyapunov::{LyapunovController, LyapunovGains, omega_dot_from_torque};
+pub use modular::{ModularController, ModularGains};
+pub use observer::{Differentiator, TorqueObserver};
 pub use regular::{HoldTarget, RegularController, RegularGains};
 
 use serde::{Deserialize, Serialize};
@@ -68,6 +79,12 @@ pub enum ControllerConfig {
     Backstepping(BacksteppingGains),
     /// Geometric tracking on SO(3) (Lee, Leok, McClamroch 2010).
     Geometric(GeometricGains),
+    /// Nonlinear adaptive without torque measurement (4.31)–(4.46).
+    Adaptive(AdaptiveGains),
+    /// Lyapunov-based adaptive with torque feedback (5.15)–(5.27).
+    Lyapunov(LyapunovGains),
+    /// Modular adaptive: ISS controller, x-swapping, RLS (5.34)–(5.48).
+    Modular(ModularGains),
 }
 
 impl ControllerConfig {
@@ -76,6 +93,9 @@ impl ControllerConfig {
             ControllerConfig::Linear(g) => g.validate(),
             ControllerConfig::Backstepping(g) => g.validate(),
             ControllerConfig::Geometric(g) => g.validate(),
+            ControllerConfig::Adaptive(g) => g.validate(),
+            ControllerConfig::Lyapunov(g) => g.validate(),
+            ControllerConfig::Modular(g) => g.validate(),
         }
     }
 
@@ -93,6 +113,15 @@ impl ControllerConfig {
             ControllerConfig::Geometric(g) => {
                 Box::new(GeometricController::new(g.clone(), nominal.inertia_kg_m2))
             }
+            ControllerConfig::Adaptive(g) => {
+                Box::new(AdaptiveController::new(g.clone(), nominal.inertia_kg_m2))
+            }
+            ControllerConfig::Lyapunov(g) => {
+                Box::new(LyapunovController::new(g.clone(), nominal.inertia_kg_m2))
+            }
+            ControllerConfig::Modular(g) => {
+                Box::new(ModularController::new(g.clone(), nominal.inertia_kg_m2))
+            }
         })
     }
 
@@ -105,6 +134,18 @@ impl ControllerConfig {
                 v.motor_time_constant_s,
             )),
             ControllerConfig::Geometric(GeometricGains::default_for(v.inertia_kg_m2)),
+            ControllerConfig::Adaptive(AdaptiveGains::default_for(
+                v.inertia_kg_m2,
+                v.motor_time_constant_s,
+            )),
+            ControllerConfig::Lyapunov(LyapunovGains::default_for(
+                v.inertia_kg_m2,
+                v.motor_time_constant_s,
+            )),
+            ControllerConfig::Modular(ModularGains::default_for(
+                v.inertia_kg_m2,
+                v.motor_time_constant_s,
+            )),
         ]
     }
 
@@ -117,7 +158,7 @@ impl ControllerConfig {
                 crate::error::FieldError::new(
                     "controller.kind",
                     format!("{kind:?}"),
-                    "one of linear, backstepping, geometric",
+                    "one of linear, backstepping, geometric, adaptive, lyapunov, modular",
                 )
             })
     }
@@ -127,6 +168,9 @@ impl ControllerConfig {
             ControllerConfig::Linear(_) => "linear",
             ControllerConfig::Backstepping(_) => "backstepping",
             ControllerConfig::Geometric(_) => "geometric",
+            ControllerConfig::Adaptive(_) => "adaptive",
+            ControllerConfig::Lyapunov(_) => "lyapunov",
+            ControllerConfig::Modular(_) => "modular",
         }
     }
 }

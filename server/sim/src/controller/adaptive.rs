@@ -1,0 +1,395 @@
+//! Nonlinear adaptive controller without torque measurement (4.31)–(4.46).
+//!
+//! Per axis i the actuator is the Chapter-4 LTV lag (4.4)–(4.6),
+//! τ̇ = −a τ + b u, a = θ1 + θ2 ω_d + θ3 ω̇_d, b = θ4 + θ5 ω_d + θ6 ω̇_d.
+//!
+//! * Filtered true torque (4.34): τ_f = η/(s+η)[J ω̇ + c],
+//!   c = (ω × Jω)_i, realised as τ_f = η J (s/(s+η))[ω] + η/(s+η)[c].
+//! * Parametric model (4.35)–(4.36): z = s/(s+η)[τ_f] = θᵀζ,
+//!   ζ = η/(s+η)²[w], w = [−τ, −ω_d τ, −ω̇_d τ, u, ω_d u, ω̇_d u].
+//! * The τ entries are computable (4.37)–(4.40): η/(s+η)²[τ] = 1/(s+η)[τ_f],
+//!   and by the swapping lemma, for W = η/(s+η) = C(sI−A)⁻¹B,
+//!   W[ω_d τ] = ω_d W[τ] − W_c[W_b[τ] ω̇_d] = ω_d τ_f − 1/(s+η)[ω̇_d τ_f],
+//!   so η/(s+η)²[ω_d τ] = 1/(s+η)[ω_d τ_f − 1/(s+η)[ω̇_d τ_f]]
+//!   (and the same with ω̇_d, ω̈_d for the third entry).
+//! * Normalised estimation error ε = (z − θ̂ᵀζ)/m_s², m_s² = 1 + α ζᵀζ (4.41);
+//!   modified least squares with forgetting β and covariance bound R0 (4.42);
+//!   projection onto the box [θ_min, θ_max] and â ≥ a_min, b̂ ≥ b_min (4.43)–(4.45).
+//! * Torque model (4.46): τ̂̇ = −â τ̂ + b̂ u; certainty-equivalent (4.28) with τ̂.
+//!
+//! Torques are worked in units of τ_s = J_ii · `torque_scale` and the ω_d,
+//! ω̇_d columns are divided by ω_s = 30 rad/s and ω̇_s = 1000 rad/s², so that
+//! the estimator's numbers are O(1); θ̂ is reported in the units of (4.5)–(4.6).
+//!
+//! # Discretisation (500 Hz)
+//! Every first-order filter 1/(s+η) or η/(s+η) is advanced with its exact ZOH
+//! solution with its input held over the period; the least squares with
+//! [`super::Rls`] (exact information update, then forgetting).
+
+use serde::{Deserialize, Serialize};
+
+use super::estimation::{Axes, Rls, advance_v, backstep_terms};
+use super::lyapunov::{check_box, check_core};
+use super::{ControlInput, Controller, LinearController};
+use crate::error::{FieldResult, check_positive, check_range};
+use crate::math::{Vec3, cross, hadamard, sub};
+
+/// ω_d column scale, rad/s.
+const OMEGA_S: f64 = 30.0;
+/// ω̇_d column scale, rad/s².
+const OMEGA_DOT_S: f64 = 1000.0;
+const COL: [f64; 6] = [1.0, OMEGA_S, OMEGA_DOT_S, 1.0, OMEGA_S, OMEGA_DOT_S];
+
+/// Gains of (4.28) and the estimator (4.41)–(4.45).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AdaptiveGains {
+    pub k1: Vec3,
+    pub k2: Vec3,
+    pub lambda: f64,
+    /// Q2⁻¹, N·m/rad (> 0).
+    pub q2_inv: Vec3,
+    pub k3: Vec3,
+    /// η, 1/s: pole of the torque filters (4.34)–(4.36).
+    pub eta: f64,
+    /// α of m_s² = 1 + α ζᵀζ.
+    pub alpha: f64,
+    /// Forgetting β, 1/s.
+    pub beta: f64,
+    /// Covariance bound R0 on tr P.
+    pub r0: f64,
+    /// Initial P = p0 I (scaled parameters).
+    pub p0: f64,
+    pub a_initial: f64,
+    pub b_initial: f64,
+    /// Box of [θ1, θ2, θ3] (1/s, 1/rad, s/rad) and [θ4, θ5, θ6].
+    pub theta_a_min: Vec3,
+    pub theta_a_max: Vec3,
+    pub theta_b_min: Vec3,
+    pub theta_b_max: Vec3,
+    pub a_min: f64,
+    pub b_min: f64,
+    /// τ_s / J_ii, rad/s².
+    pub torque_scale: f64,
+    #[serde(default = "flip_axes")]
+    pub axes: Axes,
+}
+
+fn flip_axes() -> Axes {
+    Axes::Flip
+}
+
+impl AdaptiveGains {
+    pub fn default_for(inertia: Vec3, motor_time_constant_s: f64) -> AdaptiveGains {
+        let a = 1.0 / motor_time_constant_s;
+        AdaptiveGains {
+            k1: inertia.map(|j| 320.0 * j),
+            k2: inertia.map(|j| 14_400.0 * j),
+            lambda: 120.0,
+            q2_inv: inertia.map(|j| 3_200.0 * j),
+            k3: [80.0; 3],
+            eta: 80.0,
+            alpha: 1.0,
+            beta: 2.0,
+            r0: 1e7,
+            p0: 1e5,
+            a_initial: a,
+            b_initial: a,
+            theta_a_min: [0.3 * a, -2.0, -0.02],
+            theta_a_max: [3.0 * a, 2.0, 0.02],
+            theta_b_min: [0.3 * a, -2.0, -0.02],
+            theta_b_max: [3.0 * a, 2.0, 0.02],
+            a_min: 0.3 * a,
+            b_min: 0.3 * a,
+            torque_scale: 1000.0,
+            axes: Axes::Flip,
+        }
+    }
+
+    pub fn validate(&self) -> FieldResult<()> {
+        check_core(self.k1, self.k2, self.lambda, self.q2_inv, self.k3)?;
+        check_positive("eta", self.eta, 1e4, "1/s")?;
+        check_range("alpha", self.alpha, 0.0, 1e6, "")?;
+        check_range("beta", self.beta, 0.0, 1e3, "1/s")?;
+        check_positive("r0", self.r0, 1e15, "")?;
+        check_positive("p0", self.p0, 1e12, "")?;
+        check_box("theta_a", self.theta_a_min, self.theta_a_max)?;
+        check_box("theta_b", self.theta_b_min, self.theta_b_max)?;
+        check_positive("a_min", self.a_min, 1e4, "1/s")?;
+        check_positive("b_min", self.b_min, 1e4, "1/s")?;
+        check_range(
+            "a_initial",
+            self.a_initial,
+            self.theta_a_min[0],
+            self.theta_a_max[0],
+            "1/s",
+        )?;
+        check_range(
+            "b_initial",
+            self.b_initial,
+            self.theta_b_min[0],
+            self.theta_b_max[0],
+            "1/s",
+        )?;
+        check_positive("torque_scale", self.torque_scale, 1e7, "rad/s^2")?;
+        Ok(())
+    }
+}
+
+/// Filter states of one axis (scaled torque units).
+#[derive(Debug, Clone, Copy, Default)]
+struct AxisFilters {
+    /// η/(s+η)[ω] (rad/s) and η/(s+η)[c/τ_s].
+    x_w: f64,
+    x_c: f64,
+    /// η/(s+η)[τ_f] (for z = τ_f − x_t).
+    x_t: f64,
+    /// 1/(s+η)[τ_f], 1/(s+η)[ω̇_d τ_f], 1/(s+η)[ω̈_d τ_f].
+    y1: f64,
+    p2: f64,
+    p3: f64,
+    /// 1/(s+η)[ω_d τ_f − p2], 1/(s+η)[ω̇_d τ_f − p3].
+    y2: f64,
+    y3: f64,
+    /// η/(s+η)[u, ω_d u, ω̇_d u] and 1/(s+η) of those.
+    q: [f64; 3],
+    zu: [f64; 3],
+    /// η/(s+η)[τ̂] for the plot against τ_f.
+    x_hat: f64,
+}
+
+/// State of (4.28) with the estimator per axis.
+#[derive(Debug, Clone)]
+pub struct AdaptiveController {
+    g: AdaptiveGains,
+    inertia: Vec3,
+    v: Vec3,
+    tau_hat: Vec3,
+    rls: [Rls<6>; 3],
+    f: [AxisFilters; 3],
+    lo: [f64; 6],
+    hi: [f64; 6],
+    primed: bool,
+    tau_f: Vec3,
+    eps: Vec3,
+    a_hat: Vec3,
+    b_hat: Vec3,
+    zeta_ms: [[f64; 6]; 3],
+}
+
+impl AdaptiveController {
+    pub fn new(g: AdaptiveGains, nominal_inertia: Vec3) -> Self {
+        let mut lo = [0.0; 6];
+        let mut hi = [0.0; 6];
+        for k in 0..3 {
+            lo[k] = g.theta_a_min[k] * COL[k];
+            hi[k] = g.theta_a_max[k] * COL[k];
+            lo[k + 3] = g.theta_b_min[k] * COL[k + 3];
+            hi[k + 3] = g.theta_b_max[k] * COL[k + 3];
+        }
+        let rls0 = Rls::new([g.a_initial, 0.0, 0.0, g.b_initial, 0.0, 0.0], g.p0);
+        AdaptiveController {
+            inertia: nominal_inertia,
+            v: [0.0; 3],
+            tau_hat: [0.0; 3],
+            rls: [rls0.clone(), rls0.clone(), rls0],
+            f: [AxisFilters::default(); 3],
+            lo,
+            hi,
+            primed: false,
+            tau_f: [0.0; 3],
+            eps: [0.0; 3],
+            a_hat: [0.0; 3],
+            b_hat: [0.0; 3],
+            zeta_ms: [[0.0; 6]; 3],
+            g,
+        }
+    }
+
+    /// θ̂ of axis `i` in the units of (4.5)–(4.6).
+    pub fn theta(&self, i: usize) -> [f64; 6] {
+        let mut t = self.rls[i].theta;
+        for k in 0..6 {
+            t[k] /= COL[k];
+        }
+        t
+    }
+}
+
+const ADAPTIVE_INTERNALS: [&str; 51] = [
+    "tau_f_b1",
+    "tau_f_b2",
+    "tau_f_b3",
+    "tau_f_hat_b1",
+    "tau_f_hat_b2",
+    "tau_f_hat_b3",
+    "eps_b1",
+    "eps_b2",
+    "eps_b3",
+    "a_hat_b1",
+    "a_hat_b2",
+    "a_hat_b3",
+    "b_hat_b1",
+    "b_hat_b2",
+    "b_hat_b3",
+    "theta1_b1",
+    "theta2_b1",
+    "theta3_b1",
+    "theta4_b1",
+    "theta5_b1",
+    "theta6_b1",
+    "theta1_b2",
+    "theta2_b2",
+    "theta3_b2",
+    "theta4_b2",
+    "theta5_b2",
+    "theta6_b2",
+    "theta1_b3",
+    "theta2_b3",
+    "theta3_b3",
+    "theta4_b3",
+    "theta5_b3",
+    "theta6_b3",
+    "zeta1_over_ms_b1",
+    "zeta2_over_ms_b1",
+    "zeta3_over_ms_b1",
+    "zeta4_over_ms_b1",
+    "zeta5_over_ms_b1",
+    "zeta6_over_ms_b1",
+    "zeta1_over_ms_b2",
+    "zeta2_over_ms_b2",
+    "zeta3_over_ms_b2",
+    "zeta4_over_ms_b2",
+    "zeta5_over_ms_b2",
+    "zeta6_over_ms_b2",
+    "zeta1_over_ms_b3",
+    "zeta2_over_ms_b3",
+    "zeta3_over_ms_b3",
+    "zeta4_over_ms_b3",
+    "zeta5_over_ms_b3",
+    "zeta6_over_ms_b3",
+];
+
+impl Controller for AdaptiveController {
+    fn name(&self) -> &'static str {
+        "adaptive"
+    }
+
+    fn reset(&mut self, input: &ControlInput) {
+        *self = AdaptiveController::new(self.g.clone(), self.inertia);
+        let r = input.reference;
+        self.tau_hat = LinearController::reference_torque(self.inertia, r.omega_d, r.omega_d_dot);
+    }
+
+    fn update(&mut self, input: &ControlInput) -> Vec3 {
+        let r = input.reference;
+        let g = &self.g;
+        let dt = input.dt_s;
+        let j = self.inertia;
+        let omega = input.sensors.gyro_rad_s;
+        let c = cross(omega, hadamard(j, omega));
+        if !self.primed {
+            // Filters start at the equilibrium of their current inputs
+            // (ω̇ = 0 and τ = 0 assumed: the filtered torque starts at the
+            // gyroscopic term).
+            for i in 0..3 {
+                let ts = j[i] * g.torque_scale;
+                let fi = &mut self.f[i];
+                fi.x_w = omega[i];
+                fi.x_c = c[i] / ts;
+                fi.x_t = fi.x_c;
+                fi.x_hat = self.tau_hat[i] / ts;
+            }
+            self.primed = true;
+        }
+        let e = sub(omega, r.omega_d);
+        let (tau_a, tau_a_dot) =
+            backstep_terms(j, e, self.v, self.tau_hat, r, g.k1, g.k2, g.lambda);
+        let active = g.axes.active(r);
+        let eta = g.eta;
+        let phi = (-eta * dt).exp();
+        // ZOH gains: η/(s+η) → (1−φ); 1/(s+η) → (1−φ)/η.
+        let lp = 1.0 - phi;
+        let ip = lp / eta;
+        let mut u = tau_a;
+        for i in 0..3 {
+            let ts = j[i] * g.torque_scale;
+            let (wd, wdd, wddd) = (r.omega_d[i], r.omega_d_dot[i], r.omega_d_ddot[i]);
+            let fi = &mut self.f[i];
+            // Filtered true torque (4.34) and z (4.35), scaled by τ_s.
+            let tau_f = eta * j[i] * (omega[i] - fi.x_w) / ts + fi.x_c;
+            let z = tau_f - fi.x_t;
+            let zeta_raw = [-fi.y1, -fi.y2, -fi.y3, fi.zu[0], fi.zu[1], fi.zu[2]];
+            let mut zeta = [0.0; 6];
+            for k in 0..6 {
+                zeta[k] = zeta_raw[k] / COL[k];
+            }
+            let m2 = 1.0 + g.alpha * zeta.iter().map(|x| x * x).sum::<f64>();
+            let rls = &mut self.rls[i];
+            let eps = (z - rls.predict(&zeta)) / m2;
+            if active[i] {
+                rls.step(&zeta, eps, m2, dt, g.beta, g.r0, &self.lo, &self.hi);
+            }
+            let th = &rls.theta;
+            let a_hat = (th[0] + th[1] * wd / OMEGA_S + th[2] * wdd / OMEGA_DOT_S).max(g.a_min);
+            let b_hat = (th[3] + th[4] * wd / OMEGA_S + th[5] * wdd / OMEGA_DOT_S).max(g.b_min);
+            let ms = m2.sqrt();
+            for k in 0..6 {
+                self.zeta_ms[i][k] = zeta[k] / ms;
+            }
+            self.tau_f[i] = tau_f * ts;
+            self.eps[i] = eps;
+            self.a_hat[i] = a_hat;
+            self.b_hat[i] = b_hat;
+            let th_i = self.tau_hat[i];
+            if active[i] {
+                u[i] = (a_hat * th_i + tau_a_dot[i]
+                    - g.q2_inv[i] * e[i]
+                    - g.k3[i] * (th_i - tau_a[i]))
+                    / b_hat;
+            }
+            // Advance every filter with its input held (exact ZOH).
+            let ub = u[i] / ts;
+            fi.x_w = phi * fi.x_w + lp * omega[i];
+            fi.x_c = phi * fi.x_c + lp * c[i] / ts;
+            fi.x_t = phi * fi.x_t + lp * tau_f;
+            let (p2, p3) = (fi.p2, fi.p3);
+            fi.y1 = phi * fi.y1 + ip * tau_f;
+            fi.p2 = phi * fi.p2 + ip * wdd * tau_f;
+            fi.p3 = phi * fi.p3 + ip * wddd * tau_f;
+            fi.y2 = phi * fi.y2 + ip * (wd * tau_f - p2);
+            fi.y3 = phi * fi.y3 + ip * (wdd * tau_f - p3);
+            let w = [ub, wd * ub, wdd * ub];
+            for k in 0..3 {
+                fi.zu[k] = phi * fi.zu[k] + ip * fi.q[k];
+                fi.q[k] = phi * fi.q[k] + lp * w[k];
+            }
+            fi.x_hat = phi * fi.x_hat + lp * th_i / ts;
+            // Torque model (4.46).
+            let pa = (-a_hat * dt).exp();
+            self.tau_hat[i] = pa * th_i + (1.0 - pa) * b_hat / a_hat * u[i];
+        }
+        advance_v(&mut self.v, e, g.k2, g.lambda, dt);
+        u
+    }
+
+    fn internal_names(&self) -> &'static [&'static str] {
+        &ADAPTIVE_INTERNALS
+    }
+
+    fn internals(&self, out: &mut Vec<f64>) {
+        out.extend_from_slice(&self.tau_f);
+        for i in 0..3 {
+            out.push(self.f[i].x_hat * self.inertia[i] * self.g.torque_scale);
+        }
+        out.extend_from_slice(&self.eps);
+        out.extend_from_slice(&self.a_hat);
+        out.extend_from_slice(&self.b_hat);
+        for i in 0..3 {
+            out.extend_from_slice(&self.theta(i));
+        }
+        for z in &self.zeta_ms {
+            out.extend_from_slice(z);
+        }
+    }
+}

@@ -1,0 +1,336 @@
+//! Lyapunov-based adaptive controller with torque feedback (5.15)–(5.27).
+//!
+//! Per axis, the actuator is τ̇ = −a(t) τ + b(t) u with a = θ_aᵀφ,
+//! b = θ_bᵀφ, φ = [1, ψ1(ω_a), ψ2(ω̇_a)]ᵀ (5.4)–(5.7). With
+//! z = τ − τ_a (τ_a of (4.20)) and
+//!
+//! V1 = ½eᵀJe + ½vᵀQ1v + ½ zᵀQ2 z + ½θ̃_aᵀΓ_a⁻¹θ̃_a + ½θ̃_bᵀΓ_b⁻¹θ̃_b,  θ̃ = θ − θ̂,
+//!
+//! the control (5.18) u = b̂⁻¹(â τ + τ̇_a − Q2⁻¹ e − K3 z) and the update laws
+//!
+//! θ̂̇_a = Proj(−Γ_a φ τ Q2 z),  θ̂̇_b = Proj(Γ_b φ u Q2 z)
+//!
+//! cancel every θ̃ term of V̇1 (signs derived in docs/adaptive.md; they agree
+//! with MODEL.md's reconstruction). τ comes from the torque observer
+//! ([`super::TorqueObserver`]); ω̇_a from its differentiator.
+//!
+//! # Discretisation (500 Hz)
+//! v: exact ZOH step; θ̂: explicit Euler step of the update law followed by
+//! box projection (Chapter 5.3.2), which for diagonal Γ is the Γ⁻¹-metric
+//! projection onto the box, so the projected step never increases the
+//! θ̃-part of V1.
+
+use serde::{Deserialize, Serialize};
+
+use super::estimation::{Axes, advance_v, backstep_terms, project_box, psi};
+use super::observer::{Differentiator, TorqueObserver};
+use super::{ControlInput, Controller};
+use crate::error::{FieldError, FieldResult, check_positive, check_range};
+use crate::math::{Vec3, cross, dot, hadamard, sub};
+
+/// Gains of (5.18) and its update laws.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LyapunovGains {
+    /// K1, N·m·s/rad.
+    pub k1: Vec3,
+    /// K2, N·m/rad.
+    pub k2: Vec3,
+    /// λ, 1/s.
+    pub lambda: f64,
+    /// Q2⁻¹, N·m/rad (> 0: Q2 weights z in V1).
+    pub q2_inv: Vec3,
+    /// K3, 1/s.
+    pub k3: Vec3,
+    /// Γ_a = diag(γ_a) for the components [1, ψ1, ψ2] of φ.
+    pub gamma_a: Vec3,
+    /// Γ_b = diag(γ_b).
+    pub gamma_b: Vec3,
+    /// Initial â = θ̂_a1 and b̂ = θ̂_b1 (θ̂_a2,3 = θ̂_b2,3 = 0), 1/s.
+    pub a_initial: f64,
+    pub b_initial: f64,
+    /// Box of θ_a = [θ1, θ2, θ3] and θ_b = [θ4, θ5, θ6].
+    pub theta_a_min: Vec3,
+    pub theta_a_max: Vec3,
+    pub theta_b_min: Vec3,
+    pub theta_b_max: Vec3,
+    /// â ≥ a_min, b̂ ≥ b_min, 1/s.
+    pub a_min: f64,
+    pub b_min: f64,
+    /// ε1 of ψ1, s/rad; ε2 of ψ2, s²/rad.
+    pub eps1: f64,
+    pub eps2: f64,
+    #[serde(default)]
+    pub differentiator: Differentiator,
+    /// Levant's L (rad/s³) or the filtered derivative's η (1/s).
+    pub observer_param: f64,
+    #[serde(default = "flip_axes")]
+    pub axes: Axes,
+}
+
+fn flip_axes() -> Axes {
+    Axes::Flip
+}
+
+pub(crate) fn check_box(name: &str, lo: Vec3, hi: Vec3) -> FieldResult<()> {
+    for i in 0..3 {
+        check_range(&format!("{name}_min[{i}]"), lo[i], -1e4, 1e4, "")?;
+        check_range(&format!("{name}_max[{i}]"), hi[i], lo[i], 1e4, "")?;
+    }
+    Ok(())
+}
+
+pub(crate) fn check_core(
+    k1: Vec3,
+    k2: Vec3,
+    lambda: f64,
+    q2_inv: Vec3,
+    k3: Vec3,
+) -> FieldResult<()> {
+    for i in 0..3 {
+        check_range(&format!("k1[{i}]"), k1[i], 0.0, 1.0, "N*m*s/rad")?;
+        check_range(&format!("k2[{i}]"), k2[i], 0.0, 100.0, "N*m/rad")?;
+        check_positive(&format!("q2_inv[{i}]"), q2_inv[i], 100.0, "N*m/rad")?;
+        check_range(&format!("k3[{i}]"), k3[i], 0.0, 10_000.0, "1/s")?;
+    }
+    check_positive("lambda", lambda, 5000.0, "1/s")?;
+    Ok(())
+}
+
+impl LyapunovGains {
+    /// Backstepping defaults for the loop; adaptation gains, boxes and the
+    /// observer from the grid in docs/adaptive.md ("Default gains").
+    pub fn default_for(inertia: Vec3, motor_time_constant_s: f64) -> LyapunovGains {
+        let a = 1.0 / motor_time_constant_s;
+        LyapunovGains {
+            k1: inertia.map(|j| 320.0 * j),
+            k2: inertia.map(|j| 14_400.0 * j),
+            lambda: 120.0,
+            q2_inv: inertia.map(|j| 3_200.0 * j),
+            k3: [80.0; 3],
+            gamma_a: [2e5, 2e5 / 400.0, 2e5 / 250_000.0],
+            gamma_b: [2e5, 2e5 / 400.0, 2e5 / 250_000.0],
+            a_initial: a,
+            b_initial: a,
+            theta_a_min: [0.3 * a, -2.0, -0.02],
+            theta_a_max: [3.0 * a, 2.0, 0.02],
+            theta_b_min: [0.3 * a, -2.0, -0.02],
+            theta_b_max: [3.0 * a, 2.0, 0.02],
+            a_min: 0.3 * a,
+            b_min: 0.3 * a,
+            eps1: 0.05,
+            eps2: 0.002,
+            differentiator: Differentiator::Levant,
+            observer_param: 2e4,
+            axes: Axes::Flip,
+        }
+    }
+
+    pub fn validate(&self) -> FieldResult<()> {
+        check_core(self.k1, self.k2, self.lambda, self.q2_inv, self.k3)?;
+        for i in 0..3 {
+            check_range(&format!("gamma_a[{i}]"), self.gamma_a[i], 0.0, 1e12, "")?;
+            check_range(&format!("gamma_b[{i}]"), self.gamma_b[i], 0.0, 1e12, "")?;
+        }
+        check_box("theta_a", self.theta_a_min, self.theta_a_max)?;
+        check_box("theta_b", self.theta_b_min, self.theta_b_max)?;
+        check_positive("a_min", self.a_min, 1e4, "1/s")?;
+        check_positive("b_min", self.b_min, 1e4, "1/s")?;
+        check_positive("a_initial", self.a_initial, 1e4, "1/s")?;
+        check_positive("b_initial", self.b_initial, 1e4, "1/s")?;
+        check_positive("eps1", self.eps1, 100.0, "s/rad")?;
+        check_positive("eps2", self.eps2, 100.0, "s^2/rad")?;
+        check_positive("observer_param", self.observer_param, 1e9, "")?;
+        if !(self.theta_a_min[0]..=self.theta_a_max[0]).contains(&self.a_initial)
+            || !(self.theta_b_min[0]..=self.theta_b_max[0]).contains(&self.b_initial)
+        {
+            return Err(FieldError::new(
+                "a_initial",
+                self.a_initial,
+                "initial estimates inside theta_a/theta_b boxes",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// State of (5.18) per axis.
+#[derive(Debug, Clone)]
+pub struct LyapunovController {
+    g: LyapunovGains,
+    inertia: Vec3,
+    v: Vec3,
+    /// θ̂ per axis: [θ1..θ3 | θ4..θ6].
+    theta: [[f64; 6]; 3],
+    observer: TorqueObserver,
+    lo: [f64; 6],
+    hi: [f64; 6],
+    // Last values for the internals.
+    tau: Vec3,
+    z: Vec3,
+    a_hat: Vec3,
+    b_hat: Vec3,
+}
+
+impl LyapunovController {
+    pub fn new(g: LyapunovGains, nominal_inertia: Vec3) -> Self {
+        let mut lo = [0.0; 6];
+        let mut hi = [0.0; 6];
+        lo[..3].copy_from_slice(&g.theta_a_min);
+        hi[..3].copy_from_slice(&g.theta_a_max);
+        lo[3..].copy_from_slice(&g.theta_b_min);
+        hi[3..].copy_from_slice(&g.theta_b_max);
+        let observer = TorqueObserver::new(g.differentiator, g.observer_param, nominal_inertia);
+        let mut c = LyapunovController {
+            g,
+            inertia: nominal_inertia,
+            v: [0.0; 3],
+            theta: [[0.0; 6]; 3],
+            observer,
+            lo,
+            hi,
+            tau: [0.0; 3],
+            z: [0.0; 3],
+            a_hat: [0.0; 3],
+            b_hat: [0.0; 3],
+        };
+        c.reset_estimates();
+        c
+    }
+
+    fn reset_estimates(&mut self) {
+        for th in &mut self.theta {
+            *th = [self.g.a_initial, 0.0, 0.0, self.g.b_initial, 0.0, 0.0];
+        }
+    }
+
+    /// θ̂ of axis `i` ([θ1..θ6] of (5.4)–(5.5)).
+    pub fn theta(&self, i: usize) -> [f64; 6] {
+        self.theta[i]
+    }
+
+    /// Filter state v of (4.20).
+    pub fn v(&self) -> Vec3 {
+        self.v
+    }
+
+    /// One step with a measured torque `tau` and ω̇ (for analysis with an
+    /// ideal torque sensor); `update` calls it with the observer's estimates.
+    pub fn update_with_torque(&mut self, input: &ControlInput, tau: Vec3, omega_dot: Vec3) -> Vec3 {
+        let r = input.reference;
+        let g = &self.g;
+        let omega = input.sensors.gyro_rad_s;
+        let e = sub(omega, r.omega_d);
+        let (tau_a, tau_a_dot) =
+            backstep_terms(self.inertia, e, self.v, tau, r, g.k1, g.k2, g.lambda);
+        let phi = [
+            1.0,
+            psi(dot(omega, r.axis), g.eps1),
+            psi(dot(omega_dot, r.axis), g.eps2),
+        ];
+        let active = g.axes.active(r);
+        let dt = input.dt_s;
+        let mut u = tau_a;
+        for i in 0..3 {
+            let th = &mut self.theta[i];
+            let a_hat = (th[0] * phi[0] + th[1] * phi[1] + th[2] * phi[2]).max(g.a_min);
+            let b_hat = (th[3] * phi[0] + th[4] * phi[1] + th[5] * phi[2]).max(g.b_min);
+            let z = tau[i] - tau_a[i];
+            self.a_hat[i] = a_hat;
+            self.b_hat[i] = b_hat;
+            self.z[i] = z;
+            if !active[i] {
+                continue;
+            }
+            u[i] = (a_hat * tau[i] + tau_a_dot[i] - g.q2_inv[i] * e[i] - g.k3[i] * z) / b_hat;
+            let q2z = z / g.q2_inv[i];
+            for k in 0..3 {
+                th[k] -= dt * g.gamma_a[k] * phi[k] * tau[i] * q2z;
+                th[k + 3] += dt * g.gamma_b[k] * phi[k] * u[i] * q2z;
+            }
+            project_box(th, &self.lo, &self.hi);
+        }
+        self.tau = tau;
+        advance_v(&mut self.v, e, g.k2, g.lambda, dt);
+        u
+    }
+}
+
+pub(crate) const LYAPUNOV_INTERNALS: [&str; 33] = [
+    "tau_b1_nm",
+    "tau_b2_nm",
+    "tau_b3_nm",
+    "z_b1_nm",
+    "z_b2_nm",
+    "z_b3_nm",
+    "a_hat_b1_per_s",
+    "a_hat_b2_per_s",
+    "a_hat_b3_per_s",
+    "b_hat_b1_per_s",
+    "b_hat_b2_per_s",
+    "b_hat_b3_per_s",
+    "theta1_b1",
+    "theta2_b1",
+    "theta3_b1",
+    "theta4_b1",
+    "theta5_b1",
+    "theta6_b1",
+    "theta1_b2",
+    "theta2_b2",
+    "theta3_b2",
+    "theta4_b2",
+    "theta5_b2",
+    "theta6_b2",
+    "theta1_b3",
+    "theta2_b3",
+    "theta3_b3",
+    "theta4_b3",
+    "theta5_b3",
+    "theta6_b3",
+    "v_b1_nm",
+    "v_b2_nm",
+    "v_b3_nm",
+];
+
+impl Controller for LyapunovController {
+    fn name(&self) -> &'static str {
+        "lyapunov"
+    }
+
+    fn reset(&mut self, input: &ControlInput) {
+        self.v = [0.0; 3];
+        let r = input.reference;
+        self.observer.reset(input.sensors.gyro_rad_s, r.omega_d_dot);
+        self.reset_estimates();
+    }
+
+    fn update(&mut self, input: &ControlInput) -> Vec3 {
+        let (wd, tau) = self.observer.update(input.sensors.gyro_rad_s, input.dt_s);
+        self.update_with_torque(input, tau, wd)
+    }
+
+    fn internal_names(&self) -> &'static [&'static str] {
+        &LYAPUNOV_INTERNALS
+    }
+
+    fn internals(&self, out: &mut Vec<f64>) {
+        out.extend_from_slice(&self.tau);
+        out.extend_from_slice(&self.z);
+        out.extend_from_slice(&self.a_hat);
+        out.extend_from_slice(&self.b_hat);
+        for th in &self.theta {
+            out.extend_from_slice(th);
+        }
+        out.extend_from_slice(&self.v);
+    }
+}
+
+/// ω̇ from a torque: J⁻¹(τ − ω × Jω).
+pub fn omega_dot_from_torque(inertia: Vec3, omega: Vec3, tau: Vec3) -> Vec3 {
+    let c = cross(omega, hadamard(inertia, omega));
+    [
+        (tau[0] - c[0]) / inertia[0],
+        (tau[1] - c[1]) / inertia[1],
+        (tau[2] - c[2]) / inertia[2],
+    ]
+}

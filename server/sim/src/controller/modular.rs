@@ -1,0 +1,339 @@
+//! Modular adaptive controller with torque feedback (5.34)–(5.48): an ISS
+//! controller with nonlinear damping and a separate identifier (x-swapping
+//! filters and recursive least squares with projection).
+//!
+//! Per axis, τ̇ = −a τ + b u = θᵀ w with w = [−τ φ; u φ], θ = [θ_a; θ_b]
+//! (5.4)–(5.5). The estimator works with scaled regressors
+//! φ' = φ ⊙ [1, ε1, ε2] (so |φ'_k| ≤ 1) and torques in units of
+//! τ_s = J_ii · `torque_scale` (rad/s²); θ' = θ ⊘ [1, ε1, ε2] per half.
+//!
+//! ISS controller (5.36)–(5.37), z = τ − τ_a:
+//!   ξ = â τ + τ̇_a − Q2⁻¹ e − K4 z,
+//!   u = ξ / b̂ − (q3 / b_min) (φ'ᵀφ') (τ̄² + ξ̄²) z,  τ̄ = τ/τ_s, ξ̄ = ξ/(b̂ τ_s)
+//! gives Q2 z ż ≤ −Q2 K4 z² + Q2 τ_s² |θ̃'|² / (4 q3) (ISS in θ̃; docs/adaptive.md).
+//! The −Q2⁻¹e term (absent from MODEL.md's ξ) cancels the e–z cross term of
+//! V = ½eᵀJe + ½vᵀQ1v + ½zᵀQ2z, as in (5.18).
+//!
+//! x-swapping filters (5.43)–(5.44), with A0 = −c0:
+//!   Ω̇0 = −c0 (Ω0 + τ),  Ω̇ = −c0 Ω + w,
+//! so ε = τ + Ω0 − Ωᵀθ̂ (5.46) obeys ε̇ = −c0 ε + Ωᵀθ̃ up to a decaying term.
+//! RLS with projection (5.47)–(5.48):
+//!   θ̂̇ = Proj(Γ Ω ε / (1 + ν ΩᵀΓΩ)),  Γ̇ = −Γ Ω Ωᵀ Γ / (1 + ν ΩᵀΓΩ) (+ forgetting β Γ).
+//!
+//! # Discretisation (500 Hz)
+//! Filters: exact ZOH steps with τ and u held; RLS: [`super::Rls`].
+
+use serde::{Deserialize, Serialize};
+
+use super::estimation::{Axes, Rls, advance_v, backstep_terms, psi};
+use super::lyapunov::{check_box, check_core};
+use super::observer::{Differentiator, TorqueObserver};
+use super::{ControlInput, Controller};
+use crate::error::{FieldResult, check_positive, check_range};
+use crate::math::{Vec3, dot, sub};
+
+/// Gains of (5.36), the filters and the RLS.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModularGains {
+    pub k1: Vec3,
+    pub k2: Vec3,
+    pub lambda: f64,
+    /// Q2⁻¹, N·m/rad (> 0).
+    pub q2_inv: Vec3,
+    /// K4, 1/s (torque-error gain of ξ).
+    pub k4: Vec3,
+    /// q3, 1/s: nonlinear-damping gain.
+    pub q3: f64,
+    /// c0, 1/s: pole of the x-swapping filters.
+    pub c0: f64,
+    /// Initial Γ = γ0 I (scaled parameters).
+    pub gamma0: f64,
+    /// ν of the RLS normalisation.
+    pub nu: f64,
+    /// Forgetting β, 1/s, and bound R0 on tr Γ.
+    pub beta: f64,
+    pub r0: f64,
+    pub a_initial: f64,
+    pub b_initial: f64,
+    pub theta_a_min: Vec3,
+    pub theta_a_max: Vec3,
+    pub theta_b_min: Vec3,
+    pub theta_b_max: Vec3,
+    pub a_min: f64,
+    pub b_min: f64,
+    pub eps1: f64,
+    pub eps2: f64,
+    /// Torque scale τ_s / J_ii, rad/s².
+    pub torque_scale: f64,
+    #[serde(default)]
+    pub differentiator: Differentiator,
+    pub observer_param: f64,
+    #[serde(default = "flip_axes")]
+    pub axes: Axes,
+}
+
+fn flip_axes() -> Axes {
+    Axes::Flip
+}
+
+impl ModularGains {
+    pub fn default_for(inertia: Vec3, motor_time_constant_s: f64) -> ModularGains {
+        let a = 1.0 / motor_time_constant_s;
+        ModularGains {
+            k1: inertia.map(|j| 320.0 * j),
+            k2: inertia.map(|j| 14_400.0 * j),
+            lambda: 120.0,
+            q2_inv: inertia.map(|j| 3_200.0 * j),
+            k4: [80.0; 3],
+            q3: 3.0,
+            c0: 15.0,
+            gamma0: 1e4,
+            nu: 1.0,
+            beta: 0.5,
+            r0: 1e6,
+            a_initial: a,
+            b_initial: a,
+            theta_a_min: [0.3 * a, -2.0, -0.02],
+            theta_a_max: [3.0 * a, 2.0, 0.02],
+            theta_b_min: [0.3 * a, -2.0, -0.02],
+            theta_b_max: [3.0 * a, 2.0, 0.02],
+            a_min: 0.3 * a,
+            b_min: 0.3 * a,
+            eps1: 0.05,
+            eps2: 0.002,
+            torque_scale: 1000.0,
+            differentiator: Differentiator::Levant,
+            observer_param: 2e4,
+            axes: Axes::Flip,
+        }
+    }
+
+    pub fn validate(&self) -> FieldResult<()> {
+        check_core(self.k1, self.k2, self.lambda, self.q2_inv, self.k4)?;
+        check_range("q3", self.q3, 0.0, 1e6, "1/s")?;
+        check_positive("c0", self.c0, 1e4, "1/s")?;
+        check_positive("gamma0", self.gamma0, 1e12, "")?;
+        check_range("nu", self.nu, 0.0, 1e6, "")?;
+        check_range("beta", self.beta, 0.0, 1e3, "1/s")?;
+        check_positive("r0", self.r0, 1e15, "")?;
+        check_box("theta_a", self.theta_a_min, self.theta_a_max)?;
+        check_box("theta_b", self.theta_b_min, self.theta_b_max)?;
+        check_positive("a_min", self.a_min, 1e4, "1/s")?;
+        check_positive("b_min", self.b_min, 1e4, "1/s")?;
+        check_range(
+            "a_initial",
+            self.a_initial,
+            self.theta_a_min[0],
+            self.theta_a_max[0],
+            "1/s",
+        )?;
+        check_range(
+            "b_initial",
+            self.b_initial,
+            self.theta_b_min[0],
+            self.theta_b_max[0],
+            "1/s",
+        )?;
+        check_positive("eps1", self.eps1, 100.0, "s/rad")?;
+        check_positive("eps2", self.eps2, 100.0, "s^2/rad")?;
+        check_positive("torque_scale", self.torque_scale, 1e7, "rad/s^2")?;
+        check_positive("observer_param", self.observer_param, 1e9, "")?;
+        Ok(())
+    }
+}
+
+/// State of (5.36) and its identifier per axis.
+#[derive(Debug, Clone)]
+pub struct ModularController {
+    g: ModularGains,
+    inertia: Vec3,
+    v: Vec3,
+    rls: [Rls<6>; 3],
+    /// x-swapping filters (scaled torque units).
+    omega0: Vec3,
+    omega: [[f64; 6]; 3],
+    observer: TorqueObserver,
+    /// [1, ε1, ε2] twice: θ' = θ ⊘ s.
+    s: [f64; 6],
+    lo: [f64; 6],
+    hi: [f64; 6],
+    tau: Vec3,
+    eps: Vec3,
+    a_hat: Vec3,
+    b_hat: Vec3,
+}
+
+impl ModularController {
+    pub fn new(g: ModularGains, nominal_inertia: Vec3) -> Self {
+        let s = [1.0, g.eps1, g.eps2, 1.0, g.eps1, g.eps2];
+        let mut lo = [0.0; 6];
+        let mut hi = [0.0; 6];
+        for k in 0..3 {
+            lo[k] = g.theta_a_min[k] / s[k];
+            hi[k] = g.theta_a_max[k] / s[k];
+            lo[k + 3] = g.theta_b_min[k] / s[k];
+            hi[k + 3] = g.theta_b_max[k] / s[k];
+        }
+        let observer = TorqueObserver::new(g.differentiator, g.observer_param, nominal_inertia);
+        let rls0 = Rls::new([g.a_initial, 0.0, 0.0, g.b_initial, 0.0, 0.0], g.gamma0);
+        ModularController {
+            inertia: nominal_inertia,
+            v: [0.0; 3],
+            rls: [rls0.clone(), rls0.clone(), rls0],
+            omega0: [0.0; 3],
+            omega: [[0.0; 6]; 3],
+            observer,
+            s,
+            lo,
+            hi,
+            tau: [0.0; 3],
+            eps: [0.0; 3],
+            a_hat: [0.0; 3],
+            b_hat: [0.0; 3],
+            g,
+        }
+    }
+
+    /// θ̂ of axis `i` in the units of (5.4)–(5.5).
+    pub fn theta(&self, i: usize) -> [f64; 6] {
+        let mut t = self.rls[i].theta;
+        for k in 0..6 {
+            t[k] *= self.s[k];
+        }
+        t
+    }
+
+    /// One step with measured τ and ω̇ (analysis with an ideal torque sensor).
+    pub fn update_with_torque(&mut self, input: &ControlInput, tau: Vec3, omega_dot: Vec3) -> Vec3 {
+        let r = input.reference;
+        let g = &self.g;
+        let dt = input.dt_s;
+        let omega = input.sensors.gyro_rad_s;
+        let e = sub(omega, r.omega_d);
+        let (tau_a, tau_a_dot) =
+            backstep_terms(self.inertia, e, self.v, tau, r, g.k1, g.k2, g.lambda);
+        // Scaled regressor φ' = φ ⊙ [1, ε1, ε2].
+        let phi = [
+            1.0,
+            psi(dot(omega, r.axis), g.eps1) * g.eps1,
+            psi(dot(omega_dot, r.axis), g.eps2) * g.eps2,
+        ];
+        let phi2 = phi[0] * phi[0] + phi[1] * phi[1] + phi[2] * phi[2];
+        let active = g.axes.active(r);
+        let mut u = tau_a;
+        let f = (-g.c0 * dt).exp();
+        let gain = (1.0 - f) / g.c0;
+        for i in 0..3 {
+            let ts = self.inertia[i] * g.torque_scale;
+            let tb = tau[i] / ts;
+            // Prediction error (5.46) and RLS (5.47)–(5.48).
+            let rls = &mut self.rls[i];
+            let eps = tb + self.omega0[i] - rls.predict(&self.omega[i]);
+            if active[i] {
+                let m2 = 1.0 + g.nu * rls.quad(&self.omega[i]);
+                rls.step(
+                    &self.omega[i],
+                    eps / m2,
+                    m2,
+                    dt,
+                    g.beta,
+                    g.r0,
+                    &self.lo,
+                    &self.hi,
+                );
+            }
+            self.eps[i] = eps * ts;
+            let th = &rls.theta;
+            let a_hat = (th[0] * phi[0] + th[1] * phi[1] + th[2] * phi[2]).max(g.a_min);
+            let b_hat = (th[3] * phi[0] + th[4] * phi[1] + th[5] * phi[2]).max(g.b_min);
+            self.a_hat[i] = a_hat;
+            self.b_hat[i] = b_hat;
+            if active[i] {
+                let z = tau[i] - tau_a[i];
+                let xi = a_hat * tau[i] + tau_a_dot[i] - g.q2_inv[i] * e[i] - g.k4[i] * z;
+                let xb = xi / (b_hat * ts);
+                u[i] = xi / b_hat - g.q3 / g.b_min * phi2 * (tb * tb + xb * xb) * z;
+            }
+            // x-swapping filters with τ, u held.
+            let ub = u[i] / ts;
+            for k in 0..3 {
+                self.omega[i][k] = f * self.omega[i][k] - gain * tb * phi[k];
+                self.omega[i][k + 3] = f * self.omega[i][k + 3] + gain * ub * phi[k];
+            }
+            self.omega0[i] = f * self.omega0[i] - (1.0 - f) * tb;
+        }
+        self.tau = tau;
+        advance_v(&mut self.v, e, g.k2, g.lambda, dt);
+        u
+    }
+}
+
+const MODULAR_INTERNALS: [&str; 33] = [
+    "tau_b1_nm",
+    "tau_b2_nm",
+    "tau_b3_nm",
+    "eps_b1_nm",
+    "eps_b2_nm",
+    "eps_b3_nm",
+    "a_hat_b1_per_s",
+    "a_hat_b2_per_s",
+    "a_hat_b3_per_s",
+    "b_hat_b1_per_s",
+    "b_hat_b2_per_s",
+    "b_hat_b3_per_s",
+    "theta1_b1",
+    "theta2_b1",
+    "theta3_b1",
+    "theta4_b1",
+    "theta5_b1",
+    "theta6_b1",
+    "theta1_b2",
+    "theta2_b2",
+    "theta3_b2",
+    "theta4_b2",
+    "theta5_b2",
+    "theta6_b2",
+    "theta1_b3",
+    "theta2_b3",
+    "theta3_b3",
+    "theta4_b3",
+    "theta5_b3",
+    "theta6_b3",
+    "v_b1_nm",
+    "v_b2_nm",
+    "v_b3_nm",
+];
+
+impl Controller for ModularController {
+    fn name(&self) -> &'static str {
+        "modular"
+    }
+
+    fn reset(&mut self, input: &ControlInput) {
+        let fresh = ModularController::new(self.g.clone(), self.inertia);
+        *self = fresh;
+        self.observer
+            .reset(input.sensors.gyro_rad_s, input.reference.omega_d_dot);
+    }
+
+    fn update(&mut self, input: &ControlInput) -> Vec3 {
+        let (wd, tau) = self.observer.update(input.sensors.gyro_rad_s, input.dt_s);
+        self.update_with_torque(input, tau, wd)
+    }
+
+    fn internal_names(&self) -> &'static [&'static str] {
+        &MODULAR_INTERNALS
+    }
+
+    fn internals(&self, out: &mut Vec<f64>) {
+        out.extend_from_slice(&self.tau);
+        out.extend_from_slice(&self.eps);
+        out.extend_from_slice(&self.a_hat);
+        out.extend_from_slice(&self.b_hat);
+        for i in 0..3 {
+            out.extend_from_slice(&self.theta(i));
+        }
+        out.extend_from_slice(&self.v);
+    }
+}
