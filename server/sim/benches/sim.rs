@@ -70,5 +70,82 @@ fn bench_steps(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_run, bench_steps);
+/// Each controller's `update` (1000 calls on a flip-like input sequence)
+/// and a full triple-flip process per controller (rotor plant, real
+/// sensors). Target (issue 6): the slowest keeps the run under 2 ms.
+fn bench_controllers(c: &mut Criterion) {
+    use aerobat_sim::controller::{ControlInput, ControllerConfig};
+    use aerobat_sim::estimator::StateEstimate;
+    use aerobat_sim::maneuver::Reference;
+    use aerobat_sim::math::Quat;
+    use aerobat_sim::sensors::SensorReading;
+    let v = aerobat_sim::vehicle::builtin("crazyflie2").expect("shipped");
+    let est = StateEstimate {
+        q_world_from_body: Quat::IDENTITY,
+        altitude_m: 4.0,
+        vertical_speed_m_s: 0.0,
+        horizontal: None,
+    };
+    const N: usize = 1000;
+    let refs: Vec<Reference> = (0..N)
+        .map(|k| {
+            let t = k as f64 * 0.002;
+            Reference {
+                omega_d: [30.0 * (5.0 * t).sin(), 0.0, 0.0],
+                omega_d_dot: [150.0 * (5.0 * t).cos(), 0.0, 0.0],
+                omega_d_ddot: [-750.0 * (5.0 * t).sin(), 0.0, 0.0],
+                axis: [1.0, 0.0, 0.0],
+                ..Default::default()
+            }
+        })
+        .collect();
+    let gyros: Vec<SensorReading> = refs
+        .iter()
+        .enumerate()
+        .map(|(k, r)| SensorReading {
+            gyro_rad_s: [r.omega_d[0] + 0.3 * ((k % 7) as f64 - 3.0), 0.1, -0.1],
+            ..Default::default()
+        })
+        .collect();
+    let mut g = c.benchmark_group("controller_update");
+    g.throughput(Throughput::Elements(N as u64));
+    for cfg in ControllerConfig::defaults_for(&v) {
+        let mut ctrl = cfg.build(&v).expect("valid");
+        g.bench_function(cfg.kind(), |b| {
+            b.iter(|| {
+                let mut acc = 0.0;
+                for k in 0..N {
+                    let input = ControlInput {
+                        t_s: k as f64 * 0.002,
+                        dt_s: 0.002,
+                        phase: aerobat_sim::Phase::Maneuver,
+                        sensors: &gyros[k],
+                        estimate: &est,
+                        reference: &refs[k],
+                        q_ideal: Quat::IDENTITY,
+                    };
+                    if k == 0 {
+                        ctrl.reset(&input);
+                    }
+                    acc += ctrl.update(black_box(&input))[0];
+                }
+                acc
+            })
+        });
+    }
+    g.finish();
+    let mut g = c.benchmark_group("triple_flip_per_controller");
+    g.throughput(Throughput::Elements(1));
+    for ctrl in ControllerConfig::defaults_for(&v) {
+        let mut cfg = triple_flip();
+        let kind = ctrl.kind();
+        cfg.controller = Some(ctrl);
+        g.bench_function(kind, |b| {
+            b.iter(|| simulate(black_box(&cfg)).expect("runs"))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench_run, bench_steps, bench_controllers);
 criterion_main!(benches);

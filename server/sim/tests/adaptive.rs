@@ -517,3 +517,90 @@ const ASSERTED: &[(&str, &str)] = &[
     ("mixed-flip", "lyapunov"),
     ("mixed-flip", "modular"),
 ];
+
+/// The gain presets under assets/presets/gains/ parse, fly the triple flip
+/// and carry exactly the catalogue defaults of their controller.
+#[test]
+fn gain_presets_ship_the_defaults() {
+    let v = vehicle::builtin("crazyflie2").unwrap();
+    for c in ControllerConfig::defaults_for(&v) {
+        let p = format!(
+            "{}/../../assets/presets/gains/{}.json",
+            env!("CARGO_MANIFEST_DIR"),
+            c.kind()
+        );
+        let cfg = RunConfig::from_json(&std::fs::read_to_string(&p).unwrap()).unwrap();
+        assert_eq!(cfg.controller.as_ref(), Some(&c), "{p}");
+        assert_eq!(cfg.maneuver, preset("triple-flip").maneuver, "{p}");
+    }
+}
+
+/// Records the internals of the maneuver phase of a run.
+struct Recorder {
+    inner: Box<dyn Controller>,
+    rows: std::sync::Arc<std::sync::Mutex<Vec<Vec<f64>>>>,
+}
+
+impl Controller for Recorder {
+    fn name(&self) -> &'static str {
+        self.inner.name()
+    }
+    fn reset(&mut self, input: &ControlInput) {
+        self.inner.reset(input);
+    }
+    fn update(&mut self, input: &ControlInput) -> Vec3 {
+        let u = self.inner.update(input);
+        if input.phase == Phase::Maneuver {
+            let mut row = Vec::new();
+            self.inner.internals(&mut row);
+            self.rows.lock().unwrap().push(row);
+        }
+        u
+    }
+    fn internal_names(&self) -> &'static [&'static str] {
+        self.inner.internal_names()
+    }
+    fn internals(&self, out: &mut Vec<f64>) {
+        self.inner.internals(out);
+    }
+}
+
+/// PE figures (4.50)–(4.52) of the Chapter-4 regressor ζ/m_s on the rotor
+/// plant with real sensors, T0 as in Table 4.1; ϱ1 ≤ ϱ2, both finite, ϱ1 ≥ 0.
+#[test]
+fn persistent_excitation_figures_of_the_three_maneuvers() {
+    use aerobat_sim::controller::excitation::pe_from_internals;
+    for (m, t0, axes) in [
+        ("triple-flip", 0.35, vec![0]),
+        ("cobra", 0.10, vec![0]),
+        ("mixed-flip", 0.35, vec![0, 1]),
+    ] {
+        let mut cfg = preset(m);
+        cfg.controller = Some(kind("adaptive"));
+        let r = cfg.resolve().unwrap();
+        let inner = r.controller.build(&r.vehicle).unwrap();
+        let names = inner.internal_names();
+        let rows = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
+        let rec = Recorder {
+            inner,
+            rows: rows.clone(),
+        };
+        let run = aerobat_sim::simulate_with(&r, Box::new(rec)).unwrap();
+        assert!(!run.metrics.crashed);
+        let rows = rows.lock().unwrap();
+        for a in axes {
+            let pe = pe_from_internals(names, &rows, a, 0.002, t0).unwrap();
+            println!(
+                "PE {m} b{}: T0 = {} s, ϱ1 = {:.4e}, ϱ2 = {:.4e} ({} windows, {} samples)",
+                a + 1,
+                pe.t0_s,
+                pe.rho1,
+                pe.rho2,
+                pe.windows,
+                rows.len()
+            );
+            assert!(pe.rho1.is_finite() && pe.rho2.is_finite());
+            assert!(pe.rho1 >= -1e-12 && pe.rho1 <= pe.rho2, "{pe:?}");
+        }
+    }
+}
