@@ -5,6 +5,7 @@
 //   AEROBAT_BIN=/path/to/aerobat npm run e2e        (from web/, after npm run build)
 //   AEROBAT_BIN=mock npm run e2e                    (the fixture server tests/e2e/mock-server.mjs)
 //   UPDATE_GOLDENS=1 ...                            (rewrite tests/e2e/goldens/*.png)
+//   GOLDEN_DATA=1 ...                               (goldens include the simulated content; goldens-data/)
 //   E2E_ONLY=load,undo ...                          (run some scenarios)
 //
 // Prints one line per scenario, the measured figures, and "N passed, N failed".
@@ -31,12 +32,14 @@ const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-backgrou
 // Chromium's GPU process reports its own software read-back of WebGL canvases
 // as a console warning; it comes from the browser, not the page's code.
 const ENV_NOISE = /GL Driver Message \(OpenGL, Performance, GL_CLOSE_PATH_NV, High\): GPU stall due to ReadPixels/;
-const GOLDENS = path.join(here, 'goldens');
+const GOLDENS = path.join(here, process.env.GOLDEN_DATA === '1' ? 'goldens-data' : 'goldens');
 const OUT = process.env.E2E_OUT ?? path.join(os.tmpdir(), 'aerobat-e2e');
 const UPDATE = process.env.UPDATE_GOLDENS === '1';
 const ONLY = process.env.E2E_ONLY ? process.env.E2E_ONLY.split(',') : null;
 /** Largest share of pixels allowed to differ from a golden. */
 const TOLERANCE = Number(process.env.GOLDEN_TOLERANCE ?? '0.03');
+/** Compare the simulated content too (plots, numbers, 3D), e.g. for a fixed server build. */
+const GOLDEN_DATA = process.env.GOLDEN_DATA === '1';
 
 fs.mkdirSync(OUT, { recursive: true });
 fs.mkdirSync(GOLDENS, { recursive: true });
@@ -104,8 +107,22 @@ const shots = [];
 /** Compares a screenshot with its golden (creates it when missing or UPDATE_GOLDENS=1). */
 async function golden(/** @type {import('playwright-core').Page} */ page, /** @type {string} */ name, /** @type {import('playwright-core').Locator | null} */ element = null) {
   // Timings and the software-rendered 3D canvas are masked on full-page shots;
-  // the 3D view has its own element golden.
+  // the 3D view has its own element golden. Unless GOLDEN_DATA=1, what the
+  // simulator computes (plot canvases, numbers, the 3D canvas) is masked too,
+  // so the goldens check the interface and a change of the physics does not
+  // break them; the scenarios check the data themselves.
   const masks = [page.locator('#rate'), page.locator('#busy'), page.locator('#saved-list'), page.locator('#three-box')];
+  if (!GOLDEN_DATA) {
+    for (const sel of ['.uplot canvas', 'td.num', 'td.delta', '.metrics caption', '.warnings', '#maneuver-numbers dd', '#feasibility', '#scrub-time', 'input[data-field^="maneuver.segments"]', '.segment legend'])
+      masks.push(page.locator(sel));
+  }
+  if (element && !GOLDEN_DATA) {
+    const out = path.join(OUT, `${name}.png`);
+    fs.writeFileSync(out, await element.screenshot({ animations: 'disabled', caret: 'hide' }));
+    shots.push(out);
+    figures.push(`golden ${name}: saved, compared only with GOLDEN_DATA=1 (simulated content)`);
+    return;
+  }
   const buf = element
     ? await element.screenshot({ animations: 'disabled', caret: 'hide' })
     : await page.screenshot({ animations: 'disabled', caret: 'hide', mask: masks });

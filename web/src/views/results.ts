@@ -204,7 +204,7 @@ export class ResultsView {
       );
     });
     const exit = run.exit === 'completed' ? 'completed' : run.exit === 'crashed' ? `crashed at t = ${fmtNum(run.crash?.t_s ?? NaN)} s` : 'diverged';
-    const warn = run.warnings.length ? h('ul.warnings', {}, run.warnings.map((w) => h('li', {}, w))) : null;
+    const warn = h('ul.warnings', { 'aria-label': 'warnings from the run' }, run.warnings.map((w) => h('li', {}, w)));
     fill(
       this.metricsEl,
       h(
