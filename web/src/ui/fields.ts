@@ -125,7 +125,7 @@ export function numberField(o: NumberFieldOpts): HTMLElement {
   return h(
     'div.field',
     { title: [o.title, range_].filter(Boolean).join(' — ') || null },
-    h('label', { for: id }, o.label),
+    h('label', { for: id }, o.label, range_ ? h('span.range', {}, ` ${o.min} … ${o.max}${log ? ', log' : ''}`) : null),
     h('div.field-row', {}, range, num, unit),
     err,
   );
