@@ -22,9 +22,11 @@
 //! the estimator's numbers are O(1); θ̂ is reported in the units of (4.5)–(4.6).
 //!
 //! # Discretisation (500 Hz)
-//! Every first-order filter 1/(s+η) or η/(s+η) is advanced with its exact ZOH
-//! solution with its input held over the period; the least squares with
-//! [`super::Rls`] (exact information update, then forgetting).
+//! Every first-order filter 1/(s+η) or η/(s+η) is advanced from the previous
+//! sample to the current one by its exact solution for an input equal to the
+//! trapezoidal average of the two samples (the held command u enters as
+//! held); the least squares with [`super::Rls`] (exact information update,
+//! then forgetting).
 
 use serde::{Deserialize, Serialize};
 
@@ -90,9 +92,9 @@ impl AdaptiveGains {
             k3: [80.0; 3],
             eta: 80.0,
             alpha: 1.0,
-            beta: 2.0,
+            beta: 0.1,
             r0: 1e7,
-            p0: 1e5,
+            p0: 1e4,
             a_initial: a,
             b_initial: a,
             theta_a_min: [0.3 * a, -2.0, -0.02],
@@ -156,6 +158,13 @@ struct AxisFilters {
     zu: [f64; 3],
     /// η/(s+η)[τ̂] for the plot against τ_f.
     x_hat: f64,
+    /// Previous sample's inputs (trapezoidal steps).
+    prev_w: f64,
+    prev_c: f64,
+    prev_tf: f64,
+    prev_r: [f64; 3],
+    prev_ub: f64,
+    prev_th: f64,
 }
 
 /// State of (4.28) with the estimator per axis.
@@ -288,36 +297,67 @@ impl Controller for AdaptiveController {
         let j = self.inertia;
         let omega = input.sensors.gyro_rad_s;
         let c = cross(omega, hadamard(j, omega));
-        if !self.primed {
-            // Filters start at the equilibrium of their current inputs
-            // (ω̇ = 0 and τ = 0 assumed: the filtered torque starts at the
-            // gyroscopic term).
-            for i in 0..3 {
-                let ts = j[i] * g.torque_scale;
-                let fi = &mut self.f[i];
-                fi.x_w = omega[i];
-                fi.x_c = c[i] / ts;
-                fi.x_t = fi.x_c;
-                fi.x_hat = self.tau_hat[i] / ts;
-            }
-            self.primed = true;
-        }
         let e = sub(omega, r.omega_d);
         let (tau_a, tau_a_dot) =
             backstep_terms(j, e, self.v, self.tau_hat, r, g.k1, g.k2, g.lambda);
         let active = g.axes.active(r);
         let eta = g.eta;
         let phi = (-eta * dt).exp();
-        // ZOH gains: η/(s+η) → (1−φ); 1/(s+η) → (1−φ)/η.
+        // Exact-ZOH gains: η/(s+η) → (1−φ); 1/(s+η) → (1−φ)/η. Sampled
+        // continuous inputs (ω, c, τ_f, their products) enter by the
+        // trapezoidal average of the two samples: a held ω would bias τ_f by
+        // ηT/(1 − e^{−ηT}) − 1 (8 % at ηT = 0.16) and θ̂ with it.
         let lp = 1.0 - phi;
         let ip = lp / eta;
+        let rk = [r.omega_d, r.omega_d_dot, r.omega_d_ddot];
         let mut u = tau_a;
         for i in 0..3 {
             let ts = j[i] * g.torque_scale;
-            let (wd, wdd, wddd) = (r.omega_d[i], r.omega_d_dot[i], r.omega_d_ddot[i]);
+            let (wd, wdd, wddd) = (rk[0][i], rk[1][i], rk[2][i]);
+            let cs = c[i] / ts;
+            let th_i = self.tau_hat[i];
             let fi = &mut self.f[i];
-            // Filtered true torque (4.34) and z (4.35), scaled by τ_s.
-            let tau_f = eta * j[i] * (omega[i] - fi.x_w) / ts + fi.x_c;
+            let tau_f;
+            if self.primed {
+                let [pwd, pwdd, pwddd] = fi.prev_r;
+                fi.x_w = phi * fi.x_w + lp * 0.5 * (fi.prev_w + omega[i]);
+                fi.x_c = phi * fi.x_c + lp * 0.5 * (fi.prev_c + cs);
+                // Filtered true torque (4.34), scaled by τ_s.
+                tau_f = eta * j[i] * (omega[i] - fi.x_w) / ts + fi.x_c;
+                let tp = fi.prev_tf;
+                fi.x_t = phi * fi.x_t + lp * 0.5 * (tp + tau_f);
+                fi.y1 = phi * fi.y1 + ip * 0.5 * (tp + tau_f);
+                let p2 = phi * fi.p2 + ip * 0.5 * (pwdd * tp + wdd * tau_f);
+                let p3 = phi * fi.p3 + ip * 0.5 * (pwddd * tp + wddd * tau_f);
+                fi.y2 = phi * fi.y2 + ip * 0.5 * ((pwd * tp - fi.p2) + (wd * tau_f - p2));
+                fi.y3 = phi * fi.y3 + ip * 0.5 * ((pwdd * tp - fi.p3) + (wdd * tau_f - p3));
+                fi.p2 = p2;
+                fi.p3 = p3;
+                // u was held over the period; ω_d, ω̇_d by their average.
+                let ub = fi.prev_ub;
+                let w = [ub, ub * 0.5 * (pwd + wd), ub * 0.5 * (pwdd + wdd)];
+                for k in 0..3 {
+                    let q = phi * fi.q[k] + lp * w[k];
+                    fi.zu[k] = phi * fi.zu[k] + ip * 0.5 * (fi.q[k] + q);
+                    fi.q[k] = q;
+                }
+                fi.x_hat = phi * fi.x_hat + lp * 0.5 * (fi.prev_th + th_i / ts);
+            } else {
+                // Start at the equilibrium of the current inputs with ω̇ = 0
+                // and no command yet.
+                fi.x_w = omega[i];
+                fi.x_c = cs;
+                tau_f = cs;
+                fi.x_t = tau_f;
+                fi.y1 = tau_f / eta;
+                fi.p2 = wdd * tau_f / eta;
+                fi.p3 = wddd * tau_f / eta;
+                fi.y2 = (wd * tau_f - fi.p2) / eta;
+                fi.y3 = (wdd * tau_f - fi.p3) / eta;
+                fi.q = [0.0; 3];
+                fi.zu = [0.0; 3];
+                fi.x_hat = th_i / ts;
+            }
             let z = tau_f - fi.x_t;
             let zeta_raw = [-fi.y1, -fi.y2, -fi.y3, fi.zu[0], fi.zu[1], fi.zu[2]];
             let mut zeta = [0.0; 6];
@@ -341,34 +381,23 @@ impl Controller for AdaptiveController {
             self.eps[i] = eps;
             self.a_hat[i] = a_hat;
             self.b_hat[i] = b_hat;
-            let th_i = self.tau_hat[i];
             if active[i] {
                 u[i] = (a_hat * th_i + tau_a_dot[i]
                     - g.q2_inv[i] * e[i]
                     - g.k3[i] * (th_i - tau_a[i]))
                     / b_hat;
             }
-            // Advance every filter with its input held (exact ZOH).
-            let ub = u[i] / ts;
-            fi.x_w = phi * fi.x_w + lp * omega[i];
-            fi.x_c = phi * fi.x_c + lp * c[i] / ts;
-            fi.x_t = phi * fi.x_t + lp * tau_f;
-            let (p2, p3) = (fi.p2, fi.p3);
-            fi.y1 = phi * fi.y1 + ip * tau_f;
-            fi.p2 = phi * fi.p2 + ip * wdd * tau_f;
-            fi.p3 = phi * fi.p3 + ip * wddd * tau_f;
-            fi.y2 = phi * fi.y2 + ip * (wd * tau_f - p2);
-            fi.y3 = phi * fi.y3 + ip * (wdd * tau_f - p3);
-            let w = [ub, wd * ub, wdd * ub];
-            for k in 0..3 {
-                fi.zu[k] = phi * fi.zu[k] + ip * fi.q[k];
-                fi.q[k] = phi * fi.q[k] + lp * w[k];
-            }
-            fi.x_hat = phi * fi.x_hat + lp * th_i / ts;
-            // Torque model (4.46).
+            fi.prev_w = omega[i];
+            fi.prev_c = cs;
+            fi.prev_tf = tau_f;
+            fi.prev_r = [wd, wdd, wddd];
+            fi.prev_ub = u[i] / ts;
+            fi.prev_th = th_i / ts;
+            // Torque model (4.46), exact ZOH with u, â, b̂ held.
             let pa = (-a_hat * dt).exp();
             self.tau_hat[i] = pa * th_i + (1.0 - pa) * b_hat / a_hat * u[i];
         }
+        self.primed = true;
         advance_v(&mut self.v, e, g.k2, g.lambda, dt);
         u
     }

@@ -103,7 +103,7 @@ pub fn psi(x: f64, eps: f64) -> f64 {
 /// integrated exactly (Sherman–Morrison: P⁺ = P − T PζζᵀP/(m² + T ζᵀPζ)),
 /// then forgetting P⁺ ← e^{βT} P⁺, so P stays symmetric positive definite for
 /// any T; θ̂⁺ = Π(θ̂ + T P⁺ ζ ε) with P⁺ before forgetting and Π the box
-/// projection.
+/// projection. A step with ζ = 0 changes nothing (no forgetting wind-up).
 #[derive(Debug, Clone)]
 pub struct Rls<const N: usize> {
     pub theta: [f64; N],
@@ -149,6 +149,11 @@ impl<const N: usize> Rls<N> {
         lo: &[f64; N],
         hi: &[f64; N],
     ) {
+        // No information in a zero regressor: neither P (no forgetting
+        // wind-up while unexcited) nor θ̂ moves.
+        if zeta.iter().all(|z| *z == 0.0) {
+            return;
+        }
         let mut pz = [0.0; N];
         for i in 0..N {
             pz[i] = (0..N).map(|k| self.p[i][k] * zeta[k]).sum();

@@ -21,7 +21,10 @@
 //!   θ̂̇ = Proj(Γ Ω ε / (1 + ν ΩᵀΓΩ)),  Γ̇ = −Γ Ω Ωᵀ Γ / (1 + ν ΩᵀΓΩ) (+ forgetting β Γ).
 //!
 //! # Discretisation (500 Hz)
-//! Filters: exact ZOH steps with τ and u held; RLS: [`super::Rls`].
+//! Filters: exact ZOH steps from the previous sample to this one, u held,
+//! τ and φ' by their trapezoidal average (a held τ leaves a residual of ~9 %
+//! of the RMS torque for the true θ on the LTV-5 plant; see the tests);
+//! Ω = 0, Ω0 = −τ at the first sample. RLS: [`super::Rls`].
 
 use serde::{Deserialize, Serialize};
 
@@ -162,6 +165,12 @@ pub struct ModularController {
     eps: Vec3,
     a_hat: Vec3,
     b_hat: Vec3,
+    /// Previous sample's τ̄, φ' and ū (the filters are advanced from the
+    /// previous sample to this one when the new τ is known).
+    prev_tb: Vec3,
+    prev_phi: [f64; 3],
+    prev_ub: Vec3,
+    primed: bool,
 }
 
 impl ModularController {
@@ -191,6 +200,10 @@ impl ModularController {
             eps: [0.0; 3],
             a_hat: [0.0; 3],
             b_hat: [0.0; 3],
+            prev_tb: [0.0; 3],
+            prev_phi: [0.0; 3],
+            prev_ub: [0.0; 3],
+            primed: false,
             g,
         }
     }
@@ -202,6 +215,21 @@ impl ModularController {
             t[k] *= self.s[k];
         }
         t
+    }
+
+    /// The x-swapping residual τ + Ω0 − Ωᵀθ of axis `i` for a parameter
+    /// vector `theta` in the units of (5.4)–(5.5), N·m (from the filter
+    /// states before the next update). For the true θ it decays like
+    /// e^{−c0 t} on the plant (5.4)–(5.7) (up to discretisation); τ is the
+    /// torque of the last update.
+    pub fn swapping_residual(&self, i: usize, theta: &[f64; 6]) -> f64 {
+        let tau = self.tau[i];
+        let ts = self.inertia[i] * self.g.torque_scale;
+        let mut pred = 0.0;
+        for k in 0..6 {
+            pred += self.omega[i][k] * theta[k] / self.s[k];
+        }
+        (tau / ts + self.omega0[i] - pred) * ts
     }
 
     /// One step with measured τ and ω̇ (analysis with an ideal torque sensor).
@@ -227,6 +255,22 @@ impl ModularController {
         for i in 0..3 {
             let ts = self.inertia[i] * g.torque_scale;
             let tb = tau[i] / ts;
+            // x-swapping filters advanced from the previous sample to this
+            // one: u was held; τ and φ' enter by the trapezoidal average.
+            if self.primed {
+                let (tp, pp, up) = (self.prev_tb[i], self.prev_phi, self.prev_ub[i]);
+                for k in 0..3 {
+                    let tphi = 0.5 * (tp * pp[k] + tb * phi[k]);
+                    let phim = 0.5 * (pp[k] + phi[k]);
+                    self.omega[i][k] = f * self.omega[i][k] - gain * tphi;
+                    self.omega[i][k + 3] = f * self.omega[i][k + 3] + gain * up * phim;
+                }
+                self.omega0[i] = f * self.omega0[i] - (1.0 - f) * 0.5 * (tp + tb);
+            } else {
+                // Ω = 0, Ω0 = −τ: the residual starts at zero for any θ.
+                self.omega[i] = [0.0; 6];
+                self.omega0[i] = -tb;
+            }
             // Prediction error (5.46) and RLS (5.47)–(5.48).
             let rls = &mut self.rls[i];
             let eps = tb + self.omega0[i] - rls.predict(&self.omega[i]);
@@ -255,14 +299,11 @@ impl ModularController {
                 let xb = xi / (b_hat * ts);
                 u[i] = xi / b_hat - g.q3 / g.b_min * phi2 * (tb * tb + xb * xb) * z;
             }
-            // x-swapping filters with τ, u held.
-            let ub = u[i] / ts;
-            for k in 0..3 {
-                self.omega[i][k] = f * self.omega[i][k] - gain * tb * phi[k];
-                self.omega[i][k + 3] = f * self.omega[i][k + 3] + gain * ub * phi[k];
-            }
-            self.omega0[i] = f * self.omega0[i] - (1.0 - f) * tb;
+            self.prev_tb[i] = tb;
+            self.prev_ub[i] = u[i] / ts;
         }
+        self.prev_phi = phi;
+        self.primed = true;
         self.tau = tau;
         advance_v(&mut self.v, e, g.k2, g.lambda, dt);
         u
@@ -313,8 +354,25 @@ impl Controller for ModularController {
     fn reset(&mut self, input: &ControlInput) {
         let fresh = ModularController::new(self.g.clone(), self.inertia);
         *self = fresh;
-        self.observer
-            .reset(input.sensors.gyro_rad_s, input.reference.omega_d_dot);
+        let r = input.reference;
+        let w = input.sensors.gyro_rad_s;
+        self.observer.reset(w, r.omega_d_dot);
+        // The filters start at this sample: τ from the observer's initial
+        // state (ω̇ = ω̇_d), Ω = 0, Ω0 = −τ (zero residual for any θ), no
+        // previous command.
+        let g = &self.g;
+        let tau0 = super::LinearController::reference_torque(self.inertia, w, r.omega_d_dot);
+        for i in 0..3 {
+            let tb = tau0[i] / (self.inertia[i] * g.torque_scale);
+            self.prev_tb[i] = tb;
+            self.omega0[i] = -tb;
+        }
+        self.prev_phi = [
+            1.0,
+            psi(dot(w, r.axis), g.eps1) * g.eps1,
+            psi(dot(r.omega_d_dot, r.axis), g.eps2) * g.eps2,
+        ];
+        self.primed = true;
     }
 
     fn update(&mut self, input: &ControlInput) -> Vec3 {
