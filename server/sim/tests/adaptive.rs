@@ -687,3 +687,82 @@ fn x_swapping_residual_vanishes_for_the_true_parameters() {
     // … and it separates θ from a nearby wrong θ (the data are informative).
     assert!(alt_worst > 0.5 * rms, "{alt_worst:e} vs RMS τ {rms:e}");
 }
+
+/// Every design's θ̂ stays in its box (and â ≥ a_min, b̂ ≥ b_min) at every
+/// control sample of the three maneuvers on the rotor plant, real sensors,
+/// in both axes settings.
+#[test]
+fn estimates_stay_in_their_sets_in_flight() {
+    for k in ["adaptive", "lyapunov", "modular"] {
+        let (lo_a, hi_a, lo_b, hi_b, a_min, b_min) = match kind(k) {
+            ControllerConfig::Adaptive(g) => (
+                g.theta_a_min,
+                g.theta_a_max,
+                g.theta_b_min,
+                g.theta_b_max,
+                g.a_min,
+                g.b_min,
+            ),
+            ControllerConfig::Lyapunov(g) => (
+                g.theta_a_min,
+                g.theta_a_max,
+                g.theta_b_min,
+                g.theta_b_max,
+                g.a_min,
+                g.b_min,
+            ),
+            ControllerConfig::Modular(g) => (
+                g.theta_a_min,
+                g.theta_a_max,
+                g.theta_b_min,
+                g.theta_b_max,
+                g.a_min,
+                g.b_min,
+            ),
+            _ => unreachable!(),
+        };
+        for axes_all in [false, true] {
+            for m in ["triple-flip", "cobra", "mixed-flip"] {
+                let mut c = kind(k);
+                if axes_all {
+                    match &mut c {
+                        ControllerConfig::Adaptive(g) => {
+                            g.axes = aerobat_sim::controller::Axes::All
+                        }
+                        ControllerConfig::Lyapunov(g) => {
+                            g.axes = aerobat_sim::controller::Axes::All
+                        }
+                        ControllerConfig::Modular(g) => g.axes = aerobat_sim::controller::Axes::All,
+                        _ => unreachable!(),
+                    }
+                }
+                let mut cfg = preset(m);
+                cfg.controller = Some(c);
+                let r = cfg.resolve().unwrap();
+                let inner = r.controller.build(&r.vehicle).unwrap();
+                let names = inner.internal_names();
+                let rows = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
+                let rec = Recorder {
+                    inner,
+                    rows: rows.clone(),
+                };
+                let run = aerobat_sim::simulate_with(&r, Box::new(rec)).unwrap();
+                assert!(!run.metrics.crashed, "{k} {m}");
+                let rows = rows.lock().unwrap();
+                assert!(!rows.is_empty());
+                for axis in 1..=3 {
+                    let col = |n: String| names.iter().position(|x| *x == n).unwrap();
+                    let th: Vec<usize> =
+                        (1..=6).map(|q| col(format!("theta{q}_b{axis}"))).collect();
+                    let ai = col(format!("a_hat_b{axis}_per_s"));
+                    let bi = col(format!("b_hat_b{axis}_per_s"));
+                    for row in rows.iter() {
+                        let t: [f64; 6] = std::array::from_fn(|q| row[th[q]]);
+                        assert!(in_box(&t, lo_a, hi_a, lo_b, hi_b), "{k} {m} b{axis}: {t:?}");
+                        assert!(row[ai] >= a_min && row[bi] >= b_min, "{k} {m} b{axis}");
+                    }
+                }
+            }
+        }
+    }
+}
