@@ -23,6 +23,8 @@ pub struct Cli {
 pub enum Command {
     /// Simulate a preset and print its summary.
     Simulate(SimulateArgs),
+    /// Serve the HTTP and WebSocket API and the web bundle.
+    Serve(crate::server::ServeArgs),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -113,6 +115,7 @@ pub fn main() -> ExitCode {
 pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Simulate(a) => simulate_cmd(&a),
+        Command::Serve(a) => crate::server::serve_cmd(a),
     }
 }
 

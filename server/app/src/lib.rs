@@ -2,4 +2,5 @@
 //! server) over the simulator library.
 
 pub mod cli;
+pub mod server;
 pub mod summary;

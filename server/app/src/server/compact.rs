@@ -1,0 +1,199 @@
+//! `CompactRun`: a run downsampled to what a plot can show, column by column
+//! as named by `Telemetry::columns()`. Downsampling keeps the first and last
+//! samples, every phase boundary, and in each window the samples with the
+//! smallest and largest |e_ω|, so peaks survive. Columns other than `t_s` go
+//! out as `f32` (plots need no more) and flags as integers.
+//!
+//! (This lives in the server because the simulator has no such helper; it
+//! would fit `aerobat_sim::run` as `Run::compact(max_points)`.)
+
+use aerobat_sim::{Crash, ExitStatus, Metrics, PhaseSpan, Run, Telemetry};
+use serde::Serialize;
+use serde::ser::{SerializeMap, Serializer};
+
+/// A run with downsampled columns.
+#[derive(Debug, Clone, Serialize)]
+pub struct CompactRun {
+    pub kind: String,
+    pub exit: ExitStatus,
+    pub crash: Option<Crash>,
+    pub metrics: Metrics,
+    pub phases: Vec<PhaseSpan>,
+    pub warnings: Vec<String>,
+    pub telemetry_rate_hz: f64,
+    /// Samples of the full run (before downsampling).
+    pub samples_full: usize,
+    /// Samples in each column here.
+    pub samples: usize,
+    pub columns: Columns,
+}
+
+/// Column name → values, in `Telemetry::columns()` order.
+#[derive(Debug, Clone)]
+pub struct Columns {
+    names: Vec<&'static str>,
+    values: Vec<Vec<f64>>,
+}
+
+impl Serialize for Columns {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_map(Some(self.names.len()))?;
+        for (name, vals) in self.names.iter().zip(&self.values) {
+            if *name == "t_s" {
+                m.serialize_entry(name, vals)?;
+            } else if *name == "phase" || name.ends_with("_saturated") {
+                let v: Vec<u8> = vals.iter().map(|x| *x as u8).collect();
+                m.serialize_entry(name, &v)?;
+            } else {
+                let v: Vec<f32> = vals.iter().map(|x| *x as f32).collect();
+                m.serialize_entry(name, &v)?;
+            }
+        }
+        m.end()
+    }
+}
+
+/// Indices of the samples kept when `tel` is cut to at most `max_points`
+/// (sorted, unique; every sample when it already fits).
+pub fn downsample_indices(tel: &Telemetry, max_points: usize) -> Vec<usize> {
+    let n = tel.len();
+    let max_points = max_points.max(2);
+    if n <= max_points {
+        return (0..n).collect();
+    }
+    let mut keep: Vec<usize> = vec![0, n - 1];
+    for k in 1..n {
+        if tel.phase[k] != tel.phase[k - 1] {
+            keep.push(k);
+        }
+    }
+    keep.sort_unstable();
+    keep.dedup();
+    if keep.len() >= max_points {
+        // More boundaries than room: keep an even subset of them.
+        let m = keep.len();
+        let mut out: Vec<usize> = (0..max_points)
+            .map(|i| keep[i * (m - 1) / (max_points - 1)])
+            .collect();
+        out.dedup();
+        return out;
+    }
+    let windows = ((max_points - keep.len()) / 2).max(1);
+    let e = &tel.e_omega_norm_rad_s;
+    for w in 0..windows {
+        let lo = w * n / windows;
+        let hi = ((w + 1) * n / windows).min(n);
+        if lo >= hi {
+            continue;
+        }
+        let (mut imin, mut imax) = (lo, lo);
+        for k in lo..hi {
+            if e[k] < e[imin] {
+                imin = k;
+            }
+            if e[k] > e[imax] {
+                imax = k;
+            }
+        }
+        keep.push(imin);
+        keep.push(imax);
+    }
+    keep.sort_unstable();
+    keep.dedup();
+    keep.truncate(max_points);
+    keep
+}
+
+/// The compact form of `run` with at most `max_points` samples per column.
+pub fn compact(run: &Run, max_points: usize) -> CompactRun {
+    let tel = &run.telemetry;
+    let idx = downsample_indices(tel, max_points);
+    let names: Vec<&'static str> = Telemetry::columns().iter().map(|c| c.name).collect();
+    let mut values: Vec<Vec<f64>> = names
+        .iter()
+        .map(|_| Vec::with_capacity(idx.len()))
+        .collect();
+    let mut row = Vec::with_capacity(names.len());
+    for &k in &idx {
+        tel.row(k, &mut row);
+        for (col, v) in values.iter_mut().zip(&row) {
+            col.push(*v);
+        }
+    }
+    CompactRun {
+        kind: run.kind.clone(),
+        exit: run.exit,
+        crash: run.crash,
+        metrics: run.metrics.clone(),
+        phases: run.phases.clone(),
+        warnings: run.warnings.clone(),
+        telemetry_rate_hz: run.telemetry_rate_hz,
+        samples_full: tel.len(),
+        samples: idx.len(),
+        columns: Columns { names, values },
+    }
+}
+
+/// The telemetry at the given sample indices (for `POST /api/simulate`
+/// with `max_points`).
+pub fn subset(tel: &Telemetry, idx: &[usize]) -> Telemetry {
+    fn pick<T: Copy>(v: &[T], idx: &[usize]) -> Vec<T> {
+        idx.iter().filter_map(|&i| v.get(i).copied()).collect()
+    }
+    fn pick_n<T: Copy, const N: usize>(v: &[Vec<T>; N], idx: &[usize]) -> [Vec<T>; N] {
+        std::array::from_fn(|i| pick(&v[i], idx))
+    }
+    Telemetry {
+        t_s: pick(&tel.t_s, idx),
+        pos_world_m: pick_n(&tel.pos_world_m, idx),
+        vel_world_m_s: pick_n(&tel.vel_world_m_s, idx),
+        q_world_from_body: pick_n(&tel.q_world_from_body, idx),
+        omega_body_rad_s: pick_n(&tel.omega_body_rad_s, idx),
+        gyro_body_rad_s: pick_n(&tel.gyro_body_rad_s, idx),
+        omega_d_body_rad_s: pick_n(&tel.omega_d_body_rad_s, idx),
+        e_omega_norm_rad_s: pick(&tel.e_omega_norm_rad_s, idx),
+        flip_angle_rad: pick(&tel.flip_angle_rad, idx),
+        attitude_error_rad: pick(&tel.attitude_error_rad, idx),
+        torque_cmd_body_nm: pick_n(&tel.torque_cmd_body_nm, idx),
+        torque_applied_body_nm: pick_n(&tel.torque_applied_body_nm, idx),
+        thrust_cmd_n: pick(&tel.thrust_cmd_n, idx),
+        thrust_applied_n: pick(&tel.thrust_applied_n, idx),
+        rotor_thrust_n: pick_n(&tel.rotor_thrust_n, idx),
+        rotor_saturated: pick_n(&tel.rotor_saturated, idx),
+        phase: pick(&tel.phase, idx),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn downsampling_keeps_bounds_boundaries_and_peaks() {
+        let text = include_str!("../../../../assets/presets/flip1-b1.json");
+        let cfg = aerobat_sim::RunConfig::from_json(text).unwrap();
+        let run = aerobat_sim::simulate(&cfg).unwrap();
+        let tel = &run.telemetry;
+        let idx = downsample_indices(tel, 300);
+        assert!(idx.len() <= 300 && idx.len() > 100, "{}", idx.len());
+        assert_eq!(idx[0], 0);
+        assert_eq!(*idx.last().unwrap(), tel.len() - 1);
+        for k in 1..tel.len() {
+            if tel.phase[k] != tel.phase[k - 1] {
+                assert!(idx.contains(&k), "boundary {k} lost");
+            }
+        }
+        let peak = (0..tel.len())
+            .max_by(|a, b| tel.e_omega_norm_rad_s[*a].total_cmp(&tel.e_omega_norm_rad_s[*b]))
+            .unwrap();
+        assert!(idx.contains(&peak));
+        let c = compact(&run, 300);
+        assert_eq!(c.samples, idx.len());
+        let v = serde_json::to_value(&c).unwrap();
+        for col in Telemetry::columns() {
+            assert_eq!(v["columns"][col.name].as_array().unwrap().len(), idx.len());
+        }
+        let s = subset(tel, &idx);
+        assert_eq!(s.len(), idx.len());
+    }
+}

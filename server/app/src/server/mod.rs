@@ -1,0 +1,195 @@
+//! `aerobat serve`: the HTTP and WebSocket API over the simulator (axum on
+//! tokio), the presets store (SQLite by default, PostgreSQL when
+//! `DATABASE_URL` says so), and the built web bundle. See docs/API.md for
+//! the contract and docs/server.md for running and testing it.
+//!
+//! Layout: [`routes`] (one module per area), [`live`] (WebSocket),
+//! [`error`] (the one error type), [`extract`] (extractors with that error
+//! shape), [`limits`] (run pool, rates), [`store`] (presets), [`state`],
+//! [`openapi`], [`web`], [`compact`] (downsampled runs).
+
+pub mod compact;
+pub mod error;
+pub mod extract;
+pub mod limits;
+pub mod live;
+pub mod openapi;
+pub mod routes;
+pub mod state;
+pub mod store;
+pub mod web;
+
+use std::net::SocketAddr;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Duration;
+
+use axum::Router;
+use axum::extract::DefaultBodyLimit;
+use tower_http::compression::CompressionLayer;
+use tower_http::trace::{DefaultMakeSpan, DefaultOnResponse, TraceLayer};
+use tracing::Level;
+use utoipa::OpenApi;
+use utoipa_axum::router::OpenApiRouter;
+
+pub use error::{ApiError, ApiResult};
+pub use limits::Limits;
+pub use state::AppState;
+
+use crate::cli::CliError;
+
+/// Log line format.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum LogFormat {
+    Text,
+    Json,
+}
+
+/// `aerobat serve`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ServeArgs {
+    /// Address to listen on.
+    #[arg(long, env = "AEROBAT_ADDR", default_value = "127.0.0.1:8080")]
+    pub addr: SocketAddr,
+    /// Directory of the embedded SQLite database (created if needed).
+    #[arg(long, env = "AEROBAT_DATA_DIR", default_value = "./data")]
+    pub data_dir: PathBuf,
+    /// Built web bundle to serve (default: web/dist when it exists).
+    #[arg(long, env = "AEROBAT_WEB_DIR")]
+    pub web_dir: Option<PathBuf>,
+    /// postgres://... to store presets in PostgreSQL (default: SQLite under --data-dir).
+    #[arg(long, env = "DATABASE_URL", hide_env_values = true)]
+    pub database_url: Option<String>,
+    /// Log format on standard error (filter with RUST_LOG).
+    #[arg(long, env = "AEROBAT_LOG_FORMAT", value_enum, default_value = "text")]
+    pub log_format: LogFormat,
+    /// Simulations running at once (default: the CPU count).
+    #[arg(long, env = "AEROBAT_MAX_RUNNING")]
+    pub max_running: Option<usize>,
+    /// Runs admitted at once, running or waiting.
+    #[arg(long, env = "AEROBAT_MAX_IN_FLIGHT", default_value_t = 64)]
+    pub max_in_flight: usize,
+    /// Runs admitted at once per client address (HTTP).
+    #[arg(long, env = "AEROBAT_MAX_RUNS_PER_CLIENT", default_value_t = 4)]
+    pub max_runs_per_client: usize,
+}
+
+/// The whole application router over `state`: the API, its spec, and the
+/// web bundle (or a JSON 404 under `/api`).
+pub fn app(state: AppState) -> Router {
+    let (api, _spec) = OpenApiRouter::with_openapi(openapi::ApiDoc::openapi())
+        .merge(routes::router())
+        .split_for_parts();
+    let body_limit = state.limits.body_bytes;
+    api.method_not_allowed_fallback(|| async { ApiError::MethodNotAllowed })
+        .fallback(web::fallback)
+        .with_state(state)
+        .layer(DefaultBodyLimit::max(body_limit))
+        .layer(CompressionLayer::new())
+        .layer(
+            TraceLayer::new_for_http()
+                .make_span_with(DefaultMakeSpan::new().level(Level::INFO))
+                .on_response(DefaultOnResponse::new().level(Level::INFO)),
+        )
+}
+
+fn init_tracing(format: LogFormat) {
+    use tracing_subscriber::EnvFilter;
+    let filter =
+        EnvFilter::try_from_default_env().unwrap_or_else(|_| EnvFilter::new("info,sqlx=warn"));
+    let b = tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr);
+    let _ = match format {
+        LogFormat::Text => b.try_init(),
+        LogFormat::Json => b.json().flatten_event(true).try_init(),
+    };
+}
+
+/// Resolves on SIGTERM or ctrl-c.
+async fn shutdown_signal() {
+    let ctrl_c = async {
+        if tokio::signal::ctrl_c().await.is_err() {
+            std::future::pending::<()>().await;
+        }
+    };
+    #[cfg(unix)]
+    let term = async {
+        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+            Ok(mut s) => {
+                s.recv().await;
+            }
+            Err(_) => std::future::pending::<()>().await,
+        }
+    };
+    #[cfg(not(unix))]
+    let term = std::future::pending::<()>();
+    tokio::select! {
+        _ = ctrl_c => {},
+        _ = term => {},
+    }
+}
+
+/// Runs the server until SIGTERM or ctrl-c, then shuts down gracefully
+/// (live sockets are closed, requests in progress finish, 10 s at most).
+pub async fn serve(args: ServeArgs) -> anyhow::Result<()> {
+    init_tracing(args.log_format);
+    let store = store::open(args.database_url.as_deref(), &args.data_dir).await?;
+    let backend = store::PresetStore::backend(&store);
+    let mut limits = Limits {
+        runs_in_flight: args.max_in_flight,
+        runs_per_client: args.max_runs_per_client,
+        ..Limits::default()
+    };
+    if let Some(n) = args.max_running {
+        limits.runs_running = n;
+    }
+    let web_dir = web::resolve_dir(args.web_dir.clone());
+    let (state, stop_live) = AppState::new(Arc::new(store.clone()), limits.clone());
+    let router = app(state.with_web_dir(web_dir.clone()));
+    let listener = tokio::net::TcpListener::bind(args.addr)
+        .await
+        .map_err(|e| anyhow::anyhow!("binding --addr {}: {e}", args.addr))?;
+    let addr = listener.local_addr()?;
+    tracing::info!(
+        %addr,
+        database = backend,
+        web_dir = ?web_dir,
+        runs_running = limits.runs_running,
+        runs_in_flight = limits.runs_in_flight,
+        "aerobat serve listening"
+    );
+    // One line on stdout for scripts and tests that bind port 0.
+    println!("aerobat serve: listening on http://{addr}");
+    let (signalled_tx, mut signalled) = tokio::sync::watch::channel(false);
+    let server = axum::serve(
+        listener,
+        router.into_make_service_with_connect_info::<SocketAddr>(),
+    )
+    .with_graceful_shutdown(async move {
+        shutdown_signal().await;
+        tracing::info!("shutting down");
+        let _ = stop_live.send(true);
+        let _ = signalled_tx.send(true);
+    });
+    tokio::select! {
+        r = server => r.map_err(|e| anyhow::anyhow!("server: {e}"))?,
+        _ = async {
+            let _ = signalled.wait_for(|v| *v).await;
+            tokio::time::sleep(Duration::from_secs(10)).await;
+        } => tracing::warn!("connections still open after 10 s: stopping anyway"),
+    }
+    store.pool().close().await;
+    tracing::info!("stopped");
+    Ok(())
+}
+
+/// `aerobat serve` from the CLI.
+pub fn serve_cmd(args: ServeArgs) -> Result<(), CliError> {
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .map_err(|e| CliError::Failure(format!("starting the runtime: {e}")))?;
+    rt.block_on(serve(args))
+        .map_err(|e| CliError::Failure(format!("{e:#}")))
+}

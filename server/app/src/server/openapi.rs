@@ -1,0 +1,77 @@
+//! The OpenAPI 3 document, generated from the handlers' annotations and the
+//! same router registrations that serve them (utoipa-axum), at
+//! `/api/openapi.json`.
+
+use std::sync::LazyLock;
+
+use axum::http::header;
+use axum::response::{IntoResponse, Response};
+use utoipa::openapi::security::{HttpAuthScheme, HttpBuilder, SecurityScheme};
+use utoipa::{Modify, OpenApi};
+use utoipa_axum::router::OpenApiRouter;
+use utoipa_axum::routes;
+
+use super::state::AppState;
+
+#[derive(OpenApi)]
+#[openapi(
+    info(
+        title = "Aerobat API",
+        description = "Simulation, feasibility, live re-simulation and shared presets of Aerobat. \
+                       Errors: `{\"error\": {status, code, message, field?, value?, allowed?}}`. \
+                       The live WebSocket protocol is described in docs/API.md."
+    ),
+    modifiers(&OwnerToken),
+    tags(
+        (name = "catalogue", description = "Vehicles, shipped presets, controllers"),
+        (name = "maneuvers", description = "Feasibility and reference profiles"),
+        (name = "simulation", description = "Whole runs"),
+        (name = "live", description = "Live re-simulation (WebSocket)"),
+        (name = "presets", description = "Shared presets with immutable revisions"),
+        (name = "meta", description = "This document")
+    )
+)]
+pub struct ApiDoc;
+
+struct OwnerToken;
+
+impl Modify for OwnerToken {
+    fn modify(&self, openapi: &mut utoipa::openapi::OpenApi) {
+        let components = openapi.components.get_or_insert_with(Default::default);
+        components.add_security_scheme(
+            "owner_token",
+            SecurityScheme::Http(
+                HttpBuilder::new()
+                    .scheme(HttpAuthScheme::Bearer)
+                    .description(Some("The owner token returned when the preset was created"))
+                    .build(),
+            ),
+        );
+    }
+}
+
+pub fn router() -> OpenApiRouter<AppState> {
+    OpenApiRouter::new().routes(routes!(openapi_json))
+}
+
+/// The whole API as an OpenAPI document (built from the router).
+pub fn spec() -> utoipa::openapi::OpenApi {
+    let (_, api) = OpenApiRouter::<AppState>::with_openapi(ApiDoc::openapi())
+        .merge(super::routes::router())
+        .split_for_parts();
+    api
+}
+
+static SPEC_JSON: LazyLock<String> =
+    LazyLock::new(|| spec().to_json().unwrap_or_else(|_| "{}".to_string()));
+
+/// This OpenAPI 3 document.
+#[utoipa::path(get, path = "/api/openapi.json", tag = "meta",
+    responses((status = 200, description = "The OpenAPI 3 document", body = Object)))]
+pub async fn openapi_json() -> Response {
+    (
+        [(header::CONTENT_TYPE, "application/json")],
+        SPEC_JSON.as_str(),
+    )
+        .into_response()
+}

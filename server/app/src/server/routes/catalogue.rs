@@ -1,0 +1,136 @@
+//! Catalogue: health, vehicles, shipped presets, controllers and gains.
+
+use aerobat_sim::controller::controller_catalog;
+use aerobat_sim::plant::PlantConfig;
+use aerobat_sim::vehicle::{VehicleFile, builtin_file, builtin_ids};
+use axum::Json;
+use axum::extract::State;
+use serde::{Deserialize, Serialize};
+use utoipa::{IntoParams, ToSchema};
+use utoipa_axum::router::OpenApiRouter;
+use utoipa_axum::routes;
+
+use crate::server::error::{ApiError, ApiResult, ErrorBody};
+use crate::server::extract::ApiQuery;
+use crate::server::state::{AppState, LibraryPreset};
+
+pub fn router() -> OpenApiRouter<AppState> {
+    OpenApiRouter::new()
+        .routes(routes!(healthz))
+        .routes(routes!(vehicles))
+        .routes(routes!(library))
+        .routes(routes!(controllers))
+}
+
+/// `GET /healthz`.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct Health {
+    /// `ok`, or `degraded` when the database does not answer.
+    pub status: &'static str,
+    pub version: &'static str,
+    /// `sqlite` or `postgres`.
+    pub database: &'static str,
+}
+
+/// Liveness and the database in use.
+#[utoipa::path(get, path = "/healthz", tag = "catalogue",
+    responses((status = 200, body = Health), (status = 503, body = ErrorBody)))]
+pub async fn healthz(State(s): State<AppState>) -> ApiResult<Json<Health>> {
+    s.store
+        .ping()
+        .await
+        .map_err(|e| ApiError::Unavailable(format!("database: {e}")))?;
+    Ok(Json(Health {
+        status: "ok",
+        version: env!("CARGO_PKG_VERSION"),
+        database: s.store.backend(),
+    }))
+}
+
+/// One shipped vehicle with figures derived from its file.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct VehicleEntry {
+    pub id: String,
+    pub name: String,
+    /// The vehicle file (values with units and sources).
+    #[schema(value_type = Object)]
+    pub file: VehicleFile,
+    pub derived: VehicleDerived,
+}
+
+/// Figures derived at the default gravity (9.8 m/s²).
+#[derive(Debug, Serialize, ToSchema)]
+pub struct VehicleDerived {
+    pub gravity_m_s2: f64,
+    pub max_thrust_n: f64,
+    pub max_rotor_thrust_n: f64,
+    pub max_rotor_speed_rad_s: f64,
+    pub moment_arm_m: f64,
+    pub hover_thrust_n: f64,
+}
+
+/// The shipped vehicles.
+#[utoipa::path(get, path = "/api/vehicles", tag = "catalogue",
+    responses((status = 200, body = [VehicleEntry])))]
+pub async fn vehicles() -> ApiResult<Json<Vec<VehicleEntry>>> {
+    let g = PlantConfig::default().gravity_m_s2;
+    let mut out = Vec::new();
+    for id in builtin_ids() {
+        let file = builtin_file(id).map_err(|e| ApiError::internal(anyhow::anyhow!("{e}")))?;
+        let v = file
+            .validate()
+            .map_err(|e| ApiError::internal(anyhow::anyhow!("{e}")))?;
+        out.push(VehicleEntry {
+            id: v.id.clone(),
+            name: v.name.clone(),
+            derived: VehicleDerived {
+                gravity_m_s2: g,
+                max_thrust_n: v.max_thrust_n(g),
+                max_rotor_thrust_n: v.max_rotor_thrust_n(g),
+                max_rotor_speed_rad_s: v.max_rotor_speed_rad_s(g),
+                moment_arm_m: v.moment_arm_m(),
+                hover_thrust_n: v.weight_n(g),
+            },
+            file,
+        });
+    }
+    Ok(Json(out))
+}
+
+/// The shipped seed maneuvers (`assets/presets/*.json`, id = file stem).
+#[utoipa::path(get, path = "/api/presets/library", tag = "catalogue",
+    responses((status = 200, body = [LibraryPreset])))]
+pub async fn library(State(s): State<AppState>) -> Json<Vec<LibraryPreset>> {
+    Json(s.library.as_ref().clone())
+}
+
+/// Query of `GET /api/controllers`.
+#[derive(Debug, Deserialize, IntoParams)]
+#[serde(deny_unknown_fields)]
+pub struct ControllersQuery {
+    /// A shipped vehicle id (default `crazyflie2`).
+    pub vehicle: Option<String>,
+    /// Gravity for the defaults, m/s² (default 9.8).
+    pub gravity_m_s2: Option<f64>,
+}
+
+/// Every controller with its gains: unit, range, default for the vehicle.
+#[utoipa::path(get, path = "/api/controllers", tag = "catalogue", params(ControllersQuery),
+    responses((status = 200, body = [Object]), (status = 400, body = ErrorBody),
+              (status = 422, body = ErrorBody)))]
+pub async fn controllers(
+    ApiQuery(q): ApiQuery<ControllersQuery>,
+) -> ApiResult<Json<serde_json::Value>> {
+    let id = q.vehicle.as_deref().unwrap_or("crazyflie2");
+    let v = aerobat_sim::vehicle::builtin(id)?;
+    let g = aerobat_sim::error::check_range(
+        "gravity_m_s2",
+        q.gravity_m_s2
+            .unwrap_or(PlantConfig::default().gravity_m_s2),
+        0.0,
+        30.0,
+        "m/s^2",
+    )?;
+    let cat = controller_catalog(&v, g);
+    Ok(Json(serde_json::to_value(cat).map_err(ApiError::internal)?))
+}

@@ -1,0 +1,96 @@
+//! `POST /api/simulate`: a run configuration → the whole run. The run and
+//! its serialisation happen on the bounded pool of blocking threads.
+
+use aerobat_sim::simulate as run_sim;
+use axum::extract::State;
+use axum::http::header;
+use axum::response::{IntoResponse, Response};
+use serde::Deserialize;
+use serde_json::Value;
+use utoipa::ToSchema;
+use utoipa_axum::router::OpenApiRouter;
+use utoipa_axum::routes;
+
+use crate::server::compact::{downsample_indices, subset};
+use crate::server::error::{ApiError, ApiResult, ErrorBody};
+use crate::server::extract::{ApiJson, ClientAddr, parse_config};
+use crate::server::state::AppState;
+
+pub fn router() -> OpenApiRouter<AppState> {
+    OpenApiRouter::new().routes(routes!(simulate))
+}
+
+/// Body of `POST /api/simulate`.
+#[derive(Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SimulateRequest {
+    /// A `RunConfig` (older schema versions are migrated).
+    #[schema(value_type = Object)]
+    pub config: Value,
+    /// Telemetry rate, Hz (overrides `config.sim.telemetry_rate_hz`; must divide the physics rate).
+    pub telemetry_rate_hz: Option<f64>,
+    /// Downsample the telemetry to at most this many samples (2 to 20000).
+    pub max_points: Option<usize>,
+}
+
+/// Simulates a configuration; answers the `Run` (gzip when accepted).
+#[utoipa::path(post, path = "/api/simulate", tag = "simulation", request_body = SimulateRequest,
+    responses((status = 200, description = "The `Run`", body = Object),
+              (status = 400, body = ErrorBody), (status = 413, body = ErrorBody),
+              (status = 422, body = ErrorBody), (status = 429, body = ErrorBody)))]
+pub async fn simulate(
+    State(s): State<AppState>,
+    client: ClientAddr,
+    ApiJson(req): ApiJson<SimulateRequest>,
+) -> ApiResult<Response> {
+    let mut cfg = parse_config(req.config, "config")?;
+    if let Some(hz) = req.telemetry_rate_hz {
+        cfg.sim.telemetry_rate_hz = hz;
+    }
+    let resolved = cfg.resolve().map_err(|mut e| {
+        if req.telemetry_rate_hz.is_some() && e.field == "sim.telemetry_rate_hz" {
+            e.field = "telemetry_rate_hz".into();
+            e
+        } else {
+            e.within("config")
+        }
+    })?;
+    let max = s.limits.max_points;
+    if let Some(m) = req.max_points
+        && !(2..=max).contains(&m)
+    {
+        return Err(ApiError::field("max_points", m, format!("2 to {max}")));
+    }
+    let duration = resolved.duration_s()?;
+    let samples = duration * cfg.sim.telemetry_rate_hz;
+    let limit = s.limits.telemetry_samples;
+    if req.max_points.is_none() && samples > limit as f64 {
+        return Err(ApiError::TooLarge {
+            message: format!(
+                "the run would have {samples:.0} telemetry samples (at most {limit}): lower the telemetry rate or set max_points"
+            ),
+            field: Some(aerobat_sim::FieldError::new(
+                "telemetry_rate_hz",
+                cfg.sim.telemetry_rate_hz,
+                format!(
+                    "at most {:.3} Hz for {duration:.2} s of flight, or set max_points",
+                    limit as f64 / duration
+                ),
+            )),
+        });
+    }
+    let ticket = s.runs.admit(client.0)?;
+    let max_points = req.max_points;
+    let body = s
+        .runs
+        .run(ticket, move || -> Result<Vec<u8>, ApiError> {
+            let mut run = run_sim(&cfg)?;
+            if let Some(m) = max_points {
+                let idx = downsample_indices(&run.telemetry, m);
+                run.telemetry = subset(&run.telemetry, &idx);
+            }
+            serde_json::to_vec(&run).map_err(ApiError::internal)
+        })
+        .await??;
+    Ok(([(header::CONTENT_TYPE, "application/json")], body).into_response())
+}
