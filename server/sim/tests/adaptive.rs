@@ -8,7 +8,7 @@
 use aerobat_sim::controller::{
     AdaptiveController, AdaptiveGains, ControlInput, Controller, ControllerConfig,
     LinearController, LyapunovController, LyapunovGains, ModularController, ModularGains,
-    omega_dot_from_torque, psi,
+    Projection, SuperEllipsoid, omega_dot_from_torque, psi,
 };
 use aerobat_sim::estimator::StateEstimate;
 use aerobat_sim::maneuver::Reference;
@@ -200,11 +200,40 @@ fn v1(g: &LyapunovGains, j: Vec3, s: &PlantState, r: &Reference, c: &LyapunovCon
 /// of V1(0), and V1 must end below its start.
 #[test]
 fn lyapunov_function_decreases_along_the_ltv5_plant() {
+    for projection in [Projection::Box, Projection::Superellipsoid] {
+        for tight in [false, true] {
+            lyapunov_decrease_with(projection, tight);
+        }
+    }
+}
+
+/// `tight`: Γ × 50 and θ2, θ5 confined near their true values, so that the
+/// projection acts (θ stays inside the set, as the analysis requires).
+fn lyapunov_decrease_with(projection: Projection, tight: bool) {
     let (j, tm) = cf2();
-    let g = LyapunovGains::default_for(j, tm);
+    let d = LyapunovGains::default_for(j, tm);
+    let g = if tight {
+        LyapunovGains {
+            projection,
+            gamma_a: d.gamma_a.map(|x| 50.0 * x),
+            gamma_b: d.gamma_b.map(|x| 50.0 * x),
+            theta_a_min: [d.theta_a_min[0], -0.85, d.theta_a_min[2]],
+            theta_a_max: [d.theta_a_max[0], 0.85, d.theta_a_max[2]],
+            theta_b_min: [d.theta_b_min[0], -1.25, d.theta_b_min[2]],
+            theta_b_max: [d.theta_b_max[0], 1.25, d.theta_b_max[2]],
+            ..d
+        }
+    } else {
+        LyapunovGains { projection, ..d }
+    };
+    let sets = (
+        SuperEllipsoid::in_box(g.theta_a_min, g.theta_a_max, g.projection_n),
+        SuperEllipsoid::in_box(g.theta_b_min, g.theta_b_max, g.projection_n),
+    );
     let mut c = LyapunovController::new(g.clone(), j);
     let mut vals = Vec::new();
     let mut inside = true;
+    let mut on_edge = 0usize;
     fly(
         0.0005,
         &mut c,
@@ -215,17 +244,32 @@ fn lyapunov_function_decreases_along_the_ltv5_plant() {
         |_, s, r, c| {
             vals.push(v1(&g, j, s, r, c));
             for i in 0..3 {
+                let th = c.theta(i);
                 inside &= in_box(
-                    &c.theta(i),
+                    &th,
                     g.theta_a_min,
                     g.theta_a_max,
                     g.theta_b_min,
                     g.theta_b_max,
                 );
+                if projection == Projection::Superellipsoid {
+                    inside &= sets.0.g(&th[..3]) <= 1e-12 && sets.1.g(&th[3..]) <= 1e-12;
+                    on_edge +=
+                        usize::from(sets.0.g(&th[..3]) > -1e-9 || sets.1.g(&th[3..]) > -1e-9);
+                } else {
+                    let at = |x: f64, lo: f64, hi: f64| x <= lo + 1e-12 || x >= hi - 1e-12;
+                    on_edge += usize::from(
+                        (0..3).any(|k| at(th[k], g.theta_a_min[k], g.theta_a_max[k]))
+                            || (0..3).any(|k| at(th[k + 3], g.theta_b_min[k], g.theta_b_max[k])),
+                    );
+                }
             }
         },
     );
-    assert!(inside, "θ̂ left its box");
+    assert!(inside, "{projection:?}: θ̂ left its set");
+    if tight {
+        assert!(on_edge > 0, "{projection:?}: the projection never acted");
+    }
     let v0 = vals[0];
     let mut worst: f64 = 0.0;
     let mut total = 0.0;
@@ -235,7 +279,7 @@ fn lyapunov_function_decreases_along_the_ltv5_plant() {
         total += d.max(0.0);
     }
     println!(
-        "V1(0) = {v0:.3e}, V1(end) = {:.3e}, worst step increase {:.2e} ({:.3} %), sum {:.3} %",
+        "{projection:?} tight={tight}: on the set's edge in {on_edge} samples; V1(0) = {v0:.3e}, V1(end) = {:.3e}, worst step increase {:.2e} ({:.3} %), sum {:.3} %",
         vals[vals.len() - 1],
         worst,
         100.0 * worst / v0,

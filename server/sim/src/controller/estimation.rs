@@ -87,6 +87,104 @@ pub fn project_box(theta: &mut [f64], lo: &[f64], hi: &[f64]) {
     }
 }
 
+/// Which parameter set the Lyapunov design projects onto.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Projection {
+    /// Box clipping, the simplification flown in Chapter 5.3.2.
+    #[default]
+    Box,
+    /// The convex sets S1, S2 of (5.24)–(5.25): superellipsoids inscribed in
+    /// the box, g(θ) = Σ_k ((θ_k − c_k)/h_k)^{2n} − 1 ≤ 0, with the
+    /// projection operator (5.26)–(5.27).
+    Superellipsoid,
+}
+
+/// The set g(θ) ≤ 0 of (5.24)–(5.25) for one 3-vector: centre c, half
+/// widths h (the box [c − h, c + h]) and exponent 2n.
+#[derive(Debug, Clone, Copy)]
+pub struct SuperEllipsoid {
+    pub c: Vec3,
+    pub h: Vec3,
+    pub n: u32,
+}
+
+impl SuperEllipsoid {
+    /// The superellipsoid inscribed in the box [lo, hi].
+    pub fn in_box(lo: Vec3, hi: Vec3, n: u32) -> Self {
+        SuperEllipsoid {
+            c: [
+                0.5 * (lo[0] + hi[0]),
+                0.5 * (lo[1] + hi[1]),
+                0.5 * (lo[2] + hi[2]),
+            ],
+            h: [
+                0.5 * (hi[0] - lo[0]),
+                0.5 * (hi[1] - lo[1]),
+                0.5 * (hi[2] - lo[2]),
+            ],
+            n: n.max(1),
+        }
+    }
+
+    fn x(&self, th: &[f64]) -> Vec3 {
+        [0, 1, 2].map(|k| {
+            if self.h[k] > 0.0 {
+                (th[k] - self.c[k]) / self.h[k]
+            } else {
+                0.0
+            }
+        })
+    }
+
+    /// g(θ).
+    pub fn g(&self, th: &[f64]) -> f64 {
+        let p = 2 * self.n as i32;
+        self.x(th).iter().map(|x| x.powi(p)).sum::<f64>() - 1.0
+    }
+
+    /// The projection operator (5.26)–(5.27) applied to the raw update `y`
+    /// (= Γ times the gradient term) with diagonal Γ = `gamma`: y itself if θ
+    /// is inside or y points inwards, else y − Γ∇g ∇gᵀy / (∇gᵀΓ∇g).
+    pub fn project_rate(&self, th: &[f64], y: &mut [f64], gamma: &[f64]) {
+        if self.g(th) < 0.0 {
+            return;
+        }
+        let x = self.x(th);
+        let p = 2 * self.n as i32;
+        let grad: Vec3 = [0, 1, 2].map(|k| {
+            if self.h[k] > 0.0 {
+                f64::from(p) * x[k].powi(p - 1) / self.h[k]
+            } else {
+                0.0
+            }
+        });
+        let gy: f64 = (0..3).map(|k| grad[k] * y[k]).sum();
+        if gy <= 0.0 {
+            return;
+        }
+        let ggg: f64 = (0..3).map(|k| grad[k] * gamma[k] * grad[k]).sum();
+        if ggg > 0.0 {
+            for k in 0..3 {
+                y[k] -= gamma[k] * grad[k] * gy / ggg;
+            }
+        }
+    }
+
+    /// After a discrete step: pulls θ radially (in the normalised
+    /// coordinates) back onto the boundary if the step left the set.
+    pub fn pull_back(&self, th: &mut [f64]) {
+        let g1 = self.g(th) + 1.0;
+        if g1 <= 1.0 {
+            return;
+        }
+        let s = g1.powf(-1.0 / f64::from(2 * self.n));
+        for k in 0..3 {
+            th[k] = self.c[k] + s * (th[k] - self.c[k]);
+        }
+    }
+}
+
 /// ψ(x) = x / √(1 + ε² x²) of (5.6)–(5.7).
 #[inline]
 pub fn psi(x: f64, eps: f64) -> f64 {
@@ -204,6 +302,24 @@ mod tests {
         for i in 0..3 {
             assert!((rls.theta[i] - truth[i]).abs() < 1e-2, "{:?}", rls.theta);
         }
+    }
+
+    #[test]
+    fn superellipsoid_projection_stops_outward_motion_on_the_boundary() {
+        let s = SuperEllipsoid::in_box([0.0, -1.0, -1.0], [2.0, 1.0, 1.0], 2);
+        // On the boundary at θ = c + h e1 = [2, 0, 0]: outward rate removed.
+        let th = [2.0, 0.0, 0.0];
+        assert!(s.g(&th).abs() < 1e-12);
+        let mut y = [1.0, 0.5, 0.0];
+        s.project_rate(&th, &mut y, &[1.0, 1.0, 1.0]);
+        assert!(y[0].abs() < 1e-12 && (y[1] - 0.5).abs() < 1e-12, "{y:?}");
+        // Inward rates pass unchanged; a point outside is pulled back onto g = 0.
+        let mut y = [-1.0, 0.0, 0.0];
+        s.project_rate(&th, &mut y, &[1.0, 1.0, 1.0]);
+        assert_eq!(y, [-1.0, 0.0, 0.0]);
+        let mut out = [2.5, 0.8, 0.0];
+        s.pull_back(&mut out);
+        assert!(s.g(&out).abs() < 1e-9, "{out:?}");
     }
 
     #[test]

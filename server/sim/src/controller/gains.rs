@@ -385,6 +385,16 @@ pub fn controller_catalog(v: &Vehicle, gravity_m_s2: f64) -> Vec<ControllerInfo>
             true,
             "Levant's L (|ω̈| bound) or the filtered derivative's η",
         ),
+        s1(
+            "projection_n",
+            "n",
+            "",
+            1.0,
+            50.0,
+            f64::from(ly.projection_n),
+            false,
+            "exponent of the sets S1, S2 (5.24)–(5.25), used with projection = superellipsoid",
+        ),
     ]);
     ly_gains.extend(boxes(
         ly.theta_a_min,

@@ -22,7 +22,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::estimation::{Axes, advance_v, backstep_terms, project_box, psi};
+use super::estimation::{
+    Axes, Projection, SuperEllipsoid, advance_v, backstep_terms, project_box, psi,
+};
 use super::observer::{Differentiator, TorqueObserver};
 use super::{ControlInput, Controller};
 use crate::error::{FieldError, FieldResult, check_positive, check_range};
@@ -66,6 +68,16 @@ pub struct LyapunovGains {
     pub observer_param: f64,
     #[serde(default = "flip_axes")]
     pub axes: Axes,
+    /// Box clipping (default) or the sets S1, S2 of (5.24)–(5.25).
+    #[serde(default)]
+    pub projection: Projection,
+    /// Exponent n of (5.24)–(5.25) (g uses the power 2n).
+    #[serde(default = "default_n")]
+    pub projection_n: u32,
+}
+
+fn default_n() -> u32 {
+    4
 }
 
 fn flip_axes() -> Axes {
@@ -123,6 +135,8 @@ impl LyapunovGains {
             differentiator: Differentiator::Levant,
             observer_param: 2e4,
             axes: Axes::Flip,
+            projection: Projection::Box,
+            projection_n: 4,
         }
     }
 
@@ -141,6 +155,13 @@ impl LyapunovGains {
         check_positive("eps1", self.eps1, 100.0, "s/rad")?;
         check_positive("eps2", self.eps2, 100.0, "s^2/rad")?;
         check_positive("observer_param", self.observer_param, 1e9, "")?;
+        if !(1..=50).contains(&self.projection_n) {
+            return Err(FieldError::new(
+                "projection_n",
+                self.projection_n,
+                "an integer from 1 to 50",
+            ));
+        }
         if !(self.theta_a_min[0]..=self.theta_a_max[0]).contains(&self.a_initial)
             || !(self.theta_b_min[0]..=self.theta_b_max[0]).contains(&self.b_initial)
         {
@@ -244,9 +265,30 @@ impl LyapunovController {
             }
             u[i] = (a_hat * tau[i] + tau_a_dot[i] - g.q2_inv[i] * e[i] - g.k3[i] * z) / b_hat;
             let q2z = z / g.q2_inv[i];
+            let mut ya = [0.0; 3];
+            let mut yb = [0.0; 3];
             for k in 0..3 {
-                th[k] -= dt * g.gamma_a[k] * phi[k] * tau[i] * q2z;
-                th[k + 3] += dt * g.gamma_b[k] * phi[k] * u[i] * q2z;
+                ya[k] = -g.gamma_a[k] * phi[k] * tau[i] * q2z;
+                yb[k] = g.gamma_b[k] * phi[k] * u[i] * q2z;
+            }
+            if g.projection == Projection::Superellipsoid {
+                let (sa, sb) = (
+                    SuperEllipsoid::in_box(g.theta_a_min, g.theta_a_max, g.projection_n),
+                    SuperEllipsoid::in_box(g.theta_b_min, g.theta_b_max, g.projection_n),
+                );
+                sa.project_rate(&th[..3], &mut ya, &g.gamma_a);
+                sb.project_rate(&th[3..], &mut yb, &g.gamma_b);
+                for k in 0..3 {
+                    th[k] += dt * ya[k];
+                    th[k + 3] += dt * yb[k];
+                }
+                sa.pull_back(&mut th[..3]);
+                sb.pull_back(&mut th[3..]);
+            } else {
+                for k in 0..3 {
+                    th[k] += dt * ya[k];
+                    th[k + 3] += dt * yb[k];
+                }
             }
             project_box(th, &self.lo, &self.hi);
         }

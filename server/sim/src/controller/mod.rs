@@ -18,7 +18,7 @@ mod regular;
 
 pub use adaptive::{AdaptiveController, AdaptiveGains};
 pub use backstepping::{BacksteppingController, BacksteppingGains};
-pub use estimation::{Axes, Rls, project_box, psi};
+pub use estimation::{Axes, Projection, Rls, SuperEllipsoid, project_box, psi};
 pub use gains::{ControllerInfo, GainSpec, controller_catalog};
 pub use geometric::{GeometricController, GeometricGains};
 pub use linear::{LinearController, LinearGains};
