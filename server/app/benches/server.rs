@@ -1,4 +1,6 @@
 //! Server benchmarks on loopback:
+//! - `live/simulate_triple_flip_only`, `live/compact_and_serialise_1000_points`:
+//!   the server-side work of one live run, in process.
 //! - `live_roundtrip`: the triple flip re-simulated over the WebSocket
 //!   (patch sent → result received) on one client while 9 other clients
 //!   re-simulate too (each sends a patch every `BACKGROUND_PERIOD` and waits
@@ -84,13 +86,24 @@ async fn connect(addr: SocketAddr) -> Ws {
     ws
 }
 
-async fn next_result(ws: &mut Ws) -> Value {
+/// The envelope of a result; the run is scanned, not built (a browser
+/// hands it to `JSON.parse`, which this does not measure).
+#[derive(serde::Deserialize)]
+struct Envelope {
+    #[serde(rename = "type")]
+    kind: String,
+    id: u64,
+    #[allow(dead_code)]
+    run: serde::de::IgnoredAny,
+}
+
+async fn next_result(ws: &mut Ws) -> u64 {
     loop {
         match ws.next().await.expect("open").expect("frame") {
             Message::Text(t) => {
-                let v: Value = serde_json::from_str(t.as_str()).expect("json");
-                assert_eq!(v["type"], "result", "{v}");
-                return v;
+                let v: Envelope = serde_json::from_str(t.as_str()).expect("a result");
+                assert_eq!(v.kind, "result");
+                return v.id;
             }
             _ => continue,
         }
@@ -99,14 +112,33 @@ async fn next_result(ws: &mut Ws) -> Value {
 
 /// One patch → result round trip.
 async fn roundtrip(ws: &mut Ws, id: u64) -> Duration {
-    let lambda = if id % 2 == 0 { 110.0 } else { 120.0 };
+    let lambda = if id.is_multiple_of(2) { 110.0 } else { 120.0 };
     let m = json!({"v": 1, "type": "patch", "id": id, "patch": {"controller": {"lambda": lambda}}});
     let t = Instant::now();
     ws.send(Message::text(m.to_string())).await.expect("send");
     let r = next_result(ws).await;
     let d = t.elapsed();
-    assert_eq!(r["id"], id);
+    assert_eq!(r, id);
     d
+}
+
+/// The server-side work of one live run, in process: simulate, downsample,
+/// serialise (what a round trip costs before the network).
+fn live_work_in_process(c: &mut Criterion) {
+    let cfg = aerobat_sim::RunConfig::from_value(triple_flip()).expect("config");
+    let mut g = c.benchmark_group("live");
+    g.sample_size(30);
+    g.bench_function("simulate_triple_flip_only", |b| {
+        b.iter(|| std::hint::black_box(aerobat_sim::simulate(&cfg).expect("run")))
+    });
+    let run = aerobat_sim::simulate(&cfg).expect("run");
+    g.bench_function("compact_and_serialise_1000_points", |b| {
+        b.iter(|| {
+            let c = aerobat::server::compact::compact(&run, MAX_POINTS);
+            std::hint::black_box(serde_json::to_string(&c).expect("json").len())
+        })
+    });
+    g.finish();
 }
 
 fn percentile(sorted: &[Duration], p: f64) -> Duration {
@@ -224,5 +256,10 @@ fn simulate_throughput(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, live_roundtrip, simulate_throughput);
+criterion_group!(
+    benches,
+    live_work_in_process,
+    live_roundtrip,
+    simulate_throughput
+);
 criterion_main!(benches);

@@ -1,6 +1,8 @@
 //! Property-based fuzzing of request bodies: arbitrary JSON, mutated valid
 //! configurations and raw bytes never give a 5xx or a panic, and every
 //! error has the API's shape.
+// Tests may unwrap (clippy.toml allows it in #[test] fns; this covers the helpers).
+#![allow(clippy::unwrap_used)]
 
 mod api_support;
 

@@ -1,6 +1,8 @@
 //! HTTP API integration tests through the router (`oneshot`): every
 //! endpoint, its success and its error paths, and the OpenAPI spec against
 //! the routes served and docs/API.md.
+// Tests may unwrap (clippy.toml allows it in #[test] fns; this covers the helpers).
+#![allow(clippy::unwrap_used)]
 
 mod api_support;
 

@@ -1,6 +1,8 @@
 //! Live re-simulation over a real WebSocket on 127.0.0.1: the protocol,
 //! latest-wins, limits, and 50 clients re-simulating at once with every
 //! reply checked against the library.
+// Tests may unwrap (clippy.toml allows it in #[test] fns; this covers the helpers).
+#![allow(clippy::unwrap_used)]
 
 mod api_support;
 

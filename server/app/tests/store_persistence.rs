@@ -2,6 +2,8 @@
 //! the middle of a burst of writes: every acknowledged (2xx) write is there
 //! after the restart. Runs on SQLite always, and on PostgreSQL when
 //! `AEROBAT_TEST_POSTGRES_URL` is set (see docs/server.md).
+// Tests may unwrap (clippy.toml allows it in #[test] fns; this covers the helpers).
+#![allow(clippy::unwrap_used)]
 
 mod api_support;
 

@@ -2,6 +2,7 @@
 //! oneshot caller, a server bound on 127.0.0.1, and a minimal HTTP/1.1
 //! client for tests that talk to a separate server process.
 #![allow(dead_code)]
+#![allow(clippy::unwrap_used)] // test helpers may unwrap
 
 use std::net::SocketAddr;
 use std::path::PathBuf;
@@ -211,10 +212,7 @@ pub async fn http(
 
 fn dechunk(mut b: &[u8]) -> Vec<u8> {
     let mut out = Vec::new();
-    loop {
-        let Some(eol) = b.windows(2).position(|w| w == b"\r\n") else {
-            break;
-        };
+    while let Some(eol) = b.windows(2).position(|w| w == b"\r\n") {
         let n = usize::from_str_radix(String::from_utf8_lossy(&b[..eol]).trim(), 16).unwrap_or(0);
         if n == 0 {
             break;
