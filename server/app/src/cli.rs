@@ -25,6 +25,14 @@ pub enum Command {
     Simulate(SimulateArgs),
     /// Serve the HTTP and WebSocket API and the web bundle.
     Serve(crate::server::ServeArgs),
+    /// Run the controller bake-off on one maneuver (simulations).
+    Compare(crate::commands::compare::CompareArgs),
+    /// Proposition 2.5 certificate and bounds of a preset's gains.
+    Certify(crate::commands::certify::CertifyArgs),
+    /// Chapter 3 gain optimizer over a grid (resumable, sharded).
+    Sweep(crate::commands::sweep::SweepArgs),
+    /// Render a simulated run to PNG (frame or time-lapse).
+    Render(crate::commands::render::RenderArgs),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -116,6 +124,10 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Simulate(a) => simulate_cmd(&a),
         Command::Serve(a) => crate::server::serve_cmd(a),
+        Command::Compare(a) => crate::commands::compare::run(&a),
+        Command::Certify(a) => crate::commands::certify::run(&a),
+        Command::Sweep(a) => crate::commands::sweep::run(&a),
+        Command::Render(a) => crate::commands::render::run(&a),
     }
 }
 

@@ -2,5 +2,6 @@
 //! server) over the simulator library.
 
 pub mod cli;
+pub mod commands;
 pub mod server;
 pub mod summary;
