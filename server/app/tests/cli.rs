@@ -180,3 +180,99 @@ fn bad_input_exits_2_naming_the_field() {
         assert!(!err.contains("panicked"), "{err}");
     }
 }
+
+#[test]
+fn certify_reports_a_bound_for_the_default_gains() {
+    let o = aerobat()
+        .args([
+            "certify",
+            "assets/presets/triple-flip.json",
+            "--summary",
+            "json",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["kind"], "bound");
+    assert_eq!(v["certified"], true);
+    let s = &v["segments"][0];
+    assert!(s["rho_bound_rad"].as_f64().unwrap() > 0.0);
+    assert!(s["certificate"]["decay_rate_per_s"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn compare_and_render_reject_bad_input_with_exit_2() {
+    let d = out_dir();
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (
+            vec![
+                "compare".into(),
+                "--maneuver".into(),
+                "assets/presets/cobra.json".into(),
+                "--controllers".into(),
+                "linear,warp".into(),
+                "--runs".into(),
+                "1".into(),
+            ],
+            "--controllers",
+        ),
+        (
+            vec![
+                "compare".into(),
+                "--maneuver".into(),
+                "assets/presets/cobra.json".into(),
+                "--runs".into(),
+                "0".into(),
+            ],
+            "runs",
+        ),
+        (
+            vec![
+                "certify".into(),
+                "assets/presets/cobra.json".into(),
+                "--e0".into(),
+                "-1".into(),
+            ],
+            "e0",
+        ),
+        (
+            vec![
+                "render".into(),
+                "assets/presets/cobra.json".into(),
+                "--out".into(),
+                d.join("x.png").display().to_string(),
+            ],
+            "not a run",
+        ),
+    ];
+    for (args, field) in cases {
+        let o = aerobat().args(&args).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(field), "{args:?}: expected {field:?} in {err}");
+    }
+}
+
+#[test]
+fn compare_prints_the_bakeoff_table() {
+    let o = aerobat()
+        .args([
+            "compare",
+            "--maneuver",
+            "assets/presets/cobra.json",
+            "--controllers",
+            "linear,lyapunov",
+            "--runs",
+            "2",
+            "--summary",
+            "json",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["kind"], "simulation");
+    assert_eq!(v["results"].as_array().unwrap().len(), 2);
+    assert_eq!(v["seeds"], serde_json::json!([1, 2]));
+}
