@@ -283,8 +283,12 @@ pub struct Plant {
     /// Per-rotor loads held over the current step (rotor model).
     loads: [(f64, f64); 4],
     lambda_i: [f64; 4],
+    steps_since_loads: u32,
     pub dt: f64,
 }
+
+/// Physics steps between two evaluations of the rotor aerodynamics.
+const LOAD_EVERY: u32 = 2;
 
 impl Plant {
     pub fn new(v: &Vehicle, cfg: &PlantConfig) -> FieldResult<Plant> {
@@ -321,6 +325,7 @@ impl Plant {
             motor,
             loads: [(0.0, 0.0); 4],
             lambda_i: [0.0; 4],
+            steps_since_loads: 0,
             dt: cfg.physics_dt_s,
         })
     }
@@ -403,7 +408,8 @@ impl Plant {
                 let mut wdot = [0.0; 4];
                 let mut yaw = 0.0;
                 for i in 0..4 {
-                    let w = x[ACT + i].max(0.0);
+                    // Ω ≥ 0 is enforced after every step; stages stay within O(h) of it.
+                    let w = x[ACT + i];
                     let (ct, cq) = self.loads[i];
                     let w2 = w * w;
                     t[i] = ct * w2;
@@ -552,7 +558,13 @@ impl Plant {
             }
         }
         s.0 = out;
-        self.update_loads(s);
+        // Inflow-dependent coefficients: refreshed every LOAD_EVERY steps
+        // (1 ms at the default step), held in between.
+        self.steps_since_loads += 1;
+        if self.steps_since_loads >= LOAD_EVERY {
+            self.steps_since_loads = 0;
+            self.update_loads(s);
+        }
     }
 }
 

@@ -31,9 +31,10 @@
 //! exactly (the vehicle file's k_f and k_m). Negative thrust (a propeller
 //! driven into reverse loading) is clipped to zero.
 //!
-//! The coefficients T/Ω² and Q/Ω² are recomputed once per physics step from
-//! the inflow at its start and held over the step (inflow changes on a 10 ms
-//! scale, the step is 0.5 ms); the rotor speed itself is integrated by RK4.
+//! The coefficients T/Ω² and Q/Ω² are recomputed every second physics step
+//! (1 ms at the default 0.5 ms step) from the inflow at that time and held in
+//! between (the inflow changes on a 10 ms scale); the rotor speed itself is
+//! integrated by RK4 at every step.
 //!
 //! # Motor (4.12)
 //! J_r Ω̇ = τ_M − B Ω − Q, with the drive torque of a speed command Ω_c
