@@ -231,8 +231,7 @@ fn compare_and_render_reject_bad_input_with_exit_2() {
             vec![
                 "certify".into(),
                 "assets/presets/cobra.json".into(),
-                "--e0".into(),
-                "-1".into(),
+                "--e0=-1".into(),
             ],
             "e0",
         ),
