@@ -29,5 +29,5 @@ pub use config::{FlightPlan, ResolvedConfig, RunConfig, SimSettings, VehicleSpec
 pub use error::{FieldError, FieldResult};
 pub use metrics::{ManeuverMetrics, Metrics};
 pub use phases::Phase;
-pub use run::{Crash, ExitStatus, PhaseSpan, RUN_SCHEMA_VERSION, Run, Telemetry};
-pub use sim::{simulate, simulate_with};
+pub use run::{Crash, ExitStatus, Internals, PhaseSpan, RUN_SCHEMA_VERSION, Run, Telemetry};
+pub use sim::{simulate, simulate_cancellable, simulate_with};

@@ -311,4 +311,43 @@ pub struct Run {
     pub metrics: Metrics,
     /// Non-fatal findings (feasibility warnings, saturation, estimator resets).
     pub warnings: Vec<String>,
+    /// The aerobatic controller's internal signals (estimates, filtered
+    /// torques, ε) at the telemetry rate during the aerobatic phases; absent
+    /// for controllers that expose none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub internals: Option<Internals>,
+}
+
+/// Internal signals of the aerobatic controller, column-oriented: `values[k]`
+/// is the series of `names[k]` sampled at `t_s`. Units are in the names.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Internals {
+    /// Controller name (`Controller::name`).
+    pub controller: String,
+    /// Signal names, as `Controller::internal_names`.
+    pub names: Vec<String>,
+    /// Sample times, s from the run start.
+    pub t_s: Vec<f64>,
+    /// One series per name, each `t_s.len()` long.
+    pub values: Vec<Vec<f64>>,
+}
+
+impl Internals {
+    /// Empty series for `names`, each with room for `n` samples.
+    pub fn with_capacity(controller: &str, names: &[&str], n: usize) -> Internals {
+        Internals {
+            controller: controller.to_string(),
+            names: names.iter().map(|s| s.to_string()).collect(),
+            t_s: Vec::with_capacity(n),
+            values: names.iter().map(|_| Vec::with_capacity(n)).collect(),
+        }
+    }
+
+    /// Appends one sample; `row` must hold one value per name.
+    pub fn push(&mut self, t_s: f64, row: &[f64]) {
+        self.t_s.push(t_s);
+        for (col, v) in self.values.iter_mut().zip(row) {
+            col.push(*v);
+        }
+    }
 }

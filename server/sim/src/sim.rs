@@ -4,6 +4,8 @@
 //! bit-identical runs. Nothing allocates inside the step loop: every buffer
 //! is sized before it starts.
 
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 
@@ -17,7 +19,7 @@ use crate::math::{Quat, norm, sub};
 use crate::metrics::{ManeuverMetrics, Metrics};
 use crate::phases::Phase;
 use crate::plant::{ActuatorConfig, ActuatorInput, Plant};
-use crate::run::{Crash, ExitStatus, PhaseSpan, RUN_SCHEMA_VERSION, Run, Telemetry};
+use crate::run::{Crash, ExitStatus, Internals, PhaseSpan, RUN_SCHEMA_VERSION, Run, Telemetry};
 use crate::sensors::{SensedTruth, SensorMode, Sensors};
 
 /// Phase boundaries of one maneuver, s from the run start.
@@ -101,7 +103,24 @@ pub fn simulate(cfg: &RunConfig) -> FieldResult<Run> {
 
 /// Runs a resolved configuration with a given aerobatic controller (any
 /// implementation of [`Controller`]).
-pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> FieldResult<Run> {
+pub fn simulate_with(r: &ResolvedConfig, ctrl: Box<dyn Controller>) -> FieldResult<Run> {
+    let run = simulate_inner(r, ctrl, None)?;
+    Ok(run.expect("a run without a cancel flag always completes"))
+}
+
+/// Like [`simulate`], but gives up at the next control tick once `cancel` is
+/// set (a newer live patch superseded this run): `Ok(None)` then.
+pub fn simulate_cancellable(cfg: &RunConfig, cancel: &AtomicBool) -> FieldResult<Option<Run>> {
+    let r = cfg.resolve()?;
+    let ctrl = r.controller.build(&r.vehicle)?;
+    simulate_inner(&r, ctrl, Some(cancel))
+}
+
+fn simulate_inner(
+    r: &ResolvedConfig,
+    mut ctrl: Box<dyn Controller>,
+    cancel: Option<&AtomicBool>,
+) -> FieldResult<Option<Run>> {
     let cfg = &r.config;
     let v = &r.vehicle;
     let plan = cfg.maneuver.plan()?;
@@ -129,6 +148,10 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
     // Telemetry, sized once.
     let n_tel = (n_steps / r.telemetry_div + 2) as usize;
     let mut tel = Telemetry::with_capacity(n_tel);
+    let internal_names = ctrl.internal_names();
+    let mut internals = (!internal_names.is_empty())
+        .then(|| Internals::with_capacity(ctrl.name(), internal_names, n_tel));
+    let mut internal_row: Vec<f64> = Vec::with_capacity(internal_names.len());
     let mut phases: Vec<PhaseSpan> = Vec::with_capacity(schedule.maneuvers.len() * 4 + 1);
     let mut per: Vec<ManeuverMetrics> = schedule
         .maneuvers
@@ -223,6 +246,9 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
         };
 
         if control_tick {
+            if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                return Ok(None);
+            }
             let (new_phase, new_idx) = schedule.phase_at(t);
             if new_phase != phase || new_idx != idx {
                 phases.push(PhaseSpan {
@@ -390,6 +416,11 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
             tel.push_sample(
                 t, &state, &reading, w_d, e, flip, theta, &cmd, &applied, saturated, phase,
             );
+            if let Some(rec) = internals.as_mut().filter(|_| phase.is_aerobatic()) {
+                internal_row.clear();
+                ctrl.internals(&mut internal_row);
+                rec.push(t, &internal_row);
+            }
         }
         if step == n_steps {
             break;
@@ -463,7 +494,7 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
         ));
     }
     let metrics = Metrics::summarise(per, exit == ExitStatus::Crashed, sat_time, min_alt, t_end);
-    Ok(Run {
+    Ok(Some(Run {
         schema_version: RUN_SCHEMA_VERSION,
         kind: "simulation".into(),
         exit,
@@ -473,7 +504,8 @@ pub fn simulate_with(r: &ResolvedConfig, mut ctrl: Box<dyn Controller>) -> Field
         phases,
         metrics,
         warnings,
-    })
+        internals,
+    }))
 }
 
 fn on_enter(

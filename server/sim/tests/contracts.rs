@@ -112,3 +112,60 @@ fn sim_crate_depends_on_no_io_or_async_stack() {
         );
     }
 }
+
+fn triple_flip(controller: &str) -> aerobat_sim::RunConfig {
+    let text = include_str!("../../../assets/presets/triple-flip.json");
+    let mut cfg = aerobat_sim::RunConfig::from_json(text).unwrap();
+    let v = vehicle::builtin("crazyflie2").unwrap();
+    cfg.controller = Some(ControllerConfig::default_named(controller, &v).unwrap());
+    cfg
+}
+
+#[test]
+fn runs_record_the_controller_internals_during_the_aerobatic_phases() {
+    for kind in ["linear", "adaptive", "lyapunov", "modular"] {
+        let run = aerobat_sim::simulate(&triple_flip(kind)).unwrap();
+        let rec = run.internals.as_ref().expect("internals recorded");
+        assert_eq!(rec.controller, kind);
+        assert!(!rec.names.is_empty());
+        assert_eq!(rec.values.len(), rec.names.len());
+        assert!(rec.t_s.len() > 10, "{kind}: {} samples", rec.t_s.len());
+        for col in &rec.values {
+            assert_eq!(col.len(), rec.t_s.len());
+            assert!(col.iter().all(|x| x.is_finite()));
+        }
+        // Only aerobatic phases: every sample lies inside a maneuver/DR-1 span.
+        for &t in &rec.t_s {
+            assert!(
+                run.phases.iter().any(|p| p.phase.is_aerobatic()
+                    && t >= p.start_s - 1e-9
+                    && t <= p.end_s + 1e-9),
+                "{kind}: sample at {t} s outside the aerobatic phases"
+            );
+        }
+        // At least one internal signal moves during the flip.
+        assert!(
+            rec.values
+                .iter()
+                .any(|c| c.iter().fold(0.0f64, |m, x| m.max(x.abs())) > 0.0),
+            "{kind}: every internal signal stayed at zero"
+        );
+    }
+}
+
+#[test]
+fn a_cancelled_run_stops_and_an_uncancelled_one_matches_simulate() {
+    use std::sync::atomic::AtomicBool;
+    let cfg = triple_flip("linear");
+    let stop = AtomicBool::new(true);
+    assert!(
+        aerobat_sim::simulate_cancellable(&cfg, &stop)
+            .unwrap()
+            .is_none()
+    );
+    let go = AtomicBool::new(false);
+    let run = aerobat_sim::simulate_cancellable(&cfg, &go)
+        .unwrap()
+        .expect("not cancelled");
+    assert_eq!(run, aerobat_sim::simulate(&cfg).unwrap());
+}

@@ -37,6 +37,7 @@ fn empty_run(n: usize) -> Run {
             duration_s: 0.0,
         },
         warnings: Vec::new(),
+        internals: None,
     }
 }
 
