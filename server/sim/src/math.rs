@@ -169,8 +169,15 @@ impl Quat {
     /// Quaternion kinematics (2.2): q̇ = ½ q ⊗ [0, ω], ω in the body frame.
     #[inline]
     pub fn derivative(self, omega_body: Vec3) -> [f64; 4] {
-        let d = self.hamilton(Quat([0.0, omega_body[0], omega_body[1], omega_body[2]]));
-        d.0.map(|x| 0.5 * x)
+        // q ⊗ [0, ω] with the zero scalar part multiplied out.
+        let [a0, a1, a2, a3] = self.0;
+        let [w1, w2, w3] = omega_body;
+        [
+            -0.5 * (a1 * w1 + a2 * w2 + a3 * w3),
+            0.5 * (a0 * w1 + a2 * w3 - a3 * w2),
+            0.5 * (a0 * w2 - a1 * w3 + a3 * w1),
+            0.5 * (a0 * w3 + a1 * w2 - a2 * w1),
+        ]
     }
 
     /// Third column of the rotation matrix: b3 expressed in the world frame.

@@ -228,7 +228,9 @@ impl PlantState {
         [self.0[13], self.0[14], self.0[15]]
     }
     pub fn is_finite(&self) -> bool {
-        self.0.iter().all(|x| x.is_finite())
+        // A NaN or ±∞ anywhere makes the sum non-finite; finite states of
+        // this model are many orders of magnitude below f64::MAX / 17.
+        self.0.iter().sum::<f64>().is_finite()
     }
 }
 
@@ -284,13 +286,57 @@ pub struct Plant {
     loads: [(f64, f64); 4],
     lambda_i: [f64; 4],
     steps_since_loads: u32,
+    /// Physics step, s (read-only: set through `PlantConfig::physics_dt_s`).
     pub dt: f64,
+    /// dt/6, the RK4 weight.
+    dt_over_6: f64,
 }
 
 /// Physics steps between two evaluations of the rotor aerodynamics.
 const LOAD_EVERY: u32 = 2;
 
 impl Plant {
+    /// Classic RK4 of `f` over one step with the input held, accumulating
+    /// k1 + 2k2 + 2k3 + k4 as it goes.
+    /// `ROTOR` picks the rotor-level derivative with the actuator dispatch
+    /// hoisted out of the stages (direct calls, so both inline).
+    #[inline(always)]
+    fn rk4<const ROTOR: bool>(&self, x: &[f64; STATE_LEN], u: &ActuatorInput) -> [f64; STATE_LEN] {
+        let f = |p: &Plant, x: &[f64; STATE_LEN], u: &ActuatorInput, d: &mut [f64; STATE_LEN]| {
+            if ROTOR {
+                p.derivative_rotor(x, u, d)
+            } else {
+                p.derivative(x, u, d)
+            }
+        };
+        let h = self.dt;
+        let mut k = [0.0; STATE_LEN];
+        let mut acc = [0.0; STATE_LEN];
+        let mut stage = [0.0; STATE_LEN];
+        f(self, x, u, &mut k);
+        for i in 0..STATE_LEN {
+            acc[i] = k[i];
+            stage[i] = x[i] + 0.5 * h * k[i];
+        }
+        f(self, &stage, u, &mut k);
+        for i in 0..STATE_LEN {
+            acc[i] += 2.0 * k[i];
+            stage[i] = x[i] + 0.5 * h * k[i];
+        }
+        f(self, &stage, u, &mut k);
+        for i in 0..STATE_LEN {
+            acc[i] += 2.0 * k[i];
+            stage[i] = x[i] + h * k[i];
+        }
+        f(self, &stage, u, &mut k);
+        let h6 = self.dt_over_6;
+        let mut out = [0.0; STATE_LEN];
+        for i in 0..STATE_LEN {
+            out[i] = x[i] + h6 * (acc[i] + k[i]);
+        }
+        out
+    }
+
     pub fn new(v: &Vehicle, cfg: &PlantConfig) -> FieldResult<Plant> {
         cfg.validate()?;
         let mixer = Mixer {
@@ -327,6 +373,7 @@ impl Plant {
             lambda_i: [0.0; 4],
             steps_since_loads: 0,
             dt: cfg.physics_dt_s,
+            dt_over_6: cfg.physics_dt_s / 6.0,
         })
     }
 
@@ -415,8 +462,9 @@ impl Plant {
                     t[i] = ct * w2;
                     let q = cq * w2;
                     let wc = u.rotor_speed_cmd_rad_s[i];
-                    let drive =
-                        (m.damping * (wc - w) + m.hover_torque_per_omega2 * wc * wc).max(0.0);
+                    // The drive cannot brake: max(0, ·) (written out: one maxsd).
+                    let drive_raw = m.damping * (wc - w) + m.hover_torque_per_omega2 * wc * wc;
+                    let drive = if drive_raw > 0.0 { drive_raw } else { 0.0 };
                     wdot[i] = (drive - q) * m.inv_rotor_inertia;
                     // Reaction of rotor i on the body about b3, (4.12).
                     yaw += YAW_SIGN[i] * (q + m.rotor_inertia * wdot[i]);
@@ -449,15 +497,21 @@ impl Plant {
         w
     }
 
-    /// ẋ of the full state (2.1)–(2.3) plus the actuator model.
+    /// Rigid-body part of ẋ, (2.1)–(2.3), for thrust `thrust_n` (N) and body
+    /// torque `torque_nm` (N·m); returns ω̇ (rad/s²).
     #[inline(always)]
-    fn derivative(&self, x: &[f64; STATE_LEN], u: &ActuatorInput, d: &mut [f64; STATE_LEN]) {
+    fn rigid_body_derivative(
+        &self,
+        x: &[f64; STATE_LEN],
+        thrust_n: f64,
+        torque_nm: Vec3,
+        d: &mut [f64; STATE_LEN],
+    ) -> Vec3 {
         let q = Quat([x[6], x[7], x[8], x[9]]);
         let w = [x[10], x[11], x[12]];
-        let (wr, rotor_dot) = self.wrench(x, u, [0.0; 3]);
         // (2.1) m r̈ = −m g n3 + f b3
         let b3 = q.b3_world();
-        let acc = wr.thrust_n * self.inv_mass;
+        let acc = thrust_n * self.inv_mass;
         d[0] = x[3];
         d[1] = x[4];
         d[2] = x[5];
@@ -471,11 +525,30 @@ impl Plant {
         let jw = hadamard(self.inertia, w);
         let c = cross(w, jw);
         let wdot = [
-            (wr.torque_nm[0] - c[0]) * self.inertia_inv[0],
-            (wr.torque_nm[1] - c[1]) * self.inertia_inv[1],
-            (wr.torque_nm[2] - c[2]) * self.inertia_inv[2],
+            (torque_nm[0] - c[0]) * self.inertia_inv[0],
+            (torque_nm[1] - c[1]) * self.inertia_inv[1],
+            (torque_nm[2] - c[2]) * self.inertia_inv[2],
         ];
         d[10..13].copy_from_slice(&wdot);
+        wdot
+    }
+
+    /// ẋ for the rotor-level model: the body (2.1)–(2.3) driven by the four
+    /// rotors, and the motor dynamics (4.12). The same arithmetic as
+    /// [`Plant::derivative`] with the actuator dispatch hoisted out of RK4.
+    #[inline(always)]
+    fn derivative_rotor(&self, x: &[f64; STATE_LEN], u: &ActuatorInput, d: &mut [f64; STATE_LEN]) {
+        let (wr, rotor_dot) = self.wrench(x, u, [0.0; 3]);
+        self.rigid_body_derivative(x, wr.thrust_n, wr.torque_nm, d);
+        d[ACT..ACT + 4].copy_from_slice(&rotor_dot);
+    }
+
+    /// ẋ of the full state (2.1)–(2.3) plus the actuator model.
+    #[inline(always)]
+    fn derivative(&self, x: &[f64; STATE_LEN], u: &ActuatorInput, d: &mut [f64; STATE_LEN]) {
+        let w = [x[10], x[11], x[12]];
+        let (wr, rotor_dot) = self.wrench(x, u, [0.0; 3]);
+        let wdot = self.rigid_body_derivative(x, wr.thrust_n, wr.torque_nm, d);
         match &self.actuator {
             ActuatorConfig::Ideal => {}
             ActuatorConfig::Lti { a_per_s, b_per_s } => {
@@ -523,38 +596,18 @@ impl Plant {
     /// One RK4 step of `dt` with the input held; renormalises the quaternion
     /// and refreshes the rotor loads for the next step.
     pub fn step(&mut self, s: &mut PlantState, u: &ActuatorInput) {
-        let h = self.dt;
-        let x = s.0;
-        let mut k = [0.0; STATE_LEN];
-        let mut acc = [0.0; STATE_LEN];
-        let mut stage = [0.0; STATE_LEN];
-        // Classic RK4, accumulating k1 + 2k2 + 2k3 + k4 as it goes.
-        self.derivative(&x, u, &mut k);
-        for i in 0..STATE_LEN {
-            acc[i] = k[i];
-            stage[i] = x[i] + 0.5 * h * k[i];
-        }
-        self.derivative(&stage, u, &mut k);
-        for i in 0..STATE_LEN {
-            acc[i] += 2.0 * k[i];
-            stage[i] = x[i] + 0.5 * h * k[i];
-        }
-        self.derivative(&stage, u, &mut k);
-        for i in 0..STATE_LEN {
-            acc[i] += 2.0 * k[i];
-            stage[i] = x[i] + h * k[i];
-        }
-        self.derivative(&stage, u, &mut k);
-        let mut out = [0.0; STATE_LEN];
-        for i in 0..STATE_LEN {
-            out[i] = x[i] + h / 6.0 * (acc[i] + k[i]);
-        }
+        let mut out = if matches!(self.actuator, ActuatorConfig::Rotor) {
+            self.rk4::<true>(&s.0, u)
+        } else {
+            self.rk4::<false>(&s.0, u)
+        };
         let q = Quat([out[6], out[7], out[8], out[9]]).normalized();
         out[6..10].copy_from_slice(&q.0);
         if matches!(self.actuator, ActuatorConfig::Rotor) {
             let wmax = self.max_rotor_speed() * 1.05;
             for w in &mut out[ACT..ACT + 4] {
-                *w = w.clamp(0.0, wmax);
+                // clamp(0, wmax), NaN kept out of the comparison chain.
+                *w = if *w > 0.0 { w.min(wmax) } else { 0.0 };
             }
         }
         s.0 = out;

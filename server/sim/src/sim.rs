@@ -218,13 +218,27 @@ fn simulate_inner(
     let mut min_alt = z0;
     let mut span_start = 0.0;
 
+    // Steps to the next control / telemetry tick (counters, not `%`: a
+    // 64-bit division per step costs more than the rest of the loop's
+    // bookkeeping).
+    let (mut to_control, mut to_telemetry) = (0u64, 0u64);
     for step in 0..=n_steps {
         let t = step as f64 * dt;
         let q = state.q_world_from_body();
         let omega = state.omega_body_rad_s();
         let pos = state.pos_world_m();
-        let control_tick = step % r.control_div == 0;
-        let telemetry_tick = step % r.telemetry_div == 0;
+        let control_tick = to_control == 0;
+        let telemetry_tick = to_telemetry == 0;
+        to_control = if control_tick {
+            r.control_div
+        } else {
+            to_control
+        } - 1;
+        to_telemetry = if telemetry_tick {
+            r.telemetry_div
+        } else {
+            to_telemetry
+        } - 1;
         // The wrench is needed for the accelerometer and the telemetry only.
         if control_tick || telemetry_tick || sensors.records_every_step() {
             applied = plant.applied(&state, &cmd);

@@ -176,8 +176,7 @@ impl RegularController {
         for i in 0..3 {
             let mut err = eta[i] - des[i];
             if i == 2 {
-                err = (err + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI)
-                    - std::f64::consts::PI;
+                err = wrap_pi(err);
             }
             let lim = if g.att_ki[i] > 0.0 {
                 0.2 * g.att_kp[i] / g.att_ki[i]
@@ -207,5 +206,40 @@ impl RegularController {
             }
         };
         (thrust.clamp(0.0, self.max_thrust), tau)
+    }
+}
+
+/// `x` wrapped into [−π, π): a branch for the usual |x| < 3π (both angles
+/// in [−π, π]), `rem_euclid` (a libm `fmod`) only beyond.
+#[inline]
+fn wrap_pi(x: f64) -> f64 {
+    use std::f64::consts::PI;
+    if (-PI..PI).contains(&x) {
+        x
+    } else if (PI..3.0 * PI).contains(&x) {
+        x - 2.0 * PI
+    } else if (-3.0 * PI..-PI).contains(&x) {
+        x + 2.0 * PI
+    } else {
+        (x + PI).rem_euclid(2.0 * PI) - PI
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::wrap_pi;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn wrap_pi_agrees_with_rem_euclid_and_lands_in_range() {
+        for k in -4000..=4000 {
+            let x = k as f64 * 0.0037 * PI;
+            let w = wrap_pi(x);
+            let reference = (x + PI).rem_euclid(2.0 * PI) - PI;
+            assert!((-PI..PI + 1e-12).contains(&w), "{x} → {w}");
+            // Same angle (mod 2π) and same representative up to rounding.
+            assert!((w - reference).abs() < 1e-12 || (w - reference).abs() > 2.0 * PI - 1e-9);
+            assert!(((x - w) / (2.0 * PI) - ((x - w) / (2.0 * PI)).round()).abs() < 1e-9);
+        }
     }
 }
