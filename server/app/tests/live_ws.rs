@@ -318,3 +318,55 @@ async fn fifty_clients_resimulate_at_once() {
     eprintln!("{CLIENTS} clients x {} runs: {took:?}", PATCHES + 1);
     assert!(took < Duration::from_secs(240));
 }
+
+/// A superseded run that is already running is cancelled at its next
+/// control tick: with a single simulation thread, the newer request is
+/// answered long before the superseded run could have finished.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_running_superseded_run_is_cancelled() {
+    let addr = server(Limits {
+        runs_running: 1,
+        ..Limits::default()
+    })
+    .await;
+    let mut long = config_with_lambda(120.0);
+    long["flight"]["settle_s"] = json!(30.0);
+    long["flight"]["consecutive"] = json!(12);
+    // How long the long run takes on this machine, right now.
+    let rc = aerobat_sim::RunConfig::from_value(long.clone()).unwrap();
+    let t0 = Instant::now();
+    aerobat_sim::simulate(&rc).unwrap();
+    let t_long = t0.elapsed();
+
+    let mut ws = connect(addr).await;
+    send(
+        &mut ws,
+        json!({"v": 1, "type": "config", "id": 1, "config": long, "max_points": 200}),
+    )
+    .await;
+    // Let the long run start on the only thread.
+    tokio::time::sleep(t_long / 10).await;
+    let sent = Instant::now();
+    send(
+        &mut ws,
+        json!({"v": 1, "type": "patch", "id": 2, "max_points": 200,
+               "patch": {"flight": {"settle_s": 0.5, "consecutive": 1}}}),
+    )
+    .await;
+    let mut seen = Vec::new();
+    let waited = loop {
+        let r = recv(&mut ws).await;
+        seen.push(r["type"].as_str().unwrap().to_string());
+        if r["id"] == 2 {
+            assert_eq!(r["type"], "result", "{r}");
+            break sent.elapsed();
+        }
+        assert_eq!(r["id"], 1);
+        assert_eq!(r["type"], "superseded", "{r}");
+    };
+    assert_eq!(seen, ["superseded", "result"]);
+    assert!(
+        waited < t_long / 2,
+        "newer result after {waited:?}; the superseded run alone takes {t_long:?}"
+    );
+}

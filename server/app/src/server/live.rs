@@ -2,16 +2,17 @@
 //! docs/API.md). The client sends a configuration, then RFC 7386 merge
 //! patches; every accepted one asks for a run. Latest wins: a newer request
 //! supersedes every older one whose result has not been sent yet (a queued
-//! run is never started; a running one finishes on its thread and its
-//! result is dropped). Runs go through the server's bounded pool.
+//! run is never started; a running one is cancelled at its next control
+//! tick, freeing its thread). Runs go through the server's bounded pool.
 //!
 //! The protocol is written against a generic `Sink`/`Stream` of messages
 //! ([`serve_socket`]) so it can be driven without a network.
 
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
-use aerobat_sim::{RunConfig, simulate};
+use aerobat_sim::{RunConfig, simulate_cancellable};
 use axum::extract::State;
 use axum::extract::ws::rejection::WebSocketUpgradeRejection;
 use axum::extract::ws::{CloseFrame, Message, Utf8Bytes, WebSocketUpgrade, close_code};
@@ -266,8 +267,8 @@ struct Slot {
     generation: u64,
     /// The request waiting for the worker.
     pending: Option<Job>,
-    /// Id and generation of the request being run.
-    running: Option<(u64, u64)>,
+    /// Id and generation of the request being run, and its cancel flag.
+    running: Option<(u64, u64, Arc<AtomicBool>)>,
 }
 
 /// Serves one live connection until the client closes it or the server
@@ -423,12 +424,14 @@ where
             if let Some(old) = sl.pending.take() {
                 out.push(old.id);
             }
-            if let Some((rid, rgen)) = sl.running
-                && rgen + 1 == sl.generation
-            {
+            if let Some((rid, rgen, cancel)) = &sl.running {
+                // Stop the superseded run at its next control tick.
+                cancel.store(true, Ordering::Relaxed);
                 // Only the newest older request needs telling; earlier
                 // generations were told when they were superseded.
-                out.push(rid);
+                if rgen + 1 == sl.generation {
+                    out.push(*rid);
+                }
             }
             sl.pending = Some(Job {
                 generation: sl.generation,
@@ -463,11 +466,13 @@ async fn worker(s: AppState, slot: Arc<Mutex<Slot>>, wake: Arc<Notify>, tx: mpsc
             let job = {
                 let Ok(mut sl) = slot.lock() else { return };
                 let Some(job) = sl.pending.take() else { break };
-                sl.running = Some((job.id, job.generation));
-                job
+                let cancel = Arc::new(AtomicBool::new(false));
+                sl.running = Some((job.id, job.generation, cancel.clone()));
+                (job, cancel)
             };
+            let (job, cancel) = job;
             let (id, generation) = (job.id, job.generation);
-            let out = run_job(&s, &slot, job).await;
+            let out = run_job(&s, &slot, job, cancel).await;
             // Decide under the lock, with `running` cleared in the same step,
             // so a request is answered by a result or `superseded`, never both.
             let send = {
@@ -493,6 +498,7 @@ async fn run_job(
     s: &AppState,
     slot: &Arc<Mutex<Slot>>,
     job: Job,
+    cancel: Arc<AtomicBool>,
 ) -> Option<Result<String, ApiError>> {
     let generation = job.generation;
     let ticket = match s.runs.admit(None) {
@@ -507,22 +513,31 @@ async fn run_job(
     };
     let out = s
         .runs
-        .run_if(ticket, still, move || -> Result<String, ApiError> {
-            let run = simulate(&job.config)?;
-            let c = compact(&run, job.max_points);
-            let msg = ResultMsg {
-                v: PROTOCOL_VERSION,
-                kind: "result",
-                id: job.id,
-                elapsed_ms: job.received.elapsed().as_secs_f64() * 1e3,
-                run: &c,
-            };
-            serde_json::to_string(&msg).map_err(ApiError::internal)
-        })
+        .run_if(
+            ticket,
+            still,
+            move || -> Result<Option<String>, ApiError> {
+                let Some(run) = simulate_cancellable(&job.config, &cancel)? else {
+                    return Ok(None);
+                };
+                let c = compact(&run, job.max_points);
+                let msg = ResultMsg {
+                    v: PROTOCOL_VERSION,
+                    kind: "result",
+                    id: job.id,
+                    elapsed_ms: job.received.elapsed().as_secs_f64() * 1e3,
+                    run: &c,
+                };
+                serde_json::to_string(&msg)
+                    .map(Some)
+                    .map_err(ApiError::internal)
+            },
+        )
         .await;
     match out {
-        Ok(None) => None,
-        Ok(Some(r)) => Some(r),
+        Ok(None) | Ok(Some(Ok(None))) => None,
+        Ok(Some(Ok(Some(text)))) => Some(Ok(text)),
+        Ok(Some(Err(e))) => Some(Err(e)),
         Err(e) => Some(Err(e)),
     }
 }
