@@ -1,5 +1,6 @@
 //! Server benchmarks on loopback:
-//! - `live/simulate_triple_flip_only`, `live/compact_and_serialise_1000_points`:
+//! - `live/simulate_triple_flip_only`, `live/compact_and_serialise_1000_points`,
+//!   `live/compact_and_encode_binary_1000_points`:
 //!   the server-side work of one live run, in process.
 //! - `live_roundtrip`: the triple flip re-simulated over the WebSocket
 //!   (patch sent → result received) on one client while 9 other clients
@@ -80,14 +81,15 @@ async fn connect(addr: SocketAddr) -> Ws {
     let (mut ws, _) = tokio_tungstenite::connect_async(format!("ws://{addr}/api/live"))
         .await
         .expect("connect");
-    let m = json!({"v": 1, "type": "config", "id": 0, "config": triple_flip(), "max_points": MAX_POINTS});
+    // Binary results, as the web front end asks for them (docs/API.md).
+    let m = json!({"v": 1, "type": "config", "id": 0, "config": triple_flip(),
+                   "max_points": MAX_POINTS, "format": "binary"});
     ws.send(Message::text(m.to_string())).await.expect("send");
     next_result(&mut ws).await;
     ws
 }
 
-/// The envelope of a result; the run is scanned, not built (a browser
-/// hands it to `JSON.parse`, which this does not measure).
+/// The header of a binary result; the run's metadata is scanned, not built.
 #[derive(serde::Deserialize)]
 struct Envelope {
     #[serde(rename = "type")]
@@ -100,11 +102,16 @@ struct Envelope {
 async fn next_result(ws: &mut Ws) -> u64 {
     loop {
         match ws.next().await.expect("open").expect("frame") {
-            Message::Text(t) => {
-                let v: Envelope = serde_json::from_str(t.as_str()).expect("a result");
+            Message::Binary(b) => {
+                // Magic, header length, header JSON (the columns stay bytes,
+                // as a browser's typed-array views leave them).
+                assert_eq!(&b[..4], b"ABR1");
+                let h = u32::from_le_bytes(b[4..8].try_into().expect("4 bytes")) as usize;
+                let v: Envelope = serde_json::from_slice(&b[8..8 + h]).expect("a result");
                 assert_eq!(v.kind, "result");
                 return v.id;
             }
+            Message::Text(t) => panic!("expected a binary result, got {t}"),
             _ => continue,
         }
     }
@@ -136,6 +143,13 @@ fn live_work_in_process(c: &mut Criterion) {
         b.iter(|| {
             let c = aerobat::server::compact::compact(&run, MAX_POINTS);
             std::hint::black_box(serde_json::to_string(&c).expect("json").len())
+        })
+    });
+    g.bench_function("compact_and_encode_binary_1000_points", |b| {
+        b.iter(|| {
+            let c = aerobat::server::compact::compact(&run, MAX_POINTS);
+            let frame = aerobat::server::binary::encode_result(1, 1, 0.0, c).expect("frame");
+            std::hint::black_box(frame.len())
         })
     });
     g.finish();

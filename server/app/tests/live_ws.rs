@@ -370,3 +370,84 @@ async fn a_running_superseded_run_is_cancelled() {
         "newer result after {waited:?}; the superseded run alone takes {t_long:?}"
     );
 }
+
+/// `"format": "binary"`: results arrive as binary frames (docs/API.md) that
+/// carry the same run as the JSON result; a bad format names the field.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn binary_results_match_the_json_ones() {
+    let addr = server(Limits::default()).await;
+    let mut ws = connect(addr).await;
+    let c = config_with_lambda(120.0);
+    send(
+        &mut ws,
+        json!({"v": 1, "type": "config", "id": 1, "config": c, "max_points": 300, "format": "bogus"}),
+    )
+    .await;
+    let e = recv(&mut ws).await;
+    assert_eq!(e["type"], "error");
+    assert_eq!(e["error"]["field"], "format", "{e}");
+    send(
+        &mut ws,
+        json!({"v": 1, "type": "config", "id": 2, "config": c, "max_points": 300, "format": "binary"}),
+    )
+    .await;
+    let frame = loop {
+        let m = tokio::time::timeout(Duration::from_secs(30), ws.next())
+            .await
+            .unwrap()
+            .unwrap()
+            .unwrap();
+        match m {
+            Message::Binary(b) => break b.to_vec(),
+            Message::Text(t) => panic!("expected a binary frame, got {t}"),
+            _ => continue,
+        }
+    };
+    assert_eq!(&frame[..4], b"ABR1");
+    let h = u32::from_le_bytes(frame[4..8].try_into().unwrap()) as usize;
+    let msg: Value = serde_json::from_slice(&frame[8..8 + h]).unwrap();
+    assert_eq!(msg["v"], 1);
+    assert_eq!(msg["type"], "result");
+    assert_eq!(msg["id"], 2);
+    let want = expected(&c, 300);
+    assert_eq!(msg["run"]["metrics"], want["metrics"]);
+    assert_eq!(msg["run"]["phases"], want["phases"]);
+    let data = (8 + h).div_ceil(8) * 8;
+    let layout = msg["run"]["columns"].as_object().unwrap();
+    assert_eq!(layout.len(), want["columns"].as_object().unwrap().len());
+    // e_omega as f32 values, read from the frame, equal the JSON values.
+    let l = &layout["e_omega_norm_rad_s"];
+    assert_eq!(l["type"], "f32");
+    let (off, len) = (
+        l["offset"].as_u64().unwrap() as usize,
+        l["len"].as_u64().unwrap() as usize,
+    );
+    let jv = want["columns"]["e_omega_norm_rad_s"].as_array().unwrap();
+    assert_eq!(len, jv.len());
+    for (i, w) in jv.iter().enumerate() {
+        let at = data + off + 4 * i;
+        let got = f32::from_le_bytes(frame[at..at + 4].try_into().unwrap());
+        assert_eq!(got, w.as_f64().unwrap() as f32);
+    }
+    // The format sticks to the connection: a patch answers in binary too.
+    send(
+        &mut ws,
+        json!({"v": 1, "type": "patch", "id": 3, "patch": {"controller": {"lambda": 100.0}}}),
+    )
+    .await;
+    loop {
+        let m = tokio::time::timeout(Duration::from_secs(30), ws.next())
+            .await
+            .unwrap()
+            .unwrap()
+            .unwrap();
+        match m {
+            Message::Binary(b) => {
+                assert_eq!(&b[..4], b"ABR1");
+                break;
+            }
+            Message::Text(t) => panic!("expected a binary frame, got {t}"),
+            _ => continue,
+        }
+    }
+}

@@ -29,24 +29,75 @@ pub struct CompactRun {
 }
 
 /// Column name → values, in `Telemetry::columns()` order.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct Columns {
     names: Vec<&'static str>,
     values: Vec<Vec<f64>>,
 }
 
+/// How a column goes on the wire: time in full precision, flags and phase
+/// codes as bytes, every other signal as `f32`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ColumnType {
+    F64,
+    F32,
+    U8,
+}
+
+impl ColumnType {
+    pub fn of(name: &str) -> ColumnType {
+        if name == "t_s" {
+            ColumnType::F64
+        } else if name == "phase" || name.ends_with("_saturated") {
+            ColumnType::U8
+        } else {
+            ColumnType::F32
+        }
+    }
+
+    /// Name used in the binary frame's layout (docs/API.md).
+    pub fn label(self) -> &'static str {
+        match self {
+            ColumnType::F64 => "f64",
+            ColumnType::F32 => "f32",
+            ColumnType::U8 => "u8",
+        }
+    }
+
+    /// Bytes per value.
+    pub fn size(self) -> usize {
+        match self {
+            ColumnType::F64 => 8,
+            ColumnType::F32 => 4,
+            ColumnType::U8 => 1,
+        }
+    }
+}
+
+impl Columns {
+    /// (name, values) in order.
+    pub fn iter(&self) -> impl Iterator<Item = (&'static str, &[f64])> {
+        self.names
+            .iter()
+            .copied()
+            .zip(self.values.iter().map(Vec::as_slice))
+    }
+}
+
 impl Serialize for Columns {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let mut m = s.serialize_map(Some(self.names.len()))?;
-        for (name, vals) in self.names.iter().zip(&self.values) {
-            if *name == "t_s" {
-                m.serialize_entry(name, vals)?;
-            } else if *name == "phase" || name.ends_with("_saturated") {
-                let v: Vec<u8> = vals.iter().map(|x| *x as u8).collect();
-                m.serialize_entry(name, &v)?;
-            } else {
-                let v: Vec<f32> = vals.iter().map(|x| *x as f32).collect();
-                m.serialize_entry(name, &v)?;
+        for (name, vals) in self.iter() {
+            match ColumnType::of(name) {
+                ColumnType::F64 => m.serialize_entry(name, vals)?,
+                ColumnType::U8 => {
+                    let v: Vec<u8> = vals.iter().map(|x| *x as u8).collect();
+                    m.serialize_entry(name, &v)?;
+                }
+                ColumnType::F32 => {
+                    let v: Vec<f32> = vals.iter().map(|x| *x as f32).collect();
+                    m.serialize_entry(name, &v)?;
+                }
             }
         }
         m.end()

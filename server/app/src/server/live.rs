@@ -24,6 +24,7 @@ use tokio::sync::{Notify, mpsc};
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 
+use super::binary::encode_result;
 use super::compact::{CompactRun, compact};
 use super::error::{ApiError, ApiResult, ErrorBody};
 use super::extract::{ClientAddr, parse_config};
@@ -65,6 +66,15 @@ pub async fn live(
         }))
 }
 
+/// How results travel: JSON text frames, or binary frames
+/// ([`super::binary`]) with the columns as little-endian typed arrays.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Format {
+    #[default]
+    Json,
+    Binary,
+}
+
 /// A client request, parsed.
 #[derive(Debug)]
 enum Request {
@@ -72,11 +82,13 @@ enum Request {
         id: u64,
         config: Value,
         max_points: Option<usize>,
+        format: Option<Format>,
     },
     Patch {
         id: u64,
         patch: Value,
         max_points: Option<usize>,
+        format: Option<Format>,
     },
     Ping {
         id: u64,
@@ -92,6 +104,7 @@ struct Envelope {
     config: Option<Value>,
     patch: Option<Value>,
     max_points: Option<Value>,
+    format: Option<Value>,
 }
 
 /// A server message other than a result.
@@ -178,6 +191,14 @@ fn parse_request(text: &str, max_allowed: usize) -> Result<Request, (Option<u64>
             }
         },
     };
+    let format = match &env.format {
+        None | Some(Value::Null) => None,
+        Some(v) => match v.as_str() {
+            Some("json") => Some(Format::Json),
+            Some("binary") => Some(Format::Binary),
+            _ => return Err(fail(ApiError::field("format", v, "json or binary"))),
+        },
+    };
     let kind = env.kind.as_ref().and_then(Value::as_str).unwrap_or("");
     match kind {
         "config" => Ok(Request::Config {
@@ -186,6 +207,7 @@ fn parse_request(text: &str, max_allowed: usize) -> Result<Request, (Option<u64>
                 .config
                 .ok_or_else(|| fail(ApiError::field("config", "(missing)", "a RunConfig")))?,
             max_points,
+            format,
         }),
         "patch" => {
             let patch = env.patch.ok_or_else(|| {
@@ -206,6 +228,7 @@ fn parse_request(text: &str, max_allowed: usize) -> Result<Request, (Option<u64>
                 id,
                 patch,
                 max_points,
+                format,
             })
         }
         "ping" => Ok(Request::Ping { id }),
@@ -258,6 +281,7 @@ struct Job {
     id: u64,
     config: RunConfig,
     max_points: usize,
+    format: Format,
     received: Instant,
 }
 
@@ -296,6 +320,7 @@ where
     let mut shutdown = s.shutdown.clone();
     let mut current: Option<Value> = None;
     let mut max_points = DEFAULT_MAX_POINTS;
+    let mut format = Format::Json;
     loop {
         let msg = tokio::select! {
             m = stream.next() => m,
@@ -364,7 +389,7 @@ where
                 continue;
             }
         };
-        let (id, next, mp) = match req {
+        let (id, next, mp, fmt) = match req {
             Request::Ping { id } => {
                 if tx.send(reply("pong", Some(id))).await.is_err() {
                     break;
@@ -375,17 +400,20 @@ where
                 id,
                 config,
                 max_points,
+                format,
             } => (
                 id,
                 parse_config(config, "config")
                     .map_err(ApiError::from)
                     .and_then(explicit),
                 max_points,
+                format,
             ),
             Request::Patch {
                 id,
                 patch,
                 max_points,
+                format,
             } => {
                 let r = match &current {
                     None => Err(ApiError::Conflict {
@@ -400,7 +428,7 @@ where
                             .and_then(explicit)
                     }
                 };
-                (id, r, max_points)
+                (id, r, max_points, format)
             }
         };
         let (cfg, value) = match next {
@@ -416,6 +444,9 @@ where
         current = Some(value);
         if let Some(m) = mp {
             max_points = m;
+        }
+        if let Some(f) = fmt {
+            format = f;
         }
         let superseded = {
             let Ok(mut sl) = slot.lock() else { break };
@@ -438,6 +469,7 @@ where
                 id,
                 config: cfg,
                 max_points,
+                format,
                 received,
             });
             out
@@ -481,7 +513,7 @@ async fn worker(s: AppState, slot: Arc<Mutex<Slot>>, wake: Arc<Notify>, tx: mpsc
                 sl.generation == generation
             };
             let msg = match out {
-                Some(Ok(text)) if send => Message::Text(Utf8Bytes::from(text)),
+                Some(Ok(m)) if send => m,
                 Some(Err(e)) if send => error_msg(Some(id), &e),
                 _ => continue,
             };
@@ -499,7 +531,7 @@ async fn run_job(
     slot: &Arc<Mutex<Slot>>,
     job: Job,
     cancel: Arc<AtomicBool>,
-) -> Option<Result<String, ApiError>> {
+) -> Option<Result<Message, ApiError>> {
     let generation = job.generation;
     let ticket = match s.runs.admit(None) {
         Ok(t) => t,
@@ -516,27 +548,38 @@ async fn run_job(
         .run_if(
             ticket,
             still,
-            move || -> Result<Option<String>, ApiError> {
+            move || -> Result<Option<Message>, ApiError> {
                 let Some(run) = simulate_cancellable(&job.config, &cancel)? else {
                     return Ok(None);
                 };
                 let c = compact(&run, job.max_points);
-                let msg = ResultMsg {
-                    v: PROTOCOL_VERSION,
-                    kind: "result",
-                    id: job.id,
-                    elapsed_ms: job.received.elapsed().as_secs_f64() * 1e3,
-                    run: &c,
+                let elapsed_ms = job.received.elapsed().as_secs_f64() * 1e3;
+                let msg = match job.format {
+                    Format::Json => {
+                        let msg = ResultMsg {
+                            v: PROTOCOL_VERSION,
+                            kind: "result",
+                            id: job.id,
+                            elapsed_ms,
+                            run: &c,
+                        };
+                        Message::Text(Utf8Bytes::from(
+                            serde_json::to_string(&msg).map_err(ApiError::internal)?,
+                        ))
+                    }
+                    Format::Binary => Message::Binary(
+                        encode_result(PROTOCOL_VERSION, job.id, elapsed_ms, c)
+                            .map_err(ApiError::internal)?
+                            .into(),
+                    ),
                 };
-                serde_json::to_string(&msg)
-                    .map(Some)
-                    .map_err(ApiError::internal)
+                Ok(Some(msg))
             },
         )
         .await;
     match out {
         Ok(None) | Ok(Some(Ok(None))) => None,
-        Ok(Some(Ok(Some(text)))) => Some(Ok(text)),
+        Ok(Some(Ok(Some(msg)))) => Some(Ok(msg)),
         Ok(Some(Err(e))) => Some(Err(e)),
         Err(e) => Some(Err(e)),
     }

@@ -8,6 +8,7 @@
 //! shape), [`limits`] (run pool, rates), [`store`] (presets), [`state`],
 //! [`openapi`], [`web`], [`compact`] (downsampled runs).
 
+pub mod binary;
 pub mod compact;
 pub mod error;
 pub mod extract;
