@@ -5,6 +5,7 @@
 
 import type { ApiErrorBody, CompactRun, Json, RunConfig } from './types';
 import { buildMergePatch, clone, containsNull } from '../state/patch';
+import { decodeBinaryResult } from './binary';
 
 export type LiveStatus = 'connecting' | 'open' | 'reconnecting' | 'closed';
 
@@ -32,7 +33,12 @@ export function nextMessage(
       return { msg: { v: 1, type: 'patch', id, patch, ...(samePoints ? {} : { max_points: maxPoints }) }, kind: 'patch' };
     }
   }
-  return { msg: { v: 1, type: 'config', id, config: next as unknown as Json, max_points: maxPoints }, kind: 'config' };
+  // Results as binary frames (typed-array columns, no number text to parse);
+  // the format sticks to the connection, and every connection starts with a config.
+  return {
+    msg: { v: 1, type: 'config', id, config: next as unknown as Json, max_points: maxPoints, format: 'binary' },
+    kind: 'config',
+  };
 }
 
 export class LiveClient {
@@ -104,6 +110,7 @@ export class LiveClient {
       return;
     }
     this.ws = ws;
+    ws.binaryType = 'arraybuffer';
     ws.onopen = () => {
       this.retry = 0;
       this.base = null;
@@ -115,7 +122,7 @@ export class LiveClient {
       this.ev.busy(false);
       this.pump();
     };
-    ws.onmessage = (e: MessageEvent<string>) => this.onMessage(e.data);
+    ws.onmessage = (e: MessageEvent<string | ArrayBuffer>) => this.onMessage(e.data);
     ws.onclose = () => {
       if (this.ws !== ws) return;
       this.ws = null;
@@ -162,10 +169,10 @@ export class LiveClient {
     this.ws.send(JSON.stringify(msg));
   }
 
-  private onMessage(text: string): void {
+  private onMessage(data: string | ArrayBuffer): void {
     let m: { v?: number; type?: string; id?: number; run?: CompactRun; error?: ApiErrorBody; elapsed_ms?: number };
     try {
-      m = JSON.parse(text) as typeof m;
+      m = typeof data === 'string' ? (JSON.parse(data) as typeof m) : decodeBinaryResult(data);
     } catch {
       return;
     }
@@ -177,7 +184,11 @@ export class LiveClient {
       const now = performance.now();
       this.results.push(now);
       this.received += 1;
+      // Send the edit made meanwhile first, so the server simulates it while
+      // this result is drawn.
+      this.pump();
       this.ev.result(m.run, { id: f.id, elapsedMs: m.elapsed_ms ?? NaN, roundTripMs: now - f.sentAt, config: f.config });
+      return;
     } else if (m.type === 'error' && m.error) {
       // The server kept the configuration it had before the bad request.
       this.base = f.prevBase;

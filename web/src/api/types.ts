@@ -91,7 +91,8 @@ export interface CompactRun {
   metrics: Metrics;
   phases: PhaseSpan[];
   warnings: string[];
-  columns: Record<string, number[]>;
+  /** Plain arrays from JSON, typed-array views from binary frames. */
+  columns: Record<string, ArrayLike<number>>;
 }
 
 /** POST /api/simulate's full `Run` (server/sim/src/run.rs). */

@@ -13,7 +13,7 @@ export interface Table {
 export type Aligned = [number[], ...(number | null)[][]];
 
 /** The column `name`, or an array of zeros (older servers may lack one). */
-export function column(run: CompactRun, name: string): number[] {
+export function column(run: CompactRun, name: string): ArrayLike<number> {
   const c = run.columns[name];
   if (c) return c;
   const n = run.columns.t_s?.length ?? 0;

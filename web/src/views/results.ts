@@ -74,7 +74,8 @@ function runTable(def: PlotDef, run: CompactRun, overlayOnly: boolean): Table {
   const t = column(run, 't_s');
   let ys = series.map((s) => {
     const c = column(run, s.col);
-    return s.scale ? c.map((v) => v * s.scale!) : c;
+    const k = s.scale;
+    return k ? Array.from(c, (v) => v * k) : c;
   });
   if (t.length <= MAX_DRAWN) return { x: t, ys };
   const idx = minMaxIndices(ys, t.length, MAX_DRAWN);
@@ -137,11 +138,23 @@ export class ResultsView {
       this.key,
       this.grid,
     );
-    app.ev.on('run', () => this.render());
+    // Live results are drawn at most once per frame: a burst while dragging
+    // costs one redraw, of the newest run.
+    app.ev.on('run', () => this.scheduleRender());
     app.ev.on('pins', () => this.render());
     app.ev.on('theme', () => {
       for (const c of this.charts.values()) c.destroy();
       this.charts.clear();
+      this.render();
+    });
+  }
+
+  private frame = 0;
+
+  private scheduleRender(): void {
+    if (this.frame) return;
+    this.frame = requestAnimationFrame(() => {
+      this.frame = 0;
       this.render();
     });
   }

@@ -10,7 +10,7 @@
 //! "len"}`; `offset` is in bytes from the start of the data section and a
 //! multiple of 8, so every column is aligned for a typed-array view.
 
-use serde_json::{Map, Value, json};
+use serde::Serialize;
 
 use super::compact::{ColumnType, CompactRun};
 
@@ -21,6 +21,17 @@ fn align8(n: usize) -> usize {
     n.div_ceil(8) * 8
 }
 
+/// The header: the JSON result message, fields in the JSON form's order.
+#[derive(Serialize)]
+struct Header<'a> {
+    v: u64,
+    #[serde(rename = "type")]
+    kind: &'static str,
+    id: u64,
+    elapsed_ms: f64,
+    run: &'a CompactRun,
+}
+
 /// Encodes one `result` message as a binary frame.
 pub fn encode_result(
     version: u64,
@@ -28,35 +39,28 @@ pub fn encode_result(
     elapsed_ms: f64,
     mut run: CompactRun,
 ) -> Result<Vec<u8>, serde_json::Error> {
-    let cols = std::mem::take(&mut run.columns);
-    let mut layout = Map::new();
-    let mut off = 0usize;
-    for (name, vals) in cols.iter() {
-        let ty = ColumnType::of(name);
-        off = align8(off);
-        layout.insert(
-            name.to_string(),
-            json!({"type": ty.label(), "offset": off, "len": vals.len()}),
-        );
-        off += vals.len() * ty.size();
-    }
-    let mut run_v = serde_json::to_value(&run)?;
-    run_v["columns"] = Value::Object(layout);
-    let header = serde_json::to_vec(&json!({
-        "v": version,
-        "type": "result",
-        "id": id,
-        "elapsed_ms": elapsed_ms,
-        "run": run_v,
-    }))?;
+    run.columns.serialize_layout_only();
+    let header = serde_json::to_vec(&Header {
+        v: version,
+        kind: "result",
+        id,
+        elapsed_ms,
+        run: &run,
+    })?;
     let data_start = align8(8 + header.len());
-    let mut out = Vec::with_capacity(data_start + align8(off));
+    let data_len = run
+        .columns
+        .layout()
+        .map(|(_, ty, at, vals)| at + vals.len() * ty.size())
+        .last()
+        .unwrap_or(0);
+    let mut out = Vec::with_capacity(data_start + data_len);
     out.extend_from_slice(MAGIC);
     out.extend_from_slice(&(header.len() as u32).to_le_bytes());
     out.extend_from_slice(&header);
-    for (name, vals) in cols.iter() {
-        out.resize(data_start + align8(out.len() - data_start), 0);
-        match ColumnType::of(name) {
+    for (_, ty, at, vals) in run.columns.layout() {
+        out.resize(data_start + at, 0);
+        match ty {
             ColumnType::F64 => vals
                 .iter()
                 .for_each(|x| out.extend_from_slice(&x.to_le_bytes())),
@@ -73,6 +77,7 @@ pub fn encode_result(
 mod tests {
     use super::*;
     use crate::server::compact::compact;
+    use serde_json::{Map, Value, json};
 
     /// A reader written from the documented layout (as the browser reads it).
     fn decode(frame: &[u8]) -> Value {
@@ -118,7 +123,12 @@ mod tests {
         let run = aerobat_sim::simulate(&cfg).unwrap();
         let c = compact(&run, 301);
         let json_run = serde_json::to_value(&c).unwrap();
+        let metrics_text = serde_json::to_string(&c.metrics).unwrap();
         let frame = encode_result(1, 7, 1.5, c).unwrap();
+        // Fields keep the JSON form's order (a client may compare texts).
+        let h = u32::from_le_bytes(frame[4..8].try_into().unwrap()) as usize;
+        let header = std::str::from_utf8(&frame[8..8 + h]).unwrap();
+        assert!(header.contains(&metrics_text), "{header}");
         let msg = decode(&frame);
         assert_eq!(msg["type"], "result");
         assert_eq!(msg["id"], 7);

@@ -33,6 +33,9 @@ pub struct CompactRun {
 pub struct Columns {
     names: Vec<&'static str>,
     values: Vec<Vec<f64>>,
+    /// Serialise the binary frame's layout instead of the values
+    /// ([`Columns::layout`], docs/API.md "Binary results").
+    layout_only: bool,
 }
 
 /// How a column goes on the wire: time in full precision, flags and phase
@@ -82,11 +85,47 @@ impl Columns {
             .copied()
             .zip(self.values.iter().map(Vec::as_slice))
     }
+
+    /// (name, type, byte offset in the data section, values) in order: each
+    /// column starts at a multiple of 8 bytes.
+    pub fn layout(&self) -> impl Iterator<Item = (&'static str, ColumnType, usize, &[f64])> {
+        let mut off = 0usize;
+        self.iter().map(move |(name, vals)| {
+            let ty = ColumnType::of(name);
+            let at = off.div_ceil(8) * 8;
+            off = at + vals.len() * ty.size();
+            (name, ty, at, vals)
+        })
+    }
+
+    /// From now on, serialise as the binary layout (`{name: {type, offset,
+    /// len}}`) instead of the values.
+    pub fn serialize_layout_only(&mut self) {
+        self.layout_only = true;
+    }
 }
 
 impl Serialize for Columns {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let mut m = s.serialize_map(Some(self.names.len()))?;
+        if self.layout_only {
+            #[derive(Serialize)]
+            struct Entry {
+                #[serde(rename = "type")]
+                ty: &'static str,
+                offset: usize,
+                len: usize,
+            }
+            for (name, ty, offset, vals) in self.layout() {
+                let e = Entry {
+                    ty: ty.label(),
+                    offset,
+                    len: vals.len(),
+                };
+                m.serialize_entry(name, &e)?;
+            }
+            return m.end();
+        }
         for (name, vals) in self.iter() {
             match ColumnType::of(name) {
                 ColumnType::F64 => m.serialize_entry(name, vals)?,
@@ -181,7 +220,11 @@ pub fn compact(run: &Run, max_points: usize) -> CompactRun {
         telemetry_rate_hz: run.telemetry_rate_hz,
         samples_full: tel.len(),
         samples: idx.len(),
-        columns: Columns { names, values },
+        columns: Columns {
+            names,
+            values,
+            layout_only: false,
+        },
     }
 }
 
