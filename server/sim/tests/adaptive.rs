@@ -591,9 +591,12 @@ fn every_design_flies_13_consecutive_triple_flips() {
 }
 
 /// (maneuver, controller) pairs whose "lower mean ρ than linear" is asserted.
-/// Left out after tuning (measured, see docs/adaptive.md): the Chapter-4
-/// adaptive controller on the cobra (ρ 0.2625 ± 0.0016 vs linear
-/// 0.2166 ± 0.0005, seeds 1–3), as backstepping, whose loop it shares.
+/// Left out after retuning (measured, docs/adaptive.md §8–9): the Chapter-4
+/// adaptive controller on the cobra (ρ 0.2667 ± 0.0011 vs linear
+/// 0.2167 ± 0.0005, seeds 1–3). Its estimator does identify the plant there
+/// (test `chapter4_estimator_identifies_the_rotor_torque_gain_on_the_cobra`);
+/// what loses is the backstepping loop it shares, which no point of the
+/// backstepping grid makes beat linear on the cobra either.
 const ASSERTED: &[(&str, &str)] = &[
     ("triple-flip", "adaptive"),
     ("triple-flip", "lyapunov"),
@@ -808,5 +811,38 @@ fn estimates_stay_in_their_sets_in_flight() {
                 }
             }
         }
+    }
+}
+
+/// (6) On the cobra (rotor plant, real sensors) the true torque loop has a
+/// DC gain b/a ≈ 0.88–0.91 (least-squares fit of the applied against the
+/// commanded torque, docs/adaptive.md §9), not the nominal 1. The Chapter-4
+/// estimator with the default P(0) identifies it within the maneuver: at the
+/// end of the maneuver phase b̂/â on the flip axis is below 0.95 and above
+/// 0.8, for seeds 1–3. (With the earlier default P(0) = 10⁴ it stayed at
+/// 0.997: the adaptation was ~100× slower than the maneuver.)
+#[test]
+fn chapter4_estimator_identifies_the_rotor_torque_gain_on_the_cobra() {
+    for seed in 1..=3 {
+        let mut cfg = preset("cobra");
+        cfg.seed = seed;
+        cfg.controller = Some(kind("adaptive"));
+        let run = aerobat_sim::simulate(&cfg).unwrap();
+        assert!(!run.metrics.crashed);
+        let int = run.internals.as_ref().unwrap();
+        let col = |n: &str| &int.values[int.names.iter().position(|x| x == n).unwrap()];
+        let end = run
+            .phases
+            .iter()
+            .find(|p| p.phase == Phase::Maneuver)
+            .unwrap()
+            .end_s;
+        let k = int.t_s.iter().rposition(|t| *t <= end).unwrap();
+        let (a, b) = (col("a_hat_b1_per_s")[k], col("b_hat_b1_per_s")[k]);
+        println!(
+            "cobra seed {seed}: â = {a:.2}, b̂ = {b:.2}, b̂/â = {:.3}",
+            b / a
+        );
+        assert!(b / a < 0.95 && b / a > 0.8, "seed {seed}: â {a}, b̂ {b}");
     }
 }

@@ -94,7 +94,9 @@ impl AdaptiveGains {
             alpha: 1.0,
             beta: 0.1,
             r0: 1e7,
-            p0: 1e4,
+            // P(0) = 10⁷: with ζ ~ 10⁻³ (scaled) the adaptation rate P ζζᵀ is
+            // O(10) 1/s, fast enough to act within one maneuver (docs/adaptive.md §8).
+            p0: 1e7,
             a_initial: a,
             b_initial: a,
             theta_a_min: [0.3 * a, -2.0, -0.02],
