@@ -133,6 +133,88 @@ pub fn pe_from_internals(
     pe_figures(&x, dt, t0)
 }
 
+/// The PE figures (4.50)–(4.52) of one body axis of a run.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct AxisExcitation {
+    /// `"b1"`, `"b2"` or `"b3"`.
+    pub axis: String,
+    pub t0_s: f64,
+    /// ϱ1 of (4.51): the least eigenvalue over the windows.
+    pub rho1: f64,
+    /// ϱ2 of (4.52): the largest eigenvalue over the windows.
+    pub rho2: f64,
+    pub windows: usize,
+    /// Samples of ζ/m_s used (maneuver phases only).
+    pub samples: usize,
+}
+
+/// PE figures (4.50)–(4.52) of every body axis whose regressor ζ/m_s
+/// (`zeta{1..6}_over_ms_b{i}`) the recorded internals carry, over the
+/// samples that fall in `spans` (the maneuver phases, s). The windows of T0
+/// = `t0` slide within each span (never across two maneuvers); ϱ1, ϱ2 are
+/// the extremes over all of them. `dt` is the sample interval of the record.
+/// Empty when the controller exposes no regressor or no span is as long as T0.
+pub fn excitation_of_run(
+    internals: &crate::run::Internals,
+    spans: &[(f64, f64)],
+    dt: f64,
+    t0: f64,
+) -> Vec<AxisExcitation> {
+    let mut out = Vec::new();
+    for axis in 0..3 {
+        let mut cols = [0usize; 6];
+        let mut found = true;
+        for (k, slot) in cols.iter_mut().enumerate() {
+            let want = format!("zeta{}_over_ms_b{}", k + 1, axis + 1);
+            match internals.names.iter().position(|n| *n == want) {
+                Some(i) => *slot = i,
+                None => found = false,
+            }
+        }
+        if !found {
+            continue;
+        }
+        let mut best: Option<PeFigures> = None;
+        let mut samples = 0;
+        for &(t_start, t_end) in spans {
+            let x: Vec<[f64; 6]> = internals
+                .t_s
+                .iter()
+                .enumerate()
+                .filter(|(_, t)| **t >= t_start - 1e-9 && **t <= t_end + 1e-9)
+                .map(|(j, _)| {
+                    std::array::from_fn(|k| {
+                        internals.values[cols[k]].get(j).copied().unwrap_or(0.0)
+                    })
+                })
+                .collect();
+            samples += x.len();
+            if let Some(pe) = pe_figures(&x, dt, t0) {
+                best = Some(match best {
+                    None => pe,
+                    Some(b) => PeFigures {
+                        t0_s: t0,
+                        rho1: b.rho1.min(pe.rho1),
+                        rho2: b.rho2.max(pe.rho2),
+                        windows: b.windows + pe.windows,
+                    },
+                });
+            }
+        }
+        if let Some(pe) = best {
+            out.push(AxisExcitation {
+                axis: format!("b{}", axis + 1),
+                t0_s: pe.t0_s,
+                rho1: pe.rho1,
+                rho2: pe.rho2,
+                windows: pe.windows,
+                samples,
+            });
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -162,5 +244,43 @@ mod tests {
             pe.rho1.abs() < 1e-9 && (pe.rho2 - 5.0).abs() < 1e-9,
             "{pe:?}"
         );
+    }
+
+    #[test]
+    fn run_excitation_uses_only_the_spans_and_matches_pe_figures() {
+        let dt = 0.002;
+        let n = 1000;
+        let mut names = Vec::new();
+        for k in 1..=6 {
+            names.push(format!("zeta{k}_over_ms_b1"));
+        }
+        names.push("eps_b1".to_string());
+        let t_s: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
+        let mut values: Vec<Vec<f64>> = (0..7).map(|_| Vec::new()).collect();
+        let mut x = Vec::new();
+        for &t in &t_s {
+            let v: [f64; 6] = std::array::from_fn(|k| ((k as f64 + 1.0) * 7.0 * t).sin());
+            for k in 0..6 {
+                values[k].push(v[k]);
+            }
+            values[6].push(0.0);
+            if t <= 1.0 + 1e-9 {
+                x.push(v);
+            }
+        }
+        let int = crate::run::Internals {
+            controller: "adaptive".into(),
+            names,
+            t_s,
+            values,
+        };
+        let out = excitation_of_run(&int, &[(0.0, 1.0)], dt, 0.35);
+        assert_eq!(out.len(), 1);
+        let want = pe_figures(&x, dt, 0.35).unwrap();
+        assert_eq!(out[0].axis, "b1");
+        assert_eq!((out[0].rho1, out[0].rho2), (want.rho1, want.rho2));
+        assert_eq!(out[0].samples, x.len());
+        // A span shorter than T0 gives nothing.
+        assert!(excitation_of_run(&int, &[(0.0, 0.2)], dt, 0.35).is_empty());
     }
 }
