@@ -4,10 +4,16 @@
 //! smallest and largest |e_ω|, so peaks survive. Columns other than `t_s` go
 //! out as `f32` (plots need no more) and flags as integers.
 //!
+//! The controller's internal signals (`Run.internals`, recorded at the
+//! telemetry rate during the aerobatic phases) go along downsampled to the
+//! same instants, and the persistent-excitation figures (4.50)–(4.52) of the
+//! run are computed from the full-rate record before downsampling.
+//!
 //! (This lives in the server because the simulator has no such helper; it
 //! would fit `aerobat_sim::run` as `Run::compact(max_points)`.)
 
-use aerobat_sim::{Crash, ExitStatus, Metrics, PhaseSpan, Run, Telemetry};
+use aerobat_sim::controller::excitation::{AxisExcitation, excitation_of_run};
+use aerobat_sim::{Crash, ExitStatus, Internals, Metrics, Phase, PhaseSpan, Run, Telemetry};
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
 
@@ -26,6 +32,86 @@ pub struct CompactRun {
     /// Samples in each column here.
     pub samples: usize,
     pub columns: Columns,
+    /// The controller's internals at the kept instants of the aerobatic
+    /// phases (absent for controllers that expose none).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub internals: Option<CompactInternals>,
+    /// PE figures (4.50)–(4.52) per body axis (controllers with a regressor only).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub excitation: Vec<AxisExcitation>,
+}
+
+/// `Run.internals` with its series rounded to `f32` (`t_s` at full precision).
+#[derive(Debug, Clone, Serialize)]
+pub struct CompactInternals {
+    pub controller: String,
+    pub names: Vec<String>,
+    pub t_s: Vec<f64>,
+    pub values: Vec<Vec<f32>>,
+}
+
+impl From<&Internals> for CompactInternals {
+    fn from(i: &Internals) -> Self {
+        CompactInternals {
+            controller: i.controller.clone(),
+            names: i.names.clone(),
+            t_s: i.t_s.clone(),
+            values: i
+                .values
+                .iter()
+                .map(|c| c.iter().map(|x| *x as f32).collect())
+                .collect(),
+        }
+    }
+}
+
+/// Default window T0 of the PE figures, s (Table 4.1's value for the triple
+/// and the mixed flip).
+pub const PE_T0_S: f64 = 0.35;
+
+/// PE figures (4.50)–(4.52) of the run's recorded regressor over its
+/// maneuver phases, window `t0` s (empty when the controller records none).
+pub fn excitation(run: &Run, t0: f64) -> Vec<AxisExcitation> {
+    let Some(int) = &run.internals else {
+        return Vec::new();
+    };
+    let spans: Vec<(f64, f64)> = run
+        .phases
+        .iter()
+        .filter(|p| p.phase == Phase::Maneuver)
+        .map(|p| (p.start_s, p.end_s))
+        .collect();
+    excitation_of_run(int, &spans, 1.0 / run.telemetry_rate_hz, t0)
+}
+
+/// The internals at the instants of the kept telemetry samples `idx` (the
+/// internals share the telemetry's sample times); every sample when the
+/// telemetry is whole.
+pub fn internals_at(int: &Internals, tel: &Telemetry, idx: &[usize]) -> Internals {
+    if idx.len() == tel.len() {
+        return int.clone();
+    }
+    let mut keep = Vec::new();
+    let mut j = 0;
+    for &k in idx {
+        let Some(&t) = tel.t_s.get(k) else { continue };
+        while j < int.t_s.len() && int.t_s[j] < t {
+            j += 1;
+        }
+        if j < int.t_s.len() && int.t_s[j] == t {
+            keep.push(j);
+        }
+    }
+    Internals {
+        controller: int.controller.clone(),
+        names: int.names.clone(),
+        t_s: keep.iter().map(|&j| int.t_s[j]).collect(),
+        values: int
+            .values
+            .iter()
+            .map(|c| keep.iter().filter_map(|&j| c.get(j).copied()).collect())
+            .collect(),
+    }
 }
 
 /// Column name → values, in `Telemetry::columns()` order.
@@ -131,6 +217,11 @@ pub fn compact(run: &Run, max_points: usize) -> CompactRun {
         samples_full: tel.len(),
         samples: idx.len(),
         columns: Columns { names, values },
+        internals: run
+            .internals
+            .as_ref()
+            .map(|i| CompactInternals::from(&internals_at(i, tel, &idx))),
+        excitation: excitation(run, PE_T0_S),
     }
 }
 
@@ -195,5 +286,40 @@ mod tests {
         }
         let s = subset(tel, &idx);
         assert_eq!(s.len(), idx.len());
+    }
+
+    #[test]
+    fn internals_follow_the_kept_samples_and_carry_pe_figures() {
+        let text = include_str!("../../../../assets/presets/gains/adaptive.json");
+        let cfg = aerobat_sim::RunConfig::from_json(text).unwrap();
+        let run = aerobat_sim::simulate(&cfg).unwrap();
+        let int = run.internals.as_ref().unwrap();
+        let c = compact(&run, 300);
+        let ci = c.internals.as_ref().unwrap();
+        assert_eq!(ci.names, int.names);
+        assert!(!ci.t_s.is_empty() && ci.t_s.len() < int.t_s.len());
+        // Every kept internal sample is at a kept telemetry instant, with
+        // the full-rate value (rounded to f32).
+        let tt = &c.columns.values[0];
+        for (k, t) in ci.t_s.iter().enumerate() {
+            assert!(tt.contains(t), "{t} not a kept telemetry time");
+            let j = int.t_s.iter().position(|x| x == t).unwrap();
+            assert_eq!(ci.values[3][k], int.values[3][j] as f32);
+        }
+        for v in &ci.values {
+            assert_eq!(v.len(), ci.t_s.len());
+        }
+        // PE figures of the flip axis b1, from the full-rate record.
+        let b1 = c.excitation.iter().find(|e| e.axis == "b1").unwrap();
+        assert!(
+            b1.rho1 <= b1.rho2 && b1.rho2 > 0.0 && b1.windows > 0,
+            "{b1:?}"
+        );
+        assert_eq!(b1.t0_s, PE_T0_S);
+        // The linear controller has no regressor: no figures.
+        let mut lin = cfg.clone();
+        lin.controller = None;
+        let run = aerobat_sim::simulate(&lin).unwrap();
+        assert!(compact(&run, 300).excitation.is_empty());
     }
 }

@@ -1,17 +1,22 @@
-//! `POST /api/simulate`: a run configuration → the whole run. The run and
+//! `POST /api/simulate`: a run configuration → the whole run, plus the
+//! persistent-excitation figures (4.50)–(4.52) of its recorded regressor
+//! (additive field `excitation`). With `max_points` the telemetry and the
+//! controller's internals are downsampled to the same instants. The run and
 //! its serialisation happen on the bounded pool of blocking threads.
 
+use aerobat_sim::Run;
+use aerobat_sim::controller::excitation::AxisExcitation;
 use aerobat_sim::simulate as run_sim;
 use axum::extract::State;
 use axum::http::header;
 use axum::response::{IntoResponse, Response};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 
-use crate::server::compact::{downsample_indices, subset};
+use crate::server::compact::{PE_T0_S, downsample_indices, excitation, internals_at, subset};
 use crate::server::error::{ApiError, ApiResult, ErrorBody};
 use crate::server::extract::{ApiJson, ClientAddr, parse_config};
 use crate::server::state::AppState;
@@ -31,6 +36,17 @@ pub struct SimulateRequest {
     pub telemetry_rate_hz: Option<f64>,
     /// Downsample the telemetry to at most this many samples (2 to 20000).
     pub max_points: Option<usize>,
+    /// Window T0 of the PE figures, s (0.01 to 10; default 0.35, Table 4.1).
+    pub pe_t0_s: Option<f64>,
+}
+
+/// The answer: the `Run` with the PE figures of its regressor.
+#[derive(Serialize)]
+struct SimulateResponse<'a> {
+    #[serde(flatten)]
+    run: &'a Run,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    excitation: Vec<AxisExcitation>,
 }
 
 /// Simulates a configuration; answers the `Run` (gzip when accepted).
@@ -79,17 +95,29 @@ pub async fn simulate(
             )),
         });
     }
+    let t0 = req.pe_t0_s.unwrap_or(PE_T0_S);
+    if !(0.01..=10.0).contains(&t0) {
+        return Err(ApiError::field("pe_t0_s", t0, "0.01 to 10 s"));
+    }
     let ticket = s.runs.admit(client.0)?;
     let max_points = req.max_points;
     let body = s
         .runs
         .run(ticket, move || -> Result<Vec<u8>, ApiError> {
             let mut run = run_sim(&cfg)?;
+            let excitation = excitation(&run, t0);
             if let Some(m) = max_points {
                 let idx = downsample_indices(&run.telemetry, m);
+                if let Some(int) = &run.internals {
+                    run.internals = Some(internals_at(int, &run.telemetry, &idx));
+                }
                 run.telemetry = subset(&run.telemetry, &idx);
             }
-            serde_json::to_vec(&run).map_err(ApiError::internal)
+            serde_json::to_vec(&SimulateResponse {
+                run: &run,
+                excitation,
+            })
+            .map_err(ApiError::internal)
         })
         .await??;
     Ok(([(header::CONTENT_TYPE, "application/json")], body).into_response())

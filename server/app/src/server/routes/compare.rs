@@ -1,0 +1,171 @@
+//! `POST /api/compare`: the controller bake-off ([`aerobat_sim::bakeoff`]) of
+//! the compare view — every listed controller flies the editor's maneuver
+//! for seeds `seed .. seed + runs` on the chosen plant and sensors. The whole
+//! bake-off runs on one thread of the server's bounded blocking pool (one
+//! admitted run), so it counts against the same per-client and total limits
+//! as `POST /api/simulate`. Every figure in the answer is a simulation.
+
+use aerobat_sim::bakeoff::{self, BakeOff};
+use aerobat_sim::controller::ControllerConfig;
+use aerobat_sim::plant::ActuatorConfig;
+use aerobat_sim::sensors::SensorMode;
+use axum::Json;
+use axum::extract::State;
+use serde::Deserialize;
+use serde_json::Value;
+use utoipa::ToSchema;
+use utoipa_axum::router::OpenApiRouter;
+use utoipa_axum::routes;
+
+use crate::server::error::{ApiError, ApiResult, ErrorBody};
+use crate::server::extract::{ApiJson, ClientAddr, from_value, nest, parse_config};
+use crate::server::state::AppState;
+
+/// Most runs (seeds) per controller in one request.
+pub const MAX_RUNS: u32 = 20;
+/// Most controllers in one request.
+pub const MAX_CONTROLLERS: usize = 6;
+/// Most simulated seconds in one bake-off (runs × controllers × run length).
+pub const MAX_SIMULATED_S: f64 = 1200.0;
+
+pub fn router() -> OpenApiRouter<AppState> {
+    OpenApiRouter::new().routes(routes!(compare))
+}
+
+/// Body of `POST /api/compare`.
+#[derive(Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CompareRequest {
+    /// A `RunConfig`: the maneuver, flight plan, vehicle (its controller is ignored).
+    #[schema(value_type = Object)]
+    pub config: Value,
+    /// 1 to 6 controllers: a kind (`"linear"`, `"adaptive"`, … with the
+    /// vehicle's default gains) or a whole controller configuration
+    /// (`{"kind": "linear", "kp": [...], ...}`). The first is the reference of `rho_change_pct`.
+    #[schema(value_type = Vec<Object>)]
+    pub controllers: Vec<Value>,
+    /// Runs per controller, 1 to 20 (default 10).
+    pub runs: Option<u32>,
+    /// First seed (default: the configuration's seed).
+    pub seed: Option<u64>,
+    /// Actuator truth model: `ideal`, `lti`, `ltv4`, `ltv5` or `rotor` (default: the configuration's).
+    pub plant: Option<String>,
+    /// `ideal` or `real` sensors (default: the configuration's).
+    pub sensors: Option<String>,
+}
+
+/// Runs the bake-off; answers the table (simulation).
+#[utoipa::path(post, path = "/api/compare", tag = "simulation", request_body = CompareRequest,
+    responses((status = 200, description = "The bake-off table `BakeOff` (kind \"simulation\")", body = Object),
+              (status = 400, body = ErrorBody), (status = 413, body = ErrorBody),
+              (status = 422, body = ErrorBody), (status = 429, body = ErrorBody)))]
+pub async fn compare(
+    State(s): State<AppState>,
+    client: ClientAddr,
+    ApiJson(req): ApiJson<CompareRequest>,
+) -> ApiResult<Json<BakeOff>> {
+    let (cfg, controllers, runs, seed) = validate(req)?;
+    let ticket = s.runs.admit(client.0)?;
+    let table = s
+        .runs
+        .run(ticket, move || {
+            bakeoff::compare(&cfg, &controllers, runs, seed)
+        })
+        .await??;
+    Ok(Json(table))
+}
+
+/// Checks every field before any simulation starts; errors name the field.
+fn validate(
+    req: CompareRequest,
+) -> Result<(aerobat_sim::RunConfig, Vec<ControllerConfig>, u32, u64), ApiError> {
+    let mut cfg = parse_config(req.config, "config")?;
+    let runs = req.runs.unwrap_or(10);
+    if !(1..=MAX_RUNS).contains(&runs) {
+        return Err(ApiError::field("runs", runs, format!("1 to {MAX_RUNS}")));
+    }
+    if req.controllers.is_empty() || req.controllers.len() > MAX_CONTROLLERS {
+        return Err(ApiError::field(
+            "controllers",
+            format!("{} entries", req.controllers.len()),
+            format!("1 to {MAX_CONTROLLERS} controllers"),
+        ));
+    }
+    let vehicle = cfg.vehicle.resolve().map_err(|e| e.within("config"))?;
+    if let Some(p) = &req.plant {
+        const PLANTS: [&str; 5] = ["ideal", "lti", "ltv4", "ltv5", "rotor"];
+        if !PLANTS.contains(&p.as_str()) {
+            return Err(ApiError::field(
+                "plant",
+                format!("{p:?}"),
+                "one of ideal, lti, ltv4, ltv5, rotor",
+            ));
+        }
+        cfg.plant.actuator =
+            ActuatorConfig::default_named(p, &vehicle).map_err(|e| e.within("plant"))?;
+    }
+    if let Some(m) = &req.sensors {
+        cfg.sensors.mode = match m.as_str() {
+            "ideal" => SensorMode::Ideal,
+            "real" => SensorMode::Real,
+            other => {
+                return Err(ApiError::field(
+                    "sensors",
+                    format!("{other:?}"),
+                    "ideal or real",
+                ));
+            }
+        };
+    }
+    let mut controllers = Vec::with_capacity(req.controllers.len());
+    for (i, c) in req.controllers.into_iter().enumerate() {
+        let path = format!("controllers[{i}]");
+        let c = match c {
+            Value::String(kind) => {
+                ControllerConfig::default_named(&kind, &vehicle).map_err(|mut e| {
+                    e.field = path.clone();
+                    e
+                })?
+            }
+            v @ Value::Object(_) => {
+                from_value::<ControllerConfig>(v).map_err(|e| nest(e, &path))?
+            }
+            other => {
+                return Err(ApiError::field(
+                    path,
+                    other,
+                    "a controller kind or a controller configuration object",
+                ));
+            }
+        };
+        // Validate the gains with this vehicle before anything runs.
+        let mut probe = cfg.clone();
+        probe.controller = Some(c.clone());
+        probe.resolve().map_err(|mut e| {
+            if let Some(rest) = e.field.strip_prefix("controller").map(str::to_string) {
+                e.field = format!("{path}{rest}");
+                e
+            } else {
+                e.within("config")
+            }
+        })?;
+        controllers.push(c);
+    }
+    let resolved = cfg.resolve().map_err(|e| e.within("config"))?;
+    let per_run = resolved.duration_s().map_err(|e| e.within("config"))?;
+    let total = per_run * f64::from(runs) * controllers.len() as f64;
+    if total > MAX_SIMULATED_S {
+        return Err(ApiError::field(
+            "runs",
+            runs,
+            format!(
+                "at most {} runs per controller for {} controllers of {per_run:.2} s each ({MAX_SIMULATED_S} s simulated in all)",
+                ((MAX_SIMULATED_S / (per_run * controllers.len() as f64)).floor() as u32)
+                    .clamp(1, MAX_RUNS),
+                controllers.len()
+            ),
+        ));
+    }
+    let seed = req.seed.unwrap_or(cfg.seed);
+    Ok((cfg, controllers, runs, seed))
+}
