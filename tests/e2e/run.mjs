@@ -411,6 +411,72 @@ const scenarios = [
     },
   },
   {
+    name: 'adaptive controller: internals plots and PE table; a small bake-off',
+    async fn({ browser, url }) {
+      const { ctx, page, problems } = await open(browser, url);
+      assert(await page.locator('#internals-panel').isHidden(), 'no internals panel for the linear controller');
+      const before = await metrics(page);
+      await page.selectOption('select[data-field="controller.kind"]', 'adaptive');
+      await waitNewRun(page, before);
+      await page.waitForSelector('#internals-panel [data-plot="int_torque"] .uplot', { timeout: 15000 });
+      const ids = await page.evaluate(() => [...document.querySelectorAll('#internals-plots [data-plot]')].map((e) => /** @type {HTMLElement} */ (e).dataset.plot).join(','));
+      assert(ids === 'int_torque,int_a_hat,int_b_hat,int_theta_const,int_theta_var,int_eps', `internals plots (${ids})`);
+      const linked = await page.evaluate(() => {
+        const a = window.aerobat;
+        return [...a.app.group.charts].includes(a.internals.chart('int_a_hat'));
+      });
+      assert(linked, 'internals plots share the time cursor group');
+      const moved = await page.evaluate(() => {
+        const r = window.aerobat?.app.run;
+        const int = r?.internals;
+        const k = int.names.indexOf('b_hat_b1_per_s');
+        const v = int.values[k];
+        return [v[0], v[v.length - 1], r.excitation?.length ?? 0];
+      });
+      assert(moved[0] !== moved[1], `b̂ adapts during the flip (${moved[0]} → ${moved[1]})`);
+      const pe = await page.locator('#pe-table tbody tr').count();
+      assert(pe === moved[2] && pe >= 1, `PE table rows (${pe})`);
+      assert((await page.locator('#pe-table caption').textContent())?.includes('simulation') ?? false, 'PE table labelled simulation');
+      // The bake-off: linear and the editor's adaptive controller, 2 runs each.
+      await page.locator('#bakeoff').scrollIntoViewIfNeeded();
+      assert(await page.locator('#bake-ctrl-linear').isChecked(), 'linear chosen by default');
+      await page.check('#bake-ctrl-adaptive');
+      await page.fill('#bake-runs', '2');
+      await page.dispatchEvent('#bake-runs', 'change');
+      await page.evaluate(() => {
+        const out = document.getElementById('bakeoff-out');
+        const w = /** @type {any} */ (window);
+        w.__sawProgress = false;
+        new MutationObserver(() => {
+          if (out?.querySelector('progress')) w.__sawProgress = true;
+        }).observe(/** @type {Node} */ (out), { childList: true, subtree: true });
+      });
+      const t0 = Date.now();
+      await page.click('#run-bakeoff');
+      await page.waitForSelector('#bakeoff-table', { timeout: 60000 });
+      const ms = Date.now() - t0;
+      assert(await page.evaluate(() => /** @type {any} */ (window).__sawProgress), 'progress shown while running');
+      const rows = await page.locator('#bakeoff-table tbody tr').evaluateAll((tr) => tr.map((r) => /** @type {HTMLElement} */ (r).dataset.controller).join(','));
+      assert(rows === 'linear,adaptive', `bake-off rows (${rows})`);
+      const cap = (await page.locator('#bakeoff-table caption').textContent()) ?? '';
+      assert(/simulation/.test(cap) && /seeds 1–2/.test(cap), `labelled simulation with its seeds (${cap})`);
+      const rho = (await page.locator('#bakeoff-table tbody tr >> nth=1 >> td >> nth=0').textContent()) ?? '';
+      assert(/^[0-9.]+ ± [0-9.]+ \[[0-9.]+, [0-9.]+\]$/.test(rho.trim()), `mean ± std [min, max] (${rho})`);
+      figures.push(`bake-off 2 runs × 2 controllers (triple flip): ${ms} ms from click to table`);
+      await settle(page);
+      await page.locator('#bakeoff-table').scrollIntoViewIfNeeded();
+      await golden(page, 'internals-bakeoff-1280x720');
+      // A bad value is refused before sending, naming the field.
+      await page.fill('#bake-runs', '50');
+      await page.dispatchEvent('#bake-runs', 'change');
+      await page.click('#run-bakeoff');
+      const err = (await page.locator('#bakeoff-error').textContent({ timeout: 5000 })) ?? '';
+      assert(/runs/.test(err) && /1 to 20/.test(err), `bad runs refused (${err})`);
+      assert(problems.length === 0, `console: ${problems.join(' | ')}`);
+      await ctx.close();
+    },
+  },
+  {
     name: 'bad input shows the server message at the field',
     async fn({ browser, url }) {
       const { ctx, page, problems } = await open(browser, url);

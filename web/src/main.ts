@@ -13,12 +13,13 @@ import { GainsPanel } from './views/gains';
 import { ManeuverPanel } from './views/maneuver';
 import { PresetsPanel } from './views/presets';
 import { ComparePanel } from './views/compare';
+import { InternalsView } from './views/internals';
 import { View3D } from './views/view3d';
 
 declare global {
   interface Window {
     /** Handles for the e2e tests (read-only use). */
-    aerobat?: { app: App; results: ResultsView; maneuver: ManeuverPanel; view3d: View3D };
+    aerobat?: { app: App; results: ResultsView; maneuver: ManeuverPanel; view3d: View3D; internals: InternalsView };
   }
 }
 
@@ -74,8 +75,9 @@ async function boot(): Promise<void> {
   const maneuver = new ManeuverPanel(app);
   const presets = new PresetsPanel(app);
   const compare = new ComparePanel(app);
+  const internals = new InternalsView(app);
   const view3d = new View3D(app);
-  window.aerobat = { app, results, maneuver, view3d };
+  window.aerobat = { app, results, maneuver, view3d, internals };
 
   // ---- header: status, undo/redo, theme ----
   const status = h('span.status', { id: 'live-status', role: 'status', 'aria-live': 'polite' }, 'connecting…');
@@ -216,7 +218,7 @@ async function boot(): Promise<void> {
       'main.layout',
       {},
       h('aside.editor', { 'aria-label': 'Editor' }, tablist, panels),
-      h('div.output', {}, errBanner, h('div.overview', {}, results.metricsSection, view3d.el), results.el, compare.el),
+      h('div.output', {}, errBanner, h('div.overview', {}, results.metricsSection, view3d.el), results.el, internals.el, compare.el),
     ),
   );
   select('gains');

@@ -3,6 +3,8 @@
 
 import type {
   ApiErrorBody,
+  BakeOff,
+  CompareRequest,
   ControllerInfo,
   FullRun,
   LibraryPreset,
@@ -74,6 +76,7 @@ export const api = {
     }),
   simulate: (config: RunConfig, maxPoints = 2000) =>
     request<FullRun>('POST', '/api/simulate', { config, max_points: maxPoints }),
+  compare: (req: CompareRequest) => request<BakeOff>('POST', '/api/compare', req),
   getPreset: (id: string) => request<Preset>('GET', `/api/presets/${encodeURIComponent(id)}`),
   listPresets: (q: string, limit = 20) =>
     request<{ items: Omit<Preset, 'config'>[]; total: number }>('GET', `/api/presets?q=${encodeURIComponent(q)}&limit=${limit}&offset=0`),

@@ -23,7 +23,11 @@ export function nextMessage(
   maxPoints: number,
   baseMaxPoints: number | null = maxPoints,
 ): { msg: Record<string, Json>; kind: 'config' | 'patch' | 'none' } {
-  if (base) {
+  // The server writes out every default of `controller` and `regular`, which
+  // the client's base does not hold: a patch that changes their kind could
+  // not remove the old kind's fields, so such a change sends the whole config.
+  const kindChanged = (k: 'controller' | 'regular') => base !== null && (base[k]?.kind ?? null) !== (next[k]?.kind ?? null);
+  if (base && !kindChanged('controller') && !kindChanged('regular')) {
     const samePoints = baseMaxPoints === maxPoints;
     const patch = buildMergePatch(base as unknown as Json, next as unknown as Json) ?? (samePoints ? undefined : {});
     if (patch === undefined) return { msg: {}, kind: 'none' };

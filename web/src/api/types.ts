@@ -83,6 +83,26 @@ export interface Crash {
   maneuver_index: number;
 }
 
+/** The aerobatic controller's internal signals (server/sim/src/run.rs
+ * `Internals`): `values[k]` is the series of `names[k]` at `t_s`, recorded
+ * during the aerobatic phases and downsampled to the telemetry's instants. */
+export interface RunInternals {
+  controller: string;
+  names: string[];
+  t_s: number[];
+  values: number[][];
+}
+
+/** Persistent-excitation figures (4.50)–(4.52) of one body axis (simulation). */
+export interface AxisExcitation {
+  axis: string;
+  t0_s: number;
+  rho1: number;
+  rho2: number;
+  windows: number;
+  samples: number;
+}
+
 /** The live socket's run: telemetry as named columns. */
 export interface CompactRun {
   kind: string;
@@ -92,6 +112,10 @@ export interface CompactRun {
   phases: PhaseSpan[];
   warnings: string[];
   columns: Record<string, number[]>;
+  /** Absent for controllers without internals (and from older servers). */
+  internals?: RunInternals;
+  /** Absent when the controller records no regressor. */
+  excitation?: AxisExcitation[];
 }
 
 /** POST /api/simulate's full `Run` (server/sim/src/run.rs). */
@@ -123,6 +147,47 @@ export interface FullRun {
   phases: PhaseSpan[];
   metrics: Metrics;
   warnings: string[];
+  internals?: RunInternals;
+  excitation?: AxisExcitation[];
+}
+
+/** mean, sample standard deviation, min, max of one figure over the runs. */
+export interface Stats {
+  mean: number;
+  std: number;
+  min: number;
+  max: number;
+}
+
+/** One controller's row of the bake-off (server/sim/src/bakeoff.rs). */
+export interface BakeOffResult {
+  controller: string;
+  runs: number;
+  rho_rad: Stats;
+  rho_rms: Stats;
+  theta_max_deg: Stats;
+  altitude_lost_m: Stats;
+  crashes: number;
+  rho_change_pct: number;
+}
+
+/** POST /api/compare's answer; `kind` is always "simulation". */
+export interface BakeOff {
+  kind: string;
+  maneuver: string;
+  plant: string;
+  seeds: number[];
+  results: BakeOffResult[];
+}
+
+/** POST /api/compare's body. */
+export interface CompareRequest {
+  config: RunConfig;
+  controllers: (string | JsonObject)[];
+  runs: number;
+  seed: number;
+  plant?: string;
+  sensors?: string;
 }
 
 export interface GainSpec {

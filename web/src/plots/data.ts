@@ -55,6 +55,8 @@ export function fromFullRun(run: FullRun): CompactRun {
     phases: run.phases,
     warnings: run.warnings,
     columns,
+    ...(run.internals ? { internals: run.internals } : {}),
+    ...(run.excitation ? { excitation: run.excitation } : {}),
   };
 }
 

@@ -8,20 +8,136 @@ import { palette } from '../plots/defs';
 import { diffConfigs, showValue } from '../state/diff';
 import { clone } from '../state/patch';
 import { permalink } from '../state/codec';
-import { h } from '../ui/dom';
+import { fill, h } from '../ui/dom';
 import { METRIC_ROWS, showMetric } from './results';
+import { BakeoffJob, MAX_CONTROLLERS, MAX_RUNS, PLANTS, SENSORS, bakeoffRows, buildRequest, type JobState } from '../state/bakeoff';
+import type { JsonObject } from '../api/types';
 
 export class ComparePanel {
   readonly el: HTMLElement;
   private app: App;
   private msg: HTMLElement;
+  private bake: HTMLElement;
+  private bakeOut: HTMLElement;
+  private job = new BakeoffJob();
+  private chosen = new Set<string>(['linear']);
+  private runs = 2;
+  private seed = 1;
+  private plant = '';
+  private sensors = '';
 
   constructor(app: App) {
     this.app = app;
     this.msg = h('div.notice', { id: 'compare-msg', role: 'status' });
+    this.bakeOut = h('div.bakeoff-out', { id: 'bakeoff-out', 'aria-live': 'polite' });
+    this.bake = h('div.bakeoff', { id: 'bakeoff' });
     this.el = h('section.compare', { 'aria-label': 'Compare pinned runs', id: 'compare-panel' });
+    this.job.onChange = (s) => this.renderJob(s);
     app.ev.on('pins', () => this.render());
     app.ev.on('run', () => this.render());
+  }
+
+  /** The bake-off form: controllers, runs, seed, plant, sensors, and the action. */
+  private renderBakeoffForm(): HTMLElement {
+    const cfg = this.app.store.config;
+    const current = typeof cfg.controller?.kind === 'string' ? cfg.controller.kind : 'linear';
+    const kinds = this.app.controllers.filter((c) => c.role === 'aerobatic').map((c) => c.kind);
+    const actuator = (cfg.plant?.actuator as JsonObject | undefined)?.kind;
+    if (!this.plant) this.plant = typeof actuator === 'string' && (PLANTS as readonly string[]).includes(actuator) ? actuator : 'rotor';
+    const mode = cfg.sensors?.mode;
+    if (!this.sensors) this.sensors = typeof mode === 'string' && (SENSORS as readonly string[]).includes(mode) ? mode : 'real';
+    const boxes = kinds.map((k) => {
+      const box = h('input', { type: 'checkbox', id: `bake-ctrl-${k}`, value: k, checked: this.chosen.has(k) });
+      box.addEventListener('change', () => {
+        if (box.checked) this.chosen.add(k);
+        else this.chosen.delete(k);
+      });
+      return h('label', { for: `bake-ctrl-${k}` }, box, ` ${k}${k === current ? ' (editor gains)' : ''}`);
+    });
+    const num = (id: string, label: string, value: number, min: number, max: number, set: (v: number) => void) => {
+      const input = h('input', { type: 'number', id, min: String(min), max: String(max), step: '1', value: String(value) });
+      input.addEventListener('change', () => set(Number(input.value)));
+      return h('label', { for: id }, `${label} `, input);
+    };
+    const sel = (id: string, label: string, options: readonly string[], value: string, set: (v: string) => void) => {
+      const s = h('select', { id }, options.map((o) => h('option', { value: o, selected: o === value }, o)));
+      s.addEventListener('change', () => set(s.value));
+      return h('label', { for: id }, `${label} `, s);
+    };
+    return h(
+      'fieldset.bakeoff-form',
+      {},
+      h('legend', {}, 'Bake-off on this maneuver (simulation)'),
+      h('div.row', { role: 'group', 'aria-label': `controllers (1 to ${MAX_CONTROLLERS}; the first checked is the reference)` }, boxes),
+      h(
+        'div.row',
+        {},
+        num('bake-runs', `runs per controller (1–${MAX_RUNS})`, this.runs, 1, MAX_RUNS, (v) => (this.runs = v)),
+        num('bake-seed', 'first seed', this.seed, 0, 2 ** 31, (v) => (this.seed = v)),
+        sel('bake-plant', 'plant', PLANTS, this.plant, (v) => (this.plant = v)),
+        sel('bake-sensors', 'sensors', SENSORS, this.sensors, (v) => (this.sensors = v)),
+      ),
+      h('div.row', {}, h('button', { type: 'button', id: 'run-bakeoff', disabled: this.job.state.phase === 'running', onclick: () => void this.runBakeoff(kinds, current) }, 'Run bake-off on this maneuver')),
+    );
+  }
+
+  private async runBakeoff(kinds: string[], current: string): Promise<void> {
+    const config = clone(this.app.store.config);
+    const controllers = kinds.filter((k) => this.chosen.has(k)).map((k) => (k === current ? 'current' : k));
+    const built = buildRequest(config, { controllers, runs: this.runs, seed: this.seed, plant: this.plant, sensors: this.sensors });
+    await this.job.start(built, (r) => api.compare(r));
+  }
+
+  private renderJob(s: JobState): void {
+    const btn = this.bake.querySelector<HTMLButtonElement>('#run-bakeoff');
+    if (btn) btn.disabled = s.phase === 'running';
+    if (s.phase === 'idle') {
+      fill(this.bakeOut);
+    } else if (s.phase === 'running') {
+      fill(
+        this.bakeOut,
+        h('p.notice', { id: 'bakeoff-progress', role: 'status' }, h('progress', { 'aria-label': 'bake-off running' }), ` running ${s.simulations} simulations on the server…`),
+      );
+    } else if (s.phase === 'error') {
+      fill(this.bakeOut, h('p.err', { id: 'bakeoff-error', role: 'alert' }, s.field ? h('code', {}, s.field) : null, s.field ? ': ' : '', s.message));
+    } else {
+      const t = s.table;
+      const rows = bakeoffRows(t);
+      fill(
+        this.bakeOut,
+        h(
+          'table.compare-table.bakeoff-table',
+          { id: 'bakeoff-table' },
+          h('caption', {}, `Bake-off (${t.kind}): ${t.maneuver} on the ${t.plant} plant, seeds ${t.seeds[0]}–${t.seeds.at(-1)}; mean ± std [min, max]; ${fmtMs(s.elapsedMs)}`),
+          h(
+            'thead',
+            {},
+            h(
+              'tr',
+              {},
+              ['controller', 'ρ (2.75), rad', 'Δρ vs first', 'RMS ρ (4.49)', 'Θ max, deg', 'altitude lost, m', 'crashes'].map((c) => h('th', { scope: 'col' }, c)),
+            ),
+          ),
+          h(
+            'tbody',
+            {},
+            rows.map((r) =>
+              h(
+                'tr',
+                { 'data-controller': r.controller, 'data-best': r.best ? 'true' : null },
+                h('th', { scope: 'row' }, r.controller),
+                h('td.num', {}, r.rho),
+                h('td.num', {}, r.change),
+                h('td.num', {}, r.rms),
+                h('td.num', {}, r.theta),
+                h('td.num', {}, r.lost),
+                h('td.num', {}, r.crashes),
+              ),
+            ),
+          ),
+        ),
+      );
+    }
   }
 
   render(): void {
@@ -73,7 +189,9 @@ export class ComparePanel {
       this.msg,
       app.pins.length ? h('table.compare-table', { id: 'compare-table' }, h('thead', {}, head), h('tbody', {}, rows)) : h('p.hint', {}, 'Pin runs (different gains, controllers or plants) to overlay them on every plot.'),
       ...diffs,
+      this.bake,
     );
+    fill(this.bake, this.renderBakeoffForm(), this.bakeOut);
   }
 
   private pinCurrent(): void {
@@ -120,4 +238,8 @@ export class ComparePanel {
     }
     this.msg.textContent = '';
   }
+}
+
+function fmtMs(ms: number): string {
+  return ms >= 1000 ? `${(ms / 1000).toFixed(1)} s` : `${ms.toFixed(0)} ms`;
 }

@@ -1,0 +1,121 @@
+import { describe, expect, it } from 'vitest';
+import { BakeoffJob, MAX_RUNS, bakeoffRows, buildRequest, statCell, type JobState } from '../src/state/bakeoff';
+import { flipAxis, internalPlots, internalTable } from '../src/plots/internals';
+import type { BakeOff, RunConfig, RunInternals } from '../src/api/types';
+
+const config: RunConfig = {
+  schema_version: 1,
+  vehicle: 'crazyflie2',
+  maneuver: { name: 'flip', segments: [] },
+  controller: { kind: 'adaptive', p0: 1e7 },
+};
+const opts = { controllers: ['linear', 'current'], runs: 2, seed: 1, plant: 'rotor', sensors: 'real' };
+
+describe('bake-off request', () => {
+  it('builds the request with the editor controller as given', () => {
+    const b = buildRequest(config, opts);
+    expect(b.ok).toBe(true);
+    if (!b.ok) return;
+    expect(b.simulations).toBe(4);
+    expect(b.request.controllers).toEqual(['linear', { kind: 'adaptive', p0: 1e7 }]);
+    expect(b.request).toMatchObject({ runs: 2, seed: 1, plant: 'rotor', sensors: 'real' });
+  });
+  it('names the field at fault with the allowed range', () => {
+    const bad = (o: Partial<typeof opts>) => buildRequest(config, { ...opts, ...o });
+    expect(bad({ runs: 0 })).toMatchObject({ ok: false, field: 'runs' });
+    const over = bad({ runs: MAX_RUNS + 1 });
+    expect(over).toMatchObject({ ok: false, field: 'runs' });
+    expect(!over.ok && over.message).toContain('1 to 20');
+    expect(bad({ runs: 1.5 })).toMatchObject({ ok: false, field: 'runs' });
+    expect(bad({ controllers: [] })).toMatchObject({ ok: false, field: 'controllers' });
+    expect(bad({ controllers: Array<string>(7).fill('linear') })).toMatchObject({ ok: false, field: 'controllers' });
+    expect(bad({ seed: -1 })).toMatchObject({ ok: false, field: 'seed' });
+    expect(bad({ plant: 'quantum' })).toMatchObject({ ok: false, field: 'plant' });
+    expect(bad({ sensors: 'perfect' })).toMatchObject({ ok: false, field: 'sensors' });
+  });
+});
+
+const stats = (m: number) => ({ mean: m, std: 0.01, min: m - 0.02, max: m + 0.02 });
+const table: BakeOff = {
+  kind: 'simulation',
+  maneuver: 'cobra',
+  plant: 'rotor',
+  seeds: [1, 2],
+  results: [
+    { controller: 'linear', runs: 2, rho_rad: stats(0.2), rho_rms: stats(0.3), theta_max_deg: stats(2), altitude_lost_m: stats(2), crashes: 0, rho_change_pct: 0 },
+    { controller: 'modular', runs: 2, rho_rad: stats(0.1), rho_rms: stats(0.2), theta_max_deg: stats(1), altitude_lost_m: stats(2), crashes: 1, rho_change_pct: -50 },
+  ],
+};
+
+describe('bake-off job and table', () => {
+  it('goes running → done and drops a stale answer', async () => {
+    const job = new BakeoffJob();
+    const seen: JobState['phase'][] = [];
+    job.onChange = (s) => seen.push(s.phase);
+    let t = 0;
+    const built = buildRequest(config, opts);
+    let release: (b: BakeOff) => void = () => {};
+    const slow = new Promise<BakeOff>((r) => (release = r));
+    const first = job.start(built, () => slow, () => (t += 100));
+    await job.start(built, () => Promise.resolve(table), () => (t += 100));
+    expect(job.state.phase).toBe('done');
+    release({ ...table, maneuver: 'stale' });
+    await first;
+    expect(job.state.phase === 'done' && job.state.table.maneuver).toBe('cobra');
+    expect(seen).toEqual(['running', 'running', 'done']);
+  });
+  it('reports the server error with its field', async () => {
+    const job = new BakeoffJob();
+    await job.start(buildRequest(config, opts), () => Promise.reject(Object.assign(new Error('x'), { body: { message: 'runs: 99 is not allowed', field: 'runs' } })));
+    expect(job.state).toEqual({ phase: 'error', message: 'runs: 99 is not allowed', field: 'runs' });
+    await job.start(buildRequest(config, { ...opts, runs: 0 }), () => Promise.resolve(table));
+    expect(job.state).toMatchObject({ phase: 'error', field: 'runs' });
+  });
+  it('formats the rows and marks the best', () => {
+    const rows = bakeoffRows(table);
+    expect(rows.map((r) => r.best)).toEqual([false, true]);
+    expect(rows[0]!.change).toBe('reference');
+    expect(rows[1]!.change).toBe('-50 %');
+    expect(rows[1]!.crashes).toBe('1/2');
+    expect(statCell(stats(0.1), 3)).toBe('0.100 ± 0.010 [0.080, 0.120]');
+  });
+});
+
+describe('internals plots', () => {
+  const ch4 = ['tau_f_b1_nm', 'tau_f_hat_b1_nm', 'eps_b1', 'a_hat_b1_per_s', 'a_hat_b2_per_s', 'b_hat_b1_per_s', ...[1, 2, 3, 4, 5, 6].map((q) => `theta${q}_b1`)];
+  it('offers the seed figures for the Chapter-4 names', () => {
+    const p = internalPlots(ch4, 'b1');
+    expect(p.map((x) => x.id)).toEqual(['int_torque', 'int_a_hat', 'int_b_hat', 'int_theta_const', 'int_theta_var', 'int_eps']);
+    expect(p[0]!.series.map((s) => s.name)).toEqual(['tau_f_b1_nm', 'tau_f_hat_b1_nm']);
+    expect(p[1]!.series.map((s) => s.name)).toEqual(['a_hat_b1_per_s', 'a_hat_b2_per_s']);
+  });
+  it('falls back to the observer torque and z, and offers nothing for the linear controller', () => {
+    const p = internalPlots(['tau_b2_nm', 'z_b2_nm', 'a_hat_b2_per_s'], 'b2');
+    expect(p.map((x) => x.id)).toEqual(['int_torque', 'int_a_hat', 'int_eps']);
+    expect(internalPlots(['v_b1_nm', 'v_b2_nm', 'v_b3_nm'], 'b1')).toEqual([]);
+  });
+  it('picks the flip axis and shapes the table', () => {
+    expect(flipAxis({ omega_d_b1_rad_s: [0, 1], omega_d_b2_rad_s: [0, -30], omega_d_b3_rad_s: [2] })).toBe('b2');
+    const int: RunInternals = { controller: 'adaptive', names: ['eps_b1'], t_s: [0.5, 0.502], values: [[1, 2]] };
+    const plot = internalPlots(int.names, 'b1')[0]!;
+    expect(internalTable(int, plot)).toEqual({ x: [0.5, 0.502], ys: [[1, 2]] });
+    expect(internalTable(int, { ...plot, series: [{ name: 'missing', label: '', color: 'b1' }] }).ys).toEqual([[0, 0]]);
+  });
+});
+
+describe('live messages when the controller kind changes', () => {
+  it('sends the whole configuration, since the server holds defaults the client never saw', async () => {
+    const { nextMessage } = await import('../src/api/live');
+    const base: RunConfig = { ...config, controller: undefined };
+    delete base.controller;
+    const next: RunConfig = { ...config, controller: { kind: 'adaptive', p0: 1e7 } };
+    expect(nextMessage(1, base, next, 2000).kind).toBe('config');
+    const linear: RunConfig = { ...config, controller: { kind: 'linear', lambda: 100 } };
+    expect(nextMessage(2, linear, next, 2000).kind).toBe('config');
+    // A gain change within one kind stays a patch.
+    const next2: RunConfig = { ...config, controller: { kind: 'adaptive', p0: 1e6 } };
+    const m = nextMessage(3, next, next2, 2000);
+    expect(m.kind).toBe('patch');
+    expect(m.msg.patch).toEqual({ controller: { p0: 1e6 } });
+  });
+});
