@@ -413,6 +413,11 @@ const scenarios = [
   {
     name: 'adaptive controller: internals plots and PE table; a small bake-off',
     async fn({ browser, url }) {
+      if (process.env.AEROBAT_BIN === 'mock') {
+        // The fixture server has no /api/compare and sends no internals.
+        figures.push('internals + bake-off scenario skipped against the mock server');
+        return;
+      }
       const { ctx, page, problems } = await open(browser, url);
       assert(await page.locator('#internals-panel').isHidden(), 'no internals panel for the linear controller');
       const before = await metrics(page);
