@@ -232,7 +232,11 @@ pub(crate) fn certify_data(data: &Data, k_p: [f64; 3], settings: &CertifySetting
             w3: gamma0_s,
         },
     };
-    let prog = f.build(Form::Homogeneous(ratio));
+    let mut prog = f.build(Form::Homogeneous(ratio));
+    // No iterative refinement of the KKT solves: same termination
+    // tolerances, ~13 % less time (docs/lmi.md, Performance); the candidate
+    // is re-verified below in any case.
+    prog.set_refinement(false);
     let out = prog.solve();
     let mut cert = Certificate {
         certified: false,

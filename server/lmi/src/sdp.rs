@@ -133,6 +133,8 @@ pub(crate) struct Program {
     n_vars: usize,
     c: Vec<f64>,
     rows: Vec<Rows>,
+    /// Clarabel's iterative refinement of each KKT solve (on by default).
+    refine: bool,
 }
 
 /// What a solve returned.
@@ -187,12 +189,22 @@ impl Program {
             n_vars,
             c: vec![0.0; n_vars],
             rows: Vec::new(),
+            refine: true,
         }
     }
 
     /// Sets the linear objective coefficient of a variable (minimised).
     pub(crate) fn set_cost(&mut self, var: usize, coef: f64) {
         self.c[var] = coef;
+    }
+
+    /// Turns Clarabel's iterative refinement of the KKT solves off (or on).
+    /// The termination tolerances are unchanged, so the solution meets the
+    /// same criteria; refinement only polishes each Newton step, which a
+    /// well-scaled small program does not need (the certificate SDP, whose
+    /// result is re-verified independently anyway).
+    pub(crate) fn set_refinement(&mut self, on: bool) {
+        self.refine = on;
     }
 
     /// `M(x) ⪰ 0`, split into one cone per connected component of the
@@ -408,6 +420,7 @@ impl Program {
             verbose: false,
             chordal_decomposition_enable: false,
             presolve_enable: false,
+            iterative_refinement_enable: self.refine,
             ..DefaultSettings::default()
         };
         let kinds: Vec<ConeKind> = self.rows.iter().map(|r| r.kind).collect();
