@@ -2,6 +2,7 @@
 //! OpenAPI spec is generated from the same registrations that serve.
 
 pub mod catalogue;
+pub mod certify;
 pub mod maneuvers;
 pub mod presets;
 pub mod simulate;
@@ -16,6 +17,7 @@ pub fn router() -> OpenApiRouter<AppState> {
         .merge(catalogue::router())
         .merge(maneuvers::router())
         .merge(simulate::router())
+        .merge(certify::router())
         .merge(presets::router())
         .merge(super::live::router())
         .merge(super::openapi::router())

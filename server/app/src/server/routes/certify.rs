@@ -1,0 +1,70 @@
+//! `POST /api/certify`: a run configuration → its stability certificates
+//! and the bounds they imply ([`crate::certificates`]): Proposition 2.5 with
+//! (2.63), (2.72), (3.2) for the linear controller, the hull checks
+//! (4.26)–(4.27) and (5.40) for the backstepping and adaptive designs, and
+//! "no certificate" for the geometric controller. Every answer has
+//! `kind: "bound"`. The SDPs run on the bounded pool of blocking threads,
+//! like a simulation.
+
+use axum::Json;
+use axum::extract::State;
+use serde::Deserialize;
+use serde_json::Value;
+use utoipa::ToSchema;
+use utoipa_axum::router::OpenApiRouter;
+use utoipa_axum::routes;
+
+use crate::certificates::{CertifyOptions, CertifyReport, certify_run};
+use crate::server::error::{ApiError, ApiResult, ErrorBody};
+use crate::server::extract::{ApiJson, ClientAddr, parse_config};
+use crate::server::state::AppState;
+
+pub fn router() -> OpenApiRouter<AppState> {
+    OpenApiRouter::new().routes(routes!(certify))
+}
+
+/// Body of `POST /api/certify`.
+#[derive(Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CertifyRequest {
+    /// A `RunConfig`, as for `POST /api/simulate` (older schema versions are migrated).
+    #[schema(value_type = Object)]
+    pub config: Value,
+    /// `|e_ω(t0)|` at the maneuver start for the bounds, rad/s (0 to 100, default 1).
+    pub e0_rad_s: Option<f64>,
+    /// `Θ(t0)` at the maneuver start, rad (0 to π, default 0).
+    pub theta0_rad: Option<f64>,
+    /// Window of the bounds from the maneuver start, s (default and most: the maneuver and DR-1).
+    pub horizon_s: Option<f64>,
+    /// Samples of the envelope curves (2 to 5000, default 200).
+    pub samples: Option<usize>,
+}
+
+/// Certificates of a configuration's controller over its maneuver (bounds, not simulations).
+#[utoipa::path(post, path = "/api/certify", tag = "certificates", request_body = CertifyRequest,
+    responses((status = 200, description = "The certificates and bounds (`kind: \"bound\"`); `certified: null` when the controller has none", body = CertifyReport),
+              (status = 400, body = ErrorBody), (status = 413, body = ErrorBody),
+              (status = 422, body = ErrorBody), (status = 429, body = ErrorBody)))]
+pub async fn certify(
+    State(s): State<AppState>,
+    client: ClientAddr,
+    ApiJson(req): ApiJson<CertifyRequest>,
+) -> ApiResult<Json<CertifyReport>> {
+    let cfg = parse_config(req.config, "config")?;
+    let d = CertifyOptions::default();
+    let opts = CertifyOptions {
+        e_omega0_rad_s: req.e0_rad_s.unwrap_or(d.e_omega0_rad_s),
+        theta0_rad: req.theta0_rad.unwrap_or(d.theta0_rad),
+        horizon_s: req.horizon_s,
+        samples: req.samples.unwrap_or(d.samples),
+    };
+    // Cheap checks before taking a thread.
+    opts.validate("e0_rad_s")?;
+    let ticket = s.runs.admit(client.0)?;
+    let report = s
+        .runs
+        .run(ticket, move || certify_run(&cfg, &opts, "e0_rad_s"))
+        .await?
+        .map_err(ApiError::from)?;
+    Ok(Json(report))
+}
