@@ -3,5 +3,7 @@ export {};
 declare global {
   interface Window {
     aerobat?: any;
+    /** Set by web/src/views/certbadge.ts on every badge update. */
+    __aerobatCert?: { seq: number; shownAt: number; state: string };
   }
 }

@@ -331,6 +331,24 @@ function createPreset(b, forked = null) {
   return { ...p, owner_token: crypto.randomBytes(16).toString('hex') };
 }
 
+// ---- certificate (a toy: "certified" iff every K_P ≥ 1e-4, exponential curves; not Proposition 2.5) ----
+/** @param {any} b */
+function toyCertify(b) {
+  const c = b.config ?? {};
+  const ctl = c.controller ?? { kind: 'linear' };
+  const base = { kind: 'bound', controller: ctl.kind ?? 'linear', e_omega0_rad_s: b.e0_rad_s ?? 1, theta0_rad: b.theta0_rad ?? 0, segments: [], worst_segment: 0, overshoot: null, decay_rate_per_s: null, rho_bound_rad: null, attitude_bound_rad: null, binding_block: null, margin: null, envelope: null };
+  const t0 = (c.flight?.hover_s ?? 0.2) + (c.flight?.climb_s ?? 0.3);
+  if ((ctl.kind ?? 'linear') !== 'linear') return { ...base, method: null, certified: null, reason: 'no certificate for this controller (mock)', maneuver_start_s: t0, horizon_s: 1 };
+  const kp = Array.isArray(ctl.kp) ? ctl.kp : [0.003, 0.003, 0.005];
+  const ok = kp.every((/** @type {number} */ k) => k >= 1e-4);
+  const out = { ...base, method: 'proposition_2_5', certified: ok, maneuver_start_s: t0, horizon_s: 1 };
+  if (!ok) return { ...out, binding_block: 'coupling', margin: -1e-3 };
+  const e0 = out.e_omega0_rad_s;
+  const t = Array.from({ length: 50 }, (_, i) => t0 + i / 49);
+  return { ...out, decay_rate_per_s: 10, overshoot: 1.3, rho_bound_rad: 0.13 * e0, attitude_bound_rad: out.theta0_rad + 0.13 * e0,
+    envelope: { label: 'bound (Prop. 2.5)', t_s: t, e_omega_bound_rad_s: t.map((x) => 1.3 * e0 * Math.exp(-10 * (x - t0))), attitude_bound_rad: t.map((x) => out.theta0_rad + 0.13 * e0 * (1 - Math.exp(-10 * (x - t0)))) } };
+}
+
 // ---- HTTP ----
 /** @param {http.ServerResponse} res @param {number} status @param {unknown} body */
 function send(res, status, body) {
@@ -370,6 +388,7 @@ const server = http.createServer(async (req, res) => {
         throw e;
       }
     }
+    if (p === '/api/certify' && req.method === 'POST') return send(res, 200, toyCertify(await readJson(req)));
     if (p === '/api/presets' && req.method === 'POST') return send(res, 201, createPreset(await readJson(req)));
     if (p === '/api/presets/import' && req.method === 'POST') return send(res, 201, createPreset(await readJson(req)));
     if (p === '/api/presets' && req.method === 'GET') {

@@ -113,7 +113,7 @@ async function golden(/** @type {import('playwright-core').Page} */ page, /** @t
   // break them; the scenarios check the data themselves.
   const masks = [page.locator('#rate'), page.locator('#busy'), page.locator('#saved-list'), page.locator('#three-box')];
   if (!GOLDEN_DATA) {
-    for (const sel of ['.uplot canvas', 'td.num', 'td.delta', '.metrics caption', '.warnings', '#maneuver-numbers dd', '#feasibility', '#scrub-time', 'input[data-field^="maneuver.segments"]', '.segment legend'])
+    for (const sel of ['.uplot canvas', 'td.num', 'td.delta', '.metrics caption', '.warnings', '#maneuver-numbers dd', '#feasibility', '#scrub-time', 'input[data-field^="maneuver.segments"]', '.segment legend', '.cert-details'])
       masks.push(page.locator(sel));
   }
   if (element && !GOLDEN_DATA) {
@@ -161,7 +161,7 @@ async function open(/** @type {import('playwright-core').Browser} */ browser, /*
 
 async function waitLive(/** @type {import('playwright-core').Page} */ page) {
   await page.waitForFunction(() => document.querySelector('#live-status')?.textContent === 'live' && window.aerobat?.app.run, null, { timeout: 20000 });
-  await page.waitForFunction(() => document.querySelectorAll('#plots .uplot').length >= 8, null, { timeout: 10000 });
+  await page.waitForFunction(() => document.querySelectorAll('#plots .uplot').length >= 9, null, { timeout: 10000 });
 }
 
 /** The metrics of the latest run (JSON text, for exact comparison). */
@@ -187,7 +187,7 @@ const scenarios = [
     async fn({ browser, url }) {
       for (const vp of [{ width: 1280, height: 720 }, { width: 1920, height: 1080 }]) {
         const { ctx, page, problems, noise } = await open(browser, url, vp);
-        assert((await page.locator('#plots .uplot').count()) === 8, 'eight plots');
+        assert((await page.locator('#plots .uplot').count()) === 9, 'nine plots');
         const rho = await page.locator('tr[data-metric="rho"] td.num').textContent();
         assert(/^[0-9.e-]+$/.test(rho?.trim() ?? ''), `ρ shown (${rho})`);
         assert((await page.locator('.sim-label').first().textContent())?.includes('simulation') ?? false, 'labelled as simulation');
@@ -483,6 +483,79 @@ const scenarios = [
       await golden(page, 'view3d-canvas-follow', page.locator('#three-box'));
       assert(problems.length === 0, `console: ${problems.join(' | ')}`);
       if (noise.length) figures.push(`console: ${noise.length} Chromium GPU read-back notices ignored in the 3D test`);
+      await ctx.close();
+    },
+  },
+  {
+    name: 'certificate badge: certified, edit→display time, not certified with its block, envelope drawn',
+    async fn({ browser, url }) {
+      const { ctx, page, problems } = await open(browser, url);
+      const state = () => page.evaluate(() => document.querySelector('#cert-badge')?.getAttribute('data-state'));
+      await page.waitForFunction(() => document.querySelector('#cert-badge')?.getAttribute('data-state') === 'certified', null, { timeout: 15000 });
+      const text = (await page.locator('#cert-badge').textContent()) ?? '';
+      assert(text.includes('certified (Prop. 2.5)'), `badge says certified (${text})`);
+      assert(/bound/.test(text) && /decay rate/.test(text) && /ρ_bound/.test(text), `badge labelled as a bound with decay rate and ρ_bound (${text})`);
+      // The envelope (2.63) on |e_ω| and the attitude bound (2.72) on Θ, in the legend and with data.
+      for (const id of ['e_omega', 'theta']) {
+        await page.waitForFunction(
+          (pid) => [...document.querySelectorAll(`[data-plot="${pid}"] .u-legend .u-series`)].some((r) => (r.textContent ?? '').includes('bound (Prop. 2.5)') && /** @type {HTMLElement} */ (r).style.display !== 'none'),
+          id,
+          { timeout: 10000 },
+        );
+        const drawn = await page.evaluate((pid) => {
+          const u = window.aerobat?.results.chart(pid)?.u;
+          const col = u?.data?.[2];
+          return col ? col.filter((/** @type {number | null} */ v) => v !== null && Number.isFinite(v)).length : -1;
+        }, id);
+        assert(drawn > 10, `${id}: bound curve drawn (${drawn} points)`);
+      }
+      // Edit → display, measured in the page with the performance API: the
+      // change event is dispatched, then the badge shows the answer to a
+      // request sent after it (one animation frame later = on screen).
+      /** @type {number[]} */
+      const times = [];
+      /** @type {string[]} */
+      const parts = [];
+      for (const lam of [100, 140, 110, 130, 120, 125, 115]) {
+        await settle(page);
+        await page.waitForFunction(() => window.__aerobatCert?.seq === window.aerobat?.app.certClient?.latest, null, { timeout: 15000 });
+        const ms = await page.evaluate(
+          (v) =>
+            new Promise((resolve) => {
+              const input = /** @type {HTMLInputElement} */ (document.querySelector('input[data-field="controller.lambda"]'));
+              const before = window.aerobat?.app.certClient?.latest ?? 0;
+              const t0 = performance.now();
+              input.value = String(v);
+              input.dispatchEvent(new Event('change', { bubbles: true }));
+              const poll = () => {
+                const c = window.__aerobatCert;
+                if (c && c.seq > before) requestAnimationFrame(() => resolve([performance.now() - t0, c.shownAt - t0, window.aerobat?.app.certMs]));
+                else requestAnimationFrame(poll);
+              };
+              poll();
+            }),
+          lam,
+        );
+        const [shown, dom, answered] = /** @type {number[]} */ (ms);
+        times.push(shown);
+        parts.push(`${answered.toFixed(0)}/${dom.toFixed(0)}/${shown.toFixed(0)}`);
+      }
+      const sorted = [...times].sort((a, b) => a - b);
+      const med = sorted[Math.floor(sorted.length / 2)] ?? NaN;
+      figures.push(`certificate badge, edit → display (performance.now, ${times.length} λ edits): median ${med.toFixed(1)} ms, min ${sorted[0]?.toFixed(1)} ms, max ${sorted[sorted.length - 1]?.toFixed(1)} ms (target ≤ 50 ms); per edit answer/DOM/painted ms: ${parts.join(' ')}`);
+      assert((await state()) === 'certified', 'still certified after the λ edits');
+      // An infeasible gain: K_P about b1 (and b2, linked) 1e-6 N·m·s/rad.
+      const kp = page.locator('input[data-field="controller.kp[0]"]');
+      await kp.fill('0.000001');
+      await kp.dispatchEvent('change');
+      await page.waitForFunction(() => document.querySelector('#cert-badge')?.getAttribute('data-state') === 'not-certified', null, { timeout: 15000 });
+      const bad = (await page.locator('#cert-badge').textContent()) ?? '';
+      assert(/not certified/.test(bad) && /block \S+ fails/.test(bad) && /margin t = /.test(bad), `badge names the block and margin (${bad})`);
+      figures.push(`certificate badge after K_P,1 = 1e-6: "${bad.replace(/\s+/g, ' ').trim()}"`);
+      await settle(page);
+      const gone = await page.evaluate(() => [...document.querySelectorAll('[data-plot="e_omega"] .u-legend .u-series')].some((r) => (r.textContent ?? '').includes('bound (Prop. 2.5)') && /** @type {HTMLElement} */ (r).style.display !== 'none'));
+      assert(!gone, 'no envelope drawn when not certified');
+      assert(problems.length === 0, `console: ${problems.join(' | ')}`);
       await ctx.close();
     },
   },

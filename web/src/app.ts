@@ -6,6 +6,8 @@ import { ConfigStore } from './state/store';
 import { LiveClient, type LiveStatus } from './api/live';
 import { ChartGroup } from './plots/chart';
 import { jsonEqual } from './state/patch';
+import { postCertify, type CertifyReport } from './api/certify';
+import { CertifyClient, initialFromRun } from './state/certify';
 
 type Handler<T> = (v: T) => void;
 
@@ -42,6 +44,10 @@ export interface AppEvents extends Record<string, unknown> {
   theme: boolean;
   notice: string;
   loaded: { presetId: string | null };
+  /** The latest certificate (bounds, POST /api/certify). */
+  cert: CertifyReport;
+  certError: ApiErrorBody | null;
+  certBusy: boolean;
 }
 
 export function vehicleId(c: RunConfig): string {
@@ -68,6 +74,12 @@ export class App {
   dark: boolean;
   lastElapsedMs = NaN;
   lastRoundTripMs = NaN;
+  /** The certificate of the latest configuration, when it has arrived. */
+  cert: CertifyReport | null = null;
+  /** Request number of `cert` and the time from the edit to its answer, ms. */
+  certSeq = 0;
+  certMs = NaN;
+  certClient: CertifyClient | null = null;
 
   constructor(initial: RunConfig, dark: boolean) {
     this.store = new ConfigStore(initial);
@@ -95,6 +107,29 @@ export class App {
       busy: (b) => this.ev.emit('busy', b),
     });
     this.live.request(this.store.config);
+  }
+
+  /** Asks for the certificate of every configuration (latest wins), with the bounds' initial conditions from the latest run. */
+  startCertify(): void {
+    const client = new CertifyClient((b, signal) => postCertify(b, signal), {
+      result: (r, info) => {
+        this.cert = r;
+        this.certSeq = info.seq;
+        this.certMs = info.ms;
+        this.ev.emit('cert', r);
+      },
+      error: (e, seq) => {
+        this.cert = null;
+        this.certSeq = seq;
+        this.ev.emit('certError', e.body);
+      },
+      busy: (b) => this.ev.emit('certBusy', b),
+    });
+    this.certClient = client;
+    this.ev.on('run', (run) => client.setInitial(initialFromRun(run)));
+    this.store.subscribe((c) => client.request(c));
+    client.setInitial(initialFromRun(this.run));
+    client.request(this.store.config);
   }
 
   pin(run: CompactRun, config: RunConfig, label: string, presetId?: string): Pin {

@@ -233,6 +233,9 @@ async function boot(): Promise<void> {
       showError(toApiError(e).body);
     }
   };
+  // The certificate first: its request leaves before the live run's, so the
+  // badge usually updates before the (heavier) plots.
+  app.startCertify();
   // While a control is dragged, runs come at 600 samples (about 240 kB instead
   // of 800 kB a message); the gesture's end asks again at full resolution.
   app.store.onGestureEnd(() => app.live.request(app.store.config));

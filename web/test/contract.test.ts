@@ -20,7 +20,7 @@ const SERVER_COLUMNS = [
 describe('telemetry contract', () => {
   it('plots read only server columns', () => {
     for (const p of PLOTS) for (const s of p.series) expect(SERVER_COLUMNS).toContain(s.col);
-    expect(PLOTS.map((p) => p.id)).toEqual(['omega_b1', 'omega_b2', 'omega_b3', 'e_omega', 'flip', 'altitude', 'torque', 'rotors']);
+    expect(PLOTS.map((p) => p.id)).toEqual(['omega_b1', 'omega_b2', 'omega_b3', 'e_omega', 'theta', 'flip', 'altitude', 'torque', 'rotors']);
     expect(PLOTS.filter((p) => p.saturation)).toHaveLength(1);
   });
   it('every plot has a series drawn for ghosts and pins', () => {

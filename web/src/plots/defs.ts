@@ -1,7 +1,7 @@
 // Content: which plots the results view shows, built from column names of
 // server/sim/src/run.rs. The chart engine (chart.ts) knows nothing of these.
 
-export type Palette = Record<'b1' | 'b2' | 'b3' | 'ref' | 'r1' | 'r2' | 'r3' | 'r4' | 'ghost' | 'text' | 'grid' | 'ground' | 'sat', string> & {
+export type Palette = Record<'b1' | 'b2' | 'b3' | 'ref' | 'bound' | 'r1' | 'r2' | 'r3' | 'r4' | 'ghost' | 'text' | 'grid' | 'ground' | 'sat', string> & {
   pins: string[];
   phase: Record<'climb' | 'maneuver' | 'dr1' | 'dr2', string>;
 };
@@ -25,6 +25,7 @@ export function palette(dark: boolean): Palette {
     b2: o.vermillion,
     b3: o.green,
     ref: dark ? '#f2f2f2' : '#1a1a1a',
+    bound: o.purple,
     r1: o.orange,
     r2: dark ? o.sky : o.blue,
     r3: o.green,
@@ -65,7 +66,12 @@ export interface PlotDef {
   ground?: boolean;
   /** Columns `rotorN_saturated` marked along the bottom. */
   saturation?: boolean;
+  /** A curve of the certificate's envelope (POST /api/certify, a bound) drawn when certified. */
+  bound?: { key: 'e_omega_bound_rad_s' | 'attitude_bound_rad'; label: string; scale?: number };
 }
+
+/** Legend of the certificate's curves (the server sends the same text). */
+export const BOUND_LEGEND = 'bound (Prop. 2.5)';
 
 const DEG = 180 / Math.PI;
 
@@ -86,6 +92,14 @@ export const PLOTS: PlotDef[] = [
     title: '|e_ω| = |ω − ω_d|',
     unit: 'rad/s',
     series: [{ col: 'e_omega_norm_rad_s', label: '|e_ω|', color: 'b2', overlay: true }],
+    bound: { key: 'e_omega_bound_rad_s', label: `|e_ω| ${BOUND_LEGEND} (2.63)` },
+  },
+  {
+    id: 'theta',
+    title: 'attitude error Θ to the ideal frame (2.70)',
+    unit: 'deg',
+    series: [{ col: 'attitude_error_rad', label: 'Θ', color: 'b1', scale: DEG, overlay: true }],
+    bound: { key: 'attitude_bound_rad', label: `Θ ${BOUND_LEGEND} (2.72)`, scale: DEG },
   },
   {
     id: 'flip',

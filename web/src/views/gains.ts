@@ -6,6 +6,7 @@ import type { ControllerInfo, GainSpec, Json, JsonObject, RunConfig } from '../a
 import { numberField, selectField } from '../ui/fields';
 import { h, nextId } from '../ui/dom';
 import { Panel } from './panel';
+import { CertBadge } from './certbadge';
 
 const AXIS = ['b1 (roll)', 'b2 (pitch)', 'b3 (yaw)'];
 
@@ -97,9 +98,12 @@ function write(config: RunConfig, path: string, v: Json): void {
 
 export class GainsPanel extends Panel {
   private link = true;
+  /** Kept across re-renders (it listens to the certificate itself). */
+  private badge: CertBadge;
 
   constructor(app: App) {
     super(app, h('section.panel', { 'aria-label': 'Controller and gains', id: 'gains-panel' }));
+    this.badge = new CertBadge(app);
     app.ev.on('catalog', () => {
       if (this.el.hidden) this.markStale();
       else this.rerender();
@@ -112,6 +116,7 @@ export class GainsPanel extends Panel {
     const linkBox = h('input', { type: 'checkbox', id: linkId, checked: this.link });
     linkBox.addEventListener('change', () => (this.link = linkBox.checked));
     const sections: HTMLElement[] = [
+      this.badge.el,
       h('div.row', {}, h('label.inline', { for: linkId }, linkBox, ' link roll and pitch (b1 = b2)')),
     ];
     if (this.app.controllers.length === 0) sections.push(h('p.hint', {}, 'Loading the controller catalogue…'));

@@ -5,6 +5,7 @@ import type { App, Pin } from '../app';
 import type { CompactRun, Metrics } from '../api/types';
 import { Chart, type ChartSpec, type SeriesStyle } from '../plots/chart';
 import { PLOTS, palette, type PlotDef, type Palette } from '../plots/defs';
+import type { CertifyReport } from '../api/certify';
 import { alignTables, column, flagSpans, minMaxIndices, phaseBands, pick, type Table } from '../plots/data';
 import { fmtNum } from '../state/diff';
 import { fill, h } from '../ui/dom';
@@ -82,19 +83,28 @@ function runTable(def: PlotDef, run: CompactRun, overlayOnly: boolean): Table {
   return { x: pick(t, idx), ys };
 }
 
-function specFor(def: PlotDef, pal: Palette, ghost: boolean, pins: Pin[]): ChartSpec {
+/** The certificate's curve for a plot (server-sampled, on the run's time axis), when certified. */
+export function boundTable(def: PlotDef, cert: CertifyReport | null): Table | null {
+  const env = cert?.certified ? cert.envelope : null;
+  if (!def.bound || !env) return null;
+  const k = def.bound.scale ?? 1;
+  return { x: env.t_s, ys: [env[def.bound.key].map((v) => v * k)] };
+}
+
+function specFor(def: PlotDef, pal: Palette, ghost: boolean, pins: Pin[], bound: boolean): ChartSpec {
   const series: SeriesStyle[] = def.series.map((s) => ({
     label: s.label,
     stroke: pal[s.color],
     ...(s.dash ? { dash: s.dash } : {}),
   }));
+  if (bound && def.bound) series.push({ label: def.bound.label, stroke: pal.bound, width: 2, dash: [2, 3] });
   const overlays = def.series.filter((s) => s.overlay);
   if (ghost) for (const s of overlays) series.push({ label: `${s.label} (previous)`, stroke: pal.ghost, width: 1.25, dash: [3, 3] });
   pins.forEach((p, i) => {
     const color = pal.pins[i % pal.pins.length]!;
     for (const s of overlays) series.push({ label: `${s.label} [${p.label}]`, stroke: color, width: 1.25, dash: i % 2 ? [8, 3] : [] });
   });
-  return { title: def.title, unit: def.unit, series, text: pal.text, grid: pal.grid, legendCount: def.series.length };
+  return { title: def.title, unit: def.unit, series, text: pal.text, grid: pal.grid, legendCount: def.series.length + (bound && def.bound ? 1 : 0) };
 }
 
 export class ResultsView {
@@ -138,6 +148,18 @@ export class ResultsView {
       this.grid,
     );
     app.ev.on('run', () => this.render());
+    // A new certificate redraws only the plots that show its curves, in the
+    // next frame (the badge beside the gains is shown first).
+    let boundFrame = 0;
+    const redrawBounds = () => {
+      if (boundFrame) return;
+      boundFrame = requestAnimationFrame(() => {
+        boundFrame = 0;
+        this.render(PLOTS.filter((p) => p.bound).map((p) => p.id));
+      });
+    };
+    app.ev.on('cert', redrawBounds);
+    app.ev.on('certError', redrawBounds);
     app.ev.on('pins', () => this.render());
     app.ev.on('theme', () => {
       for (const c of this.charts.values()) c.destroy();
@@ -146,10 +168,10 @@ export class ResultsView {
     });
   }
 
-  render(): void {
+  render(only?: string[]): void {
     const run = this.app.run;
     if (!run) return;
-    this.renderMetrics(run);
+    if (!only) this.renderMetrics(run);
     const pal = palette(this.app.dark);
     const ghost = this.showGhost && this.app.prev ? this.app.prev : null;
     const pins = this.app.pins;
@@ -157,12 +179,18 @@ export class ResultsView {
     fill(
       this.key,
       ghost ? h('span', {}, h('span.swatch.dashed', { style: `border-color:${pal.ghost}`, 'aria-hidden': 'true' }), ' previous run') : null,
+      this.app.cert?.envelope && this.app.cert.certified
+        ? h('span.bound-key', {}, h('span.swatch.dashed', { style: `border-color:${pal.bound}`, 'aria-hidden': 'true' }), ` ${this.app.cert.envelope.label}: a bound for the error dynamics (2.21)–(2.22) from the run's |e_ω(t0)|, Θ(t0), not a simulation`)
+        : null,
       ...pins.map((p, i) => h('span', {}, h('span.swatch', { style: `background:${pal.pins[i % pal.pins.length]}`, 'aria-hidden': 'true' }), ` ${p.label} (pinned)`)),
     );
     const t = column(run, 't_s');
+    const cert = this.app.cert;
     for (const def of PLOTS) {
+      if (only && !only.includes(def.id)) continue;
       let chart = this.charts.get(def.id);
-      const spec = specFor(def, pal, ghost !== null, pins);
+      const bound = boundTable(def, cert);
+      const spec = specFor(def, pal, ghost !== null, pins, bound !== null);
       if (!chart) {
         chart = new Chart(this.grid, spec, this.app.group);
         chart.el.dataset.plot = def.id;
@@ -183,6 +211,7 @@ export class ResultsView {
           : {}),
       });
       const tables = [runTable(def, run, false)];
+      if (bound) tables.push(bound);
       if (ghost) tables.push(runTable(def, ghost, true));
       for (const p of pins) tables.push(runTable(def, p.run, true));
       chart.setData(alignTables(tables));

@@ -1,0 +1,165 @@
+// The live certificate: one POST /api/certify per edit, latest wins.
+//
+// An edit is sent after `delayMs` (0 by default: at once when nothing is in
+// flight, so the badge follows an edit in one round trip); while a request is
+// in flight, later edits collapse into one pending request, sent when the
+// answer comes back. An answer is shown only if it answers the latest
+// request (stale answers are dropped). The initial conditions of the bounds
+// (|e_ω(t0)|, Θ(t0)) are read from the latest run; a new run with other
+// values asks again, so the drawn envelope starts from that run.
+
+import type { CompactRun, RunConfig } from '../api/types';
+import type { CertifyBody, CertifyReport } from '../api/certify';
+import type { ApiError } from '../api/http';
+import { fmtNum } from './diff';
+
+export type Fetcher = (body: CertifyBody, signal: AbortSignal) => Promise<CertifyReport>;
+
+export interface CertifyHandlers {
+  result: (report: CertifyReport, info: { seq: number; config: RunConfig; ms: number }) => void;
+  error: (err: ApiError, seq: number) => void;
+  /** A request was sent (true) or the last answer arrived (false). */
+  busy?: (b: boolean) => void;
+}
+
+export interface Initial {
+  e0_rad_s: number;
+  theta0_rad: number;
+}
+
+/** |e_ω| and Θ at the maneuver start of a run (its first maneuver phase), clamped to the API's ranges. */
+export function initialFromRun(run: CompactRun | null): Initial | null {
+  if (!run) return null;
+  const span = run.phases.find((p) => p.phase === 'maneuver');
+  const t = run.columns['t_s'];
+  const e = run.columns['e_omega_norm_rad_s'];
+  const th = run.columns['attitude_error_rad'];
+  if (!span || !t || !e || !th) return null;
+  let k = t.findIndex((x) => x >= span.start_s - 1e-9);
+  if (k < 0) return null;
+  k = Math.min(k, e.length - 1, th.length - 1);
+  const clamp = (v: number | undefined, hi: number) => (typeof v === 'number' && Number.isFinite(v) ? Math.min(hi, Math.max(0, v)) : 0);
+  return { e0_rad_s: clamp(e[k], 100), theta0_rad: clamp(th[k], Math.PI) };
+}
+
+export class CertifyClient {
+  private seq = 0;
+  private inFlight: { seq: number; ctl: AbortController } | null = null;
+  private pending: { seq: number; body: CertifyBody; t0: number } | null = null;
+  private timer: ReturnType<typeof setTimeout> | null = null;
+  private initial: Initial | null = null;
+  private config: RunConfig | null = null;
+  /** Sequence number of the answer shown last. */
+  shown = 0;
+
+  constructor(
+    private fetcher: Fetcher,
+    private handlers: CertifyHandlers,
+    private delayMs = 0,
+    private now: () => number = () => performance.now(),
+  ) {}
+
+  /** Asks for the certificate of `config` (an edit). */
+  request(config: RunConfig): void {
+    this.config = config;
+    this.schedule();
+  }
+
+  /** A new run arrived: ask again if its initial conditions differ. */
+  setInitial(init: Initial | null): void {
+    const same =
+      (init === null && this.initial === null) ||
+      (init !== null && this.initial !== null && init.e0_rad_s === this.initial.e0_rad_s && init.theta0_rad === this.initial.theta0_rad);
+    this.initial = init;
+    if (!same && this.config) this.schedule();
+  }
+
+  /** The latest request's number (answers to older ones are dropped). */
+  get latest(): number {
+    return this.seq;
+  }
+
+  private body(): CertifyBody | null {
+    if (!this.config) return null;
+    return { config: this.config, ...(this.initial ?? {}) };
+  }
+
+  private schedule(): void {
+    const body = this.body();
+    if (!body) return;
+    this.pending = { seq: ++this.seq, body, t0: this.pending?.t0 ?? this.now() };
+    if (this.timer !== null) clearTimeout(this.timer);
+    this.timer = null;
+    if (this.inFlight) return; // sent when the answer comes back
+    if (this.delayMs <= 0) this.flush();
+    else this.timer = setTimeout(() => ((this.timer = null), this.flush()), this.delayMs);
+  }
+
+  private flush(): void {
+    const p = this.pending;
+    if (!p || this.inFlight) return;
+    this.pending = null;
+    const ctl = new AbortController();
+    this.inFlight = { seq: p.seq, ctl };
+    this.handlers.busy?.(true);
+    const config = p.body.config;
+    this.fetcher(p.body, ctl.signal).then(
+      (report) => this.done(p.seq, () => this.handlers.result(report, { seq: p.seq, config, ms: this.now() - p.t0 })),
+      (err: unknown) => {
+        if (err instanceof Error && err.name === 'AbortError') return this.done(p.seq, () => {});
+        this.done(p.seq, () => this.handlers.error(err as ApiError, p.seq));
+      },
+    );
+  }
+
+  private done(seq: number, show: () => void): void {
+    if (this.inFlight?.seq === seq) this.inFlight = null;
+    // Only the answer to the latest request is shown.
+    if (seq === this.seq) {
+      this.shown = seq;
+      show();
+    }
+    if (this.pending) {
+      if (this.delayMs <= 0) this.flush();
+      else if (this.timer === null) this.timer = setTimeout(() => ((this.timer = null), this.flush()), this.delayMs);
+    } else this.handlers.busy?.(false);
+  }
+}
+
+export type BadgeState = 'certified' | 'not-certified' | 'none' | 'error' | 'pending';
+
+export interface BadgeModel {
+  state: BadgeState;
+  /** Headline, e.g. "certified (Prop. 2.5)". */
+  title: string;
+  /** The figures, each with its unit. */
+  details: string[];
+}
+
+const METHOD: Record<string, string> = {
+  proposition_2_5: 'Prop. 2.5',
+  hull_4_26_4_27: '(4.26)–(4.27)',
+  hull_5_40: '(5.40)',
+};
+
+/** What the badge says for a report (all figures are the server's bounds). */
+export function badgeModel(r: CertifyReport): BadgeModel {
+  const m = r.method ? (METHOD[r.method] ?? r.method) : '';
+  if (r.certified === null) {
+    return { state: 'none', title: 'no certificate for this controller', details: r.reason ? [r.reason] : [] };
+  }
+  const axes = r.segments.length > 1 ? `${r.segments.length} sub-rotations` : '';
+  if (r.certified) {
+    const details: string[] = [];
+    if (r.decay_rate_per_s !== null) details.push(`decay rate ρ3/(2ρ2) ≥ ${fmtNum(r.decay_rate_per_s, 3)} 1/s`);
+    if (r.rho_bound_rad !== null) details.push(`ρ_bound (3.2) ${fmtNum(r.rho_bound_rad, 3)} rad`);
+    if (r.overshoot !== null) details.push(`overshoot √(ρ2/ρ1) ${fmtNum(r.overshoot, 3)}`);
+    if (r.method !== 'proposition_2_5' && r.margin !== null) details.push(`margin λ_min/|λ_max| ${fmtNum(r.margin, 3)}`);
+    if (axes) details.push(`all ${axes}`);
+    return { state: 'certified', title: `certified (${m})`, details };
+  }
+  const seg = r.worst_segment !== null && r.segments.length > 1 ? ` on sub-rotation ${r.worst_segment + 1}` : '';
+  const details = [`block ${r.binding_block ?? '?'} fails${seg}`];
+  if (r.margin !== null) details.push(`margin ${r.method === 'proposition_2_5' ? 't' : 'λ_min/|λ_max|'} = ${fmtNum(r.margin, 3)}`);
+  return { state: 'not-certified', title: `not certified (${m})`, details };
+}

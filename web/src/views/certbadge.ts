@@ -1,0 +1,45 @@
+// The live certificate badge beside the gains: certified or not, the decay
+// rate and ρ_bound, or the failing block and its margin, from POST
+// /api/certify on every edit (state/certify.ts). Labelled as a bound.
+
+import type { App } from '../app';
+import { badgeModel, type BadgeModel } from '../state/certify';
+import { h } from '../ui/dom';
+
+declare global {
+  interface Window {
+    /** Last badge update, for the e2e timing: request number, performance.now() when shown. */
+    __aerobatCert?: { seq: number; shownAt: number; state: string };
+  }
+}
+
+export class CertBadge {
+  readonly el: HTMLElement;
+  private head: HTMLElement;
+  private list: HTMLElement;
+  private busy: HTMLElement;
+
+  constructor(app: App) {
+    this.head = h('strong.cert-head', {}, 'certificate…');
+    this.list = h('ul.cert-details');
+    this.busy = h('span.cert-busy', { hidden: true }, ' updating…');
+    this.el = h(
+      'div.cert-badge',
+      { id: 'cert-badge', role: 'status', 'aria-live': 'polite', 'data-state': 'pending' },
+      h('div.cert-title', {}, this.head, this.busy, ' ', h('small.bound-label', {}, 'bound — a computed guarantee, not a simulation')),
+      this.list,
+    );
+    app.ev.on('cert', (r) => this.show(badgeModel(r), app.certSeq));
+    app.ev.on('certError', (e) =>
+      this.show({ state: 'error', title: 'no certificate: the server refused the configuration', details: [e ? `${e.field ? `${e.field}: ` : ''}${e.message}` : ''] }, app.certSeq),
+    );
+    app.ev.on('certBusy', (b) => (this.busy.hidden = !b));
+  }
+
+  private show(m: BadgeModel, seq: number): void {
+    this.el.dataset.state = m.state;
+    this.head.textContent = `${m.state === 'certified' ? '✓' : m.state === 'not-certified' ? '✗' : '–'} ${m.title}`;
+    this.list.replaceChildren(...m.details.map((d) => h('li', {}, d)));
+    window.__aerobatCert = { seq, shownAt: performance.now(), state: m.state };
+  }
+}

@@ -1,0 +1,163 @@
+// The live certificate state: latest wins, one request in flight, stale
+// answers dropped, initial conditions from the run, the badge's text and
+// the plots' bound curves.
+import { describe, expect, it } from 'vitest';
+import { CertifyClient, badgeModel, initialFromRun } from '../src/state/certify';
+import type { CertifyBody, CertifyReport } from '../src/api/certify';
+import type { CompactRun, RunConfig } from '../src/api/types';
+import { boundTable } from '../src/views/results';
+import { PLOTS } from '../src/plots/defs';
+
+const cfg = (seed: number): RunConfig => ({
+  schema_version: 1,
+  vehicle: 'crazyflie2',
+  seed,
+  maneuver: { name: 'f', segments: [{ axis: [1, 0, 0], theta_g_rad: [2, 2, 2], omega_max_rad_s: 20 }] },
+});
+
+function report(over: Partial<CertifyReport> = {}): CertifyReport {
+  return {
+    kind: 'bound',
+    controller: 'linear',
+    method: 'proposition_2_5',
+    certified: true,
+    e_omega0_rad_s: 1,
+    theta0_rad: 0,
+    maneuver_start_s: 0.5,
+    horizon_s: 1,
+    worst_segment: 0,
+    decay_rate_per_s: 11.5,
+    overshoot: 1.3,
+    rho_bound_rad: 0.11,
+    attitude_bound_rad: 0.11,
+    binding_block: null,
+    margin: null,
+    segments: [],
+    envelope: { label: 'bound (Prop. 2.5)', t_s: [0.5, 1.0, 1.5], e_omega_bound_rad_s: [1.3, 0.5, 0.2], attitude_bound_rad: [0, 0.05, 0.08] },
+    ...over,
+  };
+}
+
+/** A fetcher whose answers the test releases by hand. */
+function manual() {
+  const calls: { body: CertifyBody; signal: AbortSignal; resolve: (r: CertifyReport) => void; reject: (e: unknown) => void }[] = [];
+  const fetcher = (body: CertifyBody, signal: AbortSignal) =>
+    new Promise<CertifyReport>((resolve, reject) => calls.push({ body, signal, resolve, reject }));
+  return { calls, fetcher };
+}
+
+const tick = () => new Promise((r) => setTimeout(r, 0));
+
+describe('CertifyClient', () => {
+  it('sends at once, collapses edits while in flight into the latest, drops stale answers', async () => {
+    const { calls, fetcher } = manual();
+    const shown: number[] = [];
+    const c = new CertifyClient(fetcher, { result: (_r, i) => shown.push(i.config.seed ?? -1), error: () => {} });
+    c.request(cfg(1));
+    expect(calls).toHaveLength(1);
+    c.request(cfg(2));
+    c.request(cfg(3));
+    expect(calls).toHaveLength(1); // one in flight
+    calls[0]!.resolve(report());
+    await tick();
+    // The answer to seed 1 is stale (seed 3 is the latest): not shown; seed 3 is sent, seed 2 never.
+    expect(shown).toEqual([]);
+    expect(calls).toHaveLength(2);
+    expect(calls[1]!.body.config.seed).toBe(3);
+    calls[1]!.resolve(report());
+    await tick();
+    expect(shown).toEqual([3]);
+    expect(c.shown).toBe(c.latest);
+  });
+
+  it('an error answers the latest request too; an older error is dropped', async () => {
+    const { calls, fetcher } = manual();
+    const errors: number[] = [];
+    const shown: number[] = [];
+    const c = new CertifyClient(fetcher, { result: (_r, i) => shown.push(i.seq), error: (_e, seq) => errors.push(seq) });
+    c.request(cfg(1));
+    c.request(cfg(2));
+    calls[0]!.reject({ status: 422, code: 'invalid_field', message: 'x' });
+    await tick();
+    expect(errors).toEqual([]);
+    calls[1]!.reject({ status: 422, code: 'invalid_field', message: 'y' });
+    await tick();
+    expect(errors).toEqual([c.latest]);
+    expect(shown).toEqual([]);
+  });
+
+  it('sends the initial conditions of the latest run and asks again when they change', async () => {
+    const { calls, fetcher } = manual();
+    const c = new CertifyClient(fetcher, { result: () => {}, error: () => {} });
+    c.request(cfg(1));
+    expect(calls[0]!.body.e0_rad_s).toBeUndefined();
+    calls[0]!.resolve(report());
+    await tick();
+    c.setInitial({ e0_rad_s: 0.2, theta0_rad: 0.01 });
+    expect(calls).toHaveLength(2);
+    expect(calls[1]!.body).toMatchObject({ e0_rad_s: 0.2, theta0_rad: 0.01 });
+    calls[1]!.resolve(report());
+    await tick();
+    c.setInitial({ e0_rad_s: 0.2, theta0_rad: 0.01 }); // same values: no request
+    expect(calls).toHaveLength(2);
+  });
+
+  it('with a delay, a burst of edits is one request', async () => {
+    const { calls, fetcher } = manual();
+    const c = new CertifyClient(fetcher, { result: () => {}, error: () => {} }, 5);
+    c.request(cfg(1));
+    c.request(cfg(2));
+    c.request(cfg(3));
+    expect(calls).toHaveLength(0);
+    await new Promise((r) => setTimeout(r, 20));
+    expect(calls.map((x) => x.body.config.seed)).toEqual([3]);
+  });
+});
+
+describe('initialFromRun', () => {
+  it('reads |e_ω| and Θ at the first sample of the maneuver phase', () => {
+    const run = {
+      phases: [
+        { phase: 'climb', maneuver_index: 0, start_s: 0.2, end_s: 0.5 },
+        { phase: 'maneuver', maneuver_index: 0, start_s: 0.5, end_s: 1.2 },
+      ],
+      columns: { t_s: [0, 0.25, 0.5, 0.75], e_omega_norm_rad_s: [0, 0.1, 0.3, 2], attitude_error_rad: [0, 0.01, 0.02, 0.5] },
+    } as unknown as CompactRun;
+    expect(initialFromRun(run)).toEqual({ e0_rad_s: 0.3, theta0_rad: 0.02 });
+    expect(initialFromRun(null)).toBeNull();
+    expect(initialFromRun({ ...run, phases: [] })).toBeNull();
+  });
+});
+
+describe('badgeModel', () => {
+  it('certified: decay rate and ρ_bound', () => {
+    const m = badgeModel(report());
+    expect(m.state).toBe('certified');
+    expect(m.title).toBe('certified (Prop. 2.5)');
+    expect(m.details.join(' ')).toContain('11.5 1/s');
+    expect(m.details.join(' ')).toContain('ρ_bound (3.2) 0.11 rad');
+  });
+  it('not certified: the failing block and its margin', () => {
+    const m = badgeModel(report({ certified: false, binding_block: 'A_e2-B_e', margin: -0.031, decay_rate_per_s: null, envelope: null }));
+    expect(m.state).toBe('not-certified');
+    expect(m.title).toContain('not certified');
+    expect(m.details).toEqual(['block A_e2-B_e fails', 'margin t = -0.031']);
+  });
+  it('no certificate for the geometric controller', () => {
+    const m = badgeModel(report({ controller: 'geometric', method: null, certified: null, reason: 'no certificate for this controller: …' }));
+    expect(m.state).toBe('none');
+    expect(m.title).toBe('no certificate for this controller');
+  });
+});
+
+describe('boundTable', () => {
+  it('draws the server curve only when certified, scaled for the plot', () => {
+    const e = PLOTS.find((p) => p.id === 'e_omega')!;
+    const th = PLOTS.find((p) => p.id === 'theta')!;
+    expect(boundTable(e, report())).toEqual({ x: [0.5, 1.0, 1.5], ys: [[1.3, 0.5, 0.2]] });
+    expect(boundTable(th, report())!.ys[0]![1]).toBeCloseTo((0.05 * 180) / Math.PI, 12);
+    expect(boundTable(e, report({ certified: false }))).toBeNull();
+    expect(boundTable(PLOTS.find((p) => p.id === 'flip')!, report())).toBeNull();
+    expect(e.bound!.label).toContain('bound (Prop. 2.5)');
+  });
+});
