@@ -202,7 +202,7 @@ async function boot(): Promise<void> {
       'header.top',
       {},
       h('h1', {}, 'Aerobat'),
-      h('span.tagline', {}, 'aerobatic quadrotor flight controllers — every number here is a simulation'),
+      h('span.tagline', {}, 'aerobatic quadrotor flight controllers — every number here is a simulation unless labelled a bound'),
       h('div.spacer'),
       status,
       busy,
