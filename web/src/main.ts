@@ -204,7 +204,7 @@ async function boot(): Promise<void> {
       'header.top',
       {},
       h('h1', {}, 'Aerobat'),
-      h('span.tagline', {}, 'aerobatic quadrotor flight controllers — every number here is a simulation'),
+      h('span.tagline', {}, 'aerobatic quadrotor flight controllers — every number here is a simulation unless labelled a bound'),
       h('div.spacer'),
       status,
       busy,
@@ -235,6 +235,9 @@ async function boot(): Promise<void> {
       showError(toApiError(e).body);
     }
   };
+  // The certificate first: its request leaves before the live run's, so the
+  // badge usually updates before the (heavier) plots.
+  app.startCertify();
   // While a control is dragged, runs come at 600 samples (about 240 kB instead
   // of 800 kB a message); the gesture's end asks again at full resolution.
   app.store.onGestureEnd(() => app.live.request(app.store.config));

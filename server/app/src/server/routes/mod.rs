@@ -2,6 +2,7 @@
 //! OpenAPI spec is generated from the same registrations that serve.
 
 pub mod catalogue;
+pub mod certify;
 pub mod compare;
 pub mod maneuvers;
 pub mod presets;
@@ -18,6 +19,7 @@ pub fn router() -> OpenApiRouter<AppState> {
         .merge(maneuvers::router())
         .merge(simulate::router())
         .merge(compare::router())
+        .merge(certify::router())
         .merge(presets::router())
         .merge(super::live::router())
         .merge(super::openapi::router())
