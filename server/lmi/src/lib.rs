@@ -17,6 +17,7 @@ mod formulation;
 mod grid;
 mod model;
 mod optimizer;
+pub mod parquet_out;
 mod sdp;
 mod sweep;
 mod verify;
@@ -38,8 +39,9 @@ pub use model::{CertificateInput, SCALE, flip_jacobian, flip_jacobian_sym};
 pub use optimizer::{
     GainPoint, Method, Plant, PointStatus, SubproblemSettings, SubproblemSolution, solve_subproblem,
 };
+pub use parquet_out::{csv_to_parquet, read_parquet, write_parquet};
 pub use sweep::{
     BestPoint, COLUMNS, PointHook, Progress, Shard, StatusCounts, SweepOptions, SweepRow,
-    SweepSummary, read_sweep, run_sweep,
+    SweepSummary, parquet_path, read_sweep, run_sweep,
 };
 pub use verify::{BLOCK_NAMES, BlockEig, Margins, Verification};

@@ -15,6 +15,9 @@
 //! - **Shards** `i/n` (1-based) take the points with `index % n == i − 1`.
 //! - A [`PointHook`] adds columns per point (e.g. `ρ_sim` from a simulator),
 //!   computed on the worker threads.
+//! - **Parquet**: when the shard is complete the same rows are also written
+//!   to `<out>.parquet` (atomically, after the sorted CSV), see
+//!   [`crate::parquet_out`]; the CSV stays the journal a resume reads.
 //!
 //! [`SubproblemSettings::prescreen`]: crate::SubproblemSettings::prescreen
 
@@ -232,6 +235,14 @@ pub struct SweepSummary {
     pub elapsed_s: f64,
     /// The output file.
     pub path: PathBuf,
+    /// The Parquet copy ([`parquet_path`]), written when `complete`.
+    pub parquet_path: Option<PathBuf>,
+}
+
+/// Where the Parquet copy of the sweep CSV `out` goes: same path with the
+/// extension `parquet` (`sweep.csv` → `sweep.parquet`).
+pub fn parquet_path(out: &Path) -> PathBuf {
+    out.with_extension("parquet")
 }
 
 fn io_err(path: &Path) -> impl Fn(std::io::Error) -> LmiError + '_ {
@@ -260,7 +271,7 @@ fn columns_line(hook: Option<&dyn PointHook>) -> String {
     cols.join(",")
 }
 
-fn clean(s: &str) -> String {
+pub(crate) fn clean(s: &str) -> String {
     s.replace([',', '\n', '\r'], " ")
 }
 
@@ -678,6 +689,8 @@ pub fn run_sweep(
             w.get_ref().sync_all().map_err(io_err(&tmp))?;
         }
         std::fs::rename(&tmp, out).map_err(io_err(out))?;
+        let cols: Vec<String> = columns.split(',').map(str::to_string).collect();
+        crate::parquet_out::write_parquet(&parquet_path(out), &header, &cols, &rows)?;
     }
     let (counts, pass, best) = summarize(grid, &rows);
     Ok(SweepSummary {
@@ -691,6 +704,7 @@ pub fn run_sweep(
         best,
         elapsed_s: t0.elapsed().as_secs_f64(),
         path: out.to_path_buf(),
+        parquet_path: complete.then(|| parquet_path(out)),
     })
 }
 

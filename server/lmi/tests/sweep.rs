@@ -373,3 +373,88 @@ fn a_panicking_hook_does_not_end_the_sweep() {
         assert_eq!(r.extra[0], want, "row {}", r.index);
     }
 }
+
+/// A hook whose text has commas and newlines (cleaned in both files) and an
+/// empty value on some rows.
+struct Texty;
+impl PointHook for Texty {
+    fn columns(&self) -> Vec<String> {
+        vec!["note".into(), "rho_sim_rad".into()]
+    }
+    fn evaluate(&self, index: u64, _p: &GainPoint, s: &SubproblemSolution) -> Vec<String> {
+        let rho = s.f0.map(|f| format!("{}", f / 3.0)).unwrap_or_default();
+        vec![format!("a,b\nc{index}"), rho]
+    }
+}
+
+#[test]
+fn parquet_copy_matches_the_csv_rows_exactly() {
+    let g = small_grid();
+    let out = tmp("parquet.csv");
+    let pq = aerobat_lmi::parquet_path(&out);
+    let _ = std::fs::remove_file(&pq);
+    let s = run_sweep(&g, &out, &opts(2), Some(&Texty), &mut |_| {}).unwrap();
+    assert!(s.complete);
+    assert_eq!(s.parquet_path.as_deref(), Some(pq.as_path()));
+    let (h_csv, c_csv, r_csv) = read_sweep(&out).unwrap();
+    let (h_pq, c_pq, r_pq) = aerobat_lmi::read_parquet(&pq).unwrap();
+    assert_eq!(r_csv.len(), 108);
+    assert_eq!(h_pq, h_csv);
+    assert_eq!(c_pq, c_csv);
+    // every field of every row, f64s bit for bit, nulls where the CSV is empty
+    assert_eq!(r_pq, r_csv);
+    assert!(r_pq.iter().any(|r| r.rho1.is_none()) && r_pq.iter().any(|r| r.rho1.is_some()));
+    assert!(r_pq.iter().all(|r| !r.extra[0].contains(',')));
+    // the CSV rows are the Parquet rows written as CSV, byte for byte
+    let text = std::fs::read_to_string(&out).unwrap();
+    let body: Vec<&str> = text.lines().skip(2).collect();
+    let again: Vec<String> = r_pq.iter().map(|r| r.to_csv()).collect();
+    assert_eq!(body, again);
+    // a corrupted value would be seen
+    let mut bad = r_csv.clone();
+    bad[5].point.gamma_per_s = f64::from_bits(bad[5].point.gamma_per_s.to_bits() + 1);
+    assert_ne!(r_pq, bad);
+}
+
+#[test]
+fn parquet_is_written_by_the_resume_that_completes_a_cancelled_sweep() {
+    let g = small_grid();
+    let out = tmp("parquet-resume.csv");
+    let pq = aerobat_lmi::parquet_path(&out);
+    let _ = std::fs::remove_file(&pq);
+    let cancel = AtomicBool::new(false);
+    let o = SweepOptions {
+        cancel: Some(&cancel),
+        ..opts(2)
+    };
+    let s = run_sweep(&g, &out, &o, None, &mut |p| {
+        if p.done >= 30 {
+            cancel.store(true, Ordering::Relaxed);
+        }
+    })
+    .unwrap();
+    assert!(!s.complete && s.parquet_path.is_none());
+    assert!(!pq.exists(), "no Parquet file for an incomplete sweep");
+    // a partial CSV converts too (what the server offers for a cancelled job)
+    let partial = tmp("parquet-partial.parquet");
+    let n = aerobat_lmi::csv_to_parquet(&out, &partial).unwrap();
+    assert_eq!(n, s.rows);
+    assert_eq!(
+        aerobat_lmi::read_parquet(&partial).unwrap().2,
+        read_sweep(&out).unwrap().2
+    );
+    let s2 = run_sweep(&g, &out, &opts(2), None, &mut |_| {}).unwrap();
+    assert!(s2.complete);
+    let (_, _, rows) = aerobat_lmi::read_parquet(&pq).unwrap();
+    assert_eq!(rows, read_sweep(&out).unwrap().2);
+    assert_eq!(rows.len(), 108);
+    assert!(rows.windows(2).all(|w| w[0].index < w[1].index));
+    assert!(!pq.with_extension("parquet.tmp").exists());
+}
+
+#[test]
+fn a_file_that_is_not_a_sweep_parquet_is_refused() {
+    let p = tmp("garbage.parquet");
+    std::fs::write(&p, b"PAR1 not really").unwrap();
+    assert!(aerobat_lmi::read_parquet(&p).is_err());
+}

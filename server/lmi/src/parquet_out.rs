@@ -1,0 +1,309 @@
+//! Parquet copy of a sweep file (issue #5: "CSV and Parquet").
+//!
+//! The CSV written by [`run_sweep`](crate::run_sweep) stays the resumable
+//! journal: rows are appended as points finish, and a killed sweep resumes
+//! from it. The Parquet file is derived from those rows, never appended
+//! to: [`run_sweep`](crate::run_sweep) writes `<out>.parquet` (same stem,
+//! e.g. `sweep.parquet` next to `sweep.csv`) when the shard is complete —
+//! on the first run or on the resume that completes it — to a `*.tmp` file
+//! that is fsynced and renamed, so a kill at any moment leaves either no
+//! Parquet file or a complete one, and the CSV has every row in both cases.
+//! [`csv_to_parquet`] converts any sweep CSV (a partial one too).
+//!
+//! Schema (one column per CSV column, same names and order): `index`
+//! INT64; `k_i_1..3`, `lambda_per_s`, `gamma_per_s` required DOUBLE;
+//! `status`, `detail` required UTF8; `k_p_1` … `overshoot` optional DOUBLE
+//! (null where the CSV is empty); hook columns (e.g. `rho_sim_rad`,
+//! `crashed`) required UTF8, verbatim. The CSV's first line (grid name,
+//! fingerprint, shard) is the key-value metadata `aerobat.sweep.header`.
+//! Uncompressed (the `parquet` crate is built without codecs, see
+//! docs/lmi.md), one row group per 65,536 rows.
+
+use std::fs::File;
+use std::path::Path;
+use std::sync::Arc;
+
+use parquet::data_type::{ByteArray, ByteArrayType, DoubleType, Int64Type};
+use parquet::file::metadata::KeyValue;
+use parquet::file::properties::WriterProperties;
+use parquet::file::reader::{FileReader, SerializedFileReader};
+use parquet::file::writer::SerializedFileWriter;
+use parquet::record::Field;
+use parquet::schema::types::Type;
+
+use crate::error::{LmiError, LmiResult};
+use crate::optimizer::{GainPoint, PointStatus};
+use crate::sweep::{COLUMNS, SweepRow, clean, read_sweep};
+
+/// Rows per Parquet row group.
+pub const ROW_GROUP_ROWS: usize = 65_536;
+
+/// Key of the key-value metadata entry holding the CSV's first line.
+pub const HEADER_KEY: &str = "aerobat.sweep.header";
+
+fn pq_err(path: &Path) -> impl Fn(parquet::errors::ParquetError) -> LmiError + '_ {
+    move |e| LmiError::Io {
+        path: path.display().to_string(),
+        source: std::io::Error::other(e.to_string()),
+    }
+}
+
+fn io_err(path: &Path) -> impl Fn(std::io::Error) -> LmiError + '_ {
+    move |source| LmiError::Io {
+        path: path.display().to_string(),
+        source,
+    }
+}
+
+/// Column kinds of the schema, in [`COLUMNS`] order then the hook columns.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    Index,
+    Double,
+    Text,
+    OptDouble,
+}
+
+fn kind_of(i: usize) -> Kind {
+    match i {
+        0 => Kind::Index,
+        1..=5 => Kind::Double,
+        6 | 7 => Kind::Text,
+        8..=18 => Kind::OptDouble,
+        _ => Kind::Text,
+    }
+}
+
+fn message_type(columns: &[String]) -> String {
+    let mut s = String::from("message aerobat_sweep {\n");
+    for (i, c) in columns.iter().enumerate() {
+        let name = sanitize(c);
+        let line = match kind_of(i) {
+            Kind::Index => format!("  required int64 {name};\n"),
+            Kind::Double => format!("  required double {name};\n"),
+            Kind::OptDouble => format!("  optional double {name};\n"),
+            Kind::Text => format!("  required binary {name} (UTF8);\n"),
+        };
+        s.push_str(&line);
+    }
+    s.push('}');
+    s
+}
+
+/// Parquet's schema parser takes identifiers only.
+fn sanitize(c: &str) -> String {
+    let s: String = c
+        .chars()
+        .map(|ch| {
+            if ch.is_ascii_alphanumeric() || ch == '_' {
+                ch
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if s.is_empty() || s.starts_with(|ch: char| ch.is_ascii_digit()) {
+        format!("c_{s}")
+    } else {
+        s
+    }
+}
+
+fn opt_values(row: &SweepRow, i: usize) -> Option<f64> {
+    let k_p = row.k_p.map(|k| k.map(Some)).unwrap_or([None; 3]);
+    let v = match i {
+        8..=10 => k_p[i - 8],
+        11 => row.omega_max_rad_s,
+        12 => row.rho1,
+        13 => row.rho2,
+        14 => row.rho3,
+        15 => row.f0,
+        16 => row.rho_bound_rad,
+        17 => row.decay_rate_per_s,
+        18 => row.overshoot,
+        _ => None,
+    };
+    // the CSV leaves non-finite numbers empty
+    v.filter(|x| x.is_finite())
+}
+
+fn req_value(row: &SweepRow, i: usize) -> f64 {
+    match i {
+        1..=3 => row.point.k_i[i - 1],
+        4 => row.point.lambda_per_s,
+        _ => row.point.gamma_per_s,
+    }
+}
+
+fn text_value(row: &SweepRow, i: usize) -> String {
+    // the CSV's cleaning (commas, newlines → spaces), so both files agree
+    match i {
+        6 => row.status.as_str().to_string(),
+        7 => clean(&row.detail),
+        _ => row
+            .extra
+            .get(i - COLUMNS.len())
+            .map(|e| clean(e))
+            .unwrap_or_default(),
+    }
+}
+
+/// Writes `rows` (in the given order) with the CSV's `header` line and
+/// `columns` (the fixed [`COLUMNS`] then any hook columns) to `path`,
+/// atomically: `path.tmp`, fsync, rename.
+pub fn write_parquet(
+    path: &Path,
+    header: &str,
+    columns: &[String],
+    rows: &[SweepRow],
+) -> LmiResult<()> {
+    if columns.len() < COLUMNS.len() || columns[..COLUMNS.len()] != COLUMNS {
+        return Err(LmiError::BadInput {
+            field: "columns",
+            reason: format!("must start with the {} sweep columns", COLUMNS.len()),
+        });
+    }
+    let tmp = path.with_extension("parquet.tmp");
+    let schema = parquet::schema::parser::parse_message_type(&message_type(columns))
+        .map_err(pq_err(path))?;
+    let props = WriterProperties::builder()
+        .set_key_value_metadata(Some(vec![KeyValue::new(
+            HEADER_KEY.to_string(),
+            header.to_string(),
+        )]))
+        .set_created_by("aerobat-lmi sweep".to_string())
+        .build();
+    let file = File::create(&tmp).map_err(io_err(&tmp))?;
+    let mut w = SerializedFileWriter::new(file, Arc::new(schema as Type), Arc::new(props))
+        .map_err(pq_err(&tmp))?;
+    for chunk in rows.chunks(ROW_GROUP_ROWS) {
+        let mut rg = w.next_row_group().map_err(pq_err(&tmp))?;
+        let mut i = 0usize;
+        while let Some(mut col) = rg.next_column().map_err(pq_err(&tmp))? {
+            match kind_of(i) {
+                Kind::Index => {
+                    let v: Vec<i64> = chunk
+                        .iter()
+                        .map(|r| i64::try_from(r.index).unwrap_or(i64::MAX))
+                        .collect();
+                    col.typed::<Int64Type>()
+                        .write_batch(&v, None, None)
+                        .map_err(pq_err(&tmp))?;
+                }
+                Kind::Double => {
+                    let v: Vec<f64> = chunk.iter().map(|r| req_value(r, i)).collect();
+                    col.typed::<DoubleType>()
+                        .write_batch(&v, None, None)
+                        .map_err(pq_err(&tmp))?;
+                }
+                Kind::OptDouble => {
+                    let all: Vec<Option<f64>> = chunk.iter().map(|r| opt_values(r, i)).collect();
+                    let def: Vec<i16> = all.iter().map(|v| i16::from(v.is_some())).collect();
+                    let v: Vec<f64> = all.into_iter().flatten().collect();
+                    col.typed::<DoubleType>()
+                        .write_batch(&v, Some(&def), None)
+                        .map_err(pq_err(&tmp))?;
+                }
+                Kind::Text => {
+                    let v: Vec<ByteArray> = chunk
+                        .iter()
+                        .map(|r| ByteArray::from(text_value(r, i).into_bytes()))
+                        .collect();
+                    col.typed::<ByteArrayType>()
+                        .write_batch(&v, None, None)
+                        .map_err(pq_err(&tmp))?;
+                }
+            }
+            col.close().map_err(pq_err(&tmp))?;
+            i += 1;
+        }
+        rg.close().map_err(pq_err(&tmp))?;
+    }
+    let file = w.into_inner().map_err(pq_err(&tmp))?;
+    file.sync_all().map_err(io_err(&tmp))?;
+    drop(file);
+    std::fs::rename(&tmp, path).map_err(io_err(path))?;
+    Ok(())
+}
+
+/// Converts the sweep CSV `csv` (complete or partial; rows in file order)
+/// into the Parquet file `parquet`. Returns the number of rows.
+pub fn csv_to_parquet(csv: &Path, parquet: &Path) -> LmiResult<u64> {
+    let (header, columns, rows) = read_sweep(csv)?;
+    write_parquet(parquet, &header, &columns, &rows)?;
+    Ok(rows.len() as u64)
+}
+
+/// Reads a Parquet file written by [`write_parquet`]: the header line, the
+/// column names and the rows, in file order.
+pub fn read_parquet(path: &Path) -> LmiResult<(String, Vec<String>, Vec<SweepRow>)> {
+    let file = File::open(path).map_err(io_err(path))?;
+    let reader = SerializedFileReader::new(file).map_err(pq_err(path))?;
+    let meta = reader.metadata().file_metadata();
+    let header = meta
+        .key_value_metadata()
+        .and_then(|kv| kv.iter().find(|k| k.key == HEADER_KEY))
+        .and_then(|k| k.value.clone())
+        .unwrap_or_default();
+    let columns: Vec<String> = meta
+        .schema_descr()
+        .columns()
+        .iter()
+        .map(|c| c.name().to_string())
+        .collect();
+    let bad = |reason: String| LmiError::ResumeMismatch {
+        path: path.display().to_string(),
+        reason,
+    };
+    if columns.len() < COLUMNS.len() || columns[..COLUMNS.len()] != COLUMNS {
+        return Err(bad("not a sweep Parquet file (columns differ)".into()));
+    }
+    let mut rows = Vec::new();
+    for (n, row) in reader.get_row_iter(None).map_err(pq_err(path))?.enumerate() {
+        let row = row.map_err(pq_err(path))?;
+        let f: Vec<&Field> = row.get_column_iter().map(|(_, f)| f).collect();
+        let malformed = || bad(format!("row {n} does not have the sweep schema"));
+        let dbl = |i: usize| match f.get(i) {
+            Some(Field::Double(v)) => Ok(Some(*v)),
+            Some(Field::Null) => Ok(None),
+            _ => Err(malformed()),
+        };
+        let req = |i: usize| dbl(i)?.ok_or_else(malformed);
+        let text = |i: usize| match f.get(i) {
+            Some(Field::Str(s)) => Ok(s.clone()),
+            _ => Err(malformed()),
+        };
+        let index = match f.first() {
+            Some(Field::Long(v)) => u64::try_from(*v).map_err(|_| malformed())?,
+            _ => return Err(malformed()),
+        };
+        let k_p = match (dbl(8)?, dbl(9)?, dbl(10)?) {
+            (Some(a), Some(b), Some(c)) => Some([a, b, c]),
+            (None, None, None) => None,
+            _ => return Err(malformed()),
+        };
+        rows.push(SweepRow {
+            index,
+            point: GainPoint {
+                k_i: [req(1)?, req(2)?, req(3)?],
+                lambda_per_s: req(4)?,
+                gamma_per_s: req(5)?,
+            },
+            status: PointStatus::parse(&text(6)?).ok_or_else(malformed)?,
+            detail: text(7)?,
+            k_p,
+            omega_max_rad_s: dbl(11)?,
+            rho1: dbl(12)?,
+            rho2: dbl(13)?,
+            rho3: dbl(14)?,
+            f0: dbl(15)?,
+            rho_bound_rad: dbl(16)?,
+            decay_rate_per_s: dbl(17)?,
+            overshoot: dbl(18)?,
+            extra: (COLUMNS.len()..columns.len())
+                .map(text)
+                .collect::<LmiResult<_>>()?,
+        });
+    }
+    Ok((header, columns, rows))
+}
