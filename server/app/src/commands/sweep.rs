@@ -4,6 +4,13 @@
 //! With `--simulate` every solution is also flown on the chosen plant and its
 //! ρ_sim (a simulation) is written next to ρ_bound (a bound), as the seed's
 //! Figs. 3.1–3.2.
+//!
+//! The flight flown for ρ_sim ends [`SWEEP_SETTLE_S`] after the maneuver
+//! (unless `--full-settle`): ρ_sim (2.75) integrates |e_ω| over the
+//! aerobatic phases only (maneuver and DR1), which end before the settle, and
+//! the simulation is causal, so ρ_sim is bit-for-bit the same as with the
+//! preset's settle (tested) while the flight is about 2.4× shorter; `crashed`
+//! then covers the flight up to that point.
 
 use std::path::PathBuf;
 use std::time::Duration;
@@ -37,11 +44,44 @@ pub struct SweepArgs {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Fly the preset's whole settle after the maneuver (default: cut to
+    /// 0.5 s; ρ_sim is the same either way).
+    #[arg(long)]
+    pub full_settle: bool,
 }
 
-/// Flies each solved grid point: ρ_sim (2.75) of the maneuver with the point's gains.
-struct SimulateHook {
+/// Settle flown after the maneuver for ρ_sim, s (when the preset's is longer).
+pub const SWEEP_SETTLE_S: f64 = 0.5;
+
+/// Flies each solved grid point: ρ_sim (2.75) of the maneuver with the
+/// point's gains (`K_P`, `K_I`, `λ` of (2.12)); columns `rho_sim_rad` and
+/// `crashed`.
+#[derive(Debug, Clone)]
+pub struct SimulateHook {
     base: RunConfig,
+}
+
+impl SimulateHook {
+    /// A hook flying `base` (already resolved) with each point's gains. With
+    /// `full_settle = false` the settle after a single maneuver is cut to
+    /// [`SWEEP_SETTLE_S`] (ρ_sim unchanged, see the module documentation).
+    pub fn new(mut base: RunConfig, full_settle: bool) -> Self {
+        if !full_settle && base.flight.consecutive <= 1 {
+            base.flight.settle_s = base.flight.settle_s.min(SWEEP_SETTLE_S);
+        }
+        Self { base }
+    }
+
+    /// The configuration flown for the point (gains put in).
+    pub fn config_for(&self, point: &GainPoint, kp: [f64; 3]) -> RunConfig {
+        let mut cfg = self.base.clone();
+        cfg.controller = Some(ControllerConfig::Linear(LinearGains {
+            kp,
+            ki: point.k_i,
+            lambda: point.lambda_per_s,
+        }));
+        cfg
+    }
 }
 
 impl PointHook for SimulateHook {
@@ -58,13 +98,7 @@ impl PointHook for SimulateHook {
         let Some(kp) = solution.k_p else {
             return vec![String::new(), String::new()];
         };
-        let mut cfg = self.base.clone();
-        cfg.controller = Some(ControllerConfig::Linear(LinearGains {
-            kp,
-            ki: point.k_i,
-            lambda: point.lambda_per_s,
-        }));
-        match simulate(&cfg) {
+        match simulate(&self.config_for(point, kp)) {
             Ok(run) => vec![
                 format!("{}", run.metrics.rho_rad),
                 format!("{}", run.metrics.crashed),
@@ -102,7 +136,7 @@ pub fn run(a: &SweepArgs) -> Result<(), CliError> {
     std::fs::create_dir_all(&a.out)
         .map_err(|e| CliError::Failure(format!("--out {}: {e}", a.out.display())))?;
     let out = a.out.join("sweep.csv");
-    let hook = SimulateHook { base };
+    let hook = SimulateHook::new(base, a.full_settle);
     let opts = SweepOptions {
         threads,
         shard,

@@ -6,7 +6,7 @@
 //! Layout: [`routes`] (one module per area), [`live`] (WebSocket),
 //! [`error`] (the one error type), [`extract`] (extractors with that error
 //! shape), [`limits`] (run pool, rates), [`store`] (presets), [`state`],
-//! [`openapi`], [`web`], [`compact`] (downsampled runs).
+//! [`openapi`], [`web`], [`compact`] (downsampled runs), [`sweeps`] (sweep jobs).
 
 pub mod compact;
 pub mod error;
@@ -17,6 +17,7 @@ pub mod openapi;
 pub mod routes;
 pub mod state;
 pub mod store;
+pub mod sweeps;
 pub mod web;
 
 use std::net::SocketAddr;
@@ -72,6 +73,18 @@ pub struct ServeArgs {
     /// Runs admitted at once per client address (HTTP).
     #[arg(long, env = "AEROBAT_MAX_RUNS_PER_CLIENT", default_value_t = 4)]
     pub max_runs_per_client: usize,
+    /// Sweep jobs running at once.
+    #[arg(long, env = "AEROBAT_MAX_SWEEPS_RUNNING", default_value_t = 1)]
+    pub max_sweeps_running: usize,
+    /// Sweep jobs waiting beyond the running ones (more: 429).
+    #[arg(long, env = "AEROBAT_MAX_SWEEPS_QUEUED", default_value_t = 2)]
+    pub max_sweeps_queued: usize,
+    /// Most points in one sweep job.
+    #[arg(long, env = "AEROBAT_MAX_SWEEP_POINTS", default_value_t = 1_000_000)]
+    pub max_sweep_points: u64,
+    /// Worker threads of a running sweep (default: the CPU count).
+    #[arg(long, env = "AEROBAT_SWEEP_THREADS")]
+    pub sweep_threads: Option<usize>,
 }
 
 /// The whole application router over `state`: the API, its spec, and the
@@ -146,7 +159,17 @@ pub async fn serve(args: ServeArgs) -> anyhow::Result<()> {
     }
     let web_dir = web::resolve_dir(args.web_dir.clone());
     let (state, stop_live) = AppState::new(Arc::new(store.clone()), limits.clone());
-    let router = app(state.with_web_dir(web_dir.clone()));
+    let mut sweep_limits = sweeps::SweepLimits {
+        running: args.max_sweeps_running.max(1),
+        queued: args.max_sweeps_queued,
+        max_points: args.max_sweep_points,
+        ..sweeps::SweepLimits::default()
+    };
+    if let Some(n) = args.sweep_threads {
+        sweep_limits.threads = n.clamp(1, 256);
+    }
+    let jobs = sweeps::SweepJobs::open(&args.data_dir, sweep_limits)?;
+    let router = app(state.with_web_dir(web_dir.clone()).with_sweeps(jobs));
     let listener = tokio::net::TcpListener::bind(args.addr)
         .await
         .map_err(|e| anyhow::anyhow!("binding --addr {}: {e}", args.addr))?;

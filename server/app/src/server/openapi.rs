@@ -28,6 +28,7 @@ use super::state::AppState;
         (name = "simulation", description = "Whole runs"),
         (name = "live", description = "Live re-simulation (WebSocket)"),
         (name = "presets", description = "Shared presets with immutable revisions"),
+        (name = "sweeps", description = "Gain-optimizer sweeps over a grid (Chapter 3) as server jobs"),
         (name = "meta", description = "This document")
     )
 )]

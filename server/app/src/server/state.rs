@@ -9,6 +9,7 @@ use utoipa::ToSchema;
 
 use super::limits::{ConnectionCounter, Limits, RunPool};
 use super::store::PresetStore;
+use super::sweeps::SweepJobs;
 
 /// Shared server state.
 #[derive(Clone)]
@@ -22,6 +23,8 @@ pub struct AppState {
     pub shutdown: watch::Receiver<bool>,
     /// The built web bundle, when served.
     pub web_dir: Option<Arc<std::path::PathBuf>>,
+    /// Sweep jobs (`/api/sweeps`); disabled until [`AppState::with_sweeps`].
+    pub sweeps: SweepJobs,
 }
 
 impl AppState {
@@ -37,6 +40,7 @@ impl AppState {
             library: Arc::new(library()),
             shutdown: rx,
             web_dir: None,
+            sweeps: SweepJobs::disabled(),
         };
         (state, tx)
     }
@@ -46,6 +50,12 @@ impl AppState {
     /// Serves the web bundle in `dir`.
     pub fn with_web_dir(mut self, dir: Option<std::path::PathBuf>) -> AppState {
         self.web_dir = dir.map(Arc::new);
+        self
+    }
+
+    /// Serves sweep jobs from `jobs` (see [`SweepJobs::open`]).
+    pub fn with_sweeps(mut self, jobs: SweepJobs) -> AppState {
+        self.sweeps = jobs;
         self
     }
 }

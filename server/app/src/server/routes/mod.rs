@@ -5,6 +5,7 @@ pub mod catalogue;
 pub mod maneuvers;
 pub mod presets;
 pub mod simulate;
+pub mod sweeps;
 
 use utoipa_axum::router::OpenApiRouter;
 
@@ -17,6 +18,7 @@ pub fn router() -> OpenApiRouter<AppState> {
         .merge(maneuvers::router())
         .merge(simulate::router())
         .merge(presets::router())
+        .merge(sweeps::router())
         .merge(super::live::router())
         .merge(super::openapi::router())
 }

@@ -1,0 +1,540 @@
+//! Sweep jobs (`/api/sweeps`): the Chapter 3 gain optimizer over a grid
+//! (`aerobat_lmi::run_sweep`), run as server jobs off the async runtime.
+//!
+//! - **Admission**: at most `running` jobs run at once and `queued` wait
+//!   (defaults 1 and 2); beyond that a create is refused with a 429 at once.
+//!   A waiting job starts when a running one ends (FIFO).
+//! - **Threads**: a job runs on one `spawn_blocking` thread, which drives
+//!   `threads` sweep workers (std threads, default the CPU count).
+//! - **Files**: everything of job `ID` is under `<data-dir>/sweeps/ID/`:
+//!   `job.json` (what was asked: the grid as TOML text, the flown
+//!   configuration, shard, simulate), `state.json` (status, summary, error;
+//!   written with a temporary file and a rename at every transition),
+//!   `sweep.csv` (the resumable journal of `run_sweep`) and, when complete,
+//!   `sweep.parquet`. Nothing is deleted.
+//! - **Restart**: at start-up every job directory is loaded; jobs that were
+//!   queued or running when the server stopped are queued again and resume
+//!   from their CSV (`run_sweep` keeps every complete row).
+//! - **Cancel**: sets the job's `SweepOptions.cancel` flag; the CSV keeps
+//!   what was done.
+//! - **Progress**: a `watch` channel per job carries its latest state; the
+//!   WebSocket of `routes::sweeps` and `GET /api/sweeps/{id}` read it.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex, OnceLock};
+use std::time::Duration;
+
+use aerobat_lmi::{Grid, PointHook, Progress, Shard, SweepOptions, SweepRow, run_sweep};
+use aerobat_sim::RunConfig;
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use tokio::sync::{Semaphore, watch};
+use utoipa::ToSchema;
+
+use super::error::ApiError;
+use crate::commands::sweep::SimulateHook;
+
+/// Limits of the sweep jobs.
+#[derive(Debug, Clone)]
+pub struct SweepLimits {
+    /// Jobs running at once (1).
+    pub running: usize,
+    /// Jobs waiting beyond those (2).
+    pub queued: usize,
+    /// Most points of one job (the shard's points), 1 000 000 (Table 3.1 has 980 837).
+    pub max_points: u64,
+    /// Sweep worker threads of a running job (the CPU count).
+    pub threads: usize,
+}
+
+impl Default for SweepLimits {
+    fn default() -> Self {
+        SweepLimits {
+            running: 1,
+            queued: 2,
+            max_points: 1_000_000,
+            threads: std::thread::available_parallelism()
+                .map(|n| n.get())
+                .unwrap_or(1),
+        }
+    }
+}
+
+/// Where a job is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum JobStatus {
+    /// Waiting for a free slot.
+    Queued,
+    /// Being computed.
+    Running,
+    /// Every point of the shard has a row.
+    Done,
+    /// Stopped by `DELETE`; the rows done so far are kept.
+    Cancelled,
+    /// Stopped by an error (in `error`).
+    Failed,
+}
+
+impl JobStatus {
+    /// Done, cancelled or failed.
+    pub fn is_final(self) -> bool {
+        matches!(
+            self,
+            JobStatus::Done | JobStatus::Cancelled | JobStatus::Failed
+        )
+    }
+}
+
+/// Progress of a job (from `aerobat_lmi::Progress`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ToSchema, Default)]
+pub struct JobProgress {
+    /// Points of the shard with a row.
+    pub done: u64,
+    /// Points in the shard.
+    pub total: u64,
+    /// Points found done in the existing CSV (a resume after a restart).
+    pub resumed: u64,
+    /// Points per second in this run.
+    pub rate_per_s: f64,
+    /// Estimated seconds left (`null` while unknown).
+    pub eta_s: Option<f64>,
+}
+
+impl From<&Progress> for JobProgress {
+    fn from(p: &Progress) -> Self {
+        JobProgress {
+            done: p.done,
+            total: p.total,
+            resumed: p.resumed,
+            rate_per_s: p.rate_per_s,
+            eta_s: p.eta_s.is_finite().then_some(p.eta_s),
+        }
+    }
+}
+
+/// The state of a job, as stored in `state.json` and sent to clients.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct JobState {
+    pub status: JobStatus,
+    pub progress: JobProgress,
+    /// `aerobat_lmi::SweepSummary` (without file paths) once the job ended.
+    pub summary: Option<Value>,
+    pub error: Option<String>,
+    pub created_at: String,
+    pub started_at: Option<String>,
+    pub finished_at: Option<String>,
+}
+
+/// What a job was asked to do (`job.json`).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct JobSpec {
+    /// The grid's `name`.
+    pub grid_name: String,
+    /// The grid as TOML text (the fingerprint in the CSV hashes it).
+    pub grid_toml: String,
+    /// The shard, `i/n`.
+    pub shard: String,
+    /// Whether every solved point is flown (ρ_sim).
+    pub simulate: bool,
+    /// The configuration flown by `simulate` (plant already set).
+    pub config: Option<RunConfig>,
+    /// Points of the shard.
+    pub points: u64,
+}
+
+/// One job.
+pub struct Job {
+    pub id: String,
+    pub spec: JobSpec,
+    dir: PathBuf,
+    grid: Grid,
+    shard: Shard,
+    cancel: AtomicBool,
+    state: watch::Sender<JobState>,
+    /// The optimal rows, read once after the job ended (for `/points`).
+    plot_rows: OnceLock<Arc<Vec<SweepRow>>>,
+    /// Held while a partial CSV is converted to Parquet.
+    convert: Mutex<()>,
+}
+
+impl std::fmt::Debug for Job {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Job").field("id", &self.id).finish()
+    }
+}
+
+impl Job {
+    /// The latest state.
+    pub fn state(&self) -> JobState {
+        self.state.borrow().clone()
+    }
+
+    /// A receiver of every state change.
+    pub fn subscribe(&self) -> watch::Receiver<JobState> {
+        self.state.subscribe()
+    }
+
+    /// The CSV journal.
+    pub fn csv_path(&self) -> PathBuf {
+        self.dir.join("sweep.csv")
+    }
+
+    /// The Parquet copy.
+    pub fn parquet_path(&self) -> PathBuf {
+        aerobat_lmi::parquet_path(&self.csv_path())
+    }
+
+    /// The job's directory.
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+
+    /// The optimal rows of a finished job, read once from the CSV.
+    pub fn plot_rows(&self) -> Result<Arc<Vec<SweepRow>>, ApiError> {
+        if let Some(r) = self.plot_rows.get() {
+            return Ok(r.clone());
+        }
+        let (_, _, rows) = aerobat_lmi::read_sweep(&self.csv_path()).map_err(ApiError::internal)?;
+        let rows: Vec<SweepRow> = rows
+            .into_iter()
+            .filter(|r| r.status == aerobat_lmi::PointStatus::Optimal)
+            .collect();
+        let rows = Arc::new(rows);
+        if self.state().status.is_final() {
+            let _ = self.plot_rows.set(rows.clone());
+        }
+        Ok(rows)
+    }
+
+    /// Makes sure the Parquet copy exists: a complete sweep wrote it; for a
+    /// cancelled or failed one the partial CSV is converted (once).
+    pub fn ensure_parquet(&self) -> Result<(), ApiError> {
+        let _held = self
+            .convert
+            .lock()
+            .map_err(|_| ApiError::internal(anyhow::anyhow!("parquet lock poisoned")))?;
+        let path = self.parquet_path();
+        if !path.exists() {
+            aerobat_lmi::csv_to_parquet(&self.csv_path(), &path).map_err(ApiError::internal)?;
+        }
+        Ok(())
+    }
+
+    fn persist(&self) {
+        let st = self.state();
+        if let Err(e) = write_json(&self.dir.join("state.json"), &st) {
+            tracing::error!(job = %self.id, error = %e, "writing the sweep job state");
+        }
+    }
+}
+
+/// The sweep jobs of a server.
+#[derive(Debug, Clone)]
+pub struct SweepJobs {
+    inner: Arc<Inner>,
+}
+
+#[derive(Debug)]
+struct Inner {
+    /// `<data-dir>/sweeps`, or `None` when the server has no data directory.
+    dir: Option<PathBuf>,
+    limits: SweepLimits,
+    jobs: Mutex<HashMap<String, Arc<Job>>>,
+    slots: Arc<Semaphore>,
+}
+
+fn now() -> String {
+    super::store::now_rfc3339()
+}
+
+fn write_json<T: Serialize>(path: &Path, v: &T) -> anyhow::Result<()> {
+    let tmp = path.with_extension("json.tmp");
+    let text = serde_json::to_vec_pretty(v)?;
+    {
+        use std::io::Write;
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(&text)?;
+        f.sync_all()?;
+    }
+    std::fs::rename(&tmp, path)?;
+    Ok(())
+}
+
+impl SweepJobs {
+    /// No data directory: every sweep request is answered 503.
+    pub fn disabled() -> SweepJobs {
+        SweepJobs {
+            inner: Arc::new(Inner {
+                dir: None,
+                limits: SweepLimits::default(),
+                jobs: Mutex::new(HashMap::new()),
+                slots: Arc::new(Semaphore::new(1)),
+            }),
+        }
+    }
+
+    /// Jobs stored under `<data_dir>/sweeps` (created); jobs left queued or
+    /// running by a previous server are queued again (they resume from
+    /// their CSV). Must be called inside a tokio runtime.
+    pub fn open(data_dir: &Path, limits: SweepLimits) -> anyhow::Result<SweepJobs> {
+        let dir = data_dir.join("sweeps");
+        std::fs::create_dir_all(&dir)
+            .map_err(|e| anyhow::anyhow!("creating {}: {e}", dir.display()))?;
+        let jobs = SweepJobs {
+            inner: Arc::new(Inner {
+                dir: Some(dir.clone()),
+                slots: Arc::new(Semaphore::new(limits.running.max(1))),
+                limits,
+                jobs: Mutex::new(HashMap::new()),
+            }),
+        };
+        let mut entries: Vec<(String, PathBuf)> = std::fs::read_dir(&dir)?
+            .filter_map(|e| e.ok())
+            .filter(|e| e.path().join("job.json").is_file())
+            .map(|e| (e.file_name().to_string_lossy().into_owned(), e.path()))
+            .collect();
+        entries.sort();
+        let mut requeue = Vec::new();
+        for (id, path) in entries {
+            match load_job(&id, &path) {
+                Ok(job) => {
+                    let job = Arc::new(job);
+                    if !job.state().status.is_final() {
+                        job.state.send_modify(|s| {
+                            s.status = JobStatus::Queued;
+                            s.started_at = None;
+                        });
+                        job.persist();
+                        requeue.push(job.clone());
+                    }
+                    jobs.lock()?.insert(id, job);
+                }
+                Err(e) => tracing::warn!(job = %id, error = %e, "skipping an unreadable sweep job"),
+            }
+        }
+        for job in requeue {
+            tracing::info!(job = %job.id, "resuming a sweep job left by the previous server");
+            jobs.start(job);
+        }
+        Ok(jobs)
+    }
+
+    fn lock(&self) -> anyhow::Result<std::sync::MutexGuard<'_, HashMap<String, Arc<Job>>>> {
+        self.inner
+            .jobs
+            .lock()
+            .map_err(|_| anyhow::anyhow!("sweep job table lock poisoned"))
+    }
+
+    /// The limits in force.
+    pub fn limits(&self) -> &SweepLimits {
+        &self.inner.limits
+    }
+
+    fn dir(&self) -> Result<&Path, ApiError> {
+        self.inner.dir.as_deref().ok_or_else(|| {
+            ApiError::Unavailable("sweeps need a data directory (aerobat serve --data-dir)".into())
+        })
+    }
+
+    /// A job by id.
+    pub fn get(&self, id: &str) -> Result<Arc<Job>, ApiError> {
+        self.dir()?;
+        self.lock()
+            .map_err(ApiError::internal)?
+            .get(id)
+            .cloned()
+            .ok_or_else(|| ApiError::NotFound("sweep".into()))
+    }
+
+    /// Creates and queues a job, or refuses it (429) when `running + queued`
+    /// jobs are already waiting or running.
+    pub fn create(&self, spec: JobSpec, grid: Grid, shard: Shard) -> Result<Arc<Job>, ApiError> {
+        let root = self.dir()?.to_path_buf();
+        let lim = &self.inner.limits;
+        let mut jobs = self.lock().map_err(ApiError::internal)?;
+        let active = jobs
+            .values()
+            .filter(|j| !j.state().status.is_final())
+            .count();
+        if active >= lim.running + lim.queued {
+            return Err(ApiError::TooMany {
+                message: format!(
+                    "too many sweeps: {active} running or queued (at most {} running and {} queued); \
+                     wait for one to finish or cancel one with DELETE /api/sweeps/{{id}}",
+                    lim.running, lim.queued
+                ),
+                retry_after_s: 10,
+            });
+        }
+        let id = super::store::new_id().map_err(ApiError::internal)?;
+        let dir = root.join(&id);
+        std::fs::create_dir_all(&dir).map_err(ApiError::internal)?;
+        write_json(&dir.join("job.json"), &spec).map_err(ApiError::internal)?;
+        let state = JobState {
+            status: JobStatus::Queued,
+            progress: JobProgress {
+                total: spec.points,
+                ..JobProgress::default()
+            },
+            summary: None,
+            error: None,
+            created_at: now(),
+            started_at: None,
+            finished_at: None,
+        };
+        let job = Arc::new(Job {
+            id: id.clone(),
+            spec,
+            dir,
+            grid,
+            shard,
+            cancel: AtomicBool::new(false),
+            state: watch::Sender::new(state),
+            plot_rows: OnceLock::new(),
+            convert: Mutex::new(()),
+        });
+        job.persist();
+        jobs.insert(id, job.clone());
+        drop(jobs);
+        self.start(job.clone());
+        Ok(job)
+    }
+
+    /// Cancels a queued or running job (a finished one is left as it is).
+    pub fn cancel(&self, job: &Job) {
+        job.cancel.store(true, Ordering::SeqCst);
+        let mut changed = false;
+        job.state.send_if_modified(|s| {
+            if s.status == JobStatus::Queued {
+                s.status = JobStatus::Cancelled;
+                s.finished_at = Some(now());
+                changed = true;
+                true
+            } else {
+                false
+            }
+        });
+        if changed {
+            job.persist();
+        }
+    }
+
+    /// Waits for a slot, then runs the job on a blocking thread.
+    fn start(&self, job: Arc<Job>) {
+        let slots = self.inner.slots.clone();
+        let threads = self.inner.limits.threads.max(1);
+        tokio::spawn(async move {
+            let Ok(permit) = slots.acquire_owned().await else {
+                return;
+            };
+            if job.cancel.load(Ordering::SeqCst) || job.state().status.is_final() {
+                return;
+            }
+            let j = job.clone();
+            let r = tokio::task::spawn_blocking(move || {
+                let _permit = permit;
+                execute(&j, threads);
+            })
+            .await;
+            if r.is_err() {
+                job.state.send_modify(|s| {
+                    s.status = JobStatus::Failed;
+                    s.error = Some("the sweep thread panicked".into());
+                    s.finished_at = Some(now());
+                });
+                job.persist();
+            }
+        });
+    }
+}
+
+fn load_job(id: &str, dir: &Path) -> anyhow::Result<Job> {
+    let spec: JobSpec = serde_json::from_slice(&std::fs::read(dir.join("job.json"))?)?;
+    let grid = Grid::from_toml_str(&spec.grid_toml)?;
+    let shard = Shard::parse(&spec.shard)?;
+    let state: JobState = match std::fs::read(dir.join("state.json")) {
+        Ok(b) => serde_json::from_slice(&b)?,
+        Err(_) => JobState {
+            status: JobStatus::Queued,
+            progress: JobProgress::default(),
+            summary: None,
+            error: None,
+            created_at: now(),
+            started_at: None,
+            finished_at: None,
+        },
+    };
+    Ok(Job {
+        id: id.to_string(),
+        spec,
+        dir: dir.to_path_buf(),
+        grid,
+        shard,
+        cancel: AtomicBool::new(false),
+        state: watch::Sender::new(state),
+        plot_rows: OnceLock::new(),
+        convert: Mutex::new(()),
+    })
+}
+
+/// Runs one job to its end (on a blocking thread).
+fn execute(job: &Job, threads: usize) {
+    job.state.send_modify(|s| {
+        s.status = JobStatus::Running;
+        s.started_at = Some(now());
+    });
+    job.persist();
+    let hook = match (&job.spec.config, job.spec.simulate) {
+        (Some(cfg), true) => Some(SimulateHook::new(cfg.clone(), false)),
+        _ => None,
+    };
+    let opts = SweepOptions {
+        threads,
+        shard: job.shard,
+        progress_every: Duration::from_millis(250),
+        cancel: Some(&job.cancel),
+        ..SweepOptions::default()
+    };
+    let mut report = |p: &Progress| {
+        let p = JobProgress::from(p);
+        job.state.send_modify(|s| s.progress = p);
+    };
+    let out = job.csv_path();
+    let result = run_sweep(
+        &job.grid,
+        &out,
+        &opts,
+        hook.as_ref().map(|h| h as &dyn PointHook),
+        &mut report,
+    );
+    job.state.send_modify(|s| {
+        s.finished_at = Some(now());
+        match result {
+            Ok(summary) => {
+                s.status = if summary.complete {
+                    JobStatus::Done
+                } else {
+                    JobStatus::Cancelled
+                };
+                s.progress.done = summary.rows;
+                s.progress.eta_s = if summary.complete { Some(0.0) } else { None };
+                let mut v = serde_json::to_value(&summary).unwrap_or(Value::Null);
+                if let Some(o) = v.as_object_mut() {
+                    o.remove("path");
+                    o.remove("parquet_path");
+                }
+                s.summary = Some(v);
+            }
+            Err(e) => {
+                tracing::error!(job = %job.id, error = %e, "sweep job failed");
+                s.status = JobStatus::Failed;
+                s.error = Some(e.to_string());
+            }
+        }
+    });
+    job.persist();
+}
