@@ -275,3 +275,83 @@ fn compare_prints_the_bakeoff_table() {
     assert_eq!(v["results"].as_array().unwrap().len(), 2);
     assert_eq!(v["seeds"], serde_json::json!([1, 2]));
 }
+
+#[test]
+fn sweep_writes_csv_and_parquet_with_rho_sim_and_resumes() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../assets/grids/table-3-1.toml"
+    ))
+    .unwrap()
+    .replace(
+        "k_i = { start = 8e-6, stop = 8e-5, step = 4e-6 }",
+        "k_i = { values = [8e-6, 6e-5] }",
+    )
+    .replace(
+        "lambda_per_s = { start = 30.0, stop = 330.0, step = 30.0 }",
+        "lambda_per_s = { values = [300.0] }",
+    )
+    .replace(
+        "gamma_per_s = { start = 110.0, stop = 230.0, step = 10.0 }",
+        "gamma_per_s = { values = [220.0] }",
+    );
+    let dir = out_dir().join("sweep-cli");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let grid = dir.join("grid.toml");
+    std::fs::write(&grid, text).unwrap();
+    let run = || {
+        aerobat()
+            .args(["sweep", "--grid"])
+            .arg(&grid)
+            .args([
+                "--maneuver",
+                "assets/presets/flip3-b1.json",
+                "--simulate",
+                "--out",
+            ])
+            .arg(dir.join("out"))
+            .output()
+            .unwrap()
+    };
+    let o = run();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["total"], 8);
+    assert!(v["complete"].as_bool().unwrap());
+    assert_eq!(v["best"]["row"]["index"], 0);
+    assert_eq!(v["best"]["on_edge"][0], "k_i_1=min");
+    let csv = dir.join("out/sweep.csv");
+    let (_, cols, rows) = aerobat_lmi::read_sweep(&csv).unwrap();
+    assert_eq!(&cols[cols.len() - 2..], ["rho_sim_rad", "crashed"]);
+    let best = rows.iter().find(|r| r.index == 0).unwrap();
+    let rho_sim: f64 = best.extra[0].parse().unwrap();
+    assert!(rho_sim > 0.0 && rho_sim < 10.0, "{rho_sim}");
+    let (_, _, pq) = aerobat_lmi::read_parquet(&dir.join("out/sweep.parquet")).unwrap();
+    assert_eq!(pq, rows);
+    // run again: everything is resumed, nothing changes
+    let before = std::fs::read(&csv).unwrap();
+    let o = run();
+    assert!(o.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(
+        (v["resumed"].as_u64(), v["computed"].as_u64()),
+        (Some(8), Some(0))
+    );
+    assert_eq!(std::fs::read(&csv).unwrap(), before);
+    // bad input: exit code 2, the flag named
+    let o = aerobat()
+        .args([
+            "sweep",
+            "--grid",
+            "nope.toml",
+            "--maneuver",
+            "assets/presets/flip3-b1.json",
+            "--out",
+        ])
+        .arg(dir.join("bad"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--grid"));
+}

@@ -164,3 +164,62 @@ pub fn run(a: &SweepArgs) -> Result<(), CliError> {
     eprintln!("wrote {}", out.display());
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use aerobat_lmi::{Method, solve_subproblem};
+
+    fn grid() -> Grid {
+        Grid::from_path(&PathBuf::from(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../assets/grids/table-3-1.toml"
+        )))
+        .expect("the shipped grid loads")
+    }
+
+    fn flip3() -> RunConfig {
+        let text = include_str!("../../../../assets/presets/flip3-b1.json");
+        let mut cfg = RunConfig::from_json(text).expect("the preset loads");
+        cfg.resolve().expect("the preset resolves");
+        cfg.flight.settle_s = 3.5;
+        cfg
+    }
+
+    /// ρ_sim (2.75) integrates only the aerobatic phases, which end before
+    /// the settle: cutting the settle leaves it bit for bit the same.
+    #[test]
+    fn the_short_settle_leaves_rho_sim_unchanged() {
+        let g = grid();
+        let short = SimulateHook::new(flip3(), false);
+        let full = SimulateHook::new(flip3(), true);
+        assert_eq!(short.base.flight.settle_s, SWEEP_SETTLE_S);
+        assert_eq!(full.base.flight.settle_s, 3.5);
+        let mut checked = 0;
+        for index in [128_u64, 0, 4321, 60_000] {
+            let point = g.point(index);
+            let sol = solve_subproblem(
+                &g.file.plant,
+                &point,
+                &g.file.subproblem,
+                Method::CharnesCooper,
+            )
+            .expect("solves");
+            let Some(kp) = sol.k_p else { continue };
+            let a = simulate(&short.config_for(&point, kp)).expect("flies");
+            let b = simulate(&full.config_for(&point, kp)).expect("flies");
+            assert_eq!(a.metrics.rho_rad.to_bits(), b.metrics.rho_rad.to_bits());
+            assert!(a.metrics.duration_s < b.metrics.duration_s - 2.9);
+            assert_eq!(
+                short.evaluate(index, &point, &sol)[0],
+                full.evaluate(index, &point, &sol)[0]
+            );
+            checked += 1;
+        }
+        assert!(checked >= 2, "too few optimal points checked");
+        // several maneuvers in a row: the settle shapes the next one, kept
+        let mut multi = flip3();
+        multi.flight.consecutive = 2;
+        assert_eq!(SimulateHook::new(multi, false).base.flight.settle_s, 3.5);
+    }
+}
