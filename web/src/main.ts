@@ -14,11 +14,12 @@ import { ManeuverPanel } from './views/maneuver';
 import { PresetsPanel } from './views/presets';
 import { ComparePanel } from './views/compare';
 import { View3D } from './views/view3d';
+import { SweepPanel } from './views/sweep';
 
 declare global {
   interface Window {
     /** Handles for the e2e tests (read-only use). */
-    aerobat?: { app: App; results: ResultsView; maneuver: ManeuverPanel; view3d: View3D };
+    aerobat?: { app: App; results: ResultsView; maneuver: ManeuverPanel; view3d: View3D; sweep: SweepPanel };
   }
 }
 
@@ -75,7 +76,8 @@ async function boot(): Promise<void> {
   const presets = new PresetsPanel(app);
   const compare = new ComparePanel(app);
   const view3d = new View3D(app);
-  window.aerobat = { app, results, maneuver, view3d };
+  const sweep = new SweepPanel(app);
+  window.aerobat = { app, results, maneuver, view3d, sweep };
 
   // ---- header: status, undo/redo, theme ----
   const status = h('span.status', { id: 'live-status', role: 'status', 'aria-live': 'polite' }, 'connecting…');
@@ -159,6 +161,7 @@ async function boot(): Promise<void> {
     { id: 'gains', label: 'Controller & plant', el: gains.el },
     { id: 'maneuver', label: 'Maneuver', el: maneuver.el },
     { id: 'presets', label: 'Presets', el: presets.el },
+    { id: 'sweep', label: 'Sweep', el: sweep.el },
     {
       id: 'json',
       label: 'JSON',
@@ -216,7 +219,7 @@ async function boot(): Promise<void> {
       'main.layout',
       {},
       h('aside.editor', { 'aria-label': 'Editor' }, tablist, panels),
-      h('div.output', {}, errBanner, h('div.overview', {}, results.metricsSection, view3d.el), results.el, compare.el),
+      h('div.output', {}, errBanner, sweep.plotsEl, h('div.overview', {}, results.metricsSection, view3d.el), results.el, compare.el),
     ),
   );
   select('gains');
@@ -240,13 +243,14 @@ async function boot(): Promise<void> {
     syncUndo();
     app.live.request(c, app.store.inGesture ? 600 : app.live.maxPoints);
     void loadCatalog(vehicleId(c));
-    if (!tabs[3]!.el.hidden) fillJson();
+    if (!tabs.find((t) => t.id === 'json')!.el.hidden) fillJson();
   });
   app.group.onScrub = (t) => app.setScrub(t);
   gains.render();
   maneuver.render();
   presets.render();
   compare.render();
+  void sweep.render();
   syncUndo();
   void loadCatalog(vehicleId(app.store.config));
   app.startLive();
