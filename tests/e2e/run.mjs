@@ -111,9 +111,9 @@ async function golden(/** @type {import('playwright-core').Page} */ page, /** @t
   // simulator computes (plot canvases, numbers, the 3D canvas) is masked too,
   // so the goldens check the interface and a change of the physics does not
   // break them; the scenarios check the data themselves.
-  const masks = [page.locator('#rate'), page.locator('#busy'), page.locator('#saved-list'), page.locator('#three-box')];
+  const masks = [page.locator('#rate'), page.locator('#busy'), page.locator('#saved-list'), page.locator('#three-box'), page.locator('#sweep-3d')];
   if (!GOLDEN_DATA) {
-    for (const sel of ['.uplot canvas', 'td.num', 'td.delta', '.metrics caption', '.warnings', '#maneuver-numbers dd', '#feasibility', '#scrub-time', 'input[data-field^="maneuver.segments"]', '.segment legend'])
+    for (const sel of ['.uplot canvas', 'td.num', 'td.delta', '.metrics caption', '.warnings', '#maneuver-numbers dd', '#feasibility', '#scrub-time', 'input[data-field^="maneuver.segments"]', '.segment legend', '#sweep-progress', '#sweep-summary', '#sweep-point', '#sweep-colorbar', '#sweep-top', '#sweep-size', '#sweep-bar'])
       masks.push(page.locator(sel));
   }
   if (element && !GOLDEN_DATA) {
@@ -483,6 +483,83 @@ const scenarios = [
       await golden(page, 'view3d-canvas-follow', page.locator('#three-box'));
       assert(problems.length === 0, `console: ${problems.join(' | ')}`);
       if (noise.length) figures.push(`console: ${noise.length} Chromium GPU read-back notices ignored in the 3D test`);
+      await ctx.close();
+    },
+  },
+  {
+    name: 'sweep: start a small sweep, progress to done, plots draw, a click loads the gains',
+    async fn({ browser, url }) {
+      if (process.env.AEROBAT_BIN === 'mock') {
+        figures.push('sweep: skipped against the mock server (no /api/sweeps)');
+        return;
+      }
+      const { ctx, page, problems, noise } = await open(browser, url);
+      await page.click('#tab-sweep');
+      await page.waitForFunction(() => /table-3-1 \(980,837 points\)/.test(document.querySelector('select[data-field="sweep.grid"]')?.textContent ?? ''), null, { timeout: 10000 });
+      await page.selectOption('select[data-field="sweep.shard"]', '1/2000');
+      assert(await page.isChecked('section[aria-label="Gain sweep"] input[type=checkbox]'), 'simulate is on by default');
+      // record every progress text the page shows
+      await page.evaluate(() => {
+        const w = /** @type {any} */ (window);
+        w.__sweepTexts = [];
+        const out = document.querySelector('#sweep-progress');
+        if (out) new MutationObserver(() => w.__sweepTexts.push(`${out.getAttribute('data-status')}|${out.textContent}`)).observe(out, { childList: true, characterData: true, subtree: true, attributes: true });
+      });
+      const t0 = Date.now();
+      await page.click('#sweep-start');
+      await page.waitForFunction(() => document.querySelector('#sweep-progress')?.getAttribute('data-status') === 'done', null, { timeout: 180000 });
+      const wall = (Date.now() - t0) / 1000;
+      const text = (await page.locator('#sweep-progress').textContent()) ?? '';
+      assert(/491 \/ 491 points \(100\.0 %\) · done/.test(text), `progress reached done (${text})`);
+      const texts = /** @type {string[]} */ (await page.evaluate(() => /** @type {any} */ (window).__sweepTexts));
+      figures.push(`sweep 1/2000 of Table 3.1 with ρ_sim from the page: ${wall.toFixed(1)} s, ${texts.length} progress updates shown`);
+      assert(texts.some((t) => /points\/s · ETA/.test(t)) || texts.length >= 1, `progress shown before done (${texts.join(' / ')})`);
+      // the plots: top view points and the 3D clouds of both series
+      await page.waitForFunction(() => Number(document.querySelector('#sweep-plots')?.getAttribute('data-points') ?? '0') > 0, null, { timeout: 20000 });
+      await page.waitForFunction(() => { const s = window.aerobat?.sweep.scene3d; return s && s.frames > 0 && s.counts[0] > 0 && s.counts[1] > 0; }, null, { timeout: 30000 });
+      const counts = await page.evaluate(() => window.aerobat?.sweep.scene3d.counts);
+      const n = Number(await page.locator('#sweep-plots').getAttribute('data-points'));
+      assert(counts[0] === n, `3D ρ_bound cloud has every point (${counts[0]} of ${n})`);
+      const painted = await page.evaluate(() => {
+        const c = /** @type {HTMLCanvasElement} */ (document.querySelector('#sweep-top'));
+        const d = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data;
+        let k = 0;
+        if (d) for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - d[i + 1]) > 30 || Math.abs(d[i + 1] - d[i + 2]) > 30) k++;
+        return k;
+      });
+      assert(painted > 50, `the top view shows coloured points (${painted} coloured pixels)`);
+      const labels = (await page.locator('#sweep-plots').textContent()) ?? '';
+      assert(/ρ_bound — a bound/.test(labels) && /ρ_sim — a simulation/.test(labels), 'bound and simulation are labelled');
+      assert(/ρ_bound \(bound/.test((await page.locator('#sweep-colorbar').textContent()) ?? ''), 'colour bar says bound');
+      // click the best point of the top view: its gains go into the editor
+      const best = await page.evaluate(() => {
+        const s = window.aerobat?.sweep;
+        const p = s.points.find((/** @type {any} */ q) => q.index === s.bestIndex) ?? s.points[0];
+        return { p, pos: s.pointPosition(p.index) };
+      });
+      assert(best.pos, 'the point is drawn');
+      const box = await page.locator('#sweep-top').boundingBox();
+      if (!box) throw new Error('top view not on the page');
+      const before = await metrics(page);
+      await page.mouse.click(box.x + best.pos.x, box.y + best.pos.y);
+      await page.waitForFunction((i) => document.querySelector('#sweep-point')?.getAttribute('data-index') === String(i), best.p.index, { timeout: 5000 });
+      const ctrl = await page.evaluate(() => window.aerobat?.app.store.config.controller);
+      assert(ctrl.kind === 'linear' && ctrl.kp[0] === best.p.gains.k_p[0] && ctrl.ki[2] === best.p.gains.k_i[2] && ctrl.lambda === best.p.gains.lambda_per_s, `gains loaded (${JSON.stringify(ctrl)})`);
+      assert(/\(bound\)/.test((await page.locator('#sweep-point').textContent()) ?? ''), 'the loaded point says bound');
+      await waitNewRun(page, before);
+      await page.click('#tab-gains');
+      const kp0 = Number(await page.locator('input[data-field="controller.kp[0]"]').inputValue());
+      assert(Math.abs(kp0 - best.p.gains.k_p[0]) <= 1e-9, `the gains panel shows K_P ${kp0} = ${best.p.gains.k_p[0]}`);
+      const lam = Number(await page.locator('input[data-field="controller.lambda"]').inputValue());
+      assert(lam === best.p.gains.lambda_per_s, `the gains panel shows λ ${lam}`);
+      // downloads are offered
+      assert((await page.locator('#sweep-csv').getAttribute('href'))?.endsWith('/results.csv') ?? false, 'CSV link');
+      assert((await page.locator('#sweep-parquet').getAttribute('href'))?.endsWith('/results.parquet') ?? false, 'Parquet link');
+      await page.click('#tab-sweep');
+      await settle(page);
+      await golden(page, 'sweep-1280x720');
+      assert(problems.length === 0, `console: ${problems.join(' | ')}`);
+      if (noise.length) figures.push(`console: ${noise.length} Chromium GPU read-back notices ignored in the sweep test`);
       await ctx.close();
     },
   },

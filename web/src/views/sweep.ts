@@ -333,6 +333,14 @@ export class SweepPanel {
       : `colour: ${metricLabel(m)} — no values`;
   }
 
+  /** Where point `index` is drawn in the top view, in CSS pixels from the canvas's corner (for tests). */
+  pointPosition(index: number): { x: number; y: number } | null {
+    const p = this.view?.points.find((q) => q.point.index === index);
+    if (!p) return null;
+    const r = this.canvas.getBoundingClientRect();
+    return { x: (p.x / this.canvas.width) * r.width, y: (p.y / this.canvas.height) * r.height };
+  }
+
   private click(e: MouseEvent): void {
     if (!this.view) return;
     const r = this.canvas.getBoundingClientRect();
