@@ -81,7 +81,10 @@ async fn wait_final(app: &Router, id: &str) -> Value {
         if ["done", "cancelled", "failed"].contains(&v["status"].as_str().unwrap()) {
             return v;
         }
-        assert!(t0.elapsed() < Duration::from_secs(300), "job {id} never ended: {v}");
+        assert!(
+            t0.elapsed() < Duration::from_secs(300),
+            "job {id} never ended: {v}"
+        );
         tokio::time::sleep(Duration::from_millis(50)).await;
     }
 }
@@ -101,9 +104,10 @@ async fn a_small_user_grid_runs_streams_progress_and_downloads_agree() {
     let id = job["id"].as_str().unwrap().to_string();
     assert_eq!(job["points"], 1962);
     assert_eq!(job["grid"], "table-3-1");
-    let (mut ws, _) = tokio_tungstenite::connect_async(format!("ws://{addr}/api/sweeps/{id}/events"))
-        .await
-        .unwrap();
+    let (mut ws, _) =
+        tokio_tungstenite::connect_async(format!("ws://{addr}/api/sweeps/{id}/events"))
+            .await
+            .unwrap();
     let mut msgs = Vec::new();
     loop {
         let m = tokio::time::timeout(Duration::from_secs(300), ws.next())
@@ -129,7 +133,10 @@ async fn a_small_user_grid_runs_streams_progress_and_downloads_agree() {
     assert_eq!(last["progress"]["done"], 1962);
     assert!(last["summary"]["best"]["row"]["f0"].as_f64().unwrap() > 0.0);
     let progress: Vec<&Value> = msgs.iter().filter(|m| m["type"] == "progress").collect();
-    assert!(!progress.is_empty(), "no progress event before done: {msgs:?}");
+    assert!(
+        !progress.is_empty(),
+        "no progress event before done: {msgs:?}"
+    );
     // done never goes down, and stays within the total
     let dones: Vec<u64> = msgs
         .iter()
@@ -143,10 +150,29 @@ async fn a_small_user_grid_runs_streams_progress_and_downloads_agree() {
     assert_eq!(v["summary"]["rows"], 1962);
     assert!(v["summary"].get("path").is_none(), "no server paths leak");
     // CSV and Parquet downloads hold the same rows
-    let csv = call(&app, "GET", &format!("/api/sweeps/{id}/results.csv"), None, &[]).await;
+    let csv = call(
+        &app,
+        "GET",
+        &format!("/api/sweeps/{id}/results.csv"),
+        None,
+        &[],
+    )
+    .await;
     assert_eq!(csv.status, 200);
-    assert!(csv.headers["content-type"].to_str().unwrap().starts_with("text/csv"));
-    let pq = call(&app, "GET", &format!("/api/sweeps/{id}/results.parquet"), None, &[]).await;
+    assert!(
+        csv.headers["content-type"]
+            .to_str()
+            .unwrap()
+            .starts_with("text/csv")
+    );
+    let pq = call(
+        &app,
+        "GET",
+        &format!("/api/sweeps/{id}/results.parquet"),
+        None,
+        &[],
+    )
+    .await;
     assert_eq!(pq.status, 200);
     assert_eq!(&pq.body[..4], b"PAR1");
     let dir = temp_dir("dl");
@@ -159,9 +185,15 @@ async fn a_small_user_grid_runs_streams_progress_and_downloads_agree() {
     assert_eq!(r1, r2);
     assert_eq!(c1.last().unwrap(), "crashed");
     // the plot points: optimal rows, ρ_sim present, best point included
-    let p = call(&app, "GET", &format!("/api/sweeps/{id}/points?max_points=10"), None, &[])
-        .await
-        .json();
+    let p = call(
+        &app,
+        "GET",
+        &format!("/api/sweeps/{id}/points?max_points=10"),
+        None,
+        &[],
+    )
+    .await
+    .json();
     let optimal = r1
         .iter()
         .filter(|r| r.status == aerobat_lmi::PointStatus::Optimal)
@@ -172,7 +204,10 @@ async fn a_small_user_grid_runs_streams_progress_and_downloads_agree() {
     let best = v["summary"]["best"]["row"]["index"].as_u64().unwrap();
     assert_eq!(p["best_index"], best);
     let pts = p["points"].as_array().unwrap();
-    let bp = pts.iter().find(|x| x["index"] == best).expect("best point kept");
+    let bp = pts
+        .iter()
+        .find(|x| x["index"] == best)
+        .expect("best point kept");
     let row = r1.iter().find(|r| r.index == best).unwrap();
     assert_eq!(
         bp["rho3_over_rho2_per_s"].as_f64().unwrap(),
@@ -190,7 +225,14 @@ async fn a_small_user_grid_runs_streams_progress_and_downloads_agree() {
     assert_eq!(all["returned"], optimal);
     // bad query
     let e = error_of(
-        &call(&app, "GET", &format!("/api/sweeps/{id}/points?max_points=1"), None, &[]).await,
+        &call(
+            &app,
+            "GET",
+            &format!("/api/sweeps/{id}/points?max_points=1"),
+            None,
+            &[],
+        )
+        .await,
         422,
     );
     assert_eq!(e["field"], "max_points");
@@ -218,8 +260,22 @@ async fn inline_grids_toml_and_json_give_the_same_rows() {
         std::fs::write(d.join("x.csv"), body).unwrap();
         aerobat_lmi::read_sweep(&d.join("x.csv")).unwrap().2
     };
-    let ca = call(&app, "GET", &format!("/api/sweeps/{ida}/results.csv"), None, &[]).await;
-    let cb = call(&app, "GET", &format!("/api/sweeps/{idb}/results.csv"), None, &[]).await;
+    let ca = call(
+        &app,
+        "GET",
+        &format!("/api/sweeps/{ida}/results.csv"),
+        None,
+        &[],
+    )
+    .await;
+    let cb = call(
+        &app,
+        "GET",
+        &format!("/api/sweeps/{idb}/results.csv"),
+        None,
+        &[],
+    )
+    .await;
     assert_eq!(rows(&ca.body), rows(&cb.body));
     assert_eq!(rows(&ca.body).len(), 108);
 }
@@ -247,14 +303,21 @@ async fn bad_requests_name_the_field() {
     let e = error_of(&post(json!({"grid": bad})).await, 422);
     assert_eq!(e["field"], "grid.subproblem.b_s", "{e}");
     // a bad axis in a JSON grid, with its value
-    let mut obj = serde_json::to_value(toml::from_str::<toml::Value>(&small_grid_toml()).unwrap()).unwrap();
+    let mut obj =
+        serde_json::to_value(toml::from_str::<toml::Value>(&small_grid_toml()).unwrap()).unwrap();
     obj["grid"]["lambda_per_s"] = json!({"start": 10.0, "stop": 5.0, "step": 1.0});
     let e = error_of(&post(json!({"grid": obj.clone()})).await, 422);
     assert_eq!(e["field"], "grid.grid.lambda_per_s", "{e}");
     // wrong type, unknown field
     obj["grid"]["lambda_per_s"] = json!("fast");
     let e = error_of(&post(json!({"grid": obj})).await, 422);
-    assert!(e["field"].as_str().unwrap().starts_with("grid.grid.lambda_per_s"), "{e}");
+    assert!(
+        e["field"]
+            .as_str()
+            .unwrap()
+            .starts_with("grid.grid.lambda_per_s"),
+        "{e}"
+    );
     let e = error_of(&post(json!({"grid": "table-3-1", "colour": 1})).await, 422);
     assert_eq!(e["field"], "colour");
     // TOML syntax
@@ -266,32 +329,46 @@ async fn bad_requests_name_the_field() {
     assert_eq!(e["value"], "980837 points");
     assert!(e["allowed"].as_str().unwrap().contains("50000"));
     // shard, plant, maneuver
-    let e = error_of(&post(json!({"grid": "table-3-1", "shard": "0/3"})).await, 422);
+    let e = error_of(
+        &post(json!({"grid": "table-3-1", "shard": "0/3"})).await,
+        422,
+    );
     assert_eq!(e["field"], "shard");
     let e = error_of(
-        &post(json!({"grid": "table-3-1", "shard": "1/100", "simulate": true, "plant": "jet"})).await,
+        &post(json!({"grid": "table-3-1", "shard": "1/100", "simulate": true, "plant": "jet"}))
+            .await,
         422,
     );
     assert_eq!(e["field"], "plant");
     let e = error_of(
-        &post(json!({"grid": "table-3-1", "shard": "1/100", "simulate": true, "maneuver": "nope"})).await,
+        &post(json!({"grid": "table-3-1", "shard": "1/100", "simulate": true, "maneuver": "nope"}))
+            .await,
         422,
     );
     assert_eq!(e["field"], "maneuver");
     let mut cfg = preset_json("flip3-b1");
     cfg["maneuver"]["segments"][0]["omega_max_rad_s"] = json!(-3.0);
     let e = error_of(
-        &post(json!({"grid": "table-3-1", "shard": "1/100", "simulate": true, "maneuver": cfg})).await,
+        &post(json!({"grid": "table-3-1", "shard": "1/100", "simulate": true, "maneuver": cfg}))
+            .await,
         422,
     );
-    assert_eq!(e["field"], "maneuver.maneuver.segments[0].omega_max_rad_s", "{e}");
+    assert_eq!(
+        e["field"], "maneuver.maneuver.segments[0].omega_max_rad_s",
+        "{e}"
+    );
     // malformed JSON, unknown job
     let a = call(&app, "POST", "/api/sweeps", Some(b"{"), &[]).await;
     error_of(&a, 400);
-    let e = error_of(&call(&app, "GET", "/api/sweeps/AAAAAAAAAAAA", None, &[]).await, 404);
+    let e = error_of(
+        &call(&app, "GET", "/api/sweeps/AAAAAAAAAAAA", None, &[]).await,
+        404,
+    );
     assert_eq!(e["code"], "not_found");
     // nothing was queued by any of these
-    let grids = call(&app, "GET", "/api/sweeps/grids", None, &[]).await.json();
+    let grids = call(&app, "GET", "/api/sweeps/grids", None, &[])
+        .await
+        .json();
     assert_eq!(grids[0]["name"], "table-3-1");
     assert_eq!(grids[0]["points"], 980_837);
 }
@@ -303,14 +380,34 @@ async fn cancel_and_too_many_jobs() {
     // two long jobs: one runs, one waits; a third is refused
     let a = create(&app, json!({"grid": "table-3-1", "simulate": true})).await;
     let b = create(&app, json!({"grid": "table-3-1"})).await;
-    let r = call_json(&app, "POST", "/api/sweeps", &json!({"grid": "table-3-1"}), &[]).await;
+    let r = call_json(
+        &app,
+        "POST",
+        "/api/sweeps",
+        &json!({"grid": "table-3-1"}),
+        &[],
+    )
+    .await;
     let e = error_of(&r, 429);
-    assert!(e["message"].as_str().unwrap().contains("at most 1 running and 1 queued"), "{e}");
+    assert!(
+        e["message"]
+            .as_str()
+            .unwrap()
+            .contains("at most 1 running and 1 queued"),
+        "{e}"
+    );
     assert!(r.headers.contains_key("retry-after"));
     let (ida, idb) = (a["id"].as_str().unwrap(), b["id"].as_str().unwrap());
     // downloads wait for the end
     let e = error_of(
-        &call(&app, "GET", &format!("/api/sweeps/{ida}/results.csv"), None, &[]).await,
+        &call(
+            &app,
+            "GET",
+            &format!("/api/sweeps/{ida}/results.csv"),
+            None,
+            &[],
+        )
+        .await,
         409,
     );
     assert_eq!(e["code"], "sweep_not_finished");
@@ -321,7 +418,9 @@ async fn cancel_and_too_many_jobs() {
     // the running one stops once it has done some points
     let t0 = Instant::now();
     loop {
-        let v = call(&app, "GET", &format!("/api/sweeps/{ida}"), None, &[]).await.json();
+        let v = call(&app, "GET", &format!("/api/sweeps/{ida}"), None, &[])
+            .await
+            .json();
         if v["status"] == "running" && v["progress"]["done"].as_u64().unwrap() > 0 {
             break;
         }
@@ -337,8 +436,22 @@ async fn cancel_and_too_many_jobs() {
     // a new job is admitted now; the partial results download in both formats
     let c = create(&app, json!({"grid": small_grid_toml()})).await;
     wait_final(&app, c["id"].as_str().unwrap()).await;
-    let csv = call(&app, "GET", &format!("/api/sweeps/{ida}/results.csv"), None, &[]).await;
-    let pq = call(&app, "GET", &format!("/api/sweeps/{ida}/results.parquet"), None, &[]).await;
+    let csv = call(
+        &app,
+        "GET",
+        &format!("/api/sweeps/{ida}/results.csv"),
+        None,
+        &[],
+    )
+    .await;
+    let pq = call(
+        &app,
+        "GET",
+        &format!("/api/sweeps/{ida}/results.parquet"),
+        None,
+        &[],
+    )
+    .await;
     assert_eq!((csv.status.as_u16(), pq.status.as_u16()), (200, 200));
     let d = temp_dir("partial");
     std::fs::write(d.join("p.csv"), &csv.body).unwrap();
@@ -348,7 +461,9 @@ async fn cancel_and_too_many_jobs() {
     assert_eq!(r1.len() as u64, rows);
     assert_eq!(r1, r2);
     // cancelling an ended job changes nothing
-    let again = call(&app, "DELETE", &format!("/api/sweeps/{ida}"), None, &[]).await.json();
+    let again = call(&app, "DELETE", &format!("/api/sweeps/{ida}"), None, &[])
+        .await
+        .json();
     assert_eq!(again["status"], "cancelled");
     assert_eq!(again["summary"]["rows"], rows);
 }
@@ -365,7 +480,9 @@ async fn jobs_survive_a_restart_and_a_job_left_running_resumes() {
         let id_cut = b["id"].as_str().unwrap().to_string();
         let t0 = Instant::now();
         loop {
-            let v = call(&app, "GET", &format!("/api/sweeps/{id_cut}"), None, &[]).await.json();
+            let v = call(&app, "GET", &format!("/api/sweeps/{id_cut}"), None, &[])
+                .await
+                .json();
             if v["progress"]["done"].as_u64().unwrap() > 0 || v["status"] == "done" {
                 break;
             }
@@ -383,12 +500,22 @@ async fn jobs_survive_a_restart_and_a_job_left_running_resumes() {
     st["status"] = json!("running");
     st["summary"] = Value::Null;
     std::fs::write(&state_path, serde_json::to_vec(&st).unwrap()).unwrap();
-    let csv_before = std::fs::read_to_string(data.join("sweeps").join(&id_done).join("sweep.csv")).unwrap();
+    let csv_before =
+        std::fs::read_to_string(data.join("sweeps").join(&id_done).join("sweep.csv")).unwrap();
 
     let app = sweep_app(&data, limits(1, 2)).await;
-    let v = call(&app, "GET", &format!("/api/sweeps/{id_done}"), None, &[]).await.json();
+    let v = call(&app, "GET", &format!("/api/sweeps/{id_done}"), None, &[])
+        .await
+        .json();
     assert_eq!(v["status"], "done");
-    let csv = call(&app, "GET", &format!("/api/sweeps/{id_done}/results.csv"), None, &[]).await;
+    let csv = call(
+        &app,
+        "GET",
+        &format!("/api/sweeps/{id_done}/results.csv"),
+        None,
+        &[],
+    )
+    .await;
     assert_eq!(String::from_utf8(csv.body).unwrap(), csv_before);
     let v = wait_final(&app, &id_cut).await;
     assert_eq!(v["status"], "done", "{v}");
@@ -411,6 +538,16 @@ async fn jobs_survive_a_restart_and_a_job_left_running_resumes() {
         &mut |_| {},
     )
     .unwrap();
-    let got = call(&app, "GET", &format!("/api/sweeps/{id_cut}/results.csv"), None, &[]).await;
-    assert_eq!(String::from_utf8(got.body).unwrap(), std::fs::read_to_string(&fresh).unwrap());
+    let got = call(
+        &app,
+        "GET",
+        &format!("/api/sweeps/{id_cut}/results.csv"),
+        None,
+        &[],
+    )
+    .await;
+    assert_eq!(
+        String::from_utf8(got.body).unwrap(),
+        std::fs::read_to_string(&fresh).unwrap()
+    );
 }

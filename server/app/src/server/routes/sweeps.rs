@@ -23,7 +23,9 @@ use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 
 use crate::server::error::{ApiError, ApiResult, ErrorBody};
-use crate::server::extract::{ApiJson, ApiPath, ApiQuery, ClientAddr, from_value, nest, parse_config};
+use crate::server::extract::{
+    ApiJson, ApiPath, ApiQuery, ClientAddr, from_value, nest, parse_config,
+};
 use crate::server::state::AppState;
 use crate::server::sweeps::{Job, JobSpec, JobState, JobStatus};
 
@@ -120,7 +122,8 @@ fn value_at(v: &Value, path: &str) -> String {
     cur.to_string()
 }
 
-const GRID_ALLOWED: &str = "a shipped grid name (table-3-1), grid TOML text, or a grid object (docs/lmi.md)";
+const GRID_ALLOWED: &str =
+    "a shipped grid name (table-3-1), grid TOML text, or a grid object (docs/lmi.md)";
 
 /// Parses the `grid` of a request: the grid and the TOML text stored with the job.
 pub fn parse_grid(v: &Value) -> Result<(Grid, String), ApiError> {
@@ -185,7 +188,11 @@ pub async fn create_sweep(
         ));
     }
     if points == 0 {
-        return Err(ApiError::field("shard", &shard_text, "a shard with at least one point"));
+        return Err(ApiError::field(
+            "shard",
+            &shard_text,
+            "a shard with at least one point",
+        ));
     }
     let simulate = req.simulate.unwrap_or(false);
     let plant = req.plant.clone().unwrap_or_else(|| "rotor".into());
