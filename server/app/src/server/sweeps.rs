@@ -197,13 +197,20 @@ impl Job {
         if let Some(r) = self.plot_rows.get() {
             return Ok(r.clone());
         }
-        let (_, _, rows) = aerobat_lmi::read_sweep(&self.csv_path()).map_err(ApiError::internal)?;
+        let final_now = self.state().status.is_final();
+        let rows = match aerobat_lmi::read_sweep(&self.csv_path()) {
+            Ok((_, _, rows)) => rows,
+            // a running job's file may end in a torn (even non-UTF-8) write:
+            // no points this time, the next request reads it again
+            Err(_) if !final_now => Vec::new(),
+            Err(e) => return Err(ApiError::internal(e)),
+        };
         let rows: Vec<SweepRow> = rows
             .into_iter()
             .filter(|r| r.status == aerobat_lmi::PointStatus::Optimal)
             .collect();
         let rows = Arc::new(rows);
-        if self.state().status.is_final() {
+        if final_now {
             let _ = self.plot_rows.set(rows.clone());
         }
         Ok(rows)
