@@ -15,11 +15,12 @@ import { PresetsPanel } from './views/presets';
 import { ComparePanel } from './views/compare';
 import { InternalsView } from './views/internals';
 import { View3D } from './views/view3d';
+import { SweepPanel } from './views/sweep';
 
 declare global {
   interface Window {
     /** Handles for the e2e tests (read-only use). */
-    aerobat?: { app: App; results: ResultsView; maneuver: ManeuverPanel; view3d: View3D; internals: InternalsView };
+    aerobat?: { app: App; results: ResultsView; maneuver: ManeuverPanel; view3d: View3D; internals: InternalsView; sweep: SweepPanel };
   }
 }
 
@@ -77,7 +78,8 @@ async function boot(): Promise<void> {
   const compare = new ComparePanel(app);
   const internals = new InternalsView(app);
   const view3d = new View3D(app);
-  window.aerobat = { app, results, maneuver, view3d, internals };
+  const sweep = new SweepPanel(app);
+  window.aerobat = { app, results, maneuver, view3d, internals, sweep };
 
   // ---- header: status, undo/redo, theme ----
   const status = h('span.status', { id: 'live-status', role: 'status', 'aria-live': 'polite' }, 'connecting…');
@@ -161,6 +163,7 @@ async function boot(): Promise<void> {
     { id: 'gains', label: 'Controller & plant', el: gains.el },
     { id: 'maneuver', label: 'Maneuver', el: maneuver.el },
     { id: 'presets', label: 'Presets', el: presets.el },
+    { id: 'sweep', label: 'Sweep', el: sweep.el },
     {
       id: 'json',
       label: 'JSON',
@@ -218,7 +221,7 @@ async function boot(): Promise<void> {
       'main.layout',
       {},
       h('aside.editor', { 'aria-label': 'Editor' }, tablist, panels),
-      h('div.output', {}, errBanner, h('div.overview', {}, results.metricsSection, view3d.el), results.el, internals.el, compare.el),
+      h('div.output', {}, errBanner, sweep.plotsEl, h('div.overview', {}, results.metricsSection, view3d.el), results.el, internals.el, compare.el),
     ),
   );
   select('gains');
@@ -245,13 +248,14 @@ async function boot(): Promise<void> {
     syncUndo();
     app.live.request(c, app.store.inGesture ? 600 : app.live.maxPoints);
     void loadCatalog(vehicleId(c));
-    if (!tabs[3]!.el.hidden) fillJson();
+    if (!tabs.find((t) => t.id === 'json')!.el.hidden) fillJson();
   });
   app.group.onScrub = (t) => app.setScrub(t);
   gains.render();
   maneuver.render();
   presets.render();
   compare.render();
+  void sweep.render();
   syncUndo();
   void loadCatalog(vehicleId(app.store.config));
   app.startLive();

@@ -29,6 +29,7 @@ use super::state::AppState;
         (name = "certificates", description = "Stability certificates and the bounds they imply (bounds, not simulations)"),
         (name = "live", description = "Live re-simulation (WebSocket)"),
         (name = "presets", description = "Shared presets with immutable revisions"),
+        (name = "sweeps", description = "Gain-optimizer sweeps over a grid (Chapter 3) as server jobs"),
         (name = "meta", description = "This document")
     )
 )]

@@ -7,6 +7,7 @@ pub mod compare;
 pub mod maneuvers;
 pub mod presets;
 pub mod simulate;
+pub mod sweeps;
 
 use utoipa_axum::router::OpenApiRouter;
 
@@ -21,6 +22,7 @@ pub fn router() -> OpenApiRouter<AppState> {
         .merge(compare::router())
         .merge(certify::router())
         .merge(presets::router())
+        .merge(sweeps::router())
         .merge(super::live::router())
         .merge(super::openapi::router())
 }
