@@ -122,7 +122,9 @@ mod tests {
         let cfg = aerobat_sim::RunConfig::from_json(text).unwrap();
         let run = aerobat_sim::simulate(&cfg).unwrap();
         let c = compact(&run, 301);
-        let json_run = serde_json::to_value(&c).unwrap();
+        // Through text, as a client reads it (f32 fields parse from their
+        // shortest decimal on both sides).
+        let json_run: Value = serde_json::from_str(&serde_json::to_string(&c).unwrap()).unwrap();
         let metrics_text = serde_json::to_string(&c.metrics).unwrap();
         let frame = encode_result(1, 7, 1.5, c).unwrap();
         // Fields keep the JSON form's order (a client may compare texts).
