@@ -6,7 +6,8 @@
 //! Layout: [`routes`] (one module per area), [`live`] (WebSocket),
 //! [`error`] (the one error type), [`extract`] (extractors with that error
 //! shape), [`limits`] (run pool, rates), [`store`] (presets), [`state`],
-//! [`openapi`], [`web`], [`compact`] (downsampled runs).
+//! [`openapi`], [`web`], [`compact`] (downsampled runs), [`render`] (the
+//! render thread and PNG cache of thumbnails).
 
 pub mod compact;
 pub mod error;
@@ -14,6 +15,7 @@ pub mod extract;
 pub mod limits;
 pub mod live;
 pub mod openapi;
+pub mod render;
 pub mod routes;
 pub mod state;
 pub mod store;
@@ -146,6 +148,9 @@ pub async fn serve(args: ServeArgs) -> anyhow::Result<()> {
     }
     let web_dir = web::resolve_dir(args.web_dir.clone());
     let (state, stop_live) = AppState::new(Arc::new(store.clone()), limits.clone());
+    // Create the renderer now (on its thread) so the log says which adapter
+    // thumbnails use, or which driver package is missing.
+    state.render.start();
     let router = app(state.with_web_dir(web_dir.clone()));
     let listener = tokio::net::TcpListener::bind(args.addr)
         .await

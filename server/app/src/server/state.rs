@@ -8,6 +8,7 @@ use tokio::sync::watch;
 use utoipa::ToSchema;
 
 use super::limits::{ConnectionCounter, Limits, RunPool};
+use super::render::RenderService;
 use super::store::PresetStore;
 
 /// Shared server state.
@@ -22,6 +23,8 @@ pub struct AppState {
     pub shutdown: watch::Receiver<bool>,
     /// The built web bundle, when served.
     pub web_dir: Option<Arc<std::path::PathBuf>>,
+    /// The render thread and the PNG cache (thumbnails, `/api/render`).
+    pub render: RenderService,
 }
 
 impl AppState {
@@ -37,6 +40,7 @@ impl AppState {
             library: Arc::new(library()),
             shutdown: rx,
             web_dir: None,
+            render: RenderService::default(),
         };
         (state, tx)
     }

@@ -4,6 +4,7 @@
 pub mod catalogue;
 pub mod maneuvers;
 pub mod presets;
+pub mod render;
 pub mod simulate;
 
 use utoipa_axum::router::OpenApiRouter;
@@ -17,6 +18,7 @@ pub fn router() -> OpenApiRouter<AppState> {
         .merge(maneuvers::router())
         .merge(simulate::router())
         .merge(presets::router())
+        .merge(render::router())
         .merge(super::live::router())
         .merge(super::openapi::router())
 }
