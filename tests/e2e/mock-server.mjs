@@ -359,6 +359,8 @@ const server = http.createServer(async (req, res) => {
     if (p === '/api/vehicles')
       return send(res, 200, Object.values(VEHICLES).map((v) => ({ id: v.id, name: v.name, file: { id: v.id, name: v.name, motor_time_constant: { value: v.tau, unit: 's', source: 'mock' } }, derived: { max_thrust_n: 4 * v.maxRotor, max_rotor_thrust_n: v.maxRotor, max_rotor_speed_rad_s: 2500, moment_arm_m: 0.033, hover_thrust_n: v.mass * 9.8 } })));
     if (p === '/api/presets/library') return send(res, 200, library);
+    // The fixture server has no renderer: thumbnails answer 503 like a server without a GPU driver.
+    if (/^\/api\/presets\/[^/]+\/thumbnail\.png$/.test(p)) return send(res, 503, { error: { status: 503, code: 'unavailable', message: 'no GPU adapter (fixture server)' } });
     if (p === '/api/controllers') return send(res, 200, catalog(vehicle(url.searchParams.get('vehicle') ?? 'crazyflie2')));
     if (p === '/api/maneuvers/check' && req.method === 'POST') return send(res, 200, check(await readJson(req)));
     if (p === '/api/simulate' && req.method === 'POST') {

@@ -31,6 +31,7 @@ const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
 const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--enable-unsafe-swiftshader'];
 // Chromium's GPU process reports its own software read-back of WebGL canvases
 // as a console warning; it comes from the browser, not the page's code.
+const THUMBNAIL_URL = /\/api\/presets\/[^/]+\/thumbnail\.png/;
 const ENV_NOISE = /GL Driver Message \(OpenGL, Performance, GL_CLOSE_PATH_NV, High\): GPU stall due to ReadPixels/;
 const GOLDENS = path.join(here, process.env.GOLDEN_DATA === '1' ? 'goldens-data' : 'goldens');
 const OUT = process.env.E2E_OUT ?? path.join(os.tmpdir(), 'aerobat-e2e');
@@ -113,7 +114,7 @@ async function golden(/** @type {import('playwright-core').Page} */ page, /** @t
   // break them; the scenarios check the data themselves.
   const masks = [page.locator('#rate'), page.locator('#busy'), page.locator('#saved-list'), page.locator('#three-box')];
   if (!GOLDEN_DATA) {
-    for (const sel of ['.uplot canvas', 'td.num', 'td.delta', '.metrics caption', '.warnings', '#maneuver-numbers dd', '#feasibility', '#scrub-time', 'input[data-field^="maneuver.segments"]', '.segment legend'])
+    for (const sel of ['img.thumb', '.uplot canvas', 'td.num', 'td.delta', '.metrics caption', '.warnings', '#maneuver-numbers dd', '#feasibility', '#scrub-time', 'input[data-field^="maneuver.segments"]', '.segment legend'])
       masks.push(page.locator(sel));
   }
   if (element && !GOLDEN_DATA) {
@@ -150,7 +151,10 @@ async function open(/** @type {import('playwright-core').Browser} */ browser, /*
   const noise = [];
   page.on('console', (m) => {
     if (m.type() !== 'error' && m.type() !== 'warning') return;
-    if (ENV_NOISE.test(m.text())) noise.push(m.text());
+    // A thumbnail the server cannot render (503 without a GPU driver) is
+    // allowed: the library hides it (checked by the thumbnails scenario).
+    if (THUMBNAIL_URL.test(m.location().url ?? '')) noise.push(m.text());
+    else if (ENV_NOISE.test(m.text())) noise.push(m.text());
     else problems.push(`${m.type()}: ${m.text()}`);
   });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
@@ -518,6 +522,52 @@ const scenarios = [
       assert(unlabeled === 0, `${unlabeled} controls without a label`);
       assert(problems.length === 0, `console: ${problems.join(' | ')}`);
       await ctx.close();
+    },
+  },
+  {
+    name: 'preset library thumbnails: lazy images with alt text; hidden when the server cannot render',
+    async fn({ browser, url }) {
+      const { ctx, page, problems } = await open(browser, url);
+      await page.click('#tab-presets');
+      const imgs = page.locator('#library-list img.thumb');
+      const n = await imgs.count();
+      const items = await page.locator('#library-list li').count();
+      assert(n > 0 && n === items, `one thumbnail per library preset (${n} of ${items})`);
+      // Every image has finished: loaded, or failed and hidden.
+      await page.waitForFunction(() => [...document.querySelectorAll('#library-list img.thumb')].every((i) => /** @type {HTMLImageElement} */ (i).complete), null, { timeout: 60000 });
+      const state = await page.evaluate(() =>
+        [...document.querySelectorAll('#library-list img.thumb')].map((el) => {
+          const i = /** @type {HTMLImageElement} */ (el);
+          return { alt: i.alt, lazy: i.loading, w: i.naturalWidth, h: i.naturalHeight, hidden: i.hidden, src: i.getAttribute('src') ?? '' };
+        }),
+      );
+      for (const t of state) {
+        assert(t.alt.startsWith('Simulated trajectory of '), `alt text (${t.alt})`);
+        assert(t.lazy === 'lazy', 'loading="lazy"');
+        assert(/\/api\/presets\/[^/]+\/thumbnail\.png\?size=320x180/.test(t.src), `src (${t.src})`);
+        // Loaded at 320x180, or hidden: never a broken-image icon.
+        assert((t.w === 320 && t.h === 180 && !t.hidden) || (t.w === 0 && t.hidden), `thumbnail ${t.src}: ${t.w}x${t.h} hidden=${t.hidden}`);
+      }
+      const shown = state.filter((t) => !t.hidden).length;
+      figures.push(`thumbnails: ${shown} of ${state.length} library thumbnails rendered by the server`);
+      assert(problems.length === 0, `console: ${problems.join(' | ')}`);
+      await ctx.close();
+
+      // The server answers 503 (no GPU driver): the images are hidden and the library still loads presets.
+      const second = await open(browser, url);
+      await second.page.route('**/thumbnail.png*', (r) =>
+        r.fulfill({ status: 503, contentType: 'application/json', body: JSON.stringify({ error: { status: 503, code: 'unavailable', message: 'no GPU adapter: install `libvulkan1 mesa-vulkan-drivers`' } }) }),
+      );
+      await second.page.click('#tab-presets');
+      await second.page.waitForFunction(() => [...document.querySelectorAll('#library-list img.thumb')].every((i) => /** @type {HTMLImageElement} */ (i).hidden), null, { timeout: 15000 });
+      const visible = await second.page.locator('#library-list img.thumb:visible').count();
+      assert(visible === 0, `${visible} broken thumbnails visible after 503`);
+      const buttons = await second.page.locator('#library-list button[data-library]:visible').count();
+      assert(buttons === items, `library buttons still shown (${buttons})`);
+      await second.page.locator('#library-list button[data-library]').nth(1).click();
+      await second.page.waitForSelector('dialog.diff[open]', { timeout: 10000 });
+      assert(second.problems.length === 0, `console: ${second.problems.join(' | ')}`);
+      await second.ctx.close();
     },
   },
 ];

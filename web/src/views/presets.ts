@@ -28,6 +28,33 @@ export function parsePresetFile(text: string): PresetFile {
   throw new Error('not an Aerobat preset file (expected {"aerobat_preset": 1, "config": …} or a RunConfig)');
 }
 
+/** URL of a preset's thumbnail (`GET /api/presets/{id}/thumbnail.png`; shipped or stored id). */
+export function thumbnailUrl(id: string, size = '320x180', camera = 'oblique'): string {
+  const q = new URLSearchParams({ size, camera });
+  return `/api/presets/${encodeURIComponent(id)}/thumbnail.png?${q.toString()}`;
+}
+
+/**
+ * A lazily loaded thumbnail of a preset's simulated trajectory. When the
+ * server cannot render (503: no GPU driver; 404) the image is hidden, so no
+ * broken-image icon is left and the list works as before.
+ */
+export function thumbnail(id: string, title: string): HTMLImageElement {
+  const img = h('img.thumb', {
+    src: thumbnailUrl(id),
+    loading: 'lazy',
+    decoding: 'async',
+    width: 160,
+    height: 90,
+    alt: `Simulated trajectory of ${title}`,
+    'data-thumbnail': id,
+  });
+  img.addEventListener('error', () => {
+    img.hidden = true;
+  });
+  return img;
+}
+
 export function exportFile(app: App): PresetFile {
   const c = app.store.config;
   return {
@@ -103,6 +130,7 @@ export class PresetsPanel {
         h(
           'li',
           {},
+          thumbnail(p.id, p.title),
           h('button.link', { type: 'button', 'data-library': p.id, onclick: () => void this.loadConfig(p.title, p.config, null) }, p.title),
           h('p.desc', {}, p.description),
         ),
@@ -242,6 +270,7 @@ export class PresetsPanel {
           h(
             'li',
             {},
+            thumbnail(p.id, p.title || p.id),
             h('button.link', { type: 'button', onclick: () => void this.openSaved(p.id) }, p.title || p.id),
             ' ',
             h('a', { href: `/p/${p.id}` }, `/p/${p.id}`),

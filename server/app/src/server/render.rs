@@ -28,7 +28,7 @@ type Job = Box<dyn FnOnce(Result<&Renderer, &str>) + Send>;
 /// Sizes of the queue and the cache.
 #[derive(Debug, Clone, Copy)]
 pub struct RenderLimits {
-    /// Jobs waiting for the render thread (default 8); more → 503.
+    /// Jobs waiting for the render thread (default 16); more → 503.
     pub queue: usize,
     /// Bytes of PNG kept in the cache (default 64 MiB).
     pub cache_bytes: usize,
@@ -37,7 +37,7 @@ pub struct RenderLimits {
 impl Default for RenderLimits {
     fn default() -> Self {
         RenderLimits {
-            queue: 8,
+            queue: 16,
             cache_bytes: 64 * 1024 * 1024,
         }
     }

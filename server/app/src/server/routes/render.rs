@@ -251,7 +251,6 @@ pub async fn preset_thumbnail(
     State(s): State<AppState>,
     ApiPath(id): ApiPath<String>,
     ApiQuery(q): ApiQuery<ThumbnailQuery>,
-    client: ClientAddr,
     headers: HeaderMap,
 ) -> ApiResult<Response> {
     let size = q
@@ -280,7 +279,9 @@ pub async fn preset_thumbnail(
         color_by,
         ..FrameRequest::thumbnail(camera)
     };
-    picture(&s, client, &headers, cfg, Picture::Frame(req)).await
+    // A library page asks for many thumbnails at once: they count against
+    // the server's total of runs in flight, not the per-client limit.
+    picture(&s, ClientAddr(None), &headers, cfg, Picture::Frame(req)).await
 }
 
 fn body_size(v: Option<Value>) -> ApiResult<ImageSize> {
