@@ -107,6 +107,8 @@ struct Targets {
     width: u32,
     height: u32,
     msaa: Option<wgpu::TextureView>,
+    /// The MSAA colour target bound for the shader resolve.
+    mesh_layer: Option<wgpu::BindGroup>,
     resolve: wgpu::Texture,
     resolve_view: wgpu::TextureView,
     depth_view: wgpu::TextureView,
@@ -163,6 +165,43 @@ struct FrameState {
     vertices: GrowBuffer,
     indices: GrowBuffer,
     overlay: GrowBuffer,
+    /// Pixel-space quads over the tiles the meshes touch (MSAA path).
+    tiles: GrowBuffer,
+    tile_vertices: Vec<[f32; 2]>,
+    tile_mask: Vec<bool>,
+    screen_px: Vec<[f32; 2]>,
+}
+
+/// Side of the square tiles the shader resolve covers, pixels.
+const TILE_PX: u32 = 16;
+
+/// One pipeline's settings (the rest is shared).
+struct PipelineSpec<'a> {
+    label: &'a str,
+    layout: Option<&'a wgpu::PipelineLayout>,
+    vs: &'a str,
+    fs: &'a str,
+    buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
+    depth: Option<(bool, wgpu::CompareFunction)>,
+    samples: u32,
+    blend: Option<wgpu::BlendState>,
+    write_mask: wgpu::ColorWrites,
+}
+
+impl Default for PipelineSpec<'_> {
+    fn default() -> Self {
+        PipelineSpec {
+            label: "",
+            layout: None,
+            vs: "",
+            fs: "",
+            buffers: &[],
+            depth: None,
+            samples: 1,
+            blend: None,
+            write_mask: wgpu::ColorWrites::ALL,
+        }
+    }
 }
 
 /// Offscreen renderer of runs. Create once and reuse: it keeps its device,
@@ -176,7 +215,15 @@ pub struct Renderer {
     bind_group: wgpu::BindGroup,
     mesh_pipeline: wgpu::RenderPipeline,
     ground_pipeline: wgpu::RenderPipeline,
+    ground_flat_pipeline: wgpu::RenderPipeline,
+    ground_edge_pipeline: wgpu::RenderPipeline,
+    ground_depth_pipeline: wgpu::RenderPipeline,
+    resolve_pipeline: wgpu::RenderPipeline,
     overlay_pipeline: wgpu::RenderPipeline,
+    tex_bgl: wgpu::BindGroupLayout,
+    /// MSAA through the single-sampled ground and the tile shader resolve
+    /// (Vulkan); otherwise everything multisampled and resolved by the driver.
+    shader_resolve: bool,
     state: Mutex<FrameState>,
     uncaptured: Arc<Mutex<Option<String>>>,
 }
@@ -309,107 +356,144 @@ impl Renderer {
         });
         let mesh_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4];
         let overlay_attrs = wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x4];
-        let pipeline = |label: &str,
-                        vs: &str,
-                        fs: &str,
-                        buffers: &[Option<wgpu::VertexBufferLayout<'_>>],
-                        depth_write: bool,
-                        depth_compare: wgpu::CompareFunction,
-                        blend: Option<wgpu::BlendState>| {
+        let tex_bgl = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("mesh layer"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: true,
+                },
+                count: None,
+            }],
+        });
+        let resolve_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("resolve"),
+            bind_group_layouts: &[Some(&bgl), Some(&tex_bgl)],
+            immediate_size: 0,
+        });
+        let make = |p: PipelineSpec<'_>| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(label),
-                layout: Some(&layout),
+                label: Some(p.label),
+                layout: Some(p.layout.unwrap_or(&layout)),
                 vertex: wgpu::VertexState {
                     module: &shader,
-                    entry_point: Some(vs),
+                    entry_point: Some(p.vs),
                     compilation_options: Default::default(),
-                    buffers,
+                    buffers: p.buffers,
                 },
                 primitive: wgpu::PrimitiveState {
                     topology: wgpu::PrimitiveTopology::TriangleList,
                     cull_mode: None,
                     ..Default::default()
                 },
-                depth_stencil: Some(wgpu::DepthStencilState {
+                depth_stencil: p.depth.map(|(write, compare)| wgpu::DepthStencilState {
                     format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(depth_write),
-                    depth_compare: Some(depth_compare),
+                    depth_write_enabled: Some(write),
+                    depth_compare: Some(compare),
                     stencil: Default::default(),
                     bias: Default::default(),
                 }),
                 multisample: wgpu::MultisampleState {
-                    count: samples,
+                    count: p.samples,
                     mask: !0,
                     alpha_to_coverage_enabled: false,
                 },
                 fragment: Some(wgpu::FragmentState {
                     module: &shader,
-                    entry_point: Some(fs),
+                    entry_point: Some(p.fs),
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format: COLOR_FORMAT,
-                        blend,
-                        write_mask: wgpu::ColorWrites::ALL,
+                        blend: p.blend,
+                        write_mask: p.write_mask,
                     })],
                 }),
                 multiview_mask: None,
                 cache: None,
             })
         };
-        let mesh_pipeline = pipeline(
-            "mesh",
-            "vs_mesh",
-            "fs_mesh",
-            &[Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<MeshVertex>() as u64,
-                step_mode: wgpu::VertexStepMode::Vertex,
-                attributes: &mesh_attrs,
-            })],
-            true,
-            wgpu::CompareFunction::Less,
-            None,
-        );
-        let ground_pipeline = pipeline(
-            "ground",
-            "vs_ground",
-            "fs_ground",
-            &[],
-            true,
-            wgpu::CompareFunction::Less,
-            None,
-        );
+        let mesh_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<MeshVertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &mesh_attrs,
+        })];
+        let depth_less = Some((true, wgpu::CompareFunction::Less));
+        let mesh_pipeline = make(PipelineSpec {
+            label: "mesh",
+            vs: "vs_mesh",
+            fs: "fs_mesh",
+            buffers: &mesh_buffers,
+            depth: depth_less,
+            samples,
+            ..PipelineSpec::default()
+        });
+        let ground_pipeline = make(PipelineSpec {
+            label: "ground",
+            vs: "vs_ground",
+            fs: "fs_ground",
+            depth: depth_less,
+            samples,
+            ..PipelineSpec::default()
+        });
+        // The MSAA path: ground single-sampled (analytic edge antialiasing),
+        // the ground's depth only where it can hide a mesh, and the mesh
+        // layer resolved by a shader over the tiles that meshes touch.
+        let ground_flat_pipeline = make(PipelineSpec {
+            label: "ground flat",
+            vs: "vs_ground_flat",
+            fs: "fs_ground",
+            ..PipelineSpec::default()
+        });
+        let ground_edge_pipeline = make(PipelineSpec {
+            label: "ground edge",
+            vs: "vs_ground_flat",
+            fs: "fs_ground_flat",
+            blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+            ..PipelineSpec::default()
+        });
+        let ground_depth_pipeline = make(PipelineSpec {
+            label: "ground depth",
+            vs: "vs_ground",
+            fs: "fs_depth_only",
+            depth: depth_less,
+            samples,
+            write_mask: wgpu::ColorWrites::empty(),
+            ..PipelineSpec::default()
+        });
+        let tile_attrs = wgpu::vertex_attr_array![0 => Float32x2];
+        let tile_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: 8,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &tile_attrs,
+        })];
+        let resolve_pipeline = make(PipelineSpec {
+            label: "resolve",
+            layout: Some(&resolve_layout),
+            vs: "vs_tile",
+            fs: "fs_resolve",
+            buffers: &tile_buffers,
+            blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+            ..PipelineSpec::default()
+        });
         // The overlay (legend, numbers) is drawn after the MSAA resolve, into
         // the single-sampled target: pixel-aligned text needs no
         // antialiasing, and single-sampled triangles are much cheaper on
         // software rasterizers.
-        let overlay_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("overlay"),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_overlay"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: std::mem::size_of::<OverlayVertex>() as u64,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: &overlay_attrs,
-                })],
-            },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("fs_overlay"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: COLOR_FORMAT,
-                    blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
+        let overlay_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<OverlayVertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &overlay_attrs,
+        })];
+        let overlay_pipeline = make(PipelineSpec {
+            label: "overlay",
+            vs: "vs_overlay",
+            fs: "fs_overlay",
+            buffers: &overlay_buffers,
+            blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+            ..PipelineSpec::default()
         });
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Gpu(format!("pipeline creation: {e}")));
@@ -420,6 +504,10 @@ impl Renderer {
             vertices: GrowBuffer::new(&device, "mesh vertices", wgpu::BufferUsages::VERTEX),
             indices: GrowBuffer::new(&device, "mesh indices", wgpu::BufferUsages::INDEX),
             overlay: GrowBuffer::new(&device, "overlay vertices", wgpu::BufferUsages::VERTEX),
+            tiles: GrowBuffer::new(&device, "resolve tiles", wgpu::BufferUsages::VERTEX),
+            tile_vertices: Vec::new(),
+            tile_mask: Vec::new(),
+            screen_px: Vec::new(),
         };
         Ok(Renderer {
             device,
@@ -429,7 +517,15 @@ impl Renderer {
             bind_group,
             mesh_pipeline,
             ground_pipeline,
+            ground_flat_pipeline,
+            ground_edge_pipeline,
+            ground_depth_pipeline,
+            resolve_pipeline,
             overlay_pipeline,
+            tex_bgl,
+            // On GL (llvmpipe) the shader resolve read back an empty mesh
+            // layer; GL keeps the driver resolve.
+            shader_resolve: samples > 1 && info.backend == wgpu::Backend::Vulkan,
             state: Mutex::new(state),
             uncaptured,
         })
@@ -530,6 +626,14 @@ impl Renderer {
         let st = &mut *guard;
         st.scene.build(run, spec)?;
         let (w, h) = (spec.size.width, spec.size.height);
+        if self.shader_resolve {
+            mesh_tiles(st, w, h);
+            st.tiles.write(
+                &self.device,
+                &self.queue,
+                bytemuck::cast_slice(&st.tile_vertices),
+            );
+        }
         if st
             .targets
             .as_ref()
@@ -567,82 +671,11 @@ impl Renderer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("frame"),
             });
-        {
-            let bg = crate::color::background();
-            let (view, resolve_target) = match &targets.msaa {
-                Some(msaa) => (msaa, Some(&targets.resolve_view)),
-                None => (&targets.resolve_view, None),
-            };
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("scene"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view,
-                    depth_slice: None,
-                    resolve_target,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color {
-                            r: f64::from(bg[0]),
-                            g: f64::from(bg[1]),
-                            b: f64::from(bg[2]),
-                            a: 1.0,
-                        }),
-                        store: if targets.msaa.is_some() {
-                            wgpu::StoreOp::Discard
-                        } else {
-                            wgpu::StoreOp::Store
-                        },
-                    },
-                })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &targets.depth_view,
-                    depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(1.0),
-                        store: wgpu::StoreOp::Discard,
-                    }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            pass.set_bind_group(0, &self.bind_group, &[]);
-            let n_idx = st.scene.mesh_indices.len() as u32;
-            if n_idx > 0 {
-                pass.set_pipeline(&self.mesh_pipeline);
-                let vb = (std::mem::size_of_val(st.scene.mesh_vertices.as_slice()) as u64).max(4);
-                let ib = (std::mem::size_of_val(st.scene.mesh_indices.as_slice()) as u64).max(4);
-                pass.set_vertex_buffer(0, st.vertices.buffer.slice(..vb));
-                pass.set_index_buffer(st.indices.buffer.slice(..ib), wgpu::IndexFormat::Uint32);
-                pass.draw_indexed(0..n_idx, 0, 0..1);
+        match (&targets.msaa, &targets.mesh_layer) {
+            (Some(msaa), Some(mesh_layer)) if self.shader_resolve => {
+                self.encode_msaa(&mut encoder, st, targets, msaa, mesh_layer);
             }
-            if st.scene.draw_ground {
-                pass.set_pipeline(&self.ground_pipeline);
-                pass.draw(0..6, 0..1);
-            }
-        }
-        let n_ov = st.scene.overlay.len() as u32;
-        if n_ov > 0 {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("overlay"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &targets.resolve_view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Load,
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            pass.set_bind_group(0, &self.bind_group, &[]);
-            pass.set_pipeline(&self.overlay_pipeline);
-            let ob = std::mem::size_of_val(st.scene.overlay.as_slice()) as u64;
-            pass.set_vertex_buffer(0, st.overlay.buffer.slice(..ob));
-            pass.draw(0..n_ov, 0..1);
+            _ => self.encode_single(&mut encoder, st, targets),
         }
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
@@ -705,6 +738,201 @@ impl Renderer {
         Ok(RgbaImage::from_raw(w, h, data))
     }
 
+    /// Clear colour of the image.
+    fn background() -> wgpu::Color {
+        let bg = crate::color::background();
+        wgpu::Color {
+            r: f64::from(bg[0]),
+            g: f64::from(bg[1]),
+            b: f64::from(bg[2]),
+            a: 1.0,
+        }
+    }
+
+    /// Meshes and ground in one pass (multisampled and resolved by the
+    /// driver when MSAA is on), then the overlay single-sampled.
+    fn encode_single(&self, encoder: &mut wgpu::CommandEncoder, st: &FrameState, t: &Targets) {
+        {
+            let (view, resolve_target) = match &t.msaa {
+                Some(msaa) => (msaa, Some(&t.resolve_view)),
+                None => (&t.resolve_view, None),
+            };
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("scene"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view,
+                    depth_slice: None,
+                    resolve_target,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(Self::background()),
+                        store: if t.msaa.is_some() {
+                            wgpu::StoreOp::Discard
+                        } else {
+                            wgpu::StoreOp::Store
+                        },
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &t.depth_view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            self.draw_meshes(&mut pass, st);
+            if st.scene.draw_ground {
+                pass.set_pipeline(&self.ground_pipeline);
+                pass.draw(0..6, 0..1);
+            }
+        }
+        let mut pass = Self::load_pass(encoder, &t.resolve_view, "overlay");
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        self.draw_overlay(&mut pass, st);
+    }
+
+    /// With MSAA (see `docs/render.md`): the background and the ground
+    /// single-sampled into the image; the meshes into the multisampled
+    /// target cleared transparent (with the ground's depth only where it can
+    /// hide a mesh); that layer resolved by a shader over the tiles the
+    /// meshes touch, blended (premultiplied) over the ground; then the
+    /// overlay. Same picture as resolving everything multisampled, at a
+    /// fraction of the cost on software rasterizers, whose MSAA resolve and
+    /// per-sample ground shading dominate otherwise.
+    fn encode_msaa(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        st: &FrameState,
+        t: &Targets,
+        msaa: &wgpu::TextureView,
+        mesh_layer: &wgpu::BindGroup,
+    ) {
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("ground"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &t.resolve_view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(Self::background()),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            if st.scene.draw_ground {
+                pass.set_bind_group(0, &self.bind_group, &[]);
+                // Opaque centre, then the blended ring over the edge.
+                pass.set_pipeline(&self.ground_flat_pipeline);
+                pass.draw(0..6, 0..1);
+                pass.set_pipeline(&self.ground_edge_pipeline);
+                pass.draw(6..54, 0..1);
+            }
+        }
+        let n_tiles = st.tile_vertices.len() as u32;
+        if !st.scene.mesh_indices.is_empty() && n_tiles > 0 {
+            {
+                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("meshes"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: msaa,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
+                    depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                        view: &t.depth_view,
+                        depth_ops: Some(wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(1.0),
+                            store: wgpu::StoreOp::Discard,
+                        }),
+                        stencil_ops: None,
+                    }),
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                });
+                pass.set_bind_group(0, &self.bind_group, &[]);
+                if st.scene.draw_ground && ground_can_hide_meshes(&st.scene) {
+                    pass.set_pipeline(&self.ground_depth_pipeline);
+                    pass.draw(0..6, 0..1);
+                }
+                self.draw_meshes(&mut pass, st);
+            }
+            let mut pass = Self::load_pass(encoder, &t.resolve_view, "resolve + overlay");
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            pass.set_bind_group(1, mesh_layer, &[]);
+            pass.set_pipeline(&self.resolve_pipeline);
+            let tb = std::mem::size_of_val(st.tile_vertices.as_slice()) as u64;
+            pass.set_vertex_buffer(0, st.tiles.buffer.slice(..tb));
+            pass.draw(0..n_tiles, 0..1);
+            self.draw_overlay(&mut pass, st);
+        } else {
+            let mut pass = Self::load_pass(encoder, &t.resolve_view, "overlay");
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            self.draw_overlay(&mut pass, st);
+        }
+    }
+
+    fn load_pass<'e>(
+        encoder: &'e mut wgpu::CommandEncoder,
+        view: &wgpu::TextureView,
+        label: &str,
+    ) -> wgpu::RenderPass<'e> {
+        encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some(label),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Load,
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        })
+    }
+
+    fn draw_meshes(&self, pass: &mut wgpu::RenderPass<'_>, st: &FrameState) {
+        let n_idx = st.scene.mesh_indices.len() as u32;
+        if n_idx == 0 {
+            return;
+        }
+        pass.set_pipeline(&self.mesh_pipeline);
+        let vb = (std::mem::size_of_val(st.scene.mesh_vertices.as_slice()) as u64).max(4);
+        let ib = (std::mem::size_of_val(st.scene.mesh_indices.as_slice()) as u64).max(4);
+        pass.set_vertex_buffer(0, st.vertices.buffer.slice(..vb));
+        pass.set_index_buffer(st.indices.buffer.slice(..ib), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(0..n_idx, 0, 0..1);
+    }
+
+    fn draw_overlay(&self, pass: &mut wgpu::RenderPass<'_>, st: &FrameState) {
+        let n_ov = st.scene.overlay.len() as u32;
+        if n_ov == 0 {
+            return;
+        }
+        pass.set_pipeline(&self.overlay_pipeline);
+        let ob = std::mem::size_of_val(st.scene.overlay.as_slice()) as u64;
+        pass.set_vertex_buffer(0, st.overlay.buffer.slice(..ob));
+        pass.draw(0..n_ov, 0..1);
+    }
+
     fn create_targets(&self, width: u32, height: u32) -> Targets {
         let size = wgpu::Extent3d {
             width,
@@ -735,9 +963,24 @@ impl Renderer {
                 "colour msaa",
                 COLOR_FORMAT,
                 samples,
-                wgpu::TextureUsages::RENDER_ATTACHMENT,
+                if self.shader_resolve {
+                    wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING
+                } else {
+                    // (GL resolves a texture with TEXTURE_BINDING to zeros.)
+                    wgpu::TextureUsages::RENDER_ATTACHMENT
+                },
             )
             .create_view(&Default::default())
+        });
+        let mesh_layer = msaa.as_ref().filter(|_| self.shader_resolve).map(|view| {
+            self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("mesh layer"),
+                layout: &self.tex_bgl,
+                entries: &[wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(view),
+                }],
+            })
         });
         let depth = tex(
             "depth",
@@ -756,11 +999,108 @@ impl Renderer {
             width,
             height,
             msaa,
+            mesh_layer,
             resolve_view: resolve.create_view(&Default::default()),
             resolve,
             depth_view: depth.create_view(&Default::default()),
             readback,
             padded_row_bytes,
+        }
+    }
+}
+
+/// Whether the ground can hide part of a mesh: a mesh below n3 = 0, or the
+/// camera below the ground. Otherwise its depth is not needed with the meshes.
+fn ground_can_hide_meshes(scene: &SceneBuilder) -> bool {
+    scene.globals.eye_world[2] <= 0.0 || scene.mesh_vertices.iter().any(|v| v.pos[2] < 0.0)
+}
+
+/// Fills `st.tile_vertices` with pixel-space quads (two triangles each,
+/// runs of tiles merged along rows) over every [`TILE_PX`] tile that a mesh
+/// triangle's screen bounding box touches (dilated by a pixel); a triangle
+/// crossing the camera plane marks every tile.
+fn mesh_tiles(st: &mut FrameState, width: u32, height: u32) {
+    let tw = width.div_ceil(TILE_PX) as usize;
+    let th = height.div_ceil(TILE_PX) as usize;
+    st.tile_mask.clear();
+    st.tile_mask.resize(tw * th, false);
+    st.tile_vertices.clear();
+    let m = st.scene.globals.view_proj;
+    let (wf, hf) = (width as f32, height as f32);
+    st.screen_px.clear();
+    st.screen_px.extend(st.scene.mesh_vertices.iter().map(|v| {
+        let p = v.pos;
+        let clip = |r: usize| m[0][r] * p[0] + m[1][r] * p[1] + m[2][r] * p[2] + m[3][r];
+        let cw = clip(3);
+        if cw <= 1e-6 {
+            return [f32::NAN, f32::NAN];
+        }
+        [
+            (clip(0) / cw * 0.5 + 0.5) * wf,
+            (0.5 - clip(1) / cw * 0.5) * hf,
+        ]
+    }));
+    let mut all = false;
+    for tri in st.scene.mesh_indices.chunks_exact(3) {
+        let mut lo = [f32::INFINITY; 2];
+        let mut hi = [f32::NEG_INFINITY; 2];
+        let mut behind = false;
+        for &i in tri {
+            let p = st
+                .screen_px
+                .get(i as usize)
+                .copied()
+                .unwrap_or([f32::NAN; 2]);
+            if p[0].is_nan() {
+                behind = true;
+                break;
+            }
+            for k in 0..2 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        if behind {
+            all = true;
+            break;
+        }
+        if hi[0] < -1.0 || hi[1] < -1.0 || lo[0] > wf + 1.0 || lo[1] > hf + 1.0 {
+            continue;
+        }
+        let tile = |v: f32, n: usize| ((v.max(0.0) as u32 / TILE_PX) as usize).min(n - 1);
+        let (x0, x1) = (tile(lo[0] - 1.0, tw), tile(hi[0] + 1.0, tw));
+        let (y0, y1) = (tile(lo[1] - 1.0, th), tile(hi[1] + 1.0, th));
+        for y in y0..=y1 {
+            st.tile_mask[y * tw + x0..=y * tw + x1].fill(true);
+        }
+    }
+    if all {
+        st.tile_mask.fill(true);
+    }
+    for y in 0..th {
+        let row = &st.tile_mask[y * tw..(y + 1) * tw];
+        let mut x = 0;
+        while x < tw {
+            if !row[x] {
+                x += 1;
+                continue;
+            }
+            let start = x;
+            while x < tw && row[x] {
+                x += 1;
+            }
+            let x0 = (start as u32 * TILE_PX) as f32;
+            let x1 = ((x as u32 * TILE_PX).min(width)) as f32;
+            let y0 = (y as u32 * TILE_PX) as f32;
+            let y1 = (((y + 1) as u32 * TILE_PX).min(height)) as f32;
+            st.tile_vertices.extend_from_slice(&[
+                [x0, y0],
+                [x1, y0],
+                [x1, y1],
+                [x0, y0],
+                [x1, y1],
+                [x0, y1],
+            ]);
         }
     }
 }
