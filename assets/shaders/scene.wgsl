@@ -186,6 +186,25 @@ fn vs_tile(@location(0) pos_px: vec2<f32>) -> TileOut {
     return out;
 }
 
+// Clears the mesh layer (transparent, depth 1) over the tiles only: the rest
+// of the multisampled targets is never read.
+@vertex
+fn vs_tile_clear(@location(0) pos_px: vec2<f32>) -> TileOut {
+    var out: TileOut;
+    out.clip = vec4<f32>(
+        pos_px.x * globals.viewport.z * 2.0 - 1.0,
+        1.0 - pos_px.y * globals.viewport.w * 2.0,
+        1.0,
+        1.0,
+    );
+    return out;
+}
+
+@fragment
+fn fs_clear(f: TileOut) -> @location(0) vec4<f32> {
+    return vec4<f32>(0.0);
+}
+
 @fragment
 fn fs_resolve(f: TileOut) -> @location(0) vec4<f32> {
     let p = vec2<i32>(f.clip.xy);

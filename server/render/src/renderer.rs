@@ -219,6 +219,7 @@ pub struct Renderer {
     ground_edge_pipeline: wgpu::RenderPipeline,
     ground_depth_pipeline: wgpu::RenderPipeline,
     resolve_pipeline: wgpu::RenderPipeline,
+    tile_clear_pipeline: wgpu::RenderPipeline,
     overlay_pipeline: wgpu::RenderPipeline,
     tex_bgl: wgpu::BindGroupLayout,
     /// MSAA through the single-sampled ground and the tile shader resolve
@@ -469,6 +470,15 @@ impl Renderer {
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &tile_attrs,
         })];
+        let tile_clear_pipeline = make(PipelineSpec {
+            label: "tile clear",
+            vs: "vs_tile_clear",
+            fs: "fs_clear",
+            buffers: &tile_buffers,
+            depth: Some((true, wgpu::CompareFunction::Always)),
+            samples,
+            ..PipelineSpec::default()
+        });
         let resolve_pipeline = make(PipelineSpec {
             label: "resolve",
             layout: Some(&resolve_layout),
@@ -521,6 +531,7 @@ impl Renderer {
             ground_edge_pipeline,
             ground_depth_pipeline,
             resolve_pipeline,
+            tile_clear_pipeline,
             overlay_pipeline,
             tex_bgl,
             // On GL (llvmpipe) the shader resolve read back an empty mesh
@@ -847,16 +858,17 @@ impl Renderer {
                         view: msaa,
                         depth_slice: None,
                         resolve_target: None,
+                        // Cleared over the tiles only (below).
                         ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                            load: wgpu::LoadOp::Load,
                             store: wgpu::StoreOp::Store,
                         },
                     })],
                     depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                         view: &t.depth_view,
                         depth_ops: Some(wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(1.0),
-                            store: wgpu::StoreOp::Discard,
+                            load: wgpu::LoadOp::Load,
+                            store: wgpu::StoreOp::Store,
                         }),
                         stencil_ops: None,
                     }),
@@ -865,6 +877,10 @@ impl Renderer {
                     multiview_mask: None,
                 });
                 pass.set_bind_group(0, &self.bind_group, &[]);
+                pass.set_pipeline(&self.tile_clear_pipeline);
+                let tb = std::mem::size_of_val(st.tile_vertices.as_slice()) as u64;
+                pass.set_vertex_buffer(0, st.tiles.buffer.slice(..tb));
+                pass.draw(0..n_tiles, 0..1);
                 if st.scene.draw_ground && ground_can_hide_meshes(&st.scene) {
                     pass.set_pipeline(&self.ground_depth_pipeline);
                     pass.draw(0..6, 0..1);
