@@ -1,7 +1,10 @@
 //! Render + readback timings on the current adapter (`WGPU_BACKEND`):
 //! 1280×720 with 4× MSAA (target ≤ 15 ms median on lavapipe), a 320×180
-//! thumbnail (≤ 3 ms), a 12-pose time-lapse, and PNG encoding. Prints the
-//! adapter and the RSS before/after 1,000 thumbnail renders.
+//! thumbnail (≤ 3 ms), a 12-pose time-lapse, and PNG encoding (separate:
+//! the targets are render + readback). `memory/1000_renders` times batches
+//! of 1,000 renders and prints the RSS growth of each batch (target: flat).
+//! Also prints the adapter, the CPU time per frame (all threads) with 4×
+//! and 1× MSAA, and the median wall time per stage (`last_timings`).
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -96,6 +99,66 @@ fn bench(c: &mut Criterion) {
         });
         eprintln!("CPU per frame {name}: 4x MSAA {msaa4:.1} ms, 1x {msaa1:.1} ms (all threads)");
     }
+
+    // Median wall time per stage.
+    for (name, req) in [("1280x720", &hd), ("320x180", &thumb)] {
+        let mut v: Vec<aerobat_render::FrameTimings> = (0..51)
+            .filter_map(|_| {
+                renderer.render_frame(&run, req).ok()?;
+                Some(renderer.last_timings())
+            })
+            .collect();
+        let med = |f: &dyn Fn(&aerobat_render::FrameTimings) -> f64, v: &mut Vec<_>| {
+            v.sort_by(|a, b| f(a).total_cmp(&f(b)));
+            v.get(v.len() / 2).map_or(f64::NAN, f)
+        };
+        let scene = med(&|t| t.scene_ms, &mut v);
+        let upload = med(&|t| t.upload_ms, &mut v);
+        let encode = med(&|t| t.encode_ms, &mut v);
+        let gpu = med(&|t| t.gpu_ms, &mut v);
+        let read = med(&|t| t.readback_ms, &mut v);
+        let last = renderer.last_timings();
+        eprintln!(
+            "stages {name} (median ms): scene {scene:.2}, upload {upload:.2}, encode {encode:.2}, \
+             draw+resolve+copy (GPU) {gpu:.2}, readback {read:.2}; {} triangles, {} tile runs",
+            last.mesh_triangles, last.resolve_tiles
+        );
+    }
+
+    // Memory: RSS growth over batches of 1,000 renders (every 100th at
+    // 1280×720, so the targets are re-created), timed by criterion.
+    let mut m = c.benchmark_group("memory");
+    m.sample_size(10)
+        .warm_up_time(std::time::Duration::from_millis(500))
+        .measurement_time(std::time::Duration::from_secs(1));
+    let growth = std::cell::RefCell::new(Vec::new());
+    m.bench_function("1000_renders", |b| {
+        b.iter_custom(|iters| {
+            let mut total = std::time::Duration::ZERO;
+            for _ in 0..iters {
+                let before = rss_kib().unwrap_or(0);
+                let t = std::time::Instant::now();
+                for i in 0..1000 {
+                    let req = if i % 100 == 99 { &hd } else { &thumb };
+                    let _ = black_box(renderer.render_frame(&run, req));
+                }
+                total += t.elapsed();
+                growth
+                    .borrow_mut()
+                    .push(rss_kib().unwrap_or(0) as i64 - before as i64);
+            }
+            total
+        })
+    });
+    m.finish();
+    let g = growth.borrow();
+    eprintln!(
+        "RSS growth per 1,000 renders over {} batches: max {} KiB, last {} KiB (RSS now {} KiB)",
+        g.len(),
+        g.iter().max().unwrap_or(&0),
+        g.last().unwrap_or(&0),
+        rss_kib().unwrap_or(0)
+    );
 
     // Memory: RSS before/after 1,000 renders alternating two sizes.
     let _ = renderer.render_frame(&run, &thumb);

@@ -29,7 +29,7 @@ mod scene;
 
 pub use self::error::{RenderError, RenderResult};
 pub use self::image::{ImageDiff, RgbaImage};
-pub use self::renderer::{AdapterSummary, BackendChoice, RenderOptions, Renderer};
+pub use self::renderer::{AdapterSummary, BackendChoice, FrameTimings, RenderOptions, Renderer};
 pub use self::request::{
     CameraPreset, CameraSpec, ColorBy, DEFAULT_VFOV_DEG, ExplicitCamera, FrameRequest, ImageSize,
     Layers, MAX_SIZE, MIN_SIZE, POSES_RANGE, TimelapseRequest, VEHICLE_SCALE_RANGE,

@@ -204,6 +204,26 @@ impl Default for PipelineSpec<'_> {
     }
 }
 
+/// Wall time per stage of one frame, ms (see [`Renderer::last_timings`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct FrameTimings {
+    /// Scene build on the CPU: framing, trajectory tube, meshes, text quads, resolve tiles.
+    pub scene_ms: f64,
+    /// Vertex, index, uniform and tile uploads (`queue.write_buffer`).
+    pub upload_ms: f64,
+    /// Command encoding and submission.
+    pub encode_ms: f64,
+    /// From submission until the readback buffer is mapped: the GPU (or
+    /// lavapipe's threads) drawing, resolving and copying to the buffer.
+    pub gpu_ms: f64,
+    /// Copying the mapped rows out (row padding removed).
+    pub readback_ms: f64,
+    /// Mesh triangles drawn.
+    pub mesh_triangles: usize,
+    /// Runs of 16-pixel tiles resolved by the shader (0 without the shader resolve).
+    pub resolve_tiles: usize,
+}
+
 /// Offscreen renderer of runs. Create once and reuse: it keeps its device,
 /// pipelines, targets (for the last size used) and buffers between frames.
 /// `Send + Sync`; frames are rendered one at a time (an internal lock).
@@ -226,6 +246,7 @@ pub struct Renderer {
     /// (Vulkan); otherwise everything multisampled and resolved by the driver.
     shader_resolve: bool,
     state: Mutex<FrameState>,
+    last_timings: Mutex<FrameTimings>,
     uncaptured: Arc<Mutex<Option<String>>>,
 }
 
@@ -538,6 +559,7 @@ impl Renderer {
             // layer; GL keeps the driver resolve.
             shader_resolve: samples > 1 && info.backend == wgpu::Backend::Vulkan,
             state: Mutex::new(state),
+            last_timings: Mutex::new(FrameTimings::default()),
             uncaptured,
         })
     }
@@ -545,6 +567,11 @@ impl Renderer {
     /// The adapter in use and the MSAA sample count.
     pub fn adapter(&self) -> &AdapterSummary {
         &self.summary
+    }
+
+    /// Where the time of the last successful frame went (wall time per stage).
+    pub fn last_timings(&self) -> FrameTimings {
+        self.last_timings.lock().map(|t| *t).unwrap_or_default()
     }
 
     /// One frame: the whole trajectory and the vehicle at `req.t_s`.
@@ -635,6 +662,7 @@ impl Renderer {
             .lock()
             .map_err(|_| RenderError::Gpu("renderer lock poisoned".into()))?;
         let st = &mut *guard;
+        let t_start = std::time::Instant::now();
         st.scene.build(run, spec)?;
         let (w, h) = (spec.size.width, spec.size.height);
         if self.shader_resolve {
@@ -657,6 +685,7 @@ impl Renderer {
             return Err(RenderError::Gpu("render targets missing".into()));
         };
 
+        let t_scene = std::time::Instant::now();
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let oom = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         self.queue
@@ -677,6 +706,7 @@ impl Renderer {
             bytemuck::cast_slice(&st.scene.overlay),
         );
 
+        let t_upload = std::time::Instant::now();
         let mut encoder = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -710,6 +740,7 @@ impl Renderer {
             },
         );
         self.queue.submit([encoder.finish()]);
+        let t_submit = std::time::Instant::now();
 
         let (tx, rx) = std::sync::mpsc::channel();
         targets
@@ -724,6 +755,7 @@ impl Renderer {
             .recv()
             .map_err(|_| RenderError::Gpu("readback callback dropped".into()))?;
         mapped.map_err(|e| RenderError::Gpu(format!("readback map: {e}")))?;
+        let t_gpu = std::time::Instant::now();
         let row = (w * 4) as usize;
         let mut data = Vec::with_capacity(row * h as usize);
         {
@@ -737,6 +769,19 @@ impl Renderer {
             }
         }
         targets.readback.unmap();
+        let t_read = std::time::Instant::now();
+        let ms = |a: std::time::Instant, b: std::time::Instant| (b - a).as_secs_f64() * 1e3;
+        if let Ok(mut last) = self.last_timings.lock() {
+            *last = FrameTimings {
+                scene_ms: ms(t_start, t_scene),
+                upload_ms: ms(t_scene, t_upload),
+                encode_ms: ms(t_upload, t_submit),
+                gpu_ms: ms(t_submit, t_gpu),
+                readback_ms: ms(t_gpu, t_read),
+                mesh_triangles: st.scene.mesh_indices.len() / 3,
+                resolve_tiles: st.tile_vertices.len() / 6,
+            };
+        }
         if let Some(e) = pollster::block_on(oom.pop()) {
             return Err(RenderError::Gpu(format!("out of memory: {e}")));
         }
