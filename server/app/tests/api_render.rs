@@ -459,3 +459,23 @@ async fn full_render_queue_answers_503_at_once() {
     let r = first.await.unwrap();
     assert!(r.is_err());
 }
+
+/// The run behind a picture is bounded like `POST /api/simulate`'s.
+#[tokio::test]
+async fn render_refuses_runs_over_the_telemetry_limit() {
+    let app = app(state_with(Limits {
+        telemetry_samples: 10,
+        ..Limits::default()
+    })
+    .await);
+    let a = call_json(
+        &app,
+        "POST",
+        "/api/render",
+        &json!({"config": quick_config()}),
+        &[],
+    )
+    .await;
+    let e = error_of(&a, 413);
+    assert_eq!(e["field"], "config.sim.telemetry_rate_hz", "{e}");
+}

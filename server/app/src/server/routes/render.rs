@@ -216,6 +216,28 @@ async fn picture(
         return Ok(png_response(StatusCode::OK, &etag, Some(true), png));
     }
     s.render.check_available()?;
+    // The same bound on the run's telemetry as `POST /api/simulate`.
+    let duration = cfg
+        .resolve()
+        .map_err(|e| e.within("config"))?
+        .duration_s()?;
+    let samples = duration * cfg.sim.telemetry_rate_hz;
+    let limit = s.limits.telemetry_samples;
+    if samples > limit as f64 {
+        return Err(ApiError::TooLarge {
+            message: format!(
+                "the run would have {samples:.0} telemetry samples (at most {limit}): lower config.sim.telemetry_rate_hz"
+            ),
+            field: Some(aerobat_sim::FieldError::new(
+                "config.sim.telemetry_rate_hz",
+                cfg.sim.telemetry_rate_hz,
+                format!(
+                    "at most {:.3} Hz for {duration:.2} s of flight",
+                    limit as f64 / duration
+                ),
+            )),
+        });
+    }
     let ticket = s.runs.admit(client.0)?;
     let run = s
         .runs
