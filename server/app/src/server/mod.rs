@@ -6,7 +6,8 @@
 //! Layout: [`routes`] (one module per area), [`live`] (WebSocket),
 //! [`error`] (the one error type), [`extract`] (extractors with that error
 //! shape), [`limits`] (run pool, rates), [`store`] (presets), [`state`],
-//! [`openapi`], [`web`], [`compact`] (downsampled runs), [`sweeps`] (sweep jobs).
+//! [`openapi`], [`web`], [`compact`] (downsampled runs), [`sweeps`] (sweep jobs),
+//! [`render`] (the render thread and PNG cache of thumbnails).
 
 pub mod binary;
 pub mod compact;
@@ -15,6 +16,7 @@ pub mod extract;
 pub mod limits;
 pub mod live;
 pub mod openapi;
+pub mod render;
 pub mod routes;
 pub mod state;
 pub mod store;
@@ -160,6 +162,9 @@ pub async fn serve(args: ServeArgs) -> anyhow::Result<()> {
     }
     let web_dir = web::resolve_dir(args.web_dir.clone());
     let (state, stop_live) = AppState::new(Arc::new(store.clone()), limits.clone());
+    // Create the renderer now (on its thread) so the log says which adapter
+    // thumbnails use, or which driver package is missing.
+    state.render.start();
     let mut sweep_limits = sweeps::SweepLimits {
         running: args.max_sweeps_running.max(1),
         queued: args.max_sweeps_queued,

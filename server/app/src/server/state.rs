@@ -8,6 +8,7 @@ use tokio::sync::watch;
 use utoipa::ToSchema;
 
 use super::limits::{ConnectionCounter, Limits, RunPool};
+use super::render::RenderService;
 use super::store::PresetStore;
 use super::sweeps::SweepJobs;
 
@@ -25,6 +26,8 @@ pub struct AppState {
     pub web_dir: Option<Arc<std::path::PathBuf>>,
     /// Sweep jobs (`/api/sweeps`); disabled until [`AppState::with_sweeps`].
     pub sweeps: SweepJobs,
+    /// The render thread and the PNG cache (thumbnails, `/api/render`).
+    pub render: RenderService,
 }
 
 impl AppState {
@@ -41,6 +44,7 @@ impl AppState {
             shutdown: rx,
             web_dir: None,
             sweeps: SweepJobs::disabled(),
+            render: RenderService::default(),
         };
         (state, tx)
     }

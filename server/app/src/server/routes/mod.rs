@@ -6,6 +6,7 @@ pub mod certify;
 pub mod compare;
 pub mod maneuvers;
 pub mod presets;
+pub mod render;
 pub mod simulate;
 pub mod sweeps;
 
@@ -23,6 +24,7 @@ pub fn router() -> OpenApiRouter<AppState> {
         .merge(certify::router())
         .merge(presets::router())
         .merge(sweeps::router())
+        .merge(render::router())
         .merge(super::live::router())
         .merge(super::openapi::router())
 }
