@@ -165,6 +165,7 @@ pub async fn serve(args: ServeArgs) -> anyhow::Result<()> {
     // Create the renderer now (on its thread) so the log says which adapter
     // thumbnails use, or which driver package is missing.
     state.render.start();
+    let render = state.render.clone();
     let mut sweep_limits = sweeps::SweepLimits {
         running: args.max_sweeps_running.max(1),
         queued: args.max_sweeps_queued,
@@ -209,6 +210,7 @@ pub async fn serve(args: ServeArgs) -> anyhow::Result<()> {
         } => tracing::warn!("connections still open after 10 s: stopping anyway"),
     }
     store.pool().close().await;
+    render.wait_settled(Duration::from_secs(30)).await;
     tracing::info!("stopped");
     Ok(())
 }

@@ -123,6 +123,20 @@ impl RenderService {
         let _ = self.sender();
     }
 
+    /// Waits (at most `limit`) until the renderer is no longer being
+    /// created. The process must not exit while the render thread is inside
+    /// the driver's initialisation: Mesa's LLVM start-up racing the exit
+    /// handlers hangs the process at 100 % CPU instead of exiting.
+    pub async fn wait_settled(&self, limit: std::time::Duration) {
+        if self.inner.sender.get().is_none() {
+            return;
+        }
+        let t0 = std::time::Instant::now();
+        while matches!(self.status(), RendererStatus::Starting) && t0.elapsed() < limit {
+            tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+        }
+    }
+
     fn sender(&self) -> &SyncSender<Job> {
         self.inner.sender.get_or_init(|| {
             let (tx, rx) = sync_channel::<Job>(self.inner.limits.queue);
