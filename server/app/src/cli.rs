@@ -120,6 +120,19 @@ pub fn main() -> ExitCode {
     }
 }
 
+/// Writes command output to stdout. A closed pipe (the reader went away,
+/// as with `| head`) ends the output quietly: Rust ignores SIGPIPE, so the
+/// write fails with `BrokenPipe`, which `print!` would turn into a panic.
+pub fn emit(text: &str) -> Result<(), CliError> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(CliError::Failure(format!("writing to stdout: {e}"))),
+    }
+}
+
 pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Simulate(a) => simulate_cmd(&a),
@@ -202,8 +215,8 @@ fn simulate_cmd(a: &SimulateArgs) -> Result<(), CliError> {
         }
     }
     match a.summary {
-        SummaryArg::Table => print!("{}", summary::table(&cfg, &run)),
-        SummaryArg::Json => println!(
+        SummaryArg::Table => out!("{}", summary::table(&cfg, &run)),
+        SummaryArg::Json => outln!(
             "{}",
             serde_json::to_string_pretty(&summary::json(&cfg, &run))
                 .map_err(|e| CliError::Failure(e.to_string()))?

@@ -355,3 +355,33 @@ fn sweep_writes_csv_and_parquet_with_rho_sim_and_resumes() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--grid"));
 }
+
+/// A reader that goes away (`aerobat simulate | head -c 0`) ends the output
+/// quietly: exit 0, no panic message.
+#[test]
+fn a_closed_stdout_is_not_a_panic() {
+    for args in [
+        vec!["simulate", "--preset", "assets/presets/triple-flip.json"],
+        vec![
+            "simulate",
+            "--preset",
+            "assets/presets/triple-flip.json",
+            "--summary",
+            "json",
+        ],
+    ] {
+        let mut child = aerobat()
+            .args(&args)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        // Close the read end before the run has finished: its writes fail
+        // with EPIPE.
+        drop(child.stdout.take());
+        let o = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+        assert!(o.status.success(), "{args:?}: {} {err}", o.status);
+    }
+}

@@ -45,12 +45,12 @@ pub fn run(a: &CertifyArgs) -> Result<(), CliError> {
     let cfg = load_config(&a.preset)?;
     let pc = certify_config(&cfg, a.e0)?;
     match a.summary {
-        SummaryArg::Json => println!(
+        SummaryArg::Json => outln!(
             "{}",
             serde_json::to_string_pretty(&pc).map_err(|e| CliError::Failure(e.to_string()))?
         ),
         SummaryArg::Table => {
-            println!(
+            outln!(
                 "Proposition 2.5 certificate (bounds, not simulations); |e_ω(t0)| = {} rad/s",
                 pc.e_omega0_rad_s
             );
@@ -58,7 +58,7 @@ pub fn run(a: &CertifyArgs) -> Result<(), CliError> {
                 let Some(c) = &s.certificate else { continue };
                 if c.certified {
                     let r = c.rhos.expect("a certified certificate has its rhos");
-                    println!(
+                    outln!(
                         "segment {} axis {:?} ω_max {:.1} rad/s: CERTIFIED (γ = {} 1/s) decay {:.2} 1/s, overshoot {:.3}, ρ1 {:.3e} ρ2 {:.3e} ρ3 {:.3e}, ρ_bound (3.2) {:.4} rad, Θ bound (2.72) {:.2} deg over {:.3} s",
                         s.segment,
                         s.axis,
@@ -80,13 +80,15 @@ pub fn run(a: &CertifyArgs) -> Result<(), CliError> {
                         .map_or((f64::NAN, "?".to_string()), |d| {
                             (d.margin, d.binding_block.clone())
                         });
-                    println!(
+                    outln!(
                         "segment {} axis {:?}: NOT CERTIFIED — the {block} block fails by margin {margin:.3e} (solver: {})",
-                        s.segment, s.axis, c.solver_status
+                        s.segment,
+                        s.axis,
+                        c.solver_status
                     );
                 }
             }
-            println!(
+            outln!(
                 "overall: {}",
                 if pc.certified == Some(true) {
                     "certified"

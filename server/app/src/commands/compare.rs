@@ -63,11 +63,11 @@ pub fn run(a: &CompareArgs) -> Result<(), CliError> {
     let table = bakeoff::compare(&cfg, &controllers, a.runs, a.seed)
         .map_err(|e| CliError::Input(format!("--{e}")))?;
     match a.summary {
-        SummaryArg::Json => println!(
+        SummaryArg::Json => outln!(
             "{}",
             serde_json::to_string_pretty(&table).map_err(|e| CliError::Failure(e.to_string()))?
         ),
-        SummaryArg::Table => print!("{}", format_table(&table)),
+        SummaryArg::Table => out!("{}", format_table(&table)),
     }
     Ok(())
 }

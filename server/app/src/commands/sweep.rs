@@ -157,7 +157,7 @@ pub fn run(a: &SweepArgs) -> Result<(), CliError> {
         &mut report,
     )
     .map_err(|e| CliError::Failure(e.to_string()))?;
-    println!(
+    outln!(
         "{}",
         serde_json::to_string_pretty(&summary).map_err(|e| CliError::Failure(e.to_string()))?
     );
