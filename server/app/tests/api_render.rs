@@ -479,3 +479,63 @@ async fn render_refuses_runs_over_the_telemetry_limit() {
     let e = error_of(&a, 413);
     assert_eq!(e["field"], "config.sim.telemetry_rate_hz", "{e}");
 }
+
+/// A real server process that has rendered (the driver's threads live)
+/// stops cleanly on SIGTERM: the render thread drops its renderer first, so
+/// the exit neither hangs nor crashes. Several rounds, as the failure was a
+/// race.
+#[tokio::test]
+async fn a_server_that_rendered_exits_cleanly_on_sigterm() {
+    for round in 0..3 {
+        let dir = temp_dir(&format!("render-exit-{round}"));
+        let mut child = Command::new(env!("CARGO_BIN_EXE_aerobat"))
+            .args(["serve", "--addr", "127.0.0.1:0", "--data-dir"])
+            .arg(&dir)
+            .env("RUST_LOG", "warn")
+            .env_remove("DATABASE_URL")
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
+        let stdout = child.stdout.take().unwrap();
+        let mut lines = BufReader::new(stdout).lines();
+        let line = lines.next().expect("server printed nothing").unwrap();
+        let addr: SocketAddr = line
+            .rsplit("http://")
+            .next()
+            .unwrap()
+            .trim()
+            .parse()
+            .unwrap();
+        std::thread::spawn(move || for _ in lines {});
+        let (st, _) = http(
+            addr,
+            "GET",
+            "/api/presets/flip1-b1/thumbnail.png",
+            None,
+            &[],
+        )
+        .await
+        .unwrap();
+        // 200 with a driver, 503 without one: either way the thread ran.
+        assert!(st == 200 || st == 503, "thumbnail status {st}");
+        let ok = Command::new("kill")
+            .args(["-TERM", &child.id().to_string()])
+            .status()
+            .unwrap()
+            .success();
+        assert!(ok);
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(20);
+        let status = loop {
+            if let Some(s) = child.try_wait().unwrap() {
+                break s;
+            }
+            if std::time::Instant::now() > deadline {
+                let _ = child.kill();
+                panic!("round {round}: no exit 20 s after SIGTERM");
+            }
+            std::thread::sleep(std::time::Duration::from_millis(50));
+        };
+        assert!(status.success(), "round {round}: exit status {status}");
+    }
+}

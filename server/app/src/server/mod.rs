@@ -162,9 +162,8 @@ pub async fn serve(args: ServeArgs) -> anyhow::Result<()> {
     }
     let web_dir = web::resolve_dir(args.web_dir.clone());
     let (state, stop_live) = AppState::new(Arc::new(store.clone()), limits.clone());
-    // Create the renderer now (on its thread) so the log says which adapter
-    // thumbnails use, or which driver package is missing.
-    state.render.start();
+    // The renderer is created on first use (its thread logs the adapter, or
+    // the missing driver package); shutdown stops it before exit.
     let render = state.render.clone();
     let mut sweep_limits = sweeps::SweepLimits {
         running: args.max_sweeps_running.max(1),
@@ -210,7 +209,7 @@ pub async fn serve(args: ServeArgs) -> anyhow::Result<()> {
         } => tracing::warn!("connections still open after 10 s: stopping anyway"),
     }
     store.pool().close().await;
-    render.wait_settled(Duration::from_secs(30)).await;
+    render.shutdown(Duration::from_secs(30)).await;
     tracing::info!("stopped");
     Ok(())
 }

@@ -11,8 +11,10 @@
 //! driver packages) and the rest of the server is unaffected.
 
 use std::collections::{BTreeMap, HashMap};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, SyncSender, TrySendError, sync_channel};
 use std::sync::{Arc, Mutex, OnceLock};
+use std::thread::JoinHandle;
 
 use aerobat_render::{RenderError, RenderOptions, Renderer};
 use axum::body::Bytes;
@@ -66,6 +68,9 @@ struct Inner {
     sender: OnceLock<SyncSender<Job>>,
     status: Arc<Mutex<RendererStatus>>,
     cache: Mutex<PngCache>,
+    /// Set by [`RenderService::shutdown`]: the worker ends after its job.
+    stop: Arc<AtomicBool>,
+    thread: Mutex<Option<JoinHandle<()>>>,
 }
 
 impl std::fmt::Debug for RenderService {
@@ -103,6 +108,8 @@ impl RenderService {
                 sender: OnceLock::new(),
                 status: Arc::new(Mutex::new(RendererStatus::Starting)),
                 cache: Mutex::new(PngCache::new(limits.cache_bytes)),
+                stop: Arc::new(AtomicBool::new(false)),
+                thread: Mutex::new(None),
             }),
         }
     }
@@ -123,17 +130,23 @@ impl RenderService {
         let _ = self.sender();
     }
 
-    /// Waits (at most `limit`) until the renderer is no longer being
-    /// created. The process must not exit while the render thread is inside
-    /// the driver's initialisation: Mesa's LLVM start-up racing the exit
-    /// handlers hangs the process at 100 % CPU instead of exiting.
-    pub async fn wait_settled(&self, limit: std::time::Duration) {
-        if self.inner.sender.get().is_none() {
+    /// Stops the render thread and waits (at most `limit`) until it has
+    /// dropped its renderer. The process must not exit with the driver still
+    /// live on another thread: Mesa's LLVM racing the exit handlers hangs or
+    /// crashes the process instead of exiting.
+    pub async fn shutdown(&self, limit: std::time::Duration) {
+        let Some(tx) = self.inner.sender.get() else {
             return;
-        }
-        let t0 = std::time::Instant::now();
-        while matches!(self.status(), RendererStatus::Starting) && t0.elapsed() < limit {
-            tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+        };
+        self.inner.stop.store(true, Ordering::Relaxed);
+        // Wake the worker if it is waiting (a full queue wakes it anyway).
+        let _ = tx.try_send(Box::new(|_| {}));
+        let handle = self.inner.thread.lock().ok().and_then(|mut t| t.take());
+        if let Some(h) = handle {
+            let join = tokio::task::spawn_blocking(move || h.join());
+            if tokio::time::timeout(limit, join).await.is_err() {
+                tracing::warn!("the render thread did not stop in {limit:?}");
+            }
         }
     }
 
@@ -142,13 +155,23 @@ impl RenderService {
             let (tx, rx) = sync_channel::<Job>(self.inner.limits.queue);
             let factory = self.inner.factory.lock().ok().and_then(|mut f| f.take());
             let status = Arc::clone(&self.inner.status);
+            let stop = Arc::clone(&self.inner.stop);
             let spawned = std::thread::Builder::new()
                 .name("aerobat-render".into())
-                .spawn(move || worker(factory, rx, status));
-            if let Err(e) = spawned
-                && let Ok(mut s) = self.inner.status.lock()
-            {
-                *s = RendererStatus::Unavailable(format!("could not start the render thread: {e}"));
+                .spawn(move || worker(factory, rx, status, stop));
+            match spawned {
+                Ok(h) => {
+                    if let Ok(mut t) = self.inner.thread.lock() {
+                        *t = Some(h);
+                    }
+                }
+                Err(e) => {
+                    if let Ok(mut s) = self.inner.status.lock() {
+                        *s = RendererStatus::Unavailable(format!(
+                            "could not start the render thread: {e}"
+                        ));
+                    }
+                }
             }
             tx
         })
@@ -218,7 +241,12 @@ impl RenderService {
     }
 }
 
-fn worker(factory: Option<RendererFactory>, rx: Receiver<Job>, status: Arc<Mutex<RendererStatus>>) {
+fn worker(
+    factory: Option<RendererFactory>,
+    rx: Receiver<Job>,
+    status: Arc<Mutex<RendererStatus>>,
+    stop: Arc<AtomicBool>,
+) {
     let made = match factory {
         Some(f) => f().map_err(|e| e.to_string()),
         None => Err("the renderer factory was already used".to_string()),
@@ -241,6 +269,11 @@ fn worker(factory: Option<RendererFactory>, rx: Receiver<Job>, status: Arc<Mutex
         *s = new_status;
     }
     while let Ok(job) = rx.recv() {
+        if stop.load(Ordering::Relaxed) {
+            // Jobs still queued get "unavailable" (their senders see the
+            // channel close); the renderer drops here, on its own thread.
+            break;
+        }
         match &made {
             Ok(r) => job(Ok(r)),
             Err(m) => job(Err(m)),
