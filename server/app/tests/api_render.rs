@@ -371,23 +371,21 @@ async fn no_adapter_gives_503_naming_the_driver_and_the_rest_works() {
     assert_eq!(a.status, 200);
 }
 
-/// A real server process whose Vulkan loader finds no driver: it starts,
-/// serves the API, and answers the thumbnail with 503 naming the packages.
-#[tokio::test]
-async fn server_without_a_vulkan_driver_still_runs() {
-    let dir = temp_dir("noadapter");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_aerobat"))
-        .args(["serve", "--addr", "127.0.0.1:0", "--data-dir"])
-        .arg(&dir)
+/// Starts `aerobat serve` on a free port with a fresh data directory and
+/// the extra environment `env`; returns the child and its address (its
+/// stdout is drained so it never blocks).
+fn spawn_serve(tag: &str, env: &[(&str, &str)]) -> (std::process::Child, SocketAddr) {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_aerobat"));
+    cmd.args(["serve", "--addr", "127.0.0.1:0", "--data-dir"])
+        .arg(temp_dir(tag))
         .env("RUST_LOG", "warn")
         .env_remove("DATABASE_URL")
-        .env("WGPU_BACKEND", "vulkan")
-        .env("VK_ICD_FILENAMES", "/nonexistent/icd.json")
-        .env("VK_DRIVER_FILES", "/nonexistent/icd.json")
         .stdout(Stdio::piped())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+        .stderr(Stdio::null());
+    for (k, v) in env {
+        cmd.env(k, v);
+    }
+    let mut child = cmd.spawn().unwrap();
     let stdout = child.stdout.take().unwrap();
     let mut lines = BufReader::new(stdout).lines();
     let line = lines.next().expect("server printed nothing").unwrap();
@@ -399,6 +397,21 @@ async fn server_without_a_vulkan_driver_still_runs() {
         .parse()
         .unwrap();
     std::thread::spawn(move || for _ in lines {});
+    (child, addr)
+}
+
+/// A real server process whose Vulkan loader finds no driver: it starts,
+/// serves the API, and answers the thumbnail with 503 naming the packages.
+#[tokio::test]
+async fn server_without_a_vulkan_driver_still_runs() {
+    let (mut child, addr) = spawn_serve(
+        "noadapter",
+        &[
+            ("WGPU_BACKEND", "vulkan"),
+            ("VK_ICD_FILENAMES", "/nonexistent/icd.json"),
+            ("VK_DRIVER_FILES", "/nonexistent/icd.json"),
+        ],
+    );
     let result = async move {
         let (st, _) = http(addr, "GET", "/healthz", None, &[]).await.unwrap();
         assert_eq!(st, 200);
@@ -487,27 +500,7 @@ async fn render_refuses_runs_over_the_telemetry_limit() {
 #[tokio::test]
 async fn a_server_that_rendered_exits_cleanly_on_sigterm() {
     for round in 0..3 {
-        let dir = temp_dir(&format!("render-exit-{round}"));
-        let mut child = Command::new(env!("CARGO_BIN_EXE_aerobat"))
-            .args(["serve", "--addr", "127.0.0.1:0", "--data-dir"])
-            .arg(&dir)
-            .env("RUST_LOG", "warn")
-            .env_remove("DATABASE_URL")
-            .stdout(Stdio::piped())
-            .stderr(Stdio::null())
-            .spawn()
-            .unwrap();
-        let stdout = child.stdout.take().unwrap();
-        let mut lines = BufReader::new(stdout).lines();
-        let line = lines.next().expect("server printed nothing").unwrap();
-        let addr: SocketAddr = line
-            .rsplit("http://")
-            .next()
-            .unwrap()
-            .trim()
-            .parse()
-            .unwrap();
-        std::thread::spawn(move || for _ in lines {});
+        let (mut child, addr) = spawn_serve(&format!("render-exit-{round}"), &[]);
         let (st, _) = http(
             addr,
             "GET",

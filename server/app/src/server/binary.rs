@@ -10,26 +10,14 @@
 //! "len"}`; `offset` is in bytes from the start of the data section and a
 //! multiple of 8, so every column is aligned for a typed-array view.
 
-use serde::Serialize;
-
 use super::compact::{ColumnType, CompactRun};
+use super::live::ResultMsg;
 
 /// The first four bytes of every binary frame.
 pub const MAGIC: &[u8; 4] = b"ABR1";
 
 fn align8(n: usize) -> usize {
     n.div_ceil(8) * 8
-}
-
-/// The header: the JSON result message, fields in the JSON form's order.
-#[derive(Serialize)]
-struct Header<'a> {
-    v: u64,
-    #[serde(rename = "type")]
-    kind: &'static str,
-    id: u64,
-    elapsed_ms: f64,
-    run: &'a CompactRun,
 }
 
 /// Encodes one `result` message as a binary frame.
@@ -40,7 +28,7 @@ pub fn encode_result(
     mut run: CompactRun,
 ) -> Result<Vec<u8>, serde_json::Error> {
     run.columns.serialize_layout_only();
-    let header = serde_json::to_vec(&Header {
+    let header = serde_json::to_vec(&ResultMsg {
         v: version,
         kind: "result",
         id,

@@ -118,14 +118,15 @@ struct Reply<'a> {
     error: Option<&'a super::error::ErrorDetail>,
 }
 
+/// A `result` message: the JSON text frame, and the header of a binary one.
 #[derive(Debug, Serialize)]
-struct ResultMsg<'a> {
-    v: u64,
+pub(crate) struct ResultMsg<'a> {
+    pub(crate) v: u64,
     #[serde(rename = "type")]
-    kind: &'static str,
-    id: u64,
-    elapsed_ms: f64,
-    run: &'a CompactRun,
+    pub(crate) kind: &'static str,
+    pub(crate) id: u64,
+    pub(crate) elapsed_ms: f64,
+    pub(crate) run: &'a CompactRun,
 }
 
 fn reply(kind: &'static str, id: Option<u64>) -> Message {
