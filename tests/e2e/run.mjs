@@ -396,7 +396,8 @@ const scenarios = [
       await page.waitForSelector('#compare-table');
       const cols = await page.locator('#compare-table thead th').count();
       assert(cols === 4, `metric + current + 2 pins (${cols})`);
-      const legend = await page.evaluate(() => document.querySelectorAll('[data-plot="altitude"] .u-legend .u-series').length);
+      // (asking for the chart draws it even while it is off screen)
+      const legend = await page.evaluate(() => window.aerobat?.results.chart('altitude')?.el.querySelectorAll('.u-legend .u-series').length ?? 0);
       assert(legend >= 4, `pins overlaid on the plots (${legend} legend rows)`);
       await settle(page);
       await page.locator('#compare-panel').scrollIntoViewIfNeeded();
@@ -572,6 +573,7 @@ const scenarios = [
       assert(/bound/.test(text) && /decay rate/.test(text) && /ρ_bound/.test(text), `badge labelled as a bound with decay rate and ρ_bound (${text})`);
       // The envelope (2.63) on |e_ω| and the attitude bound (2.72) on Θ, in the legend and with data.
       for (const id of ['e_omega', 'theta']) {
+        await page.locator(`[data-plot="${id}"]`).scrollIntoViewIfNeeded();
         await page.waitForFunction(
           (pid) => [...document.querySelectorAll(`[data-plot="${pid}"] .u-legend .u-series`)].some((r) => (r.textContent ?? '').includes('bound (Prop. 2.5)') && /** @type {HTMLElement} */ (r).style.display !== 'none'),
           id,
@@ -628,6 +630,9 @@ const scenarios = [
       assert(/not certified/.test(bad) && /block \S+ fails/.test(bad) && /margin t = /.test(bad), `badge names the block and margin (${bad})`);
       figures.push(`certificate badge after K_P,1 = 1e-6: "${bad.replace(/\s+/g, ' ').trim()}"`);
       await settle(page);
+      // Off-screen plots are drawn when they scroll into view (views/results.ts).
+      await page.locator('[data-plot="e_omega"]').scrollIntoViewIfNeeded();
+      await page.waitForTimeout(300);
       const gone = await page.evaluate(() => [...document.querySelectorAll('[data-plot="e_omega"] .u-legend .u-series')].some((r) => (r.textContent ?? '').includes('bound (Prop. 2.5)') && /** @type {HTMLElement} */ (r).style.display !== 'none'));
       assert(!gone, 'no envelope drawn when not certified');
       assert(problems.length === 0, `console: ${problems.join(' | ')}`);

@@ -4,6 +4,7 @@
 
 import uPlot from 'uplot';
 import type { Aligned, Band } from './data';
+import { OnScreen } from '../ui/visible';
 
 export interface SeriesStyle {
   label: string;
@@ -79,6 +80,11 @@ export class Chart {
   private signature = '';
   private fullRange: [number, number] = [0, 1];
   private ro: ResizeObserver;
+  private screen: OnScreen;
+  /** Drawing deferred while off screen: new data (or zoom), or only the overlay (scrub marker). */
+  private pending: 'data' | 'redraw' | null = null;
+  /** Runs when the chart scrolls into view, before deferred drawing (the owner refreshes stale content). */
+  onShow: (() => void) | null = null;
 
   constructor(parent: HTMLElement, spec: ChartSpec, group: ChartGroup) {
     this.el = document.createElement('figure');
@@ -89,6 +95,30 @@ export class Chart {
     group.charts.add(this);
     this.ro = new ResizeObserver(() => this.resize());
     this.ro.observe(this.el);
+    this.screen = new OnScreen(this.el, () => {
+      this.onShow?.();
+      this.flush();
+    });
+  }
+
+  /** On screen or near it; off-screen charts defer their drawing until shown. */
+  get onScreen(): boolean {
+    return this.screen.visible;
+  }
+
+  /** Draws whatever was deferred, on screen or not (tests and exports read the drawn data). */
+  sync(): void {
+    this.flush();
+  }
+
+  private flush(): void {
+    const p = this.pending;
+    this.pending = null;
+    if (!this.u || !p) return;
+    if (p === 'data') {
+      this.u.setData(this.data, this.group.zoom === null);
+      if (this.group.zoom) this.applyZoom(this.group.zoom);
+    } else this.u.redraw(false, false);
   }
 
   /** Replaces series styles (rebuilds the uPlot instance only if the layout changed). */
@@ -111,18 +141,28 @@ export class Chart {
       this.rebuild();
       return;
     }
+    if (!this.onScreen) {
+      this.pending = 'data';
+      return;
+    }
+    this.pending = null;
     this.u.setData(data, this.group.zoom === null);
     if (this.group.zoom) this.applyZoom(this.group.zoom);
   }
 
   applyZoom(z: { min: number; max: number } | null): void {
     if (!this.u) return;
+    if (!this.onScreen) {
+      this.pending = 'data';
+      return;
+    }
     const r = z ?? { min: this.fullRange[0], max: this.fullRange[1] };
     this.u.setScale('x', r);
   }
 
   redrawOverlay(): void {
-    this.u?.redraw(false, false);
+    if (!this.onScreen) this.pending ??= 'redraw';
+    else this.u?.redraw(false, false);
   }
 
   /** Test hook and 3D link: the x value under pixel `left` (CSS px in the plotting area). */
@@ -132,6 +172,7 @@ export class Chart {
 
   destroy(): void {
     this.ro.disconnect();
+    this.screen.disconnect();
     this.group.charts.delete(this);
     this.u?.destroy();
     this.u = null;

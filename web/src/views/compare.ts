@@ -9,6 +9,7 @@ import { diffConfigs, showValue } from '../state/diff';
 import { clone } from '../state/patch';
 import { permalink } from '../state/codec';
 import { fill, h } from '../ui/dom';
+import { OnScreen } from '../ui/visible';
 import { METRIC_ROWS, showMetric } from './results';
 import { BakeoffJob, MAX_CONTROLLERS, MAX_RUNS, PLANTS, SENSORS, bakeoffRows, buildRequest, type JobState } from '../state/bakeoff';
 import type { JsonObject } from '../api/types';
@@ -25,6 +26,9 @@ export class ComparePanel {
   private seed = 1;
   private plant = '';
   private sensors = '';
+  private screen: OnScreen;
+  /** A run arrived while the panel was off screen. */
+  private stale = false;
 
   constructor(app: App) {
     this.app = app;
@@ -34,7 +38,19 @@ export class ComparePanel {
     this.el = h('section.compare', { 'aria-label': 'Compare pinned runs', id: 'compare-panel' });
     this.job.onChange = (s) => this.renderJob(s);
     app.ev.on('pins', () => this.render());
-    app.ev.on('run', () => this.render());
+    // A new run changes only the "current" column: redrawn when the panel
+    // is in view (the bake-off form keeps what the user is typing).
+    this.screen = new OnScreen(this.el, () => {
+      if (this.stale) this.render();
+    });
+    app.ev.on('run', () => {
+      const pin = this.el.querySelector<HTMLButtonElement>('#pin-run');
+      if (!pin) return this.render();
+      pin.disabled = !app.run;
+      if (!app.pins.length) return;
+      if (this.screen.visible) this.render();
+      else this.stale = true;
+    });
   }
 
   /** The bake-off form: controllers, runs, seed, plant, sensors, and the action. */
@@ -141,6 +157,7 @@ export class ComparePanel {
   }
 
   render(): void {
+    this.stale = false;
     const app = this.app;
     const pal = palette(app.dark);
     const head = h(

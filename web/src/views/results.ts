@@ -116,6 +116,8 @@ export class ResultsView {
   private charts = new Map<string, Chart>();
   private key: HTMLElement;
   private app: App;
+  /** Plots skipped while off screen; each is drawn when it scrolls into view. */
+  private stale = new Set<string>();
   showGhost = true;
 
   constructor(app: App) {
@@ -181,7 +183,12 @@ export class ResultsView {
     });
   }
 
-  render(only?: string[]): void {
+  /**
+   * Draws the metrics and the plots (`only`: those plots). A plot off screen
+   * is not prepared or drawn, only marked stale, unless `force`: dragging a
+   * gain redraws the two or three plots in view, not all nine.
+   */
+  render(only?: string[], force = false): void {
     const run = this.app.run;
     if (!run) return;
     if (!only) this.renderMetrics(run);
@@ -202,11 +209,19 @@ export class ResultsView {
     for (const def of PLOTS) {
       if (only && !only.includes(def.id)) continue;
       let chart = this.charts.get(def.id);
+      if (chart && !chart.onScreen && !force) {
+        this.stale.add(def.id);
+        continue;
+      }
+      this.stale.delete(def.id);
       const bound = boundTable(def, cert);
       const spec = specFor(def, pal, ghost !== null, pins, bound !== null);
       if (!chart) {
         chart = new Chart(this.grid, spec, this.app.group);
         chart.el.dataset.plot = def.id;
+        chart.onShow = () => {
+          if (this.stale.has(def.id)) this.render([def.id], true);
+        };
         this.charts.set(def.id, chart);
       } else chart.setSpec(spec);
       chart.setDecor({
@@ -260,8 +275,11 @@ export class ResultsView {
     );
   }
 
-  /** The chart for a plot id (tests and the 3D link). */
+  /** The chart for a plot id (tests and the 3D link), with the latest run drawn even if off screen. */
   chart(id: string): Chart | undefined {
-    return this.charts.get(id);
+    if (this.stale.has(id)) this.render([id], true);
+    const c = this.charts.get(id);
+    c?.sync();
+    return c;
   }
 }
