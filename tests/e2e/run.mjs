@@ -586,6 +586,29 @@ const scenarios = [
         }, id);
         assert(drawn > 10, `${id}: bound curve drawn (${drawn} points)`);
       }
+      // By default the curves start at the largest simulated |e_ω| of the
+      // maneuver, so the envelope is on the plot's scale; at the maneuver
+      // start (tiny error) it is far below the simulated trace.
+      const envAt = () =>
+        page.evaluate(() => {
+          const c = window.aerobat?.app.cert;
+          const run = window.aerobat?.app.run;
+          const e = run?.columns.e_omega_norm_rad_s ?? [];
+          let peak = 0;
+          for (const v of e) peak = Math.max(peak, v);
+          return { t0: c?.t0_s ?? NaN, first: c?.envelope?.e_omega_bound_rad_s[0] ?? NaN, e0: c?.e_omega0_rad_s ?? NaN, peak, start: c?.maneuver_start_s ?? NaN };
+        });
+      const peakEnv = await envAt();
+      assert(peakEnv.t0 > peakEnv.start && peakEnv.first >= peakEnv.e0 && peakEnv.e0 > 0.05 * peakEnv.peak, `envelope from the largest |e_ω| (${JSON.stringify(peakEnv)})`);
+      const details = (await page.locator('#cert-badge .cert-details').textContent()) ?? '';
+      assert(details.includes(`curves from t0 = `), `badge says where the curves start (${details})`);
+      const seq0 = await page.evaluate(() => window.aerobat?.app.certSeq ?? 0);
+      await page.selectOption('#cert-badge select', 'start');
+      await page.waitForFunction((s) => (window.aerobat?.app.certSeq ?? 0) > s && window.aerobat?.app.cert?.envelope, seq0, { timeout: 15000 });
+      const startEnv = await envAt();
+      assert(Math.abs(startEnv.t0 - startEnv.start) < 2e-3 && startEnv.e0 < peakEnv.e0, `envelope from the maneuver start (${JSON.stringify(startEnv)})`);
+      figures.push(`certificate envelope: from the largest |e_ω| t0 = ${peakEnv.t0.toFixed(3)} s, |e_ω(t0)| = ${peakEnv.e0.toPrecision(3)} rad/s; from the maneuver start t0 = ${startEnv.t0.toFixed(3)} s, |e_ω(t0)| = ${startEnv.e0.toPrecision(3)} rad/s (bounds)`);
+      await page.selectOption('#cert-badge select', 'peak');
       // Edit → display, measured in the page with the performance API: the
       // change event is dispatched, then the badge shows the answer to a
       // request sent after it (one animation frame later = on screen).

@@ -7,7 +7,7 @@ import { LiveClient, type LiveStatus } from './api/live';
 import { ChartGroup } from './plots/chart';
 import { jsonEqual } from './state/patch';
 import { postCertify, type CertifyReport } from './api/certify';
-import { CertifyClient, initialFromRun } from './state/certify';
+import { CertifyClient, initialFromRun, type BoundsFrom } from './state/certify';
 
 type Handler<T> = (v: T) => void;
 
@@ -78,6 +78,8 @@ export class App {
   cert: CertifyReport | null = null;
   /** Request number of `cert` and the time from the edit to its answer, ms. */
   certSeq = 0;
+  /** Where the drawn bounds start (the badge's picker). */
+  boundsFrom: BoundsFrom = { mode: 'peak' };
   certMs = NaN;
   certClient: CertifyClient | null = null;
 
@@ -126,10 +128,21 @@ export class App {
       busy: (b) => this.ev.emit('certBusy', b),
     });
     this.certClient = client;
-    this.ev.on('run', (run) => client.setInitial(initialFromRun(run)));
+    this.ev.on('run', (run) => client.setInitial(initialFromRun(run, this.boundsFrom)));
+    this.ev.on('scrub', (t) => {
+      if (this.boundsFrom.mode !== 'cursor') return;
+      this.boundsFrom = { mode: 'cursor', t_s: t };
+      client.setInitial(initialFromRun(this.run, this.boundsFrom));
+    });
     this.store.subscribe((c) => client.request(c));
-    client.setInitial(initialFromRun(this.run));
+    client.setInitial(initialFromRun(this.run, this.boundsFrom));
     client.request(this.store.config);
+  }
+
+  /** Moves the start of the drawn bounds; asks for them again if it changes. */
+  setBoundsFrom(from: BoundsFrom): void {
+    this.boundsFrom = from;
+    this.certClient?.setInitial(initialFromRun(this.run, from));
   }
 
   pin(run: CompactRun, config: RunConfig, label: string, presetId?: string): Pin {

@@ -2,7 +2,7 @@
 // answers dropped, initial conditions from the run, the badge's text and
 // the plots' bound curves.
 import { describe, expect, it } from 'vitest';
-import { CertifyClient, badgeModel, initialFromRun } from '../src/state/certify';
+import { CertifyClient, badgeModel, initialFromRun, maneuverWindows } from '../src/state/certify';
 import type { CertifyBody, CertifyReport } from '../src/api/certify';
 import type { CompactRun, RunConfig } from '../src/api/types';
 import { boundTable } from '../src/views/results';
@@ -24,6 +24,8 @@ function report(over: Partial<CertifyReport> = {}): CertifyReport {
     e_omega0_rad_s: 1,
     theta0_rad: 0,
     maneuver_start_s: 0.5,
+    maneuver_index: 0,
+    t0_s: 0.5,
     horizon_s: 1,
     worst_segment: 0,
     decay_rate_per_s: 11.5,
@@ -93,12 +95,12 @@ describe('CertifyClient', () => {
     expect(calls[0]!.body.e0_rad_s).toBeUndefined();
     calls[0]!.resolve(report());
     await tick();
-    c.setInitial({ e0_rad_s: 0.2, theta0_rad: 0.01 });
+    c.setInitial({ t0_s: 0.5, e0_rad_s: 0.2, theta0_rad: 0.01 });
     expect(calls).toHaveLength(2);
-    expect(calls[1]!.body).toMatchObject({ e0_rad_s: 0.2, theta0_rad: 0.01 });
+    expect(calls[1]!.body).toMatchObject({ t0_s: 0.5, e0_rad_s: 0.2, theta0_rad: 0.01 });
     calls[1]!.resolve(report());
     await tick();
-    c.setInitial({ e0_rad_s: 0.2, theta0_rad: 0.01 }); // same values: no request
+    c.setInitial({ t0_s: 0.5, e0_rad_s: 0.2, theta0_rad: 0.01 }); // same values: no request
     expect(calls).toHaveLength(2);
   });
 
@@ -115,17 +117,45 @@ describe('CertifyClient', () => {
 });
 
 describe('initialFromRun', () => {
-  it('reads |e_ω| and Θ at the first sample of the maneuver phase', () => {
-    const run = {
-      phases: [
-        { phase: 'climb', maneuver_index: 0, start_s: 0.2, end_s: 0.5 },
-        { phase: 'maneuver', maneuver_index: 0, start_s: 0.5, end_s: 1.2 },
-      ],
-      columns: { t_s: [0, 0.25, 0.5, 0.75], e_omega_norm_rad_s: [0, 0.1, 0.3, 2], attitude_error_rad: [0, 0.01, 0.02, 0.5] },
-    } as unknown as CompactRun;
-    expect(initialFromRun(run)).toEqual({ e0_rad_s: 0.3, theta0_rad: 0.02 });
+  const run = {
+    phases: [
+      { phase: 'climb', maneuver_index: 0, start_s: 0.2, end_s: 0.5 },
+      { phase: 'maneuver', maneuver_index: 0, start_s: 0.5, end_s: 1.0 },
+      { phase: 'dr1', maneuver_index: 0, start_s: 1.0, end_s: 1.25 },
+      { phase: 'dr2', maneuver_index: 0, start_s: 1.25, end_s: 2.0 },
+      { phase: 'maneuver', maneuver_index: 1, start_s: 2.0, end_s: 2.5 },
+      { phase: 'dr1', maneuver_index: 1, start_s: 2.5, end_s: 2.75 },
+    ],
+    columns: {
+      t_s: [0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0, 2.25, 2.5, 2.75],
+      // the largest |e_ω| overall (9, in DR-2) is outside every maneuver window
+      e_omega_norm_rad_s: [0, 0.1, 0.3, 2, 1, 9, 0.5, 0.2, 4, 0.7, 5],
+      attitude_error_rad: [0, 0.01, 0.02, 0.5, 0.3, 0.1, 0.05, 0.03, 0.6, 0.2, 0.1],
+    },
+  } as unknown as CompactRun;
+
+  it('maneuver windows run from each maneuver start to the end of its DR-1', () => {
+    expect(maneuverWindows(run)).toEqual([
+      [0.5, 1.25],
+      [2.0, 2.75],
+    ]);
+  });
+
+  it('start: |e_ω| and Θ at the first sample of the first maneuver', () => {
+    expect(initialFromRun(run)).toEqual({ t0_s: 0.5, e0_rad_s: 0.3, theta0_rad: 0.02 });
     expect(initialFromRun(null)).toBeNull();
     expect(initialFromRun({ ...run, phases: [] })).toBeNull();
+  });
+
+  it('peak: the largest |e_ω| inside a maneuver window (window ends excluded)', () => {
+    expect(initialFromRun(run, { mode: 'peak' })).toEqual({ t0_s: 2.25, e0_rad_s: 4, theta0_rad: 0.6 });
+  });
+
+  it('cursor: the sample at the cursor inside a window, else the first maneuver start', () => {
+    expect(initialFromRun(run, { mode: 'cursor', t_s: 0.7 })).toEqual({ t0_s: 0.75, e0_rad_s: 2, theta0_rad: 0.5 });
+    expect(initialFromRun(run, { mode: 'cursor', t_s: 2.5 })).toEqual({ t0_s: 2.5, e0_rad_s: 0.7, theta0_rad: 0.2 });
+    expect(initialFromRun(run, { mode: 'cursor', t_s: 1.5 })).toEqual({ t0_s: 0.5, e0_rad_s: 0.3, theta0_rad: 0.02 });
+    expect(initialFromRun(run, { mode: 'cursor', t_s: NaN })).toEqual({ t0_s: 0.5, e0_rad_s: 0.3, theta0_rad: 0.02 });
   });
 });
 
@@ -136,6 +166,10 @@ describe('badgeModel', () => {
     expect(m.title).toBe('certified (Prop. 2.5)');
     expect(m.details.join(' ')).toContain('11.5 1/s');
     expect(m.details.join(' ')).toContain('ρ_bound (3.2) 0.11 rad');
+    expect(m.details.join(' ')).toContain('curves from t0 = 0.5 s: |e_ω(t0)| = 1 rad/s');
+    const later = badgeModel(report({ maneuver_index: 2, t0_s: 4.25, e_omega0_rad_s: 0.75 }));
+    expect(later.details.join(' ')).toContain('curves from t0 = 4.25 s (maneuver 3): |e_ω(t0)| = 0.75 rad/s');
+    expect(badgeModel(report({ envelope: null })).details.join(' ')).not.toContain('curves from');
   });
   it('not certified: the failing block and its margin', () => {
     const m = badgeModel(report({ certified: false, binding_block: 'A_e2-B_e', margin: -0.031, decay_rate_per_s: null, envelope: null }));

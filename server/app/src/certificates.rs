@@ -21,7 +21,11 @@
 //! on sub-rotation `i` (from `t_i`), (2.63) gives
 //! `|e_ω(t)| ≤ √(ρ2,i/ρ1,i) E_i exp(−ρ3,i (t − t_i)/(2ρ2,i))` with `E_i` the
 //! bound at `t_i` (`E_0 = |e_ω(t0)|`), and (2.72)/(3.2) add
-//! `∫|e_ω|` to `Θ` the same way. These bounds are for the error dynamics
+//! `∫|e_ω|` to `Θ` the same way. The bounds start at `t0`: by default the
+//! first maneuver's start, or any time `t0_s` inside a maneuver window of a
+//! series (maneuver and DR-1) — e.g. where the simulated error peaks, from
+//! the run's `|e_ω(t0)|`, `Θ(t0)` there; the chain then begins with the
+//! sub-rotation flown at `t0` and ends with that maneuver's DR-1. These bounds are for the error dynamics
 //! (2.21)–(2.22) with the torque applied as commanded; a simulated plant
 //! with motor lag, saturation or sensor noise may exceed them.
 
@@ -57,8 +61,11 @@ pub struct CertifyOptions {
     pub e_omega0_rad_s: f64,
     /// `Θ(t0)`, rad (field `theta0_rad`).
     pub theta0_rad: f64,
-    /// Window from the maneuver start, s (field `horizon_s`); default the
-    /// maneuver and its DR-1 phase, while the aerobatic controller flies.
+    /// Start of the bounds from the run start, s (field `t0_s`); default the
+    /// first maneuver's start. Must lie in a maneuver window (maneuver + DR-1).
+    pub t0_s: Option<f64>,
+    /// Window from `t0`, s (field `horizon_s`); default to the end of that
+    /// maneuver's DR-1 phase, while the aerobatic controller flies.
     pub horizon_s: Option<f64>,
     /// Envelope samples (field `samples`).
     pub samples: usize,
@@ -69,6 +76,7 @@ impl Default for CertifyOptions {
         CertifyOptions {
             e_omega0_rad_s: 1.0,
             theta0_rad: 0.0,
+            t0_s: None,
             horizon_s: None,
             samples: 200,
         }
@@ -144,7 +152,7 @@ pub struct SegmentCertificate {
 pub struct Envelope {
     /// `"bound (Prop. 2.5)"`.
     pub label: String,
-    /// Time from the run start, s (`t0` = the maneuver start).
+    /// Time from the run start, s (from `t0`).
     pub t_s: Vec<f64>,
     /// (2.63), chained across sub-rotations, rad/s.
     pub e_omega_bound_rad_s: Vec<f64>,
@@ -168,8 +176,12 @@ pub struct CertifyReport {
     pub reason: Option<String>,
     pub e_omega0_rad_s: f64,
     pub theta0_rad: f64,
-    /// Maneuver start (t0) from the run start, s (the first maneuver of a series).
+    /// Start of the maneuver whose window holds `t0`, from the run start, s.
     pub maneuver_start_s: f64,
+    /// Which maneuver of the series (0-based) the bounds cover.
+    pub maneuver_index: usize,
+    /// Start of the bounds (`t0`), from the run start, s.
+    pub t0_s: f64,
     /// Window of the bounds from t0, s.
     pub horizon_s: f64,
     /// The sub-rotation that decides the answer (smallest decay or margin, or the first failure).
@@ -254,7 +266,7 @@ fn segment_horizons(plan: &ManeuverPlan, dr1_s: f64) -> Vec<f64> {
 
 /// Certifies (or checks) every sub-rotation of `cfg`'s maneuver for its
 /// aerobatic controller. Errors name the field (`config.…`, `e0_rad_s`,
-/// `theta0_rad`, `horizon_s`, `samples`); a controller without a
+/// `theta0_rad`, `t0_s`, `horizon_s`, `samples`); a controller without a
 /// certificate is an answer (`certified: None`), not an error.
 pub fn certify_run(
     cfg: &RunConfig,
@@ -267,13 +279,14 @@ pub fn certify_run(
         .maneuver
         .plan()
         .map_err(|e| e.within("config.maneuver"))?;
-    let window_max = plan.duration_s + cfg.flight.dr1_s;
+    let window = plan.duration_s + cfg.flight.dr1_s;
+    let schedule = Schedule::new(&r, &plan);
+    let (index, start, tau0) = bounds_start(&schedule, window, opts.t0_s)?;
+    let window_max = window - tau0;
     let horizon = match opts.horizon_s {
         None => window_max,
         Some(h) => aerobat_sim::error::check_positive("horizon_s", h, window_max, "s")?,
     };
-    let schedule = Schedule::new(&r, &plan);
-    let t0 = schedule.maneuvers.first().map_or(0.0, |m| m.maneuver_start);
     let horizons = segment_horizons(&plan, cfg.flight.dr1_s);
     let mut report = CertifyReport {
         kind: KIND.into(),
@@ -283,7 +296,9 @@ pub fn certify_run(
         reason: None,
         e_omega0_rad_s: opts.e_omega0_rad_s,
         theta0_rad: opts.theta0_rad,
-        maneuver_start_s: t0,
+        maneuver_start_s: start,
+        maneuver_index: index,
+        t0_s: start + tau0,
         horizon_s: horizon,
         worst_segment: None,
         decay_rate_per_s: None,
@@ -298,7 +313,16 @@ pub fn certify_run(
     let hull_gains = match &r.controller {
         ControllerConfig::Linear(g) => {
             report.method = Some("proposition_2_5".into());
-            certify_linear(&r, g, &plan, &horizons, opts, horizon, t0, &mut report)?;
+            certify_linear(
+                &r,
+                g,
+                &plan,
+                &horizons,
+                opts,
+                horizon,
+                (start, tau0),
+                &mut report,
+            )?;
             return Ok(report);
         }
         ControllerConfig::Geometric(_) => {
@@ -397,7 +421,7 @@ fn certify_linear(
     horizons: &[f64],
     opts: &CertifyOptions,
     horizon: f64,
-    t0: f64,
+    (start, tau0): (f64, f64),
     report: &mut CertifyReport,
 ) -> FieldResult<()> {
     let q = |h: f64| BoundsQuery {
@@ -466,8 +490,8 @@ fn certify_linear(
     report.decay_rate_per_s = worst.map(|k| rhos[k].decay_rate_per_s());
     report.overshoot = rhos.iter().map(Rhos::overshoot).reduce(f64::max);
     let starts: Vec<f64> = plan.segments.iter().map(|s| s.start_s).collect();
-    let chain = Chain::new(&rhos, &starts, opts.e_omega0_rad_s, opts.theta0_rad);
-    let (_, theta_end) = chain.at(horizon);
+    let chain = Chain::new(&rhos, &starts, tau0, opts.e_omega0_rad_s, opts.theta0_rad);
+    let (_, theta_end) = chain.at(tau0 + horizon);
     report.rho_bound_rad = Some(theta_end - opts.theta0_rad);
     report.attitude_bound_rad = Some(theta_end);
     let n = opts.samples;
@@ -478,9 +502,9 @@ fn certify_linear(
         attitude_bound_rad: Vec::with_capacity(n),
     };
     for k in 0..n {
-        let tau = horizon * k as f64 / (n - 1) as f64;
+        let tau = tau0 + horizon * k as f64 / (n - 1) as f64;
         let (e, th) = chain.at(tau);
-        env.t_s.push(t0 + tau);
+        env.t_s.push(start + tau);
         env.e_omega_bound_rad_s.push(e);
         env.attitude_bound_rad.push(th);
     }
@@ -488,17 +512,66 @@ fn certify_linear(
     Ok(())
 }
 
+/// The maneuver whose window (maneuver + DR-1, `window` s) holds `t0_s`
+/// (default: the first maneuver's start): `(index, maneuver start, t0 − start)`.
+fn bounds_start(s: &Schedule, window: f64, t0_s: Option<f64>) -> FieldResult<(usize, f64, f64)> {
+    let first = s.maneuvers.first().map_or(0.0, |m| m.maneuver_start);
+    let Some(t0) = t0_s else {
+        return Ok((0, first, 0.0));
+    };
+    // Control-rate snapping of the schedule: a t0 read off the run's own
+    // time axis may sit a rounding error before the start.
+    const EPS: f64 = 1e-9;
+    for (i, m) in s.maneuvers.iter().enumerate() {
+        let tau = t0 - m.maneuver_start;
+        if t0.is_finite() && tau >= -EPS && tau < window - EPS {
+            return Ok((i, m.maneuver_start, tau.max(0.0)));
+        }
+    }
+    let windows: Vec<String> = s
+        .maneuvers
+        .iter()
+        .map(|m| {
+            format!(
+                "{:.4} to {:.4} s",
+                m.maneuver_start,
+                m.maneuver_start + window
+            )
+        })
+        .collect();
+    Err(FieldError::new(
+        "t0_s",
+        t0,
+        format!(
+            "a time inside a maneuver window (maneuver and DR-1): {}",
+            windows.join(", ")
+        ),
+    ))
+}
+
 /// The bounds chained across sub-rotations (see the module docs): piece `i`
-/// starts at `starts[i]` (from t0) with `|e_ω| ≤ E_i`, `Θ ≤ Θ_i`.
+/// starts at `starts[i]` (from the maneuver start) with `|e_ω| ≤ E_i`,
+/// `Θ ≤ Θ_i`; pieces before `tau0` are skipped and the one flown at `tau0`
+/// starts there, with `(e0, θ0)`.
 struct Chain<'a> {
     rhos: &'a [Rhos],
-    starts: &'a [f64],
+    starts: Vec<f64>,
     /// `(E_i, Θ_i)` at the start of each piece.
     init: Vec<(f64, f64)>,
 }
 
 impl<'a> Chain<'a> {
-    fn new(rhos: &'a [Rhos], starts: &'a [f64], e0: f64, theta0: f64) -> Self {
+    fn new(rhos: &'a [Rhos], starts: &[f64], tau0: f64, e0: f64, theta0: f64) -> Self {
+        let first = starts
+            .iter()
+            .rposition(|&s| s <= tau0)
+            .unwrap_or(0)
+            .min(rhos.len().saturating_sub(1));
+        let mut starts: Vec<f64> = starts[first..].to_vec();
+        if let Some(s) = starts.first_mut() {
+            *s = tau0;
+        }
+        let rhos = &rhos[first..];
         let mut init = Vec::with_capacity(rhos.len());
         let (mut e, mut th) = (e0, theta0);
         for i in 0..rhos.len() {
@@ -514,7 +587,7 @@ impl<'a> Chain<'a> {
         Chain { rhos, starts, init }
     }
 
-    /// `(|e_ω| bound (2.63), Θ bound (2.72))` at `tau` after t0.
+    /// `(|e_ω| bound (2.63), Θ bound (2.72))` at `tau` after the maneuver start (≥ tau0).
     fn at(&self, tau: f64) -> (f64, f64) {
         let i = self
             .starts

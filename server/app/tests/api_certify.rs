@@ -278,3 +278,125 @@ async fn other_controllers_get_their_checks_or_none() {
     assert_eq!(v["certified"], false, "{v}");
     assert!(v["margin"].as_f64().unwrap() <= 0.0);
 }
+
+#[tokio::test]
+async fn bounds_start_at_t0_in_any_maneuver_of_a_series() {
+    let app = test_app().await;
+    let mut cfg = triple_flip();
+    cfg["flight"]["consecutive"] = json!(2);
+    let base = certify(&app, &json!({"config": cfg, "e0_rad_s": 1.0}))
+        .await
+        .json();
+    assert_eq!(base["certified"], true, "{base}");
+    assert_eq!(base["maneuver_index"], 0);
+    let start0 = base["maneuver_start_s"].as_f64().unwrap();
+    assert_eq!(base["t0_s"].as_f64().unwrap(), start0);
+    let window = base["horizon_s"].as_f64().unwrap();
+    let decay = base["decay_rate_per_s"].as_f64().unwrap();
+    let overshoot = base["overshoot"].as_f64().unwrap();
+
+    // The second maneuver's window: a t0 a third of the way in.
+    let series = aerobat_sim::RunConfig::from_json(&cfg.to_string()).unwrap();
+    let r = series.resolve().unwrap();
+    let plan = series.maneuver.plan().unwrap();
+    let sched = aerobat_sim::sim::Schedule::new(&r, &plan);
+    let start1 = sched.maneuvers[1].maneuver_start;
+    let t0 = start1 + window / 3.0;
+    let (e0, th0) = (2.5, 0.1);
+    let body = json!({"config": cfg, "e0_rad_s": e0, "theta0_rad": th0, "t0_s": t0, "samples": 50});
+    let v = certify(&app, &body).await.json();
+    assert_eq!(v["maneuver_index"], 1, "{v}");
+    assert_eq!(v["maneuver_start_s"].as_f64().unwrap(), start1);
+    assert!((v["t0_s"].as_f64().unwrap() - t0).abs() < 1e-12);
+    let horizon = v["horizon_s"].as_f64().unwrap();
+    assert!(
+        (horizon - (window - window / 3.0)).abs() < 1e-9,
+        "{horizon}"
+    );
+    let env = &v["envelope"];
+    let ts: Vec<f64> = env["t_s"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let es: Vec<f64> = env["e_omega_bound_rad_s"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let th: Vec<f64> = env["attitude_bound_rad"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    assert_eq!(ts.len(), 50);
+    assert!((ts[0] - t0).abs() < 1e-12 && (ts[49] - (t0 + horizon)).abs() < 1e-9);
+    // (2.63) from (t0, e0): one sub-rotation, so the closed form throughout.
+    for (t, e) in ts.iter().zip(&es) {
+        let want = overshoot * e0 * (-decay * (t - t0)).exp();
+        assert!((e - want).abs() <= 1e-9 * want, "t {t}: {e} vs {want}");
+    }
+    assert!((th[0] - th0).abs() < 1e-12);
+    assert!(th.windows(2).all(|w| w[1] >= w[0]), "Θ bound grows");
+    let rho = v["rho_bound_rad"].as_f64().unwrap();
+    assert!((v["attitude_bound_rad"].as_f64().unwrap() - (th0 + rho)).abs() < 1e-12);
+
+    // Outside every window (the hover before the first climb): named, with the windows.
+    let err = error_of(
+        &certify(&app, &json!({"config": cfg, "t0_s": 0.01})).await,
+        422,
+    );
+    assert_eq!(err["field"], "t0_s", "{err}");
+    assert!(err["allowed"].as_str().unwrap().contains(" s, "), "{err}");
+    // A horizon past the end of that maneuver's DR-1.
+    let body = json!({"config": cfg, "t0_s": t0, "horizon_s": window});
+    assert_eq!(
+        error_of(&certify(&app, &body).await, 422)["field"],
+        "horizon_s"
+    );
+}
+
+#[tokio::test]
+async fn a_t0_inside_a_later_sub_rotation_starts_the_chain_there() {
+    let app = test_app().await;
+    let cfg = preset_json("mixed-flip");
+    let v = certify(&app, &json!({"config": cfg})).await.json();
+    // The chain needs every sub-rotation certified; the mixed flip's default gains are.
+    assert_eq!(v["certified"], true, "{v}");
+    let segs = v["segments"].as_array().unwrap();
+    let start = v["maneuver_start_s"].as_f64().unwrap();
+    let s2 = segs[2]["start_s"].as_f64().unwrap();
+    let c2 = &segs[2]["certificate"];
+    let r = &c2["rhos"];
+    let (r1, r2, r3) = (
+        r["rho1"].as_f64().unwrap(),
+        r["rho2"].as_f64().unwrap(),
+        r["rho3"].as_f64().unwrap(),
+    );
+    let t0 = start + s2 + 0.01;
+    let e0 = 3.0;
+    let w = certify(
+        &app,
+        &json!({"config": cfg, "t0_s": t0, "e0_rad_s": e0, "samples": 20}),
+    )
+    .await
+    .json();
+    let env = &w["envelope"];
+    let e_first = env["e_omega_bound_rad_s"][0].as_f64().unwrap();
+    // The third sub-rotation's (2.63) at t0: its own overshoot, not the first one's.
+    let want = (r2 / r1).sqrt() * e0;
+    assert!(
+        (e_first - want).abs() <= 1e-12 * want,
+        "{e_first} vs {want}"
+    );
+    let last = env["e_omega_bound_rad_s"][19].as_f64().unwrap();
+    let h = w["horizon_s"].as_f64().unwrap();
+    let want_last = want * (-r3 / (2.0 * r2) * h).exp();
+    assert!(
+        (last - want_last).abs() <= 1e-9 * want_last,
+        "{last} vs {want_last}"
+    );
+}

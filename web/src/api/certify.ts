@@ -64,6 +64,8 @@ export interface CertifyReport {
   e_omega0_rad_s: number;
   theta0_rad: number;
   maneuver_start_s: number;
+  maneuver_index: number;
+  t0_s: number;
   horizon_s: number;
   worst_segment: number | null;
   decay_rate_per_s: number | null;
@@ -80,6 +82,8 @@ export interface CertifyBody {
   config: RunConfig;
   e0_rad_s?: number;
   theta0_rad?: number;
+  /** Start of the bounds, s from the run start (default: the first maneuver's start). */
+  t0_s?: number;
 }
 
 /** POST /api/certify; aborted requests reject with an AbortError. */

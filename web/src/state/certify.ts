@@ -23,29 +23,66 @@ export interface CertifyHandlers {
 }
 
 export interface Initial {
+  /** Start of the bounds, s from the run start (inside a maneuver window: maneuver and DR-1). */
+  t0_s: number;
   e0_rad_s: number;
   theta0_rad: number;
 }
 
-/** |e_ω| and Θ at the maneuver start of a run (its first maneuver phase), clamped to the API's ranges. */
-export function initialFromRun(run: CompactRun | null): Initial | null {
+/**
+ * Where the drawn bounds start: the maneuver start (the seed's t0; the
+ * error there is tiny, so is the envelope), the largest simulated |e_ω| in
+ * a maneuver window (default: shows what the certificate guarantees from the
+ * worst state the run reached), or the plot cursor.
+ */
+export type BoundsFrom = { mode: 'start' } | { mode: 'peak' } | { mode: 'cursor'; t_s: number };
+
+/** Each maneuver's window of the run, [maneuver start, DR-1 end) in s. */
+export function maneuverWindows(run: CompactRun): [number, number][] {
+  const out: [number, number][] = [];
+  for (const p of run.phases) {
+    if (p.phase !== 'maneuver') continue;
+    const dr1 = run.phases.find((q) => q.phase === 'dr1' && q.maneuver_index === p.maneuver_index);
+    out.push([p.start_s, dr1 ? dr1.end_s : p.end_s]);
+  }
+  return out;
+}
+
+/**
+ * |e_ω| and Θ of a run at the start of the bounds (`from`), clamped to the
+ * API's ranges; null without a maneuver. A cursor outside every maneuver
+ * window falls back to the first maneuver's start.
+ */
+export function initialFromRun(run: CompactRun | null, from: BoundsFrom = { mode: 'start' }): Initial | null {
   if (!run) return null;
-  const span = run.phases.find((p) => p.phase === 'maneuver');
   const t = run.columns['t_s'];
   const e = run.columns['e_omega_norm_rad_s'];
   const th = run.columns['attitude_error_rad'];
-  if (!span || !t || !e || !th) return null;
-  let k = -1;
-  for (let i = 0; i < t.length; i++) {
-    if (t[i]! >= span.start_s - 1e-9) {
-      k = i;
-      break;
+  const wins = maneuverWindows(run);
+  if (!t || !e || !th || wins.length === 0) return null;
+  const n = Math.min(t.length, e.length, th.length);
+  const inside = (i: number) => wins.some(([a, b]) => t[i]! >= a - 1e-9 && t[i]! < b - 1e-9);
+  /** First sample at or after `s`. */
+  const at = (s: number) => {
+    for (let i = 0; i < n; i++) if (t[i]! >= s - 1e-9) return i;
+    return -1;
+  };
+  let k = at(wins[0]![0]);
+  if (from.mode === 'peak') {
+    let best = -Infinity;
+    for (let i = 0; i < n; i++) {
+      if (inside(i) && Number.isFinite(e[i]) && e[i]! > best) {
+        best = e[i]!;
+        k = i;
+      }
     }
+  } else if (from.mode === 'cursor') {
+    const i = at(from.t_s);
+    if (i >= 0 && inside(i)) k = i;
   }
-  if (k < 0) return null;
-  k = Math.min(k, e.length - 1, th.length - 1);
+  if (k < 0 || !inside(k)) return null;
   const clamp = (v: number | undefined, hi: number) => (typeof v === 'number' && Number.isFinite(v) ? Math.min(hi, Math.max(0, v)) : 0);
-  return { e0_rad_s: clamp(e[k], 100), theta0_rad: clamp(th[k], Math.PI) };
+  return { t0_s: t[k]!, e0_rad_s: clamp(e[k], 100), theta0_rad: clamp(th[k], Math.PI) };
 }
 
 export class CertifyClient {
@@ -75,7 +112,7 @@ export class CertifyClient {
   setInitial(init: Initial | null): void {
     const same =
       (init === null && this.initial === null) ||
-      (init !== null && this.initial !== null && init.e0_rad_s === this.initial.e0_rad_s && init.theta0_rad === this.initial.theta0_rad);
+      (init !== null && this.initial !== null && init.t0_s === this.initial.t0_s && init.e0_rad_s === this.initial.e0_rad_s && init.theta0_rad === this.initial.theta0_rad);
     this.initial = init;
     if (!same && this.config) this.schedule();
   }
@@ -161,6 +198,10 @@ export function badgeModel(r: CertifyReport): BadgeModel {
     if (r.rho_bound_rad !== null) details.push(`ρ_bound (3.2) ${fmtNum(r.rho_bound_rad, 3)} rad`);
     if (r.overshoot !== null) details.push(`overshoot √(ρ2/ρ1) ${fmtNum(r.overshoot, 3)}`);
     if (r.method !== 'proposition_2_5' && r.margin !== null) details.push(`margin λ_min/|λ_max| ${fmtNum(r.margin, 3)}`);
+    if (r.envelope) {
+      const k = r.maneuver_index > 0 ? ` (maneuver ${r.maneuver_index + 1})` : '';
+      details.push(`curves from t0 = ${fmtNum(r.t0_s, 4)} s${k}: |e_ω(t0)| = ${fmtNum(r.e_omega0_rad_s, 3)} rad/s, Θ(t0) = ${fmtNum(r.theta0_rad, 3)} rad (simulated state)`);
+    }
     if (axes) details.push(`all ${axes}`);
     return { state: 'certified', title: `certified (${m})`, details };
   }

@@ -3,8 +3,8 @@
 // /api/certify on every edit (state/certify.ts). Labelled as a bound.
 
 import type { App } from '../app';
-import { badgeModel, type BadgeModel } from '../state/certify';
-import { h } from '../ui/dom';
+import { badgeModel, type BadgeModel, type BoundsFrom } from '../state/certify';
+import { h, nextId } from '../ui/dom';
 
 declare global {
   interface Window {
@@ -23,11 +23,30 @@ export class CertBadge {
     this.head = h('strong.cert-head', {}, 'certificate…');
     this.list = h('ul.cert-details');
     this.busy = h('span.cert-busy', { hidden: true }, ' updating…');
+    // Where the envelope (2.63) and attitude bound (2.72) drawn on the plots start.
+    const fromId = nextId('bounds-from');
+    const from = h(
+      'select',
+      { id: fromId },
+      h('option', { value: 'peak', selected: app.boundsFrom.mode === 'peak' }, 'largest |e_ω| in a maneuver'),
+      h('option', { value: 'start', selected: app.boundsFrom.mode === 'start' }, 'maneuver start (t0 of the seed)'),
+      h('option', { value: 'cursor', selected: app.boundsFrom.mode === 'cursor' }, 'plot cursor (click a plot)'),
+    );
+    from.addEventListener('change', () => {
+      const mode = from.value;
+      const f: BoundsFrom = mode === 'cursor' ? { mode, t_s: app.group.scrub } : mode === 'start' ? { mode } : { mode: 'peak' };
+      app.setBoundsFrom(f);
+    });
     this.el = h(
       'div.cert-badge',
-      { id: 'cert-badge', role: 'status', 'aria-live': 'polite', 'data-state': 'pending' },
-      h('div.cert-title', {}, this.head, this.busy, ' ', h('small.bound-label', {}, 'bound — a computed guarantee, not a simulation')),
-      this.list,
+      { id: 'cert-badge', 'data-state': 'pending' },
+      h(
+        'div',
+        { role: 'status', 'aria-live': 'polite' },
+        h('div.cert-title', {}, this.head, this.busy, ' ', h('small.bound-label', {}, 'bound — a computed guarantee, not a simulation')),
+        this.list,
+      ),
+      h('div.cert-from', {}, h('label', { for: fromId }, 'curves on the plots start at '), from),
     );
     app.ev.on('cert', (r) => this.show(badgeModel(r), app.certSeq));
     app.ev.on('certError', (e) =>

@@ -200,7 +200,7 @@ export class ResultsView {
       this.key,
       ghost ? h('span', {}, h('span.swatch.dashed', { style: `border-color:${pal.ghost}`, 'aria-hidden': 'true' }), ' previous run') : null,
       this.app.cert?.envelope && this.app.cert.certified
-        ? h('span.bound-key', {}, h('span.swatch.dashed', { style: `border-color:${pal.bound}`, 'aria-hidden': 'true' }), ` ${this.app.cert.envelope.label}: a bound for the error dynamics (2.21)–(2.22) from the run's |e_ω(t0)|, Θ(t0), not a simulation`)
+        ? h('span.bound-key', {}, h('span.swatch.dashed', { style: `border-color:${pal.bound}`, 'aria-hidden': 'true' }), ` ${this.app.cert.envelope.label}: a bound for the error dynamics (2.21)–(2.22) from the run's |e_ω(t0)|, Θ(t0) at t0 = ${fmtNum(this.app.cert.t0_s, 4)} s, not a simulation`)
         : null,
       ...pins.map((p, i) => h('span', {}, h('span.swatch', { style: `background:${pal.pins[i % pal.pins.length]}`, 'aria-hidden': 'true' }), ` ${p.label} (pinned)`)),
     );

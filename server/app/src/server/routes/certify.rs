@@ -30,11 +30,14 @@ pub struct CertifyRequest {
     /// A `RunConfig`, as for `POST /api/simulate` (older schema versions are migrated).
     #[schema(value_type = Object)]
     pub config: Value,
-    /// `|e_ω(t0)|` at the maneuver start for the bounds, rad/s (0 to 100, default 1).
+    /// `|e_ω(t0)|` for the bounds, rad/s (0 to 100, default 1).
     pub e0_rad_s: Option<f64>,
-    /// `Θ(t0)` at the maneuver start, rad (0 to π, default 0).
+    /// `Θ(t0)`, rad (0 to π, default 0).
     pub theta0_rad: Option<f64>,
-    /// Window of the bounds from the maneuver start, s (default and most: the maneuver and DR-1).
+    /// Start of the bounds `t0` from the run start, s: inside a maneuver window
+    /// (maneuver and DR-1) of the series; default the first maneuver's start.
+    pub t0_s: Option<f64>,
+    /// Window of the bounds from t0, s (default and most: to the end of that maneuver's DR-1).
     pub horizon_s: Option<f64>,
     /// Samples of the envelope curves (2 to 5000, default 200).
     pub samples: Option<usize>,
@@ -55,6 +58,7 @@ pub async fn certify(
     let opts = CertifyOptions {
         e_omega0_rad_s: req.e0_rad_s.unwrap_or(d.e_omega0_rad_s),
         theta0_rad: req.theta0_rad.unwrap_or(d.theta0_rad),
+        t0_s: req.t0_s,
         horizon_s: req.horizon_s,
         samples: req.samples.unwrap_or(d.samples),
     };
