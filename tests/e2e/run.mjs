@@ -230,6 +230,7 @@ const scenarios = [
       await golden(page, 'gain-edit-ghost-1280x720');
       // Drag the λ slider for a while: live re-simulations per second.
       const slider = page.locator('input[data-field-slider="controller.lambda"]');
+      await slider.scrollIntoViewIfNeeded();
       const sb = await slider.boundingBox();
       assert(sb !== null, 'λ slider visible');
       const r0 = await page.evaluate(() => window.aerobat?.app.live.received ?? 0);

@@ -20,6 +20,8 @@ export interface NumberFieldOpts {
 }
 
 const registry = new Map<string, Set<HTMLElement>>();
+/** The outputs showing an error now (clearing touches only these: every run clears). */
+const showing = new Set<HTMLElement>();
 
 function register(path: string, out: HTMLElement): void {
   let s = registry.get(path);
@@ -58,6 +60,7 @@ export function showFieldError(field: string, message: string): boolean {
   const p = matchField(field, registry.keys());
   if (!p) return false;
   for (const out of registry.get(p) ?? []) {
+    showing.add(out);
     out.textContent = message;
     out.hidden = false;
     out.closest('.field')?.querySelectorAll('input').forEach((i) => i.setAttribute('aria-invalid', 'true'));
@@ -66,13 +69,12 @@ export function showFieldError(field: string, message: string): boolean {
 }
 
 export function clearFieldErrors(): void {
-  for (const s of registry.values()) {
-    for (const out of s) {
-      out.textContent = '';
-      out.hidden = true;
-      out.closest('.field')?.querySelectorAll('input').forEach((i) => i.removeAttribute('aria-invalid'));
-    }
+  for (const out of showing) {
+    out.textContent = '';
+    out.hidden = true;
+    out.closest('.field')?.querySelectorAll('input').forEach((i) => i.removeAttribute('aria-invalid'));
   }
+  showing.clear();
 }
 
 /** A labelled number input, with a slider when a range is known. */

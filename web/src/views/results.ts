@@ -45,6 +45,11 @@ export const METRIC_ROWS: MetricRow[] = [
   { key: 'crash', label: 'crash', unit: '', get: (m) => m.crashed, lowerBetter: true },
 ];
 
+/** Sets an element's text only when it changes (an unchanged text costs no style or layout). */
+function setText(el: HTMLElement, text: string): void {
+  if (el.textContent !== text) el.textContent = text;
+}
+
 export function showMetric(v: number | boolean | null): string {
   if (v === null) return 'never';
   if (typeof v === 'boolean') return v ? 'yes' : 'no';
@@ -200,7 +205,7 @@ export class ResultsView {
       this.key,
       ghost ? h('span', {}, h('span.swatch.dashed', { style: `border-color:${pal.ghost}`, 'aria-hidden': 'true' }), ' previous run') : null,
       this.app.cert?.envelope && this.app.cert.certified
-        ? h('span.bound-key', {}, h('span.swatch.dashed', { style: `border-color:${pal.bound}`, 'aria-hidden': 'true' }), ` ${this.app.cert.envelope.label}: a bound for the error dynamics (2.21)–(2.22) from the run's |e_ω(t0)|, Θ(t0) at t0 = ${fmtNum(this.app.cert.t0_s, 4)} s, not a simulation`)
+        ? h('span.bound-key', {}, h('span.swatch.dashed', { style: `border-color:${pal.bound}`, 'aria-hidden': 'true' }), ` ${this.app.cert.envelope.label} from the run's |e_ω|, Θ at t0 = ${fmtNum(this.app.cert.t0_s, 4)} s: a bound for the error dynamics (2.21)–(2.22), not a simulation`)
         : null,
       ...pins.map((p, i) => h('span', {}, h('span.swatch', { style: `background:${pal.pins[i % pal.pins.length]}`, 'aria-hidden': 'true' }), ` ${p.label} (pinned)`)),
     );
@@ -246,33 +251,60 @@ export class ResultsView {
     }
   }
 
+  /** The metrics table, built once; each run updates its cells in place (no relayout of the panel). */
+  private metricCells: { value: HTMLElement; delta: HTMLElement }[] = [];
+  private metricCaption: HTMLElement | null = null;
+  private warnList: HTMLElement | null = null;
+  private warnText = '';
+
   private renderMetrics(run: CompactRun): void {
     const m = run.metrics;
     const prev = this.app.prev?.metrics ?? null;
-    const rows = METRIC_ROWS.map((r) => {
-      const ch = metricChange(r, prev, m);
-      return h(
-        'tr',
-        { 'data-metric': r.key },
-        h('th', { scope: 'row' }, r.label),
-        h('td.num', {}, showMetric(r.get(m))),
-        h('td.unit', {}, r.unit),
-        h(`td.delta.${ch.cls || 'none'}`, { title: ch.cls === 'better' || ch.cls === 'worse' ? `${ch.cls} than the previous run` : null }, ch.text, ch.cls === 'better' || ch.cls === 'worse' ? h('span.sr-only', {}, ` (${ch.cls})`) : null),
+    if (!this.metricCaption || !this.warnList) {
+      this.metricCells = [];
+      const rows = METRIC_ROWS.map((r) => {
+        const value = h('td.num', {});
+        const delta = h('td.delta.none', {});
+        this.metricCells.push({ value, delta });
+        return h('tr', { 'data-metric': r.key }, h('th', { scope: 'row' }, r.label), value, h('td.unit', {}, r.unit), delta);
+      });
+      this.metricCaption = h('caption', {});
+      this.warnList = h('ul.warnings', { 'aria-label': 'warnings from the run' });
+      fill(
+        this.metricsEl,
+        h(
+          'table.metrics-table',
+          {},
+          this.metricCaption,
+          h('thead', {}, h('tr', {}, h('th', { scope: 'col' }, 'metric'), h('th', { scope: 'col' }, 'value'), h('th', { scope: 'col' }, 'unit'), h('th', { scope: 'col' }, 'change from previous run'))),
+          h('tbody', {}, rows),
+        ),
+        this.warnList,
       );
+    }
+    METRIC_ROWS.forEach((r, i) => {
+      const cells = this.metricCells[i];
+      if (!cells) return;
+      const ch = metricChange(r, prev, m);
+      setText(cells.value, showMetric(r.get(m)));
+      const judged = ch.cls === 'better' || ch.cls === 'worse';
+      const cls = `delta ${ch.cls || 'none'}`;
+      if (cells.delta.className !== cls) cells.delta.className = cls;
+      const title = judged ? `${ch.cls} than the previous run` : '';
+      if ((cells.delta.getAttribute('title') ?? '') !== title) {
+        if (title) cells.delta.setAttribute('title', title);
+        else cells.delta.removeAttribute('title');
+      }
+      const sr = judged ? ` (${ch.cls})` : '';
+      if (cells.delta.textContent !== ch.text + sr) fill(cells.delta, ch.text, judged ? h('span.sr-only', {}, sr) : null);
     });
     const exit = run.exit === 'completed' ? 'completed' : run.exit === 'crashed' ? `crashed at t = ${fmtNum(run.crash?.t_s ?? NaN)} s` : 'diverged';
-    const warn = h('ul.warnings', { 'aria-label': 'warnings from the run' }, run.warnings.map((w) => h('li', {}, w)));
-    fill(
-      this.metricsEl,
-      h(
-        'table.metrics-table',
-        {},
-        h('caption', {}, `Run (simulation): ${exit}; ${fmtNum(m.duration_s)} s simulated`),
-        h('thead', {}, h('tr', {}, h('th', { scope: 'col' }, 'metric'), h('th', { scope: 'col' }, 'value'), h('th', { scope: 'col' }, 'unit'), h('th', { scope: 'col' }, 'change from previous run'))),
-        h('tbody', {}, rows),
-      ),
-      warn,
-    );
+    setText(this.metricCaption, `Run (simulation): ${exit}; ${fmtNum(m.duration_s)} s simulated`);
+    const warnText = run.warnings.join('\n');
+    if (warnText !== this.warnText) {
+      this.warnText = warnText;
+      fill(this.warnList, ...run.warnings.map((w) => h('li', {}, w)));
+    }
   }
 
   /** The chart for a plot id (tests and the 3D link), with the latest run drawn even if off screen. */
