@@ -104,6 +104,35 @@ describe('CertifyClient', () => {
     expect(calls).toHaveLength(2);
   });
 
+  it('shows the answer for the latest edit at once when a newer run only moved the initial conditions', async () => {
+    const { calls, fetcher } = manual();
+    const shown: number[] = [];
+    const c = new CertifyClient(fetcher, { result: (_r, info) => shown.push(info.seq), error: () => {} });
+    c.setInitial({ t0_s: 0.5, e0_rad_s: 0.2, theta0_rad: 0.01 });
+    c.request(cfg(1));
+    c.setInitial({ t0_s: 0.6, e0_rad_s: 3, theta0_rad: 0.2 }); // the edit's run arrived meanwhile
+    expect(calls).toHaveLength(1);
+    calls[0]!.resolve(report());
+    await tick();
+    expect(shown).toEqual([1]); // not held back for the refresh
+    expect(calls).toHaveLength(2);
+    expect(calls[1]!.body).toMatchObject({ t0_s: 0.6, e0_rad_s: 3 });
+    calls[1]!.resolve(report());
+    await tick();
+    expect(shown).toEqual([1, 2]);
+    // A newer edit still drops the answer for the older one.
+    c.request(cfg(2));
+    c.request(cfg(3));
+    calls[2]!.resolve(report());
+    await tick();
+    expect(shown).toEqual([1, 2]);
+    expect(calls).toHaveLength(4);
+    expect(calls[3]!.body.config.seed).toBe(3);
+    calls[3]!.resolve(report());
+    await tick();
+    expect(shown).toEqual([1, 2, c.latest]);
+  });
+
   it('with a delay, a burst of edits is one request', async () => {
     const { calls, fetcher } = manual();
     const c = new CertifyClient(fetcher, { result: () => {}, error: () => {} }, 5);

@@ -4,9 +4,11 @@
 // flight, so the badge follows an edit in one round trip); while a request is
 // in flight, later edits collapse into one pending request, sent when the
 // answer comes back. An answer is shown only if it answers the latest
-// request (stale answers are dropped). The initial conditions of the bounds
-// (|e_ω(t0)|, Θ(t0)) are read from the latest run; a new run with other
-// values asks again, so the drawn envelope starts from that run.
+// request (stale answers are dropped), or the latest configuration: a new
+// run moves the initial conditions of the bounds (|e_ω(t0)|, Θ(t0), read
+// from the run) and asks again, but the answer for the edit is shown at
+// once with the previous initial conditions and then refreshed — the
+// badge's verdict does not wait for a second round trip.
 
 import type { CompactRun, RunConfig } from '../api/types';
 import type { CertifyBody, CertifyReport } from '../api/certify';
@@ -88,7 +90,9 @@ export function initialFromRun(run: CompactRun | null, from: BoundsFrom = { mode
 export class CertifyClient {
   private seq = 0;
   private inFlight: { seq: number; ctl: AbortController } | null = null;
-  private pending: { seq: number; body: CertifyBody; t0: number } | null = null;
+  private pending: { seq: number; cfgSeq: number; body: CertifyBody; t0: number } | null = null;
+  /** Counts configurations (edits); initial-condition refreshes keep it. */
+  private cfgSeq = 0;
   private timer: ReturnType<typeof setTimeout> | null = null;
   private initial: Initial | null = null;
   private config: RunConfig | null = null;
@@ -105,6 +109,7 @@ export class CertifyClient {
   /** Asks for the certificate of `config` (an edit). */
   request(config: RunConfig): void {
     this.config = config;
+    this.cfgSeq += 1;
     this.schedule();
   }
 
@@ -130,7 +135,7 @@ export class CertifyClient {
   private schedule(): void {
     const body = this.body();
     if (!body) return;
-    this.pending = { seq: ++this.seq, body, t0: this.pending?.t0 ?? this.now() };
+    this.pending = { seq: ++this.seq, cfgSeq: this.cfgSeq, body, t0: this.pending?.t0 ?? this.now() };
     if (this.timer !== null) clearTimeout(this.timer);
     this.timer = null;
     if (this.inFlight) return; // sent when the answer comes back
@@ -147,18 +152,19 @@ export class CertifyClient {
     this.handlers.busy?.(true);
     const config = p.body.config;
     this.fetcher(p.body, ctl.signal).then(
-      (report) => this.done(p.seq, () => this.handlers.result(report, { seq: p.seq, config, ms: this.now() - p.t0 })),
+      (report) => this.done(p.seq, p.cfgSeq, () => this.handlers.result(report, { seq: p.seq, config, ms: this.now() - p.t0 })),
       (err: unknown) => {
-        if (err instanceof Error && err.name === 'AbortError') return this.done(p.seq, () => {});
-        this.done(p.seq, () => this.handlers.error(err as ApiError, p.seq));
+        if (err instanceof Error && err.name === 'AbortError') return this.done(p.seq, p.cfgSeq, () => {});
+        this.done(p.seq, p.cfgSeq, () => this.handlers.error(err as ApiError, p.seq));
       },
     );
   }
 
-  private done(seq: number, show: () => void): void {
+  private done(seq: number, cfgSeq: number, show: () => void): void {
     if (this.inFlight?.seq === seq) this.inFlight = null;
-    // Only the answer to the latest request is shown.
-    if (seq === this.seq) {
+    // The answer to the latest request, or one for the latest configuration
+    // whose initial conditions a newer run has since moved (refreshed next).
+    if (seq === this.seq || (cfgSeq === this.cfgSeq && seq > this.shown)) {
       this.shown = seq;
       show();
     }
