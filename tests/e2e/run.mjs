@@ -536,7 +536,8 @@ const scenarios = [
       const f1 = await page.evaluate(() => window.aerobat?.view3d.engine?.frames ?? 0);
       const secs = (Date.now() - t0) / 1000;
       await page.click('#play');
-      figures.push(`3D playback: ${Number(fps).toFixed(1)} fps (rAF), ${((f1 - f0) / secs).toFixed(1)} rendered frames/s (WebGL via SwiftShader, software)`);
+      const aa = await page.evaluate(() => window.aerobat?.view3d.engine?.antialias);
+      figures.push(`3D playback: ${Number(fps).toFixed(1)} fps (rAF), ${((f1 - f0) / secs).toFixed(1)} rendered frames/s (WebGL via SwiftShader, software; multisampling ${aa ? 'on' : 'off'})`);
       const scrubbed = await page.evaluate(() => window.aerobat?.app.group.scrub ?? NaN);
       assert(Number.isFinite(scrubbed) && scrubbed > 0, `playback moved the plots' time marker (${scrubbed})`);
       // Click a plot: the 3D time follows.

@@ -69,9 +69,13 @@ export class Scene3D {
   private size: [number, number] = [0, 0];
   private framed = false;
 
-  constructor(parent: HTMLElement, colors: SceneColors) {
+  /** Multisampled (hardware WebGL) or not (software). */
+  readonly antialias: boolean;
+
+  constructor(parent: HTMLElement, colors: SceneColors, opts: { antialias: boolean } = { antialias: true }) {
     this.colors = colors;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: false });
+    this.antialias = opts.antialias;
+    this.renderer = new THREE.WebGLRenderer({ antialias: opts.antialias, preserveDrawingBuffer: false });
     this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio));
     this.canvas = this.renderer.domElement;
     this.canvas.setAttribute('aria-label', '3D view of the trajectory and the vehicle');

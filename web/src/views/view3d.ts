@@ -20,6 +20,9 @@ export function lapseWindow(phases: { phase: string; start_s: number; end_s: num
   return [Math.min(...m.map((p) => p.start_s)), Math.max(...m.map((p) => p.end_s))];
 }
 
+/** Renderer names of CPU WebGL implementations (Mesa, Google, Microsoft, Apple). */
+const SOFTWARE_GL = /swiftshader|llvmpipe|softpipe|lavapipe|software|basic render|apple software/i;
+
 export class View3D {
   readonly el: HTMLElement;
   private app: App;
@@ -167,11 +170,14 @@ export class View3D {
     if (this.scene) return Promise.resolve();
     this.loading ??= import('../three/scene3d')
       .then((m) => {
-        if (!this.hasWebGL()) {
+        const gl = this.hasWebGL();
+        if (gl === 'none') {
           this.note.textContent = 'The 3D view needs WebGL, which this browser does not offer.';
           return;
         }
-        this.scene = new m.Scene3D(this.box, colors(this.app.dark));
+        // Multisampling costs a software rasteriser about half its frame
+        // time (measured in docs/web.md): only with hardware WebGL.
+        this.scene = new m.Scene3D(this.box, colors(this.app.dark), { antialias: gl === 'fast' });
       })
       .catch((e: unknown) => {
         this.note.textContent = `3D view unavailable: ${e instanceof Error ? e.message : String(e)}`;
@@ -179,12 +185,32 @@ export class View3D {
     return this.loading;
   }
 
-  private hasWebGL(): boolean {
-    try {
+  /**
+   * 'fast' (hardware WebGL), 'software' (a software rasteriser: the context
+   * reports a major performance caveat, or its renderer is one of the known
+   * CPU implementations) or 'none'.
+   */
+  private hasWebGL(): 'fast' | 'software' | 'none' {
+    const probe = (attrs?: WebGLContextAttributes): 'fast' | 'software' | 'none' => {
       const c = document.createElement('canvas');
-      return Boolean(c.getContext('webgl2') ?? c.getContext('webgl'));
+      const gl = c.getContext('webgl2', attrs) ?? c.getContext('webgl', attrs);
+      if (!gl) return 'none';
+      // RENDERER names the implementation in most browsers; where it is the
+      // generic "WebKit WebGL", the debug-info extension has the real name.
+      let name = String(gl.getParameter(gl.RENDERER));
+      if (/^webkit webgl$/i.test(name)) {
+        const info = gl.getExtension('WEBGL_debug_renderer_info');
+        if (info) name = String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL));
+      }
+      gl.getExtension('WEBGL_lose_context')?.loseContext();
+      return SOFTWARE_GL.test(name) ? 'software' : 'fast';
+    };
+    try {
+      const fast = probe({ failIfMajorPerformanceCaveat: true });
+      if (fast !== 'none') return fast;
+      return probe() === 'none' ? 'none' : 'software';
     } catch {
-      return false;
+      return 'none';
     }
   }
 
