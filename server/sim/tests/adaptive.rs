@@ -348,11 +348,21 @@ fn check_ab(err: &AbError, th: &[f64; 6], truth: &[f64; 6], tol: [f64; 6], ab_to
 #[test]
 fn lyapunov_estimates_converge_under_rich_excitation() {
     let (j, tm) = cf2();
-    let d = LyapunovGains::default_for(j, tm);
+    // Γ_a = Γ_b = 10⁷·[1, 1/400, 1/250000] (50 × the former default 2·10⁵;
+    // the §8 default Γ_a = 6·10⁴·[…], Γ_b = 6·10⁵·[…] is no faster), and the
+    // former loop gains K1 = 320 J, K2 = 14400 J, Q2⁻¹ = 3200 J: with the §8
+    // loop (K1 = 200 J, K2 = 7200 J, Q2⁻¹ = 10⁴ J) the closed loop excites
+    // ψ2(ω̇) less and θ̂3 settles at −0.0062 against −0.004 (measured; the
+    // other five within the tolerances below, docs/adaptive.md §10).
+    let gamma = [1e7, 1e7 / 400.0, 1e7 / 250_000.0];
     let g = LyapunovGains {
-        gamma_a: d.gamma_a.map(|x| 50.0 * x),
-        gamma_b: d.gamma_b.map(|x| 50.0 * x),
-        ..d
+        k1: j.map(|x| 320.0 * x),
+        k2: j.map(|x| 14_400.0 * x),
+        q2_inv: j.map(|x| 3_200.0 * x),
+        k3: [80.0; 3],
+        gamma_a: gamma,
+        gamma_b: gamma,
+        ..LyapunovGains::default_for(j, tm)
     };
     let mut c = LyapunovController::new(g.clone(), j);
     let mut err = AbError::default();
@@ -374,7 +384,7 @@ fn lyapunov_estimates_converge_under_rich_excitation() {
             }
         },
     );
-    // Γ = 50 × default, law run at 0.5 ms: at the 2 ms control period the
+    // Γ = 10⁷·[…], law run at 0.5 ms: at the 2 ms control period the
     // gradient law settles ~10 % low (θ̂1 ≈ 36, a sampling bias; docs).
     check_ab(
         &err,
@@ -529,8 +539,11 @@ fn observer_based_designs_fly_the_ltv_plants() {
 
 const SEEDS: u32 = 3;
 
-/// (4) Rotor plant, real sensors, seeds 1..=3: mean ρ of each adaptive
-/// design against the linear controller on the triple flip, cobra, mixed flip.
+/// (4) Rotor plant, real sensors, seeds 1..=3, triple flip, cobra, mixed
+/// flip: every adaptive design and backstepping has a lower mean ρ than the
+/// linear controller (`BELOW_LINEAR`), and the adaptive designs in
+/// `BELOW_BACKSTEPPING` lower it further than backstepping ("backstepping sits
+/// between").
 #[test]
 fn adaptive_designs_lower_mean_rho_on_the_rotor_plant() {
     let names = [
@@ -555,19 +568,25 @@ fn adaptive_designs_lower_mean_rho_on_the_rotor_plant() {
                 r.crashes
             );
         }
-        let lin = b.results[0].rho_rad.mean;
+        let mean = |k: &str| {
+            b.results
+                .iter()
+                .find(|r| r.controller == k)
+                .unwrap()
+                .rho_rad
+                .mean
+        };
+        let lin = mean("linear");
+        let bs = mean("backstepping");
         for r in &b.results[1..5] {
             assert_eq!(r.crashes, 0, "{m} {}", r.controller);
         }
-        for k in ASSERTED {
-            let r = b.results.iter().find(|r| r.controller == k.1).unwrap();
-            if k.0 == m {
-                assert!(
-                    r.rho_rad.mean < lin,
-                    "{m} {}: {} vs linear {lin}",
-                    k.1,
-                    r.rho_rad.mean
-                );
+        for k in BELOW_LINEAR {
+            assert!(mean(k) < lin, "{m} {k}: {} vs linear {lin}", mean(k));
+        }
+        for (bm, k) in BELOW_BACKSTEPPING {
+            if *bm == m {
+                assert!(mean(k) < bs, "{m} {k}: {} vs backstepping {bs}", mean(k));
             }
         }
     }
@@ -590,22 +609,24 @@ fn every_design_flies_13_consecutive_triple_flips() {
     }
 }
 
-/// (maneuver, controller) pairs whose "lower mean ρ than linear" is asserted.
-/// Left out after retuning (measured, docs/adaptive.md §8–9): the Chapter-4
-/// adaptive controller on the cobra (ρ 0.2667 ± 0.0011 vs linear
-/// 0.2167 ± 0.0005, seeds 1–3). Its estimator does identify the plant there
-/// (test `chapter4_estimator_identifies_the_rotor_torque_gain_on_the_cobra`);
-/// what loses is the backstepping loop it shares, which no point of the
-/// backstepping grid makes beat linear on the cobra either.
-const ASSERTED: &[(&str, &str)] = &[
+/// Controllers whose "lower mean ρ than linear" is asserted on all three
+/// maneuvers: every adaptive design and backstepping.
+const BELOW_LINEAR: &[&str] = &["backstepping", "adaptive", "lyapunov", "modular"];
+
+/// (maneuver, controller) pairs whose "lower mean ρ than backstepping" is
+/// asserted. Left out, measured after the §8 retune (docs/adaptive.md §9,
+/// seeds 1–3): the Chapter-4 design on the cobra (0.0933 vs backstepping
+/// 0.0924) and every adaptive design on the mixed flip (Chapter 4 0.0918,
+/// Lyapunov 0.1124, modular 0.1145 vs backstepping 0.0906). With the default
+/// P(0) the Chapter-4 estimator adapts slowly, so that design flies close to
+/// backstepping; the torque-feedback designs feed back the Levant observer's
+/// torque, whose noise shows as a ±0.2–0.3 rad/s chatter of e_ω.
+const BELOW_BACKSTEPPING: &[(&str, &str)] = &[
     ("triple-flip", "adaptive"),
     ("triple-flip", "lyapunov"),
     ("triple-flip", "modular"),
     ("cobra", "lyapunov"),
     ("cobra", "modular"),
-    ("mixed-flip", "adaptive"),
-    ("mixed-flip", "lyapunov"),
-    ("mixed-flip", "modular"),
 ];
 
 /// The gain presets under assets/presets/gains/ parse, fly the triple flip
@@ -697,7 +718,8 @@ fn persistent_excitation_figures_of_the_three_maneuvers() {
 
 /// The x-swapping filters (5.43)–(5.44) are exact for the true θ: on the
 /// LTV-5 plant the residual τ + Ω0 − Ωᵀθ stays below 5 % of the RMS torque
-/// after 0.5 s (what remains is the discretisation of the filters).
+/// after 0.5 s (what remains is the discretisation of the filters), and a
+/// nearby wrong θ leaves a residual two decades larger.
 #[test]
 fn x_swapping_residual_vanishes_for_the_true_parameters() {
     let (j, tm) = cf2();
@@ -731,8 +753,12 @@ fn x_swapping_residual_vanishes_for_the_true_parameters() {
         "x-swapping residual: max {worst:.3e} N·m (θ), {alt_worst:.3e} N·m (θ2 = 0, θ5 = −0.4), RMS torque {rms:.3e} N·m"
     );
     assert!(worst < 0.05 * rms, "{worst:e} vs RMS τ {rms:e}");
-    // … and it separates θ from a nearby wrong θ (the data are informative).
-    assert!(alt_worst > 0.5 * rms, "{alt_worst:e} vs RMS τ {rms:e}");
+    // … and it separates θ from a nearby wrong θ (the data are informative):
+    // a wrong θ leaves a residual far above the true one's and of the order of
+    // the torque (measured at c0 = 60 s⁻¹: 450 × the true θ's, 0.46 × RMS τ;
+    // the residual of a wrong θ is Ωᵀ(θ − θ_alt), which shrinks as 1/c0).
+    assert!(alt_worst > 100.0 * worst, "{alt_worst:e} vs {worst:e}");
+    assert!(alt_worst > 0.2 * rms, "{alt_worst:e} vs RMS τ {rms:e}");
 }
 
 /// Every design's θ̂ stays in its box (and â ≥ a_min, b̂ ≥ b_min) at every
@@ -817,16 +843,22 @@ fn estimates_stay_in_their_sets_in_flight() {
 /// (6) On the cobra (rotor plant, real sensors) the true torque loop has a
 /// DC gain b/a ≈ 0.88–0.91 (least-squares fit of the applied against the
 /// commanded torque, docs/adaptive.md §9), not the nominal 1. The Chapter-4
-/// estimator with the default P(0) identifies it within the maneuver: at the
-/// end of the maneuver phase b̂/â on the flip axis is below 0.95 and above
-/// 0.8, for seeds 1–3. (With the earlier default P(0) = 10⁴ it stayed at
-/// 0.997: the adaptation was ~100× slower than the maneuver.)
+/// estimator with P(0) = 10⁷ identifies it within the maneuver: at the end of
+/// the maneuver phase b̂/â on the flip axis is below 0.95 and above 0.8, for
+/// seeds 1–3. (With P(0) = 10⁴ it stayed at 0.997: the adaptation was ~100×
+/// slower than the maneuver. The default P(0) = 10⁵ of the §8 grid is slow
+/// too: there the estimator's speed costs more ρ on the triple flip than the
+/// identification wins, so the estimator capability is tested at 10⁷.)
 #[test]
 fn chapter4_estimator_identifies_the_rotor_torque_gain_on_the_cobra() {
+    let v = vehicle::builtin("crazyflie2").unwrap();
     for seed in 1..=3 {
         let mut cfg = preset("cobra");
         cfg.seed = seed;
-        cfg.controller = Some(kind("adaptive"));
+        cfg.controller = Some(ControllerConfig::Adaptive(AdaptiveGains {
+            p0: 1e7,
+            ..AdaptiveGains::default_for(v.inertia_kg_m2, v.motor_time_constant_s)
+        }));
         let run = aerobat_sim::simulate(&cfg).unwrap();
         assert!(!run.metrics.crashed);
         let int = run.internals.as_ref().unwrap();

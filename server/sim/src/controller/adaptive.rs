@@ -82,21 +82,26 @@ fn flip_axes() -> Axes {
 }
 
 impl AdaptiveGains {
+    /// Loop gains (K1, K2, λ, Q2⁻¹, K3 of (4.28)) and estimator (P(0), η, β of
+    /// (4.34)–(4.42)) from the two-stage grid of docs/adaptive.md §8.
     pub fn default_for(inertia: Vec3, motor_time_constant_s: f64) -> AdaptiveGains {
         let a = 1.0 / motor_time_constant_s;
         AdaptiveGains {
             k1: inertia.map(|j| 320.0 * j),
-            k2: inertia.map(|j| 14_400.0 * j),
+            k2: inertia.map(|j| 7_200.0 * j),
             lambda: 120.0,
-            q2_inv: inertia.map(|j| 3_200.0 * j),
-            k3: [80.0; 3],
+            q2_inv: inertia.map(|j| 10_000.0 * j),
+            // 80 s⁻¹ on b3, as for backstepping (docs/adaptive.md §6).
+            k3: [400.0, 400.0, 80.0],
             eta: 80.0,
             alpha: 1.0,
             beta: 0.1,
             r0: 1e7,
-            // P(0) = 10⁷: with ζ ~ 10⁻³ (scaled) the adaptation rate P ζζᵀ is
-            // O(10) 1/s, fast enough to act within one maneuver (docs/adaptive.md §8).
-            p0: 1e7,
+            // P(0) = 10⁵ from the grid of docs/adaptive.md §8. With ζ ~ 10⁻³
+            // (scaled) the adaptation rate P ζζᵀ is ~0.1 1/s: slow against a
+            // maneuver; P(0) = 10⁷ identifies the rotor plant's torque gain
+            // within the cobra but flies a larger mean ρ with K3 = 400.
+            p0: 1e5,
             a_initial: a,
             b_initial: a,
             theta_a_min: [0.3 * a, -2.0, -0.02],

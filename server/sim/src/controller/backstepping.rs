@@ -37,29 +37,36 @@ pub struct BacksteppingGains {
     pub a_nominal: Vec3,
     /// Nominal input gain B = diag(b), 1/s.
     pub b_nominal: Vec3,
-    /// All three axes (default) or only the flip axis, with the linear
-    /// controller (2.12) — τ = τ_a, the same K1, K2, λ — on the others.
+    /// Only the flip axis (the catalogue default, as for the adaptive designs),
+    /// with the linear controller (2.12) — τ = τ_a, the same K1, K2, λ — on the
+    /// others, or all three axes (what a configuration without the field gets).
     #[serde(default)]
     pub axes: Axes,
 }
 
 impl BacksteppingGains {
-    /// Defaults matched to the linear controller's (K1 = K_P + λK_I, K2 = λ²K_I)
-    /// and the vehicle's motor time constant for the nominal lag; Q2⁻¹ = 3200 J
-    /// and K3 = 80 s⁻¹ from a grid (K1 ∈ {200, 320, 500} J, K3 ∈ {20, 40, 80},
-    /// Q2⁻¹ ∈ {0, 3200 J}) on the rotor plant with real sensors, triple flip,
-    /// cobra and mixed flip (docs/simulator.md).
+    /// Defaults from the grid of docs/adaptive.md §8 (K1 ∈ {200, 320, 500} J,
+    /// K2 ∈ {7200, 14400, 30000} J, Q2⁻¹ ∈ {1000, 3200, 10000} J,
+    /// K3 ∈ {80, 200, 400} s⁻¹; λ = 120 s⁻¹ as the linear controller's) on the
+    /// rotor plant with real sensors, triple flip, cobra and mixed flip, flip
+    /// axis only: K1 = 320 J, K2 = 7200 J, Q2⁻¹ = 10⁴ J, K3 = 400 s⁻¹ (80 s⁻¹
+    /// on b3, which the grid does not exercise). The
+    /// nominal lag is the vehicle's motor time constant. A large K3 keeps τ̂
+    /// close to τ_a: (4.30) evaluates ė with the model torque τ̂, so a model
+    /// error δ = τ̂ − τ enters τ̂ − τ_a amplified by K1/K3 (§9).
     pub fn default_for(inertia: Vec3, motor_time_constant_s: f64) -> BacksteppingGains {
         let a = 1.0 / motor_time_constant_s;
         BacksteppingGains {
             k1: inertia.map(|j| 320.0 * j),
-            k2: inertia.map(|j| 14_400.0 * j),
+            k2: inertia.map(|j| 7_200.0 * j),
             lambda: 120.0,
-            q2_inv: inertia.map(|j| 3_200.0 * j),
-            k3: [80.0; 3],
+            q2_inv: inertia.map(|j| 10_000.0 * j),
+            // K3 on b3 is not exercised by the grid (flip axis only, no flip
+            // about b3); 400 s⁻¹ there diverges with `axes: "all"` (§6).
+            k3: [400.0, 400.0, 80.0],
             a_nominal: [a; 3],
             b_nominal: [a; 3],
-            axes: Axes::All,
+            axes: Axes::Flip,
         }
     }
 

@@ -110,18 +110,18 @@ pub(crate) fn check_core(
 }
 
 impl LyapunovGains {
-    /// Backstepping defaults for the loop; adaptation gains, boxes and the
-    /// observer from the grid in docs/adaptive.md ("Default gains").
+    /// Loop gains (K1, K2, λ, Q2⁻¹, K3 of (5.18)), adaptation gains and the
+    /// observer from the two-stage grid of docs/adaptive.md §8.
     pub fn default_for(inertia: Vec3, motor_time_constant_s: f64) -> LyapunovGains {
         let a = 1.0 / motor_time_constant_s;
         LyapunovGains {
-            k1: inertia.map(|j| 320.0 * j),
-            k2: inertia.map(|j| 14_400.0 * j),
+            k1: inertia.map(|j| 200.0 * j),
+            k2: inertia.map(|j| 7_200.0 * j),
             lambda: 120.0,
-            q2_inv: inertia.map(|j| 3_200.0 * j),
+            q2_inv: inertia.map(|j| 10_000.0 * j),
             k3: [80.0; 3],
-            gamma_a: [2e5, 2e5 / 400.0, 2e5 / 250_000.0],
-            gamma_b: [2e5, 2e5 / 400.0, 2e5 / 250_000.0],
+            gamma_a: [6e4, 6e4 / 400.0, 6e4 / 250_000.0],
+            gamma_b: [6e5, 6e5 / 400.0, 6e5 / 250_000.0],
             a_initial: a,
             b_initial: a,
             theta_a_min: [0.3 * a, -2.0, -0.02],

@@ -81,16 +81,18 @@ fn flip_axes() -> Axes {
 }
 
 impl ModularGains {
+    /// Loop gains (K1, K2, λ, Q2⁻¹, K4 of (5.36)–(5.37)), adaptation gain and
+    /// damping (Γ(0), q3, c0) from the two-stage grid of docs/adaptive.md §8.
     pub fn default_for(inertia: Vec3, motor_time_constant_s: f64) -> ModularGains {
         let a = 1.0 / motor_time_constant_s;
         ModularGains {
-            k1: inertia.map(|j| 320.0 * j),
-            k2: inertia.map(|j| 14_400.0 * j),
+            k1: inertia.map(|j| 200.0 * j),
+            k2: inertia.map(|j| 7_200.0 * j),
             lambda: 120.0,
-            q2_inv: inertia.map(|j| 3_200.0 * j),
+            q2_inv: inertia.map(|j| 10_000.0 * j),
             k4: [80.0; 3],
-            q3: 3.0,
-            c0: 15.0,
+            q3: 1.0,
+            c0: 60.0,
             gamma0: 1e4,
             nu: 1.0,
             beta: 0.5,
