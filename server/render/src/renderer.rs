@@ -173,7 +173,7 @@ struct FrameState {
 }
 
 /// Side of the square tiles the shader resolve covers, pixels.
-const TILE_PX: u32 = 16;
+const TILE_PX: u32 = 8;
 
 /// One pipeline's settings (the rest is shared).
 struct PipelineSpec<'a> {
@@ -186,6 +186,7 @@ struct PipelineSpec<'a> {
     samples: u32,
     blend: Option<wgpu::BlendState>,
     write_mask: wgpu::ColorWrites,
+    cull_mode: Option<wgpu::Face>,
 }
 
 impl Default for PipelineSpec<'_> {
@@ -200,6 +201,7 @@ impl Default for PipelineSpec<'_> {
             samples: 1,
             blend: None,
             write_mask: wgpu::ColorWrites::ALL,
+            cull_mode: None,
         }
     }
 }
@@ -234,6 +236,7 @@ pub struct Renderer {
     uniforms: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
     mesh_pipeline: wgpu::RenderPipeline,
+    closed_mesh_pipeline: wgpu::RenderPipeline,
     ground_pipeline: wgpu::RenderPipeline,
     ground_flat_pipeline: wgpu::RenderPipeline,
     ground_edge_pipeline: wgpu::RenderPipeline,
@@ -408,7 +411,8 @@ impl Renderer {
                 },
                 primitive: wgpu::PrimitiveState {
                     topology: wgpu::PrimitiveTopology::TriangleList,
-                    cull_mode: None,
+                    front_face: wgpu::FrontFace::Ccw,
+                    cull_mode: p.cull_mode,
                     ..Default::default()
                 },
                 depth_stencil: p.depth.map(|(write, compare)| wgpu::DepthStencilState {
@@ -450,6 +454,19 @@ impl Renderer {
             buffers: &mesh_buffers,
             depth: depth_less,
             samples,
+            ..PipelineSpec::default()
+        });
+        // Closed meshes (tube, vehicle, arrow heads): their back faces are
+        // hidden by their front faces, so culling them changes no pixel and
+        // halves their rasterization.
+        let closed_mesh_pipeline = make(PipelineSpec {
+            label: "closed mesh",
+            vs: "vs_mesh",
+            fs: "fs_mesh",
+            buffers: &mesh_buffers,
+            depth: depth_less,
+            samples,
+            cull_mode: Some(wgpu::Face::Back),
             ..PipelineSpec::default()
         });
         let ground_pipeline = make(PipelineSpec {
@@ -547,6 +564,7 @@ impl Renderer {
             uniforms,
             bind_group,
             mesh_pipeline,
+            closed_mesh_pipeline,
             ground_pipeline,
             ground_flat_pipeline,
             ground_edge_pipeline,
@@ -975,12 +993,19 @@ impl Renderer {
         if n_idx == 0 {
             return;
         }
-        pass.set_pipeline(&self.mesh_pipeline);
         let vb = (std::mem::size_of_val(st.scene.mesh_vertices.as_slice()) as u64).max(4);
         let ib = (std::mem::size_of_val(st.scene.mesh_indices.as_slice()) as u64).max(4);
         pass.set_vertex_buffer(0, st.vertices.buffer.slice(..vb));
         pass.set_index_buffer(st.indices.buffer.slice(..ib), wgpu::IndexFormat::Uint32);
-        pass.draw_indexed(0..n_idx, 0, 0..1);
+        let n_closed = (st.scene.closed_index_count as u32).min(n_idx);
+        if n_closed > 0 {
+            pass.set_pipeline(&self.closed_mesh_pipeline);
+            pass.draw_indexed(0..n_closed, 0, 0..1);
+        }
+        if n_closed < n_idx {
+            pass.set_pipeline(&self.mesh_pipeline);
+            pass.draw_indexed(n_closed..n_idx, 0, 0..1);
+        }
     }
 
     fn draw_overlay(&self, pass: &mut wgpu::RenderPass<'_>, st: &FrameState) {
@@ -1076,10 +1101,67 @@ fn ground_can_hide_meshes(scene: &SceneBuilder) -> bool {
     scene.globals.eye_world[2] <= 0.0 || scene.mesh_vertices.iter().any(|v| v.pos[2] < 0.0)
 }
 
+/// Marks in `mask` (`tw` × `th` tiles of [`TILE_PX`]) every tile that the
+/// screen triangle `p` (pixels) overlaps once dilated by a pixel: the tiles
+/// of its bounding box that no edge of the triangle separates from it (the
+/// separating-axis test of a triangle and a box), so long diagonal
+/// triangles (tube segments) mark the tiles along them, not their whole box.
+fn mark_triangle_tiles(
+    mask: &mut [bool],
+    tw: usize,
+    th: usize,
+    p: [[f32; 2]; 3],
+    wf: f32,
+    hf: f32,
+) {
+    let lo = [
+        p[0][0].min(p[1][0]).min(p[2][0]),
+        p[0][1].min(p[1][1]).min(p[2][1]),
+    ];
+    let hi = [
+        p[0][0].max(p[1][0]).max(p[2][0]),
+        p[0][1].max(p[1][1]).max(p[2][1]),
+    ];
+    if hi[0] < -1.0 || hi[1] < -1.0 || lo[0] > wf + 1.0 || lo[1] > hf + 1.0 {
+        return;
+    }
+    let tile = |v: f32, n: usize| ((v.max(0.0) as u32 / TILE_PX) as usize).min(n - 1);
+    let (x0, x1) = (tile(lo[0] - 1.0, tw), tile(hi[0] + 1.0, tw));
+    let (y0, y1) = (tile(lo[1] - 1.0, th), tile(hi[1] + 1.0, th));
+    // Edge lines n·q = c with n pointing away from the third vertex; a box
+    // lies outside an edge when its corner nearest along n is beyond it.
+    let mut edges = [([0.0f32; 2], 0.0f32); 3];
+    for (k, e) in edges.iter_mut().enumerate() {
+        let (a, b, o) = (p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
+        let mut n = [b[1] - a[1], a[0] - b[0]];
+        let mut c = n[0] * a[0] + n[1] * a[1];
+        if n[0] * o[0] + n[1] * o[1] > c {
+            n = [-n[0], -n[1]];
+            c = -c;
+        }
+        *e = (n, c);
+    }
+    let ts = TILE_PX as f32;
+    for y in y0..=y1 {
+        let (by0, by1) = (y as f32 * ts - 1.0, (y + 1) as f32 * ts + 1.0);
+        for x in x0..=x1 {
+            let (bx0, bx1) = (x as f32 * ts - 1.0, (x + 1) as f32 * ts + 1.0);
+            let outside = edges.iter().any(|&(n, c)| {
+                let qx = if n[0] > 0.0 { bx0 } else { bx1 };
+                let qy = if n[1] > 0.0 { by0 } else { by1 };
+                n[0] * qx + n[1] * qy > c
+            });
+            if !outside {
+                mask[y * tw + x] = true;
+            }
+        }
+    }
+}
+
 /// Fills `st.tile_vertices` with pixel-space quads (two triangles each,
 /// runs of tiles merged along rows) over every [`TILE_PX`] tile that a mesh
-/// triangle's screen bounding box touches (dilated by a pixel); a triangle
-/// crossing the camera plane marks every tile.
+/// triangle touches (dilated by a pixel, [`mark_triangle_tiles`]); a
+/// triangle crossing the camera plane marks every tile.
 fn mesh_tiles(st: &mut FrameState, width: u32, height: u32) {
     let tw = width.div_ceil(TILE_PX) as usize;
     let th = height.div_ceil(TILE_PX) as usize;
@@ -1103,37 +1185,21 @@ fn mesh_tiles(st: &mut FrameState, width: u32, height: u32) {
     }));
     let mut all = false;
     for tri in st.scene.mesh_indices.chunks_exact(3) {
-        let mut lo = [f32::INFINITY; 2];
-        let mut hi = [f32::NEG_INFINITY; 2];
+        let mut p = [[0.0f32; 2]; 3];
         let mut behind = false;
-        for &i in tri {
-            let p = st
+        for (k, &i) in tri.iter().enumerate() {
+            p[k] = st
                 .screen_px
                 .get(i as usize)
                 .copied()
                 .unwrap_or([f32::NAN; 2]);
-            if p[0].is_nan() {
-                behind = true;
-                break;
-            }
-            for k in 0..2 {
-                lo[k] = lo[k].min(p[k]);
-                hi[k] = hi[k].max(p[k]);
-            }
+            behind |= p[k][0].is_nan();
         }
         if behind {
             all = true;
             break;
         }
-        if hi[0] < -1.0 || hi[1] < -1.0 || lo[0] > wf + 1.0 || lo[1] > hf + 1.0 {
-            continue;
-        }
-        let tile = |v: f32, n: usize| ((v.max(0.0) as u32 / TILE_PX) as usize).min(n - 1);
-        let (x0, x1) = (tile(lo[0] - 1.0, tw), tile(hi[0] + 1.0, tw));
-        let (y0, y1) = (tile(lo[1] - 1.0, th), tile(hi[1] + 1.0, th));
-        for y in y0..=y1 {
-            st.tile_mask[y * tw + x0..=y * tw + x1].fill(true);
-        }
+        mark_triangle_tiles(&mut st.tile_mask, tw, th, p, wf, hf);
     }
     if all {
         st.tile_mask.fill(true);

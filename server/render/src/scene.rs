@@ -107,7 +107,11 @@ pub(crate) struct SceneBuilder {
     arrow: Mesh,
     quad_part_colors: Vec<Rgba>,
     pub mesh_vertices: Vec<MeshVertex>,
+    /// Triangles of closed, outward-wound meshes (the first
+    /// `closed_index_count` indices, drawn with back faces culled), then the
+    /// two-sided rest (flat marks, open shafts).
     pub mesh_indices: Vec<u32>,
+    pub closed_index_count: usize,
     pub overlay: Vec<OverlayVertex>,
     pub globals: Globals,
     pub draw_ground: bool,
@@ -115,6 +119,8 @@ pub(crate) struct SceneBuilder {
     valid: Vec<usize>,
     keep: Vec<bool>,
     tube_points: Vec<(V3, Rgba)>,
+    /// Two-sided triangles while building (appended to `mesh_indices` last).
+    open_indices: Vec<u32>,
 }
 
 /// Linearly interpolated state at a time.
@@ -234,12 +240,14 @@ impl SceneBuilder {
             quad_part_colors,
             mesh_vertices: Vec::new(),
             mesh_indices: Vec::new(),
+            closed_index_count: 0,
             overlay: Vec::new(),
             globals: Globals::zeroed(),
             draw_ground: false,
             valid: Vec::new(),
             keep: Vec::new(),
             tube_points: Vec::new(),
+            open_indices: Vec::new(),
         })
     }
 
@@ -305,6 +313,7 @@ impl SceneBuilder {
         validate_run(run)?;
         self.mesh_vertices.clear();
         self.mesh_indices.clear();
+        self.open_indices.clear();
         self.overlay.clear();
         let tel = &run.telemetry;
         let n = tel.t_s.len();
@@ -477,10 +486,27 @@ impl SceneBuilder {
             };
             self.scale_labels(&view_proj, spec, &ground, &cam);
         }
+        self.closed_index_count = self.mesh_indices.len();
+        self.mesh_indices.extend_from_slice(&self.open_indices);
         Ok(cam)
     }
 
+    /// A two-sided triangle.
     fn push_tri(&mut self, p: [V3; 3], n: V3, c: Rgba) {
+        let base = self.push_vertices(p, n, c);
+        self.open_indices
+            .extend_from_slice(&[base, base + 1, base + 2]);
+    }
+
+    /// A triangle of a closed mesh, counter-clockwise seen from outside
+    /// (back faces culled).
+    fn push_closed_tri(&mut self, p: [V3; 3], n: V3, c: Rgba) {
+        let base = self.push_vertices(p, n, c);
+        self.mesh_indices
+            .extend_from_slice(&[base, base + 1, base + 2]);
+    }
+
+    fn push_vertices(&mut self, p: [V3; 3], n: V3, c: Rgba) -> u32 {
         let base = self.mesh_vertices.len() as u32;
         for q in p {
             self.mesh_vertices.push(MeshVertex {
@@ -489,8 +515,7 @@ impl SceneBuilder {
                 color: c,
             });
         }
-        self.mesh_indices
-            .extend_from_slice(&[base, base + 1, base + 2]);
+        base
     }
 
     fn trajectory(&mut self, run: &Run, color_by: ColorBy, radius: f64, t0: f64, t1: f64) {
@@ -617,6 +642,8 @@ impl SceneBuilder {
                 });
             }
         }
+        // Sides: the angle turns counter-clockwise about the tangent, so
+        // (a, b, d) and (a, d, c) face outwards.
         for i in 0..(m as u32 - 1) {
             for s in 0..SIDES {
                 let a = base + i * SIDES + s;
@@ -624,6 +651,27 @@ impl SceneBuilder {
                 let c = a + SIDES;
                 let d = b + SIDES;
                 self.mesh_indices.extend_from_slice(&[a, b, d, a, d, c]);
+            }
+        }
+        // Flat caps close the tube (its back faces are culled): fans over
+        // the first and the last ring, facing out along ∓ the tangent.
+        for (ring, out) in [(0, -tangent(0)), (m as u32 - 1, tangent(m - 1))] {
+            let cap = self.mesh_vertices.len() as u32;
+            for s in 0..SIDES {
+                let v = self.mesh_vertices[(base + ring * SIDES + s) as usize];
+                self.mesh_vertices.push(MeshVertex {
+                    normal: out.to_f32(),
+                    ..v
+                });
+            }
+            for s in 1..SIDES - 1 {
+                if ring == 0 {
+                    self.mesh_indices
+                        .extend_from_slice(&[cap, cap + s + 1, cap + s]);
+                } else {
+                    self.mesh_indices
+                        .extend_from_slice(&[cap, cap + s, cap + s + 1]);
+                }
             }
         }
     }
@@ -667,7 +715,8 @@ impl SceneBuilder {
         for t in &tris {
             let p = t.p.map(|v| pose.pos + pose.q.rotate(v * scale));
             let c = self.quad_part_colors[t.part];
-            self.push_tri(p, pose.q.rotate(t.n), c);
+            // Every part of the vehicle mesh is closed and wound outwards.
+            self.push_closed_tri(p, pose.q.rotate(t.n), c);
         }
         self.quad.tris = tris;
     }
@@ -694,7 +743,12 @@ impl SceneBuilder {
             };
             let map = |v: V3| from + x * (v.x * r) + y * (v.y * r) + dir * (z0 + v.z * l);
             let n = (x * t.n.x * l + y * t.n.y * l + dir * t.n.z * r).normalized_or(dir);
-            self.push_tri(t.p.map(map), n, c);
+            // The head (a cone with its base) is closed; the shaft is open.
+            if Some(t.part) == shaft {
+                self.push_tri(t.p.map(map), n, c);
+            } else {
+                self.push_closed_tri(t.p.map(map), n, c);
+            }
         }
         self.arrow.tris = tris;
     }
