@@ -870,14 +870,15 @@ impl Renderer {
         self.draw_overlay(&mut pass, st);
     }
 
-    /// With MSAA (see `docs/render.md`): the background and the ground
-    /// single-sampled into the image; the meshes into the multisampled
-    /// target cleared transparent (with the ground's depth only where it can
-    /// hide a mesh); that layer resolved by a shader over the tiles the
-    /// meshes touch, blended (premultiplied) over the ground; then the
-    /// overlay. Same picture as resolving everything multisampled, at a
-    /// fraction of the cost on software rasterizers, whose MSAA resolve and
-    /// per-sample ground shading dominate otherwise.
+    /// With MSAA (see `docs/render.md`): first the meshes into the
+    /// multisampled target cleared transparent over the tiles they touch
+    /// (with the ground's depth only where it can hide a mesh); then one
+    /// single-sampled pass: the background and the ground into the image,
+    /// the mesh layer resolved by a shader over those tiles and blended
+    /// (premultiplied) over the ground, and the overlay. Same picture as
+    /// resolving everything multisampled, at a fraction of the cost on
+    /// software rasterizers, whose MSAA resolve and per-sample ground
+    /// shading dominate otherwise.
     fn encode_msaa(
         &self,
         encoder: &mut wgpu::CommandEncoder,
@@ -886,83 +887,75 @@ impl Renderer {
         msaa: &wgpu::TextureView,
         mesh_layer: &wgpu::BindGroup,
     ) {
-        {
+        let n_tiles = st.tile_vertices.len() as u32;
+        let tb = std::mem::size_of_val(st.tile_vertices.as_slice()) as u64;
+        let meshes = !st.scene.mesh_indices.is_empty() && n_tiles > 0;
+        if meshes {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("ground"),
+                label: Some("meshes"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &t.resolve_view,
+                    view: msaa,
                     depth_slice: None,
                     resolve_target: None,
+                    // Cleared over the tiles only (below).
                     ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(Self::background()),
+                        load: wgpu::LoadOp::Load,
                         store: wgpu::StoreOp::Store,
                     },
                 })],
-                depth_stencil_attachment: None,
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &t.depth_view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Load,
+                        store: wgpu::StoreOp::Store,
+                    }),
+                    stencil_ops: None,
+                }),
                 timestamp_writes: None,
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            if st.scene.draw_ground {
-                pass.set_bind_group(0, &self.bind_group, &[]);
-                // Opaque centre, then the blended ring over the edge.
-                pass.set_pipeline(&self.ground_flat_pipeline);
-                pass.draw(0..6, 0..1);
-                pass.set_pipeline(&self.ground_edge_pipeline);
-                pass.draw(6..54, 0..1);
-            }
-        }
-        let n_tiles = st.tile_vertices.len() as u32;
-        if !st.scene.mesh_indices.is_empty() && n_tiles > 0 {
-            {
-                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("meshes"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: msaa,
-                        depth_slice: None,
-                        resolve_target: None,
-                        // Cleared over the tiles only (below).
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Load,
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                        view: &t.depth_view,
-                        depth_ops: Some(wgpu::Operations {
-                            load: wgpu::LoadOp::Load,
-                            store: wgpu::StoreOp::Store,
-                        }),
-                        stencil_ops: None,
-                    }),
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
-                pass.set_bind_group(0, &self.bind_group, &[]);
-                pass.set_pipeline(&self.tile_clear_pipeline);
-                let tb = std::mem::size_of_val(st.tile_vertices.as_slice()) as u64;
-                pass.set_vertex_buffer(0, st.tiles.buffer.slice(..tb));
-                pass.draw(0..n_tiles, 0..1);
-                if st.scene.draw_ground && ground_can_hide_meshes(&st.scene) {
-                    pass.set_pipeline(&self.ground_depth_pipeline);
-                    pass.draw(0..6, 0..1);
-                }
-                self.draw_meshes(&mut pass, st);
-            }
-            let mut pass = Self::load_pass(encoder, &t.resolve_view, "resolve + overlay");
             pass.set_bind_group(0, &self.bind_group, &[]);
-            pass.set_bind_group(1, mesh_layer, &[]);
-            pass.set_pipeline(&self.resolve_pipeline);
-            let tb = std::mem::size_of_val(st.tile_vertices.as_slice()) as u64;
+            pass.set_pipeline(&self.tile_clear_pipeline);
             pass.set_vertex_buffer(0, st.tiles.buffer.slice(..tb));
             pass.draw(0..n_tiles, 0..1);
-            self.draw_overlay(&mut pass, st);
-        } else {
-            let mut pass = Self::load_pass(encoder, &t.resolve_view, "overlay");
-            pass.set_bind_group(0, &self.bind_group, &[]);
-            self.draw_overlay(&mut pass, st);
+            if st.scene.draw_ground && ground_can_hide_meshes(&st.scene) {
+                pass.set_pipeline(&self.ground_depth_pipeline);
+                pass.draw(0..6, 0..1);
+            }
+            self.draw_meshes(&mut pass, st);
         }
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("ground + resolve + overlay"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &t.resolve_view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(Self::background()),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        if st.scene.draw_ground {
+            // Opaque centre, then the blended ring over the edge.
+            pass.set_pipeline(&self.ground_flat_pipeline);
+            pass.draw(0..6, 0..1);
+            pass.set_pipeline(&self.ground_edge_pipeline);
+            pass.draw(6..54, 0..1);
+        }
+        if meshes {
+            pass.set_bind_group(1, mesh_layer, &[]);
+            pass.set_pipeline(&self.resolve_pipeline);
+            pass.set_vertex_buffer(0, st.tiles.buffer.slice(..tb));
+            pass.draw(0..n_tiles, 0..1);
+        }
+        self.draw_overlay(&mut pass, st);
     }
 
     fn load_pass<'e>(
