@@ -121,6 +121,8 @@ pub(crate) struct SceneBuilder {
     tube_points: Vec<(V3, Rgba)>,
     /// Two-sided triangles while building (appended to `mesh_indices` last).
     open_indices: Vec<u32>,
+    /// Glyph pixel rectangles of one text (first row, last row, first col, last col).
+    text_rects: Vec<(u32, u32, u32, u32)>,
 }
 
 /// Linearly interpolated state at a time.
@@ -248,6 +250,7 @@ impl SceneBuilder {
             keep: Vec::new(),
             tube_points: Vec::new(),
             open_indices: Vec::new(),
+            text_rects: Vec::new(),
         })
     }
 
@@ -845,16 +848,36 @@ impl SceneBuilder {
     }
 
     fn text(&mut self, s: &str, x: f64, y: f64, px: f64, c: Rgba) {
-        // One quad per horizontal run of lit glyph pixels.
-        let mut runs: Vec<(u32, u32, u32)> = Vec::new(); // (row, first col, last col)
-        font::for_each_pixel(s, |col, row| match runs.last_mut() {
-            Some(r) if r.0 == row && r.2 + 1 == col => r.2 = col,
-            _ => runs.push((row, col, col)),
+        // One quad per rectangle of lit glyph pixels: horizontal runs, merged
+        // down while the run below spans the same columns (glyph columns never
+        // overlap, so a match is always within the same glyph).
+        let mut rects = std::mem::take(&mut self.text_rects);
+        rects.clear();
+        font::for_each_pixel(s, |col, row| match rects.last_mut() {
+            Some(r) if r.1 == row && r.3 + 1 == col => r.3 = col,
+            _ => rects.push((row, row, col, col)),
         });
-        for (row, c0, c1) in runs {
-            let (x0, y0) = (x + f64::from(c0) * px, y + f64::from(row) * px);
-            self.rect(x0, y0, x + f64::from(c1 + 1) * px, y0 + px, c, c);
+        // (first row, last row, first col, last col), in row order per glyph.
+        let mut merged = 0;
+        for i in 0..rects.len() {
+            let r = rects[i];
+            match rects[..merged]
+                .iter()
+                .rposition(|m| m.1 + 1 == r.0 && m.2 == r.2 && m.3 == r.3)
+            {
+                Some(j) => rects[j].1 = r.1,
+                None => {
+                    rects[merged] = r;
+                    merged += 1;
+                }
+            }
         }
+        for &(r0, r1, c0, c1) in &rects[..merged] {
+            let (x0, y0) = (x + f64::from(c0) * px, y + f64::from(r0) * px);
+            let (x1, y1) = (x + f64::from(c1 + 1) * px, y + f64::from(r1 + 1) * px);
+            self.rect(x0, y0, x1, y1, c, c);
+        }
+        self.text_rects = rects;
     }
 
     fn scale_labels(&mut self, vp: &M4, spec: &SceneSpec, ground: &GroundScale, cam: &Camera) {
@@ -1158,6 +1181,38 @@ mod tests {
         assert_eq!(format_number(1.5, 0.5), "1.5");
         assert_eq!(format_number(-0.0, 0.5), "0.0");
         assert_eq!(format_number(2.0, 1.0), "2");
+    }
+
+    #[test]
+    fn text_quads_cover_exactly_the_glyph_pixels() -> RenderResult<()> {
+        let text = "0123456789 -.E ALT M";
+        let mut sb = SceneBuilder::new()?;
+        sb.text(text, 0.0, 0.0, 1.0, [1.0; 4]);
+        let mut want = std::collections::BTreeSet::new();
+        let mut runs = 0;
+        let mut last = None;
+        font::for_each_pixel(text, |col, row| {
+            want.insert((col, row));
+            if last != Some((col.wrapping_sub(1), row)) {
+                runs += 1;
+            }
+            last = Some((col, row));
+        });
+        let mut got = std::collections::BTreeSet::new();
+        for quad in sb.overlay.chunks_exact(6) {
+            let (x0, y0) = (quad[0].pos_px[0] as u32, quad[0].pos_px[1] as u32);
+            let (x1, y1) = (quad[2].pos_px[0] as u32, quad[2].pos_px[1] as u32);
+            for row in y0..y1 {
+                for col in x0..x1 {
+                    assert!(got.insert((col, row)), "quads overlap at {col},{row}");
+                }
+            }
+        }
+        assert_eq!(got, want);
+        // Vertical strokes merged: fewer quads than horizontal runs.
+        let quads = sb.overlay.len() / 6;
+        assert!(quads * 10 < runs * 7, "{quads} quads for {runs} runs");
+        Ok(())
     }
 
     #[test]
