@@ -14,6 +14,11 @@ const SCENE_WGSL: &str = include_str!("../../../assets/shaders/scene.wgsl");
 
 const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// The multisampled mesh layer of the shader resolve, where the adapter
+/// multisamples it: linear half floats, so no sample is encoded to sRGB on
+/// write and decoded on read (the image is still encoded once, by the 1×
+/// sRGB target). Otherwise the layer is [`COLOR_FORMAT`].
+const MESH_LAYER_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 
 /// Which graphics API to use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -187,6 +192,7 @@ struct PipelineSpec<'a> {
     blend: Option<wgpu::BlendState>,
     write_mask: wgpu::ColorWrites,
     cull_mode: Option<wgpu::Face>,
+    format: wgpu::TextureFormat,
 }
 
 impl Default for PipelineSpec<'_> {
@@ -202,6 +208,7 @@ impl Default for PipelineSpec<'_> {
             blend: None,
             write_mask: wgpu::ColorWrites::ALL,
             cull_mode: None,
+            format: COLOR_FORMAT,
         }
     }
 }
@@ -222,7 +229,7 @@ pub struct FrameTimings {
     pub readback_ms: f64,
     /// Mesh triangles drawn.
     pub mesh_triangles: usize,
-    /// Runs of 16-pixel tiles resolved by the shader (0 without the shader resolve).
+    /// Runs of 8-pixel tiles resolved by the shader (0 without the shader resolve).
     pub resolve_tiles: usize,
 }
 
@@ -248,6 +255,8 @@ pub struct Renderer {
     /// MSAA through the single-sampled ground and the tile shader resolve
     /// (Vulkan); otherwise everything multisampled and resolved by the driver.
     shader_resolve: bool,
+    /// Format of the multisampled colour target (see [`MESH_LAYER_FORMAT`]).
+    layer_format: wgpu::TextureFormat,
     state: Mutex<FrameState>,
     last_timings: Mutex<FrameTimings>,
     uncaptured: Arc<Mutex<Option<String>>>,
@@ -312,6 +321,14 @@ impl Renderer {
             4
         } else {
             1
+        };
+        // On GL (llvmpipe) the shader resolve read back an empty mesh
+        // layer; GL keeps the driver resolve.
+        let shader_resolve = samples > 1 && info.backend == wgpu::Backend::Vulkan;
+        let layer_format = if shader_resolve && supports(MESH_LAYER_FORMAT, samples) {
+            MESH_LAYER_FORMAT
+        } else {
+            COLOR_FORMAT
         };
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("aerobat-render"),
@@ -432,7 +449,7 @@ impl Renderer {
                     entry_point: Some(p.fs),
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
-                        format: COLOR_FORMAT,
+                        format: p.format,
                         blend: p.blend,
                         write_mask: p.write_mask,
                     })],
@@ -454,6 +471,7 @@ impl Renderer {
             buffers: &mesh_buffers,
             depth: depth_less,
             samples,
+            format: layer_format,
             ..PipelineSpec::default()
         });
         // Closed meshes (tube, vehicle, arrow heads): their back faces are
@@ -467,6 +485,7 @@ impl Renderer {
             depth: depth_less,
             samples,
             cull_mode: Some(wgpu::Face::Back),
+            format: layer_format,
             ..PipelineSpec::default()
         });
         let ground_pipeline = make(PipelineSpec {
@@ -500,6 +519,7 @@ impl Renderer {
             depth: depth_less,
             samples,
             write_mask: wgpu::ColorWrites::empty(),
+            format: layer_format,
             ..PipelineSpec::default()
         });
         let tile_attrs = wgpu::vertex_attr_array![0 => Float32x2];
@@ -515,6 +535,7 @@ impl Renderer {
             buffers: &tile_buffers,
             depth: Some((true, wgpu::CompareFunction::Always)),
             samples,
+            format: layer_format,
             ..PipelineSpec::default()
         });
         let resolve_pipeline = make(PipelineSpec {
@@ -573,9 +594,8 @@ impl Renderer {
             tile_clear_pipeline,
             overlay_pipeline,
             tex_bgl,
-            // On GL (llvmpipe) the shader resolve read back an empty mesh
-            // layer; GL keeps the driver resolve.
-            shader_resolve: samples > 1 && info.backend == wgpu::Backend::Vulkan,
+            shader_resolve,
+            layer_format,
             state: Mutex::new(state),
             last_timings: Mutex::new(FrameTimings::default()),
             uncaptured,
@@ -1040,7 +1060,7 @@ impl Renderer {
         let msaa = (samples > 1).then(|| {
             tex(
                 "colour msaa",
-                COLOR_FORMAT,
+                self.layer_format,
                 samples,
                 if self.shader_resolve {
                     wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING
