@@ -7,6 +7,7 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 
+use std::io::Write;
 use std::time::Instant;
 
 use aerobat_render::{CameraPreset, FrameRequest, ImageSize, RenderOptions, Renderer};
@@ -61,6 +62,7 @@ fn main() -> Result<(), aerobat_render::RenderError> {
             cpu[i] += cpu_ms() - c0;
         }
     }
+    let mut out = std::io::stdout().lock();
     for (i, req) in reqs.iter().enumerate() {
         let v = &mut wall[i];
         v.sort_by(f64::total_cmp);
@@ -68,7 +70,9 @@ fn main() -> Result<(), aerobat_render::RenderError> {
             r.render_frame(&run, req)?;
             r.last_timings().mesh_triangles
         };
-        println!(
+        // A closed stdout (| head) ends quietly.
+        let _ = writeln!(
+            out,
             "{}: median {:.2} ms (p25 {:.2}, p75 {:.2}), CPU {:.2} ms/frame, {} triangles",
             req.size,
             v[v.len() / 2],
