@@ -1141,14 +1141,6 @@ fn mark_triangle_tiles(
     let tile = |v: f32, n: usize| ((v.max(0.0) as u32 / TILE_PX) as usize).min(n - 1);
     let (x0, x1) = (tile(lo[0] - 1.0, tw), tile(hi[0] + 1.0, tw));
     let (y0, y1) = (tile(lo[1] - 1.0, th), tile(hi[1] + 1.0, th));
-    if x1 - x0 <= 1 && y1 - y0 <= 1 {
-        // At most 2 × 2 tiles (most vehicle and arrow triangles): the test
-        // would spare little.
-        for y in y0..=y1 {
-            mask[y * tw + x0..=y * tw + x1].fill(true);
-        }
-        return;
-    }
     // Edge lines n·q = c with n pointing away from the third vertex; a box
     // lies outside an edge when its corner nearest along n is beyond it.
     let mut edges = [([0.0f32; 2], 0.0f32); 3];
