@@ -14,6 +14,11 @@ const SCENE_WGSL: &str = include_str!("../../../assets/shaders/scene.wgsl");
 
 const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// The multisampled mesh layer of the shader resolve, where the adapter
+/// multisamples it: linear half floats, so no sample is encoded to sRGB on
+/// write and decoded on read (the image is still encoded once, by the 1×
+/// sRGB target). Otherwise the layer is [`COLOR_FORMAT`].
+const MESH_LAYER_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 
 /// Which graphics API to use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -173,7 +178,7 @@ struct FrameState {
 }
 
 /// Side of the square tiles the shader resolve covers, pixels.
-const TILE_PX: u32 = 16;
+const TILE_PX: u32 = 8;
 
 /// One pipeline's settings (the rest is shared).
 struct PipelineSpec<'a> {
@@ -186,6 +191,8 @@ struct PipelineSpec<'a> {
     samples: u32,
     blend: Option<wgpu::BlendState>,
     write_mask: wgpu::ColorWrites,
+    cull_mode: Option<wgpu::Face>,
+    format: wgpu::TextureFormat,
 }
 
 impl Default for PipelineSpec<'_> {
@@ -200,6 +207,8 @@ impl Default for PipelineSpec<'_> {
             samples: 1,
             blend: None,
             write_mask: wgpu::ColorWrites::ALL,
+            cull_mode: None,
+            format: COLOR_FORMAT,
         }
     }
 }
@@ -220,7 +229,7 @@ pub struct FrameTimings {
     pub readback_ms: f64,
     /// Mesh triangles drawn.
     pub mesh_triangles: usize,
-    /// Runs of 16-pixel tiles resolved by the shader (0 without the shader resolve).
+    /// Runs of 8-pixel tiles resolved by the shader (0 without the shader resolve).
     pub resolve_tiles: usize,
 }
 
@@ -234,6 +243,7 @@ pub struct Renderer {
     uniforms: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
     mesh_pipeline: wgpu::RenderPipeline,
+    closed_mesh_pipeline: wgpu::RenderPipeline,
     ground_pipeline: wgpu::RenderPipeline,
     ground_flat_pipeline: wgpu::RenderPipeline,
     ground_edge_pipeline: wgpu::RenderPipeline,
@@ -245,6 +255,8 @@ pub struct Renderer {
     /// MSAA through the single-sampled ground and the tile shader resolve
     /// (Vulkan); otherwise everything multisampled and resolved by the driver.
     shader_resolve: bool,
+    /// Format of the multisampled colour target (see [`MESH_LAYER_FORMAT`]).
+    layer_format: wgpu::TextureFormat,
     state: Mutex<FrameState>,
     last_timings: Mutex<FrameTimings>,
     uncaptured: Arc<Mutex<Option<String>>>,
@@ -309,6 +321,14 @@ impl Renderer {
             4
         } else {
             1
+        };
+        // On GL (llvmpipe) the shader resolve read back an empty mesh
+        // layer; GL keeps the driver resolve.
+        let shader_resolve = samples > 1 && info.backend == wgpu::Backend::Vulkan;
+        let layer_format = if shader_resolve && supports(MESH_LAYER_FORMAT, samples) {
+            MESH_LAYER_FORMAT
+        } else {
+            COLOR_FORMAT
         };
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("aerobat-render"),
@@ -408,7 +428,8 @@ impl Renderer {
                 },
                 primitive: wgpu::PrimitiveState {
                     topology: wgpu::PrimitiveTopology::TriangleList,
-                    cull_mode: None,
+                    front_face: wgpu::FrontFace::Ccw,
+                    cull_mode: p.cull_mode,
                     ..Default::default()
                 },
                 depth_stencil: p.depth.map(|(write, compare)| wgpu::DepthStencilState {
@@ -428,7 +449,7 @@ impl Renderer {
                     entry_point: Some(p.fs),
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
-                        format: COLOR_FORMAT,
+                        format: p.format,
                         blend: p.blend,
                         write_mask: p.write_mask,
                     })],
@@ -450,6 +471,21 @@ impl Renderer {
             buffers: &mesh_buffers,
             depth: depth_less,
             samples,
+            format: layer_format,
+            ..PipelineSpec::default()
+        });
+        // Closed meshes (tube, vehicle, arrow heads): their back faces are
+        // hidden by their front faces, so culling them changes no pixel and
+        // halves their rasterization.
+        let closed_mesh_pipeline = make(PipelineSpec {
+            label: "closed mesh",
+            vs: "vs_mesh",
+            fs: "fs_mesh",
+            buffers: &mesh_buffers,
+            depth: depth_less,
+            samples,
+            cull_mode: Some(wgpu::Face::Back),
+            format: layer_format,
             ..PipelineSpec::default()
         });
         let ground_pipeline = make(PipelineSpec {
@@ -483,6 +519,7 @@ impl Renderer {
             depth: depth_less,
             samples,
             write_mask: wgpu::ColorWrites::empty(),
+            format: layer_format,
             ..PipelineSpec::default()
         });
         let tile_attrs = wgpu::vertex_attr_array![0 => Float32x2];
@@ -498,6 +535,7 @@ impl Renderer {
             buffers: &tile_buffers,
             depth: Some((true, wgpu::CompareFunction::Always)),
             samples,
+            format: layer_format,
             ..PipelineSpec::default()
         });
         let resolve_pipeline = make(PipelineSpec {
@@ -547,6 +585,7 @@ impl Renderer {
             uniforms,
             bind_group,
             mesh_pipeline,
+            closed_mesh_pipeline,
             ground_pipeline,
             ground_flat_pipeline,
             ground_edge_pipeline,
@@ -555,9 +594,8 @@ impl Renderer {
             tile_clear_pipeline,
             overlay_pipeline,
             tex_bgl,
-            // On GL (llvmpipe) the shader resolve read back an empty mesh
-            // layer; GL keeps the driver resolve.
-            shader_resolve: samples > 1 && info.backend == wgpu::Backend::Vulkan,
+            shader_resolve,
+            layer_format,
             state: Mutex::new(state),
             last_timings: Mutex::new(FrameTimings::default()),
             uncaptured,
@@ -852,14 +890,15 @@ impl Renderer {
         self.draw_overlay(&mut pass, st);
     }
 
-    /// With MSAA (see `docs/render.md`): the background and the ground
-    /// single-sampled into the image; the meshes into the multisampled
-    /// target cleared transparent (with the ground's depth only where it can
-    /// hide a mesh); that layer resolved by a shader over the tiles the
-    /// meshes touch, blended (premultiplied) over the ground; then the
-    /// overlay. Same picture as resolving everything multisampled, at a
-    /// fraction of the cost on software rasterizers, whose MSAA resolve and
-    /// per-sample ground shading dominate otherwise.
+    /// With MSAA (see `docs/render.md`): first the meshes into the
+    /// multisampled target cleared transparent over the tiles they touch
+    /// (with the ground's depth only where it can hide a mesh); then one
+    /// single-sampled pass: the background and the ground into the image,
+    /// the mesh layer resolved by a shader over those tiles and blended
+    /// (premultiplied) over the ground, and the overlay. Same picture as
+    /// resolving everything multisampled, at a fraction of the cost on
+    /// software rasterizers, whose MSAA resolve and per-sample ground
+    /// shading dominate otherwise.
     fn encode_msaa(
         &self,
         encoder: &mut wgpu::CommandEncoder,
@@ -868,83 +907,75 @@ impl Renderer {
         msaa: &wgpu::TextureView,
         mesh_layer: &wgpu::BindGroup,
     ) {
-        {
+        let n_tiles = st.tile_vertices.len() as u32;
+        let tb = std::mem::size_of_val(st.tile_vertices.as_slice()) as u64;
+        let meshes = !st.scene.mesh_indices.is_empty() && n_tiles > 0;
+        if meshes {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("ground"),
+                label: Some("meshes"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &t.resolve_view,
+                    view: msaa,
                     depth_slice: None,
                     resolve_target: None,
+                    // Cleared over the tiles only (below).
                     ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(Self::background()),
+                        load: wgpu::LoadOp::Load,
                         store: wgpu::StoreOp::Store,
                     },
                 })],
-                depth_stencil_attachment: None,
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &t.depth_view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Load,
+                        store: wgpu::StoreOp::Store,
+                    }),
+                    stencil_ops: None,
+                }),
                 timestamp_writes: None,
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            if st.scene.draw_ground {
-                pass.set_bind_group(0, &self.bind_group, &[]);
-                // Opaque centre, then the blended ring over the edge.
-                pass.set_pipeline(&self.ground_flat_pipeline);
-                pass.draw(0..6, 0..1);
-                pass.set_pipeline(&self.ground_edge_pipeline);
-                pass.draw(6..54, 0..1);
-            }
-        }
-        let n_tiles = st.tile_vertices.len() as u32;
-        if !st.scene.mesh_indices.is_empty() && n_tiles > 0 {
-            {
-                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("meshes"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: msaa,
-                        depth_slice: None,
-                        resolve_target: None,
-                        // Cleared over the tiles only (below).
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Load,
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                        view: &t.depth_view,
-                        depth_ops: Some(wgpu::Operations {
-                            load: wgpu::LoadOp::Load,
-                            store: wgpu::StoreOp::Store,
-                        }),
-                        stencil_ops: None,
-                    }),
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
-                pass.set_bind_group(0, &self.bind_group, &[]);
-                pass.set_pipeline(&self.tile_clear_pipeline);
-                let tb = std::mem::size_of_val(st.tile_vertices.as_slice()) as u64;
-                pass.set_vertex_buffer(0, st.tiles.buffer.slice(..tb));
-                pass.draw(0..n_tiles, 0..1);
-                if st.scene.draw_ground && ground_can_hide_meshes(&st.scene) {
-                    pass.set_pipeline(&self.ground_depth_pipeline);
-                    pass.draw(0..6, 0..1);
-                }
-                self.draw_meshes(&mut pass, st);
-            }
-            let mut pass = Self::load_pass(encoder, &t.resolve_view, "resolve + overlay");
             pass.set_bind_group(0, &self.bind_group, &[]);
-            pass.set_bind_group(1, mesh_layer, &[]);
-            pass.set_pipeline(&self.resolve_pipeline);
-            let tb = std::mem::size_of_val(st.tile_vertices.as_slice()) as u64;
+            pass.set_pipeline(&self.tile_clear_pipeline);
             pass.set_vertex_buffer(0, st.tiles.buffer.slice(..tb));
             pass.draw(0..n_tiles, 0..1);
-            self.draw_overlay(&mut pass, st);
-        } else {
-            let mut pass = Self::load_pass(encoder, &t.resolve_view, "overlay");
-            pass.set_bind_group(0, &self.bind_group, &[]);
-            self.draw_overlay(&mut pass, st);
+            if st.scene.draw_ground && ground_can_hide_meshes(&st.scene) {
+                pass.set_pipeline(&self.ground_depth_pipeline);
+                pass.draw(0..6, 0..1);
+            }
+            self.draw_meshes(&mut pass, st);
         }
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("ground + resolve + overlay"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &t.resolve_view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(Self::background()),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        if st.scene.draw_ground {
+            // Opaque centre, then the blended ring over the edge.
+            pass.set_pipeline(&self.ground_flat_pipeline);
+            pass.draw(0..6, 0..1);
+            pass.set_pipeline(&self.ground_edge_pipeline);
+            pass.draw(6..54, 0..1);
+        }
+        if meshes {
+            pass.set_bind_group(1, mesh_layer, &[]);
+            pass.set_pipeline(&self.resolve_pipeline);
+            pass.set_vertex_buffer(0, st.tiles.buffer.slice(..tb));
+            pass.draw(0..n_tiles, 0..1);
+        }
+        self.draw_overlay(&mut pass, st);
     }
 
     fn load_pass<'e>(
@@ -975,12 +1006,19 @@ impl Renderer {
         if n_idx == 0 {
             return;
         }
-        pass.set_pipeline(&self.mesh_pipeline);
         let vb = (std::mem::size_of_val(st.scene.mesh_vertices.as_slice()) as u64).max(4);
         let ib = (std::mem::size_of_val(st.scene.mesh_indices.as_slice()) as u64).max(4);
         pass.set_vertex_buffer(0, st.vertices.buffer.slice(..vb));
         pass.set_index_buffer(st.indices.buffer.slice(..ib), wgpu::IndexFormat::Uint32);
-        pass.draw_indexed(0..n_idx, 0, 0..1);
+        let n_closed = (st.scene.closed_index_count as u32).min(n_idx);
+        if n_closed > 0 {
+            pass.set_pipeline(&self.closed_mesh_pipeline);
+            pass.draw_indexed(0..n_closed, 0, 0..1);
+        }
+        if n_closed < n_idx {
+            pass.set_pipeline(&self.mesh_pipeline);
+            pass.draw_indexed(n_closed..n_idx, 0, 0..1);
+        }
     }
 
     fn draw_overlay(&self, pass: &mut wgpu::RenderPass<'_>, st: &FrameState) {
@@ -1022,7 +1060,7 @@ impl Renderer {
         let msaa = (samples > 1).then(|| {
             tex(
                 "colour msaa",
-                COLOR_FORMAT,
+                self.layer_format,
                 samples,
                 if self.shader_resolve {
                     wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING
@@ -1076,10 +1114,67 @@ fn ground_can_hide_meshes(scene: &SceneBuilder) -> bool {
     scene.globals.eye_world[2] <= 0.0 || scene.mesh_vertices.iter().any(|v| v.pos[2] < 0.0)
 }
 
+/// Marks in `mask` (`tw` × `th` tiles of [`TILE_PX`]) every tile that the
+/// screen triangle `p` (pixels) overlaps once dilated by a pixel: the tiles
+/// of its bounding box that no edge of the triangle separates from it (the
+/// separating-axis test of a triangle and a box), so long diagonal
+/// triangles (tube segments) mark the tiles along them, not their whole box.
+fn mark_triangle_tiles(
+    mask: &mut [bool],
+    tw: usize,
+    th: usize,
+    p: [[f32; 2]; 3],
+    wf: f32,
+    hf: f32,
+) {
+    let lo = [
+        p[0][0].min(p[1][0]).min(p[2][0]),
+        p[0][1].min(p[1][1]).min(p[2][1]),
+    ];
+    let hi = [
+        p[0][0].max(p[1][0]).max(p[2][0]),
+        p[0][1].max(p[1][1]).max(p[2][1]),
+    ];
+    if hi[0] < -1.0 || hi[1] < -1.0 || lo[0] > wf + 1.0 || lo[1] > hf + 1.0 {
+        return;
+    }
+    let tile = |v: f32, n: usize| ((v.max(0.0) as u32 / TILE_PX) as usize).min(n - 1);
+    let (x0, x1) = (tile(lo[0] - 1.0, tw), tile(hi[0] + 1.0, tw));
+    let (y0, y1) = (tile(lo[1] - 1.0, th), tile(hi[1] + 1.0, th));
+    // Edge lines n·q = c with n pointing away from the third vertex; a box
+    // lies outside an edge when its corner nearest along n is beyond it.
+    let mut edges = [([0.0f32; 2], 0.0f32); 3];
+    for (k, e) in edges.iter_mut().enumerate() {
+        let (a, b, o) = (p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
+        let mut n = [b[1] - a[1], a[0] - b[0]];
+        let mut c = n[0] * a[0] + n[1] * a[1];
+        if n[0] * o[0] + n[1] * o[1] > c {
+            n = [-n[0], -n[1]];
+            c = -c;
+        }
+        *e = (n, c);
+    }
+    let ts = TILE_PX as f32;
+    for y in y0..=y1 {
+        let (by0, by1) = (y as f32 * ts - 1.0, (y + 1) as f32 * ts + 1.0);
+        for x in x0..=x1 {
+            let (bx0, bx1) = (x as f32 * ts - 1.0, (x + 1) as f32 * ts + 1.0);
+            let outside = edges.iter().any(|&(n, c)| {
+                let qx = if n[0] > 0.0 { bx0 } else { bx1 };
+                let qy = if n[1] > 0.0 { by0 } else { by1 };
+                n[0] * qx + n[1] * qy > c
+            });
+            if !outside {
+                mask[y * tw + x] = true;
+            }
+        }
+    }
+}
+
 /// Fills `st.tile_vertices` with pixel-space quads (two triangles each,
 /// runs of tiles merged along rows) over every [`TILE_PX`] tile that a mesh
-/// triangle's screen bounding box touches (dilated by a pixel); a triangle
-/// crossing the camera plane marks every tile.
+/// triangle touches (dilated by a pixel, [`mark_triangle_tiles`]); a
+/// triangle crossing the camera plane marks every tile.
 fn mesh_tiles(st: &mut FrameState, width: u32, height: u32) {
     let tw = width.div_ceil(TILE_PX) as usize;
     let th = height.div_ceil(TILE_PX) as usize;
@@ -1103,37 +1198,21 @@ fn mesh_tiles(st: &mut FrameState, width: u32, height: u32) {
     }));
     let mut all = false;
     for tri in st.scene.mesh_indices.chunks_exact(3) {
-        let mut lo = [f32::INFINITY; 2];
-        let mut hi = [f32::NEG_INFINITY; 2];
+        let mut p = [[0.0f32; 2]; 3];
         let mut behind = false;
-        for &i in tri {
-            let p = st
+        for (k, &i) in tri.iter().enumerate() {
+            p[k] = st
                 .screen_px
                 .get(i as usize)
                 .copied()
                 .unwrap_or([f32::NAN; 2]);
-            if p[0].is_nan() {
-                behind = true;
-                break;
-            }
-            for k in 0..2 {
-                lo[k] = lo[k].min(p[k]);
-                hi[k] = hi[k].max(p[k]);
-            }
+            behind |= p[k][0].is_nan();
         }
         if behind {
             all = true;
             break;
         }
-        if hi[0] < -1.0 || hi[1] < -1.0 || lo[0] > wf + 1.0 || lo[1] > hf + 1.0 {
-            continue;
-        }
-        let tile = |v: f32, n: usize| ((v.max(0.0) as u32 / TILE_PX) as usize).min(n - 1);
-        let (x0, x1) = (tile(lo[0] - 1.0, tw), tile(hi[0] + 1.0, tw));
-        let (y0, y1) = (tile(lo[1] - 1.0, th), tile(hi[1] + 1.0, th));
-        for y in y0..=y1 {
-            st.tile_mask[y * tw + x0..=y * tw + x1].fill(true);
-        }
+        mark_triangle_tiles(&mut st.tile_mask, tw, th, p, wf, hf);
     }
     if all {
         st.tile_mask.fill(true);

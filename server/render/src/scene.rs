@@ -107,7 +107,11 @@ pub(crate) struct SceneBuilder {
     arrow: Mesh,
     quad_part_colors: Vec<Rgba>,
     pub mesh_vertices: Vec<MeshVertex>,
+    /// Triangles of closed, outward-wound meshes (the first
+    /// `closed_index_count` indices, drawn with back faces culled), then the
+    /// two-sided rest (flat marks, open shafts).
     pub mesh_indices: Vec<u32>,
+    pub closed_index_count: usize,
     pub overlay: Vec<OverlayVertex>,
     pub globals: Globals,
     pub draw_ground: bool,
@@ -115,6 +119,10 @@ pub(crate) struct SceneBuilder {
     valid: Vec<usize>,
     keep: Vec<bool>,
     tube_points: Vec<(V3, Rgba)>,
+    /// Two-sided triangles while building (appended to `mesh_indices` last).
+    open_indices: Vec<u32>,
+    /// Glyph pixel rectangles of one text (first row, last row, first col, last col).
+    text_rects: Vec<(u32, u32, u32, u32)>,
 }
 
 /// Linearly interpolated state at a time.
@@ -234,12 +242,15 @@ impl SceneBuilder {
             quad_part_colors,
             mesh_vertices: Vec::new(),
             mesh_indices: Vec::new(),
+            closed_index_count: 0,
             overlay: Vec::new(),
             globals: Globals::zeroed(),
             draw_ground: false,
             valid: Vec::new(),
             keep: Vec::new(),
             tube_points: Vec::new(),
+            open_indices: Vec::new(),
+            text_rects: Vec::new(),
         })
     }
 
@@ -305,6 +316,7 @@ impl SceneBuilder {
         validate_run(run)?;
         self.mesh_vertices.clear();
         self.mesh_indices.clear();
+        self.open_indices.clear();
         self.overlay.clear();
         let tel = &run.telemetry;
         let n = tel.t_s.len();
@@ -477,10 +489,27 @@ impl SceneBuilder {
             };
             self.scale_labels(&view_proj, spec, &ground, &cam);
         }
+        self.closed_index_count = self.mesh_indices.len();
+        self.mesh_indices.extend_from_slice(&self.open_indices);
         Ok(cam)
     }
 
+    /// A two-sided triangle.
     fn push_tri(&mut self, p: [V3; 3], n: V3, c: Rgba) {
+        let base = self.push_vertices(p, n, c);
+        self.open_indices
+            .extend_from_slice(&[base, base + 1, base + 2]);
+    }
+
+    /// A triangle of a closed mesh, counter-clockwise seen from outside
+    /// (back faces culled).
+    fn push_closed_tri(&mut self, p: [V3; 3], n: V3, c: Rgba) {
+        let base = self.push_vertices(p, n, c);
+        self.mesh_indices
+            .extend_from_slice(&[base, base + 1, base + 2]);
+    }
+
+    fn push_vertices(&mut self, p: [V3; 3], n: V3, c: Rgba) -> u32 {
         let base = self.mesh_vertices.len() as u32;
         for q in p {
             self.mesh_vertices.push(MeshVertex {
@@ -489,8 +518,7 @@ impl SceneBuilder {
                 color: c,
             });
         }
-        self.mesh_indices
-            .extend_from_slice(&[base, base + 1, base + 2]);
+        base
     }
 
     fn trajectory(&mut self, run: &Run, color_by: ColorBy, radius: f64, t0: f64, t1: f64) {
@@ -617,6 +645,8 @@ impl SceneBuilder {
                 });
             }
         }
+        // Sides: the angle turns counter-clockwise about the tangent, so
+        // (a, b, d) and (a, d, c) face outwards.
         for i in 0..(m as u32 - 1) {
             for s in 0..SIDES {
                 let a = base + i * SIDES + s;
@@ -624,6 +654,27 @@ impl SceneBuilder {
                 let c = a + SIDES;
                 let d = b + SIDES;
                 self.mesh_indices.extend_from_slice(&[a, b, d, a, d, c]);
+            }
+        }
+        // Flat caps close the tube (its back faces are culled): fans over
+        // the first and the last ring, facing out along ∓ the tangent.
+        for (ring, out) in [(0, -tangent(0)), (m as u32 - 1, tangent(m - 1))] {
+            let cap = self.mesh_vertices.len() as u32;
+            for s in 0..SIDES {
+                let v = self.mesh_vertices[(base + ring * SIDES + s) as usize];
+                self.mesh_vertices.push(MeshVertex {
+                    normal: out.to_f32(),
+                    ..v
+                });
+            }
+            for s in 1..SIDES - 1 {
+                if ring == 0 {
+                    self.mesh_indices
+                        .extend_from_slice(&[cap, cap + s + 1, cap + s]);
+                } else {
+                    self.mesh_indices
+                        .extend_from_slice(&[cap, cap + s, cap + s + 1]);
+                }
             }
         }
     }
@@ -667,7 +718,8 @@ impl SceneBuilder {
         for t in &tris {
             let p = t.p.map(|v| pose.pos + pose.q.rotate(v * scale));
             let c = self.quad_part_colors[t.part];
-            self.push_tri(p, pose.q.rotate(t.n), c);
+            // Every part of the vehicle mesh is closed and wound outwards.
+            self.push_closed_tri(p, pose.q.rotate(t.n), c);
         }
         self.quad.tris = tris;
     }
@@ -694,7 +746,12 @@ impl SceneBuilder {
             };
             let map = |v: V3| from + x * (v.x * r) + y * (v.y * r) + dir * (z0 + v.z * l);
             let n = (x * t.n.x * l + y * t.n.y * l + dir * t.n.z * r).normalized_or(dir);
-            self.push_tri(t.p.map(map), n, c);
+            // The head (a cone with its base) is closed; the shaft is open.
+            if Some(t.part) == shaft {
+                self.push_tri(t.p.map(map), n, c);
+            } else {
+                self.push_closed_tri(t.p.map(map), n, c);
+            }
         }
         self.arrow.tris = tris;
     }
@@ -791,16 +848,36 @@ impl SceneBuilder {
     }
 
     fn text(&mut self, s: &str, x: f64, y: f64, px: f64, c: Rgba) {
-        // One quad per horizontal run of lit glyph pixels.
-        let mut runs: Vec<(u32, u32, u32)> = Vec::new(); // (row, first col, last col)
-        font::for_each_pixel(s, |col, row| match runs.last_mut() {
-            Some(r) if r.0 == row && r.2 + 1 == col => r.2 = col,
-            _ => runs.push((row, col, col)),
+        // One quad per rectangle of lit glyph pixels: horizontal runs, merged
+        // down while the run below spans the same columns (glyph columns never
+        // overlap, so a match is always within the same glyph).
+        let mut rects = std::mem::take(&mut self.text_rects);
+        rects.clear();
+        font::for_each_pixel(s, |col, row| match rects.last_mut() {
+            Some(r) if r.1 == row && r.3 + 1 == col => r.3 = col,
+            _ => rects.push((row, row, col, col)),
         });
-        for (row, c0, c1) in runs {
-            let (x0, y0) = (x + f64::from(c0) * px, y + f64::from(row) * px);
-            self.rect(x0, y0, x + f64::from(c1 + 1) * px, y0 + px, c, c);
+        // (first row, last row, first col, last col), in row order per glyph.
+        let mut merged = 0;
+        for i in 0..rects.len() {
+            let r = rects[i];
+            match rects[..merged]
+                .iter()
+                .rposition(|m| m.1 + 1 == r.0 && m.2 == r.2 && m.3 == r.3)
+            {
+                Some(j) => rects[j].1 = r.1,
+                None => {
+                    rects[merged] = r;
+                    merged += 1;
+                }
+            }
         }
+        for &(r0, r1, c0, c1) in &rects[..merged] {
+            let (x0, y0) = (x + f64::from(c0) * px, y + f64::from(r0) * px);
+            let (x1, y1) = (x + f64::from(c1 + 1) * px, y + f64::from(r1 + 1) * px);
+            self.rect(x0, y0, x1, y1, c, c);
+        }
+        self.text_rects = rects;
     }
 
     fn scale_labels(&mut self, vp: &M4, spec: &SceneSpec, ground: &GroundScale, cam: &Camera) {
@@ -1104,6 +1181,38 @@ mod tests {
         assert_eq!(format_number(1.5, 0.5), "1.5");
         assert_eq!(format_number(-0.0, 0.5), "0.0");
         assert_eq!(format_number(2.0, 1.0), "2");
+    }
+
+    #[test]
+    fn text_quads_cover_exactly_the_glyph_pixels() -> RenderResult<()> {
+        let text = "0123456789 -.E ALT M";
+        let mut sb = SceneBuilder::new()?;
+        sb.text(text, 0.0, 0.0, 1.0, [1.0; 4]);
+        let mut want = std::collections::BTreeSet::new();
+        let mut runs = 0;
+        let mut last = None;
+        font::for_each_pixel(text, |col, row| {
+            want.insert((col, row));
+            if last != Some((col.wrapping_sub(1), row)) {
+                runs += 1;
+            }
+            last = Some((col, row));
+        });
+        let mut got = std::collections::BTreeSet::new();
+        for quad in sb.overlay.chunks_exact(6) {
+            let (x0, y0) = (quad[0].pos_px[0] as u32, quad[0].pos_px[1] as u32);
+            let (x1, y1) = (quad[2].pos_px[0] as u32, quad[2].pos_px[1] as u32);
+            for row in y0..y1 {
+                for col in x0..x1 {
+                    assert!(got.insert((col, row)), "quads overlap at {col},{row}");
+                }
+            }
+        }
+        assert_eq!(got, want);
+        // Vertical strokes merged: fewer quads than horizontal runs.
+        let quads = sb.overlay.len() / 6;
+        assert!(quads * 10 < runs * 7, "{quads} quads for {runs} runs");
+        Ok(())
     }
 
     #[test]
