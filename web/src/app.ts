@@ -128,21 +128,28 @@ export class App {
       busy: (b) => this.ev.emit('certBusy', b),
     });
     this.certClient = client;
-    this.ev.on('run', (run) => client.setInitial(initialFromRun(run, this.boundsFrom)));
+    this.ev.on('run', () => this.refreshBounds());
     this.ev.on('scrub', (t) => {
       if (this.boundsFrom.mode !== 'cursor') return;
       this.boundsFrom = { mode: 'cursor', t_s: t };
-      client.setInitial(initialFromRun(this.run, this.boundsFrom));
+      this.refreshBounds();
     });
     this.store.subscribe((c) => client.request(c));
-    client.setInitial(initialFromRun(this.run, this.boundsFrom));
+    this.refreshBounds();
     client.request(this.store.config);
   }
 
   /** Moves the start of the drawn bounds; asks for them again if it changes. */
   setBoundsFrom(from: BoundsFrom): void {
     this.boundsFrom = from;
-    this.certClient?.setInitial(initialFromRun(this.run, from));
+    this.refreshBounds();
+  }
+
+  /** The bounds' initial conditions from the latest run (and the configuration it flew). */
+  private refreshBounds(): void {
+    const run = this.run;
+    const from = run && this.runConfig ? { config: this.runConfig, start: initialFromRun(run) } : null;
+    this.certClient?.setInitial(initialFromRun(run, this.boundsFrom), from);
   }
 
   pin(run: CompactRun, config: RunConfig, label: string, presetId?: string): Pin {

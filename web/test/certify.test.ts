@@ -133,6 +133,24 @@ describe('CertifyClient', () => {
     expect(shown).toEqual([1, 2, c.latest]);
   });
 
+  it("sends t0 only for the configuration the run flew (an edit may retime the maneuver)", async () => {
+    const { calls, fetcher } = manual();
+    const c = new CertifyClient(fetcher, { result: () => {}, error: () => {} });
+    const start = { t0_s: 0.5, e0_rad_s: 0.01, theta0_rad: 0.001 };
+    c.setInitial({ t0_s: 0.58, e0_rad_s: 5, theta0_rad: 0.3 }, { config: cfg(1), start });
+    c.request(cfg(1));
+    expect(calls[0]!.body).toMatchObject({ t0_s: 0.58, e0_rad_s: 5, theta0_rad: 0.3 });
+    calls[0]!.resolve(report());
+    await tick();
+    c.request(cfg(2)); // not yet flown: the maneuver-start values, no t0
+    expect(calls[1]!.body.t0_s).toBeUndefined();
+    expect(calls[1]!.body).toMatchObject({ e0_rad_s: 0.01, theta0_rad: 0.001 });
+    calls[1]!.resolve(report());
+    await tick();
+    c.setInitial({ t0_s: 0.61, e0_rad_s: 4, theta0_rad: 0.2 }, { config: cfg(2), start }); // its run arrived
+    expect(calls[2]!.body).toMatchObject({ t0_s: 0.61, e0_rad_s: 4 });
+  });
+
   it('with a delay, a burst of edits is one request', async () => {
     const { calls, fetcher } = manual();
     const c = new CertifyClient(fetcher, { result: () => {}, error: () => {} }, 5);
@@ -199,6 +217,8 @@ describe('badgeModel', () => {
     const later = badgeModel(report({ maneuver_index: 2, t0_s: 4.25, e_omega0_rad_s: 0.75 }));
     expect(later.details.join(' ')).toContain('curves from t0 = 4.25 s (maneuver 3): |e_ω(t0)| = 0.75 rad/s');
     expect(badgeModel(report({ envelope: null })).details.join(' ')).not.toContain('curves from');
+    expect(m.curves).toBe(true);
+    expect(badgeModel(report({ method: 'hull_4_26_4_27', envelope: null, margin: 0.2 })).curves).toBe(false);
   });
   it('not certified: the failing block and its margin', () => {
     const m = badgeModel(report({ certified: false, binding_block: 'A_e2-B_e', margin: -0.031, decay_rate_per_s: null, envelope: null }));

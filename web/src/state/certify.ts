@@ -14,6 +14,7 @@ import type { CompactRun, RunConfig } from '../api/types';
 import type { CertifyBody, CertifyReport } from '../api/certify';
 import type { ApiError } from '../api/http';
 import { fmtNum } from './diff';
+import { jsonEqual } from './patch';
 
 export type Fetcher = (body: CertifyBody, signal: AbortSignal) => Promise<CertifyReport>;
 
@@ -95,6 +96,8 @@ export class CertifyClient {
   private cfgSeq = 0;
   private timer: ReturnType<typeof setTimeout> | null = null;
   private initial: Initial | null = null;
+  /** The run the initial conditions come from: its configuration and its values at the maneuver start. */
+  private initialFor: { config: RunConfig; start: Initial | null } | null = null;
   private config: RunConfig | null = null;
   /** Sequence number of the answer shown last. */
   shown = 0;
@@ -113,8 +116,15 @@ export class CertifyClient {
     this.schedule();
   }
 
-  /** A new run arrived: ask again if its initial conditions differ. */
-  setInitial(init: Initial | null): void {
+  /**
+   * A new run arrived: ask again if its initial conditions differ. `from`
+   * names the run's configuration and its values at the maneuver start:
+   * while the edited configuration differs from the run's (its maneuver may
+   * be timed differently, so the run's t0 may not exist there), requests
+   * carry the maneuver-start values and no t0.
+   */
+  setInitial(init: Initial | null, from: { config: RunConfig; start: Initial | null } | null = null): void {
+    this.initialFor = from;
     const same =
       (init === null && this.initial === null) ||
       (init !== null && this.initial !== null && init.t0_s === this.initial.t0_s && init.e0_rad_s === this.initial.e0_rad_s && init.theta0_rad === this.initial.theta0_rad);
@@ -129,6 +139,10 @@ export class CertifyClient {
 
   private body(): CertifyBody | null {
     if (!this.config) return null;
+    const f = this.initialFor;
+    if (this.initial && f && !jsonEqual(f.config, this.config)) {
+      return { config: this.config, ...(f.start ? { e0_rad_s: f.start.e0_rad_s, theta0_rad: f.start.theta0_rad } : {}) };
+    }
     return { config: this.config, ...(this.initial ?? {}) };
   }
 
@@ -183,6 +197,8 @@ export interface BadgeModel {
   title: string;
   /** The figures, each with its unit. */
   details: string[];
+  /** The certificate draws curves on the plots (Proposition 2.5), so where they start can be chosen. */
+  curves?: boolean;
 }
 
 const METHOD: Record<string, string> = {
@@ -209,10 +225,10 @@ export function badgeModel(r: CertifyReport): BadgeModel {
       details.push(`curves from t0 = ${fmtNum(r.t0_s, 4)} s${k}: |e_ω(t0)| = ${fmtNum(r.e_omega0_rad_s, 3)} rad/s, Θ(t0) = ${fmtNum(r.theta0_rad, 3)} rad (simulated state)`);
     }
     if (axes) details.push(`all ${axes}`);
-    return { state: 'certified', title: `certified (${m})`, details };
+    return { state: 'certified', title: `certified (${m})`, details, curves: r.method === 'proposition_2_5' };
   }
   const seg = r.worst_segment !== null && r.segments.length > 1 ? ` on sub-rotation ${r.worst_segment + 1}` : '';
   const details = [`block ${r.binding_block ?? '?'} fails${seg}`];
   if (r.margin !== null) details.push(`margin ${r.method === 'proposition_2_5' ? 't' : 'λ_min/|λ_max|'} = ${fmtNum(r.margin, 3)}`);
-  return { state: 'not-certified', title: `not certified (${m})`, details };
+  return { state: 'not-certified', title: `not certified (${m})`, details, curves: r.method === 'proposition_2_5' };
 }

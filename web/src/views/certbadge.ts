@@ -18,6 +18,7 @@ export class CertBadge {
   private head: HTMLElement;
   private list: HTMLElement;
   private busy: HTMLElement;
+  private fromRow: HTMLElement;
 
   constructor(app: App) {
     this.head = h('strong.cert-head', {}, 'certificate…');
@@ -37,6 +38,7 @@ export class CertBadge {
       const f: BoundsFrom = mode === 'cursor' ? { mode, t_s: app.group.scrub } : mode === 'start' ? { mode } : { mode: 'peak' };
       app.setBoundsFrom(f);
     });
+    this.fromRow = h('div.cert-from', { hidden: true }, h('label', { for: fromId }, 'curves on the plots start at '), from);
     this.el = h(
       'div.cert-badge',
       { id: 'cert-badge', 'data-state': 'pending' },
@@ -46,7 +48,7 @@ export class CertBadge {
         h('div.cert-title', {}, this.head, this.busy, ' ', h('small.bound-label', {}, 'bound — a computed guarantee, not a simulation')),
         this.list,
       ),
-      h('div.cert-from', {}, h('label', { for: fromId }, 'curves on the plots start at '), from),
+      this.fromRow,
     );
     app.ev.on('cert', (r) => this.show(badgeModel(r), app.certSeq));
     app.ev.on('certError', (e) =>
@@ -59,6 +61,7 @@ export class CertBadge {
     this.el.dataset.state = m.state;
     this.head.textContent = `${m.state === 'certified' ? '✓' : m.state === 'not-certified' ? '✗' : '–'} ${m.title}`;
     this.list.replaceChildren(...m.details.map((d) => h('li', {}, d)));
+    this.fromRow.hidden = !m.curves;
     window.__aerobatCert = { seq, shownAt: performance.now(), state: m.state };
   }
 }

@@ -29,6 +29,8 @@ export class ComparePanel {
   private screen: OnScreen;
   /** A run arrived while the panel was off screen. */
   private stale = false;
+  /** The bake-off form lists the controllers (GET /api/controllers had answered when it was built). */
+  private formReady = false;
 
   constructor(app: App) {
     this.app = app;
@@ -45,11 +47,11 @@ export class ComparePanel {
     });
     app.ev.on('run', () => {
       const pin = this.el.querySelector<HTMLButtonElement>('#pin-run');
-      if (!pin) return this.render();
-      pin.disabled = !app.run;
-      if (!app.pins.length) return;
-      if (this.screen.visible) this.render();
-      else this.stale = true;
+      if (pin) pin.disabled = !app.run;
+      // Redrawn now only if what it shows depends on the run (pins) or was
+      // drawn before the controller list arrived; else when next in view.
+      if (!this.screen.visible) this.stale = true;
+      else if (!pin || app.pins.length || !this.formReady) this.render();
     });
   }
 
@@ -209,6 +211,7 @@ export class ComparePanel {
       this.bake,
     );
     fill(this.bake, this.renderBakeoffForm(), this.bakeOut);
+    this.formReady = app.controllers.length > 0;
   }
 
   private pinCurrent(): void {
