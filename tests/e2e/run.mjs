@@ -250,6 +250,38 @@ const scenarios = [
       figures.push(`gain slider drag: ${((r1 - r0) / secs).toFixed(1)} live re-simulations/s over ${secs.toFixed(1)} s (${i} pointer moves; last run ${Number(lat[0]).toFixed(1)} ms on the server, ${Number(lat[1]).toFixed(0)} ms round trip)`);
       await settle(page);
       assert(r1 - r0 >= 2, `several runs while dragging (${r1 - r0})`);
+      // The same drag as the page sees it from a mouse: one slider `input`
+      // event per animation frame (a browser coalesces pointer moves to the
+      // frame rate), without Playwright's per-move round trip through the
+      // browser process (each page.mouse.move above waits for its ack).
+      const stream = await page.evaluate(
+        () =>
+          new Promise((resolve) => {
+            const range = /** @type {HTMLInputElement} */ (document.querySelector('input[data-field-slider="controller.lambda"]'));
+            const live = window.aerobat?.app.live;
+            const v0 = Number(range.value);
+            const runs0 = live?.received ?? 0;
+            const t0 = performance.now();
+            let frames = 0;
+            const step = () => {
+              const t = performance.now() - t0;
+              if (t >= 4000) {
+                range.dispatchEvent(new Event('change', { bubbles: true }));
+                resolve({ runs: (live?.received ?? 0) - runs0, frames, secs: t / 1000 });
+                return;
+              }
+              frames += 1;
+              range.value = String(Math.round(v0 * (0.7 + 0.3 * Math.abs(Math.sin(frames / 25)))));
+              range.dispatchEvent(new Event('input', { bubbles: true }));
+              requestAnimationFrame(step);
+            };
+            requestAnimationFrame(step);
+          }),
+      );
+      const st = /** @type {{ runs: number, frames: number, secs: number }} */ (stream);
+      figures.push(`gain slider, one input event per frame: ${(st.runs / st.secs).toFixed(1)} live re-simulations/s over ${st.secs.toFixed(1)} s (${(st.frames / st.secs).toFixed(1)} input events/s)`);
+      await settle(page);
+      assert(st.runs >= 2, `several runs from the input stream (${st.runs})`);
       assert(problems.length === 0, `console: ${problems.join(' | ')}`);
       await ctx.close();
     },
