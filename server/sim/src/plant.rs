@@ -411,11 +411,10 @@ impl Plant {
         let q = s.q_world_from_body();
         let vb = q.rotate_inv(s.vel_world_m_s());
         let vc = hub_climb_velocities(vb, s.omega_body_rad_s(), &self.hubs);
-        let w = s.rotor_speed_rad_s();
+        let l = self.aero.loads4(s.rotor_speed_rad_s(), vc, self.lambda_i);
+        self.lambda_i = l.lambda_i;
         for i in 0..4 {
-            let (l, li) = self.aero.load(w[i], vc[i], self.lambda_i[i]);
-            self.lambda_i[i] = li;
-            self.loads[i] = (l.thrust_per_omega2, l.torque_per_omega2);
+            self.loads[i] = (l.thrust_per_omega2[i], l.torque_per_omega2[i]);
         }
     }
 

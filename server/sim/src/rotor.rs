@@ -67,6 +67,20 @@ pub struct RotorAero {
     pub ct_hover: f64,
     /// Hover inflow ratio λ_h = √(C_T0/2).
     pub lambda_hover: f64,
+    /// 2θ₀/3 of the blade-element C_T (precomputed: a division per call otherwise).
+    two_theta0_over_3: f64,
+    /// ρπR⁴·R, kg·m² (Q = ρπR⁴·R Ω² C_Q).
+    rho_a_r2_r: f64,
+}
+
+/// The loads of the four rotors at one inflow sample (see
+/// [`RotorAero::loads4`]): per rotor T/Ω² and Q/Ω², and the induced inflow
+/// ratios that warm-start the next sample.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RotorLoads4 {
+    pub thrust_per_omega2: [f64; 4],
+    pub torque_per_omega2: [f64; 4],
+    pub lambda_i: [f64; 4],
 }
 
 /// Aerodynamic state of a rotor at one inflow.
@@ -98,6 +112,8 @@ impl RotorAero {
             profile_cq: cq0 - lh * ct0,
             ct_hover: ct0,
             lambda_hover: lh,
+            two_theta0_over_3: 2.0 * theta0 / 3.0,
+            rho_a_r2_r: rho_a_r2 * r,
         }
     }
 
@@ -105,12 +121,13 @@ impl RotorAero {
     #[inline]
     fn blade_ct(&self, lambda: f64) -> f64 {
         let a = self.half_sigma_a_over_2;
-        a * (2.0 * self.theta0_rad / 3.0 - lambda)
+        a * (self.two_theta0_over_3 - lambda)
     }
 
     /// Loads at rotor speed `omega` (rad/s) and axial climb velocity `v_climb`
     /// (m/s). `lambda_i_guess` warm-starts the descent iteration; the returned
     /// induced inflow ratio can be fed back next step.
+    #[inline]
     pub fn load(&self, omega: f64, v_climb: f64, lambda_i_guess: f64) -> (RotorLoad, f64) {
         if omega < 1.0 {
             return (RotorLoad::default(), lambda_i_guess);
@@ -121,7 +138,7 @@ impl RotorAero {
         let (ct, li) = if lc >= 0.0 {
             // 2λ_i² + (2λ_c + A)λ_i + A(λ_c − 2θ₀/3) = 0, A = σa/4.
             let b = 2.0 * lc + a;
-            let c = a * (lc - 2.0 * self.theta0_rad / 3.0);
+            let c = a * (lc - self.two_theta0_over_3);
             let disc = (b * b - 8.0 * c).max(0.0);
             let li = ((-b + disc.sqrt()) / 4.0).max(0.0);
             let ct = 2.0 * li * (lc + li);
@@ -150,15 +167,117 @@ impl RotorAero {
         let cq = lambda * ct + self.profile_cq;
         let load = RotorLoad {
             thrust_per_omega2: self.rho_a_r2 * ct,
-            torque_per_omega2: self.rho_a_r2 * self.radius_m * cq,
+            torque_per_omega2: self.rho_a_r2_r * cq,
             induced_velocity_m_s: li * tip,
         };
         (load, li)
     }
+
+    /// [`RotorAero::load`] for the four rotors at once: the same arithmetic
+    /// in the same order (bit-identical results), laid out stage by stage
+    /// across the rotors and without a branch on the flow state, so that the
+    /// four div/sqrt chains overlap instead of waiting on each other or on a
+    /// mispredicted climb/descent branch (near hover λ_c changes sign from
+    /// sample to sample). Every rotor evaluates both the climb/hover closed
+    /// form (axial (4.7)–(4.10)) and the two descent passes, and keeps the one
+    /// its λ_c selects; a descent pass whose v_h vanishes ends with λ_i = 0 as
+    /// `load`'s early exit does.
+    #[inline]
+    pub fn loads4(
+        &self,
+        omega: [f64; 4],
+        v_climb: [f64; 4],
+        lambda_i_guess: [f64; 4],
+    ) -> RotorLoads4 {
+        let a = self.half_sigma_a_over_2;
+        let t23 = self.two_theta0_over_3;
+        let mut lc = [0.0; 4];
+        let mut ct = [0.0; 4];
+        let mut li = [0.0; 4];
+        let mut li1 = [0.0; 4];
+        let mut ct1 = [0.0; 4];
+        let mut lh = [0.0; 4];
+        for i in 0..4 {
+            lc[i] = v_climb[i] / (omega[i] * self.radius_m);
+        }
+        // Climb and hover: 2λ_i² + (2λ_c + A)λ_i + A(λ_c − 2θ₀/3) = 0.
+        for i in 0..4 {
+            let b = 2.0 * lc[i] + a;
+            let c = a * (lc[i] - t23);
+            let disc = (b * b - 8.0 * c).max(0.0);
+            li[i] = ((-b + disc.sqrt()) / 4.0).max(0.0);
+            ct[i] = (2.0 * li[i] * (lc[i] + li[i])).max(0.0);
+        }
+        // Descent, first pass from the warm start.
+        for i in 0..4 {
+            let g = lambda_i_guess[i];
+            li1[i] = if g > 0.0 { g } else { self.lambda_hover };
+            ct1[i] = self.blade_ct(lc[i] + li1[i]).max(0.0);
+            lh[i] = (ct1[i] / 2.0).sqrt();
+        }
+        for i in 0..4 {
+            let next = lh[i] * induced_ratio_descent(lc[i] / lh[i]);
+            li1[i] = if lh[i] < 1e-9 {
+                0.0
+            } else {
+                0.5 * (li1[i] + next)
+            };
+        }
+        // Second pass (skipped, as in `load`, after a vanishing first one).
+        let mut ct2 = [0.0; 4];
+        let mut lh2 = [0.0; 4];
+        for i in 0..4 {
+            ct2[i] = self.blade_ct(lc[i] + li1[i]).max(0.0);
+            lh2[i] = (ct2[i] / 2.0).sqrt();
+        }
+        let mut out = RotorLoads4::default();
+        for i in 0..4 {
+            let next = lh2[i] * induced_ratio_descent(lc[i] / lh2[i]);
+            let li2 = if lh2[i] < 1e-9 {
+                0.0
+            } else {
+                0.5 * (li1[i] + next)
+            };
+            let dead1 = lh[i] < 1e-9;
+            // λ_c ≥ 0 keeps the climb solution; descent (or NaN) the iterated one.
+            let climb = lc[i] >= 0.0;
+            if !climb {
+                ct[i] = if dead1 { ct1[i] } else { ct2[i] };
+                li[i] = if dead1 { 0.0 } else { li2 };
+            }
+            let cq = (lc[i] + li[i]) * ct[i] + self.profile_cq;
+            // A stopped rotor (Ω < 1 rad/s) carries no load and keeps its guess.
+            let stopped = omega[i] < 1.0;
+            out.thrust_per_omega2[i] = if stopped { 0.0 } else { self.rho_a_r2 * ct[i] };
+            out.torque_per_omega2[i] = if stopped { 0.0 } else { self.rho_a_r2_r * cq };
+            out.lambda_i[i] = if stopped { lambda_i_guess[i] } else { li[i] };
+        }
+        out
+    }
 }
 
 /// v_i/v_h in descent as a function of x = V/v_h < 0 (see module docs).
+///
+/// The vortex-ring fit is the only case a descent meets in flight; the
+/// momentum-theory ends (x ≤ −2, x ≥ 0) live in a separate, never-inlined
+/// function so that the compiler does not speculate their square roots on
+/// every call (the solve is bound by div/sqrt throughput).
+#[inline]
 pub fn induced_ratio_descent(x: f64) -> f64 {
+    if x > -2.0 && x < 0.0 {
+        let [k0, k1, k2, k3, k4] = LEISHMAN;
+        let poly = k0 + x * (k1 + x * (k2 + x * (k3 + x * k4)));
+        poly - 0.15 - 0.013 * (-x)
+    } else {
+        induced_ratio_momentum(x)
+    }
+}
+
+/// [`induced_ratio_descent`] written out over all x: also the windmill-brake
+/// and climb ends of momentum theory.
+#[cold]
+#[inline(never)]
+fn induced_ratio_momentum(x: f64) -> f64 {
     if x <= -2.0 {
         -x / 2.0 - (x * x / 4.0 - 1.0).max(0.0).sqrt()
     } else if x < 0.0 {
@@ -228,6 +347,77 @@ mod tests {
     fn aero() -> (RotorAero, Vehicle) {
         let v = builtin("crazyflie2").unwrap();
         (RotorAero::new(&v, 1.225), v)
+    }
+
+    /// Same bits, or both NaN.
+    fn same(a: f64, b: f64) -> bool {
+        a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+    }
+
+    #[test]
+    fn descent_ratio_fast_path_is_the_full_formula() {
+        for k in -4000..=400 {
+            let x = k as f64 * 1e-3;
+            for x in [
+                x,
+                x + 1e-17,
+                -1e-300,
+                -0.0,
+                0.0,
+                f64::NAN,
+                f64::NEG_INFINITY,
+            ] {
+                let (a, b) = (induced_ratio_descent(x), induced_ratio_momentum(x));
+                assert!(same(a, b), "x = {x}: {a} vs {b}");
+            }
+        }
+    }
+
+    #[test]
+    fn four_rotor_solve_is_bit_identical_to_the_scalar_one() {
+        let (a, _) = aero();
+        let omegas = [0.0, 0.5, 1.0, 3.0, 500.0, 2000.0, 2600.0, f64::NAN];
+        let climbs = [
+            -40.0,
+            -12.0,
+            -8.0,
+            -3.0,
+            -1.0,
+            -0.1,
+            -1e-300,
+            -0.0,
+            0.0,
+            1e-12,
+            0.5,
+            3.0,
+            20.0,
+            f64::NAN,
+        ];
+        let guesses = [0.0, -0.1, 0.02, 0.05, 0.3];
+        let mut cases = Vec::new();
+        for &w in &omegas {
+            for &v in &climbs {
+                for &g in &guesses {
+                    cases.push((w, v, g));
+                }
+            }
+        }
+        // Every case in every lane, next to different neighbours.
+        for (k, chunk) in cases.windows(4).enumerate() {
+            let mut lanes = [chunk[0], chunk[1], chunk[2], chunk[3]];
+            lanes.rotate_left(k % 4);
+            let l4 = a.loads4(lanes.map(|c| c.0), lanes.map(|c| c.1), lanes.map(|c| c.2));
+            for i in 0..4 {
+                let (w, v, g) = lanes[i];
+                let (l, li) = a.load(w, v, g);
+                assert!(
+                    same(l4.thrust_per_omega2[i], l.thrust_per_omega2)
+                        && same(l4.torque_per_omega2[i], l.torque_per_omega2)
+                        && same(l4.lambda_i[i], li),
+                    "omega {w}, v {v}, guess {g}: {l4:?} lane {i} vs {l:?}, {li}"
+                );
+            }
+        }
     }
 
     #[test]
