@@ -48,6 +48,7 @@
 
 use crate::math::Vec3;
 use crate::vehicle::Vehicle;
+use wide::{CmpGe, CmpGt, CmpLt, f64x4};
 
 const LEISHMAN: [f64; 5] = [1.15, -1.125, -1.372, -1.718, -0.655];
 
@@ -174,14 +175,12 @@ impl RotorAero {
     }
 
     /// [`RotorAero::load`] for the four rotors at once: the same arithmetic
-    /// in the same order (bit-identical results), laid out stage by stage
-    /// across the rotors and without a branch on the flow state, so that the
-    /// four div/sqrt chains overlap instead of waiting on each other or on a
-    /// mispredicted climb/descent branch (near hover λ_c changes sign from
-    /// sample to sample). Every rotor evaluates both the climb/hover closed
-    /// form (axial (4.7)–(4.10)) and the two descent passes, and keeps the one
-    /// its λ_c selects; a descent pass whose v_h vanishes ends with λ_i = 0 as
-    /// `load`'s early exit does.
+    /// in the same order (bit-identical results), four lanes wide (two SSE2
+    /// registers), without a branch on the flow state. Every rotor evaluates
+    /// both the climb/hover closed form (axial (4.7)–(4.10)) and the two
+    /// descent passes, and keeps the one its λ_c selects; a descent pass whose
+    /// v_h vanishes ends with λ_i = 0 as `load`'s early exit does. The solve is
+    /// bound by div/sqrt: four lanes share each instruction and its latency.
     #[inline]
     pub fn loads4(
         &self,
@@ -189,71 +188,72 @@ impl RotorAero {
         v_climb: [f64; 4],
         lambda_i_guess: [f64; 4],
     ) -> RotorLoads4 {
-        let a = self.half_sigma_a_over_2;
-        let t23 = self.two_theta0_over_3;
-        let mut lc = [0.0; 4];
-        let mut ct = [0.0; 4];
-        let mut li = [0.0; 4];
-        let mut li1 = [0.0; 4];
-        let mut ct1 = [0.0; 4];
-        let mut lh = [0.0; 4];
-        for i in 0..4 {
-            lc[i] = v_climb[i] / (omega[i] * self.radius_m);
-        }
+        let k = f64x4::splat;
+        let zero = k(0.0);
+        let a = k(self.half_sigma_a_over_2);
+        let t23 = k(self.two_theta0_over_3);
+        let w = f64x4::new(omega);
+        let g = f64x4::new(lambda_i_guess);
+        let lc = f64x4::new(v_climb) / (w * k(self.radius_m));
         // Climb and hover: 2λ_i² + (2λ_c + A)λ_i + A(λ_c − 2θ₀/3) = 0.
-        for i in 0..4 {
-            let b = 2.0 * lc[i] + a;
-            let c = a * (lc[i] - t23);
-            let disc = (b * b - 8.0 * c).max(0.0);
-            li[i] = ((-b + disc.sqrt()) / 4.0).max(0.0);
-            ct[i] = (2.0 * li[i] * (lc[i] + li[i])).max(0.0);
+        // (`fast_max(x, 0)` is x > 0 ? x : 0, what `f64::max(x, 0.0)` gives.)
+        let b = k(2.0) * lc + a;
+        let c = a * (lc - t23);
+        let disc = (b * b - k(8.0) * c).fast_max(zero);
+        let li_up = ((-b + disc.sqrt()) / k(4.0)).fast_max(zero);
+        let ct_up = (k(2.0) * li_up * (lc + li_up)).fast_max(zero);
+        // Descent (λ_c < 0 or NaN), first pass from the warm start.
+        let descent = !lc.cmp_ge(zero);
+        let li0 = g.cmp_gt(zero).blend(g, k(self.lambda_hover));
+        let ct1 = (a * (t23 - (lc + li0))).fast_max(zero);
+        let lh1 = (ct1 / k(2.0)).sqrt();
+        let dead1 = lh1.cmp_lt(k(1e-9));
+        let r1 = induced_ratio_descent4(lc / lh1, descent & !dead1);
+        let li1 = dead1.blend(zero, k(0.5) * (li0 + lh1 * r1));
+        // Second pass (its result unused after a vanishing first one).
+        let ct2 = (a * (t23 - (lc + li1))).fast_max(zero);
+        let lh2 = (ct2 / k(2.0)).sqrt();
+        let dead2 = lh2.cmp_lt(k(1e-9));
+        let r2 = induced_ratio_descent4(lc / lh2, descent & !dead1 & !dead2);
+        let li2 = dead2.blend(zero, k(0.5) * (li1 + lh2 * r2));
+        let ct = descent.blend(dead1.blend(ct1, ct2), ct_up);
+        let li = descent.blend(dead1.blend(zero, li2), li_up);
+        let cq = (lc + li) * ct + k(self.profile_cq);
+        // A stopped rotor (Ω < 1 rad/s) carries no load and keeps its guess.
+        let stopped = w.cmp_lt(k(1.0));
+        RotorLoads4 {
+            thrust_per_omega2: stopped.blend(zero, k(self.rho_a_r2) * ct).to_array(),
+            torque_per_omega2: stopped.blend(zero, k(self.rho_a_r2_r) * cq).to_array(),
+            lambda_i: stopped.blend(g, li).to_array(),
         }
-        // Descent, first pass from the warm start.
-        for i in 0..4 {
-            let g = lambda_i_guess[i];
-            li1[i] = if g > 0.0 { g } else { self.lambda_hover };
-            ct1[i] = self.blade_ct(lc[i] + li1[i]).max(0.0);
-            lh[i] = (ct1[i] / 2.0).sqrt();
-        }
-        for i in 0..4 {
-            let next = lh[i] * induced_ratio_descent(lc[i] / lh[i]);
-            li1[i] = if lh[i] < 1e-9 {
-                0.0
-            } else {
-                0.5 * (li1[i] + next)
-            };
-        }
-        // Second pass (skipped, as in `load`, after a vanishing first one).
-        let mut ct2 = [0.0; 4];
-        let mut lh2 = [0.0; 4];
-        for i in 0..4 {
-            ct2[i] = self.blade_ct(lc[i] + li1[i]).max(0.0);
-            lh2[i] = (ct2[i] / 2.0).sqrt();
-        }
-        let mut out = RotorLoads4::default();
-        for i in 0..4 {
-            let next = lh2[i] * induced_ratio_descent(lc[i] / lh2[i]);
-            let li2 = if lh2[i] < 1e-9 {
-                0.0
-            } else {
-                0.5 * (li1[i] + next)
-            };
-            let dead1 = lh[i] < 1e-9;
-            // λ_c ≥ 0 keeps the climb solution; descent (or NaN) the iterated one.
-            let climb = lc[i] >= 0.0;
-            if !climb {
-                ct[i] = if dead1 { ct1[i] } else { ct2[i] };
-                li[i] = if dead1 { 0.0 } else { li2 };
-            }
-            let cq = (lc[i] + li[i]) * ct[i] + self.profile_cq;
-            // A stopped rotor (Ω < 1 rad/s) carries no load and keeps its guess.
-            let stopped = omega[i] < 1.0;
-            out.thrust_per_omega2[i] = if stopped { 0.0 } else { self.rho_a_r2 * ct[i] };
-            out.torque_per_omega2[i] = if stopped { 0.0 } else { self.rho_a_r2_r * cq };
-            out.lambda_i[i] = if stopped { lambda_i_guess[i] } else { li[i] };
-        }
-        out
     }
+}
+
+/// [`induced_ratio_descent`] in four lanes: the vortex-ring fit, with the
+/// lanes of `needed` that fall outside −2 < x < 0 (never in flight) redone
+/// by the scalar formula. Lanes outside `needed` are left as they come.
+#[inline(always)]
+fn induced_ratio_descent4(x: f64x4, needed: f64x4) -> f64x4 {
+    let k = f64x4::splat;
+    let [k0, k1, k2, k3, k4] = LEISHMAN;
+    let poly = k(k0) + x * (k(k1) + x * (k(k2) + x * (k(k3) + x * k(k4))));
+    let ring = poly - k(0.15) - k(0.013) * (-x);
+    let fit = x.cmp_gt(k(-2.0)) & x.cmp_lt(k(0.0));
+    if (needed & !fit).any() {
+        ratio_lanes_outside_fit(x, ring)
+    } else {
+        ring
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn ratio_lanes_outside_fit(x: f64x4, ring: f64x4) -> f64x4 {
+    let (x, mut r) = (x.to_array(), ring.to_array());
+    for i in 0..4 {
+        r[i] = induced_ratio_descent(x[i]);
+    }
+    f64x4::new(r)
 }
 
 /// v_i/v_h in descent as a function of x = V/v_h < 0 (see module docs).
