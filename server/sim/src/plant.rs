@@ -10,6 +10,7 @@ use crate::math::{Quat, Vec3, cross, hadamard};
 use crate::mixer::{Mixer, YAW_SIGN};
 use crate::rotor::{MotorModel, RotorAero, hub_climb_velocities};
 use crate::vehicle::Vehicle;
+use wide::f64x4;
 
 /// Which actuator model is the truth.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -268,6 +269,25 @@ struct MotorFast {
     inv_rotor_inertia: f64,
 }
 
+/// The speed commands of one step and the hover drive torque they call for,
+/// Q_h(Ω_c) = k_m k_f Ω_c² (4.12), one lane per rotor.
+#[derive(Debug, Clone, Copy, Default)]
+struct RotorCmd {
+    omega: f64x4,
+    hold_torque: f64x4,
+}
+
+impl RotorCmd {
+    #[inline(always)]
+    fn new(m: &MotorFast, u: &ActuatorInput) -> RotorCmd {
+        let omega = f64x4::new(u.rotor_speed_cmd_rad_s);
+        RotorCmd {
+            omega,
+            hold_torque: f64x4::splat(m.hover_torque_per_omega2) * omega * omega,
+        }
+    }
+}
+
 /// The truth plant: parameters and the step function.
 #[derive(Debug, Clone)]
 pub struct Plant {
@@ -282,8 +302,10 @@ pub struct Plant {
     motor: Option<MotorModel>,
     motor_fast: MotorFast,
     hubs: [Vec3; 4],
-    /// Per-rotor loads held over the current step (rotor model).
-    loads: [(f64, f64); 4],
+    /// Per-rotor T/Ω² and Q/Ω² held over the current step (rotor model),
+    /// one lane per rotor.
+    thrust_coef: f64x4,
+    torque_coef: f64x4,
     lambda_i: [f64; 4],
     steps_since_loads: u32,
     /// Physics step, s (read-only: set through `PlantConfig::physics_dt_s`).
@@ -302,9 +324,15 @@ impl Plant {
     /// hoisted out of the stages (direct calls, so both inline).
     #[inline(always)]
     fn rk4<const ROTOR: bool>(&self, x: &[f64; STATE_LEN], u: &ActuatorInput) -> [f64; STATE_LEN] {
+        // The rotor commands' part of the drive torque is the same in all four stages.
+        let cmd = if ROTOR {
+            RotorCmd::new(&self.motor_fast, u)
+        } else {
+            RotorCmd::default()
+        };
         let f = |p: &Plant, x: &[f64; STATE_LEN], u: &ActuatorInput, d: &mut [f64; STATE_LEN]| {
             if ROTOR {
-                p.derivative_rotor(x, u, d)
+                p.derivative_rotor(x, &cmd, d)
             } else {
                 p.derivative(x, u, d)
             }
@@ -369,7 +397,8 @@ impl Plant {
                 inv_rotor_inertia: 1.0 / m.rotor_inertia_kg_m2,
             }),
             motor,
-            loads: [(0.0, 0.0); 4],
+            thrust_coef: f64x4::splat(0.0),
+            torque_coef: f64x4::splat(0.0),
             lambda_i: [0.0; 4],
             steps_since_loads: 0,
             dt: cfg.physics_dt_s,
@@ -413,9 +442,8 @@ impl Plant {
         let vc = hub_climb_velocities(vb, s.omega_body_rad_s(), &self.hubs);
         let l = self.aero.loads4(s.rotor_speed_rad_s(), vc, self.lambda_i);
         self.lambda_i = l.lambda_i;
-        for i in 0..4 {
-            self.loads[i] = (l.thrust_per_omega2[i], l.torque_per_omega2[i]);
-        }
+        self.thrust_coef = f64x4::new(l.thrust_per_omega2);
+        self.torque_coef = f64x4::new(l.torque_per_omega2);
     }
 
     /// Wrench on the body and the rotor accelerations at state `x`.
@@ -448,43 +476,48 @@ impl Plant {
                     [0.0; 4],
                 )
             }
-            ActuatorConfig::Rotor => {
-                let m = &self.motor_fast;
-                let mut t = [0.0; 4];
-                let mut wdot = [0.0; 4];
-                let mut yaw = 0.0;
-                for i in 0..4 {
-                    // Ω ≥ 0 is enforced after every step; stages stay within O(h) of it.
-                    let w = x[ACT + i];
-                    let (ct, cq) = self.loads[i];
-                    let w2 = w * w;
-                    t[i] = ct * w2;
-                    let q = cq * w2;
-                    let wc = u.rotor_speed_cmd_rad_s[i];
-                    // The drive cannot brake: max(0, ·) (written out: one maxsd).
-                    let drive_raw = m.damping * (wc - w) + m.hover_torque_per_omega2 * wc * wc;
-                    let drive = if drive_raw > 0.0 { drive_raw } else { 0.0 };
-                    wdot[i] = (drive - q) * m.inv_rotor_inertia;
-                    // Reaction of rotor i on the body about b3, (4.12).
-                    yaw += YAW_SIGN[i] * (q + m.rotor_inertia * wdot[i]);
-                }
-                // X layout (crate::mixer): τ1 = d(−T1 − T2 + T3 + T4), τ2 = d(−T1 + T2 + T3 − T4).
-                let d = self.mixer.arm_m;
-                let tau = [
-                    d * (-t[0] - t[1] + t[2] + t[3]),
-                    d * (-t[0] + t[1] + t[2] - t[3]),
-                    yaw,
-                ];
-                (
-                    AppliedWrench {
-                        thrust_n: t[0] + t[1] + t[2] + t[3],
-                        torque_nm: tau,
-                        rotor_thrust_n: t,
-                    },
-                    wdot,
-                )
-            }
+            ActuatorConfig::Rotor => self.rotor_wrench(x, &RotorCmd::new(&self.motor_fast, u)),
         }
+    }
+
+    /// The rotor-level wrench and rotor accelerations at state `x`, one lane
+    /// per rotor: T_i = (T/Ω²)_i Ω_i², Q_i = (Q/Ω²)_i Ω_i², the motor (4.12)
+    /// J_r Ω̇_i = τ_M,i − Q_i with the drive τ_M = max(0, B_eff (Ω_c − Ω) + Q_h(Ω_c))
+    /// (see [`crate::rotor`]), and the reactions on the body.
+    #[inline(always)]
+    fn rotor_wrench(&self, x: &[f64; STATE_LEN], cmd: &RotorCmd) -> (AppliedWrench, [f64; 4]) {
+        let k = f64x4::splat;
+        let m = &self.motor_fast;
+        // Ω ≥ 0 is enforced after every step; stages stay within O(h) of it.
+        let w = f64x4::new([x[ACT], x[ACT + 1], x[ACT + 2], x[ACT + 3]]);
+        let w2 = w * w;
+        let t = self.thrust_coef * w2;
+        let q = self.torque_coef * w2;
+        // The drive cannot brake: max(0, ·) (x > 0 ? x : 0, one maxpd).
+        let drive = (k(m.damping) * (cmd.omega - w) + cmd.hold_torque).fast_max(k(0.0));
+        let wdot = (drive - q) * k(m.inv_rotor_inertia);
+        // Reaction of rotor i on the body about b3, (4.12).
+        let reaction = (f64x4::new(YAW_SIGN) * (q + k(m.rotor_inertia) * wdot)).to_array();
+        let mut yaw = 0.0;
+        for r in reaction {
+            yaw += r;
+        }
+        let t = t.to_array();
+        // X layout (crate::mixer): τ1 = d(−T1 − T2 + T3 + T4), τ2 = d(−T1 + T2 + T3 − T4).
+        let d = self.mixer.arm_m;
+        let tau = [
+            d * (-t[0] - t[1] + t[2] + t[3]),
+            d * (-t[0] + t[1] + t[2] - t[3]),
+            yaw,
+        ];
+        (
+            AppliedWrench {
+                thrust_n: t[0] + t[1] + t[2] + t[3],
+                torque_nm: tau,
+                rotor_thrust_n: t,
+            },
+            wdot.to_array(),
+        )
     }
 
     /// The wrench applied at state `s` (for telemetry).
@@ -536,8 +569,8 @@ impl Plant {
     /// rotors, and the motor dynamics (4.12). The same arithmetic as
     /// [`Plant::derivative`] with the actuator dispatch hoisted out of RK4.
     #[inline(always)]
-    fn derivative_rotor(&self, x: &[f64; STATE_LEN], u: &ActuatorInput, d: &mut [f64; STATE_LEN]) {
-        let (wr, rotor_dot) = self.wrench(x, u, [0.0; 3]);
+    fn derivative_rotor(&self, x: &[f64; STATE_LEN], cmd: &RotorCmd, d: &mut [f64; STATE_LEN]) {
+        let (wr, rotor_dot) = self.rotor_wrench(x, cmd);
         self.rigid_body_derivative(x, wr.thrust_n, wr.torque_nm, d);
         d[ACT..ACT + 4].copy_from_slice(&rotor_dot);
     }

@@ -220,10 +220,15 @@ impl Sensors {
         }
     }
 
-    /// Records the truth at one physics step (call every step).
+    /// Records the truth at one physics step (call every step when
+    /// [`Sensors::records_every_step`], otherwise at least at every sample).
     #[inline]
     pub fn record(&mut self, truth: SensedTruth) {
-        self.head = (self.head + 1) % self.ring.len();
+        // Wrap by comparison: a `%` is a 64-bit division.
+        self.head += 1;
+        if self.head == self.ring.len() {
+            self.head = 0;
+        }
         self.ring[self.head] = truth;
         self.filled = (self.filled + 1).min(self.ring.len());
     }

@@ -243,12 +243,15 @@ fn simulate_inner(
         if control_tick || telemetry_tick || sensors.records_every_step() {
             applied = plant.applied(&state, &cmd);
         }
-        sensors.record(SensedTruth {
-            omega_body_rad_s: omega,
-            specific_force_body_m_s2: [0.0, 0.0, applied.thrust_n / v.mass_kg],
-            altitude_m: pos[2],
-            horizontal_m: [pos[0], pos[1]],
-        });
+        // Without latency a sample reads only the truth recorded at its own tick.
+        if control_tick || sensors.records_every_step() {
+            sensors.record(SensedTruth {
+                omega_body_rad_s: omega,
+                specific_force_body_m_s2: [0.0, 0.0, applied.thrust_n / v.mass_kg],
+                altitude_m: pos[2],
+                horizontal_m: [pos[0], pos[1]],
+            });
+        }
 
         // ω_d at physics resolution (continuous-time reference for the metrics).
         let m_times = schedule.maneuvers[idx];
