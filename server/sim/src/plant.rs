@@ -231,7 +231,13 @@ impl PlantState {
     pub fn is_finite(&self) -> bool {
         // A NaN or ±∞ anywhere makes the sum non-finite; finite states of
         // this model are many orders of magnitude below f64::MAX / 17.
-        self.0.iter().sum::<f64>().is_finite()
+        // Summed as a tree (five adds deep, not sixteen): the check waits on
+        // the step's last results, and a long chain of adds after them holds
+        // up the next step's work in the reorder buffer.
+        let x = &self.0;
+        let v = |i: usize| f64x4::new([x[i], x[i + 1], x[i + 2], x[i + 3]]);
+        let [a, b, c, d] = ((v(0) + v(4)) + (v(8) + v(12))).to_array();
+        (((a + b) + (c + d)) + x[16]).is_finite()
     }
 }
 
@@ -695,6 +701,20 @@ mod tests {
         assert!((e1 - e0).abs() < 1e-9 * e0, "energy {e0} -> {e1}");
         let dh = norm(crate::math::sub(h1, h0));
         assert!(dh < 1e-9 * norm(h0), "momentum drift {dh}");
+    }
+
+    #[test]
+    fn state_finiteness_sees_every_component() {
+        let mut p = plant(ActuatorConfig::Rotor);
+        let s = p.hover_state([1.0, -2.0, 3.0]);
+        assert!(s.is_finite());
+        for i in 0..STATE_LEN {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut t = s;
+                t.0[i] = bad;
+                assert!(!t.is_finite(), "component {i} = {bad}");
+            }
+        }
     }
 
     #[test]
