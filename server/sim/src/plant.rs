@@ -438,7 +438,10 @@ impl Plant {
         s
     }
 
-    /// Recomputes the inflow-dependent rotor coefficients at the step's start.
+    /// Recomputes the inflow-dependent rotor coefficients at the step's start
+    /// (inlined into [`Plant::step`]: the next step waits on its result, and
+    /// a call boundary makes the state round-trip through memory).
+    #[inline(always)]
     pub fn update_loads(&mut self, s: &PlantState) {
         if !matches!(self.actuator, ActuatorConfig::Rotor) {
             return;
