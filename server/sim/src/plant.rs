@@ -438,14 +438,18 @@ impl Plant {
         s
     }
 
-    /// Recomputes the inflow-dependent rotor coefficients at the step's start
-    /// (inlined into [`Plant::step`]: the next step waits on its result, and
-    /// a call boundary makes the state round-trip through memory).
-    #[inline(always)]
+    /// Recomputes the inflow-dependent rotor coefficients at the step's start.
     pub fn update_loads(&mut self, s: &PlantState) {
-        if !matches!(self.actuator, ActuatorConfig::Rotor) {
-            return;
+        if matches!(self.actuator, ActuatorConfig::Rotor) {
+            self.refresh_rotor_loads(s);
         }
+    }
+
+    /// [`Plant::update_loads`] for the rotor model, inlined into its step:
+    /// the next step waits on the result, and a call boundary makes the state
+    /// round-trip through memory.
+    #[inline(always)]
+    fn refresh_rotor_loads(&mut self, s: &PlantState) {
         let q = s.q_world_from_body();
         let vb = q.rotate_inv(s.vel_world_m_s());
         let vc = hub_climb_velocities(vb, s.omega_body_rad_s(), &self.hubs);
@@ -637,19 +641,24 @@ impl Plant {
     /// One RK4 step of `dt` with the input held; renormalises the quaternion
     /// and refreshes the rotor loads for the next step.
     pub fn step(&mut self, s: &mut PlantState, u: &ActuatorInput) {
-        let mut out = if matches!(self.actuator, ActuatorConfig::Rotor) {
-            self.rk4::<true>(&s.0, u)
+        // One function per path: sharing one body (and its register
+        // allocation) made the lighter models pay for the rotor model's code.
+        if matches!(self.actuator, ActuatorConfig::Rotor) {
+            self.step_rotor(s, u);
         } else {
-            self.rk4::<false>(&s.0, u)
-        };
+            self.step_lumped(s, u);
+        }
+    }
+
+    #[inline(never)]
+    fn step_rotor(&mut self, s: &mut PlantState, u: &ActuatorInput) {
+        let mut out = self.rk4::<true>(&s.0, u);
         let q = Quat([out[6], out[7], out[8], out[9]]).normalized();
         out[6..10].copy_from_slice(&q.0);
-        if matches!(self.actuator, ActuatorConfig::Rotor) {
-            let wmax = self.max_rotor_speed() * 1.05;
-            for w in &mut out[ACT..ACT + 4] {
-                // clamp(0, wmax), NaN kept out of the comparison chain.
-                *w = if *w > 0.0 { w.min(wmax) } else { 0.0 };
-            }
+        let wmax = self.max_rotor_speed() * 1.05;
+        for w in &mut out[ACT..ACT + 4] {
+            // clamp(0, wmax), NaN kept out of the comparison chain.
+            *w = if *w > 0.0 { w.min(wmax) } else { 0.0 };
         }
         s.0 = out;
         // Inflow-dependent coefficients: refreshed every LOAD_EVERY steps
@@ -657,7 +666,20 @@ impl Plant {
         self.steps_since_loads += 1;
         if self.steps_since_loads >= LOAD_EVERY {
             self.steps_since_loads = 0;
-            self.update_loads(s);
+            self.refresh_rotor_loads(s);
+        }
+    }
+
+    /// The ideal and lag models (no inflow-dependent loads to refresh).
+    #[inline(never)]
+    fn step_lumped(&mut self, s: &mut PlantState, u: &ActuatorInput) {
+        let mut out = self.rk4::<false>(&s.0, u);
+        let q = Quat([out[6], out[7], out[8], out[9]]).normalized();
+        out[6..10].copy_from_slice(&q.0);
+        s.0 = out;
+        self.steps_since_loads += 1;
+        if self.steps_since_loads >= LOAD_EVERY {
+            self.steps_since_loads = 0;
         }
     }
 }
