@@ -640,6 +640,7 @@ impl Plant {
 
     /// One RK4 step of `dt` with the input held; renormalises the quaternion
     /// and refreshes the rotor loads for the next step.
+    #[inline]
     pub fn step(&mut self, s: &mut PlantState, u: &ActuatorInput) {
         // One function per path: sharing one body (and its register
         // allocation) made the lighter models pay for the rotor model's code.
