@@ -212,42 +212,103 @@ fn lmi_error(e: aerobat_lmi::LmiError) -> FieldError {
     }
 }
 
-/// The best Proposition 2.5 certificate over γ for one sub-rotation.
+/// Most threads one request solves its certificate SDPs on (the calling one included).
+const CERT_THREADS: usize = 2;
+
+/// The Proposition 2.5 certificate of every input, in input order, solved on
+/// up to [`CERT_THREADS`] threads: the 13 γ values of each sub-rotation are
+/// independent SDPs, and the live badge waits for all of them.
+fn certify_all(inputs: &[CertificateInput]) -> Vec<FieldResult<Certificate>> {
+    use std::sync::Mutex;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let workers = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(CERT_THREADS)
+        .min(inputs.len())
+        .max(1);
+    let next = AtomicUsize::new(0);
+    let slots: Vec<Mutex<Option<FieldResult<Certificate>>>> =
+        inputs.iter().map(|_| Mutex::new(None)).collect();
+    let work = || {
+        loop {
+            let i = next.fetch_add(1, Ordering::Relaxed);
+            let Some(input) = inputs.get(i) else { break };
+            let c = certify(input, &CertifySettings::default()).map_err(lmi_error);
+            if let Ok(mut slot) = slots[i].lock() {
+                *slot = Some(c);
+            }
+        }
+    };
+    std::thread::scope(|s| {
+        let helpers: Vec<_> = (1..workers).map(|_| s.spawn(work)).collect();
+        work();
+        for h in helpers {
+            // A worker that panicked leaves its slots empty: reported below.
+            let _ = h.join();
+        }
+    });
+    slots
+        .into_iter()
+        .map(|m| {
+            m.into_inner().ok().flatten().unwrap_or_else(|| {
+                Err(FieldError::new(
+                    "config",
+                    "a certificate worker failed",
+                    "a certifiable configuration",
+                ))
+            })
+        })
+        .collect()
+}
+
+/// The best Proposition 2.5 certificate over γ of every sub-rotation
+/// `(axis, ω_max)`: `(γ, certificate)` per sub-rotation, in order.
 fn best_over_gamma(
     r: &ResolvedConfig,
     gains: &LinearGains,
-    axis: [f64; 3],
-    omega_max: f64,
-) -> FieldResult<(f64, Certificate)> {
-    let mut best: Option<(f64, Certificate)> = None;
-    for gamma in gamma_values() {
-        let input = CertificateInput {
-            inertia_kg_m2: r.vehicle.inertia_kg_m2,
-            flip_axis: axis,
-            k_p: gains.kp,
-            k_i: gains.ki,
-            lambda_per_s: gains.lambda,
-            gamma_per_s: gamma,
-            omega_max_rad_s: omega_max,
-            omega_min_rad_s: 0.0,
-        };
-        let c = certify(&input, &CertifySettings::default()).map_err(lmi_error)?;
-        let better = match &best {
-            None => true,
-            Some((_, b)) => match (c.certified, b.certified) {
-                (true, false) => true,
-                (true, true) => {
-                    c.decay_rate_per_s.unwrap_or(0.0) > b.decay_rate_per_s.unwrap_or(0.0)
-                }
-                (false, false) => diag_margin(&c) > diag_margin(b),
-                (false, true) => false,
-            },
-        };
-        if better {
-            best = Some((gamma, c));
+    segments: &[([f64; 3], f64)],
+) -> FieldResult<Vec<(f64, Certificate)>> {
+    let gammas: Vec<f64> = gamma_values().collect();
+    let inputs: Vec<CertificateInput> = segments
+        .iter()
+        .flat_map(|&(axis, omega_max)| {
+            gammas.iter().map(move |&gamma| CertificateInput {
+                inertia_kg_m2: r.vehicle.inertia_kg_m2,
+                flip_axis: axis,
+                k_p: gains.kp,
+                k_i: gains.ki,
+                lambda_per_s: gains.lambda,
+                gamma_per_s: gamma,
+                omega_max_rad_s: omega_max,
+                omega_min_rad_s: 0.0,
+            })
+        })
+        .collect();
+    let mut answers = certify_all(&inputs).into_iter();
+    let mut out = Vec::with_capacity(segments.len());
+    for _ in segments {
+        let mut best: Option<(f64, Certificate)> = None;
+        for &gamma in &gammas {
+            let Some(c) = answers.next() else { break };
+            let c = c?;
+            let better = match &best {
+                None => true,
+                Some((_, b)) => match (c.certified, b.certified) {
+                    (true, false) => true,
+                    (true, true) => {
+                        c.decay_rate_per_s.unwrap_or(0.0) > b.decay_rate_per_s.unwrap_or(0.0)
+                    }
+                    (false, false) => diag_margin(&c) > diag_margin(b),
+                    (false, true) => false,
+                },
+            };
+            if better {
+                best = Some((gamma, c));
+            }
         }
+        out.push(best.ok_or_else(|| FieldError::new("gamma", "none", "110 to 230 1/s"))?);
     }
-    best.ok_or_else(|| FieldError::new("gamma", "none", "110 to 230 1/s"))
+    Ok(out)
 }
 
 fn diag_margin(c: &Certificate) -> f64 {
@@ -429,8 +490,13 @@ fn certify_linear(
         theta0_rad: opts.theta0_rad,
         horizon_s: h,
     };
-    for (i, s) in plan.segments.iter().enumerate() {
-        let (gamma, c) = best_over_gamma(r, gains, s.axis, s.profile.omega_max)?;
+    let axes: Vec<([f64; 3], f64)> = plan
+        .segments
+        .iter()
+        .map(|s| (s.axis, s.profile.omega_max))
+        .collect();
+    let best = best_over_gamma(r, gains, &axes)?;
+    for ((i, s), (gamma, c)) in plan.segments.iter().enumerate().zip(best) {
         let bounds = c.bounds(&q(horizons[i]));
         let (binding, margin) = match (&c.diagnosis, c.certified) {
             (Some(d), false) => (Some(d.binding_block.clone()), Some(d.margin)),
