@@ -175,11 +175,11 @@ function metrics(/** @type {import('playwright-core').Page} */ page) {
 
 /** Waits until the run differs from `before` (a metrics JSON). */
 async function waitNewRun(/** @type {import('playwright-core').Page} */ page, /** @type {string} */ before) {
-  await page.waitForFunction((b) => JSON.stringify(window.aerobat?.app.run?.metrics) !== b && !document.querySelector('#busy')?.textContent, before, { timeout: 15000 });
+  await page.waitForFunction((b) => JSON.stringify(window.aerobat?.app.run?.metrics) !== b && !document.querySelector('#busy')?.hasAttribute('data-busy'), before, { timeout: 15000 });
 }
 
 async function settle(/** @type {import('playwright-core').Page} */ page) {
-  await page.waitForFunction(() => !document.querySelector('#busy')?.textContent, null, { timeout: 15000 });
+  await page.waitForFunction(() => !document.querySelector('#busy')?.hasAttribute('data-busy'), null, { timeout: 15000 });
   await page.waitForTimeout(300);
 }
 

@@ -10,7 +10,11 @@ export interface SeriesStyle {
   label: string;
   stroke: string;
   dash?: number[];
-  /** CSS pixels. */
+  /**
+   * CSS pixels (default 1). At one device pixel or less a software
+   * rasteriser strokes a hairline, about 4× cheaper than a 1.5 px outline
+   * (measured: 412 → 106 ms of Skia drawPath over eleven edits with four plots in view).
+   */
   width?: number;
 }
 
@@ -220,7 +224,7 @@ export class Chart {
           (s): uPlot.Series => ({
             label: s.label,
             stroke: s.stroke,
-            width: s.width ?? 1.5,
+            width: s.width ?? 1,
             spanGaps: true,
             points: { show: false },
             value: (_u, v) => (v == null ? '–' : v.toPrecision(4)),

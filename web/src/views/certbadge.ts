@@ -5,6 +5,7 @@
 import type { App } from '../app';
 import { badgeModel, type BadgeModel, type BoundsFrom } from '../state/certify';
 import { h, nextId } from '../ui/dom';
+import { BUSY_DELAY_MS } from '../ui/busy';
 
 declare global {
   interface Window {
@@ -54,7 +55,14 @@ export class CertBadge {
     app.ev.on('certError', (e) =>
       this.show({ state: 'error', title: 'no certificate: the server refused the configuration', details: [e ? `${e.field ? `${e.field}: ` : ''}${e.message}` : ''] }, app.certSeq),
     );
-    app.ev.on('certBusy', (b) => (this.busy.hidden = !b));
+    // Shown only for an answer slower than BUSY_DELAY_MS, like the run's indicator.
+    let timer: ReturnType<typeof setTimeout> | undefined;
+    app.ev.on('certBusy', (b) => {
+      clearTimeout(timer);
+      this.el.toggleAttribute('data-busy', b);
+      if (!b) this.busy.hidden = true;
+      else timer = setTimeout(() => (this.busy.hidden = false), BUSY_DELAY_MS);
+    });
   }
 
   private show(m: BadgeModel, seq: number): void {

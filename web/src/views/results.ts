@@ -105,10 +105,10 @@ function specFor(def: PlotDef, pal: Palette, ghost: boolean, pins: Pin[], bound:
   }));
   if (bound && def.bound) series.push({ label: def.bound.label, stroke: pal.bound, width: 2, dash: [2, 3] });
   const overlays = def.series.filter((s) => s.overlay);
-  if (ghost) for (const s of overlays) series.push({ label: `${s.label} (previous)`, stroke: pal.ghost, width: 1.25, dash: [3, 3] });
+  if (ghost) for (const s of overlays) series.push({ label: `${s.label} (previous)`, stroke: pal.ghost, width: 1, dash: [3, 3] });
   pins.forEach((p, i) => {
     const color = pal.pins[i % pal.pins.length]!;
-    for (const s of overlays) series.push({ label: `${s.label} [${p.label}]`, stroke: color, width: 1.25, dash: i % 2 ? [8, 3] : [] });
+    for (const s of overlays) series.push({ label: `${s.label} [${p.label}]`, stroke: color, width: 1, dash: i % 2 ? [8, 3] : [] });
   });
   return { title: def.title, unit: def.unit, series, text: pal.text, grid: pal.grid, legendCount: def.series.length + (bound && def.bound ? 1 : 0) };
 }
@@ -159,15 +159,9 @@ export class ResultsView {
     // costs one redraw, of the newest run.
     app.ev.on('run', () => this.scheduleRender());
     // A new certificate redraws only the plots that show its curves, in the
-    // next frame (the badge beside the gains is shown first).
-    let boundFrame = 0;
-    const redrawBounds = () => {
-      if (boundFrame) return;
-      boundFrame = requestAnimationFrame(() => {
-        boundFrame = 0;
-        this.render(PLOTS.filter((p) => p.bound).map((p) => p.id));
-      });
-    };
+    // next frame (the badge beside the gains is shown first); a run and a
+    // certificate arriving for the same edit share that frame's redraw.
+    const redrawBounds = () => this.scheduleRender(PLOTS.filter((p) => p.bound).map((p) => p.id));
     app.ev.on('cert', redrawBounds);
     app.ev.on('certError', redrawBounds);
     app.ev.on('pins', () => this.render());
@@ -179,12 +173,19 @@ export class ResultsView {
   }
 
   private frame = 0;
+  /** What the next frame redraws: everything (null) or these plots. */
+  private pendingPlots: Set<string> | null = new Set();
 
-  private scheduleRender(): void {
+  /** Redraws in the next animation frame: everything, or only the plots `only` (merged with what is pending). */
+  private scheduleRender(only?: string[]): void {
+    if (!only) this.pendingPlots = null;
+    else if (this.pendingPlots) for (const id of only) this.pendingPlots.add(id);
     if (this.frame) return;
     this.frame = requestAnimationFrame(() => {
       this.frame = 0;
-      this.render();
+      const plots = this.pendingPlots;
+      this.pendingPlots = new Set();
+      this.render(plots ? [...plots] : undefined);
     });
   }
 
