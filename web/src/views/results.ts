@@ -161,7 +161,9 @@ export class ResultsView {
     // A new certificate redraws only the plots that show its curves, in the
     // next frame (the badge beside the gains is shown first); a run and a
     // certificate arriving for the same edit share that frame's redraw.
-    const redrawBounds = () => this.scheduleRender(PLOTS.filter((p) => p.bound).map((p) => p.id));
+    // The curves follow one frame after the badge, so the frame that shows
+    // the badge's verdict does not also rasterise the plots.
+    const redrawBounds = () => requestAnimationFrame(() => this.scheduleRender(PLOTS.filter((p) => p.bound).map((p) => p.id)));
     app.ev.on('cert', redrawBounds);
     app.ev.on('certError', redrawBounds);
     app.ev.on('pins', () => this.render());
