@@ -151,6 +151,27 @@ describe('CertifyClient', () => {
     expect(calls[2]!.body).toMatchObject({ t0_s: 0.61, e0_rad_s: 4 });
   });
 
+  it("says while the latest edit's verdict is on its way", async () => {
+    const { calls, fetcher } = manual();
+    const c = new CertifyClient(fetcher, { result: () => {}, error: () => {} });
+    expect(c.verdictPending).toBe(false);
+    c.request(cfg(1));
+    expect(c.verdictPending).toBe(true);
+    calls[0]!.resolve(report());
+    await tick();
+    expect(c.verdictPending).toBe(false);
+    c.setInitial({ t0_s: 0.6, e0_rad_s: 3, theta0_rad: 0.2 }); // a refresh of the curves only
+    expect(calls).toHaveLength(2);
+    expect(c.verdictPending).toBe(false);
+    c.request(cfg(2)); // pending behind the refresh
+    expect(c.verdictPending).toBe(true);
+    calls[1]!.reject(new Error('boom'));
+    await tick();
+    calls[2]!.resolve(report());
+    await tick();
+    expect(c.verdictPending).toBe(false);
+  });
+
   it('with a delay, a burst of edits is one request', async () => {
     const { calls, fetcher } = manual();
     const c = new CertifyClient(fetcher, { result: () => {}, error: () => {} }, 5);

@@ -94,6 +94,8 @@ export class CertifyClient {
   private pending: { seq: number; cfgSeq: number; body: CertifyBody; t0: number } | null = null;
   /** Counts configurations (edits); initial-condition refreshes keep it. */
   private cfgSeq = 0;
+  /** `cfgSeq` of the answer shown last. */
+  private shownCfg = 0;
   private timer: ReturnType<typeof setTimeout> | null = null;
   private initial: Initial | null = null;
   /** The run the initial conditions come from: its configuration and its values at the maneuver start. */
@@ -135,6 +137,11 @@ export class CertifyClient {
   /** The latest request's number (answers to older ones are dropped). */
   get latest(): number {
     return this.seq;
+  }
+
+  /** The latest edit's verdict has not been shown yet (its request is pending or in flight). */
+  get verdictPending(): boolean {
+    return this.shownCfg !== this.cfgSeq && (this.inFlight !== null || this.pending !== null);
   }
 
   private body(): CertifyBody | null {
@@ -180,6 +187,7 @@ export class CertifyClient {
     // whose initial conditions a newer run has since moved (refreshed next).
     if (seq === this.seq || (cfgSeq === this.cfgSeq && seq > this.shown)) {
       this.shown = seq;
+      this.shownCfg = cfgSeq;
       show();
     }
     if (this.pending) {

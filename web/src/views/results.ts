@@ -72,6 +72,9 @@ export function metricChange(row: MetricRow, before: Metrics | null, after: Metr
   return { text: `${d > 0 ? '+' : ''}${fmtNum(d, 3)}${pct}`, cls: better ? 'better' : 'worse' };
 }
 
+/** Longest a run's plots wait for the same edit's certificate verdict, ms. */
+export const VERDICT_WAIT_MS = 40;
+
 /** Samples per run drawn per plot; longer runs (e.g. a full-rate POST /api/simulate) are decimated keeping extremes. */
 export const MAX_DRAWN = 4000;
 
@@ -157,7 +160,15 @@ export class ResultsView {
     );
     // Live results are drawn at most once per frame: a burst while dragging
     // costs one redraw, of the newest run.
-    app.ev.on('run', () => this.scheduleRender());
+    // The verdict first: after a discrete edit (not a drag) whose
+    // certificate is still on its way, the run's plots wait for it — at
+    // most VERDICT_WAIT_MS — so the badge is drawn in a light frame and the
+    // plots in the next one (docs/web.md, "Live certificate badge").
+    app.ev.on('run', () => {
+      const cert = app.certClient;
+      if (cert?.verdictPending && !app.store.inGesture) this.renderAfterVerdict();
+      else this.scheduleRender();
+    });
     // A new certificate redraws only the plots that show its curves, in the
     // next frame (the badge beside the gains is shown first); a run and a
     // certificate arriving for the same edit share that frame's redraw.
@@ -172,6 +183,27 @@ export class ResultsView {
       this.charts.clear();
       this.render();
     });
+  }
+
+  private verdictTimer: ReturnType<typeof setTimeout> | undefined;
+  private verdictOff: (() => void) | null = null;
+
+  /** Schedules the full redraw once the pending certificate answer has arrived (or after VERDICT_WAIT_MS). */
+  private renderAfterVerdict(): void {
+    if (this.verdictOff) return;
+    const go = () => {
+      clearTimeout(this.verdictTimer);
+      this.verdictOff?.();
+      this.verdictOff = null;
+      requestAnimationFrame(() => this.scheduleRender());
+    };
+    const offA = this.app.ev.on('cert', go);
+    const offB = this.app.ev.on('certError', go);
+    this.verdictOff = () => {
+      offA();
+      offB();
+    };
+    this.verdictTimer = setTimeout(go, VERDICT_WAIT_MS);
   }
 
   private frame = 0;
