@@ -148,8 +148,9 @@ export class App {
   /** The bounds' initial conditions from the latest run (and the configuration it flew). */
   private refreshBounds(): void {
     const run = this.run;
-    const from = run && this.runConfig ? { config: this.runConfig, start: initialFromRun(run) } : null;
-    this.certClient?.setInitial(initialFromRun(run, this.boundsFrom), from);
+    const start = initialFromRun(run);
+    const init = this.boundsFrom.mode === 'start' ? start : initialFromRun(run, this.boundsFrom);
+    this.certClient?.setInitial(init, run && this.runConfig ? { config: this.runConfig, start } : null);
   }
 
   pin(run: CompactRun, config: RunConfig, label: string, presetId?: string): Pin {

@@ -16,7 +16,7 @@ import { ComparePanel } from './views/compare';
 import { InternalsView } from './views/internals';
 import { View3D } from './views/view3d';
 import { SweepPanel } from './views/sweep';
-import { BUSY_DELAY_MS } from './ui/busy';
+import { delayedBusy } from './ui/busy';
 
 declare global {
   interface Window {
@@ -142,13 +142,7 @@ async function boot(): Promise<void> {
   // `data-busy` follows the socket at once; the text shows only for a run
   // slower than BUSY_DELAY_MS (a flashing indicator per 5 ms run would cost
   // a repaint of the page per edit and tell the user nothing).
-  let busyTimer: number | undefined;
-  app.ev.on('busy', (b) => {
-    window.clearTimeout(busyTimer);
-    busy.toggleAttribute('data-busy', b);
-    if (!b) busy.textContent = '';
-    else busyTimer = window.setTimeout(() => (busy.textContent = 'simulating…'), BUSY_DELAY_MS);
-  });
+  app.ev.on('busy', delayedBusy(busy, (on) => (busy.textContent = on ? 'simulating…' : '')));
   app.ev.on('run', () => {
     rate.textContent = `${app.live.rate()} runs/s · ${app.lastElapsedMs.toFixed(1)} ms sim · ${app.lastRoundTripMs.toFixed(0)} ms round trip`;
   });

@@ -19,6 +19,15 @@ fn arr3(v: &Value) -> [f64; 3] {
     [0, 1, 2].map(|i| v[i].as_f64().unwrap())
 }
 
+/// A JSON array of numbers.
+fn floats(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
 fn mat3(v: &Value) -> [[f64; 3]; 3] {
     [0, 1, 2].map(|i| arr3(&v[i]))
 }
@@ -314,24 +323,11 @@ async fn bounds_start_at_t0_in_any_maneuver_of_a_series() {
         "{horizon}"
     );
     let env = &v["envelope"];
-    let ts: Vec<f64> = env["t_s"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect();
-    let es: Vec<f64> = env["e_omega_bound_rad_s"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect();
-    let th: Vec<f64> = env["attitude_bound_rad"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect();
+    let (ts, es, th) = (
+        floats(&env["t_s"]),
+        floats(&env["e_omega_bound_rad_s"]),
+        floats(&env["attitude_bound_rad"]),
+    );
     assert_eq!(ts.len(), 50);
     assert!((ts[0] - t0).abs() < 1e-12 && (ts[49] - (t0 + horizon)).abs() < 1e-9);
     // (2.63) from (t0, e0): one sub-rotation, so the closed form throughout.

@@ -181,6 +181,7 @@ struct FrameState {
 const TILE_PX: u32 = 8;
 
 /// One pipeline's settings (the rest is shared).
+#[derive(Clone)]
 struct PipelineSpec<'a> {
     label: &'a str,
     layout: Option<&'a wgpu::PipelineLayout>,
@@ -464,7 +465,7 @@ impl Renderer {
             attributes: &mesh_attrs,
         })];
         let depth_less = Some((true, wgpu::CompareFunction::Less));
-        let mesh_pipeline = make(PipelineSpec {
+        let mesh_spec = PipelineSpec {
             label: "mesh",
             vs: "vs_mesh",
             fs: "fs_mesh",
@@ -473,21 +474,16 @@ impl Renderer {
             samples,
             format: layer_format,
             ..PipelineSpec::default()
-        });
+        };
         // Closed meshes (tube, vehicle, arrow heads): their back faces are
         // hidden by their front faces, so culling them changes no pixel and
         // halves their rasterization.
         let closed_mesh_pipeline = make(PipelineSpec {
             label: "closed mesh",
-            vs: "vs_mesh",
-            fs: "fs_mesh",
-            buffers: &mesh_buffers,
-            depth: depth_less,
-            samples,
             cull_mode: Some(wgpu::Face::Back),
-            format: layer_format,
-            ..PipelineSpec::default()
+            ..mesh_spec.clone()
         });
+        let mesh_pipeline = make(mesh_spec);
         let ground_pipeline = make(PipelineSpec {
             label: "ground",
             vs: "vs_ground",

@@ -127,7 +127,9 @@ impl RotorAero {
 
     /// Loads at rotor speed `omega` (rad/s) and axial climb velocity `v_climb`
     /// (m/s). `lambda_i_guess` warm-starts the descent iteration; the returned
-    /// induced inflow ratio can be fed back next step.
+    /// induced inflow ratio can be fed back next step. The plant uses the
+    /// four-rotor form `loads4`; this scalar one is its reference (the tests
+    /// compare them bit for bit and check the momentum-theory facts on it).
     #[inline]
     pub fn load(&self, omega: f64, v_climb: f64, lambda_i_guess: f64) -> (RotorLoad, f64) {
         if omega < 1.0 {

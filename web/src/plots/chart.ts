@@ -101,7 +101,7 @@ export class Chart {
     this.ro.observe(this.el);
     this.screen = new OnScreen(this.el, () => {
       this.onShow?.();
-      this.flush();
+      this.sync();
     });
   }
 
@@ -112,10 +112,6 @@ export class Chart {
 
   /** Draws whatever was deferred, on screen or not (tests and exports read the drawn data). */
   sync(): void {
-    this.flush();
-  }
-
-  private flush(): void {
     const p = this.pending;
     this.pending = null;
     if (!this.u || !p) return;

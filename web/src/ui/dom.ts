@@ -53,6 +53,11 @@ export function download(name: string, text: string, type = 'application/json'):
 }
 
 /** replaceChildren that skips null/false children. */
+/** Sets an element's text only when it changes (an unchanged text costs no style or layout). */
+export function setText(el: Element, text: string): void {
+  if (el.textContent !== text) el.textContent = text;
+}
+
 export function fill(el: Element, ...children: (Node | string | null | undefined | false)[]): void {
   el.replaceChildren(...children.filter((c): c is Node | string => c !== null && c !== undefined && c !== false));
 }

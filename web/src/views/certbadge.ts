@@ -5,7 +5,7 @@
 import type { App } from '../app';
 import { badgeModel, type BadgeModel, type BoundsFrom } from '../state/certify';
 import { h, nextId } from '../ui/dom';
-import { BUSY_DELAY_MS } from '../ui/busy';
+import { delayedBusy } from '../ui/busy';
 
 declare global {
   interface Window {
@@ -55,14 +55,8 @@ export class CertBadge {
     app.ev.on('certError', (e) =>
       this.show({ state: 'error', title: 'no certificate: the server refused the configuration', details: [e ? `${e.field ? `${e.field}: ` : ''}${e.message}` : ''] }, app.certSeq),
     );
-    // Shown only for an answer slower than BUSY_DELAY_MS, like the run's indicator.
-    let timer: ReturnType<typeof setTimeout> | undefined;
-    app.ev.on('certBusy', (b) => {
-      clearTimeout(timer);
-      this.el.toggleAttribute('data-busy', b);
-      if (!b) this.busy.hidden = true;
-      else timer = setTimeout(() => (this.busy.hidden = false), BUSY_DELAY_MS);
-    });
+    // Shown only for an answer slower than BUSY_DELAY_MS (ui/busy.ts), like the run's indicator.
+    app.ev.on('certBusy', delayedBusy(this.el, (on) => (this.busy.hidden = !on)));
   }
 
   private show(m: BadgeModel, seq: number): void {

@@ -8,7 +8,7 @@ import { PLOTS, palette, type PlotDef, type Palette } from '../plots/defs';
 import type { CertifyReport } from '../api/certify';
 import { alignTables, column, flagSpans, minMaxIndices, phaseBands, pick, type Table } from '../plots/data';
 import { fmtNum } from '../state/diff';
-import { fill, h } from '../ui/dom';
+import { fill, h, setText } from '../ui/dom';
 
 export interface MetricRow {
   key: string;
@@ -44,11 +44,6 @@ export const METRIC_ROWS: MetricRow[] = [
   },
   { key: 'crash', label: 'crash', unit: '', get: (m) => m.crashed, lowerBetter: true },
 ];
-
-/** Sets an element's text only when it changes (an unchanged text costs no style or layout). */
-function setText(el: HTMLElement, text: string): void {
-  if (el.textContent !== text) el.textContent = text;
-}
 
 export function showMetric(v: number | boolean | null): string {
   if (v === null) return 'never';

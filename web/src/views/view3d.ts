@@ -6,6 +6,7 @@ import type { App } from '../app';
 import type { Scene3D, SceneColors } from '../three/scene3d';
 import { column } from '../plots/data';
 import { h, nextId } from '../ui/dom';
+import { OnScreen } from '../ui/visible';
 
 function colors(dark: boolean): SceneColors {
   return dark
@@ -108,17 +109,19 @@ export class View3D {
       ),
     );
     // New runs reach the scene at most once per frame, and only while the view is on screen.
-    const io = new IntersectionObserver((entries) => {
-      this.visible = entries.some((e) => e.isIntersecting);
-      if (this.visible && this.stale) this.queueRun();
-    });
-    io.observe(this.box);
+    this.screen = new OnScreen(
+      this.box,
+      () => {
+        if (this.stale) this.queueRun();
+      },
+      '0px',
+    );
     app.ev.on('run', () => {
       this.stale = true;
-      if (this.visible) this.queueRun();
+      if (this.screen.visible) this.queueRun();
     });
     app.store.onGestureEnd(() => {
-      if (this.stale && this.visible) this.queueRun();
+      if (this.stale && this.screen.visible) this.queueRun();
     });
     app.ev.on('scrub', (t) => {
       if (Math.abs(t - this.t) > 1e-9) {
@@ -135,7 +138,7 @@ export class View3D {
     });
   }
 
-  private visible = true;
+  private screen: OnScreen;
   private stale = false;
   private queued = false;
 
