@@ -17,6 +17,7 @@ pub mod math;
 pub mod metrics;
 pub mod migrate;
 pub mod mixer;
+pub mod noise;
 pub mod phases;
 pub mod plant;
 pub mod rotor;

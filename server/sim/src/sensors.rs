@@ -5,13 +5,12 @@
 //! mode returns the truth exactly (no noise, clipping or latency) for
 //! analysis runs.
 
-use rand::Rng;
-use rand_distr::StandardNormal;
 use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{FieldResult, check_range};
 use crate::math::Vec3;
+use crate::noise::Gauss;
 
 /// Ideal or realistic sensors.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -178,6 +177,7 @@ pub struct Sensors {
     gyro_range: f64,
     bias: Vec3,
     rng: Pcg64Mcg,
+    gauss: Gauss,
     ring: Vec<SensedTruth>,
     head: usize,
     filled: usize,
@@ -193,6 +193,7 @@ impl Sensors {
         mut rng: Pcg64Mcg,
     ) -> Sensors {
         let ideal = cfg.mode == SensorMode::Ideal;
+        let gauss = Gauss::default();
         let delay_steps = if ideal {
             0
         } else {
@@ -203,9 +204,9 @@ impl Sensors {
         } else {
             let s = cfg.gyro_bias_init_rad_s;
             [
-                s * gauss(&mut rng),
-                s * gauss(&mut rng),
-                s * gauss(&mut rng),
+                s * gauss.draw(&mut rng),
+                s * gauss.draw(&mut rng),
+                s * gauss.draw(&mut rng),
             ]
         };
         Sensors {
@@ -213,6 +214,7 @@ impl Sensors {
             gyro_range: gyro_range_rad_s,
             bias,
             rng,
+            gauss,
             ring: vec![SensedTruth::default(); delay_steps + 1],
             head: 0,
             filled: 0,
@@ -247,27 +249,28 @@ impl Sensors {
                 position_m: Some(t.horizontal_m),
             };
         }
+        let g = self.gauss;
         let walk = self.cfg.gyro_bias_walk_rad_s_sqrt_s * dt.sqrt();
         let mut gyro = [0.0; 3];
         let mut clipped = false;
         for i in 0..3 {
-            self.bias[i] += walk * gauss(&mut self.rng);
+            self.bias[i] += walk * g.draw(&mut self.rng);
             let raw = t.omega_body_rad_s[i]
                 + self.bias[i]
-                + self.cfg.gyro_noise_rad_s * gauss(&mut self.rng);
+                + self.cfg.gyro_noise_rad_s * g.draw(&mut self.rng);
             gyro[i] = raw.clamp(-self.gyro_range, self.gyro_range);
             clipped |= gyro[i] != raw;
         }
         let mut accel = t.specific_force_body_m_s2;
         for a in &mut accel {
-            *a += self.cfg.accel_noise_m_s2 * gauss(&mut self.rng);
+            *a += self.cfg.accel_noise_m_s2 * g.draw(&mut self.rng);
         }
-        let baro = t.altitude_m + self.cfg.baro_noise_m * gauss(&mut self.rng);
+        let baro = t.altitude_m + self.cfg.baro_noise_m * g.draw(&mut self.rng);
         let position_m = self.cfg.position_fix.then(|| {
             let n = self.cfg.position_noise_m;
             [
-                t.horizontal_m[0] + n * gauss(&mut self.rng),
-                t.horizontal_m[1] + n * gauss(&mut self.rng),
+                t.horizontal_m[0] + n * g.draw(&mut self.rng),
+                t.horizontal_m[1] + n * g.draw(&mut self.rng),
             ]
         });
         SensorReading {
@@ -288,11 +291,6 @@ impl Sensors {
     pub fn is_ideal(&self) -> bool {
         self.cfg.mode == SensorMode::Ideal
     }
-}
-
-#[inline]
-fn gauss(rng: &mut Pcg64Mcg) -> f64 {
-    rng.sample(StandardNormal)
 }
 
 #[cfg(test)]
