@@ -139,7 +139,7 @@ mod tests {
                 let bits = a.clone().next_u64();
                 let i = (bits & 0xff) as usize;
                 let u = f64::from_bits((bits >> 12) | TWO_EXPONENT) - 3.0;
-                if !((u * LAYERS.x[i]).abs() < LAYERS.bound[i]) {
+                if (u * LAYERS.x[i]).abs() >= LAYERS.bound[i] {
                     library_path += 1;
                 }
                 let x = g.draw(&mut a);
