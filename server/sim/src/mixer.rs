@@ -59,13 +59,13 @@ impl Mixer {
 
     /// Exact inverse M⁻¹ (no clipping).
     pub fn unclipped(&self, f: f64, tau: Vec3) -> [f64; 4] {
-        let d = self.arm_m;
-        let k = self.km_m;
+        // M has orthogonal rows; M⁻¹ = Mᵀ diag(1/4, 1/(4d²), 1/(4d²), 1/(4k²)).
+        // The signs are ±1, so (±τ)/d = ±(τ/d) exactly: three divisions, not twelve.
+        let (a, b, c) = (tau[0] / self.arm_m, tau[1] / self.arm_m, tau[2] / self.km_m);
         let mut t = [0.0; 4];
         for i in 0..4 {
             let [x, y] = ROTOR_XY[i];
-            // M has orthogonal rows; M⁻¹ = Mᵀ diag(1/4, 1/(4d²), 1/(4d²), 1/(4k²)).
-            t[i] = 0.25 * (f + y * tau[0] / d - x * tau[1] / d + YAW_SIGN[i] * tau[2] / k);
+            t[i] = 0.25 * (f + y * a - x * b + YAW_SIGN[i] * c);
         }
         t
     }
