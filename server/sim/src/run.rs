@@ -66,75 +66,6 @@ pub struct Telemetry {
 }
 
 impl Telemetry {
-    /// Empty telemetry with room for `n` samples in every column.
-    pub fn with_capacity(n: usize) -> Telemetry {
-        let v = || Vec::with_capacity(n);
-        Telemetry {
-            t_s: v(),
-            pos_world_m: [v(), v(), v()],
-            vel_world_m_s: [v(), v(), v()],
-            q_world_from_body: [v(), v(), v(), v()],
-            omega_body_rad_s: [v(), v(), v()],
-            gyro_body_rad_s: [v(), v(), v()],
-            omega_d_body_rad_s: [v(), v(), v()],
-            e_omega_norm_rad_s: v(),
-            flip_angle_rad: v(),
-            attitude_error_rad: v(),
-            torque_cmd_body_nm: [v(), v(), v()],
-            torque_applied_body_nm: [v(), v(), v()],
-            thrust_cmd_n: v(),
-            thrust_applied_n: v(),
-            rotor_thrust_n: [v(), v(), v(), v()],
-            rotor_saturated: std::array::from_fn(|_| Vec::with_capacity(n)),
-            phase: Vec::with_capacity(n),
-        }
-    }
-
-    /// Appends one sample (no allocation while within capacity).
-    #[allow(clippy::too_many_arguments)]
-    pub fn push_sample(
-        &mut self,
-        t: f64,
-        s: &PlantState,
-        reading: &SensorReading,
-        omega_d: Vec3,
-        e_norm: f64,
-        flip: f64,
-        theta: f64,
-        cmd: &ActuatorInput,
-        applied: &AppliedWrench,
-        saturated: [bool; 4],
-        phase: Phase,
-    ) {
-        self.t_s.push(t);
-        let (p, v, q, w) = (
-            s.pos_world_m(),
-            s.vel_world_m_s(),
-            s.q_world_from_body().0,
-            s.omega_body_rad_s(),
-        );
-        for i in 0..3 {
-            self.pos_world_m[i].push(p[i]);
-            self.vel_world_m_s[i].push(v[i]);
-            self.omega_body_rad_s[i].push(w[i]);
-            self.gyro_body_rad_s[i].push(reading.gyro_rad_s[i]);
-            self.omega_d_body_rad_s[i].push(omega_d[i]);
-            self.torque_cmd_body_nm[i].push(cmd.torque_nm[i]);
-            self.torque_applied_body_nm[i].push(applied.torque_nm[i]);
-        }
-        for i in 0..4 {
-            self.q_world_from_body[i].push(q[i]);
-            self.rotor_thrust_n[i].push(applied.rotor_thrust_n[i]);
-            self.rotor_saturated[i].push(u8::from(saturated[i]));
-        }
-        self.e_omega_norm_rad_s.push(e_norm);
-        self.flip_angle_rad.push(flip);
-        self.attitude_error_rad.push(theta);
-        self.thrust_cmd_n.push(cmd.thrust_n);
-        self.thrust_applied_n.push(applied.thrust_n);
-        self.phase.push(phase.code());
-    }
-
     /// Number of samples.
     pub fn len(&self) -> usize {
         self.t_s.len()
@@ -350,4 +281,137 @@ impl Internals {
             col.push(*v);
         }
     }
+}
+
+/// One telemetry sample as the step loop records it: a row of [`Telemetry`]
+/// (same units and frames).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct TelemetryRow {
+    t_s: f64,
+    pos: Vec3,
+    vel: Vec3,
+    q: [f64; 4],
+    omega: Vec3,
+    gyro: Vec3,
+    omega_d: Vec3,
+    e_norm: f64,
+    flip: f64,
+    theta: f64,
+    torque_cmd: Vec3,
+    torque_applied: Vec3,
+    thrust_cmd: f64,
+    thrust_applied: f64,
+    rotor_thrust: [f64; 4],
+    saturated: [bool; 4],
+    phase: u8,
+}
+
+/// Telemetry as it is recorded during a run: whole rows, turned into the
+/// columns of [`Telemetry`] once at the end. A row costs one capacity check
+/// where forty column pushes cost forty.
+#[derive(Debug, Clone)]
+pub struct TelemetryRecorder {
+    rows: Vec<TelemetryRow>,
+}
+
+impl TelemetryRecorder {
+    /// Room for `n` samples (no allocation while within it).
+    pub fn with_capacity(n: usize) -> TelemetryRecorder {
+        TelemetryRecorder {
+            rows: Vec::with_capacity(n),
+        }
+    }
+
+    /// Appends one sample.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub fn push_sample(
+        &mut self,
+        t: f64,
+        s: &PlantState,
+        reading: &SensorReading,
+        omega_d: Vec3,
+        e_norm: f64,
+        flip: f64,
+        theta: f64,
+        cmd: &ActuatorInput,
+        applied: &AppliedWrench,
+        saturated: [bool; 4],
+        phase: Phase,
+    ) {
+        self.rows.push(TelemetryRow {
+            t_s: t,
+            pos: s.pos_world_m(),
+            vel: s.vel_world_m_s(),
+            q: s.q_world_from_body().0,
+            omega: s.omega_body_rad_s(),
+            gyro: reading.gyro_rad_s,
+            omega_d,
+            e_norm,
+            flip,
+            theta,
+            torque_cmd: cmd.torque_nm,
+            torque_applied: applied.torque_nm,
+            thrust_cmd: cmd.thrust_n,
+            thrust_applied: applied.thrust_n,
+            rotor_thrust: applied.rotor_thrust_n,
+            saturated,
+            phase: phase.code(),
+        });
+    }
+
+    /// Time of the last sample, s.
+    pub fn last_t_s(&self) -> Option<f64> {
+        self.rows.last().map(|r| r.t_s)
+    }
+
+    /// The samples as columns.
+    pub fn into_telemetry(self) -> Telemetry {
+        let rows = &self.rows;
+        let f = |get: fn(&TelemetryRow) -> f64| column(rows, get);
+        Telemetry {
+            t_s: f(|r| r.t_s),
+            pos_world_m: [f(|r| r.pos[0]), f(|r| r.pos[1]), f(|r| r.pos[2])],
+            vel_world_m_s: [f(|r| r.vel[0]), f(|r| r.vel[1]), f(|r| r.vel[2])],
+            q_world_from_body: [f(|r| r.q[0]), f(|r| r.q[1]), f(|r| r.q[2]), f(|r| r.q[3])],
+            omega_body_rad_s: [f(|r| r.omega[0]), f(|r| r.omega[1]), f(|r| r.omega[2])],
+            gyro_body_rad_s: [f(|r| r.gyro[0]), f(|r| r.gyro[1]), f(|r| r.gyro[2])],
+            omega_d_body_rad_s: [
+                f(|r| r.omega_d[0]),
+                f(|r| r.omega_d[1]),
+                f(|r| r.omega_d[2]),
+            ],
+            e_omega_norm_rad_s: f(|r| r.e_norm),
+            flip_angle_rad: f(|r| r.flip),
+            attitude_error_rad: f(|r| r.theta),
+            torque_cmd_body_nm: [
+                f(|r| r.torque_cmd[0]),
+                f(|r| r.torque_cmd[1]),
+                f(|r| r.torque_cmd[2]),
+            ],
+            torque_applied_body_nm: [
+                f(|r| r.torque_applied[0]),
+                f(|r| r.torque_applied[1]),
+                f(|r| r.torque_applied[2]),
+            ],
+            thrust_cmd_n: f(|r| r.thrust_cmd),
+            thrust_applied_n: f(|r| r.thrust_applied),
+            rotor_thrust_n: [
+                f(|r| r.rotor_thrust[0]),
+                f(|r| r.rotor_thrust[1]),
+                f(|r| r.rotor_thrust[2]),
+                f(|r| r.rotor_thrust[3]),
+            ],
+            rotor_saturated: std::array::from_fn(|i| {
+                rows.iter().map(|r| u8::from(r.saturated[i])).collect()
+            }),
+            phase: column(rows, |r| r.phase),
+        }
+    }
+}
+
+/// One field of every row.
+#[inline]
+fn column<T>(rows: &[TelemetryRow], get: fn(&TelemetryRow) -> T) -> Vec<T> {
+    rows.iter().map(get).collect()
 }

@@ -19,7 +19,9 @@ use crate::math::{Quat, norm, sub};
 use crate::metrics::{ManeuverMetrics, Metrics};
 use crate::phases::Phase;
 use crate::plant::{ActuatorConfig, ActuatorInput, Plant};
-use crate::run::{Crash, ExitStatus, Internals, PhaseSpan, RUN_SCHEMA_VERSION, Run, Telemetry};
+use crate::run::{
+    Crash, ExitStatus, Internals, PhaseSpan, RUN_SCHEMA_VERSION, Run, TelemetryRecorder,
+};
 use crate::sensors::{SensedTruth, SensorMode, Sensors};
 
 /// Phase boundaries of one maneuver, s from the run start.
@@ -147,7 +149,7 @@ fn simulate_inner(
 
     // Telemetry, sized once.
     let n_tel = (n_steps / r.telemetry_div + 2) as usize;
-    let mut tel = Telemetry::with_capacity(n_tel);
+    let mut tel = TelemetryRecorder::with_capacity(n_tel);
     let internal_names = ctrl.internal_names();
     let mut internals = (!internal_names.is_empty())
         .then(|| Internals::with_capacity(ctrl.name(), internal_names, n_tel));
@@ -473,7 +475,7 @@ fn simulate_inner(
             }
         }
     }
-    let t_end = tel.t_s.last().copied().unwrap_or(0.0);
+    let t_end = tel.last_t_s().unwrap_or(0.0);
     phases.push(PhaseSpan {
         phase,
         maneuver_index: idx as u32,
@@ -517,7 +519,7 @@ fn simulate_inner(
         exit,
         crash,
         telemetry_rate_hz: 1.0 / (r.telemetry_div as f64 * dt),
-        telemetry: tel,
+        telemetry: tel.into_telemetry(),
         phases,
         metrics,
         warnings,
