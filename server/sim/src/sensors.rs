@@ -238,7 +238,12 @@ impl Sensors {
     /// Samples all sensors (call at the control rate); `dt` is the control period.
     pub fn sample(&mut self, dt: f64) -> SensorReading {
         let lag = self.delay_steps.min(self.filled.saturating_sub(1));
-        let idx = (self.head + self.ring.len() - lag) % self.ring.len();
+        // head − lag wrapped into the ring by comparison (lag < ring.len()).
+        let idx = if self.head >= lag {
+            self.head - lag
+        } else {
+            self.head + self.ring.len() - lag
+        };
         let t = self.ring[idx];
         if self.cfg.mode == SensorMode::Ideal {
             return SensorReading {

@@ -264,6 +264,9 @@ fn simulate_inner(
             [0.0; 3]
         };
 
+        // |e_ω| from the true ω, for the metrics and the telemetry.
+        let e = norm(sub(omega, w_d));
+
         if control_tick {
             if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
                 return Ok(None);
@@ -365,7 +368,6 @@ fn simulate_inner(
             }
             // Discrete PFM (4.48) on control samples, with the true ω.
             if phase.is_aerobatic() {
-                let e = norm(sub(omega, w_d));
                 per[idx].rho_discrete_rad += e * tc;
             }
             if phase.is_aerobatic() {
@@ -393,7 +395,6 @@ fn simulate_inner(
         }
 
         // Continuous metrics (trapezoid on the physics step).
-        let e = norm(sub(omega, w_d));
         if control_tick {
             // Θ (2.70) against the ideal frame I (2.65), on control ticks; then
             // advance I to the next tick with ω_d at the interval's midpoint
