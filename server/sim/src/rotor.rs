@@ -206,6 +206,38 @@ impl RotorAero {
         let ct_up = (k(2.0) * li_up * (lc + li_up)).fast_max(zero);
         // Descent (λ_c < 0 or NaN), first pass from the warm start.
         let descent = !lc.cmp_ge(zero);
+        let (ct, li) = if descent.any() {
+            self.descent4(a, t23, lc, g, descent, ct_up, li_up)
+        } else {
+            (ct_up, li_up)
+        };
+        let cq = (lc + li) * ct + k(self.profile_cq);
+        // A stopped rotor (Ω < 1 rad/s) carries no load and keeps its guess.
+        let stopped = w.cmp_lt(k(1.0));
+        RotorLoads4 {
+            thrust_per_omega2: stopped.blend(zero, k(self.rho_a_r2) * ct).to_array(),
+            torque_per_omega2: stopped.blend(zero, k(self.rho_a_r2_r) * cq).to_array(),
+            lambda_i: stopped.blend(g, li).to_array(),
+        }
+    }
+
+    /// The descent lanes of [`RotorAero::loads4`]: two passes of the
+    /// vortex-ring fit from the warm start `g`; lanes outside `descent` keep
+    /// the climb solution (`ct_up`, `li_up`).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn descent4(
+        &self,
+        a: f64x4,
+        t23: f64x4,
+        lc: f64x4,
+        g: f64x4,
+        descent: f64x4,
+        ct_up: f64x4,
+        li_up: f64x4,
+    ) -> (f64x4, f64x4) {
+        let k = f64x4::splat;
+        let zero = k(0.0);
         let li0 = g.cmp_gt(zero).blend(g, k(self.lambda_hover));
         let ct1 = (a * (t23 - (lc + li0))).fast_max(zero);
         let lh1 = (ct1 / k(2.0)).sqrt();
@@ -218,16 +250,10 @@ impl RotorAero {
         let dead2 = lh2.cmp_lt(k(1e-9));
         let r2 = induced_ratio_descent4(lc / lh2, descent & !dead1 & !dead2);
         let li2 = dead2.blend(zero, k(0.5) * (li1 + lh2 * r2));
-        let ct = descent.blend(dead1.blend(ct1, ct2), ct_up);
-        let li = descent.blend(dead1.blend(zero, li2), li_up);
-        let cq = (lc + li) * ct + k(self.profile_cq);
-        // A stopped rotor (Ω < 1 rad/s) carries no load and keeps its guess.
-        let stopped = w.cmp_lt(k(1.0));
-        RotorLoads4 {
-            thrust_per_omega2: stopped.blend(zero, k(self.rho_a_r2) * ct).to_array(),
-            torque_per_omega2: stopped.blend(zero, k(self.rho_a_r2_r) * cq).to_array(),
-            lambda_i: stopped.blend(g, li).to_array(),
-        }
+        (
+            descent.blend(dead1.blend(ct1, ct2), ct_up),
+            descent.blend(dead1.blend(zero, li2), li_up),
+        )
     }
 }
 
