@@ -365,53 +365,54 @@ impl TelemetryRecorder {
         self.rows.last().map(|r| r.t_s)
     }
 
-    /// The samples as columns.
+    /// The samples as columns, filled block by block so that each block of
+    /// rows is read from the L1 cache by every column.
     pub fn into_telemetry(self) -> Telemetry {
-        let rows = &self.rows;
-        let f = |get: fn(&TelemetryRow) -> f64| column(rows, get);
-        Telemetry {
-            t_s: f(|r| r.t_s),
-            pos_world_m: [f(|r| r.pos[0]), f(|r| r.pos[1]), f(|r| r.pos[2])],
-            vel_world_m_s: [f(|r| r.vel[0]), f(|r| r.vel[1]), f(|r| r.vel[2])],
-            q_world_from_body: [f(|r| r.q[0]), f(|r| r.q[1]), f(|r| r.q[2]), f(|r| r.q[3])],
-            omega_body_rad_s: [f(|r| r.omega[0]), f(|r| r.omega[1]), f(|r| r.omega[2])],
-            gyro_body_rad_s: [f(|r| r.gyro[0]), f(|r| r.gyro[1]), f(|r| r.gyro[2])],
-            omega_d_body_rad_s: [
-                f(|r| r.omega_d[0]),
-                f(|r| r.omega_d[1]),
-                f(|r| r.omega_d[2]),
-            ],
-            e_omega_norm_rad_s: f(|r| r.e_norm),
-            flip_angle_rad: f(|r| r.flip),
-            attitude_error_rad: f(|r| r.theta),
-            torque_cmd_body_nm: [
-                f(|r| r.torque_cmd[0]),
-                f(|r| r.torque_cmd[1]),
-                f(|r| r.torque_cmd[2]),
-            ],
-            torque_applied_body_nm: [
-                f(|r| r.torque_applied[0]),
-                f(|r| r.torque_applied[1]),
-                f(|r| r.torque_applied[2]),
-            ],
-            thrust_cmd_n: f(|r| r.thrust_cmd),
-            thrust_applied_n: f(|r| r.thrust_applied),
-            rotor_thrust_n: [
-                f(|r| r.rotor_thrust[0]),
-                f(|r| r.rotor_thrust[1]),
-                f(|r| r.rotor_thrust[2]),
-                f(|r| r.rotor_thrust[3]),
-            ],
-            rotor_saturated: std::array::from_fn(|i| {
-                rows.iter().map(|r| u8::from(r.saturated[i])).collect()
-            }),
-            phase: column(rows, |r| r.phase),
+        let n = self.rows.len();
+        let v = || Vec::with_capacity(n);
+        let mut t = Telemetry {
+            t_s: v(),
+            pos_world_m: [v(), v(), v()],
+            vel_world_m_s: [v(), v(), v()],
+            q_world_from_body: [v(), v(), v(), v()],
+            omega_body_rad_s: [v(), v(), v()],
+            gyro_body_rad_s: [v(), v(), v()],
+            omega_d_body_rad_s: [v(), v(), v()],
+            e_omega_norm_rad_s: v(),
+            flip_angle_rad: v(),
+            attitude_error_rad: v(),
+            torque_cmd_body_nm: [v(), v(), v()],
+            torque_applied_body_nm: [v(), v(), v()],
+            thrust_cmd_n: v(),
+            thrust_applied_n: v(),
+            rotor_thrust_n: [v(), v(), v(), v()],
+            rotor_saturated: std::array::from_fn(|_| Vec::with_capacity(n)),
+            phase: Vec::with_capacity(n),
+        };
+        for b in self.rows.chunks(64) {
+            t.t_s.extend(b.iter().map(|r| r.t_s));
+            for i in 0..3 {
+                t.pos_world_m[i].extend(b.iter().map(|r| r.pos[i]));
+                t.vel_world_m_s[i].extend(b.iter().map(|r| r.vel[i]));
+                t.omega_body_rad_s[i].extend(b.iter().map(|r| r.omega[i]));
+                t.gyro_body_rad_s[i].extend(b.iter().map(|r| r.gyro[i]));
+                t.omega_d_body_rad_s[i].extend(b.iter().map(|r| r.omega_d[i]));
+                t.torque_cmd_body_nm[i].extend(b.iter().map(|r| r.torque_cmd[i]));
+                t.torque_applied_body_nm[i].extend(b.iter().map(|r| r.torque_applied[i]));
+            }
+            for i in 0..4 {
+                t.q_world_from_body[i].extend(b.iter().map(|r| r.q[i]));
+                t.rotor_thrust_n[i].extend(b.iter().map(|r| r.rotor_thrust[i]));
+                t.rotor_saturated[i].extend(b.iter().map(|r| u8::from(r.saturated[i])));
+            }
+            t.e_omega_norm_rad_s.extend(b.iter().map(|r| r.e_norm));
+            t.flip_angle_rad.extend(b.iter().map(|r| r.flip));
+            t.attitude_error_rad.extend(b.iter().map(|r| r.theta));
+            t.thrust_cmd_n.extend(b.iter().map(|r| r.thrust_cmd));
+            t.thrust_applied_n
+                .extend(b.iter().map(|r| r.thrust_applied));
+            t.phase.extend(b.iter().map(|r| r.phase));
         }
+        t
     }
-}
-
-/// One field of every row.
-#[inline]
-fn column<T>(rows: &[TelemetryRow], get: fn(&TelemetryRow) -> T) -> Vec<T> {
-    rows.iter().map(get).collect()
 }
