@@ -514,7 +514,7 @@ fn kind(name: &str) -> ControllerConfig {
     ControllerConfig::default_named(name, &v).unwrap()
 }
 
-/// The observer-based designs (their own Levant observer) fly the triple
+/// The observer-based designs (their own default observer) fly the triple
 /// flip on the LTV plants with ideal sensors without a crash, ρ < 0.5 rad.
 #[test]
 fn observer_based_designs_fly_the_ltv_plants() {
@@ -584,9 +584,13 @@ fn adaptive_designs_lower_mean_rho_on_the_rotor_plant() {
         for k in BELOW_LINEAR {
             assert!(mean(k) < lin, "{m} {k}: {} vs linear {lin}", mean(k));
         }
-        for (bm, k) in BELOW_BACKSTEPPING {
+        for (bm, k, ratio) in BELOW_BACKSTEPPING {
             if *bm == m {
-                assert!(mean(k) < bs, "{m} {k}: {} vs backstepping {bs}", mean(k));
+                assert!(
+                    mean(k) < ratio * bs,
+                    "{m} {k}: {} vs {ratio} × backstepping {bs}",
+                    mean(k)
+                );
             }
         }
     }
@@ -614,19 +618,27 @@ fn every_design_flies_13_consecutive_triple_flips() {
 const BELOW_LINEAR: &[&str] = &["backstepping", "adaptive", "lyapunov", "modular"];
 
 /// (maneuver, controller) pairs whose "lower mean ρ than backstepping" is
-/// asserted. Left out, measured after the §8 retune (docs/adaptive.md §9,
-/// seeds 1–3): the Chapter-4 design on the cobra (0.0933 vs backstepping
-/// 0.0924) and every adaptive design on the mixed flip (Chapter 4 0.0918,
-/// Lyapunov 0.1124, modular 0.1145 vs backstepping 0.0906). With the default
-/// P(0) the Chapter-4 estimator adapts slowly, so that design flies close to
-/// backstepping; the torque-feedback designs feed back the Levant observer's
-/// torque, whose noise shows as a ±0.2–0.3 rad/s chatter of e_ω.
-const BELOW_BACKSTEPPING: &[(&str, &str)] = &[
-    ("triple-flip", "adaptive"),
-    ("triple-flip", "lyapunov"),
-    ("triple-flip", "modular"),
-    ("cobra", "lyapunov"),
-    ("cobra", "modular"),
+/// asserted: the torque-feedback designs on every maneuver, the Chapter-4
+/// design on the triple flip. Measured with the §8 defaults
+/// (docs/adaptive.md §9, seeds 1–3): cobra Lyapunov 0.0306, modular 0.0303,
+/// mixed flip 0.0410, 0.0407 against backstepping 0.0924, 0.0906. Left out:
+/// the Chapter-4 design on the cobra (0.0933) and the mixed flip (0.0918),
+/// within ~1 % of backstepping: with its default P(0) it adapts slowly and
+/// flies as backstepping with a nearly frozen estimator (its loop is
+/// backstepping's).
+///
+/// The third entry is the asserted bound on the ratio to backstepping's mean:
+/// 1 on the triple flip (measured: Chapter 4 0.93, Lyapunov 0.55, modular
+/// 0.49), 0.6 for the torque-feedback designs on the cobra and the mixed flip
+/// (measured 0.33–0.45).
+const BELOW_BACKSTEPPING: &[(&str, &str, f64)] = &[
+    ("triple-flip", "adaptive", 1.0),
+    ("triple-flip", "lyapunov", 1.0),
+    ("triple-flip", "modular", 1.0),
+    ("cobra", "lyapunov", 0.6),
+    ("cobra", "modular", 0.6),
+    ("mixed-flip", "lyapunov", 0.6),
+    ("mixed-flip", "modular", 0.6),
 ];
 
 /// The gain presets under assets/presets/gains/ parse, fly the triple flip

@@ -377,13 +377,13 @@ pub fn controller_catalog(v: &Vehicle, gravity_m_s2: f64) -> Vec<ControllerInfo>
         ),
         s1(
             "observer_param",
-            "L or η",
-            "rad/s^3 or 1/s",
+            "η or L",
+            "1/s or rad/s^3",
             0.0,
             1e9,
             ly.observer_param,
             true,
-            "Levant's L (|ω̈| bound) or the filtered derivative's η",
+            "η of the filtered derivative (the default observer, 1/s, ≤ 10⁴), or L of a Levant differentiator named in `differentiator`",
         ),
         s1(
             "projection_n",
@@ -536,13 +536,13 @@ pub fn controller_catalog(v: &Vehicle, gravity_m_s2: f64) -> Vec<ControllerInfo>
         ),
         s1(
             "observer_param",
-            "L or η",
-            "rad/s^3 or 1/s",
+            "η or L",
+            "1/s or rad/s^3",
             0.0,
             1e9,
             mo.observer_param,
             true,
-            "Levant's L (|ω̈| bound) or the filtered derivative's η",
+            "η of the filtered derivative (the default observer, 1/s, ≤ 10⁴), or L of a Levant differentiator named in `differentiator`",
         ),
     ]);
     mo_gains.extend(boxes(

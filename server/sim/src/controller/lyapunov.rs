@@ -62,9 +62,13 @@ pub struct LyapunovGains {
     /// ε1 of ψ1, s/rad; ε2 of ψ2, s²/rad.
     pub eps1: f64,
     pub eps2: f64,
-    #[serde(default)]
+    /// ω̇ estimator of the torque observer; without the field the filtered
+    /// derivative (the §8 default, which is what `observer_param` of the
+    /// catalogue is for).
+    #[serde(default = "default_differentiator")]
     pub differentiator: Differentiator,
-    /// Levant's L (rad/s³) or the filtered derivative's η (1/s).
+    /// Levant's L (rad/s³), the second-order Levant's L (rad/s⁴) or the
+    /// filtered derivative's η (1/s, at most 10⁴).
     pub observer_param: f64,
     #[serde(default = "flip_axes")]
     pub axes: Axes,
@@ -78,6 +82,23 @@ pub struct LyapunovGains {
 
 fn default_n() -> u32 {
     4
+}
+
+pub(crate) fn default_differentiator() -> Differentiator {
+    Differentiator::Filtered
+}
+
+/// `observer_param` in the range of its differentiator: a filtered
+/// derivative's η ≤ 10⁴ 1/s (a configuration written before the filtered
+/// derivative became the default carries Levant's L = 2·10⁴ rad/s³ without
+/// naming the differentiator; it fails here instead of flying η = 2·10⁴).
+pub(crate) fn check_observer(d: Differentiator, param: f64) -> FieldResult<()> {
+    let (max, unit) = match d {
+        Differentiator::Filtered => (1e4, "1/s"),
+        Differentiator::Levant => (1e9, "rad/s^3"),
+        Differentiator::Levant2 => (1e12, "rad/s^4"),
+    };
+    check_positive("observer_param", param, max, unit).map(|_| ())
 }
 
 fn flip_axes() -> Axes {
@@ -110,8 +131,9 @@ pub(crate) fn check_core(
 }
 
 impl LyapunovGains {
-    /// Loop gains (K1, K2, λ, Q2⁻¹, K3 of (5.18)), adaptation gains and the
-    /// observer from the two-stage grid of docs/adaptive.md §8.
+    /// Observer (filtered derivative, η = 1000 s⁻¹), loop gains (K1, K2, λ,
+    /// Q2⁻¹, K3 of (5.18)) and adaptation gains from the three stages of
+    /// docs/adaptive.md §8.
     pub fn default_for(inertia: Vec3, motor_time_constant_s: f64) -> LyapunovGains {
         let a = 1.0 / motor_time_constant_s;
         LyapunovGains {
@@ -119,9 +141,10 @@ impl LyapunovGains {
             k2: inertia.map(|j| 7_200.0 * j),
             lambda: 120.0,
             q2_inv: inertia.map(|j| 10_000.0 * j),
-            k3: [80.0; 3],
+            // 80 s⁻¹ on b3, as for backstepping (docs/adaptive.md §6).
+            k3: [200.0, 200.0, 80.0],
             gamma_a: [6e4, 6e4 / 400.0, 6e4 / 250_000.0],
-            gamma_b: [6e5, 6e5 / 400.0, 6e5 / 250_000.0],
+            gamma_b: [2e5, 2e5 / 400.0, 2e5 / 250_000.0],
             a_initial: a,
             b_initial: a,
             theta_a_min: [0.3 * a, -2.0, -0.02],
@@ -132,8 +155,10 @@ impl LyapunovGains {
             b_min: 0.3 * a,
             eps1: 0.05,
             eps2: 0.002,
-            differentiator: Differentiator::Levant,
-            observer_param: 2e4,
+            // The backward difference ηT = 2 at the 2 ms control period: the
+            // discrete Levant differentiator's O(L T) error lost (§8, §9).
+            differentiator: Differentiator::Filtered,
+            observer_param: 1000.0,
             axes: Axes::Flip,
             projection: Projection::Box,
             projection_n: 4,
@@ -154,7 +179,7 @@ impl LyapunovGains {
         check_positive("b_initial", self.b_initial, 1e4, "1/s")?;
         check_positive("eps1", self.eps1, 100.0, "s/rad")?;
         check_positive("eps2", self.eps2, 100.0, "s^2/rad")?;
-        check_positive("observer_param", self.observer_param, 1e9, "")?;
+        check_observer(self.differentiator, self.observer_param)?;
         if !(1..=50).contains(&self.projection_n) {
             return Err(FieldError::new(
                 "projection_n",

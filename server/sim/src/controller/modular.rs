@@ -29,7 +29,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::estimation::{Axes, Rls, advance_v, backstep_terms, psi};
-use super::lyapunov::{check_box, check_core};
+use super::lyapunov::{check_box, check_core, check_observer, default_differentiator};
 use super::observer::{Differentiator, TorqueObserver};
 use super::{ControlInput, Controller};
 use crate::error::{FieldResult, check_positive, check_range};
@@ -69,8 +69,10 @@ pub struct ModularGains {
     pub eps2: f64,
     /// Torque scale τ_s / J_ii, rad/s².
     pub torque_scale: f64,
-    #[serde(default)]
+    /// ω̇ estimator of the torque observer (filtered derivative without the field).
+    #[serde(default = "default_differentiator")]
     pub differentiator: Differentiator,
+    /// L (rad/s³ or rad/s⁴) or η (1/s, at most 10⁴), as for [`super::LyapunovGains`].
     pub observer_param: f64,
     #[serde(default = "flip_axes")]
     pub axes: Axes,
@@ -81,8 +83,9 @@ fn flip_axes() -> Axes {
 }
 
 impl ModularGains {
-    /// Loop gains (K1, K2, λ, Q2⁻¹, K4 of (5.36)–(5.37)), adaptation gain and
-    /// damping (Γ(0), q3, c0) from the two-stage grid of docs/adaptive.md §8.
+    /// Observer (filtered derivative, η = 1000 s⁻¹), loop gains (K1, K2, λ,
+    /// Q2⁻¹, K4 of (5.36)–(5.37)), adaptation gain and damping (Γ(0), q3, c0)
+    /// from the three stages of docs/adaptive.md §8.
     pub fn default_for(inertia: Vec3, motor_time_constant_s: f64) -> ModularGains {
         let a = 1.0 / motor_time_constant_s;
         ModularGains {
@@ -90,8 +93,9 @@ impl ModularGains {
             k2: inertia.map(|j| 7_200.0 * j),
             lambda: 120.0,
             q2_inv: inertia.map(|j| 10_000.0 * j),
-            k4: [80.0; 3],
-            q3: 1.0,
+            // 80 s⁻¹ on b3, as for backstepping (docs/adaptive.md §6).
+            k4: [200.0, 200.0, 80.0],
+            q3: 0.3,
             c0: 60.0,
             gamma0: 1e4,
             nu: 1.0,
@@ -108,8 +112,9 @@ impl ModularGains {
             eps1: 0.05,
             eps2: 0.002,
             torque_scale: 1000.0,
-            differentiator: Differentiator::Levant,
-            observer_param: 2e4,
+            // The backward difference ηT = 2 at the 2 ms control period (§8).
+            differentiator: Differentiator::Filtered,
+            observer_param: 1000.0,
             axes: Axes::Flip,
         }
     }
@@ -143,7 +148,7 @@ impl ModularGains {
         check_positive("eps1", self.eps1, 100.0, "s/rad")?;
         check_positive("eps2", self.eps2, 100.0, "s^2/rad")?;
         check_positive("torque_scale", self.torque_scale, 1e7, "rad/s^2")?;
-        check_positive("observer_param", self.observer_param, 1e9, "")?;
+        check_observer(self.differentiator, self.observer_param)?;
         Ok(())
     }
 }

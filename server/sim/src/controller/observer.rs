@@ -9,6 +9,14 @@
 //!   differentiator keeps Levant's accuracy orders, |z0 − ω| = O(L T²) and
 //!   |z1 − ω̇| = O(L T) without noise, O(√(L δ)) with noise of size δ
 //!   (Levant 2003, IJC 76).
+//! * Levant's second-order differentiator (Levant 2003, "Higher-order sliding
+//!   modes, differentiation and output-feedback control", IJC 76(9/10); the
+//!   non-recursive form with λ = (2, 2.12, 1.1) of Levant 2018), used as a
+//!   smoother differentiator of the first derivative:
+//!   ż0 = −2 L^{1/3}|s|^{2/3} sgn s + z1, ż1 = −2.12 L^{2/3}|s|^{1/3} sgn s + z2,
+//!   ż2 = −1.1 L sgn s, s = z0 − ω, L a bound on |ω⃛| (rad/s⁴). Its ω̇ error is
+//!   O(L^{1/3} δ^{2/3}) with noise δ against the first order's O(L^{1/2} δ^{1/2});
+//!   four explicit Euler sub-steps per period (ω held).
 //! * or a filtered derivative η s/(s+η)[ω], Tustin (bilinear) form
 //!   d⁺ = ((2 − ηT)/(2 + ηT)) d + (2η/(2 + ηT)) (ω⁺ − ω), exact for ramps
 //!   (a zero-order-hold form would bias the gain by ηT/(1 − e^{−ηT}) − 1,
@@ -29,21 +37,26 @@ pub enum Differentiator {
     Levant,
     /// η s/(s+η) filtered derivative.
     Filtered,
+    /// Levant's second-order robust exact differentiator, output ω̇.
+    Levant2,
 }
 
 /// ω̇ and τ estimates from the gyro.
 #[derive(Debug, Clone)]
 pub struct TorqueObserver {
     method: Differentiator,
-    /// Levant: L (rad/s³); filtered: η (1/s).
+    /// Levant: L (rad/s³); Levant2: L (rad/s⁴); filtered: η (1/s).
     param: f64,
     inertia: Vec3,
     z0: Vec3,
     z1: Vec3,
+    /// ω̈ estimate of the second-order differentiator.
+    z2: Vec3,
 }
 
 impl TorqueObserver {
-    /// `param` is L (rad/s³) for Levant, η (1/s) for the filtered derivative.
+    /// `param` is L (rad/s³) for Levant, L (rad/s⁴) for Levant2, η (1/s) for
+    /// the filtered derivative.
     pub fn new(method: Differentiator, param: f64, inertia: Vec3) -> Self {
         TorqueObserver {
             method,
@@ -51,6 +64,7 @@ impl TorqueObserver {
             inertia,
             z0: [0.0; 3],
             z1: [0.0; 3],
+            z2: [0.0; 3],
         }
     }
 
@@ -58,6 +72,7 @@ impl TorqueObserver {
     pub fn reset(&mut self, omega: Vec3, omega_dot0: Vec3) {
         self.z0 = omega;
         self.z1 = omega_dot0;
+        self.z2 = [0.0; 3];
     }
 
     /// Consumes the gyro sample `omega`; returns (ω̇, τ) at this sample.
@@ -75,6 +90,22 @@ impl TorqueObserver {
                         let sg = s.signum() * f64::from(u8::from(s != 0.0));
                         self.z0[i] += h * (-1.5 * sl * s.abs().sqrt() * sg + self.z1[i]);
                         self.z1[i] += h * (-1.1 * l * sg);
+                    }
+                }
+                self.z1
+            }
+            Differentiator::Levant2 => {
+                let l = self.param;
+                let (l13, l23) = (l.cbrt(), l.cbrt() * l.cbrt());
+                let h = 0.25 * dt;
+                for _ in 0..4 {
+                    for i in 0..3 {
+                        let s = self.z0[i] - omega[i];
+                        let sg = s.signum() * f64::from(u8::from(s != 0.0));
+                        let a = s.abs().cbrt();
+                        self.z0[i] += h * (-2.0 * l13 * a * a * sg + self.z1[i]);
+                        self.z1[i] += h * (-2.12 * l23 * a * sg + self.z2[i]);
+                        self.z2[i] += h * (-1.1 * l * sg);
                     }
                 }
                 self.z1
@@ -125,6 +156,54 @@ mod tests {
         // |ω̈| ≤ 1920 rad/s³; L = 4000; stated bound 4 L T (the O(L T) order).
         let err = track(Differentiator::Levant, 4000.0);
         assert!(err < 4.0 * 4000.0 * 0.002, "max error {err}");
+    }
+
+    #[test]
+    fn second_order_levant_differentiates_a_sine() {
+        // |ω⃛| ≤ 15360 rad/s⁴; L = 3·10⁴. The discrete differentiator's ω̇
+        // error is O(L T²) without noise (Levant 2003), with a large constant
+        // for a held sample: measured 7.0 rad/s² ≈ 58 L T², 2.9 % of the
+        // 240 rad/s² amplitude; stated bound 5 % (the filtered derivative's).
+        let err = track(Differentiator::Levant2, 3e4);
+        assert!(err < 12.0, "max error {err}");
+    }
+
+    #[test]
+    fn second_order_levant_is_less_noisy_than_first_order() {
+        // Constant ω̇ = 100 rad/s² plus white noise of 0.02 rad/s (the gyro's),
+        // L of each tuned to the same signal class; RMS of the ω̇ error.
+        let rms = |method, l| {
+            let mut o = TorqueObserver::new(method, l, [1.0; 3]);
+            o.reset([0.0; 3], [100.0; 3]);
+            let mut x: u64 = 12345;
+            let mut noise = || {
+                // Sum of 12 uniforms: approximately N(0, 1).
+                let mut s = -6.0;
+                for _ in 0..12 {
+                    x = x
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    s += (x >> 11) as f64 / (1u64 << 53) as f64;
+                }
+                s
+            };
+            let (mut sum, mut n) = (0.0, 0);
+            for k in 1..5000 {
+                let t = k as f64 * 0.002;
+                let w = 100.0 * t + 0.02 * noise();
+                let (wd, _) = o.update([w; 3], 0.002);
+                if k > 500 {
+                    sum += (wd[0] - 100.0).powi(2);
+                    n += 1;
+                }
+            }
+            (sum / f64::from(n)).sqrt()
+        };
+        let (e1, e2) = (
+            rms(Differentiator::Levant, 2e4),
+            rms(Differentiator::Levant2, 1e6),
+        );
+        assert!(e2 < e1, "first order {e1}, second order {e2}");
     }
 
     #[test]
