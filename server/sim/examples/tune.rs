@@ -7,7 +7,9 @@
 //! input's order:
 //! `{"i": .., "rho": [triple, cobra, mixed], "mean": .., "admissible": .., "ltv": [ltv4, ltv5]}`.
 //!
-//! Usage: `tune <configs.jsonl> [seeds] [threads]`. With `seeds` = 1 (the
+//! Usage: `tune <configs.jsonl> [seeds] [threads]`; `tune --defaults` prints
+//! the catalogue's default configurations for the Crazyflie 2.0, one JSON
+//! line each (the starting points of a grid). With `seeds` = 1 (the
 //! default) the rotor figures are seed 1's, as the §8 grids use; with
 //! `seeds` = N they are the means over seeds 1..=N (the bake-off's
 //! statistic) and the screen is unchanged. Grids are written as JSON lines by
@@ -84,6 +86,13 @@ fn main() -> Result<(), String> {
     let path = args
         .get(1)
         .ok_or("usage: tune <configs.jsonl> [seeds] [threads]")?;
+    if path == "--defaults" {
+        let v = aerobat_sim::vehicle::builtin("crazyflie2").map_err(|e| format!("{e:?}"))?;
+        for c in ControllerConfig::defaults_for(&v) {
+            println!("{}", serde_json::to_string(&c).map_err(|e| e.to_string())?);
+        }
+        return Ok(());
+    }
     let seeds: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
     let threads: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1).max(1);
     let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;

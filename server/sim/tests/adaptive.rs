@@ -212,11 +212,14 @@ fn lyapunov_function_decreases_along_the_ltv5_plant() {
 fn lyapunov_decrease_with(projection: Projection, tight: bool) {
     let (j, tm) = cf2();
     let d = LyapunovGains::default_for(j, tm);
+    // Γ × 50 of the former defaults Γ_a = 6·10⁴·[…], Γ_b = 6·10⁵·[…] (the §8
+    // Γ_a = 2·10³·[…] is too slow for the estimates to reach the set's edge).
+    let s = [1.0, 1.0 / 400.0, 1.0 / 250_000.0];
     let g = if tight {
         LyapunovGains {
             projection,
-            gamma_a: d.gamma_a.map(|x| 50.0 * x),
-            gamma_b: d.gamma_b.map(|x| 50.0 * x),
+            gamma_a: s.map(|x| 50.0 * 6e4 * x),
+            gamma_b: s.map(|x| 50.0 * 6e5 * x),
             theta_a_min: [d.theta_a_min[0], -0.85, d.theta_a_min[2]],
             theta_a_max: [d.theta_a_max[0], 0.85, d.theta_a_max[2]],
             theta_b_min: [d.theta_b_min[0], -1.25, d.theta_b_min[2]],
@@ -348,8 +351,8 @@ fn check_ab(err: &AbError, th: &[f64; 6], truth: &[f64; 6], tol: [f64; 6], ab_to
 #[test]
 fn lyapunov_estimates_converge_under_rich_excitation() {
     let (j, tm) = cf2();
-    // Γ_a = Γ_b = 10⁷·[1, 1/400, 1/250000] (50 × the former default 2·10⁵;
-    // the §8 default Γ_a = 6·10⁴·[…], Γ_b = 6·10⁵·[…] is no faster), and the
+    // Γ_a = Γ_b = 10⁷·[1, 1/400, 1/250000] (50 × an earlier default 2·10⁵;
+    // the §8 default Γ_a = 2·10³·[…], Γ_b = 2·10⁵·[…] is slower), and the
     // former loop gains K1 = 320 J, K2 = 14400 J, Q2⁻¹ = 3200 J: with the §8
     // loop (K1 = 200 J, K2 = 7200 J, Q2⁻¹ = 10⁴ J) the closed loop excites
     // ψ2(ω̇) less and θ̂3 settles at −0.0062 against −0.004 (measured; the
@@ -452,9 +455,19 @@ fn modular_estimates_converge_under_rich_excitation() {
 #[test]
 fn chapter4_estimates_converge_under_rich_excitation() {
     let (j, tm) = cf2();
+    // The former loop and filter (K1 = 320 J, K2 = 7200 J, Q2⁻¹ = 10⁴ J,
+    // K3 = 400 s⁻¹, η = 80 s⁻¹, β = 0.1 s⁻¹): with the §8 defaults (K1 = 125 J,
+    // Q2⁻¹ = 10⁵ J, K3 = 40 s⁻¹, η = 160 s⁻¹, β = 10 s⁻¹) θ̂4 settles at 40.68
+    // against 40 (tolerance 0.4; measured, docs/adaptive.md §10).
     let g = AdaptiveGains {
         p0: 1e6,
         r0: 1e8,
+        k1: j.map(|x| 320.0 * x),
+        k2: j.map(|x| 7_200.0 * x),
+        q2_inv: j.map(|x| 10_000.0 * x),
+        k3: [400.0, 400.0, 80.0],
+        eta: 80.0,
+        beta: 0.1,
         ..AdaptiveGains::default_for(j, tm)
     };
     let mut c = AdaptiveController::new(g.clone(), j);
@@ -617,32 +630,52 @@ fn every_design_flies_13_consecutive_triple_flips() {
 /// maneuvers: every adaptive design and backstepping.
 const BELOW_LINEAR: &[&str] = &["backstepping", "adaptive", "lyapunov", "modular"];
 
-/// (maneuver, controller) pairs whose "lower mean ρ than backstepping" is
-/// asserted: the torque-feedback designs on every maneuver, the Chapter-4
-/// design on the triple flip. Measured with the §8 defaults
-/// (docs/adaptive.md §9, seeds 1–3): cobra Lyapunov 0.0306, modular 0.0303,
-/// mixed flip 0.0410, 0.0407 against backstepping 0.0924, 0.0906. Left out:
-/// the Chapter-4 design on the cobra (0.0933) and the mixed flip (0.0918),
-/// within ~1 % of backstepping: with its default P(0) it adapts slowly and
-/// flies as backstepping with a nearly frozen estimator (its loop is
-/// backstepping's).
-///
-/// The third entry is the asserted bound on the ratio to backstepping's mean:
-/// 1 on the triple flip (measured: Chapter 4 0.93, Lyapunov 0.55, modular
-/// 0.49), 0.6 for the torque-feedback designs on the cobra and the mixed flip
-/// (measured 0.33–0.45).
+/// (maneuver, controller, ratio): the adaptive design's mean ρ is asserted
+/// below `ratio` × backstepping's ("backstepping sits between"). Every pair
+/// holds with the §8 defaults. Measured (docs/adaptive.md §9, seeds 1–3),
+/// ratio to backstepping on the triple flip / cobra / mixed flip: Chapter 4
+/// 0.994 / 0.997 / 0.957 (its loop differs from backstepping's; at
+/// backstepping's own loop point it differs from it by < 1 %, §9), Lyapunov
+/// 0.81 / 0.73 / 0.88, modular 0.81 / 0.73 / 0.88. The Chapter-4 margins are
+/// thin (inside one standard deviation of the seeds), hence bound 1.
 const BELOW_BACKSTEPPING: &[(&str, &str, f64)] = &[
     ("triple-flip", "adaptive", 1.0),
-    ("triple-flip", "lyapunov", 1.0),
-    ("triple-flip", "modular", 1.0),
-    ("cobra", "lyapunov", 0.6),
-    ("cobra", "modular", 0.6),
-    ("mixed-flip", "lyapunov", 0.6),
-    ("mixed-flip", "modular", 0.6),
+    ("triple-flip", "lyapunov", 0.9),
+    ("triple-flip", "modular", 0.9),
+    ("cobra", "adaptive", 1.0),
+    ("cobra", "lyapunov", 0.85),
+    ("cobra", "modular", 0.85),
+    ("mixed-flip", "adaptive", 1.0),
+    ("mixed-flip", "lyapunov", 0.95),
+    ("mixed-flip", "modular", 0.97),
 ];
 
+/// `a` and `b` equal up to a relative 10⁻¹⁴ in every number (serde_json
+/// without its `float_roundtrip` feature parses some 17-digit decimals one
+/// ulp off, e.g. 0.49979999999999997 = 3·10⁴ × 1.666·10⁻⁵, so a preset cannot
+/// always carry the default's exact bits).
+fn same_json(a: &serde_json::Value, b: &serde_json::Value) -> bool {
+    use serde_json::Value;
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => match (x.as_f64(), y.as_f64()) {
+            (Some(x), Some(y)) => (x - y).abs() <= 1e-14 * x.abs().max(y.abs()),
+            _ => x == y,
+        },
+        (Value::Array(x), Value::Array(y)) => {
+            x.len() == y.len() && x.iter().zip(y).all(|(x, y)| same_json(x, y))
+        }
+        (Value::Object(x), Value::Object(y)) => {
+            x.len() == y.len()
+                && x.iter()
+                    .all(|(k, v)| y.get(k).is_some_and(|w| same_json(v, w)))
+        }
+        _ => a == b,
+    }
+}
+
 /// The gain presets under assets/presets/gains/ parse, fly the triple flip
-/// and carry exactly the catalogue defaults of their controller.
+/// and carry the catalogue defaults of their controller (to the last digit
+/// serde_json reads back, see `same_json`).
 #[test]
 fn gain_presets_ship_the_defaults() {
     let v = vehicle::builtin("crazyflie2").unwrap();
@@ -653,7 +686,9 @@ fn gain_presets_ship_the_defaults() {
             c.kind()
         );
         let cfg = RunConfig::from_json(&std::fs::read_to_string(&p).unwrap()).unwrap();
-        assert_eq!(cfg.controller.as_ref(), Some(&c), "{p}");
+        let shipped = serde_json::to_value(&cfg.controller).unwrap();
+        let default = serde_json::to_value(Some(&c)).unwrap();
+        assert!(same_json(&shipped, &default), "{p}: {shipped} vs {default}");
         assert_eq!(cfg.maneuver, preset("triple-flip").maneuver, "{p}");
     }
 }
@@ -735,7 +770,12 @@ fn persistent_excitation_figures_of_the_three_maneuvers() {
 #[test]
 fn x_swapping_residual_vanishes_for_the_true_parameters() {
     let (j, tm) = cf2();
-    let g = ModularGains::default_for(j, tm);
+    // c0 = 60 s⁻¹ (the §8 default is 120): the wrong θ's residual shrinks as
+    // 1/c0, and the separation bound below was set at 60.
+    let g = ModularGains {
+        c0: 60.0,
+        ..ModularGains::default_for(j, tm)
+    };
     let mut c = ModularController::new(g, j);
     let mut worst: f64 = 0.0;
     let mut alt_worst: f64 = 0.0;

@@ -87,21 +87,21 @@ impl AdaptiveGains {
     pub fn default_for(inertia: Vec3, motor_time_constant_s: f64) -> AdaptiveGains {
         let a = 1.0 / motor_time_constant_s;
         AdaptiveGains {
-            k1: inertia.map(|j| 320.0 * j),
+            k1: inertia.map(|j| 125.0 * j),
             k2: inertia.map(|j| 7_200.0 * j),
             lambda: 120.0,
-            q2_inv: inertia.map(|j| 10_000.0 * j),
+            q2_inv: inertia.map(|j| 100_000.0 * j),
             // 80 s⁻¹ on b3, as for backstepping (docs/adaptive.md §6).
-            k3: [400.0, 400.0, 80.0],
-            eta: 80.0,
+            k3: [40.0, 40.0, 80.0],
+            eta: 160.0,
             alpha: 1.0,
-            beta: 0.1,
+            beta: 10.0,
             r0: 1e7,
-            // P(0) = 10⁵ from the grid of docs/adaptive.md §8. With ζ ~ 10⁻³
-            // (scaled) the adaptation rate P ζζᵀ is ~0.1 1/s: slow against a
-            // maneuver; P(0) = 10⁷ identifies the rotor plant's torque gain
-            // within the cobra but flies a larger mean ρ with K3 = 400.
-            p0: 1e5,
+            // P(0) = 10⁴ from the grids of docs/adaptive.md §8. With ζ ~ 10⁻³
+            // (scaled) the adaptation rate P ζζᵀ is ~0.01 1/s: the estimator
+            // hardly moves within a maneuver (the design flies within ~1 % of
+            // backstepping at the same loop gains, §9).
+            p0: 1e4,
             a_initial: a,
             b_initial: a,
             theta_a_min: [0.3 * a, -2.0, -0.02],

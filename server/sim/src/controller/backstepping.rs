@@ -45,25 +45,27 @@ pub struct BacksteppingGains {
 }
 
 impl BacksteppingGains {
-    /// Defaults from the grid of docs/adaptive.md §8 (K1 ∈ {200, 320, 500} J,
-    /// K2 ∈ {7200, 14400, 30000} J, Q2⁻¹ ∈ {1000, 3200, 10000} J,
-    /// K3 ∈ {80, 200, 400} s⁻¹; λ = 120 s⁻¹ as the linear controller's) on the
-    /// rotor plant with real sensors, triple flip, cobra and mixed flip, flip
-    /// axis only: K1 = 320 J, K2 = 7200 J, Q2⁻¹ = 10⁴ J, K3 = 400 s⁻¹ (80 s⁻¹
-    /// on b3, which the grid does not exercise). The
-    /// nominal lag is the vehicle's motor time constant. A large K3 keeps τ̂
-    /// close to τ_a: (4.30) evaluates ė with the model torque τ̂, so a model
-    /// error δ = τ̂ − τ enters τ̂ − τ_a amplified by K1/K3 (§9).
+    /// Defaults from the 81-point loop grid of docs/adaptive.md §8 with its
+    /// windows shifted along their ladders until no choice sits at a window's
+    /// end (started at K1 ∈ {200, 320, 500} J, K2 ∈ {7200, 14400, 30000} J,
+    /// Q2⁻¹ ∈ {1000, 3200, 10000} J, K3 ∈ {80, 200, 400} s⁻¹; λ = 120 s⁻¹ as
+    /// the linear controller's) on the rotor plant with real sensors, triple
+    /// flip, cobra and mixed flip, flip axis only: K1 = 80 J, K2 = 1800 J,
+    /// Q2⁻¹ = 10⁵ J, K3 = 80 s⁻¹. The nominal lag is the vehicle's motor time
+    /// constant. A large Q2⁻¹ makes −B⁻¹Q2⁻¹e_ω of (4.28) the dominant rate
+    /// feedback, which does not pass through the model torque τ̂; a small K1
+    /// keeps the model error δ = τ̂ − τ, which (4.30) feeds back as −K1δ/J,
+    /// small (§9).
     pub fn default_for(inertia: Vec3, motor_time_constant_s: f64) -> BacksteppingGains {
         let a = 1.0 / motor_time_constant_s;
         BacksteppingGains {
-            k1: inertia.map(|j| 320.0 * j),
-            k2: inertia.map(|j| 7_200.0 * j),
+            k1: inertia.map(|j| 80.0 * j),
+            k2: inertia.map(|j| 1_800.0 * j),
             lambda: 120.0,
-            q2_inv: inertia.map(|j| 10_000.0 * j),
+            q2_inv: inertia.map(|j| 100_000.0 * j),
             // K3 on b3 is not exercised by the grid (flip axis only, no flip
-            // about b3); 400 s⁻¹ there diverges with `axes: "all"` (§6).
-            k3: [400.0, 400.0, 80.0],
+            // about b3) and stays at 80 s⁻¹ (§6).
+            k3: [80.0; 3],
             a_nominal: [a; 3],
             b_nominal: [a; 3],
             axes: Axes::Flip,

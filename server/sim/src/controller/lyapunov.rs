@@ -137,13 +137,13 @@ impl LyapunovGains {
     pub fn default_for(inertia: Vec3, motor_time_constant_s: f64) -> LyapunovGains {
         let a = 1.0 / motor_time_constant_s;
         LyapunovGains {
-            k1: inertia.map(|j| 200.0 * j),
-            k2: inertia.map(|j| 7_200.0 * j),
+            k1: inertia.map(|j| 80.0 * j),
+            k2: inertia.map(|j| 1_800.0 * j),
             lambda: 120.0,
-            q2_inv: inertia.map(|j| 10_000.0 * j),
+            q2_inv: inertia.map(|j| 30_000.0 * j),
             // 80 s⁻¹ on b3, as for backstepping (docs/adaptive.md §6).
             k3: [200.0, 200.0, 80.0],
-            gamma_a: [6e4, 6e4 / 400.0, 6e4 / 250_000.0],
+            gamma_a: [2e3, 2e3 / 400.0, 2e3 / 250_000.0],
             gamma_b: [2e5, 2e5 / 400.0, 2e5 / 250_000.0],
             a_initial: a,
             b_initial: a,

@@ -89,15 +89,15 @@ impl ModularGains {
     pub fn default_for(inertia: Vec3, motor_time_constant_s: f64) -> ModularGains {
         let a = 1.0 / motor_time_constant_s;
         ModularGains {
-            k1: inertia.map(|j| 200.0 * j),
-            k2: inertia.map(|j| 7_200.0 * j),
+            k1: inertia.map(|j| 80.0 * j),
+            k2: inertia.map(|j| 1_800.0 * j),
             lambda: 120.0,
-            q2_inv: inertia.map(|j| 10_000.0 * j),
+            q2_inv: inertia.map(|j| 30_000.0 * j),
             // 80 s⁻¹ on b3, as for backstepping (docs/adaptive.md §6).
             k4: [200.0, 200.0, 80.0],
-            q3: 0.3,
-            c0: 60.0,
-            gamma0: 1e4,
+            q3: 3.0,
+            c0: 120.0,
+            gamma0: 1e5,
             nu: 1.0,
             beta: 0.5,
             r0: 1e6,
