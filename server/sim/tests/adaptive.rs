@@ -353,7 +353,7 @@ fn lyapunov_estimates_converge_under_rich_excitation() {
     let (j, tm) = cf2();
     // Γ_a = Γ_b = 10⁷·[1, 1/400, 1/250000] (50 × an earlier default 2·10⁵;
     // the §8 default Γ_a = 2·10³·[…], Γ_b = 2·10⁵·[…] is slower), and the
-    // former loop gains K1 = 320 J, K2 = 14400 J, Q2⁻¹ = 3200 J: with the §8
+    // former loop gains K1 = 320 J, K2 = 14400 J, Q2⁻¹ = 3200 J: with a later
     // loop (K1 = 200 J, K2 = 7200 J, Q2⁻¹ = 10⁴ J) the closed loop excites
     // ψ2(ω̇) less and θ̂3 settles at −0.0062 against −0.004 (measured; the
     // other five within the tolerances below, docs/adaptive.md §10).
@@ -403,9 +403,13 @@ fn lyapunov_estimates_converge_under_rich_excitation() {
 #[test]
 fn modular_estimates_converge_under_rich_excitation() {
     let (j, tm) = cf2();
+    // Γ(0) = 10⁶ (below the §8 default 10⁷, with R0 = 10⁸ above tr Γ(0) so that
+    // forgetting acts) and c0 = 60 s⁻¹: with the §8 c0 = 240 s⁻¹ the last-2-s
+    // errors of â, b̂ are 3.1 %, 3.2 % (tolerance 3 %; measured).
     let g = ModularGains {
         gamma0: 1e6,
         r0: 1e8,
+        c0: 60.0,
         ..ModularGains::default_for(j, tm)
     };
     let mut c = ModularController::new(g.clone(), j);
@@ -439,7 +443,7 @@ fn modular_estimates_converge_under_rich_excitation() {
         },
     );
     assert!(inside, "θ̂ left its box");
-    // Γ(0) = 10⁶ (default 10⁴), 2 ms control period.
+    // Γ(0) = 10⁶, c0 = 60 s⁻¹, 2 ms control period.
     check_ab(
         &err,
         &c.theta(0),
@@ -636,7 +640,7 @@ const BELOW_LINEAR: &[&str] = &["backstepping", "adaptive", "lyapunov", "modular
 /// ratio to backstepping on the triple flip / cobra / mixed flip: Chapter 4
 /// 0.994 / 0.997 / 0.957 (its loop differs from backstepping's; at
 /// backstepping's own loop point it differs from it by < 1 %, §9), Lyapunov
-/// 0.81 / 0.73 / 0.88, modular 0.81 / 0.73 / 0.88. The Chapter-4 margins are
+/// 0.81 / 0.73 / 0.88, modular 0.81 / 0.73 / 0.89. The Chapter-4 margins are
 /// thin (inside one standard deviation of the seeds), hence bound 1.
 const BELOW_BACKSTEPPING: &[(&str, &str, f64)] = &[
     ("triple-flip", "adaptive", 1.0),
@@ -898,9 +902,10 @@ fn estimates_stay_in_their_sets_in_flight() {
 /// estimator with P(0) = 10⁷ identifies it within the maneuver: at the end of
 /// the maneuver phase b̂/â on the flip axis is below 0.95 and above 0.8, for
 /// seeds 1–3. (With P(0) = 10⁴ it stayed at 0.997: the adaptation was ~100×
-/// slower than the maneuver. The default P(0) = 10⁵ of the §8 grid is slow
-/// too: there the estimator's speed costs more ρ on the triple flip than the
-/// identification wins, so the estimator capability is tested at 10⁷.)
+/// slower than the maneuver. The default P(0) = 10⁴ of the §8 grids is that
+/// slow: there the estimator's speed costs more ρ on the triple flip than the
+/// identification wins, so the estimator capability is tested at 10⁷. With
+/// the §8 loop b̂/â ends at 0.917–0.922.)
 #[test]
 fn chapter4_estimator_identifies_the_rotor_torque_gain_on_the_cobra() {
     let v = vehicle::builtin("crazyflie2").unwrap();

@@ -96,8 +96,8 @@ impl ModularGains {
             // 80 s⁻¹ on b3, as for backstepping (docs/adaptive.md §6).
             k4: [200.0, 200.0, 80.0],
             q3: 3.0,
-            c0: 120.0,
-            gamma0: 1e5,
+            c0: 240.0,
+            gamma0: 1e7,
             nu: 1.0,
             beta: 0.5,
             r0: 1e6,
