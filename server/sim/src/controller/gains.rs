@@ -380,10 +380,10 @@ pub fn controller_catalog(v: &Vehicle, gravity_m_s2: f64) -> Vec<ControllerInfo>
             "η or L",
             "1/s or rad/s^3",
             0.0,
-            1e9,
+            1e4,
             ly.observer_param,
             true,
-            "η of the filtered derivative (the default observer, 1/s, ≤ 10⁴), or L of a Levant differentiator named in `differentiator`",
+            "η of the filtered derivative (the default observer, 1/s, ≤ 10⁴; a Levant differentiator and its L are set by `differentiator` in the JSON)",
         ),
         s1(
             "projection_n",
@@ -539,10 +539,10 @@ pub fn controller_catalog(v: &Vehicle, gravity_m_s2: f64) -> Vec<ControllerInfo>
             "η or L",
             "1/s or rad/s^3",
             0.0,
-            1e9,
+            1e4,
             mo.observer_param,
             true,
-            "η of the filtered derivative (the default observer, 1/s, ≤ 10⁴), or L of a Levant differentiator named in `differentiator`",
+            "η of the filtered derivative (the default observer, 1/s, ≤ 10⁴; a Levant differentiator and its L are set by `differentiator` in the JSON)",
         ),
     ]);
     mo_gains.extend(boxes(
