@@ -147,6 +147,14 @@ describe('gains', () => {
     setGain(c, info, info.gains[0]!, 0, 1, false);
     expect(c.controller!.kp).toEqual([1, 9, 7]);
   });
+  it('keeps settings the catalogue does not list when a gain is edited', () => {
+    const c = structuredClone(cfg);
+    c.controller = { kind: 'linear', kp: [1, 2, 3], lambda: 120, differentiator: 'levant', axes: 'all' };
+    setGain(c, info, info.gains[1]!, 0, 80, false);
+    expect(c.controller).toEqual({ kind: 'linear', kp: [1, 2, 3], lambda: 80, differentiator: 'levant', axes: 'all' });
+    // Another controller's settings are not carried over.
+    expect(fullGains(c, { ...info, kind: 'backstepping' })).toEqual({ kind: 'backstepping', kp: [1, 2, 3], lambda: 80 });
+  });
   it('puts regular gains under `regular`', () => {
     const c = structuredClone(cfg);
     setGain(c, { ...info, kind: 'regular', role: 'regular' }, info.gains[1]!, 0, 5, false);

@@ -24,9 +24,17 @@ export function gainValue(config: RunConfig, info: ControllerInfo, g: GainSpec):
   return g.default.slice();
 }
 
-/** A complete gains object for `info` (every gain written out, so the server needs no defaults). */
+/**
+ * A complete gains object for `info` (every gain written out, so the server needs no defaults).
+ * Settings the catalogue does not list (a torque observer's differentiator, the axes a design
+ * flies, its projection…) are kept from the config when it holds the same controller, so that
+ * editing one gain never silently changes what a loaded preset flies.
+ */
 export function fullGains(config: RunConfig, info: ControllerInfo): JsonObject {
-  const out: JsonObject = gainsKey(info) === 'controller' ? { kind: info.kind } : {};
+  const key = gainsKey(info);
+  const current = config[key];
+  const same = current !== undefined && (key === 'regular' || current.kind === info.kind);
+  const out: JsonObject = same ? { ...current } : key === 'controller' ? { kind: info.kind } : {};
   for (const g of info.gains) {
     const v = gainValue(config, info, g);
     out[g.name] = g.len === 1 ? (v[0] ?? 0) : v;
