@@ -73,6 +73,33 @@ struct Inner {
     thread: Mutex<Option<JoinHandle<()>>>,
 }
 
+impl Drop for Inner {
+    /// The last handle is gone (a test's app state, a server that never
+    /// called [`RenderService::shutdown`]): stop the worker and wait until it
+    /// has dropped its renderer. Otherwise the driver is torn down on the
+    /// worker thread while the process exits on another, and lavapipe's exit
+    /// handlers crash (a segfault after every test had passed, seen in about
+    /// 1 of 30 runs of `api_render` on the loaded 2-core machine).
+    fn drop(&mut self) {
+        let handle = match self.thread.get_mut() {
+            Ok(t) => t.take(),
+            Err(poisoned) => poisoned.into_inner().take(),
+        };
+        let Some(handle) = handle else {
+            return;
+        };
+        if handle.thread().id() == std::thread::current().id() {
+            return;
+        }
+        self.stop.store(true, Ordering::Relaxed);
+        if let Some(tx) = self.sender.get() {
+            // Wakes a waiting worker; a full queue wakes it anyway.
+            let _ = tx.try_send(Box::new(|_| {}));
+        }
+        let _ = handle.join();
+    }
+}
+
 impl std::fmt::Debug for RenderService {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("RenderService")
