@@ -231,8 +231,11 @@ impl Job {
     }
 
     fn persist(&self) {
-        let st = self.state();
-        if let Err(e) = write_json(&self.dir.join("state.json"), &st) {
+        self.write_state(&self.state());
+    }
+
+    fn write_state(&self, st: &JobState) {
+        if let Err(e) = write_json(&self.dir.join("state.json"), st) {
             tracing::error!(job = %self.id, error = %e, "writing the sweep job state");
         }
     }
@@ -518,7 +521,12 @@ fn execute(job: &Job, threads: usize) {
         hook.as_ref().map(|h| h as &dyn PointHook),
         &mut report,
     );
-    job.state.send_modify(|s| {
+    // The final state goes to disk before clients see it: whoever reads a
+    // final status from the API finds it in state.json too (a restart right
+    // after a cancel resumes nothing, and nothing overwrites a later edit).
+    let mut fin = job.state();
+    {
+        let s = &mut fin;
         s.finished_at = Some(now());
         match result {
             Ok(summary) => {
@@ -542,6 +550,7 @@ fn execute(job: &Job, threads: usize) {
                 s.error = Some(e.to_string());
             }
         }
-    });
-    job.persist();
+    }
+    job.write_state(&fin);
+    job.state.send_replace(fin);
 }
