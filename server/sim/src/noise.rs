@@ -104,9 +104,7 @@ impl Gauss {
     #[inline(always)]
     pub fn draw(self, rng: &mut Pcg64Mcg) -> f64 {
         let mut next = rng.clone();
-        let bits = next.next_u64();
-        let i = (bits & 0xff) as usize;
-        let u = f64::from_bits((bits >> 12) | TWO_EXPONENT) - 3.0;
+        let (i, u) = layer_and_u(next.next_u64());
         let x = u * self.layers.x[i];
         if x.abs() < self.layers.bound[i] {
             *rng = next;
@@ -115,6 +113,16 @@ impl Gauss {
             slow(rng)
         }
     }
+}
+
+/// The ziggurat's split of one 64-bit draw: the layer (low 8 bits) and
+/// u ∈ [−1, 1) from the high 52 bits, as `StandardNormal` makes them.
+#[inline(always)]
+fn layer_and_u(bits: u64) -> (usize, f64) {
+    (
+        (bits & 0xff) as usize,
+        f64::from_bits((bits >> 12) | TWO_EXPONENT) - 3.0,
+    )
 }
 
 #[cold]
@@ -136,9 +144,7 @@ mod tests {
             let mut a = Pcg64Mcg::seed_from_u64(seed);
             let mut b = a.clone();
             for _ in 0..50_000 {
-                let bits = a.clone().next_u64();
-                let i = (bits & 0xff) as usize;
-                let u = f64::from_bits((bits >> 12) | TWO_EXPONENT) - 3.0;
+                let (i, u) = layer_and_u(a.clone().next_u64());
                 if (u * LAYERS.x[i]).abs() >= LAYERS.bound[i] {
                     library_path += 1;
                 }

@@ -81,22 +81,26 @@ impl Drop for Inner {
     /// handlers crash (a segfault after every test had passed, seen in about
     /// 1 of 30 runs of `api_render` on the loaded 2-core machine).
     fn drop(&mut self) {
-        let handle = match self.thread.get_mut() {
-            Ok(t) => t.take(),
-            Err(poisoned) => poisoned.into_inner().take(),
-        };
-        let Some(handle) = handle else {
-            return;
-        };
-        if handle.thread().id() == std::thread::current().id() {
-            return;
+        if let Some(h) = self.stop_worker()
+            && h.thread().id() != std::thread::current().id()
+        {
+            let _ = h.join();
         }
+    }
+}
+
+impl Inner {
+    /// Tells the worker to end after its current job and hands over its
+    /// thread to wait on (`None` when it never started or was stopped).
+    fn stop_worker(&self) -> Option<JoinHandle<()>> {
+        let tx = self.sender.get()?;
         self.stop.store(true, Ordering::Relaxed);
-        if let Some(tx) = self.sender.get() {
-            // Wakes a waiting worker; a full queue wakes it anyway.
-            let _ = tx.try_send(Box::new(|_| {}));
+        // Wakes a waiting worker; a full queue wakes it anyway.
+        let _ = tx.try_send(Box::new(|_| {}));
+        match self.thread.lock() {
+            Ok(mut t) => t.take(),
+            Err(poisoned) => poisoned.into_inner().take(),
         }
-        let _ = handle.join();
     }
 }
 
@@ -162,14 +166,7 @@ impl RenderService {
     /// live on another thread: Mesa's LLVM racing the exit handlers hangs or
     /// crashes the process instead of exiting.
     pub async fn shutdown(&self, limit: std::time::Duration) {
-        let Some(tx) = self.inner.sender.get() else {
-            return;
-        };
-        self.inner.stop.store(true, Ordering::Relaxed);
-        // Wake the worker if it is waiting (a full queue wakes it anyway).
-        let _ = tx.try_send(Box::new(|_| {}));
-        let handle = self.inner.thread.lock().ok().and_then(|mut t| t.take());
-        if let Some(h) = handle {
+        if let Some(h) = self.inner.stop_worker() {
             let join = tokio::task::spawn_blocking(move || h.join());
             if tokio::time::timeout(limit, join).await.is_err() {
                 tracing::warn!("the render thread did not stop in {limit:?}");

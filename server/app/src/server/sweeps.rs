@@ -239,6 +239,16 @@ impl Job {
             tracing::error!(job = %self.id, error = %e, "writing the sweep job state");
         }
     }
+
+    /// Changes the state on disk first, then for clients: whoever reads a
+    /// status from the API finds it in state.json too (a restart right after
+    /// a cancel resumes nothing, and no late write overwrites a newer file).
+    fn update_state(&self, f: impl FnOnce(&mut JobState)) {
+        let mut st = self.state();
+        f(&mut st);
+        self.write_state(&st);
+        self.state.send_replace(st);
+    }
 }
 
 /// The sweep jobs of a server.
@@ -313,11 +323,10 @@ impl SweepJobs {
                 Ok(job) => {
                     let job = Arc::new(job);
                     if !job.state().status.is_final() {
-                        job.state.send_modify(|s| {
+                        job.update_state(|s| {
                             s.status = JobStatus::Queued;
                             s.started_at = None;
                         });
-                        job.persist();
                         requeue.push(job.clone());
                     }
                     jobs.lock()?.insert(id, job);
@@ -451,12 +460,11 @@ impl SweepJobs {
             })
             .await;
             if r.is_err() {
-                job.state.send_modify(|s| {
+                job.update_state(|s| {
                     s.status = JobStatus::Failed;
                     s.error = Some("the sweep thread panicked".into());
                     s.finished_at = Some(now());
                 });
-                job.persist();
             }
         });
     }
@@ -493,11 +501,10 @@ fn load_job(id: &str, dir: &Path) -> anyhow::Result<Job> {
 
 /// Runs one job to its end (on a blocking thread).
 fn execute(job: &Job, threads: usize) {
-    job.state.send_modify(|s| {
+    job.update_state(|s| {
         s.status = JobStatus::Running;
         s.started_at = Some(now());
     });
-    job.persist();
     let hook = match (&job.spec.config, job.spec.simulate) {
         (Some(cfg), true) => Some(SimulateHook::new(cfg.clone(), false)),
         _ => None,
@@ -521,12 +528,7 @@ fn execute(job: &Job, threads: usize) {
         hook.as_ref().map(|h| h as &dyn PointHook),
         &mut report,
     );
-    // The final state goes to disk before clients see it: whoever reads a
-    // final status from the API finds it in state.json too (a restart right
-    // after a cancel resumes nothing, and nothing overwrites a later edit).
-    let mut fin = job.state();
-    {
-        let s = &mut fin;
+    job.update_state(|s| {
         s.finished_at = Some(now());
         match result {
             Ok(summary) => {
@@ -550,7 +552,5 @@ fn execute(job: &Job, threads: usize) {
                 s.error = Some(e.to_string());
             }
         }
-    }
-    job.write_state(&fin);
-    job.state.send_replace(fin);
+    });
 }

@@ -65,7 +65,7 @@ pub struct LyapunovGains {
     /// ω̇ estimator of the torque observer; without the field the filtered
     /// derivative (the §8 default, which is what `observer_param` of the
     /// catalogue is for).
-    #[serde(default = "default_differentiator")]
+    #[serde(default)]
     pub differentiator: Differentiator,
     /// Levant's L (rad/s³), the second-order Levant's L (rad/s⁴) or the
     /// filtered derivative's η (1/s, at most 10⁴).
@@ -82,23 +82,6 @@ pub struct LyapunovGains {
 
 fn default_n() -> u32 {
     4
-}
-
-pub(crate) fn default_differentiator() -> Differentiator {
-    Differentiator::Filtered
-}
-
-/// `observer_param` in the range of its differentiator: a filtered
-/// derivative's η ≤ 10⁴ 1/s (a configuration written before the filtered
-/// derivative became the default carries Levant's L = 2·10⁴ rad/s³ without
-/// naming the differentiator; it fails here instead of flying η = 2·10⁴).
-pub(crate) fn check_observer(d: Differentiator, param: f64) -> FieldResult<()> {
-    let (max, unit) = match d {
-        Differentiator::Filtered => (1e4, "1/s"),
-        Differentiator::Levant => (1e9, "rad/s^3"),
-        Differentiator::Levant2 => (1e12, "rad/s^4"),
-    };
-    check_positive("observer_param", param, max, unit).map(|_| ())
 }
 
 fn flip_axes() -> Axes {
@@ -179,7 +162,8 @@ impl LyapunovGains {
         check_positive("b_initial", self.b_initial, 1e4, "1/s")?;
         check_positive("eps1", self.eps1, 100.0, "s/rad")?;
         check_positive("eps2", self.eps2, 100.0, "s^2/rad")?;
-        check_observer(self.differentiator, self.observer_param)?;
+        self.differentiator
+            .check_param("observer_param", self.observer_param)?;
         if !(1..=50).contains(&self.projection_n) {
             return Err(FieldError::new(
                 "projection_n",

@@ -29,7 +29,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::estimation::{Axes, Rls, advance_v, backstep_terms, psi};
-use super::lyapunov::{check_box, check_core, check_observer, default_differentiator};
+use super::lyapunov::{check_box, check_core};
 use super::observer::{Differentiator, TorqueObserver};
 use super::{ControlInput, Controller};
 use crate::error::{FieldResult, check_positive, check_range};
@@ -70,7 +70,7 @@ pub struct ModularGains {
     /// Torque scale τ_s / J_ii, rad/s².
     pub torque_scale: f64,
     /// ω̇ estimator of the torque observer (filtered derivative without the field).
-    #[serde(default = "default_differentiator")]
+    #[serde(default)]
     pub differentiator: Differentiator,
     /// L (rad/s³ or rad/s⁴) or η (1/s, at most 10⁴), as for [`super::LyapunovGains`].
     pub observer_param: f64,
@@ -148,7 +148,8 @@ impl ModularGains {
         check_positive("eps1", self.eps1, 100.0, "s/rad")?;
         check_positive("eps2", self.eps2, 100.0, "s^2/rad")?;
         check_positive("torque_scale", self.torque_scale, 1e7, "rad/s^2")?;
-        check_observer(self.differentiator, self.observer_param)?;
+        self.differentiator
+            .check_param("observer_param", self.observer_param)?;
         Ok(())
     }
 }

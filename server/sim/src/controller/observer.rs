@@ -26,19 +26,39 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::error::{FieldResult, check_positive};
 use crate::math::{Vec3, cross, hadamard};
 
-/// The ω̇ estimator of the torque observer.
+/// The ω̇ estimator of the torque observer. The default (also for a
+/// configuration without the field) is the filtered derivative, the choice
+/// of docs/adaptive.md §8.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Differentiator {
     /// Levant's robust exact differentiator (first order).
-    #[default]
     Levant,
     /// η s/(s+η) filtered derivative.
+    #[default]
     Filtered,
     /// Levant's second-order robust exact differentiator, output ω̇.
     Levant2,
+}
+
+impl Differentiator {
+    /// Checks `param` (named `field`) in the range of this differentiator: a
+    /// filtered derivative's η ≤ 10⁴ 1/s, Levant's L ≤ 10⁹ rad/s³, the second
+    /// order's L ≤ 10¹² rad/s⁴. (A configuration written before the filtered
+    /// derivative became the default carries Levant's L = 2·10⁴ rad/s³
+    /// without naming the differentiator; it fails here instead of flying
+    /// η = 2·10⁴.)
+    pub fn check_param(self, field: &str, param: f64) -> FieldResult<()> {
+        let (max, unit) = match self {
+            Differentiator::Filtered => (1e4, "1/s"),
+            Differentiator::Levant => (1e9, "rad/s^3"),
+            Differentiator::Levant2 => (1e12, "rad/s^4"),
+        };
+        check_positive(field, param, max, unit).map(|_| ())
+    }
 }
 
 /// ω̇ and τ estimates from the gyro.
@@ -175,18 +195,10 @@ mod tests {
         let rms = |method, l| {
             let mut o = TorqueObserver::new(method, l, [1.0; 3]);
             o.reset([0.0; 3], [100.0; 3]);
-            let mut x: u64 = 12345;
-            let mut noise = || {
-                // Sum of 12 uniforms: approximately N(0, 1).
-                let mut s = -6.0;
-                for _ in 0..12 {
-                    x = x
-                        .wrapping_mul(6364136223846793005)
-                        .wrapping_add(1442695040888963407);
-                    s += (x >> 11) as f64 / (1u64 << 53) as f64;
-                }
-                s
-            };
+            // The sensors' own normal draws, seeded.
+            let mut rng = <rand_pcg::Pcg64Mcg as rand::SeedableRng>::seed_from_u64(12345);
+            let g = crate::noise::Gauss::default();
+            let mut noise = || g.draw(&mut rng);
             let (mut sum, mut n) = (0.0, 0);
             for k in 1..5000 {
                 let t = k as f64 * 0.002;
