@@ -6,10 +6,11 @@
 use serde::{Deserialize, Serialize};
 
 use crate::controller::{ControllerConfig, LinearGains, RegularGains};
-use crate::error::{FieldError, FieldResult, check_positive, check_range};
+use crate::error::{FieldError, FieldResult, check_positive};
 use crate::maneuver::Maneuver;
 use crate::plant::PlantConfig;
 use crate::sensors::SensorConfig;
+use crate::settings::{Described, Setting, validate};
 use crate::vehicle::{Vehicle, VehicleFile, builtin};
 
 /// Current schema version of [`RunConfig`].
@@ -101,28 +102,31 @@ impl Default for FlightPlan {
     }
 }
 
+impl Described for FlightPlan {
+    const SETTINGS: &'static [Setting] = &[
+        Setting::real("start_altitude_m", "start altitude", "m", 0.05, 1000.0)
+            .doc("hover altitude at the start, and the altitude DR-2 returns to"),
+        Setting::real("hover_s", "hover", "s", 0.0, 60.0).doc("hover before the first climb"),
+        Setting::real("climb_s", "climb", "s", 0.0, 10.0).doc("climb before each maneuver"),
+        Setting::real("climb_thrust_fraction", "climb thrust / max", "", 0.0, 1.0)
+            .doc("collective thrust during the climb as a fraction of the maximum"),
+        Setting::real("dr1_s", "DR-1", "s", 0.0, 5.0)
+            .doc("aerobatic controller with ω_d = 0 after the maneuver"),
+        Setting::real("settle_s", "DR-2 (settle)", "s", 0.0, 60.0)
+            .doc("regular flight before the next climb or the end of the run"),
+        Setting::integer(
+            "consecutive",
+            "maneuvers in a row",
+            1,
+            MAX_CONSECUTIVE as u64,
+        )
+        .doc("number of maneuvers flown in a row"),
+    ];
+}
+
 impl FlightPlan {
     pub fn validate(&self) -> FieldResult<()> {
-        check_range("start_altitude_m", self.start_altitude_m, 0.05, 1000.0, "m")?;
-        check_range("hover_s", self.hover_s, 0.0, 60.0, "s")?;
-        check_range("climb_s", self.climb_s, 0.0, 10.0, "s")?;
-        check_range(
-            "climb_thrust_fraction",
-            self.climb_thrust_fraction,
-            0.0,
-            1.0,
-            "",
-        )?;
-        check_range("dr1_s", self.dr1_s, 0.0, 5.0, "s")?;
-        check_range("settle_s", self.settle_s, 0.0, 60.0, "s")?;
-        if self.consecutive == 0 || self.consecutive > MAX_CONSECUTIVE {
-            return Err(FieldError::new(
-                "consecutive",
-                self.consecutive,
-                format!("1 to {MAX_CONSECUTIVE}"),
-            ));
-        }
-        Ok(())
+        validate(self)
     }
 }
 
@@ -143,6 +147,19 @@ fn d_control() -> f64 {
 }
 fn d_telemetry() -> f64 {
     500.0
+}
+
+impl Described for SimSettings {
+    const SETTINGS: &'static [Setting] = &[
+        Setting::real("control_rate_hz", "control rate", "Hz", 0.0, 1e5)
+            .exclusive_min()
+            .log()
+            .doc("controller and sensor sampling rate; a divisor of the physics rate"),
+        Setting::real("telemetry_rate_hz", "telemetry rate", "Hz", 0.0, 1e5)
+            .exclusive_min()
+            .log()
+            .doc("telemetry sampling rate; a divisor of the physics rate"),
+    ];
 }
 
 impl Default for SimSettings {
@@ -249,6 +266,7 @@ impl RunConfig {
             .clone()
             .unwrap_or_else(|| RegularGains::for_vehicle(&vehicle, self.plant.gravity_m_s2));
         regular.validate().map_err(|e| e.within("regular"))?;
+        validate(&self.sim).map_err(|e| e.within("sim"))?;
         let physics_hz = 1.0 / self.plant.physics_dt_s;
         let div = |field: &str, hz: f64| -> FieldResult<u64> {
             check_positive(field, hz, physics_hz, "Hz")?;

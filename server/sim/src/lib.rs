@@ -7,6 +7,7 @@
 //! phases, [`Metrics`]).
 
 pub mod bakeoff;
+pub mod catalog;
 pub mod config;
 pub mod controller;
 pub mod error;
@@ -23,6 +24,7 @@ pub mod plant;
 pub mod rotor;
 pub mod run;
 pub mod sensors;
+pub mod settings;
 pub mod sim;
 pub mod vehicle;
 

@@ -5,10 +5,11 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{FieldError, FieldResult, check_positive, check_range};
+use crate::error::{FieldError, FieldResult};
 use crate::math::{Quat, Vec3, cross, hadamard};
 use crate::mixer::{Mixer, YAW_SIGN};
 use crate::rotor::{MotorModel, RotorAero, hub_climb_velocities};
+use crate::settings::{Choice, Described, Setting};
 use crate::vehicle::Vehicle;
 use wide::f64x4;
 
@@ -92,46 +93,94 @@ impl ActuatorConfig {
         })
     }
 
+    /// Every actuator kind, as the `kind` of the JSON.
+    pub const KINDS: &'static [Choice] = &[
+        Choice {
+            value: "ideal",
+            label: "ideal",
+            doc: "τ and f as commanded",
+        },
+        Choice {
+            value: "lti",
+            label: "LTI lag",
+            doc: "τ̇ = −A τ + B u per axis (4.15)",
+        },
+        Choice {
+            value: "ltv4",
+            label: "LTV (Chapter 4)",
+            doc: "a, b linear in ω_d, ω̇_d (4.4)–(4.6)",
+        },
+        Choice {
+            value: "ltv5",
+            label: "LTV (Chapter 5)",
+            doc: "a, b through ψ1(ω_a), ψ2(ω̇_a) (5.4)–(5.7)",
+        },
+        Choice {
+            value: "rotor",
+            label: "rotor level",
+            doc: "four rotors with inflow-dependent aerodynamics and motor dynamics (the default)",
+        },
+    ];
+
+    /// The settings of the actuator kind `kind` (without `kind` itself).
+    pub fn settings_of(kind: &str) -> Option<&'static [Setting]> {
+        const RATE: Setting = Setting::axes("a_per_s", "A", "1/s", 0.0, 1e4)
+            .exclusive_min()
+            .log();
+        const A_MIN: Setting = Setting::real("a_min_per_s", "a_min", "1/s", 0.0, 1e4)
+            .exclusive_min()
+            .log()
+            .doc("a(t) is clipped below at a_min");
+        const B_MIN: Setting = Setting::real("b_min_per_s", "b_min", "1/s", 0.0, 1e4)
+            .exclusive_min()
+            .log()
+            .doc("b(t) is clipped below at b_min");
+        const LTI: &[Setting] = &[
+            RATE.doc("lag per axis").eq("(4.15)"),
+            Setting {
+                name: "b_per_s",
+                label: "B",
+                ..RATE
+            }
+            .doc("input gain per axis")
+            .eq("(4.15)"),
+        ];
+        const LTV4: &[Setting] = &[
+            Setting::array("theta", "θ (rows b1, b2, b3)", "", &[3, 6], -1e4, 1e4)
+                .doc("per axis [θ1 … θ6]: a = θ1 + θ2 ω_d + θ3 ω̇_d, b = θ4 + θ5 ω_d + θ6 ω̇_d")
+                .eq("(4.4)–(4.6)"),
+            A_MIN,
+            B_MIN,
+        ];
+        const LTV5: &[Setting] = &[
+            Setting::array("theta", "θ", "", &[6], -1e4, 1e4)
+                .doc("a = θ1 + θ2 ψ1 + θ3 ψ2, b = θ4 + θ5 ψ1 + θ6 ψ2")
+                .eq("(5.4)–(5.5)"),
+            Setting::real("eps1", "ε1", "s/rad", 0.0, 100.0)
+                .exclusive_min()
+                .log()
+                .eq("(5.6)"),
+            Setting::real("eps2", "ε2", "s^2/rad", 0.0, 100.0)
+                .exclusive_min()
+                .log()
+                .eq("(5.7)"),
+            A_MIN,
+            B_MIN,
+        ];
+        Some(match kind {
+            "ideal" | "rotor" => &[],
+            "lti" => LTI,
+            "ltv4" => LTV4,
+            "ltv5" => LTV5,
+            _ => return None,
+        })
+    }
+
     fn validate(&self) -> FieldResult<()> {
-        let pos = |f: &str, x: f64| check_positive(f, x, 1e4, "1/s").map(|_| ());
-        match self {
-            ActuatorConfig::Ideal | ActuatorConfig::Rotor => Ok(()),
-            ActuatorConfig::Lti { a_per_s, b_per_s } => {
-                for i in 0..3 {
-                    pos(&format!("a_per_s[{i}]"), a_per_s[i])?;
-                    pos(&format!("b_per_s[{i}]"), b_per_s[i])?;
-                }
-                Ok(())
-            }
-            ActuatorConfig::Ltv4 {
-                theta,
-                a_min_per_s,
-                b_min_per_s,
-            } => {
-                for (i, row) in theta.iter().enumerate() {
-                    for (j, x) in row.iter().enumerate() {
-                        check_range(&format!("theta[{i}][{j}]"), *x, -1e4, 1e4, "")?;
-                    }
-                }
-                pos("a_min_per_s", *a_min_per_s)?;
-                pos("b_min_per_s", *b_min_per_s)
-            }
-            ActuatorConfig::Ltv5 {
-                theta,
-                eps1,
-                eps2,
-                a_min_per_s,
-                b_min_per_s,
-            } => {
-                for (j, x) in theta.iter().enumerate() {
-                    check_range(&format!("theta[{j}]"), *x, -1e4, 1e4, "")?;
-                }
-                check_positive("eps1", *eps1, 100.0, "s/rad")?;
-                check_positive("eps2", *eps2, 100.0, "s^2/rad")?;
-                pos("a_min_per_s", *a_min_per_s)?;
-                pos("b_min_per_s", *b_min_per_s)
-            }
-        }
+        let value = serde_json::to_value(self)
+            .map_err(|e| FieldError::new("(document)", "(not serialisable)", e.to_string()))?;
+        let settings = Self::settings_of(self.short_name()).unwrap_or(&[]);
+        crate::settings::check_object(settings, &value)
     }
 }
 
@@ -182,19 +231,43 @@ impl Default for PlantConfig {
     }
 }
 
+impl Described for PlantConfig {
+    const SETTINGS: &'static [Setting] = &[
+        Setting::choice("actuator", "actuator truth model", ActuatorConfig::KINDS)
+            .doc("the actuator model the plant flies; its parameters are described per kind"),
+        Setting::real("gravity_m_s2", "gravity g", "m/s^2", 0.0, 30.0).doc("the seed uses 9.8"),
+        Setting::real("air_density_kg_m3", "air density", "kg/m^3", 0.0, 10.0)
+            .exclusive_min()
+            .doc("rotor aerodynamics")
+            .eq("(4.7)–(4.10)"),
+        Setting::real("physics_dt_s", "physics step", "s", 1e-5, 0.01)
+            .log()
+            .doc("RK4 step"),
+        Setting::real(
+            "touchdown_speed_m_s",
+            "crash above touch-down speed",
+            "m/s",
+            0.0,
+            100.0,
+        )
+        .exclusive_min()
+        .doc("touching the ground faster than this is a crash"),
+    ];
+
+    /// The actuator is a tagged object, checked by its own kind's settings.
+    fn check_relations(&self) -> FieldResult<()> {
+        self.actuator.validate().map_err(|e| e.within("actuator"))
+    }
+}
+
 impl PlantConfig {
     pub fn validate(&self) -> FieldResult<()> {
-        self.actuator.validate().map_err(|e| e.within("actuator"))?;
-        check_range("gravity_m_s2", self.gravity_m_s2, 0.0, 30.0, "m/s^2")?;
-        check_positive("air_density_kg_m3", self.air_density_kg_m3, 10.0, "kg/m^3")?;
-        check_range("physics_dt_s", self.physics_dt_s, 1e-5, 0.01, "s")?;
-        check_positive(
-            "touchdown_speed_m_s",
-            self.touchdown_speed_m_s,
-            100.0,
-            "m/s",
-        )?;
-        Ok(())
+        let mut value = serde_json::to_value(self)
+            .map_err(|e| FieldError::new("(document)", "(not serialisable)", e.to_string()))?;
+        // The actuator's kind is the choice; its parameters follow the kind.
+        value["actuator"] = value["actuator"]["kind"].take();
+        crate::settings::check_object(Self::SETTINGS, &value)?;
+        self.check_relations()
     }
 }
 

@@ -8,9 +8,10 @@
 use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
 
-use crate::error::{FieldResult, check_range};
+use crate::error::FieldResult;
 use crate::math::Vec3;
 use crate::noise::Gauss;
+use crate::settings::{Choice, Described, Setting, validate};
 
 /// Ideal or realistic sensors.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -83,6 +84,50 @@ fn default_baro_noise() -> f64 {
     0.05
 }
 
+impl Described for SensorConfig {
+    const SETTINGS: &'static [Setting] = &[
+        Setting::choice(
+            "mode",
+            "sensors",
+            &[
+                Choice {
+                    value: "real",
+                    label: "real",
+                    doc: "noise, gyro clipping at its range, bias walk, latency",
+                },
+                Choice {
+                    value: "ideal",
+                    label: "ideal",
+                    doc: "the truth exactly (analysis runs)",
+                },
+            ],
+        ),
+        Setting::real("gyro_noise_rad_s", "gyro noise", "rad/s", 0.0, 10.0)
+            .doc("gyro white noise per sample (includes frame vibration)"),
+        Setting::real(
+            "gyro_bias_walk_rad_s_sqrt_s",
+            "gyro bias walk",
+            "rad/s/sqrt(s)",
+            0.0,
+            1.0,
+        )
+        .doc("gyro bias random walk"),
+        Setting::real("gyro_bias_init_rad_s", "initial gyro bias σ", "rad/s", 0.0, 1.0)
+            .doc("standard deviation of the initial gyro bias"),
+        Setting::real("accel_noise_m_s2", "accelerometer noise", "m/s^2", 0.0, 50.0)
+            .doc("accelerometer white noise per sample"),
+        Setting::real("baro_noise_m", "barometer noise", "m", 0.0, 10.0)
+            .doc("barometer white noise per sample"),
+        Setting::real("latency_s", "latency", "s", 0.0, 0.05)
+            .doc("delay from the physical quantity to the controller's sample (whole physics steps)"),
+        Setting::flag("position_fix", "horizontal position fix").doc(
+            "a horizontal position fix each control period, standing in for the pilot of the seed's experiments (Chapter 2.3.1)",
+        ),
+        Setting::real("position_noise_m", "position-fix noise", "m", 0.0, 10.0)
+            .doc("white noise of the position fix per sample"),
+    ];
+}
+
 impl Default for SensorConfig {
     fn default() -> Self {
         SensorConfig {
@@ -109,38 +154,7 @@ impl SensorConfig {
     }
 
     pub fn validate(&self) -> FieldResult<()> {
-        check_range(
-            "gyro_noise_rad_s",
-            self.gyro_noise_rad_s,
-            0.0,
-            10.0,
-            "rad/s",
-        )?;
-        check_range(
-            "gyro_bias_walk_rad_s_sqrt_s",
-            self.gyro_bias_walk_rad_s_sqrt_s,
-            0.0,
-            1.0,
-            "rad/s/sqrt(s)",
-        )?;
-        check_range(
-            "gyro_bias_init_rad_s",
-            self.gyro_bias_init_rad_s,
-            0.0,
-            1.0,
-            "rad/s",
-        )?;
-        check_range(
-            "accel_noise_m_s2",
-            self.accel_noise_m_s2,
-            0.0,
-            50.0,
-            "m/s^2",
-        )?;
-        check_range("baro_noise_m", self.baro_noise_m, 0.0, 10.0, "m")?;
-        check_range("latency_s", self.latency_s, 0.0, 0.05, "s")?;
-        check_range("position_noise_m", self.position_noise_m, 0.0, 10.0, "m")?;
-        Ok(())
+        validate(self)
     }
 }
 

@@ -31,10 +31,14 @@
 use serde::{Deserialize, Serialize};
 
 use super::estimation::{Axes, Rls, advance_v, backstep_terms};
-use super::lyapunov::{check_box, check_core};
+use super::shared_settings::{
+    A_MIN, AXES, B_MIN, K1, K2, K3, LAMBDA, Q2_INV, THETA_A_MAX, THETA_A_MIN, THETA_B_MAX,
+    THETA_B_MIN, TORQUE_SCALE, check_boxes,
+};
 use super::{ControlInput, Controller, LinearController};
-use crate::error::{FieldResult, check_positive, check_range};
+use crate::error::{FieldResult, check_range};
 use crate::math::{Vec3, cross, hadamard, sub};
+use crate::settings::{Described, Setting, validate};
 
 /// ω_d column scale, rad/s.
 const OMEGA_S: f64 = 30.0;
@@ -81,6 +85,73 @@ fn flip_axes() -> Axes {
     Axes::Flip
 }
 
+impl Described for AdaptiveGains {
+    const SETTINGS: &'static [Setting] = &[
+        K1,
+        K2,
+        LAMBDA,
+        Q2_INV,
+        K3,
+        Setting::real("eta", "η", "1/s", 0.0, 1e4)
+            .exclusive_min()
+            .log()
+            .doc("pole of the torque filters")
+            .eq("(4.34)–(4.36)"),
+        Setting::real("alpha", "α", "", 0.0, 1e6)
+            .log()
+            .doc("normalisation m_s² = 1 + α ζᵀζ")
+            .eq("(4.41)"),
+        Setting::real("beta", "β", "1/s", 0.0, 1e3)
+            .doc("forgetting factor")
+            .eq("(4.42)"),
+        Setting::real("r0", "R0", "", 0.0, 1e15)
+            .exclusive_min()
+            .log()
+            .doc("covariance bound on tr P")
+            .eq("(4.42)"),
+        Setting::real("p0", "P(0)", "", 0.0, 1e12)
+            .exclusive_min()
+            .log()
+            .doc("initial covariance (scaled parameters)"),
+        THETA_A_MIN,
+        THETA_A_MAX,
+        THETA_B_MIN,
+        THETA_B_MAX,
+        A_MIN,
+        B_MIN,
+        Setting::real("a_initial", "â(0)", "1/s", -1e4, 1e4)
+            .doc("initial θ̂1, inside [theta_a_min[0], theta_a_max[0]]"),
+        Setting::real("b_initial", "b̂(0)", "1/s", -1e4, 1e4)
+            .doc("initial θ̂4, inside [theta_b_min[0], theta_b_max[0]]"),
+        TORQUE_SCALE,
+        AXES,
+    ];
+
+    fn check_relations(&self) -> FieldResult<()> {
+        check_boxes(
+            self.theta_a_min,
+            self.theta_a_max,
+            self.theta_b_min,
+            self.theta_b_max,
+        )?;
+        check_range(
+            "a_initial",
+            self.a_initial,
+            self.theta_a_min[0],
+            self.theta_a_max[0],
+            "1/s",
+        )?;
+        check_range(
+            "b_initial",
+            self.b_initial,
+            self.theta_b_min[0],
+            self.theta_b_max[0],
+            "1/s",
+        )?;
+        Ok(())
+    }
+}
+
 impl AdaptiveGains {
     /// Loop gains (K1, K2, λ, Q2⁻¹, K3 of (4.28)) and estimator (P(0), η, β of
     /// (4.34)–(4.42)) from the two-stage grid of docs/adaptive.md §8.
@@ -116,32 +187,7 @@ impl AdaptiveGains {
     }
 
     pub fn validate(&self) -> FieldResult<()> {
-        check_core(self.k1, self.k2, self.lambda, self.q2_inv, self.k3)?;
-        check_positive("eta", self.eta, 1e4, "1/s")?;
-        check_range("alpha", self.alpha, 0.0, 1e6, "")?;
-        check_range("beta", self.beta, 0.0, 1e3, "1/s")?;
-        check_positive("r0", self.r0, 1e15, "")?;
-        check_positive("p0", self.p0, 1e12, "")?;
-        check_box("theta_a", self.theta_a_min, self.theta_a_max)?;
-        check_box("theta_b", self.theta_b_min, self.theta_b_max)?;
-        check_positive("a_min", self.a_min, 1e4, "1/s")?;
-        check_positive("b_min", self.b_min, 1e4, "1/s")?;
-        check_range(
-            "a_initial",
-            self.a_initial,
-            self.theta_a_min[0],
-            self.theta_a_max[0],
-            "1/s",
-        )?;
-        check_range(
-            "b_initial",
-            self.b_initial,
-            self.theta_b_min[0],
-            self.theta_b_max[0],
-            "1/s",
-        )?;
-        check_positive("torque_scale", self.torque_scale, 1e7, "rad/s^2")?;
-        Ok(())
+        validate(self)
     }
 }
 

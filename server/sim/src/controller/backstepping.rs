@@ -15,9 +15,11 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::shared_settings::{AXES, K1, K2, K3, LAMBDA};
 use super::{Axes, ControlInput, Controller, LinearController};
-use crate::error::{FieldResult, check_positive, check_range};
+use crate::error::FieldResult;
 use crate::math::{Vec3, add, cross, hadamard, sub};
+use crate::settings::{Described, Setting, validate};
 
 /// Gains and nominal actuator parameters of (4.28).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -42,6 +44,31 @@ pub struct BacksteppingGains {
     /// others, or all three axes (what a configuration without the field gets).
     #[serde(default)]
     pub axes: Axes,
+}
+
+impl Described for BacksteppingGains {
+    const SETTINGS: &'static [Setting] = &[
+        K1,
+        K2,
+        LAMBDA,
+        // Backstepping allows Q2⁻¹ = 0 (no e_ω coupling); the adaptive designs do not.
+        Setting::axes("q2_inv", "Q2⁻¹", "N*m/rad", 0.0, 100.0)
+            .log()
+            .doc("coupling of e_ω into the torque loop")
+            .eq("(4.28)"),
+        K3.log(),
+        Setting::axes("a_nominal", "A (nominal)", "1/s", 0.0, 10_000.0)
+            .exclusive_min()
+            .log()
+            .doc("identified actuator lag")
+            .eq("(4.15)"),
+        Setting::axes("b_nominal", "B (nominal)", "1/s", 0.0, 10_000.0)
+            .exclusive_min()
+            .log()
+            .doc("identified actuator gain")
+            .eq("(4.15)"),
+        AXES,
+    ];
 }
 
 impl BacksteppingGains {
@@ -73,32 +100,7 @@ impl BacksteppingGains {
     }
 
     pub fn validate(&self) -> FieldResult<()> {
-        for i in 0..3 {
-            check_range(&format!("k1[{i}]"), self.k1[i], 0.0, 1.0, "N*m*s/rad")?;
-            check_range(&format!("k2[{i}]"), self.k2[i], 0.0, 100.0, "N*m/rad")?;
-            check_range(
-                &format!("q2_inv[{i}]"),
-                self.q2_inv[i],
-                0.0,
-                100.0,
-                "N*m/rad",
-            )?;
-            check_range(&format!("k3[{i}]"), self.k3[i], 0.0, 10_000.0, "1/s")?;
-            check_positive(
-                &format!("a_nominal[{i}]"),
-                self.a_nominal[i],
-                10_000.0,
-                "1/s",
-            )?;
-            check_positive(
-                &format!("b_nominal[{i}]"),
-                self.b_nominal[i],
-                10_000.0,
-                "1/s",
-            )?;
-        }
-        check_positive("lambda", self.lambda, 5000.0, "1/s")?;
-        Ok(())
+        validate(self)
     }
 }
 

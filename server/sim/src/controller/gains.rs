@@ -1,15 +1,16 @@
 //! The catalogue of controllers and their gains, with units, ranges and
 //! defaults: the API serves it and the front end builds its forms from it.
+//! It is derived from each gains type's [`Described::SETTINGS`] (the same
+//! description validation uses) and the defaults for the vehicle asked about.
 
 use serde::Serialize;
+use serde_json::Value;
 
-use super::{
-    AdaptiveGains, BacksteppingGains, GeometricGains, LinearGains, LyapunovGains, ModularGains,
-    RegularGains,
-};
+use super::{ControllerConfig, LinearGains, RegularGains};
+use crate::settings::{Described, SettingInfo, SettingKind, describe};
 use crate::vehicle::Vehicle;
 
-/// One gain (scalar or per-axis vector) with its unit and allowed range.
+/// One numeric gain (scalar or per-axis vector) with its unit and allowed range.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct GainSpec {
     /// Field name in the controller's JSON.
@@ -20,11 +21,16 @@ pub struct GainSpec {
     pub len: usize,
     pub min: f64,
     pub max: f64,
+    /// True when `min` itself is not allowed.
+    pub min_exclusive: bool,
+    /// True for a whole number.
+    pub integer: bool,
     /// Default for the vehicle asked about.
     pub default: Vec<f64>,
     /// True when the gain spans decades and wants a logarithmic slider.
     pub log_scale: bool,
     pub doc: &'static str,
+    pub equation: &'static str,
 }
 
 /// One controller of the catalogue.
@@ -35,7 +41,11 @@ pub struct ControllerInfo {
     /// "aerobatic" or "regular".
     pub role: &'static str,
     pub equation: &'static str,
+    /// The numeric gains (sliders).
     pub gains: Vec<GainSpec>,
+    /// The other settings (choices such as the torque observer or the axes
+    /// a design flies), with their options and defaults.
+    pub options: Vec<SettingInfo>,
 }
 
 impl LinearGains {
@@ -52,781 +62,262 @@ impl LinearGains {
     }
 }
 
+fn numbers(v: &Value) -> Vec<f64> {
+    match v {
+        Value::Array(a) => a.iter().flat_map(numbers).collect(),
+        Value::Number(n) => n.as_f64().into_iter().collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// Splits described settings into numeric gains and other options.
+fn entry<T: Described>(
+    kind: &'static str,
+    label: &'static str,
+    role: &'static str,
+    equation: &'static str,
+    defaults: &T,
+) -> ControllerInfo {
+    let mut gains = Vec::new();
+    let mut options = Vec::new();
+    for info in describe(defaults) {
+        let s = info.setting;
+        let (min, max, min_exclusive, integer, log_scale) = match s.kind {
+            SettingKind::Real {
+                min,
+                max,
+                min_exclusive,
+                log_scale,
+                ..
+            } => (min, max, min_exclusive, false, log_scale),
+            SettingKind::Integer { min, max } => (min as f64, max as f64, false, true, false),
+            SettingKind::Flag | SettingKind::Choice { .. } => {
+                options.push(info);
+                continue;
+            }
+        };
+        gains.push(GainSpec {
+            name: s.name,
+            label: s.label,
+            unit: s.unit,
+            len: info.len,
+            min,
+            max,
+            min_exclusive,
+            integer,
+            default: numbers(&info.default),
+            log_scale,
+            doc: s.doc,
+            equation: s.equation,
+        });
+    }
+    ControllerInfo {
+        kind,
+        label,
+        role,
+        equation,
+        gains,
+        options,
+    }
+}
+
 /// Every controller with its gains and the defaults for `v`.
 pub fn controller_catalog(v: &Vehicle, gravity_m_s2: f64) -> Vec<ControllerInfo> {
-    let lin = LinearGains::default_for(v);
-    let bs = BacksteppingGains::default_for(v.inertia_kg_m2, v.motor_time_constant_s);
-    let geo = GeometricGains::default_for(v.inertia_kg_m2);
-    let g3 = |name, label, unit, min, max, default: [f64; 3], log_scale, doc| GainSpec {
-        name,
-        label,
-        unit,
-        len: 3,
-        min,
-        max,
-        default: default.to_vec(),
-        log_scale,
-        doc,
-    };
-    let reg = RegularGains::for_vehicle(v, gravity_m_s2);
-    let (j, tm) = (v.inertia_kg_m2, v.motor_time_constant_s);
-    let ad = AdaptiveGains::default_for(j, tm);
-    let ly = LyapunovGains::default_for(j, tm);
-    let mo = ModularGains::default_for(j, tm);
-    let s1 = |name, label, unit, min, max, default: f64, log_scale, doc| GainSpec {
-        name,
-        label,
-        unit,
-        len: 1,
-        min,
-        max,
-        default: vec![default],
-        log_scale,
-        doc,
-    };
-    // The loop gains every adaptive design shares with backstepping (4.20), (4.28).
-    let core = |k1, k2, lambda, q2_inv, k3: [f64; 3], k3_name| {
-        vec![
-            g3(
-                "k1",
-                "K1",
-                "N*m*s/rad",
-                0.0,
-                1.0,
-                k1,
-                true,
-                "angular-velocity error gain",
+    let mut out: Vec<ControllerInfo> = ControllerConfig::defaults_for(v)
+        .iter()
+        .map(|c| match c {
+            ControllerConfig::Linear(g) => entry(
+                c.kind(),
+                "Linear aerobatic controller",
+                "aerobatic",
+                "(2.12)",
+                g,
             ),
-            g3(
-                "k2",
-                "K2",
-                "N*m/rad",
-                0.0,
-                100.0,
-                k2,
-                true,
-                "filter-state input gain",
+            ControllerConfig::Backstepping(g) => {
+                entry(c.kind(), "Backstepping (LTI lag)", "aerobatic", "(4.28)", g)
+            }
+            ControllerConfig::Geometric(g) => entry(
+                c.kind(),
+                "Geometric tracking on SO(3) (Lee et al. 2010)",
+                "aerobatic",
+                "Lee, Leok, McClamroch (CDC 2010), eq. (16)",
+                g,
             ),
-            s1(
-                "lambda",
-                "λ",
-                "1/s",
-                0.0,
-                5000.0,
-                lambda,
-                true,
-                "filter pole; must be > 0",
+            ControllerConfig::Adaptive(g) => entry(
+                c.kind(),
+                "Nonlinear adaptive without torque measurement",
+                "aerobatic",
+                "(4.31)–(4.46)",
+                g,
             ),
-            g3(
-                "q2_inv",
-                "Q2⁻¹",
-                "N*m/rad",
-                0.0,
-                100.0,
-                q2_inv,
-                true,
-                "coupling of e_ω into the torque loop; must be > 0",
+            ControllerConfig::Lyapunov(g) => entry(
+                c.kind(),
+                "Lyapunov-based adaptive (torque feedback)",
+                "aerobatic",
+                "(5.15)–(5.27)",
+                g,
             ),
-            g3(
-                k3_name,
-                if k3_name == "k4" { "K4" } else { "K3" },
-                "1/s",
-                0.0,
-                10_000.0,
-                k3,
-                false,
-                "torque-error gain",
+            ControllerConfig::Modular(g) => entry(
+                c.kind(),
+                "Modular adaptive (torque feedback)",
+                "aerobatic",
+                "(5.34)–(5.48)",
+                g,
             ),
-        ]
-    };
-    // Parameter boxes: the three entries are the components [1, ψ1 or ω_d, ψ2 or ω̇_d] of the regressor, not body axes.
-    let boxes = |lo_a: [f64; 3], hi_a: [f64; 3], lo_b: [f64; 3], hi_b: [f64; 3]| {
-        vec![
-            g3(
-                "theta_a_min",
-                "θ_a min",
-                "1/s, 1/rad, s/rad",
-                -1e4,
-                1e4,
-                lo_a,
-                false,
-                "lower box of [θ1, θ2, θ3] (regressor components, not axes)",
-            ),
-            g3(
-                "theta_a_max",
-                "θ_a max",
-                "1/s, 1/rad, s/rad",
-                -1e4,
-                1e4,
-                hi_a,
-                false,
-                "upper box of [θ1, θ2, θ3]",
-            ),
-            g3(
-                "theta_b_min",
-                "θ_b min",
-                "1/s, 1/rad, s/rad",
-                -1e4,
-                1e4,
-                lo_b,
-                false,
-                "lower box of [θ4, θ5, θ6]",
-            ),
-            g3(
-                "theta_b_max",
-                "θ_b max",
-                "1/s, 1/rad, s/rad",
-                -1e4,
-                1e4,
-                hi_b,
-                false,
-                "upper box of [θ4, θ5, θ6]",
-            ),
-        ]
-    };
-    let mut ad_gains = core(ad.k1, ad.k2, ad.lambda, ad.q2_inv, ad.k3, "k3");
-    ad_gains.extend([
-        s1(
-            "eta",
-            "η",
-            "1/s",
-            0.0,
-            10_000.0,
-            ad.eta,
-            true,
-            "pole of the torque filters (4.34)–(4.36); must be > 0",
-        ),
-        s1(
-            "alpha",
-            "α",
-            "",
-            0.0,
-            1e6,
-            ad.alpha,
-            true,
-            "normalisation m_s² = 1 + α ζᵀζ (4.41)",
-        ),
-        s1(
-            "beta",
-            "β",
-            "1/s",
-            0.0,
-            1000.0,
-            ad.beta,
-            false,
-            "forgetting factor (4.42)",
-        ),
-        s1(
-            "r0",
-            "R0",
-            "",
-            0.0,
-            1e15,
-            ad.r0,
-            true,
-            "covariance bound on tr P (4.42)",
-        ),
-        s1(
-            "p0",
-            "P(0)",
-            "",
-            0.0,
-            1e12,
-            ad.p0,
-            true,
-            "initial covariance (scaled parameters)",
-        ),
-        s1(
-            "a_initial",
-            "â(0)",
-            "1/s",
-            0.0,
-            1e4,
-            ad.a_initial,
-            true,
-            "initial θ̂1",
-        ),
-        s1(
-            "b_initial",
-            "b̂(0)",
-            "1/s",
-            0.0,
-            1e4,
-            ad.b_initial,
-            true,
-            "initial θ̂4",
-        ),
-        s1(
-            "a_min",
-            "a_min",
-            "1/s",
-            0.0,
-            1e4,
-            ad.a_min,
-            true,
-            "â ≥ a_min (4.44)",
-        ),
-        s1(
-            "b_min",
-            "b_min",
-            "1/s",
-            0.0,
-            1e4,
-            ad.b_min,
-            true,
-            "b̂ ≥ b_min (4.45)",
-        ),
-        s1(
-            "torque_scale",
-            "τ_s/J",
-            "rad/s^2",
-            0.0,
-            1e7,
-            ad.torque_scale,
-            true,
-            "numerical torque scale of the estimator",
-        ),
-    ]);
-    ad_gains.extend(boxes(
-        ad.theta_a_min,
-        ad.theta_a_max,
-        ad.theta_b_min,
-        ad.theta_b_max,
+        })
+        .collect();
+    out.push(entry(
+        "regular",
+        "Regular-flight PIDs",
+        "regular",
+        "(2.10)-(2.11)",
+        &RegularGains::for_vehicle(v, gravity_m_s2),
     ));
-    let mut ly_gains = core(ly.k1, ly.k2, ly.lambda, ly.q2_inv, ly.k3, "k3");
-    ly_gains.extend([
-        g3(
-            "gamma_a",
-            "Γ_a",
-            "",
-            0.0,
-            1e12,
-            ly.gamma_a,
-            true,
-            "adaptation gains of θ_a per regressor component [1, ψ1, ψ2]",
-        ),
-        g3(
-            "gamma_b",
-            "Γ_b",
-            "",
-            0.0,
-            1e12,
-            ly.gamma_b,
-            true,
-            "adaptation gains of θ_b per regressor component",
-        ),
-        s1(
-            "a_initial",
-            "â(0)",
-            "1/s",
-            0.0,
-            1e4,
-            ly.a_initial,
-            true,
-            "initial θ̂1",
-        ),
-        s1(
-            "b_initial",
-            "b̂(0)",
-            "1/s",
-            0.0,
-            1e4,
-            ly.b_initial,
-            true,
-            "initial θ̂4",
-        ),
-        s1(
-            "a_min",
-            "a_min",
-            "1/s",
-            0.0,
-            1e4,
-            ly.a_min,
-            true,
-            "â ≥ a_min",
-        ),
-        s1(
-            "b_min",
-            "b_min",
-            "1/s",
-            0.0,
-            1e4,
-            ly.b_min,
-            true,
-            "b̂ ≥ b_min",
-        ),
-        s1(
-            "eps1",
-            "ε1",
-            "s/rad",
-            0.0,
-            100.0,
-            ly.eps1,
-            true,
-            "ψ1 saturation (5.6)",
-        ),
-        s1(
-            "eps2",
-            "ε2",
-            "s^2/rad",
-            0.0,
-            100.0,
-            ly.eps2,
-            true,
-            "ψ2 saturation (5.7)",
-        ),
-        s1(
-            "observer_param",
-            "η or L",
-            "1/s or rad/s^3",
-            0.0,
-            1e4,
-            ly.observer_param,
-            true,
-            "η of the filtered derivative (the default observer, 1/s, ≤ 10⁴; a Levant differentiator and its L are set by `differentiator` in the JSON)",
-        ),
-        s1(
-            "projection_n",
-            "n",
-            "",
-            1.0,
-            50.0,
-            f64::from(ly.projection_n),
-            false,
-            "exponent of the sets S1, S2 (5.24)–(5.25), used with projection = superellipsoid",
-        ),
-    ]);
-    ly_gains.extend(boxes(
-        ly.theta_a_min,
-        ly.theta_a_max,
-        ly.theta_b_min,
-        ly.theta_b_max,
-    ));
-    let mut mo_gains = core(mo.k1, mo.k2, mo.lambda, mo.q2_inv, mo.k4, "k4");
-    mo_gains.extend([
-        s1(
-            "q3",
-            "q3",
-            "1/s",
-            0.0,
-            1e6,
-            mo.q3,
-            true,
-            "nonlinear-damping gain (5.36)",
-        ),
-        s1(
-            "c0",
-            "c0",
-            "1/s",
-            0.0,
-            1e4,
-            mo.c0,
-            true,
-            "pole of the x-swapping filters (5.43)–(5.44); must be > 0",
-        ),
-        s1(
-            "gamma0",
-            "Γ(0)",
-            "",
-            0.0,
-            1e12,
-            mo.gamma0,
-            true,
-            "initial RLS covariance (scaled parameters)",
-        ),
-        s1(
-            "nu",
-            "ν",
-            "",
-            0.0,
-            1e6,
-            mo.nu,
-            true,
-            "RLS normalisation 1 + ν ΩᵀΓΩ (5.47)",
-        ),
-        s1(
-            "beta",
-            "β",
-            "1/s",
-            0.0,
-            1000.0,
-            mo.beta,
-            false,
-            "forgetting factor",
-        ),
-        s1(
-            "r0",
-            "R0",
-            "",
-            0.0,
-            1e15,
-            mo.r0,
-            true,
-            "covariance bound on tr Γ",
-        ),
-        s1(
-            "a_initial",
-            "â(0)",
-            "1/s",
-            0.0,
-            1e4,
-            mo.a_initial,
-            true,
-            "initial θ̂1",
-        ),
-        s1(
-            "b_initial",
-            "b̂(0)",
-            "1/s",
-            0.0,
-            1e4,
-            mo.b_initial,
-            true,
-            "initial θ̂4",
-        ),
-        s1(
-            "a_min",
-            "a_min",
-            "1/s",
-            0.0,
-            1e4,
-            mo.a_min,
-            true,
-            "â ≥ a_min",
-        ),
-        s1(
-            "b_min",
-            "b_min",
-            "1/s",
-            0.0,
-            1e4,
-            mo.b_min,
-            true,
-            "b̂ ≥ b_min (also in the damping term)",
-        ),
-        s1(
-            "eps1",
-            "ε1",
-            "s/rad",
-            0.0,
-            100.0,
-            mo.eps1,
-            true,
-            "ψ1 saturation (5.6)",
-        ),
-        s1(
-            "eps2",
-            "ε2",
-            "s^2/rad",
-            0.0,
-            100.0,
-            mo.eps2,
-            true,
-            "ψ2 saturation (5.7)",
-        ),
-        s1(
-            "torque_scale",
-            "τ_s/J",
-            "rad/s^2",
-            0.0,
-            1e7,
-            mo.torque_scale,
-            true,
-            "torque scale of the estimator and the damping term",
-        ),
-        s1(
-            "observer_param",
-            "η or L",
-            "1/s or rad/s^3",
-            0.0,
-            1e4,
-            mo.observer_param,
-            true,
-            "η of the filtered derivative (the default observer, 1/s, ≤ 10⁴; a Levant differentiator and its L are set by `differentiator` in the JSON)",
-        ),
-    ]);
-    mo_gains.extend(boxes(
-        mo.theta_a_min,
-        mo.theta_a_max,
-        mo.theta_b_min,
-        mo.theta_b_max,
-    ));
-    vec![
-        ControllerInfo {
-            kind: "linear",
-            label: "Linear aerobatic controller",
-            role: "aerobatic",
-            equation: "(2.12)",
-            gains: vec![
-                GainSpec {
-                    name: "kp",
-                    label: "K_P",
-                    unit: "N*m*s/rad",
-                    len: 3,
-                    min: 0.0,
-                    max: 1.0,
-                    default: lin.kp.to_vec(),
-                    log_scale: true,
-                    doc: "angular-velocity error gain",
-                },
-                GainSpec {
-                    name: "ki",
-                    label: "K_I",
-                    unit: "kg*m^2",
-                    len: 3,
-                    min: 0.0,
-                    max: 0.01,
-                    default: lin.ki.to_vec(),
-                    log_scale: true,
-                    doc: "filtered angular-acceleration error gain",
-                },
-                GainSpec {
-                    name: "lambda",
-                    label: "λ",
-                    unit: "1/s",
-                    len: 1,
-                    min: 0.0,
-                    max: 5000.0,
-                    default: vec![lin.lambda],
-                    log_scale: true,
-                    doc: "pole of the filter λs/(s+λ); must be > 0",
-                },
-            ],
-        },
-        ControllerInfo {
-            kind: "backstepping",
-            label: "Backstepping (LTI lag)",
-            role: "aerobatic",
-            equation: "(4.28)",
-            gains: vec![
-                g3(
-                    "k1",
-                    "K1",
-                    "N*m*s/rad",
-                    0.0,
-                    1.0,
-                    bs.k1,
-                    true,
-                    "angular-velocity error gain",
-                ),
-                g3(
-                    "k2",
-                    "K2",
-                    "N*m/rad",
-                    0.0,
-                    100.0,
-                    bs.k2,
-                    true,
-                    "filter-state input gain",
-                ),
-                GainSpec {
-                    name: "lambda",
-                    label: "λ",
-                    unit: "1/s",
-                    len: 1,
-                    min: 0.0,
-                    max: 5000.0,
-                    default: vec![bs.lambda],
-                    log_scale: true,
-                    doc: "filter pole; must be > 0",
-                },
-                g3(
-                    "q2_inv",
-                    "Q2⁻¹",
-                    "N*m/rad",
-                    0.0,
-                    100.0,
-                    bs.q2_inv,
-                    true,
-                    "coupling of e_ω into the torque loop",
-                ),
-                g3(
-                    "k3",
-                    "K3",
-                    "1/s",
-                    0.0,
-                    10000.0,
-                    bs.k3,
-                    true,
-                    "torque-error gain",
-                ),
-                g3(
-                    "a_nominal",
-                    "A (nominal)",
-                    "1/s",
-                    0.0,
-                    10000.0,
-                    bs.a_nominal,
-                    true,
-                    "identified actuator lag; must be > 0",
-                ),
-                g3(
-                    "b_nominal",
-                    "B (nominal)",
-                    "1/s",
-                    0.0,
-                    10000.0,
-                    bs.b_nominal,
-                    true,
-                    "identified actuator gain; must be > 0",
-                ),
-            ],
-        },
-        ControllerInfo {
-            kind: "geometric",
-            label: "Geometric tracking on SO(3) (Lee et al. 2010)",
-            role: "aerobatic",
-            equation: "Lee, Leok, McClamroch (CDC 2010), eq. (16)",
-            gains: vec![
-                g3(
-                    "k_r",
-                    "k_R",
-                    "N*m/rad",
-                    0.0,
-                    100.0,
-                    geo.k_r,
-                    true,
-                    "attitude error gain",
-                ),
-                g3(
-                    "k_omega",
-                    "k_Ω",
-                    "N*m*s/rad",
-                    0.0,
-                    100.0,
-                    geo.k_omega,
-                    true,
-                    "angular-velocity error gain",
-                ),
-            ],
-        },
-        ControllerInfo {
-            kind: "adaptive",
-            label: "Nonlinear adaptive without torque measurement",
-            role: "aerobatic",
-            equation: "(4.31)–(4.46)",
-            gains: ad_gains,
-        },
-        ControllerInfo {
-            kind: "lyapunov",
-            label: "Lyapunov-based adaptive (torque feedback)",
-            role: "aerobatic",
-            equation: "(5.15)–(5.27)",
-            gains: ly_gains,
-        },
-        ControllerInfo {
-            kind: "modular",
-            label: "Modular adaptive (torque feedback)",
-            role: "aerobatic",
-            equation: "(5.34)–(5.48)",
-            gains: mo_gains,
-        },
-        ControllerInfo {
-            kind: "regular",
-            label: "Regular-flight PIDs",
-            role: "regular",
-            equation: "(2.10)-(2.11)",
-            gains: vec![
-                GainSpec {
-                    name: "att_kp",
-                    label: "attitude k_p",
-                    unit: "N*m/rad",
-                    len: 3,
-                    min: 0.0,
-                    max: 10.0,
-                    default: reg.att_kp.to_vec(),
-                    log_scale: true,
-                    doc: "roll, pitch, yaw",
-                },
-                GainSpec {
-                    name: "att_kd",
-                    label: "attitude k_d",
-                    unit: "N*m*s/rad",
-                    len: 3,
-                    min: 0.0,
-                    max: 10.0,
-                    default: reg.att_kd.to_vec(),
-                    log_scale: true,
-                    doc: "on body rates",
-                },
-                GainSpec {
-                    name: "att_ki",
-                    label: "attitude k_i",
-                    unit: "N*m/(rad*s)",
-                    len: 3,
-                    min: 0.0,
-                    max: 10.0,
-                    default: reg.att_ki.to_vec(),
-                    log_scale: true,
-                    doc: "integral",
-                },
-                GainSpec {
-                    name: "z_kp",
-                    label: "altitude k_p",
-                    unit: "N/m",
-                    len: 1,
-                    min: 0.0,
-                    max: 1000.0,
-                    default: vec![reg.z_kp],
-                    log_scale: true,
-                    doc: "",
-                },
-                GainSpec {
-                    name: "z_kd",
-                    label: "altitude k_d",
-                    unit: "N*s/m",
-                    len: 1,
-                    min: 0.0,
-                    max: 1000.0,
-                    default: vec![reg.z_kd],
-                    log_scale: true,
-                    doc: "",
-                },
-                GainSpec {
-                    name: "z_ki",
-                    label: "altitude k_i",
-                    unit: "N/(m*s)",
-                    len: 1,
-                    min: 0.0,
-                    max: 1000.0,
-                    default: vec![reg.z_ki],
-                    log_scale: true,
-                    doc: "",
-                },
-                GainSpec {
-                    name: "xy_kp",
-                    label: "horizontal k_p",
-                    unit: "rad/m",
-                    len: 1,
-                    min: 0.0,
-                    max: 10.0,
-                    default: vec![reg.xy_kp],
-                    log_scale: false,
-                    doc: "ideal sensors only",
-                },
-                GainSpec {
-                    name: "xy_kd",
-                    label: "horizontal k_d",
-                    unit: "rad*s/m",
-                    len: 1,
-                    min: 0.0,
-                    max: 10.0,
-                    default: vec![reg.xy_kd],
-                    log_scale: false,
-                    doc: "ideal sensors only",
-                },
-                GainSpec {
-                    name: "xy_ki",
-                    label: "horizontal k_i",
-                    unit: "rad/(m*s)",
-                    len: 1,
-                    min: 0.0,
-                    max: 10.0,
-                    default: vec![reg.xy_ki],
-                    log_scale: false,
-                    doc: "ideal sensors only",
-                },
-            ],
-        },
-    ]
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::controller::ModularGains;
+    use crate::settings::member_names;
+    use crate::vehicle::builtin;
+
+    /// Every serde field of every gains type is described, and nothing else.
+    #[test]
+    fn settings_cover_every_serde_field_of_every_controller() {
+        let v = builtin("crazyflie2").expect("shipped");
+        let mut configs: Vec<(String, Value, Vec<&str>)> = ControllerConfig::defaults_for(&v)
+            .iter()
+            .map(|c| {
+                let names = ControllerConfig::settings_of(c.kind())
+                    .expect("described")
+                    .iter()
+                    .map(|s| s.name)
+                    .collect();
+                (
+                    c.kind().to_string(),
+                    serde_json::to_value(c).expect("serialisable"),
+                    names,
+                )
+            })
+            .collect();
+        configs.push((
+            "regular".into(),
+            serde_json::to_value(RegularGains::for_vehicle(&v, 9.8)).expect("serialisable"),
+            RegularGains::SETTINGS.iter().map(|s| s.name).collect(),
+        ));
+        for (kind, value, described) in configs {
+            let mut fields = member_names(&value, &["kind"]);
+            fields.sort();
+            let mut described: Vec<String> = described.iter().map(|s| s.to_string()).collect();
+            described.sort();
+            assert_eq!(fields, described, "{kind}: serde fields vs settings");
+        }
+    }
+
+    #[test]
+    fn catalogue_defaults_pass_their_own_validation_and_sit_in_range() {
+        let v = builtin("crazyflie2").expect("shipped");
+        for c in ControllerConfig::defaults_for(&v) {
+            c.validate().expect("defaults valid");
+        }
+        for info in controller_catalog(&v, 9.8) {
+            for g in &info.gains {
+                assert_eq!(g.default.len(), g.len, "{}.{}", info.kind, g.name);
+                for &d in &g.default {
+                    assert!(
+                        d >= g.min && d <= g.max && !(g.min_exclusive && d == g.min),
+                        "{}.{} default {d} outside {}..{}",
+                        info.kind,
+                        g.name,
+                        g.min,
+                        g.max
+                    );
+                }
+            }
+        }
+    }
+
+    /// The modular design's torque-error gain is K4: its errors are named
+    /// `k4[i]` (they were reported as `k3[i]`), and the catalogue lists `k4`.
+    #[test]
+    fn modular_k4_errors_name_k4() {
+        let v = builtin("crazyflie2").expect("shipped");
+        let mut g = ModularGains::default_for(v.inertia_kg_m2, v.motor_time_constant_s);
+        g.k4[1] = -1.0;
+        let e = ControllerConfig::Modular(g)
+            .validate()
+            .expect_err("negative K4 refused");
+        assert_eq!(e.field, "k4[1]");
+        assert_eq!(e.allowed, "0 to 10000 1/s");
+        let cat = controller_catalog(&v, 9.8);
+        let modular = cat.iter().find(|c| c.kind == "modular").expect("listed");
+        assert!(
+            modular
+                .gains
+                .iter()
+                .any(|g| g.name == "k4" && g.label == "K4")
+        );
+        assert!(!modular.gains.iter().any(|g| g.name == "k3"));
+    }
+
+    /// Validation refuses exactly outside the range the catalogue states,
+    /// for every numeric gain of every controller (both ends, every component).
+    #[test]
+    fn validation_and_catalogue_ranges_agree() {
+        let v = builtin("crazyflie2").expect("shipped");
+        for c in ControllerConfig::defaults_for(&v) {
+            let base = serde_json::to_value(&c).expect("serialisable");
+            let info = controller_catalog(&v, 9.8)
+                .into_iter()
+                .find(|i| i.kind == c.kind())
+                .expect("listed");
+            for g in &info.gains {
+                for i in 0..g.len {
+                    let set = |x: f64| {
+                        let mut doc = base.clone();
+                        let slot = if g.len == 1 {
+                            &mut doc[g.name]
+                        } else {
+                            &mut doc[g.name][i]
+                        };
+                        *slot = if g.integer {
+                            serde_json::json!(x as u64)
+                        } else {
+                            serde_json::json!(x)
+                        };
+                        serde_json::from_value::<ControllerConfig>(doc)
+                            .map(|c| c.validate())
+                            .unwrap_or_else(|e| panic!("{}.{}: {e}", c.kind(), g.name))
+                    };
+                    let above = if g.integer {
+                        g.max + 1.0
+                    } else if g.max == 0.0 {
+                        1.0
+                    } else {
+                        g.max * 1.5
+                    };
+                    let e = set(above).expect_err("above max refused");
+                    let want = if g.len == 1 {
+                        g.name.to_string()
+                    } else {
+                        format!("{}[{i}]", g.name)
+                    };
+                    assert_eq!(e.field, want, "{}: above max", c.kind());
+                    let below = if g.integer {
+                        g.min - 1.0
+                    } else if g.min_exclusive {
+                        g.min
+                    } else if g.min == 0.0 {
+                        -1.0
+                    } else {
+                        g.min - g.min.abs()
+                    };
+                    let e = set(below).expect_err("below min refused");
+                    assert_eq!(e.field, want, "{}: below min", c.kind());
+                }
+            }
+        }
+    }
 }

@@ -17,8 +17,9 @@
 use serde::{Deserialize, Serialize};
 
 use super::{ControlInput, Controller};
-use crate::error::{FieldResult, check_range};
+use crate::error::FieldResult;
 use crate::math::{Quat, Vec3, add, cross, hadamard, mat_tmul, mat_vec, scale, sub, vee_skew};
+use crate::settings::{Described, Setting, validate};
 
 /// Gains of the attitude controller (diagonal, per axis).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -30,19 +31,22 @@ pub struct GeometricGains {
     pub k_omega: Vec3,
 }
 
+impl Described for GeometricGains {
+    const SETTINGS: &'static [Setting] = &[
+        Setting::axes("k_r", "k_R", "N*m/rad", 0.0, 100.0)
+            .log()
+            .doc("attitude error gain")
+            .eq("Lee, Leok, McClamroch (CDC 2010), eq. (16)"),
+        Setting::axes("k_omega", "k_Ω", "N*m*s/rad", 0.0, 100.0)
+            .log()
+            .doc("angular-velocity error gain")
+            .eq("Lee, Leok, McClamroch (CDC 2010), eq. (16)"),
+    ];
+}
+
 impl GeometricGains {
     pub fn validate(&self) -> FieldResult<()> {
-        for i in 0..3 {
-            check_range(&format!("k_r[{i}]"), self.k_r[i], 0.0, 100.0, "N*m/rad")?;
-            check_range(
-                &format!("k_omega[{i}]"),
-                self.k_omega[i],
-                0.0,
-                100.0,
-                "N*m*s/rad",
-            )?;
-        }
-        Ok(())
+        validate(self)
     }
 
     /// Defaults: k_Ω equal to the linear controller's K_P (200 J) and

@@ -15,8 +15,9 @@
 use serde::{Deserialize, Serialize};
 
 use super::{ControlInput, Controller};
-use crate::error::{FieldResult, check_positive, check_range};
+use crate::error::FieldResult;
 use crate::math::{Vec3, add, cross, hadamard, sub};
+use crate::settings::{Described, Setting, validate};
 
 /// Gains of (2.12), diagonal matrices as vectors.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -30,14 +31,27 @@ pub struct LinearGains {
     pub lambda: f64,
 }
 
+impl Described for LinearGains {
+    const SETTINGS: &'static [Setting] = &[
+        Setting::axes("kp", "K_P", "N*m*s/rad", 0.0, 1.0)
+            .log()
+            .doc("angular-velocity error gain")
+            .eq("(2.12)"),
+        Setting::axes("ki", "K_I", "kg*m^2", 0.0, 0.01)
+            .log()
+            .doc("filtered angular-acceleration error gain")
+            .eq("(2.12)"),
+        Setting::real("lambda", "λ", "1/s", 0.0, 5000.0)
+            .exclusive_min()
+            .log()
+            .doc("pole of the filter λs/(s+λ)")
+            .eq("(2.12)"),
+    ];
+}
+
 impl LinearGains {
     pub fn validate(&self) -> FieldResult<()> {
-        for i in 0..3 {
-            check_range(&format!("kp[{i}]"), self.kp[i], 0.0, 1.0, "N*m*s/rad")?;
-            check_range(&format!("ki[{i}]"), self.ki[i], 0.0, 0.01, "kg*m^2")?;
-        }
-        check_positive("lambda", self.lambda, 5000.0, "1/s")?;
-        Ok(())
+        validate(self)
     }
 }
 

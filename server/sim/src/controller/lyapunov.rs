@@ -26,9 +26,14 @@ use super::estimation::{
     Axes, Projection, SuperEllipsoid, advance_v, backstep_terms, project_box, psi,
 };
 use super::observer::{Differentiator, TorqueObserver};
+use super::shared_settings::{
+    A_MIN, AXES, B_MIN, DIFFERENTIATOR, EPS1, EPS2, K1, K2, K3, LAMBDA, OBSERVER_PARAM, Q2_INV,
+    THETA_A_MAX, THETA_A_MIN, THETA_B_MAX, THETA_B_MIN, check_boxes,
+};
 use super::{ControlInput, Controller};
-use crate::error::{FieldError, FieldResult, check_positive, check_range};
+use crate::error::{FieldError, FieldResult};
 use crate::math::{Vec3, cross, dot, hadamard, sub};
+use crate::settings::{Choice, Described, Setting, validate};
 
 /// Gains of (5.18) and its update laws.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -88,29 +93,81 @@ fn flip_axes() -> Axes {
     Axes::Flip
 }
 
-pub(crate) fn check_box(name: &str, lo: Vec3, hi: Vec3) -> FieldResult<()> {
-    for i in 0..3 {
-        check_range(&format!("{name}_min[{i}]"), lo[i], -1e4, 1e4, "")?;
-        check_range(&format!("{name}_max[{i}]"), hi[i], lo[i], 1e4, "")?;
-    }
-    Ok(())
-}
+impl Described for LyapunovGains {
+    const SETTINGS: &'static [Setting] = &[
+        K1.eq("(5.18)"),
+        K2.eq("(5.18)"),
+        LAMBDA.eq("(5.18)"),
+        Q2_INV.eq("(5.18)"),
+        K3.eq("(5.18)"),
+        Setting::axes("gamma_a", "Γ_a", "", 0.0, 1e12)
+            .log()
+            .doc("adaptation gains of θ_a per regressor component [1, ψ1, ψ2]")
+            .eq("(5.15)–(5.27)"),
+        Setting::axes("gamma_b", "Γ_b", "", 0.0, 1e12)
+            .log()
+            .doc("adaptation gains of θ_b per regressor component")
+            .eq("(5.15)–(5.27)"),
+        THETA_A_MIN,
+        THETA_A_MAX,
+        THETA_B_MIN,
+        THETA_B_MAX,
+        A_MIN,
+        B_MIN,
+        Setting::real("a_initial", "â(0)", "1/s", 0.0, 1e4)
+            .exclusive_min()
+            .log()
+            .doc("initial θ̂1, inside [theta_a_min[0], theta_a_max[0]]"),
+        Setting::real("b_initial", "b̂(0)", "1/s", 0.0, 1e4)
+            .exclusive_min()
+            .log()
+            .doc("initial θ̂4, inside [theta_b_min[0], theta_b_max[0]]"),
+        EPS1,
+        EPS2,
+        DIFFERENTIATOR,
+        OBSERVER_PARAM,
+        AXES,
+        Setting::choice(
+            "projection",
+            "projection",
+            &[
+                Choice {
+                    value: "box",
+                    label: "box clipping",
+                    doc: "the simplification flown in Chapter 5.3.2",
+                },
+                Choice {
+                    value: "superellipsoid",
+                    label: "super-ellipsoid",
+                    doc: "the smooth projection onto S1, S2 of (5.24)–(5.25)",
+                },
+            ],
+        ),
+        Setting::integer("projection_n", "n", 1, 50)
+            .doc("exponent of the sets S1, S2, used with projection = superellipsoid")
+            .eq("(5.24)–(5.25)"),
+    ];
 
-pub(crate) fn check_core(
-    k1: Vec3,
-    k2: Vec3,
-    lambda: f64,
-    q2_inv: Vec3,
-    k3: Vec3,
-) -> FieldResult<()> {
-    for i in 0..3 {
-        check_range(&format!("k1[{i}]"), k1[i], 0.0, 1.0, "N*m*s/rad")?;
-        check_range(&format!("k2[{i}]"), k2[i], 0.0, 100.0, "N*m/rad")?;
-        check_positive(&format!("q2_inv[{i}]"), q2_inv[i], 100.0, "N*m/rad")?;
-        check_range(&format!("k3[{i}]"), k3[i], 0.0, 10_000.0, "1/s")?;
+    fn check_relations(&self) -> FieldResult<()> {
+        check_boxes(
+            self.theta_a_min,
+            self.theta_a_max,
+            self.theta_b_min,
+            self.theta_b_max,
+        )?;
+        self.differentiator
+            .check_param("observer_param", self.observer_param)?;
+        if !(self.theta_a_min[0]..=self.theta_a_max[0]).contains(&self.a_initial)
+            || !(self.theta_b_min[0]..=self.theta_b_max[0]).contains(&self.b_initial)
+        {
+            return Err(FieldError::new(
+                "a_initial",
+                self.a_initial,
+                "initial estimates inside theta_a/theta_b boxes",
+            ));
+        }
+        Ok(())
     }
-    check_positive("lambda", lambda, 5000.0, "1/s")?;
-    Ok(())
 }
 
 impl LyapunovGains {
@@ -149,38 +206,7 @@ impl LyapunovGains {
     }
 
     pub fn validate(&self) -> FieldResult<()> {
-        check_core(self.k1, self.k2, self.lambda, self.q2_inv, self.k3)?;
-        for i in 0..3 {
-            check_range(&format!("gamma_a[{i}]"), self.gamma_a[i], 0.0, 1e12, "")?;
-            check_range(&format!("gamma_b[{i}]"), self.gamma_b[i], 0.0, 1e12, "")?;
-        }
-        check_box("theta_a", self.theta_a_min, self.theta_a_max)?;
-        check_box("theta_b", self.theta_b_min, self.theta_b_max)?;
-        check_positive("a_min", self.a_min, 1e4, "1/s")?;
-        check_positive("b_min", self.b_min, 1e4, "1/s")?;
-        check_positive("a_initial", self.a_initial, 1e4, "1/s")?;
-        check_positive("b_initial", self.b_initial, 1e4, "1/s")?;
-        check_positive("eps1", self.eps1, 100.0, "s/rad")?;
-        check_positive("eps2", self.eps2, 100.0, "s^2/rad")?;
-        self.differentiator
-            .check_param("observer_param", self.observer_param)?;
-        if !(1..=50).contains(&self.projection_n) {
-            return Err(FieldError::new(
-                "projection_n",
-                self.projection_n,
-                "an integer from 1 to 50",
-            ));
-        }
-        if !(self.theta_a_min[0]..=self.theta_a_max[0]).contains(&self.a_initial)
-            || !(self.theta_b_min[0]..=self.theta_b_max[0]).contains(&self.b_initial)
-        {
-            return Err(FieldError::new(
-                "a_initial",
-                self.a_initial,
-                "initial estimates inside theta_a/theta_b boxes",
-            ));
-        }
-        Ok(())
+        validate(self)
     }
 }
 

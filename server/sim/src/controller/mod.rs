@@ -15,6 +15,7 @@ mod lyapunov;
 mod modular;
 mod observer;
 mod regular;
+mod shared_settings;
 
 pub use adaptive::{AdaptiveController, AdaptiveGains};
 pub use backstepping::{BacksteppingController, BacksteppingGains};
@@ -35,6 +36,7 @@ use crate::maneuver::Reference;
 use crate::math::{Quat, Vec3};
 use crate::phases::Phase;
 use crate::sensors::SensorReading;
+use crate::settings::{Described, Setting};
 use crate::vehicle::Vehicle;
 
 /// Everything a controller may look at in one control period.
@@ -161,6 +163,19 @@ impl ControllerConfig {
                     "one of linear, backstepping, geometric, adaptive, lyapunov, modular",
                 )
             })
+    }
+
+    /// The settings of the controller called `kind` (without `kind` itself).
+    pub fn settings_of(kind: &str) -> Option<&'static [Setting]> {
+        Some(match kind {
+            "linear" => LinearGains::SETTINGS,
+            "backstepping" => BacksteppingGains::SETTINGS,
+            "geometric" => GeometricGains::SETTINGS,
+            "adaptive" => AdaptiveGains::SETTINGS,
+            "lyapunov" => LyapunovGains::SETTINGS,
+            "modular" => ModularGains::SETTINGS,
+            _ => return None,
+        })
     }
 
     pub fn kind(&self) -> &'static str {

@@ -29,11 +29,15 @@
 use serde::{Deserialize, Serialize};
 
 use super::estimation::{Axes, Rls, advance_v, backstep_terms, psi};
-use super::lyapunov::{check_box, check_core};
 use super::observer::{Differentiator, TorqueObserver};
+use super::shared_settings::{
+    A_MIN, AXES, B_MIN, DIFFERENTIATOR, EPS1, EPS2, K1, K2, K3, LAMBDA, OBSERVER_PARAM, Q2_INV,
+    THETA_A_MAX, THETA_A_MIN, THETA_B_MAX, THETA_B_MIN, TORQUE_SCALE, check_boxes,
+};
 use super::{ControlInput, Controller};
-use crate::error::{FieldResult, check_positive, check_range};
+use crate::error::{FieldResult, check_range};
 use crate::math::{Vec3, dot, sub};
+use crate::settings::{Described, Setting, validate};
 
 /// Gains of (5.36), the filters and the RLS.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -82,6 +86,89 @@ fn flip_axes() -> Axes {
     Axes::Flip
 }
 
+impl Described for ModularGains {
+    const SETTINGS: &'static [Setting] = &[
+        K1.eq("(5.36)"),
+        K2.eq("(5.36)"),
+        LAMBDA.eq("(5.36)"),
+        Q2_INV.eq("(5.36)"),
+        // The torque-error gain of (5.36) is K4 (K3 is the Lyapunov design's).
+        Setting {
+            name: "k4",
+            label: "K4",
+            ..K3
+        }
+        .eq("(5.36)"),
+        Setting::real("q3", "q3", "1/s", 0.0, 1e6)
+            .log()
+            .doc("nonlinear-damping gain")
+            .eq("(5.36)"),
+        Setting::real("c0", "c0", "1/s", 0.0, 1e4)
+            .exclusive_min()
+            .log()
+            .doc("pole of the x-swapping filters")
+            .eq("(5.43)–(5.44)"),
+        Setting::real("gamma0", "Γ(0)", "", 0.0, 1e12)
+            .exclusive_min()
+            .log()
+            .doc("initial RLS covariance (scaled parameters)")
+            .eq("(5.47)"),
+        Setting::real("nu", "ν", "", 0.0, 1e6)
+            .log()
+            .doc("RLS normalisation 1 + ν ΩᵀΓΩ")
+            .eq("(5.47)"),
+        Setting::real("beta", "β", "1/s", 0.0, 1e3)
+            .doc("forgetting factor")
+            .eq("(5.47)"),
+        Setting::real("r0", "R0", "", 0.0, 1e15)
+            .exclusive_min()
+            .log()
+            .doc("covariance bound on tr Γ")
+            .eq("(5.47)"),
+        Setting::real("a_initial", "â(0)", "1/s", -1e4, 1e4)
+            .doc("initial θ̂1, inside [theta_a_min[0], theta_a_max[0]]"),
+        Setting::real("b_initial", "b̂(0)", "1/s", -1e4, 1e4)
+            .doc("initial θ̂4, inside [theta_b_min[0], theta_b_max[0]]"),
+        THETA_A_MIN,
+        THETA_A_MAX,
+        THETA_B_MIN,
+        THETA_B_MAX,
+        A_MIN,
+        B_MIN.doc("b̂ ≥ b_min (also in the damping term)"),
+        EPS1,
+        EPS2,
+        TORQUE_SCALE.doc("torque scale of the estimator and the damping term"),
+        DIFFERENTIATOR,
+        OBSERVER_PARAM,
+        AXES,
+    ];
+
+    fn check_relations(&self) -> FieldResult<()> {
+        check_boxes(
+            self.theta_a_min,
+            self.theta_a_max,
+            self.theta_b_min,
+            self.theta_b_max,
+        )?;
+        check_range(
+            "a_initial",
+            self.a_initial,
+            self.theta_a_min[0],
+            self.theta_a_max[0],
+            "1/s",
+        )?;
+        check_range(
+            "b_initial",
+            self.b_initial,
+            self.theta_b_min[0],
+            self.theta_b_max[0],
+            "1/s",
+        )?;
+        self.differentiator
+            .check_param("observer_param", self.observer_param)
+    }
+}
+
 impl ModularGains {
     /// Observer (filtered derivative, η = 1000 s⁻¹), loop gains (K1, K2, λ,
     /// Q2⁻¹, K4 of (5.36)–(5.37)), adaptation gain and damping (Γ(0), q3, c0)
@@ -120,37 +207,7 @@ impl ModularGains {
     }
 
     pub fn validate(&self) -> FieldResult<()> {
-        check_core(self.k1, self.k2, self.lambda, self.q2_inv, self.k4)?;
-        check_range("q3", self.q3, 0.0, 1e6, "1/s")?;
-        check_positive("c0", self.c0, 1e4, "1/s")?;
-        check_positive("gamma0", self.gamma0, 1e12, "")?;
-        check_range("nu", self.nu, 0.0, 1e6, "")?;
-        check_range("beta", self.beta, 0.0, 1e3, "1/s")?;
-        check_positive("r0", self.r0, 1e15, "")?;
-        check_box("theta_a", self.theta_a_min, self.theta_a_max)?;
-        check_box("theta_b", self.theta_b_min, self.theta_b_max)?;
-        check_positive("a_min", self.a_min, 1e4, "1/s")?;
-        check_positive("b_min", self.b_min, 1e4, "1/s")?;
-        check_range(
-            "a_initial",
-            self.a_initial,
-            self.theta_a_min[0],
-            self.theta_a_max[0],
-            "1/s",
-        )?;
-        check_range(
-            "b_initial",
-            self.b_initial,
-            self.theta_b_min[0],
-            self.theta_b_max[0],
-            "1/s",
-        )?;
-        check_positive("eps1", self.eps1, 100.0, "s/rad")?;
-        check_positive("eps2", self.eps2, 100.0, "s^2/rad")?;
-        check_positive("torque_scale", self.torque_scale, 1e7, "rad/s^2")?;
-        self.differentiator
-            .check_param("observer_param", self.observer_param)?;
-        Ok(())
+        validate(self)
     }
 }
 

@@ -13,9 +13,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{FieldResult, check_range};
+use crate::error::FieldResult;
 use crate::estimator::StateEstimate;
 use crate::math::Vec3;
+use crate::settings::{Described, Setting, validate};
 use crate::vehicle::Vehicle;
 
 /// Gains of the six PIDs.
@@ -36,6 +37,35 @@ pub struct RegularGains {
     pub xy_kp: f64,
     pub xy_kd: f64,
     pub xy_ki: f64,
+}
+
+impl Described for RegularGains {
+    const SETTINGS: &'static [Setting] = &[
+        Setting::axes("att_kp", "attitude k_p", "N*m/rad", 0.0, 10.0)
+            .log()
+            .doc("roll, pitch, yaw")
+            .eq("(2.10)"),
+        Setting::axes("att_kd", "attitude k_d", "N*m*s/rad", 0.0, 10.0)
+            .log()
+            .doc("on body rates")
+            .eq("(2.10)"),
+        Setting::axes("att_ki", "attitude k_i", "N*m/(rad*s)", 0.0, 10.0)
+            .log()
+            .doc("integral")
+            .eq("(2.10)"),
+        Setting::real("z_kp", "altitude k_p", "N/m", 0.0, 1000.0)
+            .log()
+            .eq("(2.11)"),
+        Setting::real("z_kd", "altitude k_d", "N*s/m", 0.0, 1000.0)
+            .log()
+            .eq("(2.11)"),
+        Setting::real("z_ki", "altitude k_i", "N/(m*s)", 0.0, 1000.0)
+            .log()
+            .eq("(2.11)"),
+        Setting::real("xy_kp", "horizontal k_p", "rad/m", 0.0, 10.0).doc("ideal sensors only"),
+        Setting::real("xy_kd", "horizontal k_d", "rad*s/m", 0.0, 10.0).doc("ideal sensors only"),
+        Setting::real("xy_ki", "horizontal k_i", "rad/(m*s)", 0.0, 10.0).doc("ideal sensors only"),
+    ];
 }
 
 impl RegularGains {
@@ -71,36 +101,7 @@ impl RegularGains {
     }
 
     pub fn validate(&self) -> FieldResult<()> {
-        for i in 0..3 {
-            check_range(
-                &format!("att_kp[{i}]"),
-                self.att_kp[i],
-                0.0,
-                10.0,
-                "N*m/rad",
-            )?;
-            check_range(
-                &format!("att_kd[{i}]"),
-                self.att_kd[i],
-                0.0,
-                10.0,
-                "N*m*s/rad",
-            )?;
-            check_range(
-                &format!("att_ki[{i}]"),
-                self.att_ki[i],
-                0.0,
-                10.0,
-                "N*m/(rad*s)",
-            )?;
-        }
-        check_range("z_kp", self.z_kp, 0.0, 1000.0, "N/m")?;
-        check_range("z_kd", self.z_kd, 0.0, 1000.0, "N*s/m")?;
-        check_range("z_ki", self.z_ki, 0.0, 1000.0, "N/(m*s)")?;
-        check_range("xy_kp", self.xy_kp, 0.0, 10.0, "rad/m")?;
-        check_range("xy_kd", self.xy_kd, 0.0, 10.0, "rad*s/m")?;
-        check_range("xy_ki", self.xy_ki, 0.0, 10.0, "rad/(m*s)")?;
-        Ok(())
+        validate(self)
     }
 }
 

@@ -1,5 +1,6 @@
 //! Catalogue: health, vehicles, shipped presets, controllers and gains.
 
+use aerobat_sim::catalog::{SettingsCatalog, settings_catalog};
 use aerobat_sim::controller::controller_catalog;
 use aerobat_sim::plant::PlantConfig;
 use aerobat_sim::vehicle::{VehicleFile, builtin_file, builtin_ids};
@@ -20,6 +21,7 @@ pub fn router() -> OpenApiRouter<AppState> {
         .routes(routes!(vehicles))
         .routes(routes!(library))
         .routes(routes!(controllers))
+        .routes(routes!(settings))
 }
 
 /// `GET /healthz`.
@@ -133,4 +135,60 @@ pub async fn controllers(
     )?;
     let cat = controller_catalog(&v, g);
     Ok(Json(serde_json::to_value(cat).map_err(ApiError::internal)?))
+}
+
+/// Query of `GET /api/settings`.
+#[derive(Debug, Deserialize, IntoParams)]
+#[serde(deny_unknown_fields)]
+pub struct SettingsQuery {
+    /// A shipped vehicle id for the defaults that depend on it (default `crazyflie2`).
+    pub vehicle: Option<String>,
+}
+
+/// The bake-off's request limits (`POST /api/compare`).
+#[derive(Debug, Serialize, ToSchema)]
+pub struct CompareLimits {
+    /// Most runs (seeds) per controller.
+    pub max_runs: u32,
+    /// Most controllers in one request.
+    pub max_controllers: usize,
+    /// Most simulated seconds in one bake-off (runs × controllers × run length), s.
+    pub max_simulated_s: f64,
+    /// The actuator truth models a bake-off may fly.
+    pub plants: Vec<&'static str>,
+    /// The sensor modes.
+    pub sensors: Vec<&'static str>,
+}
+
+/// `GET /api/settings`: every run setting outside the controllers' gains.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct SettingsBody {
+    #[serde(flatten)]
+    #[schema(value_type = Object)]
+    pub catalog: SettingsCatalog,
+    pub compare: CompareLimits,
+}
+
+/// Every plant, actuator, sensor, flight-plan and loop-rate setting with its
+/// unit, allowed range (or options) and default; the bake-off's limits. The
+/// simulator validates with exactly these ranges.
+#[utoipa::path(get, path = "/api/settings", tag = "catalogue", params(SettingsQuery),
+    responses((status = 200, body = SettingsBody), (status = 400, body = ErrorBody),
+              (status = 422, body = ErrorBody)))]
+pub async fn settings(ApiQuery(q): ApiQuery<SettingsQuery>) -> ApiResult<Json<SettingsBody>> {
+    let id = q.vehicle.as_deref().unwrap_or("crazyflie2");
+    let v = aerobat_sim::vehicle::builtin(id)?;
+    Ok(Json(SettingsBody {
+        catalog: settings_catalog(&v),
+        compare: CompareLimits {
+            max_runs: super::compare::MAX_RUNS,
+            max_controllers: super::compare::MAX_CONTROLLERS,
+            max_simulated_s: super::compare::MAX_SIMULATED_S,
+            plants: aerobat_sim::plant::ActuatorConfig::KINDS
+                .iter()
+                .map(|k| k.value)
+                .collect(),
+            sensors: vec!["ideal", "real"],
+        },
+    }))
 }

@@ -1,0 +1,201 @@
+//! The catalogue of run settings other than the controllers' gains (those
+//! are in [`crate::controller::controller_catalog`]): plant, actuator truth
+//! models, sensors, flight plan and loop rates, each setting with its unit,
+//! range and default, derived from the types' [`Described::SETTINGS`]. The
+//! API serves it; the front end builds its forms from it.
+
+use serde::Serialize;
+
+use crate::config::{FlightPlan, SimSettings};
+use crate::plant::{ActuatorConfig, PlantConfig};
+use crate::sensors::SensorConfig;
+use crate::settings::{Described, SettingInfo, describe, describe_value};
+use crate::vehicle::Vehicle;
+
+/// The settings of one part of a run configuration (`plant`, `sensors`…).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Section {
+    /// The member of the run configuration these settings live in.
+    pub key: &'static str,
+    pub label: &'static str,
+    pub settings: Vec<SettingInfo>,
+}
+
+/// One actuator truth model with its parameters and their defaults for the
+/// vehicle asked about.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ActuatorInfo {
+    pub kind: &'static str,
+    pub label: &'static str,
+    pub doc: &'static str,
+    pub settings: Vec<SettingInfo>,
+}
+
+/// Every run setting outside the controllers.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SettingsCatalog {
+    pub sections: Vec<Section>,
+    /// The kinds `plant.actuator` takes.
+    pub actuators: Vec<ActuatorInfo>,
+}
+
+fn section<T: Described>(key: &'static str, label: &'static str, d: &T) -> Section {
+    Section {
+        key,
+        label,
+        settings: describe(d),
+    }
+}
+
+/// The catalogue with the defaults a run on `v` gets.
+pub fn settings_catalog(v: &Vehicle) -> SettingsCatalog {
+    let plant = PlantConfig::default();
+    let mut plant_section = section("plant", "Plant", &plant);
+    // The actuator's default is its kind; its parameters are per kind below.
+    for s in &mut plant_section.settings {
+        if s.setting.name == "actuator" {
+            s.default = serde_json::Value::from(plant.actuator.short_name());
+        }
+    }
+    let actuators = ActuatorConfig::KINDS
+        .iter()
+        .map(|k| {
+            let defaults = ActuatorConfig::default_named(k.value, v)
+                .ok()
+                .and_then(|a| serde_json::to_value(a).ok())
+                .unwrap_or(serde_json::Value::Null);
+            ActuatorInfo {
+                kind: k.value,
+                label: k.label,
+                doc: k.doc,
+                settings: describe_value(
+                    ActuatorConfig::settings_of(k.value).unwrap_or(&[]),
+                    &defaults,
+                ),
+            }
+        })
+        .collect();
+    SettingsCatalog {
+        sections: vec![
+            plant_section,
+            section("sensors", "Sensors", &SensorConfig::default()),
+            section("flight", "Flight plan", &FlightPlan::default()),
+            section("sim", "Loop rates", &SimSettings::default()),
+        ],
+        actuators,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::settings::member_names;
+    use crate::vehicle::builtin;
+
+    fn names(settings: &[SettingInfo]) -> Vec<String> {
+        let mut n: Vec<String> = settings
+            .iter()
+            .map(|s| s.setting.name.to_string())
+            .collect();
+        n.sort();
+        n
+    }
+
+    /// Every serde field of the plant, sensor, flight and loop-rate settings
+    /// and of every actuator kind is described, and nothing else.
+    #[test]
+    fn settings_cover_every_serde_field() {
+        let v = builtin("crazyflie2").expect("shipped");
+        let cat = settings_catalog(&v);
+        let defaults = [
+            ("plant", serde_json::to_value(PlantConfig::default())),
+            ("sensors", serde_json::to_value(SensorConfig::default())),
+            ("flight", serde_json::to_value(FlightPlan::default())),
+            ("sim", serde_json::to_value(SimSettings::default())),
+        ];
+        for (key, value) in defaults {
+            let value = value.expect("serialisable");
+            let s = cat.sections.iter().find(|s| s.key == key).expect("section");
+            let mut fields = member_names(&value, &[]);
+            fields.sort();
+            assert_eq!(fields, names(&s.settings), "{key}");
+        }
+        for a in &cat.actuators {
+            let value = serde_json::to_value(
+                ActuatorConfig::default_named(a.kind, &v).expect("named kind"),
+            )
+            .expect("serialisable");
+            let mut fields = member_names(&value, &["kind"]);
+            fields.sort();
+            assert_eq!(fields, names(&a.settings), "actuator {}", a.kind);
+            for s in &a.settings {
+                s.setting
+                    .check(&s.default)
+                    .unwrap_or_else(|e| panic!("actuator {} default: {e}", a.kind));
+            }
+        }
+    }
+
+    /// The defaults the catalogue states are the ones a run gets, inside
+    /// their own ranges.
+    #[test]
+    fn defaults_are_valid_and_in_range() {
+        let v = builtin("crazyflie1").expect("shipped");
+        let cat = settings_catalog(&v);
+        for s in cat.sections.iter().flat_map(|s| &s.settings) {
+            s.setting
+                .check(&s.default)
+                .unwrap_or_else(|e| panic!("default of {}: {e}", s.setting.name));
+        }
+        let flight = &cat.sections[2];
+        let consecutive = flight
+            .settings
+            .iter()
+            .find(|s| s.setting.name == "consecutive")
+            .expect("listed");
+        assert_eq!(consecutive.setting.allowed(), "an integer from 1 to 100");
+        let alt = flight
+            .settings
+            .iter()
+            .find(|s| s.setting.name == "start_altitude_m")
+            .expect("listed");
+        assert_eq!(alt.setting.allowed(), "0.05 to 1000 m");
+    }
+
+    /// A value one step outside a stated range is refused by the run's
+    /// validation with the same field name and range text.
+    #[test]
+    fn run_validation_uses_the_stated_ranges() {
+        let mut f = FlightPlan {
+            hover_s: 61.0,
+            ..FlightPlan::default()
+        };
+        let e = f.validate().expect_err("too long");
+        assert_eq!(
+            (e.field.as_str(), e.allowed.as_str()),
+            ("hover_s", "0 to 60 s")
+        );
+        f.hover_s = 0.2;
+        f.consecutive = 101;
+        assert_eq!(f.validate().expect_err("too many").field, "consecutive");
+        let s = SensorConfig {
+            latency_s: 0.06,
+            ..SensorConfig::default()
+        };
+        let e = s.validate().expect_err("too late");
+        assert_eq!(
+            (e.field.as_str(), e.allowed.as_str()),
+            ("latency_s", "0 to 0.05 s")
+        );
+        let p = PlantConfig {
+            actuator: ActuatorConfig::Lti {
+                a_per_s: [10.0, 0.0, 10.0],
+                b_per_s: [10.0; 3],
+            },
+            ..PlantConfig::default()
+        };
+        let e = p.validate().expect_err("zero lag");
+        assert_eq!(e.field, "actuator.a_per_s[1]");
+        assert_eq!(e.allowed, "greater than 0 and at most 10000 1/s");
+    }
+}
