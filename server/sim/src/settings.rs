@@ -191,7 +191,7 @@ impl Setting {
     }
 
     /// Number of real components (1 for a scalar or a non-real setting).
-    pub fn len(&self) -> usize {
+    pub fn components(&self) -> usize {
         match self.kind {
             SettingKind::Real { shape, .. } => shape.iter().product(),
             _ => 1,
@@ -375,7 +375,7 @@ pub fn describe_value(settings: &[Setting], value: &Value) -> Vec<SettingInfo> {
         .iter()
         .map(|s| SettingInfo {
             setting: *s,
-            len: s.len(),
+            len: s.components(),
             default: value.get(s.name).cloned().unwrap_or(Value::Null),
         })
         .collect()
@@ -460,9 +460,9 @@ mod tests {
     fn exclusive_min_and_log_only_touch_real_settings() {
         let s = Setting::integer("n", "n", 1, 5).exclusive_min().log();
         assert_eq!(s.kind, SettingKind::Integer { min: 1, max: 5 });
-        assert_eq!(S[2].len(), 4);
-        assert_eq!(S[1].len(), 3);
-        assert_eq!(S[3].len(), 1);
+        assert_eq!(S[2].components(), 4);
+        assert_eq!(S[1].components(), 3);
+        assert_eq!(S[3].components(), 1);
     }
 
     #[test]
