@@ -16,20 +16,27 @@
 //! # let _ = png; Ok(()) }
 //! ```
 
+mod adapter;
 mod camera;
 mod color;
 mod error;
 mod font;
+mod frame;
 mod image;
 mod math;
 mod mesh;
+mod passes;
+mod pipelines;
 mod renderer;
 mod request;
 mod scene;
+mod targets;
+mod tiles;
 
+pub use self::adapter::{AdapterSummary, BackendChoice, RenderOptions};
 pub use self::error::{RenderError, RenderResult};
 pub use self::image::{ImageDiff, RgbaImage};
-pub use self::renderer::{AdapterSummary, BackendChoice, FrameTimings, RenderOptions, Renderer};
+pub use self::renderer::{FrameTimings, Renderer};
 pub use self::request::{
     CameraPreset, CameraSpec, ColorBy, DEFAULT_VFOV_DEG, ExplicitCamera, FrameRequest, ImageSize,
     Layers, MAX_SIZE, MIN_SIZE, POSES_RANGE, TimelapseRequest, VEHICLE_SCALE_RANGE,
