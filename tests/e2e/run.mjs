@@ -3,9 +3,7 @@
 // driven by playwright-core, against a real `aerobat serve` on loopback.
 //
 //   AEROBAT_BIN=/path/to/aerobat npm run e2e        (from web/, after npm run build)
-//   AEROBAT_BIN=mock npm run e2e                    (the fixture server tests/e2e/mock-server.mjs)
 //   UPDATE_GOLDENS=1 ...                            (rewrite tests/e2e/goldens/*.png)
-//   GOLDEN_DATA=1 ...                               (goldens include the simulated content; goldens-data/)
 //   E2E_ONLY=load,undo ...                          (run some scenarios)
 //
 // Prints one line per scenario, the measured figures, and "N passed, N failed".
@@ -33,14 +31,12 @@ const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-backgrou
 // as a console warning; it comes from the browser, not the page's code.
 const THUMBNAIL_URL = /\/api\/presets\/[^/]+\/thumbnail\.png/;
 const ENV_NOISE = /GL Driver Message \(OpenGL, Performance, GL_CLOSE_PATH_NV, High\): GPU stall due to ReadPixels/;
-const GOLDENS = path.join(here, process.env.GOLDEN_DATA === '1' ? 'goldens-data' : 'goldens');
+const GOLDENS = path.join(here, 'goldens');
 const OUT = process.env.E2E_OUT ?? path.join(os.tmpdir(), 'aerobat-e2e');
 const UPDATE = process.env.UPDATE_GOLDENS === '1';
 const ONLY = process.env.E2E_ONLY ? process.env.E2E_ONLY.split(',') : null;
 /** Largest share of pixels allowed to differ from a golden. */
 const TOLERANCE = Number(process.env.GOLDEN_TOLERANCE ?? '0.03');
-/** Compare the simulated content too (plots, numbers, 3D), e.g. for a fixed server build. */
-const GOLDEN_DATA = process.env.GOLDEN_DATA === '1';
 
 fs.mkdirSync(OUT, { recursive: true });
 fs.mkdirSync(GOLDENS, { recursive: true });
@@ -49,15 +45,12 @@ fs.mkdirSync(GOLDENS, { recursive: true });
 /** @returns {Promise<{ url: string, stop: () => void }>} */
 async function startServer() {
   const bin = process.env.AEROBAT_BIN;
-  if (!bin) throw new Error('set AEROBAT_BIN to the aerobat binary (or "mock" for the fixture server)');
+  if (!bin) throw new Error('set AEROBAT_BIN to the aerobat binary');
   const dataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'aerobat-e2e-data-'));
   const webDir = path.join(repo, 'web/dist');
   if (!fs.existsSync(path.join(webDir, 'index.html'))) throw new Error('web/dist is missing: run npm run build first');
   const serveArgs = ['serve', '--addr', '127.0.0.1:0', '--data-dir', dataDir, '--web-dir', webDir];
-  const child =
-    bin === 'mock'
-      ? spawn(process.execPath, [path.join(here, 'mock-server.mjs'), ...serveArgs], { stdio: ['ignore', 'pipe', 'pipe'] })
-      : spawn(bin, serveArgs, { stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, RUST_LOG: process.env.RUST_LOG ?? 'warn' } });
+  const child = spawn(bin, serveArgs, { stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, RUST_LOG: process.env.RUST_LOG ?? 'warn' } });
   let log = '';
   child.stderr.on('data', (d) => (log += d));
   const url = await new Promise((resolve, reject) => {
@@ -108,25 +101,20 @@ const shots = [];
 /** Compares a screenshot with its golden (creates it when missing or UPDATE_GOLDENS=1). */
 async function golden(/** @type {import('playwright-core').Page} */ page, /** @type {string} */ name, /** @type {import('playwright-core').Locator | null} */ element = null) {
   // Timings and the software-rendered 3D canvas are masked on full-page shots;
-  // the 3D view has its own element golden. Unless GOLDEN_DATA=1, what the
-  // simulator computes (plot canvases, numbers, the 3D canvas) is masked too,
-  // so the goldens check the interface and a change of the physics does not
-  // break them; the scenarios check the data themselves.
-  const masks = [page.locator('#rate'), page.locator('#busy'), page.locator('#saved-list'), page.locator('#three-box'), page.locator('#sweep-3d')];
-  if (!GOLDEN_DATA) {
-    for (const sel of ['img.thumb', '.uplot canvas', 'td.num', 'td.delta', '.metrics caption', '.warnings', '#maneuver-numbers dd', '#feasibility', '#scrub-time', 'input[data-field^="maneuver.segments"]', '.segment legend', '.cert-details', '#sweep-progress', '#sweep-summary', '#sweep-point', '#sweep-colorbar', '#sweep-top', '#sweep-size', '#sweep-bar'])
-      masks.push(page.locator(sel));
-  }
-  if (element && !GOLDEN_DATA) {
+  // what the simulator computes (plot canvases, numbers, the 3D canvas) is
+  // masked too, so the goldens check the interface and a change of the physics
+  // does not break them; the scenarios check the data themselves. Element
+  // shots (the 3D view) show only simulated content: they are saved for
+  // inspection, not compared.
+  const masks = ['#rate', '#busy', '#saved-list', '#three-box', '#sweep-3d', 'img.thumb', '.uplot canvas', 'td.num', 'td.delta', '.metrics caption', '.warnings', '#maneuver-numbers dd', '#feasibility', '#scrub-time', 'input[data-field^="maneuver.segments"]', '.segment legend', '.cert-details', '#sweep-progress', '#sweep-summary', '#sweep-point', '#sweep-colorbar', '#sweep-top', '#sweep-size', '#sweep-bar'].map((sel) => page.locator(sel));
+  if (element) {
     const out = path.join(OUT, `${name}.png`);
     fs.writeFileSync(out, await element.screenshot({ animations: 'disabled', caret: 'hide' }));
     shots.push(out);
-    figures.push(`golden ${name}: saved, compared only with GOLDEN_DATA=1 (simulated content)`);
+    figures.push(`golden ${name}: saved, not compared (simulated content)`);
     return;
   }
-  const buf = element
-    ? await element.screenshot({ animations: 'disabled', caret: 'hide' })
-    : await page.screenshot({ animations: 'disabled', caret: 'hide', mask: masks });
+  const buf = await page.screenshot({ animations: 'disabled', caret: 'hide', mask: masks });
   const out = path.join(OUT, `${name}.png`);
   fs.writeFileSync(out, buf);
   shots.push(out);
@@ -451,11 +439,6 @@ const scenarios = [
   {
     name: 'adaptive controller: internals plots and PE table; a small bake-off',
     async fn({ browser, url }) {
-      if (process.env.AEROBAT_BIN === 'mock') {
-        // The fixture server has no /api/compare and sends no internals.
-        figures.push('internals + bake-off scenario skipped against the mock server');
-        return;
-      }
       const { ctx, page, problems } = await open(browser, url);
       assert(await page.locator('#internals-panel').isHidden(), 'no internals panel for the linear controller');
       const before = await metrics(page);
@@ -699,10 +682,6 @@ const scenarios = [
   {
     name: 'sweep: start a small sweep, progress to done, plots draw, a click loads the gains',
     async fn({ browser, url }) {
-      if (process.env.AEROBAT_BIN === 'mock') {
-        figures.push('sweep: skipped against the mock server (no /api/sweeps)');
-        return;
-      }
       const { ctx, page, problems, noise } = await open(browser, url);
       await page.click('#tab-sweep');
       await page.waitForFunction(() => /table-3-1 \(980,837 points\)/.test(document.querySelector('select[data-field="sweep.grid"]')?.textContent ?? ''), null, { timeout: 10000 });
