@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""The tuning method of docs/adaptive.md §8 for one design, driving the `tune` example.
+"""The tuning method of docs/adaptive.md §8 for one design, driving the `sim-tune` tool.
 
-    cargo build --release -p aerobat-sim --examples
-    python3 server/sim/examples/tune_method.py KIND [start.json] > log
+    cargo build --workspace --release --bins
+    python3 tools/tune_method.py KIND [start.json] > log
 
 KIND: backstepping, adaptive, lyapunov or modular (the observer stage 0 of the
 torque-feedback designs is a separate 9-point list, see §8). Stage A: 81-point
@@ -15,7 +15,7 @@ gains repeat. Admissible: no crash on the three rotor maneuvers (seed 1) and the
 LTV-4/LTV-5 screen (rho < 0.5 rad). The default is the best admissible point
 flown in the whole procedure (for modular among the points with q3 <= 3, §8);
 it is written to /tmp/tune_method_<kind>.json. TUNE overrides the path of the
-tune binary (default: $CARGO_TARGET_DIR or target, release/examples/tune).
+sim-tune binary (default: $CARGO_TARGET_DIR or target, release/sim-tune).
 """
 import itertools
 import json
@@ -23,9 +23,9 @@ import os
 import subprocess
 import sys
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..', '..'))
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..'))
 TARGET = os.environ.get('CARGO_TARGET_DIR', os.path.join(ROOT, 'target'))
-TUNE = os.environ.get('TUNE', os.path.join(TARGET, 'release', 'examples', 'tune'))
+TUNE = os.environ.get('TUNE', os.path.join(TARGET, 'release', 'sim-tune'))
 J = [1.657e-5, 1.666e-5, 2.926e-5]  # Crazyflie 2.0 principal inertia, kg m^2
 S = [1, 1 / 400, 1 / 250000]
 

@@ -1,28 +1,15 @@
 //! Sweeps one shard of a grid file and projects the whole grid's time.
-//! `cargo run -p aerobat-lmi --release --example sweep_slice -- [GRID] [SHARDS] [THREADS] [OUT]`
+//! `target/release/lmi-sweep-slice [GRID] [SHARDS] [THREADS] [OUT]`
 //! (defaults: assets/grids/table-3-1.toml, 100 shards → shard 1/100, 2 threads).
 
 use aerobat_lmi::{Grid, Shard, SweepOptions, run_sweep};
+use aerobat_tools::cpu_time::{Clock, Stopwatch};
 use std::path::PathBuf;
 use std::time::Duration;
 
-/// CPU time of this process (all threads), s, from `/proc/self/stat`.
-fn process_cpu_s() -> f64 {
-    let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
-    let after = stat.rsplit_once(')').map(|(_, r)| r).unwrap_or("");
-    let f: Vec<&str> = after.split_whitespace().collect();
-    let ticks = |i: usize| {
-        f.get(i)
-            .and_then(|v| v.parse::<f64>().ok())
-            .unwrap_or(f64::NAN)
-    };
-    // fields 14 and 15 of stat (utime, stime) are 11 and 12 after the ')'
-    (ticks(11) + ticks(12)) / 100.0
-}
-
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
     let grid_path = args
         .get(1)
         .map(PathBuf::from)
@@ -44,7 +31,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         progress_every: Duration::from_secs(2),
         ..SweepOptions::default()
     };
-    let cpu0 = process_cpu_s();
+    let cpu = Stopwatch::start(Clock::Process);
     let s = run_sweep(&grid, &out, &opts, None, &mut |p| {
         eprintln!(
             "{}/{} points, {:.0}/s, ETA {:.0} s",
@@ -67,7 +54,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "pre-screen pass rate {:.4}; counts {:?}",
         s.prescreen_pass_rate, s.counts
     );
-    let cpu = process_cpu_s() - cpu0;
+    let cpu = cpu.elapsed().cpu_s;
     let scale = grid.len() as f64 / s.total as f64;
     println!(
         "projected full grid: wall {:.0} s as measured; CPU {:.0} s in all ({:.1} µs CPU per SDP point), i.e. {:.0} s on {threads} idle cores",

@@ -1,46 +1,22 @@
 //! Quick timing of one certificate and one sub-problem (3.8), wall clock and
 //! this thread's CPU time (the latter is not inflated when other processes
-//! share the cores). `cargo run -p aerobat-lmi --release --example timing`
+//! share the cores). `target/release/lmi-timing`
 
 use aerobat_lmi::{
-    CertificateInput, CertifySettings, GainPoint, Margins, Method, Plant, SubproblemSettings,
-    certify, solve_subproblem,
+    CertifySettings, GainPoint, Margins, Method, Plant, SubproblemSettings, certify,
+    solve_subproblem,
 };
-use std::time::Instant;
+use aerobat_tools::certificate_inputs::crazyflie1_flip_b1;
+use aerobat_tools::cpu_time::{Clock, time_per_call};
 
-/// CPU time of this thread, s (Linux `/proc/thread-self/schedstat`).
-fn cpu_s() -> f64 {
-    std::fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()
-        .and_then(|s| {
-            s.split_whitespace()
-                .next()
-                .and_then(|v| v.parse::<f64>().ok())
-        })
-        .map_or(f64::NAN, |ns| ns * 1e-9)
-}
-
-fn time<T>(label: &str, n: usize, mut f: impl FnMut() -> T) {
-    let (t, c) = (Instant::now(), cpu_s());
-    for _ in 0..n {
-        std::hint::black_box(f());
-    }
-    let wall = t.elapsed().as_secs_f64() / n as f64 * 1e6;
-    let cpu = (cpu_s() - c) / n as f64 * 1e6;
+fn time<T>(label: &str, n: usize, f: impl FnMut() -> T) {
+    let e = time_per_call(Clock::Thread, n, f);
+    let (wall, cpu) = (e.wall_s * 1e6, e.cpu_s * 1e6);
     println!("{label}: wall {wall:.1} µs, cpu {cpu:.1} µs");
 }
 
 fn main() {
-    let input = CertificateInput {
-        inertia_kg_m2: [1.395e-5, 1.436e-5, 2.173e-5],
-        flip_axis: [1.0, 0.0, 0.0],
-        k_p: [2e-3, 2e-3, 1e-3],
-        k_i: [4e-5, 4e-5, 4e-5],
-        lambda_per_s: 150.0,
-        gamma_per_s: 170.0,
-        omega_max_rad_s: 32.0,
-        omega_min_rad_s: 0.0,
-    };
+    let input = crazyflie1_flip_b1();
     let mut oblique = input.clone();
     oblique.flip_axis = [1.0, 1.0, 0.0];
     time("certificate b1", 300, || {

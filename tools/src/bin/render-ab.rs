@@ -2,29 +2,16 @@
 //! 320×180 thumbnail, oblique, t = 0.8 s), `N` (default 200) renders of each
 //! in alternating blocks of 20; prints the median wall time, the CPU time per
 //! frame (all threads) and the triangle count:
-//! `cargo run --release -p aerobat-render --example ab [N]`.
+//! `target/release/render-ab [N]`.
 
-#[path = "../tests/common/mod.rs"]
+#[path = "../../../server/render/tests/common/mod.rs"]
 mod common;
 
 use std::io::Write;
 use std::time::Instant;
 
 use aerobat_render::{CameraPreset, FrameRequest, ImageSize, RenderOptions, Renderer};
-
-/// CPU time of the whole process (all threads), ms.
-fn cpu_ms() -> f64 {
-    let s = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
-    let f: Vec<&str> = s
-        .rsplit(')')
-        .next()
-        .unwrap_or("")
-        .split_whitespace()
-        .collect();
-    let ticks: f64 = f.get(11).and_then(|x| x.parse().ok()).unwrap_or(0.0)
-        + f.get(12).and_then(|x| x.parse().ok()).unwrap_or(0.0);
-    ticks * 10.0
-}
+use aerobat_tools::cpu_time::{Clock, Stopwatch};
 
 fn main() -> Result<(), aerobat_render::RenderError> {
     let n: usize = std::env::args()
@@ -53,13 +40,13 @@ fn main() -> Result<(), aerobat_render::RenderError> {
         for (i, req) in reqs.iter().enumerate() {
             // The first render of a block re-creates the targets: not counted.
             r.render_frame(&run, req)?;
-            let c0 = cpu_ms();
+            let block = Stopwatch::start(Clock::Process);
             for _ in 0..20 {
                 let t = Instant::now();
                 r.render_frame(&run, req)?;
                 wall[i].push(t.elapsed().as_secs_f64() * 1e3);
             }
-            cpu[i] += cpu_ms() - c0;
+            cpu[i] += block.elapsed().cpu_s * 1e3;
         }
     }
     let mut out = std::io::stdout().lock();

@@ -1,15 +1,9 @@
 //! Cost of the empty-pass stages on the current adapter (clear, resolve,
-//! copy, map) for a few target formats; a profiling aid.
+//! copy, map) for a few target formats; a profiling aid:
+//! `WGPU_BACKEND=vulkan target/release/render-msaa-cost`.
 #![allow(clippy::unwrap_used, clippy::too_many_lines)]
 
-fn cpu_ms() -> f64 {
-    let s = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
-    let after = s.rsplit(')').next().unwrap_or("");
-    let f: Vec<&str> = after.split_whitespace().collect();
-    let ticks: f64 = f.get(11).and_then(|x| x.parse().ok()).unwrap_or(0.0)
-        + f.get(12).and_then(|x| x.parse().ok()).unwrap_or(0.0);
-    ticks * 10.0
-}
+use aerobat_tools::cpu_time::{Clock, time_per_call};
 
 #[derive(Clone, Copy, Debug)]
 struct Case {
@@ -231,14 +225,8 @@ fn main() {
         for _ in 0..5 {
             frame();
         }
-        let n = 40;
-        let c0 = cpu_ms();
-        let t = std::time::Instant::now();
-        for _ in 0..n {
-            frame();
-        }
-        let wall = t.elapsed().as_secs_f64() * 1e3 / f64::from(n);
-        let cpu = (cpu_ms() - c0) / f64::from(n);
+        let e = time_per_call(Clock::Process, 40, frame);
+        let (wall, cpu) = (e.wall_s * 1e3, e.cpu_s * 1e3);
         println!("{c:?}: wall {wall:.2} ms, CPU {cpu:.2} ms");
     }
 }

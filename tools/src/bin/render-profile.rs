@@ -1,26 +1,18 @@
 //! Median render time of a few request variants (quick profiling aid):
-//! `cargo run --release -p aerobat-render --example profile`.
+//! `target/release/render-profile`.
 
-#[path = "../tests/common/mod.rs"]
+#[path = "../../../server/render/tests/common/mod.rs"]
 mod common;
 
 use std::time::Instant;
 
 use aerobat_render::{CameraPreset, FrameRequest, ImageSize, Layers, RenderOptions, Renderer};
+use aerobat_tools::cpu_time::{Clock, Stopwatch};
 
-/// CPU time of the whole process (all threads, llvmpipe's included), ms.
-fn cpu_ms() -> f64 {
-    let s = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
-    let after = s.rsplit(')').next().unwrap_or("");
-    let f: Vec<&str> = after.split_whitespace().collect();
-    // Fields 14 and 15 (utime, stime) in clock ticks of 10 ms; after ')' they are at 11 and 12.
-    let ticks: f64 = f.get(11).and_then(|x| x.parse().ok()).unwrap_or(0.0)
-        + f.get(12).and_then(|x| x.parse().ok()).unwrap_or(0.0);
-    ticks * 10.0
-}
-
+/// Median wall time of `n` renders and the mean CPU time of one (all
+/// threads, llvmpipe's included), ms.
 fn median_ms(r: &Renderer, run: &aerobat_sim::Run, req: &FrameRequest, n: usize) -> (f64, f64) {
-    let c0 = cpu_ms();
+    let all = Stopwatch::start(Clock::Process);
     let mut v: Vec<f64> = (0..n)
         .map(|_| {
             let t = Instant::now();
@@ -28,7 +20,7 @@ fn median_ms(r: &Renderer, run: &aerobat_sim::Run, req: &FrameRequest, n: usize)
             t.elapsed().as_secs_f64() * 1e3
         })
         .collect();
-    let cpu = (cpu_ms() - c0) / n as f64;
+    let cpu = all.elapsed().per_call(n).cpu_s * 1e3;
     v.sort_by(f64::total_cmp);
     (v[n / 2], cpu)
 }

@@ -1,20 +1,25 @@
 //! Runs a preset file N times and prints its metrics: a quick way to
-//! profile (`valgrind --tool=callgrind`) or compare settings without the app.
-//! Usage: run_preset <preset.json> [times] [plant] [sensors] [settle_s] [controller]
+//! profile (`valgrind --tool=callgrind`, `perf stat`) or compare settings
+//! without the app.
+//! Usage: `target/release/sim-run-preset <preset.json> [times] [plant] [sensors] [settle_s] [controller]`;
+//! `CONTROLLER_JSON` (a `controller` object) overrides the controller.
 
-fn main() {
+fn main() -> Result<(), String> {
     let args: Vec<String> = std::env::args().collect();
     let path = args
         .get(1)
         .map(String::as_str)
         .unwrap_or("assets/presets/triple-flip.json");
     let times: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
-    let text = std::fs::read_to_string(path).expect("readable preset");
-    let mut cfg = aerobat_sim::RunConfig::from_json(&text).expect("valid preset");
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    let mut cfg = aerobat_sim::RunConfig::from_json(&text).map_err(|e| format!("{path}: {e:?}"))?;
     if let Some(p) = args.get(3) {
-        let v = cfg.vehicle.resolve().expect("vehicle");
-        cfg.plant.actuator =
-            aerobat_sim::plant::ActuatorConfig::default_named(p, &v).expect("plant");
+        let v = cfg
+            .vehicle
+            .resolve()
+            .map_err(|e| format!("vehicle: {e:?}"))?;
+        cfg.plant.actuator = aerobat_sim::plant::ActuatorConfig::default_named(p, &v)
+            .map_err(|e| format!("plant {p}: {e:?}"))?;
     }
     if let Some(s) = args.get(4) {
         cfg.sensors.mode = if s == "ideal" {
@@ -27,17 +32,22 @@ fn main() {
         cfg.flight.settle_s = s;
     }
     if let Some(c) = args.get(6) {
-        let v = cfg.vehicle.resolve().expect("vehicle");
+        let v = cfg
+            .vehicle
+            .resolve()
+            .map_err(|e| format!("vehicle: {e:?}"))?;
         cfg.controller = Some(
-            aerobat_sim::controller::ControllerConfig::default_named(c, &v).expect("controller"),
+            aerobat_sim::controller::ControllerConfig::default_named(c, &v)
+                .map_err(|e| format!("controller {c}: {e:?}"))?,
         );
     }
     if let Ok(json) = std::env::var("CONTROLLER_JSON") {
-        cfg.controller = Some(serde_json::from_str(&json).expect("controller JSON"));
+        cfg.controller =
+            Some(serde_json::from_str(&json).map_err(|e| format!("CONTROLLER_JSON: {e}"))?);
     }
     let mut last = None;
     for _ in 0..times {
-        last = Some(aerobat_sim::simulate(&cfg).expect("runs"));
+        last = Some(aerobat_sim::simulate(&cfg).map_err(|e| format!("simulate: {e:?}"))?);
     }
     if let Some(run) = last {
         let m = &run.metrics;
@@ -52,4 +62,5 @@ fn main() {
             run.telemetry.len()
         );
     }
+    Ok(())
 }

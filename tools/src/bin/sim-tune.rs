@@ -7,7 +7,7 @@
 //! input's order:
 //! `{"i": .., "rho": [triple, cobra, mixed], "mean": .., "admissible": .., "ltv": [ltv4, ltv5]}`.
 //!
-//! Usage: `tune <configs.jsonl> [seeds] [threads]`; `tune --defaults` prints
+//! Usage: `sim-tune <configs.jsonl> [seeds] [threads]`; `sim-tune --defaults` prints
 //! the catalogue's default configurations for the Crazyflie 2.0, one JSON
 //! line each (the starting points of a grid). With `seeds` = 1 (the
 //! default) the rotor figures are seed 1's, as the §8 grids use; with
@@ -24,7 +24,7 @@ const MANEUVERS: [&str; 3] = ["triple-flip", "cobra", "mixed-flip"];
 
 fn preset(name: &str) -> Result<RunConfig, String> {
     let p = format!(
-        "{}/../../assets/presets/{name}.json",
+        "{}/../assets/presets/{name}.json",
         env!("CARGO_MANIFEST_DIR")
     );
     let text = std::fs::read_to_string(&p).map_err(|e| format!("{p}: {e}"))?;
@@ -85,7 +85,7 @@ fn main() -> Result<(), String> {
     let args: Vec<String> = std::env::args().collect();
     let path = args
         .get(1)
-        .ok_or("usage: tune <configs.jsonl> [seeds] [threads]")?;
+        .ok_or("usage: sim-tune <configs.jsonl> [seeds] [threads]")?;
     if path == "--defaults" {
         let v = aerobat_sim::vehicle::builtin("crazyflie2").map_err(|e| format!("{e:?}"))?;
         for c in ControllerConfig::defaults_for(&v) {

@@ -1,6 +1,7 @@
-//! Synthetic runs for the renderer's tests and benchmarks: kinematics computed
-//! here (not by the simulator), so the pictures do not change when the
-//! simulator does. Every number is made up for drawing, not a result.
+//! Synthetic runs for the renderer's tests, benchmarks and the `render-*`
+//! tools (tools/src/bin/): kinematics computed here (not by the simulator),
+//! so the pictures do not change when the simulator does. Every number is
+//! made up for drawing, not a result.
 #![allow(dead_code)]
 
 use aerobat_sim::{Crash, ExitStatus, Metrics, Phase, Run, Telemetry};
