@@ -238,6 +238,13 @@ mod tests {
         ("criterion", "tokio", true),
     ];
 
+    /// The violations of the workspace's shape with `extra` edges added.
+    fn with(extra: &[(&str, &str, bool)]) -> Vec<String> {
+        let mut edges = GOOD.to_vec();
+        edges.extend_from_slice(extra);
+        violations(&graph(MEMBERS, &edges))
+    }
+
     #[test]
     fn the_intended_shape_passes_with_or_without_the_analysis_crate() {
         assert_eq!(violations(&graph(MEMBERS, GOOD)), Vec::<String>::new());
@@ -257,9 +264,7 @@ mod tests {
             ("aerobat-sim", "aerobat-render"),
             ("aerobat-render", "aerobat-lmi"),
         ] {
-            let mut edges = GOOD.to_vec();
-            edges.push((from, to, true));
-            let v = violations(&graph(MEMBERS, &edges));
+            let v = with(&[(from, to, true)]);
             assert_eq!(v.len(), 1, "{from} → {to}: {v:?}");
             assert!(
                 v[0].contains(from) && v[0].contains("does not allow"),
@@ -270,9 +275,7 @@ mod tests {
 
     #[test]
     fn a_dev_dependency_counts_for_workspace_edges() {
-        let mut edges = GOOD.to_vec();
-        edges.push(("aerobat-sim", "aerobat-lmi", false));
-        assert_eq!(violations(&graph(MEMBERS, &edges)).len(), 1);
+        assert_eq!(with(&[("aerobat-sim", "aerobat-lmi", false)]).len(), 1);
     }
 
     #[test]
@@ -282,9 +285,7 @@ mod tests {
             ("aerobat", "aerobat-tools"),
             ("aerobat-tools", "aerobat"),
         ] {
-            let mut edges = GOOD.to_vec();
-            edges.push((from, to, false));
-            let v = violations(&graph(MEMBERS, &edges));
+            let v = with(&[(from, to, false)]);
             assert!(
                 v.len() == 1 && v[0].contains("a binary crate"),
                 "{from} → {to}: {v:?}"
@@ -305,10 +306,10 @@ mod tests {
 
     #[test]
     fn a_transitive_http_crate_under_the_simulator_side_fails_with_its_path() {
-        let mut edges = GOOD.to_vec();
-        edges.push(("serde", "some-glue", true));
-        edges.push(("some-glue", "tokio-util", true));
-        let v = violations(&graph(MEMBERS, &edges));
+        let v = with(&[
+            ("serde", "some-glue", true),
+            ("some-glue", "tokio-util", true),
+        ]);
         // Both aerobat-sim and aerobat-render (through aerobat-sim) reach it.
         assert_eq!(v.len(), 2, "{v:?}");
         assert!(
@@ -316,9 +317,7 @@ mod tests {
                 .any(|s| s.contains("aerobat-sim → serde → some-glue → tokio-util")),
             "{v:?}"
         );
-        let mut edges = GOOD.to_vec();
-        edges.push(("aerobat-lmi", "utoipa", true));
-        let v = violations(&graph(MEMBERS, &edges));
+        let v = with(&[("aerobat-lmi", "utoipa", true)]);
         assert!(
             v.len() == 1 && v[0].contains("aerobat-lmi → utoipa"),
             "{v:?}"
@@ -327,10 +326,11 @@ mod tests {
 
     #[test]
     fn a_dev_only_http_crate_is_allowed_and_names_need_the_dash() {
-        let mut edges = GOOD.to_vec();
-        edges.push(("aerobat-lmi", "tokio", false));
-        edges.push(("aerobat-lmi", "towering", true));
-        assert_eq!(violations(&graph(MEMBERS, &edges)), Vec::<String>::new());
+        let v = with(&[
+            ("aerobat-lmi", "tokio", false),
+            ("aerobat-lmi", "towering", true),
+        ]);
+        assert_eq!(v, Vec::<String>::new());
         assert!(is_http_crate("tower-http") && is_http_crate("sqlx_core"));
         assert!(!is_http_crate("towering") && !is_http_crate("hyperloglog"));
     }
