@@ -10,7 +10,7 @@ use crate::config::{FlightPlan, SimSettings};
 use crate::plant::{ActuatorConfig, PlantConfig};
 use crate::sensors::SensorConfig;
 use crate::settings::{Described, SettingInfo, describe, describe_value};
-use crate::vehicle::Vehicle;
+use crate::vehicle::{Vehicle, VehicleFile};
 
 /// The settings of one part of a run configuration (`plant`, `sensors`…).
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -34,6 +34,10 @@ pub struct ActuatorInfo {
 /// Every run setting outside the controllers.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SettingsCatalog {
+    /// The quantities of an inline vehicle file (`vehicle` of a run
+    /// configuration), each written `{"value", "unit", "source"}` with
+    /// exactly the stated unit; defaults are the vehicle asked about.
+    pub vehicle: Vec<SettingInfo>,
     pub sections: Vec<Section>,
     /// The kinds `plant.actuator` takes.
     pub actuators: Vec<ActuatorInfo>,
@@ -75,7 +79,16 @@ pub fn settings_catalog(v: &Vehicle) -> SettingsCatalog {
             }
         })
         .collect();
+    let file = crate::vehicle::builtin_file(&v.id)
+        .ok()
+        .and_then(|f| serde_json::to_value(f).ok())
+        .unwrap_or(serde_json::Value::Null);
+    let values: serde_json::Map<String, serde_json::Value> = VehicleFile::SETTINGS
+        .iter()
+        .filter_map(|s| Some((s.name.to_string(), file.get(s.name)?["value"].clone())))
+        .collect();
     SettingsCatalog {
+        vehicle: describe_value(VehicleFile::SETTINGS, &serde_json::Value::Object(values)),
         sections: vec![
             plant_section,
             section("sensors", "Sensors", &SensorConfig::default()),
@@ -134,6 +147,33 @@ mod tests {
                     .unwrap_or_else(|e| panic!("actuator {} default: {e}", a.kind));
             }
         }
+    }
+
+    /// Every quantity of a vehicle file is described (id and name are
+    /// names, not quantities), with the file's own unit.
+    #[test]
+    fn vehicle_quantities_are_described_with_their_units() {
+        for id in crate::vehicle::builtin_ids() {
+            let v = builtin(id).expect("shipped");
+            let file = serde_json::to_value(crate::vehicle::builtin_file(id).expect("shipped"))
+                .expect("serialisable");
+            let mut fields = member_names(&file, &["id", "name", "inertia_products"]);
+            fields.push("inertia_products".into());
+            fields.sort();
+            let cat = settings_catalog(&v);
+            assert_eq!(fields, names(&cat.vehicle), "{id}");
+            for s in &cat.vehicle {
+                if let Some(q) = file.get(s.setting.name) {
+                    assert_eq!(q["unit"], s.setting.unit, "{id}.{}", s.setting.name);
+                    assert_eq!(q["value"], s.default);
+                }
+            }
+        }
+        let mut f = crate::vehicle::builtin_file("crazyflie1").expect("shipped");
+        f.inertia_diag.value[2] = -1.0;
+        let e = f.validate().expect_err("negative inertia");
+        assert_eq!(e.field, "inertia_diag.value[2]");
+        assert_eq!(e.allowed, "greater than 0 and at most 100 kg*m^2");
     }
 
     /// The defaults the catalogue states are the ones a run gets, inside

@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{FieldError, FieldResult};
 use crate::math::Vec3;
+use crate::settings::Setting;
 
 /// A scalar with its unit and where it comes from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -127,25 +128,53 @@ impl VehicleFile {
         })
     }
 
+    /// Every quantity of the file: its unit (the file must state exactly
+    /// this one) and its allowed range.
+    pub const SETTINGS: &'static [Setting] = &[
+        Setting::real("mass", "mass", "kg", 0.0, 100.0).exclusive_min(),
+        Setting::real("tip_to_tip", "tip to tip", "m", 0.0, 10.0).exclusive_min(),
+        Setting::real("arm_length", "arm length", "m", 0.0, 5.0)
+            .exclusive_min()
+            .doc("centre of mass to motor axis"),
+        Setting::axes("inertia_diag", "principal inertia", "kg*m^2", 0.0, 100.0)
+            .exclusive_min()
+            .log()
+            .doc("J1, J2, J3: below 100 and satisfying the triangle inequality"),
+        Setting::axes(
+            "inertia_products",
+            "products of inertia",
+            "kg*m^2",
+            -100.0,
+            100.0,
+        )
+        .doc("J12, J13, J23 (optional; stored for reference, the plant uses the diagonal)"),
+        Setting::real("thrust_coefficient", "k_f", "N/(rad/s)^2", 0.0, 1.0)
+            .exclusive_min()
+            .log()
+            .doc("T = k_f Ω² at hover"),
+        Setting::real("drag_torque_ratio", "k_m", "m", 0.0, 1.0)
+            .exclusive_min()
+            .log()
+            .doc("Q/T at hover"),
+        Setting::real("thrust_to_weight", "thrust / weight", "1", 1.0, 20.0).exclusive_min(),
+        Setting::real("motor_time_constant", "motor time constant", "s", 0.0, 1.0)
+            .exclusive_min()
+            .log()
+            .eq("(4.12)"),
+        Setting::real("rotor_inertia", "rotor inertia", "kg*m^2", 0.0, 1.0)
+            .exclusive_min()
+            .log(),
+        Setting::real("rotor_radius", "rotor radius", "m", 0.0, 2.0)
+            .exclusive_min()
+            .doc("at most half of tip to tip"),
+        Setting::real("rotor_solidity", "rotor solidity σ", "1", 0.0, 1.0).exclusive_min(),
+        Setting::real("blade_lift_slope", "blade lift slope a", "1/rad", 0.0, 7.0).exclusive_min(),
+        Setting::real("gyro_range", "gyro range", "deg/s", 0.0, 20000.0).exclusive_min(),
+        Setting::real("control_rate", "control rate", "Hz", 0.0, 10000.0).exclusive_min(),
+    ];
+
     /// Checks units and ranges; returns the SI form.
     pub fn validate(&self) -> FieldResult<Vehicle> {
-        fn q(name: &str, x: &Quantity, unit: &str, lo: f64, hi: f64) -> FieldResult<f64> {
-            if x.unit != unit {
-                return Err(FieldError::new(
-                    format!("{name}.unit"),
-                    format!("{:?}", x.unit),
-                    format!("\"{unit}\""),
-                ));
-            }
-            if !(x.value.is_finite() && x.value > lo && x.value <= hi) {
-                return Err(FieldError::new(
-                    format!("{name}.value"),
-                    x.value,
-                    format!("greater than {lo} and at most {hi} {unit}"),
-                ));
-            }
-            Ok(x.value)
-        }
         if self.id.is_empty()
             || !self
                 .id
@@ -158,18 +187,28 @@ impl VehicleFile {
                 "non-empty, letters, digits, '-' and '_'",
             ));
         }
-        let mass = q("mass", &self.mass, "kg", 0.0, 100.0)?;
-        let tip = q("tip_to_tip", &self.tip_to_tip, "m", 0.0, 10.0)?;
-        let arm = q("arm_length", &self.arm_length, "m", 0.0, 5.0)?;
-        if self.inertia_diag.unit != "kg*m^2" {
-            return Err(FieldError::new(
-                "inertia_diag.unit",
-                format!("{:?}", self.inertia_diag.unit),
-                "\"kg*m^2\"",
-            ));
+        let doc = serde_json::to_value(self)
+            .map_err(|e| FieldError::new("(document)", "(not serialisable)", e.to_string()))?;
+        for s in Self::SETTINGS {
+            let Some(q) = doc.get(s.name) else {
+                // Only the optional products of inertia may be missing.
+                continue;
+            };
+            if q["unit"].as_str() != Some(s.unit) {
+                return Err(FieldError::new(
+                    format!("{}.unit", s.name),
+                    format!("{:?}", q["unit"].as_str().unwrap_or_default()),
+                    format!("\"{}\"", s.unit),
+                ));
+            }
+            let value = Setting {
+                name: "value",
+                ..*s
+            };
+            value.check(&q["value"]).map_err(|e| e.within(s.name))?;
         }
         for (i, j) in self.inertia_diag.value.iter().enumerate() {
-            if !(j.is_finite() && *j > 0.0 && *j < 100.0) {
+            if *j >= 100.0 {
                 return Err(FieldError::new(
                     format!("inertia_diag.value[{i}]"),
                     j,
@@ -185,50 +224,7 @@ impl VehicleFile {
                 "principal moments satisfying the triangle inequality (J_i + J_j >= J_k)",
             ));
         }
-        if let Some(p) = &self.inertia_products {
-            if p.unit != "kg*m^2" {
-                return Err(FieldError::new(
-                    "inertia_products.unit",
-                    format!("{:?}", p.unit),
-                    "\"kg*m^2\"",
-                ));
-            }
-            if p.value.iter().any(|x| !x.is_finite()) {
-                return Err(FieldError::new(
-                    "inertia_products.value",
-                    format!("{:?}", p.value),
-                    "finite numbers",
-                ));
-            }
-        }
-        let kf = q(
-            "thrust_coefficient",
-            &self.thrust_coefficient,
-            "N/(rad/s)^2",
-            0.0,
-            1.0,
-        )?;
-        let km = q("drag_torque_ratio", &self.drag_torque_ratio, "m", 0.0, 1.0)?;
-        let tw = q("thrust_to_weight", &self.thrust_to_weight, "1", 1.0, 20.0)?;
-        let tm = q(
-            "motor_time_constant",
-            &self.motor_time_constant,
-            "s",
-            0.0,
-            1.0,
-        )?;
-        let jr = q("rotor_inertia", &self.rotor_inertia, "kg*m^2", 0.0, 1.0)?;
-        let r = q("rotor_radius", &self.rotor_radius, "m", 0.0, 2.0)?;
-        let sigma = q("rotor_solidity", &self.rotor_solidity, "1", 0.0, 1.0)?;
-        let a = q(
-            "blade_lift_slope",
-            &self.blade_lift_slope,
-            "1/rad",
-            0.0,
-            7.0,
-        )?;
-        let gyro = q("gyro_range", &self.gyro_range, "deg/s", 0.0, 20000.0)?;
-        let rate = q("control_rate", &self.control_rate, "Hz", 0.0, 10000.0)?;
+        let (tip, r) = (self.tip_to_tip.value, self.rotor_radius.value);
         if 2.0 * r > tip {
             return Err(FieldError::new(
                 "rotor_radius.value",
@@ -239,20 +235,20 @@ impl VehicleFile {
         Ok(Vehicle {
             id: self.id.clone(),
             name: self.name.clone(),
-            mass_kg: mass,
+            mass_kg: self.mass.value,
             tip_to_tip_m: tip,
-            arm_length_m: arm,
+            arm_length_m: self.arm_length.value,
             inertia_kg_m2: self.inertia_diag.value,
-            thrust_coefficient_n_per_rad2_s2: kf,
-            drag_torque_ratio_m: km,
-            thrust_to_weight: tw,
-            motor_time_constant_s: tm,
-            rotor_inertia_kg_m2: jr,
+            thrust_coefficient_n_per_rad2_s2: self.thrust_coefficient.value,
+            drag_torque_ratio_m: self.drag_torque_ratio.value,
+            thrust_to_weight: self.thrust_to_weight.value,
+            motor_time_constant_s: self.motor_time_constant.value,
+            rotor_inertia_kg_m2: self.rotor_inertia.value,
             rotor_radius_m: r,
-            rotor_solidity: sigma,
-            blade_lift_slope_per_rad: a,
-            gyro_range_rad_s: gyro.to_radians(),
-            control_rate_hz: rate,
+            rotor_solidity: self.rotor_solidity.value,
+            blade_lift_slope_per_rad: self.blade_lift_slope.value,
+            gyro_range_rad_s: self.gyro_range.value.to_radians(),
+            control_rate_hz: self.control_rate.value,
         })
     }
 }
