@@ -118,6 +118,22 @@ pub fn simulate_cancellable(cfg: &RunConfig, cancel: &AtomicBool) -> FieldResult
     simulate_inner(&r, ctrl, Some(cancel))
 }
 
+/// [`simulate`] of a configuration its caller resolved already (once per
+/// request: the front ends parse and resolve with one call).
+pub fn simulate_resolved(r: &ResolvedConfig) -> FieldResult<Run> {
+    let ctrl = r.controller.build(&r.vehicle)?;
+    simulate_with(r, ctrl)
+}
+
+/// [`simulate_cancellable`] of a configuration its caller resolved already.
+pub fn simulate_resolved_cancellable(
+    r: &ResolvedConfig,
+    cancel: &AtomicBool,
+) -> FieldResult<Option<Run>> {
+    let ctrl = r.controller.build(&r.vehicle)?;
+    simulate_inner(r, ctrl, Some(cancel))
+}
+
 fn simulate_inner(
     r: &ResolvedConfig,
     mut ctrl: Box<dyn Controller>,
