@@ -2,16 +2,17 @@
 //! certificate (aerobat-lmi) of a preset's linear-controller gains, for
 //! every sub-rotation of its maneuver, with the bounds (2.63), (2.72) and
 //! (3.2). These numbers are **bounds**, not simulations. The mapping from a
-//! configuration to its certificates is [`crate::certificates`], shared with
-//! `POST /api/certify`.
+//! configuration to its certificates is [`aerobat_analysis::certificates`],
+//! shared with `POST /api/certify`.
 
 use std::path::PathBuf;
 
 use aerobat_sim::RunConfig;
 use aerobat_sim::controller::ControllerConfig;
 
-use crate::certificates::{CertifyOptions, CertifyReport, certify_run};
-use crate::cli::{CliError, SummaryArg, load_config};
+use aerobat_analysis::certificates::{CertifyOptions, CertifyReport, certify_run};
+
+use super::{CliError, SummaryArg, load_config};
 
 #[derive(Debug, clap::Args)]
 pub struct CertifyArgs {
@@ -38,7 +39,7 @@ pub fn certify_config(cfg: &RunConfig, e0: f64) -> Result<CertifyReport, CliErro
             r.controller.kind()
         )));
     }
-    Ok(certify_run(cfg, &opts, "e0")?)
+    Ok(certify_run(&r, &opts, "e0")?)
 }
 
 pub fn run(a: &CertifyArgs) -> Result<(), CliError> {

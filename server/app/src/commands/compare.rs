@@ -7,9 +7,8 @@ use std::path::PathBuf;
 use aerobat_sim::bakeoff::{self, BakeOff, Stats};
 use aerobat_sim::controller::ControllerConfig;
 
-use crate::cli::{
-    CliError, PlantArg, SensorsArg, SimulateArgs, SummaryArg, apply_overrides, load_config,
-};
+use super::simulate::SimulateArgs;
+use super::{CliError, PlantArg, SensorsArg, SummaryArg, apply_overrides, load_config};
 
 #[derive(Debug, clap::Args)]
 pub struct CompareArgs {

@@ -10,7 +10,7 @@ use aerobat_render::{
 };
 use aerobat_sim::Run;
 
-use crate::cli::CliError;
+use super::CliError;
 
 #[derive(Debug, clap::Args)]
 pub struct RenderArgs {

@@ -5,21 +5,19 @@
 //! ρ_sim (a simulation) is written next to ρ_bound (a bound), as the seed's
 //! Figs. 3.1–3.2.
 //!
-//! The flight flown for ρ_sim ends [`SWEEP_SETTLE_S`] after the maneuver
-//! (unless `--full-settle`): ρ_sim (2.75) integrates |e_ω| over the
-//! aerobatic phases only (maneuver and DR1), which end before the settle, and
-//! the simulation is causal, so ρ_sim is bit-for-bit the same as with the
-//! preset's settle (tested) while the flight is about 2.4× shorter; `crashed`
-//! then covers the flight up to that point.
+//! The hook that flies the points is [`aerobat_analysis::sweep`], shared with
+//! the server's sweep jobs: the flight flown for ρ_sim ends
+//! [`SWEEP_SETTLE_S`](aerobat_analysis::sweep::SWEEP_SETTLE_S) after the
+//! maneuver unless `--full-settle` (ρ_sim (2.75) is bit-for-bit the same).
 
 use std::path::PathBuf;
 use std::time::Duration;
 
-use aerobat_lmi::{GainPoint, Grid, PointHook, Shard, SubproblemSolution, SweepOptions, run_sweep};
-use aerobat_sim::controller::{ControllerConfig, LinearGains};
-use aerobat_sim::{RunConfig, simulate};
+use aerobat_analysis::sweep::SimulateHook;
+use aerobat_lmi::{Grid, PointHook, Shard, SweepOptions, run_sweep};
 
-use crate::cli::{CliError, PlantArg, SimulateArgs, SummaryArg, apply_overrides, load_config};
+use super::simulate::SimulateArgs;
+use super::{CliError, PlantArg, SummaryArg, apply_overrides, load_config};
 
 #[derive(Debug, clap::Args)]
 pub struct SweepArgs {
@@ -48,64 +46,6 @@ pub struct SweepArgs {
     /// 0.5 s; ρ_sim is the same either way).
     #[arg(long)]
     pub full_settle: bool,
-}
-
-/// Settle flown after the maneuver for ρ_sim, s (when the preset's is longer).
-pub const SWEEP_SETTLE_S: f64 = 0.5;
-
-/// Flies each solved grid point: ρ_sim (2.75) of the maneuver with the
-/// point's gains (`K_P`, `K_I`, `λ` of (2.12)); columns `rho_sim_rad` and
-/// `crashed`.
-#[derive(Debug, Clone)]
-pub struct SimulateHook {
-    base: RunConfig,
-}
-
-impl SimulateHook {
-    /// A hook flying `base` (already resolved) with each point's gains. With
-    /// `full_settle = false` the settle after a single maneuver is cut to
-    /// [`SWEEP_SETTLE_S`] (ρ_sim unchanged, see the module documentation).
-    pub fn new(mut base: RunConfig, full_settle: bool) -> Self {
-        if !full_settle && base.flight.consecutive <= 1 {
-            base.flight.settle_s = base.flight.settle_s.min(SWEEP_SETTLE_S);
-        }
-        Self { base }
-    }
-
-    /// The configuration flown for the point (gains put in).
-    pub fn config_for(&self, point: &GainPoint, kp: [f64; 3]) -> RunConfig {
-        let mut cfg = self.base.clone();
-        cfg.controller = Some(ControllerConfig::Linear(LinearGains {
-            kp,
-            ki: point.k_i,
-            lambda: point.lambda_per_s,
-        }));
-        cfg
-    }
-}
-
-impl PointHook for SimulateHook {
-    fn columns(&self) -> Vec<String> {
-        vec!["rho_sim_rad".into(), "crashed".into()]
-    }
-
-    fn evaluate(
-        &self,
-        _index: u64,
-        point: &GainPoint,
-        solution: &SubproblemSolution,
-    ) -> Vec<String> {
-        let Some(kp) = solution.k_p else {
-            return vec![String::new(), String::new()];
-        };
-        match simulate(&self.config_for(point, kp)) {
-            Ok(run) => vec![
-                format!("{}", run.metrics.rho_rad),
-                format!("{}", run.metrics.crashed),
-            ],
-            Err(e) => vec![String::new(), format!("error: {}", e.field)],
-        }
-    }
 }
 
 pub fn run(a: &SweepArgs) -> Result<(), CliError> {
@@ -163,63 +103,4 @@ pub fn run(a: &SweepArgs) -> Result<(), CliError> {
     );
     eprintln!("wrote {}", out.display());
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use aerobat_lmi::{Method, solve_subproblem};
-
-    fn grid() -> Grid {
-        Grid::from_path(&PathBuf::from(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../../assets/grids/table-3-1.toml"
-        )))
-        .expect("the shipped grid loads")
-    }
-
-    fn flip3() -> RunConfig {
-        let text = include_str!("../../../../assets/presets/flip3-b1.json");
-        let mut cfg = RunConfig::from_json(text).expect("the preset loads");
-        cfg.resolve().expect("the preset resolves");
-        cfg.flight.settle_s = 3.5;
-        cfg
-    }
-
-    /// ρ_sim (2.75) integrates only the aerobatic phases, which end before
-    /// the settle: cutting the settle leaves it bit for bit the same.
-    #[test]
-    fn the_short_settle_leaves_rho_sim_unchanged() {
-        let g = grid();
-        let short = SimulateHook::new(flip3(), false);
-        let full = SimulateHook::new(flip3(), true);
-        assert_eq!(short.base.flight.settle_s, SWEEP_SETTLE_S);
-        assert_eq!(full.base.flight.settle_s, 3.5);
-        let mut checked = 0;
-        for index in [128_u64, 0, 4321, 60_000] {
-            let point = g.point(index);
-            let sol = solve_subproblem(
-                &g.file.plant,
-                &point,
-                &g.file.subproblem,
-                Method::CharnesCooper,
-            )
-            .expect("solves");
-            let Some(kp) = sol.k_p else { continue };
-            let a = simulate(&short.config_for(&point, kp)).expect("flies");
-            let b = simulate(&full.config_for(&point, kp)).expect("flies");
-            assert_eq!(a.metrics.rho_rad.to_bits(), b.metrics.rho_rad.to_bits());
-            assert!(a.metrics.duration_s < b.metrics.duration_s - 2.9);
-            assert_eq!(
-                short.evaluate(index, &point, &sol)[0],
-                full.evaluate(index, &point, &sol)[0]
-            );
-            checked += 1;
-        }
-        assert!(checked >= 2, "too few optimal points checked");
-        // several maneuvers in a row: the settle shapes the next one, kept
-        let mut multi = flip3();
-        multi.flight.consecutive = 2;
-        assert_eq!(SimulateHook::new(multi, false).base.flight.settle_s, 3.5);
-    }
 }

@@ -1,7 +1,8 @@
-//! Binary result frames of the live protocol (docs/API.md, "Binary
-//! results"): the result's metadata as JSON and the telemetry columns as
-//! little-endian typed arrays, so a browser reads them as `Float32Array`
-//! views instead of parsing a megabyte of number text.
+//! The `result` message of the live protocol ([`ResultMsg`]: the whole
+//! JSON text frame, and the header of a binary one) and its binary frames
+//! (docs/API.md, "Binary results"): the result's metadata as JSON and the
+//! telemetry columns as little-endian typed arrays, so a browser reads them
+//! as `Float32Array` views instead of parsing a megabyte of number text.
 //!
 //! Frame: `b"ABR1"` | header length `H` (u32, LE) | `H` bytes of UTF-8 JSON
 //! | zero padding to a multiple of 8 | the data section. The header is the
@@ -10,8 +11,19 @@
 //! "len"}`; `offset` is in bytes from the start of the data section and a
 //! multiple of 8, so every column is aligned for a typed-array view.
 
-use super::compact::{ColumnType, CompactRun};
-use super::live::ResultMsg;
+use aerobat_analysis::compact::{ColumnType, CompactRun};
+use serde::Serialize;
+
+/// A `result` message: the JSON text frame, and the header of a binary one.
+#[derive(Debug, Serialize)]
+pub(crate) struct ResultMsg<'a> {
+    pub(crate) v: u64,
+    #[serde(rename = "type")]
+    pub(crate) kind: &'static str,
+    pub(crate) id: u64,
+    pub(crate) elapsed_ms: f64,
+    pub(crate) run: &'a CompactRun,
+}
 
 /// The first four bytes of every binary frame.
 pub const MAGIC: &[u8; 4] = b"ABR1";
@@ -64,7 +76,7 @@ pub fn encode_result(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::server::compact::compact;
+    use aerobat_analysis::compact::compact;
     use serde_json::{Map, Value, json};
 
     /// A reader written from the documented layout (as the browser reads it).

@@ -5,7 +5,7 @@
 
 use std::net::{IpAddr, SocketAddr};
 
-use aerobat_sim::{FieldError, RunConfig};
+use aerobat_sim::{FieldError, ResolvedConfig};
 use axum::body::Bytes;
 use axum::extract::{ConnectInfo, FromRequest, FromRequestParts, Request};
 use axum::http::StatusCode;
@@ -51,75 +51,9 @@ pub fn parse_json<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ApiError> {
     from_value(v).map_err(ApiError::Invalid)
 }
 
-/// Deserializes a JSON value into `T`, errors naming the field path.
-pub fn from_value<T: DeserializeOwned>(v: Value) -> Result<T, FieldError> {
-    serde_path_to_error::deserialize(v).map_err(|e| {
-        let path = e.path().to_string();
-        data_error(&path, &e.into_inner().to_string())
-    })
-}
-
-/// Builds a field error from serde's message at `path`.
-fn data_error(path: &str, msg: &str) -> FieldError {
-    let mut field = if path == "." {
-        String::new()
-    } else {
-        path.to_string()
-    };
-    // serde data messages without line info: strip " at line L column C".
-    let msg = msg.split(" at line ").next().unwrap_or(msg).to_string();
-    let named = msg.split('`').nth(1).map(str::to_string);
-    if msg.starts_with("missing field") || msg.starts_with("unknown field") {
-        // The path names the unknown field already; a missing one is named
-        // in the message only.
-        if msg.starts_with("missing field")
-            && let Some(n) = &named
-        {
-            field = if field.is_empty() {
-                n.clone()
-            } else {
-                format!("{field}.{n}")
-            };
-        }
-        let allowed = if msg.starts_with("missing field") {
-            "a value (the field is required)".to_string()
-        } else {
-            msg.split(", expected ")
-                .nth(1)
-                .map(|s| s.to_string())
-                .unwrap_or_else(|| "no such field".into())
-        };
-        let value = if msg.starts_with("missing field") {
-            "(missing)"
-        } else {
-            "(unknown field)"
-        };
-        return FieldError::new(or_document(field), value, allowed);
-    }
-    if msg.contains("untagged enum VehicleSpec") {
-        return FieldError::new(
-            or_document(field),
-            "(neither an id nor a vehicle file)",
-            format!(
-                "a shipped vehicle id ({}) or a complete vehicle file",
-                aerobat_sim::vehicle::builtin_ids().join(", ")
-            ),
-        );
-    }
-    let (value, allowed) = match msg.split_once(", expected ") {
-        Some((v, a)) => (v.to_string(), a.to_string()),
-        None => (msg.clone(), "(see message)".to_string()),
-    };
-    FieldError::new(or_document(field), value, allowed)
-}
-
-fn or_document(field: String) -> String {
-    if field.is_empty() {
-        "(document)".into()
-    } else {
-        field
-    }
-}
+/// Deserializes a JSON value into `T`, errors naming the field path (the
+/// configuration parser's, [`aerobat_analysis::config::from_value`]).
+pub use aerobat_analysis::config::from_value;
 
 /// Prefixes a field error with `parent`; an error about the whole
 /// document becomes an error about `parent` itself.
@@ -134,13 +68,12 @@ pub fn nest(e: FieldError, parent: &str) -> FieldError {
     }
 }
 
-/// Parses a run configuration inside a request (migrating older schema
-/// versions first) and checks every field; errors are prefixed by `prefix`.
-pub fn parse_config(mut v: Value, prefix: &str) -> Result<RunConfig, FieldError> {
-    aerobat_sim::migrate::migrate_config(&mut v).map_err(|e| nest(e, prefix))?;
-    let cfg: RunConfig = from_value(v).map_err(|e| nest(e, prefix))?;
-    cfg.resolve().map_err(|e| nest(e, prefix))?;
-    Ok(cfg)
+/// Parses a run configuration inside a request and resolves it, once, by
+/// the parser the CLI uses too ([`aerobat_analysis::config::load`]: older
+/// schema versions migrated, every field checked); errors are prefixed by
+/// `prefix`.
+pub fn parse_config(v: Value, prefix: &str) -> Result<ResolvedConfig, FieldError> {
+    aerobat_analysis::config::load(v).map_err(|e| nest(e, prefix))
 }
 
 /// `axum::extract::Path` with the API's error shape.

@@ -12,7 +12,9 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
-use aerobat_sim::{RunConfig, simulate_cancellable};
+use aerobat_analysis::compact::compact;
+use aerobat_sim::ResolvedConfig;
+use aerobat_sim::sim::simulate_resolved_cancellable;
 use axum::extract::State;
 use axum::extract::ws::rejection::WebSocketUpgradeRejection;
 use axum::extract::ws::{CloseFrame, Message, Utf8Bytes, WebSocketUpgrade, close_code};
@@ -24,8 +26,7 @@ use tokio::sync::{Notify, mpsc};
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 
-use super::binary::encode_result;
-use super::compact::{CompactRun, compact};
+use super::binary::{ResultMsg, encode_result};
 use super::error::{ApiError, ApiResult, ErrorBody};
 use super::extract::{ClientAddr, parse_config};
 use super::limits::RateLimiter;
@@ -116,17 +117,6 @@ struct Reply<'a> {
     id: Option<u64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     error: Option<&'a super::error::ErrorDetail>,
-}
-
-/// A `result` message: the JSON text frame, and the header of a binary one.
-#[derive(Debug, Serialize)]
-pub(crate) struct ResultMsg<'a> {
-    pub(crate) v: u64,
-    #[serde(rename = "type")]
-    pub(crate) kind: &'static str,
-    pub(crate) id: u64,
-    pub(crate) elapsed_ms: f64,
-    pub(crate) run: &'a CompactRun,
 }
 
 fn reply(kind: &'static str, id: Option<u64>) -> Message {
@@ -264,15 +254,15 @@ pub fn merge_patch(target: &mut Value, patch: &Value) {
     }
 }
 
-/// The configuration with every default made explicit (so a patch can
-/// change one gain of a configuration that gave none).
-fn explicit(cfg: RunConfig) -> Result<(RunConfig, Value), ApiError> {
-    let r = cfg.resolve()?;
-    let mut cfg = cfg;
-    cfg.controller = Some(r.controller);
-    cfg.regular = Some(r.regular);
-    let v = serde_json::to_value(&cfg).map_err(ApiError::internal)?;
-    Ok((cfg, v))
+/// The resolved configuration with every default made explicit in its
+/// `config` (so a patch can change one gain of a configuration that gave
+/// none), and that configuration as JSON. No second resolve: the explicit
+/// controller and regular gains are the resolved ones.
+fn explicit(mut r: ResolvedConfig) -> Result<(ResolvedConfig, Value), ApiError> {
+    r.config.controller = Some(r.controller.clone());
+    r.config.regular = Some(r.regular.clone());
+    let v = serde_json::to_value(&r.config).map_err(ApiError::internal)?;
+    Ok((r, v))
 }
 
 /// A run asked for and not yet answered.
@@ -280,7 +270,7 @@ fn explicit(cfg: RunConfig) -> Result<(RunConfig, Value), ApiError> {
 struct Job {
     generation: u64,
     id: u64,
-    config: RunConfig,
+    config: ResolvedConfig,
     max_points: usize,
     format: Format,
     received: Instant,
@@ -550,7 +540,7 @@ async fn run_job(
             ticket,
             still,
             move || -> Result<Option<Message>, ApiError> {
-                let Some(run) = simulate_cancellable(&job.config, &cancel)? else {
+                let Some(run) = simulate_resolved_cancellable(&job.config, &cancel)? else {
                     return Ok(None);
                 };
                 let c = compact(&run, job.max_points);

@@ -6,11 +6,14 @@
 //! Layout: [`routes`] (one module per area), [`live`] (WebSocket),
 //! [`error`] (the one error type), [`extract`] (extractors with that error
 //! shape), [`limits`] (run pool, rates), [`store`] (presets), [`state`],
-//! [`openapi`], [`web`], [`compact`] (downsampled runs), [`sweeps`] (sweep jobs),
-//! [`render`] (the render thread and PNG cache of thumbnails).
+//! [`openapi`], [`web`], [`sweeps`] (sweep jobs), [`binary`] (the live
+//! socket's result frames), [`render`] (the render thread and PNG cache of
+//! thumbnails). The domain glue (configuration parsing, certificates, the
+//! sweep's simulate hook, [`compact`] runs, excitation figures) is
+//! `aerobat-analysis`, shared with the CLI; this module imports neither
+//! `crate::cli` nor `crate::commands`.
 
 pub mod binary;
-pub mod compact;
 pub mod error;
 pub mod extract;
 pub mod limits;
@@ -40,7 +43,8 @@ pub use error::{ApiError, ApiResult};
 pub use limits::Limits;
 pub use state::AppState;
 
-use crate::cli::CliError;
+/// Downsampled runs ([`aerobat_analysis::compact`]), as the live socket sends them.
+pub use aerobat_analysis::compact;
 
 /// Log line format.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -95,6 +99,7 @@ pub struct ServeArgs {
 pub fn app(state: AppState) -> Router {
     let (api, _spec) = OpenApiRouter::with_openapi(openapi::ApiDoc::openapi())
         .merge(routes::router())
+        .merge(openapi::router())
         .split_for_parts();
     let body_limit = state.limits.body_bytes;
     api.method_not_allowed_fallback(|| async { ApiError::MethodNotAllowed })
@@ -212,14 +217,4 @@ pub async fn serve(args: ServeArgs) -> anyhow::Result<()> {
     render.shutdown(Duration::from_secs(30)).await;
     tracing::info!("stopped");
     Ok(())
-}
-
-/// `aerobat serve` from the CLI.
-pub fn serve_cmd(args: ServeArgs) -> Result<(), CliError> {
-    let rt = tokio::runtime::Builder::new_multi_thread()
-        .enable_all()
-        .build()
-        .map_err(|e| CliError::Failure(format!("starting the runtime: {e}")))?;
-    rt.block_on(serve(args))
-        .map_err(|e| CliError::Failure(format!("{e:#}")))
 }

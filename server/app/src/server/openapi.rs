@@ -56,10 +56,12 @@ pub fn router() -> OpenApiRouter<AppState> {
     OpenApiRouter::new().routes(routes!(openapi_json))
 }
 
-/// The whole API as an OpenAPI document (built from the router).
+/// The whole API as an OpenAPI document (built from the routes and this
+/// document's own route, as [`super::app`] merges them).
 pub fn spec() -> utoipa::openapi::OpenApi {
     let (_, api) = OpenApiRouter::<AppState>::with_openapi(ApiDoc::openapi())
         .merge(super::routes::router())
+        .merge(router())
         .split_for_parts();
     api
 }

@@ -121,17 +121,19 @@ pub const LIBRARY_FILES: &[(&str, &str)] = &[
 pub fn library() -> Vec<LibraryPreset> {
     LIBRARY_FILES
         .iter()
-        .filter_map(|(id, text)| match RunConfig::from_json(text) {
-            Ok(config) => Some(LibraryPreset {
-                id: (*id).to_string(),
-                title: config.title.clone(),
-                description: config.description.clone(),
-                config,
-            }),
-            Err(e) => {
-                tracing::error!(preset = id, error = %e, "shipped preset does not load");
-                None
-            }
-        })
+        .filter_map(
+            |(id, text)| match aerobat_analysis::config::parse_text(text) {
+                Ok(config) => Some(LibraryPreset {
+                    id: (*id).to_string(),
+                    title: config.title.clone(),
+                    description: config.description.clone(),
+                    config,
+                }),
+                Err(e) => {
+                    tracing::error!(preset = id, error = %e, "shipped preset does not load");
+                    None
+                }
+            },
+        )
         .collect()
 }

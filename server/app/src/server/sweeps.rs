@@ -26,6 +26,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Duration;
 
+use aerobat_analysis::sweep::SimulateHook;
 use aerobat_lmi::{Grid, PointHook, Progress, Shard, SweepOptions, SweepRow, run_sweep};
 use aerobat_sim::RunConfig;
 use serde::{Deserialize, Serialize};
@@ -34,7 +35,6 @@ use tokio::sync::{Semaphore, watch};
 use utoipa::ToSchema;
 
 use super::error::ApiError;
-use crate::commands::sweep::SimulateHook;
 
 /// Limits of the sweep jobs.
 #[derive(Debug, Clone)]

@@ -1,11 +1,12 @@
 //! `POST /api/certify`: a run configuration → its stability certificates
-//! and the bounds they imply ([`crate::certificates`]): Proposition 2.5 with
+//! and the bounds they imply ([`aerobat_analysis::certificates`]): Proposition 2.5 with
 //! (2.63), (2.72), (3.2) for the linear controller, the hull checks
 //! (4.26)–(4.27) and (5.40) for the backstepping and adaptive designs, and
 //! "no certificate" for the geometric controller. Every answer has
 //! `kind: "bound"`. The SDPs run on the bounded pool of blocking threads,
 //! like a simulation.
 
+use aerobat_analysis::certificates::{CertifyOptions, CertifyReport, certify_run};
 use axum::Json;
 use axum::extract::State;
 use serde::Deserialize;
@@ -14,7 +15,6 @@ use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 
-use crate::certificates::{CertifyOptions, CertifyReport, certify_run};
 use crate::server::error::{ApiError, ApiResult, ErrorBody};
 use crate::server::extract::{ApiJson, ClientAddr, parse_config};
 use crate::server::state::AppState;
@@ -53,7 +53,7 @@ pub async fn certify(
     client: ClientAddr,
     ApiJson(req): ApiJson<CertifyRequest>,
 ) -> ApiResult<Json<CertifyReport>> {
-    let cfg = parse_config(req.config, "config")?;
+    let resolved = parse_config(req.config, "config")?;
     let d = CertifyOptions::default();
     let opts = CertifyOptions {
         e_omega0_rad_s: req.e0_rad_s.unwrap_or(d.e_omega0_rad_s),
@@ -67,7 +67,7 @@ pub async fn certify(
     let ticket = s.runs.admit(client.0)?;
     let report = s
         .runs
-        .run(ticket, move || certify_run(&cfg, &opts, "e0_rad_s"))
+        .run(ticket, move || certify_run(&resolved, &opts, "e0_rad_s"))
         .await?
         .map_err(ApiError::from)?;
     Ok(Json(report))

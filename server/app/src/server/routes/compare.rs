@@ -79,7 +79,7 @@ pub async fn compare(
 fn validate(
     req: CompareRequest,
 ) -> Result<(aerobat_sim::RunConfig, Vec<ControllerConfig>, u32, u64), ApiError> {
-    let mut cfg = parse_config(req.config, "config")?;
+    let mut cfg = parse_config(req.config, "config")?.config;
     let runs = req.runs.unwrap_or(10);
     if !(1..=MAX_RUNS).contains(&runs) {
         return Err(ApiError::field("runs", runs, format!("1 to {MAX_RUNS}")));

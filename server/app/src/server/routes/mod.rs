@@ -14,7 +14,10 @@ use utoipa_axum::router::OpenApiRouter;
 
 use super::state::AppState;
 
-/// Every documented route (the live WebSocket and the spec included).
+/// Every documented route of an area, the live WebSocket included; the
+/// spec's own route ([`super::openapi::router`]) is merged beside these by
+/// [`super::app`] and [`super::openapi::spec`], so this module does not
+/// import the one that imports it.
 pub fn router() -> OpenApiRouter<AppState> {
     OpenApiRouter::new()
         .merge(catalogue::router())
@@ -26,5 +29,4 @@ pub fn router() -> OpenApiRouter<AppState> {
         .merge(sweeps::router())
         .merge(render::router())
         .merge(super::live::router())
-        .merge(super::openapi::router())
 }

@@ -2,7 +2,6 @@
 //! delete, history, fork with provenance, import and export. Writes need the
 //! owner token returned at creation (`Authorization: Bearer <token>`).
 
-use aerobat_sim::RunConfig;
 use aerobat_sim::config::CONFIG_SCHEMA_VERSION;
 use axum::Json;
 use axum::extract::State;
@@ -176,7 +175,7 @@ fn check_text(title: &str, description: &str) -> ApiResult<()> {
 /// Validates a body into what a revision stores.
 fn content(title: String, description: String, config: Value) -> ApiResult<PresetContent> {
     check_text(&title, &description)?;
-    let cfg = parse_config(config, "config")?;
+    let cfg = parse_config(config, "config")?.config;
     Ok(PresetContent {
         title,
         description,
@@ -188,7 +187,7 @@ fn content(title: String, description: String, config: Value) -> ApiResult<Prese
 /// The stored configuration, migrated to the current schema.
 fn config_value(row: &PresetRow) -> Value {
     let raw: Value = serde_json::from_str(&row.content.config_json).unwrap_or(Value::Null);
-    match RunConfig::from_value(raw.clone()).and_then(|c| {
+    match aerobat_analysis::config::parse(raw.clone()).and_then(|c| {
         serde_json::to_value(c)
             .map_err(|e| aerobat_sim::FieldError::new("config", "", e.to_string()))
     }) {

@@ -10,7 +10,7 @@ use aerobat_render::{
     CameraPreset, CameraSpec, ColorBy, FrameRequest, ImageSize, Layers, POSES_RANGE, RenderError,
     TimelapseRequest,
 };
-use aerobat_sim::RunConfig;
+use aerobat_sim::{ResolvedConfig, RunConfig};
 use axum::body::{Body, Bytes};
 use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
@@ -115,7 +115,7 @@ fn parse_size(text: &str) -> ApiResult<ImageSize> {
 }
 
 /// The configuration of a shipped (`triple-flip`) or stored preset.
-async fn preset_config(s: &AppState, id: &str, revision: Option<i64>) -> ApiResult<RunConfig> {
+async fn preset_config(s: &AppState, id: &str, revision: Option<i64>) -> ApiResult<ResolvedConfig> {
     if let Some(p) = s.library.iter().find(|p| p.id == id) {
         if let Some(r) = revision
             && r != 1
@@ -126,7 +126,7 @@ async fn preset_config(s: &AppState, id: &str, revision: Option<i64>) -> ApiResu
                 "1 (shipped presets have one revision)",
             ));
         }
-        return Ok(p.config.clone());
+        return Ok(p.config.resolve().map_err(|e| e.within("config"))?);
     }
     if !valid_id(id) {
         return Err(ApiError::NotFound("preset".into()));
@@ -199,10 +199,10 @@ async fn picture(
     s: &AppState,
     client: ClientAddr,
     headers: &HeaderMap,
-    cfg: RunConfig,
+    resolved: ResolvedConfig,
     pic: Picture,
 ) -> ApiResult<Response> {
-    let key = content_key(&cfg, &pic)?;
+    let key = content_key(&resolved.config, &pic)?;
     let etag = etag_of(&key);
     if not_modified(headers, &etag) {
         return Ok(png_response(
@@ -217,11 +217,9 @@ async fn picture(
     }
     s.render.check_available()?;
     // The same bound on the run's telemetry as `POST /api/simulate`.
-    let duration = cfg
-        .resolve()
-        .map_err(|e| e.within("config"))?
-        .duration_s()?;
-    let samples = duration * cfg.sim.telemetry_rate_hz;
+    let duration = resolved.duration_s()?;
+    let rate_hz = resolved.config.sim.telemetry_rate_hz;
+    let samples = duration * rate_hz;
     let limit = s.limits.telemetry_samples;
     if samples > limit as f64 {
         return Err(ApiError::TooLarge {
@@ -230,7 +228,7 @@ async fn picture(
             ),
             field: Some(aerobat_sim::FieldError::new(
                 "config.sim.telemetry_rate_hz",
-                cfg.sim.telemetry_rate_hz,
+                rate_hz,
                 format!(
                     "at most {:.3} Hz for {duration:.2} s of flight",
                     limit as f64 / duration
@@ -241,7 +239,9 @@ async fn picture(
     let ticket = s.runs.admit(client.0)?;
     let run = s
         .runs
-        .run(ticket, move || aerobat_sim::simulate(&cfg))
+        .run(ticket, move || {
+            aerobat_sim::sim::simulate_resolved(&resolved)
+        })
         .await??;
     let png = s
         .render

@@ -4,9 +4,11 @@
 //! controller's internals are downsampled to the same instants. The run and
 //! its serialisation happen on the bounded pool of blocking threads.
 
+use aerobat_analysis::compact::{downsample_indices, internals_at, subset};
+use aerobat_analysis::excitation::{PE_T0_S, excitation};
 use aerobat_sim::Run;
 use aerobat_sim::controller::excitation::AxisExcitation;
-use aerobat_sim::simulate as run_sim;
+use aerobat_sim::sim::simulate_resolved;
 use axum::extract::State;
 use axum::http::header;
 use axum::response::{IntoResponse, Response};
@@ -16,7 +18,6 @@ use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 
-use crate::server::compact::{PE_T0_S, downsample_indices, excitation, internals_at, subset};
 use crate::server::error::{ApiError, ApiResult, ErrorBody};
 use crate::server::extract::{ApiJson, ClientAddr, parse_config};
 use crate::server::state::AppState;
@@ -59,18 +60,24 @@ pub async fn simulate(
     client: ClientAddr,
     ApiJson(req): ApiJson<SimulateRequest>,
 ) -> ApiResult<Response> {
-    let mut cfg = parse_config(req.config, "config")?;
-    if let Some(hz) = req.telemetry_rate_hz {
-        cfg.sim.telemetry_rate_hz = hz;
-    }
-    let resolved = cfg.resolve().map_err(|mut e| {
-        if req.telemetry_rate_hz.is_some() && e.field == "sim.telemetry_rate_hz" {
-            e.field = "telemetry_rate_hz".into();
-            e
-        } else {
-            e.within("config")
+    let resolved = parse_config(req.config, "config")?;
+    let resolved = match req.telemetry_rate_hz {
+        None => resolved,
+        // The request changes the configuration: the changed one is resolved.
+        Some(hz) => {
+            let mut cfg = resolved.config;
+            cfg.sim.telemetry_rate_hz = hz;
+            cfg.resolve().map_err(|mut e| {
+                if e.field == "sim.telemetry_rate_hz" {
+                    e.field = "telemetry_rate_hz".into();
+                    e
+                } else {
+                    e.within("config")
+                }
+            })?
         }
-    })?;
+    };
+    let rate_hz = resolved.config.sim.telemetry_rate_hz;
     let max = s.limits.max_points;
     if let Some(m) = req.max_points
         && !(2..=max).contains(&m)
@@ -78,7 +85,7 @@ pub async fn simulate(
         return Err(ApiError::field("max_points", m, format!("2 to {max}")));
     }
     let duration = resolved.duration_s()?;
-    let samples = duration * cfg.sim.telemetry_rate_hz;
+    let samples = duration * rate_hz;
     let limit = s.limits.telemetry_samples;
     if req.max_points.is_none() && samples > limit as f64 {
         return Err(ApiError::TooLarge {
@@ -87,7 +94,7 @@ pub async fn simulate(
             ),
             field: Some(aerobat_sim::FieldError::new(
                 "telemetry_rate_hz",
-                cfg.sim.telemetry_rate_hz,
+                rate_hz,
                 format!(
                     "at most {:.3} Hz for {duration:.2} s of flight, or set max_points",
                     limit as f64 / duration
@@ -104,7 +111,7 @@ pub async fn simulate(
     let body = s
         .runs
         .run(ticket, move || -> Result<Vec<u8>, ApiError> {
-            let mut run = run_sim(&cfg)?;
+            let mut run = simulate_resolved(&resolved)?;
             let excitation = excitation(&run, t0);
             if let Some(m) = max_points {
                 let idx = downsample_indices(&run.telemetry, m);

@@ -215,7 +215,7 @@ pub async fn create_sweep(
                         format!("a shipped preset ({}) or a RunConfig", ids.join(", ")),
                     )
                 })?,
-            v @ Value::Object(_) => parse_config(v, "maneuver")?,
+            v @ Value::Object(_) => parse_config(v, "maneuver")?.config,
             other => {
                 return Err(ApiError::field(
                     "maneuver",

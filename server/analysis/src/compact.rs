@@ -7,15 +7,15 @@
 //! The controller's internal signals (`Run.internals`, recorded at the
 //! telemetry rate during the aerobatic phases) go along downsampled to the
 //! same instants, and the persistent-excitation figures (4.50)–(4.52) of the
-//! run are computed from the full-rate record before downsampling.
-//!
-//! (This lives in the server because the simulator has no such helper; it
-//! would fit `aerobat_sim::run` as `Run::compact(max_points)`.)
+//! run ([`crate::excitation`]) are computed from the full-rate record before
+//! downsampling.
 
-use aerobat_sim::controller::excitation::{AxisExcitation, excitation_of_run};
-use aerobat_sim::{Crash, ExitStatus, Internals, Metrics, Phase, PhaseSpan, Run, Telemetry};
+use aerobat_sim::controller::excitation::AxisExcitation;
+use aerobat_sim::{Crash, ExitStatus, Internals, Metrics, PhaseSpan, Run, Telemetry};
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
+
+use crate::excitation::{PE_T0_S, excitation};
 
 /// A run with downsampled columns.
 #[derive(Debug, Clone, Serialize)]
@@ -63,25 +63,6 @@ impl From<&Internals> for CompactInternals {
                 .collect(),
         }
     }
-}
-
-/// Default window T0 of the PE figures, s (Table 4.1's value for the triple
-/// and the mixed flip).
-pub const PE_T0_S: f64 = 0.35;
-
-/// PE figures (4.50)–(4.52) of the run's recorded regressor over its
-/// maneuver phases, window `t0` s (empty when the controller records none).
-pub fn excitation(run: &Run, t0: f64) -> Vec<AxisExcitation> {
-    let Some(int) = &run.internals else {
-        return Vec::new();
-    };
-    let spans: Vec<(f64, f64)> = run
-        .phases
-        .iter()
-        .filter(|p| p.phase == Phase::Maneuver)
-        .map(|p| (p.start_s, p.end_s))
-        .collect();
-    excitation_of_run(int, &spans, 1.0 / run.telemetry_rate_hz, t0)
 }
 
 /// The internals at the instants of the kept telemetry samples `idx` (the
@@ -355,7 +336,7 @@ mod tests {
 
     #[test]
     fn downsampling_keeps_bounds_boundaries_and_peaks() {
-        let text = include_str!("../../../../assets/presets/flip1-b1.json");
+        let text = include_str!("../../../assets/presets/flip1-b1.json");
         let cfg = aerobat_sim::RunConfig::from_json(text).unwrap();
         let run = aerobat_sim::simulate(&cfg).unwrap();
         let tel = &run.telemetry;
@@ -384,7 +365,7 @@ mod tests {
 
     #[test]
     fn internals_follow_the_kept_samples_and_carry_pe_figures() {
-        let text = include_str!("../../../../assets/presets/gains/adaptive.json");
+        let text = include_str!("../../../assets/presets/gains/adaptive.json");
         let cfg = aerobat_sim::RunConfig::from_json(text).unwrap();
         let run = aerobat_sim::simulate(&cfg).unwrap();
         let int = run.internals.as_ref().unwrap();
