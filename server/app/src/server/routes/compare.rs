@@ -79,7 +79,8 @@ pub async fn compare(
 fn validate(
     req: CompareRequest,
 ) -> Result<(aerobat_sim::RunConfig, Vec<ControllerConfig>, u32, u64), ApiError> {
-    let mut cfg = parse_config(req.config, "config")?.config;
+    let parsed = parse_config(req.config, "config")?;
+    let mut cfg = parsed.config.clone();
     let runs = req.runs.unwrap_or(10);
     if !(1..=MAX_RUNS).contains(&runs) {
         return Err(ApiError::field("runs", runs, format!("1 to {MAX_RUNS}")));
@@ -91,7 +92,7 @@ fn validate(
             format!("1 to {MAX_CONTROLLERS} controllers"),
         ));
     }
-    let vehicle = cfg.vehicle.resolve().map_err(|e| e.within("config"))?;
+    let vehicle = &parsed.vehicle;
     if let Some(p) = &req.plant {
         const PLANTS: [&str; 5] = ["ideal", "lti", "ltv4", "ltv5", "rotor"];
         if !PLANTS.contains(&p.as_str()) {
@@ -102,7 +103,7 @@ fn validate(
             ));
         }
         cfg.plant.actuator =
-            ActuatorConfig::default_named(p, &vehicle).map_err(|e| e.within("plant"))?;
+            ActuatorConfig::default_named(p, vehicle).map_err(|e| e.within("plant"))?;
     }
     if let Some(m) = &req.sensors {
         cfg.sensors.mode = match m.as_str() {
@@ -122,7 +123,7 @@ fn validate(
         let path = format!("controllers[{i}]");
         let c = match c {
             Value::String(kind) => {
-                ControllerConfig::default_named(&kind, &vehicle).map_err(|mut e| {
+                ControllerConfig::default_named(&kind, vehicle).map_err(|mut e| {
                     e.field = path.clone();
                     e
                 })?
@@ -151,7 +152,12 @@ fn validate(
         })?;
         controllers.push(c);
     }
-    let resolved = cfg.resolve().map_err(|e| e.within("config"))?;
+    // Resolved once by the parser; again only when the request changed it.
+    let resolved = if req.plant.is_some() || req.sensors.is_some() {
+        cfg.resolve().map_err(|e| e.within("config"))?
+    } else {
+        parsed
+    };
     let per_run = resolved.duration_s().map_err(|e| e.within("config"))?;
     let total = per_run * f64::from(runs) * controllers.len() as f64;
     if total > MAX_SIMULATED_S {
