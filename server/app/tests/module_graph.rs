@@ -9,8 +9,8 @@ use std::path::{Path, PathBuf};
 const SRC: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src");
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    for e in std::fs::read_dir(dir).unwrap() {
-        let p = e.unwrap().path();
+    for e in std::fs::read_dir(dir).expect("src is readable") {
+        let p = e.expect("a directory entry").path();
         if p.is_dir() {
             rust_files(&p, out);
         } else if p.extension().is_some_and(|x| x == "rs") {
@@ -21,7 +21,10 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
 
 /// `src/server/routes/mod.rs` → `["server", "routes"]`, `src/lib.rs` → `[]`.
 fn module_of(file: &Path) -> Vec<String> {
-    let rel = file.strip_prefix(SRC).unwrap().with_extension("");
+    let rel = file
+        .strip_prefix(SRC)
+        .expect("a file under src")
+        .with_extension("");
     let mut parts: Vec<String> = rel.iter().map(|s| s.to_string_lossy().into()).collect();
     if matches!(
         parts.last().map(String::as_str),
@@ -95,7 +98,7 @@ fn graph() -> BTreeMap<Vec<String>, BTreeSet<Vec<String>>> {
     let mut g = BTreeMap::new();
     for f in files {
         let m = module_of(&f);
-        let text = std::fs::read_to_string(&f).unwrap();
+        let text = std::fs::read_to_string(&f).expect("a source file");
         let mut deps = imports(&m, &code(&text));
         // A module naming its own ancestors or descendants is its tree, not an edge.
         deps.retain(|d| !d.starts_with(&m) && !m.starts_with(d));
