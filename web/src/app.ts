@@ -1,7 +1,7 @@
 // Application state shared by the views: the config store, the live socket,
 // the latest and previous runs, pinned runs and the catalogue.
 
-import type { ApiErrorBody, CompactRun, ControllerInfo, LibraryPreset, RunConfig, VehicleInfo } from './api/types';
+import type { ApiErrorBody, CompactRun, ControllerInfo, LibraryPreset, RunConfig, SettingsCatalog, VehicleInfo } from './api/types';
 import { ConfigStore } from './state/store';
 import { LiveClient, type LiveStatus } from './api/live';
 import { ChartGroup } from './plots/chart';
@@ -40,6 +40,7 @@ export interface AppEvents extends Record<string, unknown> {
   busy: boolean;
   pins: Pin[];
   scrub: number;
+  /** GET /api/controllers and GET /api/settings answered (for a new vehicle). */
   catalog: ControllerInfo[];
   theme: boolean;
   notice: string;
@@ -67,6 +68,8 @@ export class App {
   pins: Pin[] = [];
   private pinKey = 1;
   controllers: ControllerInfo[] = [];
+  /** GET /api/settings for the configuration's vehicle (null until it has answered). */
+  settings: SettingsCatalog | null = null;
   vehicles: VehicleInfo[] = [];
   library: LibraryPreset[] = [];
   /** The saved preset the editor was loaded from (for fork and the permalink). */

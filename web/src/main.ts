@@ -236,7 +236,7 @@ async function boot(): Promise<void> {
     if (vid === catalogFor) return;
     catalogFor = vid;
     try {
-      app.controllers = await api.controllers(vid);
+      [app.controllers, app.settings] = await Promise.all([api.controllers(vid), api.settings(vid)]);
       app.ev.emit('catalog', app.controllers);
     } catch (e) {
       showError(toApiError(e).body);

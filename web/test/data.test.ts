@@ -129,9 +129,10 @@ describe('gains', () => {
   const info: ControllerInfo = {
     kind: 'linear', label: 'Linear', role: 'aerobatic', equation: '(2.12)',
     gains: [
-      { name: 'kp', label: 'K_P', unit: '', len: 3, min: 0, max: 1, default: [1, 2, 3], log_scale: true, doc: '' },
-      { name: 'lambda', label: 'λ', unit: '', len: 1, min: 0, max: 5000, default: [120], log_scale: true, doc: '' },
+      { name: 'kp', label: 'K_P', unit: '', len: 3, min: 0, max: 1, min_exclusive: false, integer: false, default: [1, 2, 3], log_scale: true, doc: '', equation: '' },
+      { name: 'lambda', label: 'λ', unit: '', len: 1, min: 0, max: 5000, min_exclusive: true, integer: false, default: [120], log_scale: true, doc: '', equation: '' },
     ],
+    options: [],
   };
   const cfg = { schema_version: 1, vehicle: 'crazyflie2', maneuver: { name: '', segments: [] } } as RunConfig;
   it('fills defaults and writes a complete controller', () => {

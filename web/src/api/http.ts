@@ -13,6 +13,7 @@ import type {
   Preset,
   PresetFile,
   RunConfig,
+  SettingsCatalog,
   VehicleInfo,
   JsonObject,
 } from './types';
@@ -66,6 +67,7 @@ export const api = {
   vehicles: () => request<VehicleInfo[]>('GET', '/api/vehicles'),
   library: () => request<LibraryPreset[]>('GET', '/api/presets/library'),
   controllers: (vehicle: string) => request<ControllerInfo[]>('GET', `/api/controllers?vehicle=${encodeURIComponent(vehicle)}`),
+  settings: (vehicle: string) => request<SettingsCatalog>('GET', `/api/settings?vehicle=${encodeURIComponent(vehicle)}`),
   checkManeuver: (vehicle: string | JsonObject, maneuver: Maneuver, flight?: JsonObject, gravity?: number) =>
     request<ManeuverCheck>('POST', '/api/maneuvers/check', {
       vehicle,

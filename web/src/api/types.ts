@@ -198,9 +198,14 @@ export interface GainSpec {
   len: number;
   min: number;
   max: number;
+  /** The range excludes `min` (a value must be above it). */
+  min_exclusive: boolean;
+  /** Whole numbers only. */
+  integer: boolean;
   default: number[];
   log_scale: boolean;
   doc: string;
+  equation: string;
 }
 
 export interface ControllerInfo {
@@ -210,6 +215,69 @@ export interface ControllerInfo {
   role: string;
   equation: string;
   gains: GainSpec[];
+  /** The controller's choice settings (`differentiator`, `axes`, `projection`). */
+  options: Setting[];
+}
+
+// ---- GET /api/settings (server/sim/src/settings.rs, catalog.rs) ----
+
+export interface SettingOption {
+  value: string;
+  label: string;
+  doc: string;
+}
+
+/** One run setting as the simulator describes it, with its default for the vehicle asked about. */
+export interface Setting {
+  name: string;
+  label: string;
+  unit: string;
+  type: 'real' | 'integer' | 'flag' | 'choice';
+  doc: string;
+  equation: string;
+  /** Number of components (1 for a scalar, 3 per axis, 18 for a 3×6 matrix). */
+  len: number;
+  default: Json;
+  /** `real`: `[]` scalar, `[n]` vector, `[rows, cols]` matrix. */
+  shape?: number[];
+  /** `real` and `integer`. */
+  min?: number;
+  max?: number;
+  /** `real`: the range excludes `min`. */
+  min_exclusive?: boolean;
+  log_scale?: boolean;
+  /** `choice`. */
+  options?: SettingOption[];
+}
+
+export interface SettingsSection {
+  /** The RunConfig member the settings live in. */
+  key: 'plant' | 'sensors' | 'flight' | 'sim';
+  label: string;
+  settings: Setting[];
+}
+
+/** One kind `plant.actuator` takes, with its parameters. */
+export interface ActuatorInfo {
+  kind: string;
+  label: string;
+  doc: string;
+  settings: Setting[];
+}
+
+/** POST /api/compare's limits. */
+export interface CompareLimits {
+  max_runs: number;
+  max_controllers: number;
+  max_simulated_s: number;
+  plants: string[];
+  sensors: string[];
+}
+
+export interface SettingsCatalog {
+  sections: SettingsSection[];
+  actuators: ActuatorInfo[];
+  compare: CompareLimits;
 }
 
 export interface VehicleInfo {
