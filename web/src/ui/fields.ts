@@ -12,6 +12,10 @@ export interface NumberFieldOpts {
   min?: number;
   max?: number;
   log?: boolean;
+  /** The range excludes `min` (the slider's lowest position is one step above it). */
+  minExclusive?: boolean;
+  /** Whole numbers only (step 1, the slider rounds). */
+  integer?: boolean;
   slider?: boolean;
   value: number;
   title?: string;
@@ -86,7 +90,7 @@ export function numberField(o: NumberFieldOpts): HTMLElement {
   const num = h('input', {
     id,
     type: 'number',
-    step: 'any',
+    step: o.integer ? '1' : 'any',
     value: String(o.value),
     'aria-describedby': errId,
     'data-field': o.path,
@@ -106,7 +110,9 @@ export function numberField(o: NumberFieldOpts): HTMLElement {
       'data-field-slider': o.path,
     });
     range.addEventListener('input', () => {
-      const v = tidy(sliderToValue(Number(range!.value), o.min!, o.max!, log));
+      let v = tidy(sliderToValue(Number(range!.value), o.min!, o.max!, log));
+      if (o.minExclusive && v <= o.min!) v = tidy(sliderToValue(1, o.min!, o.max!, log));
+      if (o.integer) v = Math.round(v);
       num.value = String(v);
       o.onValue(v, false);
     });
@@ -123,33 +129,46 @@ export function numberField(o: NumberFieldOpts): HTMLElement {
     if (!Number.isNaN(v)) o.onValue(v, true);
   });
   const unit = o.unit ? h('span.unit', {}, o.unit) : null;
-  const range_ = o.min !== undefined && o.max !== undefined ? `allowed ${o.min} to ${o.max}${o.unit ? ' ' + o.unit : ''}` : '';
+  const lower = o.minExclusive ? `above ${o.min}` : `${o.min}`;
+  const range_ = o.min !== undefined && o.max !== undefined ? `allowed ${o.integer ? 'an integer from ' : ''}${lower} to ${o.max}${o.unit ? ' ' + o.unit : ''}` : '';
   return h(
     'div.field',
     { title: [o.title, range_].filter(Boolean).join(' — ') || null },
-    h('label', { for: id }, o.label, range_ ? h('span.range', {}, ` ${o.min} … ${o.max}${log ? ', log' : ''}`) : null),
+    h('label', { for: id }, o.label, range_ ? h('span.range', {}, ` ${o.minExclusive ? '> ' : ''}${o.min} … ${o.max}${log ? ', log' : ''}`) : null),
     h('div.field-row', {}, range, num, unit),
     err,
   );
 }
 
-/** A labelled select. */
+/** A labelled select (`title` on the select and on each option: their docs). */
 export function selectField(
   path: string,
   label: string,
-  options: { value: string; label: string }[],
+  options: { value: string; label: string; title?: string }[],
   value: string,
   onChange: (v: string) => void,
+  title?: string,
 ): HTMLElement {
   const id = nextId('sel');
   const errId = `${id}-err`;
   const sel = h(
     'select',
-    { id, 'data-field': path, 'aria-describedby': errId },
-    options.map((o) => h('option', { value: o.value, selected: o.value === value }, o.label)),
+    { id, 'data-field': path, 'aria-describedby': errId, title: title || null },
+    options.map((o) => h('option', { value: o.value, selected: o.value === value, title: o.title || null }, o.label)),
   );
   sel.addEventListener('change', () => onChange(sel.value));
   const err = h('output.err', { id: errId, role: 'alert', hidden: true });
   register(path, err);
   return h('div.field', {}, h('label', { for: id }, label), sel, err);
+}
+
+/** A labelled checkbox. */
+export function flagField(path: string, label: string, value: boolean, onChange: (v: boolean) => void, title?: string): HTMLElement {
+  const id = nextId('flag');
+  const errId = `${id}-err`;
+  const box = h('input', { type: 'checkbox', id, checked: value, 'data-field': path, 'aria-describedby': errId });
+  box.addEventListener('change', () => onChange(box.checked));
+  const err = h('output.err', { id: errId, role: 'alert', hidden: true });
+  register(path, err);
+  return h('div.field', { title: title || null }, h('label.inline', { for: id }, box, ` ${label}`), err);
 }

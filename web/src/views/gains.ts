@@ -1,14 +1,31 @@
 // Controller and gains panel, built from GET /api/controllers (units,
-// ranges, defaults, log_scale); plant, sensor, vehicle, flight-plan settings.
+// ranges, defaults, log_scale, the controllers' options); plant, actuator,
+// sensor, flight-plan and loop-rate settings built from GET /api/settings.
+// No range, default or unit is written here.
 
 import type { App } from '../app';
-import type { ControllerInfo, GainSpec, Json, JsonObject, RunConfig } from '../api/types';
-import { numberField, selectField } from '../ui/fields';
+import type { ControllerInfo, GainSpec, Json, JsonObject, RunConfig, Setting, SettingsCatalog } from '../api/types';
+import { flagField, numberField, selectField } from '../ui/fields';
 import { h, nextId } from '../ui/dom';
 import { Panel } from './panel';
 import { CertBadge } from './certbadge';
-
-const AXIS = ['b1 (roll)', 'b2 (pitch)', 'b3 (yaw)'];
+import {
+  AXIS,
+  actuatorInfo,
+  actuatorKind,
+  actuatorSetting,
+  asText,
+  readActuator,
+  readSetting,
+  sectionSettings,
+  setActuatorKind,
+  settingForm,
+  settingTitle,
+  withComponent,
+  writeActuator,
+  writeSetting,
+  type FieldSpec,
+} from '../state/settings';
 
 /** Where a controller's gains live in the RunConfig. */
 export function gainsKey(info: ControllerInfo): 'controller' | 'regular' {
@@ -26,9 +43,9 @@ export function gainValue(config: RunConfig, info: ControllerInfo, g: GainSpec):
 
 /**
  * A complete gains object for `info` (every gain written out, so the server needs no defaults).
- * Settings the catalogue does not list (a torque observer's differentiator, the axes a design
- * flies, its projection…) are kept from the config when it holds the same controller, so that
- * editing one gain never silently changes what a loaded preset flies.
+ * The controller's options (a torque observer's differentiator, the axes a design flies, its
+ * projection…) and anything else the config holds are kept when it holds the same controller,
+ * so that editing one gain never silently changes what a loaded preset flies.
  */
 export function fullGains(config: RunConfig, info: ControllerInfo): JsonObject {
   const key = gainsKey(info);
@@ -55,53 +72,20 @@ export function setGain(config: RunConfig, info: ControllerInfo, g: GainSpec, i:
   config[gainsKey(info)] = gains;
 }
 
-interface Setting {
-  path: string;
-  label: string;
-  unit: string;
-  def: number;
-  min?: number;
-  max?: number;
-  log?: boolean;
+/** The configuration's value of controller option `o` (its catalogue default when the config has none). */
+export function optionValue(config: RunConfig, info: ControllerInfo, o: Setting): string {
+  const key = gainsKey(info);
+  const obj = config[key];
+  const same = obj !== undefined && (key === 'regular' || obj.kind === info.kind);
+  const v = same ? obj[o.name] : undefined;
+  return typeof v === 'string' ? v : asText(o.default);
 }
 
-// Defaults as documented in server/sim/src (config.rs, plant.rs, sensors.rs);
-// shown when the preset leaves a field out.
-const PLANT: Setting[] = [
-  { path: 'plant.gravity_m_s2', label: 'gravity g', unit: 'm/s²', def: 9.8, min: 0, max: 30 },
-  { path: 'plant.air_density_kg_m3', label: 'air density', unit: 'kg/m³', def: 1.225, min: 0.1, max: 2 },
-  { path: 'plant.physics_dt_s', label: 'physics step', unit: 's', def: 0.0005 },
-  { path: 'plant.touchdown_speed_m_s', label: 'crash above touch-down speed', unit: 'm/s', def: 1 },
-];
-const SENSORS: Setting[] = [
-  { path: 'sensors.gyro_noise_rad_s', label: 'gyro noise', unit: 'rad/s', def: 0.02, min: 0, max: 1 },
-  { path: 'sensors.gyro_bias_walk_rad_s_sqrt_s', label: 'gyro bias walk', unit: 'rad/s/√s', def: 2e-4 },
-  { path: 'sensors.gyro_bias_init_rad_s', label: 'initial gyro bias σ', unit: 'rad/s', def: 0.005 },
-  { path: 'sensors.accel_noise_m_s2', label: 'accelerometer noise', unit: 'm/s²', def: 0.08 },
-  { path: 'sensors.baro_noise_m', label: 'barometer noise', unit: 'm', def: 0.05 },
-  { path: 'sensors.latency_s', label: 'latency', unit: 's', def: 0, min: 0, max: 0.05 },
-];
-const FLIGHT: Setting[] = [
-  { path: 'flight.start_altitude_m', label: 'start altitude', unit: 'm', def: 2, min: 0.05, max: 20 },
-  { path: 'flight.hover_s', label: 'hover', unit: 's', def: 0.2, min: 0, max: 5 },
-  { path: 'flight.climb_s', label: 'climb', unit: 's', def: 0.3, min: 0, max: 2 },
-  { path: 'flight.climb_thrust_fraction', label: 'climb thrust / max', unit: '', def: 0.95, min: 0, max: 1 },
-  { path: 'flight.dr1_s', label: 'DR-1', unit: 's', def: 0.15, min: 0, max: 1 },
-  { path: 'flight.settle_s', label: 'DR-2 (settle)', unit: 's', def: 2, min: 0, max: 10 },
-  { path: 'flight.consecutive', label: 'maneuvers in a row', unit: '', def: 1, min: 1, max: 10 },
-  { path: 'sim.control_rate_hz', label: 'control rate', unit: 'Hz', def: 500 },
-];
-
-function read(config: RunConfig, path: string): Json | undefined {
-  const [a, b] = path.split('.') as [keyof RunConfig, string];
-  const o = config[a] as JsonObject | undefined;
-  return o?.[b];
-}
-
-function write(config: RunConfig, path: string, v: Json): void {
-  const [a, b] = path.split('.') as [string, string];
-  const rec = config as unknown as Record<string, JsonObject | undefined>;
-  rec[a] = { ...(rec[a] ?? {}), [b]: v };
+/** Sets controller option `o` (every gain written out, as for a gain). */
+export function setOption(config: RunConfig, info: ControllerInfo, o: Setting, value: string): void {
+  const gains = fullGains(config, info);
+  gains[o.name] = value;
+  config[gainsKey(info)] = gains;
 }
 
 export class GainsPanel extends Panel {
@@ -150,6 +134,7 @@ export class GainsPanel extends Panel {
           'fieldset',
           { 'data-controller': info.kind },
           h('legend', {}, `${info.label} ${info.equation}`),
+          info.options.map((o) => this.optionRow(c, info, o)),
           info.gains.map((g) => this.gainRow(c, info, g)),
           h('button', { type: 'button', onclick: () => this.resetAll(info) }, `Reset ${info.role} gains to defaults`),
         ),
@@ -157,6 +142,13 @@ export class GainsPanel extends Panel {
     }
     sections.push(this.plantSection(c));
     this.el.replaceChildren(...sections);
+  }
+
+  /** A controller option (a choice) as a select. */
+  private optionRow(c: RunConfig, info: ControllerInfo, o: Setting): HTMLElement {
+    const f = settingForm(o, `${gainsKey(info)}.${o.name}`, optionValue(c, info, o)).fields[0];
+    if (f?.type !== 'choice') return h('span');
+    return selectField(f.path, f.label, f.options, f.value, (v) => this.app.store.update((d) => setOption(d, info, o, v), { label: o.label }), f.title);
   }
 
   private gainRow(c: RunConfig, info: ControllerInfo, g: GainSpec): HTMLElement {
@@ -170,8 +162,10 @@ export class GainsPanel extends Panel {
         min: g.min,
         max: g.max,
         log: g.log_scale,
+        minExclusive: g.min_exclusive,
+        integer: g.integer,
         value: vals[i] ?? 0,
-        title: `${g.doc}${g.doc ? '; ' : ''}default ${g.default[i] ?? g.default[0]}`,
+        title: settingTitle(g, g.default[i] ?? g.default[0] ?? 0),
         onValue: (v, final) => {
           this.edit((d) => setGain(d, info, g, i, v, this.link), { coalesce: `${key}.${g.name}`, label: `${g.label}` });
           if (final) this.app.store.endGesture();
@@ -225,86 +219,111 @@ export class GainsPanel extends Panel {
     );
   }
 
-  private settingFields(c: RunConfig, list: Setting[]): HTMLElement[] {
-    return list.map((s) => {
-      const v = read(c, s.path);
+  /** The widgets of one setting's fields (a matrix as a compact grid); `write` stores component `i`'s new value. */
+  private fieldsOf(s: Setting, path: string, value: Json | undefined, write: (d: RunConfig, v: Json) => void, read: (d: RunConfig) => Json | undefined): HTMLElement {
+    const form = settingForm(s, path, value);
+    const widget = (f: FieldSpec, i: number): HTMLElement => {
+      if (f.type === 'flag') return flagField(f.path, f.label, f.value, (v) => this.app.store.update((d) => write(d, v), { label: s.label }), f.title);
+      if (f.type === 'choice') return selectField(f.path, f.label, f.options, f.value, (v) => this.app.store.update((d) => write(d, v), { label: s.label }), f.title);
       return numberField({
-        path: s.path,
-        label: s.label,
-        unit: s.unit,
-        ...(s.min !== undefined ? { min: s.min } : {}),
-        ...(s.max !== undefined ? { max: s.max } : {}),
-        slider: s.min !== undefined,
-        value: typeof v === 'number' ? v : s.def,
+        path: f.path,
+        label: f.label,
+        unit: form.grid ? '' : f.unit,
+        ...(f.min !== undefined ? { min: f.min } : {}),
+        ...(f.max !== undefined ? { max: f.max } : {}),
+        log: f.log,
+        minExclusive: f.minExclusive,
+        integer: f.integer,
+        slider: !form.grid,
+        value: f.value,
+        title: form.grid ? `${f.label}: ${f.title}` : f.title,
         onValue: (x, final) => {
-          this.edit((d) => write(d, s.path, x), { coalesce: s.path, label: s.label });
+          this.edit((d) => write(d, withComponent(s, read(d), i, x)), { coalesce: f.path, label: s.label });
           if (final) this.app.store.endGesture();
         },
       });
-    });
+    };
+    const widgets = form.fields.map(widget);
+    if (!form.grid) return h('div.setting', { 'data-setting': path }, widgets);
+    const range = s.min !== undefined && s.max !== undefined ? ` ${s.min} … ${s.max}` : '';
+    return h(
+      'div.setting.matrix',
+      { 'data-setting': path, title: settingTitle(s, s.default) },
+      h('span.matrix-label', {}, s.label, s.unit ? h('span.unit', {}, ` ${s.unit}`) : null, h('span.range', {}, range)),
+      h('div.matrix-grid', { style: `grid-template-columns: repeat(${form.grid.cols}, minmax(0, 1fr))`, role: 'group', 'aria-label': s.label }, widgets),
+    );
+  }
+
+  private sectionFields(c: RunConfig, cat: SettingsCatalog, key: 'plant' | 'sensors' | 'flight' | 'sim'): HTMLElement[] {
+    return sectionSettings(cat, key).map((s) =>
+      this.fieldsOf(
+        s,
+        `${key}.${s.name}`,
+        readSetting(c, key, s.name),
+        (d, v) => writeSetting(d, key, s.name, v),
+        (d) => readSetting(d, key, s.name),
+      ),
+    );
+  }
+
+  private sectionLabel(cat: SettingsCatalog, key: string): string {
+    return cat.sections.find((s) => s.key === key)?.label ?? key;
   }
 
   private plantSection(c: RunConfig): HTMLElement {
+    const cat = this.app.settings;
+    if (!cat) return h('p.hint', {}, 'Loading the settings catalogue…');
     const vid = typeof c.vehicle === 'string' ? c.vehicle : 'inline';
     const vehicles = this.app.vehicles.map((v) => ({ value: v.id, label: v.name }));
     if (vid === 'inline') vehicles.push({ value: 'inline', label: '(inline vehicle file)' });
-    const act = (c.plant?.actuator as JsonObject | undefined)?.kind;
-    const actKind = typeof act === 'string' ? act : 'rotor';
-    const actOptions = [
-      { value: 'rotor', label: 'rotor-level (aerodynamics + motors), the default truth' },
-      { value: 'ideal', label: 'ideal (τ = commanded)' },
-      { value: 'lti', label: 'LTI lag (4.15)' },
-    ];
-    if (!actOptions.some((o) => o.value === actKind)) actOptions.push({ value: actKind, label: `${actKind} (as loaded; edit in JSON)` });
-    const mode = (c.sensors?.mode as string | undefined) ?? 'real';
+    const kind = actuatorKind(c, cat);
+    const kindSetting = actuatorSetting(cat);
+    const info = actuatorInfo(cat, kind);
     const seed = numberField({
       path: 'seed',
       label: 'random seed',
+      integer: true,
       value: c.seed ?? 0,
       onValue: (x, final) => {
         this.edit((d) => (d.seed = Math.max(0, Math.round(x))), { coalesce: 'seed', label: 'seed' });
         if (final) this.app.store.endGesture();
       },
     });
+    const actuator = kindSetting
+      ? this.fieldsOf(
+          kindSetting,
+          'plant.actuator.kind',
+          kind,
+          (d, v) => setActuatorKind(d, cat, asText(v)),
+          (d) => actuatorKind(d, cat),
+        )
+      : null;
+    const params = (info?.settings ?? []).map((s) =>
+      this.fieldsOf(
+        s,
+        `plant.actuator.${s.name}`,
+        readActuator(c, s.name),
+        (d, v) => writeActuator(d, cat, s.name, v),
+        (d) => readActuator(d, s.name),
+      ),
+    );
     return h(
       'div',
       {},
       h(
         'fieldset',
-        {},
-        h('legend', {}, 'Vehicle and plant'),
+        { 'data-section': 'plant' },
+        h('legend', {}, `Vehicle and ${this.sectionLabel(cat, 'plant').toLowerCase()}`),
         selectField('vehicle', 'vehicle', vehicles, vid, (v) => {
           if (v !== 'inline') this.app.store.update((d) => (d.vehicle = v), { label: 'vehicle' });
         }),
-        selectField('plant.actuator.kind', 'actuator truth model', actOptions, actKind, (v) => {
-          this.app.store.update((d) => {
-            const veh = this.app.vehicles.find((x) => x.id === vid);
-            const tau = Number((veh?.file.motor_time_constant as JsonObject | undefined)?.value ?? 0.05) || 0.05;
-            const a = Number((1 / tau).toPrecision(4));
-            const actuator: JsonObject = v === 'lti' ? { kind: 'lti', a_per_s: [a, a, a], b_per_s: [a, a, a] } : { kind: v };
-            d.plant = { ...(d.plant ?? {}), actuator };
-          }, { label: 'actuator model' });
-        }),
-        this.settingFields(c, PLANT),
+        actuator,
+        params.length ? h('div.actuator-params', { 'data-actuator': kind, title: info?.doc ?? null }, params) : null,
+        this.sectionFields(c, cat, 'plant'),
       ),
-      h(
-        'fieldset',
-        {},
-        h('legend', {}, 'Sensors'),
-        selectField(
-          'sensors.mode',
-          'sensor model',
-          [
-            { value: 'real', label: 'realistic (noise, bias, gyro range)' },
-            { value: 'ideal', label: 'ideal (truth)' },
-          ],
-          mode,
-          (v) => this.app.store.update((d) => (d.sensors = { ...(d.sensors ?? {}), mode: v }), { label: 'sensor model' }),
-        ),
-        this.settingFields(c, SENSORS),
-        seed,
-      ),
-      h('fieldset', {}, h('legend', {}, 'Flight plan'), this.settingFields(c, FLIGHT)),
+      h('fieldset', { 'data-section': 'sensors' }, h('legend', {}, this.sectionLabel(cat, 'sensors')), this.sectionFields(c, cat, 'sensors'), seed),
+      h('fieldset', { 'data-section': 'flight' }, h('legend', {}, this.sectionLabel(cat, 'flight')), this.sectionFields(c, cat, 'flight')),
+      h('fieldset', { 'data-section': 'sim' }, h('legend', {}, this.sectionLabel(cat, 'sim')), this.sectionFields(c, cat, 'sim')),
     );
   }
 }
