@@ -1,7 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { BakeoffJob, MAX_RUNS, bakeoffRows, buildRequest, statCell, type JobState } from '../src/state/bakeoff';
+import { BakeoffJob, bakeoffRows, buildRequest as build, statCell, type JobState } from '../src/state/bakeoff';
 import { flipAxis, internalPlots, internalTable } from '../src/plots/internals';
-import type { BakeOff, RunConfig, RunInternals } from '../src/api/types';
+import type { BakeOff, CompareLimits, RunConfig, RunInternals } from '../src/api/types';
+
+/** As GET /api/settings `compare` answers (server/app/src/server/routes/compare.rs). */
+const limits: CompareLimits = { max_runs: 20, max_controllers: 6, max_simulated_s: 1200, plants: ['ideal', 'lti', 'ltv4', 'ltv5', 'rotor'], sensors: ['ideal', 'real'] };
+const MAX_RUNS = limits.max_runs;
+const buildRequest = (c: RunConfig, o: Parameters<typeof build>[1]) => build(c, o, limits);
 
 const config: RunConfig = {
   schema_version: 1,

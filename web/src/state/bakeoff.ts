@@ -1,15 +1,9 @@
 // The compare view's bake-off (POST /api/compare): request building with the
-// server's limits checked first, a small job state machine for the progress
+// server's limits (GET /api/settings `compare`) checked first, a small job state machine for the progress
 // indication, and the table's cells. Every figure is a simulation.
 
-import type { BakeOff, BakeOffResult, CompareRequest, JsonObject, RunConfig, Stats } from '../api/types';
+import type { BakeOff, BakeOffResult, CompareLimits, CompareRequest, JsonObject, RunConfig, Stats } from '../api/types';
 import { fmtNum } from './diff';
-
-/** The server's limits (server/app/src/server/routes/compare.rs). */
-export const MAX_RUNS = 20;
-export const MAX_CONTROLLERS = 6;
-export const PLANTS = ['ideal', 'lti', 'ltv4', 'ltv5', 'rotor'] as const;
-export const SENSORS = ['ideal', 'real'] as const;
 
 export interface BakeoffOptions {
   /** Controller kinds; "current" means the editor's controller with its gains. */
@@ -23,21 +17,27 @@ export interface BakeoffOptions {
 /** A request, or the field at fault with the allowed range (as the server would say). */
 export type Built = { ok: true; request: CompareRequest; simulations: number } | { ok: false; field: string; message: string };
 
-export function buildRequest(config: RunConfig, o: BakeoffOptions): Built {
-  if (!Number.isInteger(o.runs) || o.runs < 1 || o.runs > MAX_RUNS) {
-    return { ok: false, field: 'runs', message: `runs: ${o.runs} is not allowed (allowed: 1 to ${MAX_RUNS})` };
+/** "a, b or c" */
+function orList(xs: readonly string[]): string {
+  return xs.length <= 1 ? (xs[0] ?? '') : `${xs.slice(0, -1).join(', ')} or ${xs.at(-1)}`;
+}
+
+/** The request for `o`, checked first against the server's limits (`compare` of GET /api/settings). */
+export function buildRequest(config: RunConfig, o: BakeoffOptions, limits: CompareLimits): Built {
+  if (!Number.isInteger(o.runs) || o.runs < 1 || o.runs > limits.max_runs) {
+    return { ok: false, field: 'runs', message: `runs: ${o.runs} is not allowed (allowed: 1 to ${limits.max_runs})` };
   }
-  if (o.controllers.length < 1 || o.controllers.length > MAX_CONTROLLERS) {
-    return { ok: false, field: 'controllers', message: `controllers: ${o.controllers.length} chosen (allowed: 1 to ${MAX_CONTROLLERS})` };
+  if (o.controllers.length < 1 || o.controllers.length > limits.max_controllers) {
+    return { ok: false, field: 'controllers', message: `controllers: ${o.controllers.length} chosen (allowed: 1 to ${limits.max_controllers})` };
   }
   if (!Number.isInteger(o.seed) || o.seed < 0) {
     return { ok: false, field: 'seed', message: `seed: ${o.seed} is not allowed (allowed: an integer ≥ 0)` };
   }
-  if (!(PLANTS as readonly string[]).includes(o.plant)) {
-    return { ok: false, field: 'plant', message: `plant: ${o.plant} is not allowed (allowed: ${PLANTS.join(', ')})` };
+  if (!limits.plants.includes(o.plant)) {
+    return { ok: false, field: 'plant', message: `plant: ${o.plant} is not allowed (allowed: ${limits.plants.join(', ')})` };
   }
-  if (!(SENSORS as readonly string[]).includes(o.sensors)) {
-    return { ok: false, field: 'sensors', message: `sensors: ${o.sensors} is not allowed (allowed: ideal or real)` };
+  if (!limits.sensors.includes(o.sensors)) {
+    return { ok: false, field: 'sensors', message: `sensors: ${o.sensors} is not allowed (allowed: ${orList(limits.sensors)})` };
   }
   const controllers: (string | JsonObject)[] = o.controllers.map((c) => (c === 'current' && config.controller ? config.controller : c === 'current' ? 'linear' : c));
   return {

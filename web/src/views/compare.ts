@@ -11,8 +11,8 @@ import { permalink } from '../state/codec';
 import { fill, h } from '../ui/dom';
 import { OnScreen } from '../ui/visible';
 import { METRIC_ROWS, showMetric } from './results';
-import { BakeoffJob, MAX_CONTROLLERS, MAX_RUNS, PLANTS, SENSORS, bakeoffRows, buildRequest, type JobState } from '../state/bakeoff';
-import type { JsonObject } from '../api/types';
+import { BakeoffJob, bakeoffRows, buildRequest, type JobState } from '../state/bakeoff';
+import type { CompareLimits, JsonObject } from '../api/types';
 
 export class ComparePanel {
   readonly el: HTMLElement;
@@ -40,6 +40,10 @@ export class ComparePanel {
     this.el = h('section.compare', { 'aria-label': 'Compare pinned runs', id: 'compare-panel' });
     this.job.onChange = (s) => this.renderJob(s);
     app.ev.on('pins', () => this.render());
+    // The bake-off form needs the controllers and the limits (GET /api/settings).
+    app.ev.on('catalog', () => {
+      if (!this.formReady) this.render();
+    });
     // A new run changes only the "current" column: redrawn when the panel
     // is in view (the bake-off form keeps what the user is typing).
     this.screen = new OnScreen(this.el, () => {
@@ -57,13 +61,15 @@ export class ComparePanel {
 
   /** The bake-off form: controllers, runs, seed, plant, sensors, and the action. */
   private renderBakeoffForm(): HTMLElement {
+    const limits = this.app.settings?.compare;
+    if (!limits) return h('p.hint', {}, 'Loading the bake-off limits…');
     const cfg = this.app.store.config;
     const current = typeof cfg.controller?.kind === 'string' ? cfg.controller.kind : 'linear';
     const kinds = this.app.controllers.filter((c) => c.role === 'aerobatic').map((c) => c.kind);
     const actuator = (cfg.plant?.actuator as JsonObject | undefined)?.kind;
-    if (!this.plant) this.plant = typeof actuator === 'string' && (PLANTS as readonly string[]).includes(actuator) ? actuator : 'rotor';
+    if (!this.plant) this.plant = typeof actuator === 'string' && limits.plants.includes(actuator) ? actuator : 'rotor';
     const mode = cfg.sensors?.mode;
-    if (!this.sensors) this.sensors = typeof mode === 'string' && (SENSORS as readonly string[]).includes(mode) ? mode : 'real';
+    if (!this.sensors) this.sensors = typeof mode === 'string' && limits.sensors.includes(mode) ? mode : 'real';
     const boxes = kinds.map((k) => {
       const box = h('input', { type: 'checkbox', id: `bake-ctrl-${k}`, value: k, checked: this.chosen.has(k) });
       box.addEventListener('change', () => {
@@ -86,23 +92,23 @@ export class ComparePanel {
       'fieldset.bakeoff-form',
       {},
       h('legend', {}, 'Bake-off on this maneuver (simulation)'),
-      h('div.row', { role: 'group', 'aria-label': `controllers (1 to ${MAX_CONTROLLERS}; the first checked is the reference)` }, boxes),
+      h('div.row', { role: 'group', 'aria-label': `controllers (1 to ${limits.max_controllers}; the first checked is the reference)` }, boxes),
       h(
         'div.row',
         {},
-        num('bake-runs', `runs per controller (1–${MAX_RUNS})`, this.runs, 1, MAX_RUNS, (v) => (this.runs = v)),
+        num('bake-runs', `runs per controller (1–${limits.max_runs})`, this.runs, 1, limits.max_runs, (v) => (this.runs = v)),
         num('bake-seed', 'first seed', this.seed, 0, 2 ** 31, (v) => (this.seed = v)),
-        sel('bake-plant', 'plant', PLANTS, this.plant, (v) => (this.plant = v)),
-        sel('bake-sensors', 'sensors', SENSORS, this.sensors, (v) => (this.sensors = v)),
+        sel('bake-plant', 'plant', limits.plants, this.plant, (v) => (this.plant = v)),
+        sel('bake-sensors', 'sensors', limits.sensors, this.sensors, (v) => (this.sensors = v)),
       ),
-      h('div.row', {}, h('button', { type: 'button', id: 'run-bakeoff', disabled: this.job.state.phase === 'running', onclick: () => void this.runBakeoff(kinds, current) }, 'Run bake-off on this maneuver')),
+      h('div.row', {}, h('button', { type: 'button', id: 'run-bakeoff', disabled: this.job.state.phase === 'running', onclick: () => void this.runBakeoff(kinds, current, limits) }, 'Run bake-off on this maneuver')),
     );
   }
 
-  private async runBakeoff(kinds: string[], current: string): Promise<void> {
+  private async runBakeoff(kinds: string[], current: string, limits: CompareLimits): Promise<void> {
     const config = clone(this.app.store.config);
     const controllers = kinds.filter((k) => this.chosen.has(k)).map((k) => (k === current ? 'current' : k));
-    const built = buildRequest(config, { controllers, runs: this.runs, seed: this.seed, plant: this.plant, sensors: this.sensors });
+    const built = buildRequest(config, { controllers, runs: this.runs, seed: this.seed, plant: this.plant, sensors: this.sensors }, limits);
     await this.job.start(built, (r) => api.compare(r));
   }
 
@@ -211,7 +217,7 @@ export class ComparePanel {
       this.bake,
     );
     fill(this.bake, this.renderBakeoffForm(), this.bakeOut);
-    this.formReady = app.controllers.length > 0;
+    this.formReady = app.controllers.length > 0 && app.settings !== null;
   }
 
   private pinCurrent(): void {
