@@ -503,6 +503,51 @@ const scenarios = [
     },
   },
   {
+    name: 'settings forms come from the catalogue',
+    async fn({ browser, url }) {
+      const { ctx, page, problems, noise } = await open(browser, url);
+      const cat = await (await fetch(`${url}/api/settings?vehicle=crazyflie2`)).json();
+      const flight = cat.sections.find((/** @type {any} */ s) => s.key === 'flight');
+      const consecutive = flight.settings.find((/** @type {any} */ s) => s.name === 'consecutive');
+      const f = page.locator('input[data-field="flight.consecutive"]');
+      await f.scrollIntoViewIfNeeded();
+      const label = await f.evaluate((el) => el.closest('.field')?.querySelector('label')?.textContent ?? '');
+      assert(label.includes(`${consecutive.min} … ${consecutive.max}`), `consecutive shows the catalogue's range (${label})`);
+      assert((await f.getAttribute('step')) === '1', 'consecutive is an integer field');
+      // Every section setting has its control.
+      for (const sec of cat.sections) {
+        for (const st of sec.settings) {
+          if (sec.key === 'plant' && st.name === 'actuator') continue;
+          const n = await page.locator(`[data-field^="${sec.key}.${st.name}"]`).count();
+          assert(n === st.len, `${sec.key}.${st.name}: ${n} controls for ${st.len} components`);
+        }
+      }
+      // The catalogue's largest count of maneuvers in a row is accepted.
+      const before = await metrics(page);
+      await f.fill(String(consecutive.max));
+      await f.dispatchEvent('change');
+      await waitNewRun(page, before);
+      assert(await page.locator('#run-error').isHidden(), 'no error for the catalogue maximum');
+      // Every actuator kind is offered; switching writes the catalogue's defaults.
+      const kinds = await page.locator('select[data-field="plant.actuator.kind"] option').evaluateAll((os) => os.map((o) => /** @type {HTMLOptionElement} */ (o).value));
+      assert(kinds.join() === cat.actuators.map((/** @type {any} */ a) => a.kind).join(), `actuator kinds (${kinds})`);
+      const lti = cat.actuators.find((/** @type {any} */ a) => a.kind === 'lti');
+      await page.selectOption('select[data-field="plant.actuator.kind"]', 'lti');
+      await page.waitForSelector('input[data-field="plant.actuator.a_per_s[2]"]');
+      const act = await page.evaluate(() => JSON.stringify(window.aerobat?.app.store.config.plant?.actuator));
+      const want = JSON.stringify(Object.fromEntries([['kind', 'lti'], ...lti.settings.map((/** @type {any} */ s) => [s.name, s.default])]));
+      assert(act === want, `lti defaults from the catalogue (${act}, want ${want})`);
+      await page.selectOption('select[data-field="plant.actuator.kind"]', 'ltv4');
+      const grid = await page.locator('[data-setting="plant.actuator.theta"] input[type="number"]').count();
+      assert(grid === 18, `ltv4 θ as a 3×6 grid (${grid} inputs)`);
+      await settle(page);
+      assert(await page.locator('#run-error').isHidden(), 'the ltv4 defaults run');
+      assert(problems.length === 0, `console: ${problems.join(' | ')}`);
+      if (noise.length) figures.push(`console: ${noise.length} Chromium GPU read-back notices ignored (settings)`);
+      await ctx.close();
+    },
+  },
+  {
     name: 'bad input shows the server message at the field',
     async fn({ browser, url }) {
       const { ctx, page, problems } = await open(browser, url);
