@@ -33,9 +33,9 @@ use aerobat_lmi::{
     BacksteppingInput, BoundsQuery, Certificate, CertificateInput, CertifySettings, HullCheck,
     ModularWeights, Rhos, best_q1, certify, certify_backstepping, check_modular,
 };
-use aerobat_sim::controller::{ControllerConfig, LinearGains};
+use aerobat_sim::control::{ControllerConfig, LinearGains};
 use aerobat_sim::maneuver::ManeuverPlan;
-use aerobat_sim::sim::Schedule;
+use aerobat_sim::maneuver::Schedule;
 use aerobat_sim::{FieldError, FieldResult, ResolvedConfig, RunConfig};
 use serde::Serialize;
 use utoipa::ToSchema;
@@ -86,8 +86,8 @@ impl Default for CertifyOptions {
 impl CertifyOptions {
     /// Checks the options; `e0_field` names `e_omega0_rad_s` (the CLI calls it `e0`).
     pub fn validate(&self, e0_field: &str) -> FieldResult<()> {
-        aerobat_sim::error::check_range(e0_field, self.e_omega0_rad_s, 0.0, 100.0, "rad/s")?;
-        aerobat_sim::error::check_range(
+        aerobat_sim::check_range(e0_field, self.e_omega0_rad_s, 0.0, 100.0, "rad/s")?;
+        aerobat_sim::check_range(
             "theta0_rad",
             self.theta0_rad,
             0.0,
@@ -346,7 +346,7 @@ pub fn certify_run(
     let window_max = window - tau0;
     let horizon = match opts.horizon_s {
         None => window_max,
-        Some(h) => aerobat_sim::error::check_positive("horizon_s", h, window_max, "s")?,
+        Some(h) => aerobat_sim::check_positive("horizon_s", h, window_max, "s")?,
     };
     let horizons = segment_horizons(&plan, cfg.flight.dr1_s);
     let mut report = CertifyReport {

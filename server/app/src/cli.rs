@@ -4,8 +4,8 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use aerobat_sim::plant::ActuatorConfig;
-use aerobat_sim::sensors::SensorMode;
+use aerobat_sim::ActuatorConfig;
+use aerobat_sim::sensing::SensorMode;
 use aerobat_sim::{FieldError, RunConfig, VehicleSpec, simulate};
 use clap::{Parser, Subcommand, ValueEnum};
 

@@ -67,7 +67,7 @@ async fn default_triple_flip_is_certified_with_bounds_and_envelope() {
         .unwrap()
         .resolve()
         .unwrap();
-    let aerobat_sim::controller::ControllerConfig::Linear(g) = r.controller else {
+    let aerobat_sim::control::ControllerConfig::Linear(g) = r.controller else {
         panic!("the triple flip flies the linear controller by default")
     };
     let input = CertificateInput {
@@ -308,7 +308,7 @@ async fn bounds_start_at_t0_in_any_maneuver_of_a_series() {
     let series = aerobat_sim::RunConfig::from_json(&cfg.to_string()).unwrap();
     let r = series.resolve().unwrap();
     let plan = series.maneuver.plan().unwrap();
-    let sched = aerobat_sim::sim::Schedule::new(&r, &plan);
+    let sched = aerobat_sim::maneuver::Schedule::new(&r, &plan);
     let start1 = sched.maneuvers[1].maneuver_start;
     let t0 = start1 + window / 3.0;
     let (e0, th0) = (2.5, 0.1);

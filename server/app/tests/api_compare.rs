@@ -18,7 +18,7 @@ fn adaptive_config() -> Value {
     let mut c = quick_config();
     c["controller"] = json!({"kind": "adaptive"});
     let v = aerobat_sim::vehicle::builtin(c["vehicle"].as_str().unwrap()).unwrap();
-    let ctrl = aerobat_sim::controller::ControllerConfig::default_named("adaptive", &v).unwrap();
+    let ctrl = aerobat_sim::control::ControllerConfig::default_named("adaptive", &v).unwrap();
     c["controller"] = serde_json::to_value(ctrl).unwrap();
     c
 }
@@ -59,15 +59,15 @@ async fn compare_answers_the_bake_off_table() {
     // The same table as the library computes.
     let mut cfg = aerobat_sim::RunConfig::from_value(quick_config()).unwrap();
     cfg.plant.actuator =
-        aerobat_sim::plant::ActuatorConfig::default_named("rotor", &cfg.vehicle.resolve().unwrap())
+        aerobat_sim::ActuatorConfig::default_named("rotor", &cfg.vehicle.resolve().unwrap())
             .unwrap();
-    cfg.sensors.mode = aerobat_sim::sensors::SensorMode::Real;
+    cfg.sensors.mode = aerobat_sim::sensing::SensorMode::Real;
     let veh = cfg.vehicle.resolve().unwrap();
     let ctrls: Vec<_> = ["linear", "adaptive"]
         .iter()
-        .map(|k| aerobat_sim::controller::ControllerConfig::default_named(k, &veh).unwrap())
+        .map(|k| aerobat_sim::control::ControllerConfig::default_named(k, &veh).unwrap())
         .collect();
-    let want = aerobat_sim::bakeoff::compare(&cfg, &ctrls, 2, 5).unwrap();
+    let want = aerobat_sim::analysis::bake_off(&cfg, &ctrls, 2, 5).unwrap();
     let want: Value = serde_json::from_str(&serde_json::to_string(&want).unwrap()).unwrap();
     assert_eq!(v, want);
 

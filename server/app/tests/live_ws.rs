@@ -55,9 +55,9 @@ async fn recv(ws: &mut Ws) -> Value {
 fn config_with_lambda(lambda: f64) -> Value {
     let mut c = quick_config();
     let v = aerobat_sim::vehicle::builtin(c["vehicle"].as_str().unwrap()).unwrap();
-    let gains = aerobat_sim::controller::LinearGains::default_for(&v);
+    let gains = aerobat_sim::control::LinearGains::default_for(&v);
     let mut ctrl =
-        serde_json::to_value(aerobat_sim::controller::ControllerConfig::Linear(gains)).unwrap();
+        serde_json::to_value(aerobat_sim::control::ControllerConfig::Linear(gains)).unwrap();
     ctrl["lambda"] = json!(lambda);
     c["controller"] = ctrl;
     c

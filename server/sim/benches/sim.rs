@@ -4,7 +4,8 @@
 //! 500 Hz control and 2 kHz physics — target: median ≤ 1 ms on one core —
 //! and raw plant steps per second for each actuator model.
 
-use aerobat_sim::plant::{ActuatorConfig, ActuatorInput, Plant, PlantConfig};
+use aerobat_sim::actuator::{ActuatorConfig, ActuatorInput};
+use aerobat_sim::plant::{Plant, PlantConfig};
 use aerobat_sim::{RunConfig, simulate};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -74,11 +75,11 @@ fn bench_steps(c: &mut Criterion) {
 /// and a full triple-flip process per controller (rotor plant, real
 /// sensors). Target (issue 6): the slowest keeps the run under 2 ms.
 fn bench_controllers(c: &mut Criterion) {
-    use aerobat_sim::controller::{ControlInput, ControllerConfig};
-    use aerobat_sim::estimator::StateEstimate;
+    use aerobat_sim::control::{ControlInput, ControllerConfig};
+    use aerobat_sim::sensing::StateEstimate;
     use aerobat_sim::maneuver::Reference;
     use aerobat_sim::math::Quat;
-    use aerobat_sim::sensors::SensorReading;
+    use aerobat_sim::sensing::SensorReading;
     let v = aerobat_sim::vehicle::builtin("crazyflie2").expect("shipped");
     let est = StateEstimate {
         q_world_from_body: Quat::IDENTITY,

@@ -14,13 +14,13 @@ fn main() {
     if let Some(p) = args.get(3) {
         let v = cfg.vehicle.resolve().expect("vehicle");
         cfg.plant.actuator =
-            aerobat_sim::plant::ActuatorConfig::default_named(p, &v).expect("plant");
+            aerobat_sim::ActuatorConfig::default_named(p, &v).expect("plant");
     }
     if let Some(s) = args.get(4) {
         cfg.sensors.mode = if s == "ideal" {
-            aerobat_sim::sensors::SensorMode::Ideal
+            aerobat_sim::sensing::SensorMode::Ideal
         } else {
-            aerobat_sim::sensors::SensorMode::Real
+            aerobat_sim::sensing::SensorMode::Real
         };
     }
     if let Some(s) = args.get(5).and_then(|s| s.parse().ok()) {
@@ -29,7 +29,7 @@ fn main() {
     if let Some(c) = args.get(6) {
         let v = cfg.vehicle.resolve().expect("vehicle");
         cfg.controller = Some(
-            aerobat_sim::controller::ControllerConfig::default_named(c, &v).expect("controller"),
+            aerobat_sim::control::ControllerConfig::default_named(c, &v).expect("controller"),
         );
     }
     if let Ok(json) = std::env::var("CONTROLLER_JSON") {

@@ -16,9 +16,9 @@
 //! any script (the keys are those of the presets under assets/presets/gains/).
 
 use aerobat_sim::RunConfig;
-use aerobat_sim::controller::ControllerConfig;
-use aerobat_sim::plant::ActuatorConfig;
-use aerobat_sim::sensors::SensorMode;
+use aerobat_sim::control::ControllerConfig;
+use aerobat_sim::ActuatorConfig;
+use aerobat_sim::sensing::SensorMode;
 
 const MANEUVERS: [&str; 3] = ["triple-flip", "cobra", "mixed-flip"];
 

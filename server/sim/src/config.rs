@@ -5,11 +5,11 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::controller::{ControllerConfig, LinearGains, RegularGains};
+use crate::control::{ControllerConfig, LinearGains, RegularGains};
 use crate::error::{FieldError, FieldResult, check_positive, check_range};
 use crate::maneuver::Maneuver;
 use crate::plant::PlantConfig;
-use crate::sensors::SensorConfig;
+use crate::sensing::SensorConfig;
 use crate::vehicle::{Vehicle, VehicleFile, builtin};
 
 /// Current schema version of [`RunConfig`].

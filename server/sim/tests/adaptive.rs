@@ -5,16 +5,17 @@
 
 #![allow(clippy::unwrap_used)]
 
-use aerobat_sim::controller::{
+use aerobat_sim::control::{
     AdaptiveController, AdaptiveGains, ControlInput, Controller, ControllerConfig,
     LinearController, LyapunovController, LyapunovGains, ModularController, ModularGains,
     Projection, SuperEllipsoid, omega_dot_from_torque, psi,
 };
-use aerobat_sim::estimator::StateEstimate;
+use aerobat_sim::sensing::StateEstimate;
 use aerobat_sim::maneuver::Reference;
 use aerobat_sim::math::{Quat, Vec3};
-use aerobat_sim::plant::{ActuatorConfig, ActuatorInput, Plant, PlantConfig, PlantState};
-use aerobat_sim::sensors::SensorReading;
+use aerobat_sim::actuator::{ActuatorConfig, ActuatorInput};
+use aerobat_sim::plant::{Plant, PlantConfig, PlantState};
+use aerobat_sim::sensing::SensorReading;
 use aerobat_sim::{Phase, RunConfig, vehicle};
 
 /// A rich reference about b1, starting at ω_d = 0: five sines (amplitude
@@ -540,7 +541,7 @@ fn observer_based_designs_fly_the_ltv_plants() {
         for k in ["lyapunov", "modular", "adaptive"] {
             let mut cfg = preset("triple-flip");
             cfg.plant.actuator = ActuatorConfig::default_named(plant, &v).unwrap();
-            cfg.sensors.mode = aerobat_sim::sensors::SensorMode::Ideal;
+            cfg.sensors.mode = aerobat_sim::sensing::SensorMode::Ideal;
             cfg.controller = Some(kind(k));
             let run = aerobat_sim::simulate(&cfg).unwrap();
             println!("{plant} {k}: ρ = {:.4}", run.metrics.rho_rad);
@@ -573,7 +574,7 @@ fn adaptive_designs_lower_mean_rho_on_the_rotor_plant() {
     ];
     let ctrls: Vec<ControllerConfig> = names.iter().map(|n| kind(n)).collect();
     for m in ["triple-flip", "cobra", "mixed-flip"] {
-        let b = aerobat_sim::bakeoff::compare(&preset(m), &ctrls, SEEDS, 1).unwrap();
+        let b = aerobat_sim::analysis::bake_off(&preset(m), &ctrls, SEEDS, 1).unwrap();
         for r in &b.results {
             println!(
                 "{m:12} {:13} ρ = {:.4} ± {:.4}  RMS {:.4}  change {:+.1} %  crashes {}",
@@ -731,7 +732,7 @@ impl Controller for Recorder {
 /// plant with real sensors, T0 as in Table 4.1; ϱ1 ≤ ϱ2, both finite, ϱ1 ≥ 0.
 #[test]
 fn persistent_excitation_figures_of_the_three_maneuvers() {
-    use aerobat_sim::controller::excitation::pe_from_internals;
+    use aerobat_sim::analysis::pe_from_internals;
     for (m, t0, axes) in [
         ("triple-flip", 0.35, vec![0]),
         ("cobra", 0.10, vec![0]),
@@ -856,12 +857,12 @@ fn estimates_stay_in_their_sets_in_flight() {
                 if axes_all {
                     match &mut c {
                         ControllerConfig::Adaptive(g) => {
-                            g.axes = aerobat_sim::controller::Axes::All
+                            g.axes = aerobat_sim::control::Axes::All
                         }
                         ControllerConfig::Lyapunov(g) => {
-                            g.axes = aerobat_sim::controller::Axes::All
+                            g.axes = aerobat_sim::control::Axes::All
                         }
-                        ControllerConfig::Modular(g) => g.axes = aerobat_sim::controller::Axes::All,
+                        ControllerConfig::Modular(g) => g.axes = aerobat_sim::control::Axes::All,
                         _ => unreachable!(),
                     }
                 }

@@ -3,8 +3,8 @@
 
 #![allow(clippy::unwrap_used)] // test helpers outside #[test] fns may unwrap too
 
-use aerobat_sim::plant::ActuatorConfig;
-use aerobat_sim::sensors::SensorMode;
+use aerobat_sim::ActuatorConfig;
+use aerobat_sim::sensing::SensorMode;
 use aerobat_sim::{ExitStatus, RunConfig, simulate};
 
 fn presets() -> Vec<(String, RunConfig)> {
@@ -259,8 +259,8 @@ fn bad_configurations_name_the_field() {
 #[test]
 fn bakeoff_runs_every_controller_on_the_same_seeds() {
     let v = aerobat_sim::vehicle::builtin("crazyflie2").unwrap();
-    let ctrls = aerobat_sim::controller::ControllerConfig::defaults_for(&v);
-    let table = aerobat_sim::bakeoff::compare(&preset("mixed-flip"), &ctrls, 3, 1).unwrap();
+    let ctrls = aerobat_sim::control::ControllerConfig::defaults_for(&v);
+    let table = aerobat_sim::analysis::bake_off(&preset("mixed-flip"), &ctrls, 3, 1).unwrap();
     assert_eq!(table.kind, "simulation");
     assert_eq!(table.seeds, vec![1, 2, 3]);
     assert_eq!(table.results.len(), ctrls.len());

@@ -8,7 +8,7 @@
 use std::path::PathBuf;
 
 use aerobat_sim::RunConfig;
-use aerobat_sim::controller::ControllerConfig;
+use aerobat_sim::control::ControllerConfig;
 
 use crate::certificates::{CertifyOptions, CertifyReport, certify_run};
 use crate::cli::{CliError, SummaryArg, load_config};

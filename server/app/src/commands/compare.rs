@@ -1,11 +1,11 @@
 //! `aerobat compare --maneuver <preset> --controllers linear,backstepping,... --runs 10 --seed 1`:
-//! the controller bake-off ([`aerobat_sim::bakeoff`]) as a table or JSON.
+//! the controller bake-off ([`aerobat_sim::analysis::bake_off`]) as a table or JSON.
 //! Every figure is a simulation.
 
 use std::path::PathBuf;
 
-use aerobat_sim::bakeoff::{self, BakeOff, Stats};
-use aerobat_sim::controller::ControllerConfig;
+use aerobat_sim::analysis::{BakeOff, Stats, bake_off};
+use aerobat_sim::control::ControllerConfig;
 
 use crate::cli::{
     CliError, PlantArg, SensorsArg, SimulateArgs, SummaryArg, apply_overrides, load_config,
@@ -60,7 +60,7 @@ pub fn run(a: &CompareArgs) -> Result<(), CliError> {
             .map_err(|e| CliError::Input(format!("--controllers: {e}")))?;
         controllers.push(c);
     }
-    let table = bakeoff::compare(&cfg, &controllers, a.runs, a.seed)
+    let table = bake_off(&cfg, &controllers, a.runs, a.seed)
         .map_err(|e| CliError::Input(format!("--{e}")))?;
     match a.summary {
         SummaryArg::Json => outln!(

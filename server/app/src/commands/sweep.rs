@@ -16,7 +16,7 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use aerobat_lmi::{GainPoint, Grid, PointHook, Shard, SubproblemSolution, SweepOptions, run_sweep};
-use aerobat_sim::controller::{ControllerConfig, LinearGains};
+use aerobat_sim::control::{ControllerConfig, LinearGains};
 use aerobat_sim::{RunConfig, simulate};
 
 use crate::cli::{CliError, PlantArg, SimulateArgs, SummaryArg, apply_overrides, load_config};

@@ -12,7 +12,7 @@
 //! (This lives in the server because the simulator has no such helper; it
 //! would fit `aerobat_sim::run` as `Run::compact(max_points)`.)
 
-use aerobat_sim::controller::excitation::{AxisExcitation, excitation_of_run};
+use aerobat_sim::analysis::{AxisExcitation, excitation_of_run};
 use aerobat_sim::{Crash, ExitStatus, Internals, Metrics, Phase, PhaseSpan, Run, Telemetry};
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};

@@ -137,7 +137,7 @@ pub fn nest(e: FieldError, parent: &str) -> FieldError {
 /// Parses a run configuration inside a request (migrating older schema
 /// versions first) and checks every field; errors are prefixed by `prefix`.
 pub fn parse_config(mut v: Value, prefix: &str) -> Result<RunConfig, FieldError> {
-    aerobat_sim::migrate::migrate_config(&mut v).map_err(|e| nest(e, prefix))?;
+    aerobat_sim::migrate_config(&mut v).map_err(|e| nest(e, prefix))?;
     let cfg: RunConfig = from_value(v).map_err(|e| nest(e, prefix))?;
     cfg.resolve().map_err(|e| nest(e, prefix))?;
     Ok(cfg)

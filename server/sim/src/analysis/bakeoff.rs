@@ -5,9 +5,9 @@
 use serde::Serialize;
 
 use crate::config::RunConfig;
-use crate::controller::ControllerConfig;
+use crate::control::ControllerConfig;
 use crate::error::{FieldError, FieldResult};
-use crate::sim::simulate;
+use crate::simulation::simulate;
 
 /// Most runs per controller in one bake-off.
 pub const MAX_RUNS: u32 = 1000;
@@ -69,7 +69,7 @@ pub struct BakeOff {
 }
 
 /// Runs `controllers` on `base` for seeds `seed .. seed + runs`.
-pub fn compare(
+pub fn bake_off(
     base: &RunConfig,
     controllers: &[ControllerConfig],
     runs: u32,

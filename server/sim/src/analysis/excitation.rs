@@ -155,7 +155,7 @@ pub struct AxisExcitation {
 /// the extremes over all of them. `dt` is the sample interval of the record.
 /// Empty when the controller exposes no regressor or no span is as long as T0.
 pub fn excitation_of_run(
-    internals: &crate::run::Internals,
+    internals: &crate::simulation::Internals,
     spans: &[(f64, f64)],
     dt: f64,
     t0: f64,
@@ -268,7 +268,7 @@ mod tests {
                 x.push(v);
             }
         }
-        let int = crate::run::Internals {
+        let int = crate::simulation::Internals {
             controller: "adaptive".into(),
             names,
             t_s,

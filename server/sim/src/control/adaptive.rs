@@ -30,7 +30,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::estimation::{Axes, Rls, advance_v, backstep_terms};
+use super::parameter_estimation::{Axes, Rls, advance_v, backstep_terms};
 use super::lyapunov::{check_box, check_core};
 use super::{ControlInput, Controller, LinearController};
 use crate::error::{FieldResult, check_positive, check_range};

@@ -149,7 +149,8 @@ impl Controller for GeometricController {
 mod tests {
     use super::*;
     use crate::math::norm;
-    use crate::plant::{ActuatorConfig, ActuatorInput, Plant, PlantConfig};
+    use crate::actuator::{ActuatorConfig, ActuatorInput};
+    use crate::plant::{Plant, PlantConfig};
     use crate::vehicle::Vehicle;
 
     /// The paper's example vehicle (VEHICLES.md): m = 4.34 kg,

@@ -22,10 +22,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::estimation::{
+use super::parameter_estimation::{
     Axes, Projection, SuperEllipsoid, advance_v, backstep_terms, project_box, psi,
 };
-use super::observer::{Differentiator, TorqueObserver};
+use super::torque_observer::{Differentiator, TorqueObserver};
 use super::{ControlInput, Controller};
 use crate::error::{FieldError, FieldResult, check_positive, check_range};
 use crate::math::{Vec3, cross, dot, hadamard, sub};

@@ -6,35 +6,34 @@
 
 mod adaptive;
 mod backstepping;
-mod estimation;
-pub mod excitation;
 mod gains;
 mod geometric;
 mod linear;
 mod lyapunov;
 mod modular;
-mod observer;
+mod parameter_estimation;
 mod regular;
+mod torque_observer;
 
 pub use adaptive::{AdaptiveController, AdaptiveGains};
 pub use backstepping::{BacksteppingController, BacksteppingGains};
-pub use estimation::{Axes, Projection, Rls, SuperEllipsoid, project_box, psi};
+pub use parameter_estimation::{Axes, Projection, Rls, SuperEllipsoid, project_box, psi};
 pub use gains::{ControllerInfo, GainSpec, controller_catalog};
 pub use geometric::{GeometricController, GeometricGains};
 pub use linear::{LinearController, LinearGains};
 pub use lyapunov::{LyapunovController, LyapunovGains, omega_dot_from_torque};
 pub use modular::{ModularController, ModularGains};
-pub use observer::{Differentiator, TorqueObserver};
+pub use torque_observer::{Differentiator, TorqueObserver};
 pub use regular::{HoldTarget, RegularController, RegularGains};
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::FieldResult;
-use crate::estimator::StateEstimate;
+use crate::sensing::StateEstimate;
 use crate::maneuver::Reference;
 use crate::math::{Quat, Vec3};
-use crate::phases::Phase;
-use crate::sensors::SensorReading;
+use crate::maneuver::Phase;
+use crate::sensing::SensorReading;
 use crate::vehicle::Vehicle;
 
 /// Everything a controller may look at in one control period.

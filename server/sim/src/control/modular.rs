@@ -28,9 +28,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::estimation::{Axes, Rls, advance_v, backstep_terms, psi};
+use super::parameter_estimation::{Axes, Rls, advance_v, backstep_terms, psi};
 use super::lyapunov::{check_box, check_core};
-use super::observer::{Differentiator, TorqueObserver};
+use super::torque_observer::{Differentiator, TorqueObserver};
 use super::{ControlInput, Controller};
 use crate::error::{FieldResult, check_positive, check_range};
 use crate::math::{Vec3, dot, sub};

@@ -14,7 +14,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{FieldResult, check_range};
-use crate::estimator::StateEstimate;
+use crate::sensing::StateEstimate;
 use crate::math::Vec3;
 use crate::vehicle::Vehicle;
 

@@ -197,7 +197,7 @@ mod tests {
             o.reset([0.0; 3], [100.0; 3]);
             // The sensors' own normal draws, seeded.
             let mut rng = <rand_pcg::Pcg64Mcg as rand::SeedableRng>::seed_from_u64(12345);
-            let g = crate::noise::Gauss::default();
+            let g = crate::sensing::Gauss::default();
             let mut noise = || g.draw(&mut rng);
             let (mut sum, mut n) = (0.0, 0);
             for k in 1..5000 {

@@ -9,7 +9,7 @@ use serde::Serialize;
 use crate::config::FlightPlan;
 use crate::maneuver::ManeuverPlan;
 use crate::math::{Vec3, hadamard};
-use crate::mixer::Mixer;
+use crate::vehicle::Mixer;
 use crate::vehicle::Vehicle;
 
 /// One check.
@@ -67,7 +67,7 @@ pub fn max_angular_acceleration(v: &Vehicle, gravity: f64, a: Vec3) -> f64 {
 }
 
 /// Runs every check.
-pub fn check(
+pub fn check_feasibility(
     plan: &ManeuverPlan,
     v: &Vehicle,
     gravity: f64,
@@ -204,7 +204,7 @@ mod tests {
                 omega_max_rad_s: 40.0,
             }],
         };
-        let r = check(&m.plan().unwrap(), &v, 9.81, &FlightPlan::default());
+        let r = check_feasibility(&m.plan().unwrap(), &v, 9.81, &FlightPlan::default());
         assert!(!r.feasible);
         assert!(
             r.checks
@@ -233,7 +233,7 @@ mod tests {
             start_altitude_m: 0.3,
             ..Default::default()
         };
-        let r = check(&m.plan().unwrap(), &v, 9.81, &flight);
+        let r = check_feasibility(&m.plan().unwrap(), &v, 9.81, &flight);
         assert!(r.checks.iter().any(|c| c.check == "altitude" && !c.ok));
     }
 }

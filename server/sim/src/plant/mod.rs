@@ -1,139 +1,18 @@
 //! The truth plant: the rigid body (2.1)–(2.3) plus the selected actuator
 //! model (MODEL.md §1), integrated by fixed-step RK4 with quaternion
 //! renormalisation after every step. Controllers never see this module's
-//! state or parameters; they see [`crate::sensors`] outputs only.
+//! state or parameters; they see [`crate::sensing`] outputs only.
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{FieldError, FieldResult, check_positive, check_range};
 use crate::math::{Quat, Vec3, cross, hadamard};
-use crate::mixer::{Mixer, YAW_SIGN};
-use crate::rotor::{MotorModel, RotorAero, hub_climb_velocities};
+use crate::vehicle::{Mixer, YAW_SIGN};
+use crate::actuator::{
+    ActuatorConfig, ActuatorInput, AppliedWrench, MotorModel, RotorAero, hub_climb_velocities,
+};
 use crate::vehicle::Vehicle;
 use wide::f64x4;
-
-/// Which actuator model is the truth.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
-pub enum ActuatorConfig {
-    /// τ = commanded torque, f = commanded thrust.
-    Ideal,
-    /// LTI lag (4.15): τ̇ = −A τ + B u per axis (1/s).
-    Lti { a_per_s: Vec3, b_per_s: Vec3 },
-    /// LTV Chapter-4 form (4.4)–(4.6): a_i = θ_i1 + θ_i2 ω_di + θ_i3 ω̇_di,
-    /// b_i = θ_i4 + θ_i5 ω_di + θ_i6 ω̇_di, clipped below at a_min, b_min.
-    Ltv4 {
-        theta: [[f64; 6]; 3],
-        a_min_per_s: f64,
-        b_min_per_s: f64,
-    },
-    /// LTV Chapter-5 form (5.4)–(5.7): per axis a = θ1 + θ2 ψ1(ω_a) + θ3 ψ2(ω̇_a),
-    /// b = θ4 + θ5 ψ1(ω_a) + θ6 ψ2(ω̇_a), ψ_k(x) = x/√(1 + ε_k² x²),
-    /// ω_a = ωᵀ a_f, ω̇_a = ω̇ᵀ a_f (true values), clipped below at a_min, b_min.
-    Ltv5 {
-        theta: [f64; 6],
-        eps1: f64,
-        eps2: f64,
-        a_min_per_s: f64,
-        b_min_per_s: f64,
-    },
-    /// Four rotors with inflow-dependent aerodynamics and motor dynamics
-    /// ([`crate::rotor`]). The default truth.
-    Rotor,
-}
-
-impl ActuatorConfig {
-    /// Short name used by the CLI (`ideal|lti|ltv4|ltv5|rotor`).
-    pub fn short_name(&self) -> &'static str {
-        match self {
-            ActuatorConfig::Ideal => "ideal",
-            ActuatorConfig::Lti { .. } => "lti",
-            ActuatorConfig::Ltv4 { .. } => "ltv4",
-            ActuatorConfig::Ltv5 { .. } => "ltv5",
-            ActuatorConfig::Rotor => "rotor",
-        }
-    }
-
-    /// The model with this short name and default parameters for `v`.
-    pub fn default_named(name: &str, v: &Vehicle) -> FieldResult<ActuatorConfig> {
-        let a = 1.0 / v.motor_time_constant_s;
-        Ok(match name {
-            "ideal" => ActuatorConfig::Ideal,
-            "lti" => ActuatorConfig::Lti {
-                a_per_s: [a; 3],
-                b_per_s: [a; 3],
-            },
-            // Defaults: the lag slows with flipping speed and the gain drops
-            // (rotor thrust coefficients fall with the inflow), Chapter 4.1.3.
-            "ltv4" => ActuatorConfig::Ltv4 {
-                theta: [
-                    [a, -0.25, -2e-4, a, -0.4, 0.0],
-                    [a, -0.25, -2e-4, a, -0.4, 0.0],
-                    [a, 0.0, 0.0, a, 0.0, 0.0],
-                ],
-                a_min_per_s: 0.3 * a,
-                b_min_per_s: 0.3 * a,
-            },
-            "ltv5" => ActuatorConfig::Ltv5 {
-                theta: [a, -0.8, -0.002, a, -1.2, 0.0],
-                eps1: 0.05,
-                eps2: 0.002,
-                a_min_per_s: 0.3 * a,
-                b_min_per_s: 0.3 * a,
-            },
-            "rotor" => ActuatorConfig::Rotor,
-            other => {
-                return Err(FieldError::new(
-                    "plant.actuator.kind",
-                    format!("{other:?}"),
-                    "one of ideal, lti, ltv4, ltv5, rotor",
-                ));
-            }
-        })
-    }
-
-    fn validate(&self) -> FieldResult<()> {
-        let pos = |f: &str, x: f64| check_positive(f, x, 1e4, "1/s").map(|_| ());
-        match self {
-            ActuatorConfig::Ideal | ActuatorConfig::Rotor => Ok(()),
-            ActuatorConfig::Lti { a_per_s, b_per_s } => {
-                for i in 0..3 {
-                    pos(&format!("a_per_s[{i}]"), a_per_s[i])?;
-                    pos(&format!("b_per_s[{i}]"), b_per_s[i])?;
-                }
-                Ok(())
-            }
-            ActuatorConfig::Ltv4 {
-                theta,
-                a_min_per_s,
-                b_min_per_s,
-            } => {
-                for (i, row) in theta.iter().enumerate() {
-                    for (j, x) in row.iter().enumerate() {
-                        check_range(&format!("theta[{i}][{j}]"), *x, -1e4, 1e4, "")?;
-                    }
-                }
-                pos("a_min_per_s", *a_min_per_s)?;
-                pos("b_min_per_s", *b_min_per_s)
-            }
-            ActuatorConfig::Ltv5 {
-                theta,
-                eps1,
-                eps2,
-                a_min_per_s,
-                b_min_per_s,
-            } => {
-                for (j, x) in theta.iter().enumerate() {
-                    check_range(&format!("theta[{j}]"), *x, -1e4, 1e4, "")?;
-                }
-                check_positive("eps1", *eps1, 100.0, "s/rad")?;
-                check_positive("eps2", *eps2, 100.0, "s^2/rad")?;
-                pos("a_min_per_s", *a_min_per_s)?;
-                pos("b_min_per_s", *b_min_per_s)
-            }
-        }
-    }
-}
 
 /// Physical settings of the truth plant.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -239,31 +118,6 @@ impl PlantState {
         let [a, b, c, d] = ((v(0) + v(4)) + (v(8) + v(12))).to_array();
         (((a + b) + (c + d)) + x[16]).is_finite()
     }
-}
-
-/// What the plant receives from the control side for one physics step.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct ActuatorInput {
-    /// Commanded collective thrust, N.
-    pub thrust_n: f64,
-    /// Commanded body torque, N·m.
-    pub torque_nm: Vec3,
-    /// Rotor speed commands after allocation and clipping (rotor model), rad/s.
-    pub rotor_speed_cmd_rad_s: [f64; 4],
-    /// Reference ω_d and ω̇_d (for the LTV-4 truth only: its coefficients are
-    /// scheduled on the reference, (4.5)–(4.6)).
-    pub omega_d: Vec3,
-    pub omega_d_dot: Vec3,
-    /// Flip axis a_f (for the LTV-5 truth).
-    pub axis: Vec3,
-}
-
-/// Forces and torques acting on the body at one state.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct AppliedWrench {
-    pub thrust_n: f64,
-    pub torque_nm: Vec3,
-    pub rotor_thrust_n: [f64; 4],
 }
 
 /// Motor constants of (4.12) laid out for the inner loop ([`MotorModel`]).
@@ -496,7 +350,7 @@ impl Plant {
     /// The rotor-level wrench and rotor accelerations at state `x`, one lane
     /// per rotor: T_i = (T/Ω²)_i Ω_i², Q_i = (Q/Ω²)_i Ω_i², the motor (4.12)
     /// J_r Ω̇_i = τ_M,i − Q_i with the drive τ_M = max(0, B_eff (Ω_c − Ω) + Q_h(Ω_c))
-    /// (see [`crate::rotor`]), and the reactions on the body.
+    /// (see [`crate::actuator::Rotor`]), and the reactions on the body.
     #[inline(always)]
     fn rotor_wrench(&self, x: &[f64; STATE_LEN], cmd: &RotorCmd) -> (AppliedWrench, [f64; 4]) {
         let k = f64x4::splat;
@@ -516,7 +370,7 @@ impl Plant {
             yaw += r;
         }
         let t = t.to_array();
-        // X layout (crate::mixer): τ1 = d(−T1 − T2 + T3 + T4), τ2 = d(−T1 + T2 + T3 − T4).
+        // X layout (crate::vehicle::Mixer): τ1 = d(−T1 − T2 + T3 + T4), τ2 = d(−T1 + T2 + T3 − T4).
         let d = self.mixer.arm_m;
         let tau = [
             d * (-t[0] - t[1] + t[2] + t[3]),

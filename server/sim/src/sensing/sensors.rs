@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{FieldResult, check_range};
 use crate::math::Vec3;
-use crate::noise::Gauss;
+use super::noise::Gauss;
 
 /// Ideal or realistic sensors.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

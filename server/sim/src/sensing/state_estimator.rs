@@ -12,7 +12,7 @@
 //! * Horizontal position is not observable from the IMU and barometer (the
 //!   accelerometer of a drag-free quadrotor only ever measures thrust along
 //!   b3). In the seed a pilot held it by hand; here an optional position fix
-//!   ([`crate::sensors::SensorConfig::position_fix`]) stands in for the pilot,
+//!   ([`crate::sensing::SensorConfig::position_fix`]) stands in for the pilot,
 //!   fused with the accelerometer like the altitude. Without it the
 //!   estimator reports none and the regular controller holds level attitude.
 //!
@@ -20,7 +20,7 @@
 //! system with no error), used for analysis runs.
 
 use crate::math::{Quat, Vec3, cross, norm, scale};
-use crate::sensors::SensorReading;
+use crate::sensing::SensorReading;
 
 /// The estimate the regular controller uses.
 #[derive(Debug, Clone, Copy, PartialEq)]

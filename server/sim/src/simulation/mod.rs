@@ -9,92 +9,25 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 
-use crate::config::{ResolvedConfig, RunConfig};
-use crate::controller::{ControlInput, Controller, HoldTarget, RegularController};
-use crate::error::FieldResult;
-use crate::estimator::{Estimator, StateEstimate};
-use crate::feasibility;
-use crate::maneuver::{ManeuverPlan, Reference, axis_alignment, flipping_angle, unwrap_angle};
-use crate::math::{Quat, norm, sub};
-use crate::metrics::{ManeuverMetrics, Metrics};
-use crate::phases::Phase;
-use crate::plant::{ActuatorConfig, ActuatorInput, Plant};
-use crate::run::{
-    Crash, ExitStatus, Internals, PhaseSpan, RUN_SCHEMA_VERSION, Run, TelemetryRecorder,
+mod run;
+
+pub use run::{
+    ColumnInfo, Crash, ExitStatus, Internals, PhaseSpan, RUN_SCHEMA_VERSION, Run, Telemetry,
 };
-use crate::sensors::{SensedTruth, SensorMode, Sensors};
 
-/// Phase boundaries of one maneuver, s from the run start.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ManeuverTimes {
-    pub climb_start: f64,
-    pub maneuver_start: f64,
-    pub maneuver_end: f64,
-    pub dr1_end: f64,
-    pub dr2_end: f64,
-}
+use run::TelemetryRecorder;
 
-/// The whole schedule, aligned to control ticks.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Schedule {
-    pub maneuvers: Vec<ManeuverTimes>,
-    pub end_s: f64,
-}
-
-impl Schedule {
-    pub fn new(r: &ResolvedConfig, plan: &ManeuverPlan) -> Schedule {
-        let tc = r.control_div as f64 * r.config.plant.physics_dt_s;
-        let snap = |t: f64| (t / tc - 1e-9).ceil().max(0.0) * tc;
-        let f = &r.config.flight;
-        let mut t = snap(f.hover_s);
-        let mut maneuvers = Vec::with_capacity(f.consecutive as usize);
-        for _ in 0..f.consecutive {
-            let climb_start = t;
-            let maneuver_start = snap(climb_start + f.climb_s);
-            let maneuver_end = snap(maneuver_start + plan.duration_s);
-            let dr1_end = snap(maneuver_end + f.dr1_s);
-            let dr2_end = snap(dr1_end + f.settle_s);
-            maneuvers.push(ManeuverTimes {
-                climb_start,
-                maneuver_start,
-                maneuver_end,
-                dr1_end,
-                dr2_end,
-            });
-            t = dr2_end;
-        }
-        Schedule {
-            maneuvers,
-            end_s: t,
-        }
-    }
-
-    /// Phase and maneuver index at time `t` (evaluated on control ticks).
-    pub fn phase_at(&self, t: f64) -> (Phase, usize) {
-        let eps = 1e-9;
-        for (i, m) in self.maneuvers.iter().enumerate() {
-            if t + eps < m.climb_start {
-                return (
-                    if i == 0 { Phase::Hover } else { Phase::Dr2 },
-                    i.saturating_sub(1),
-                );
-            }
-            if t + eps < m.maneuver_start {
-                return (Phase::Climb, i);
-            }
-            if t + eps < m.maneuver_end {
-                return (Phase::Maneuver, i);
-            }
-            if t + eps < m.dr1_end {
-                return (Phase::Dr1, i);
-            }
-            if t + eps < m.dr2_end {
-                return (Phase::Dr2, i);
-            }
-        }
-        (Phase::Dr2, self.maneuvers.len().saturating_sub(1))
-    }
-}
+use crate::actuator::{ActuatorConfig, ActuatorInput};
+use crate::analysis::{ManeuverMetrics, Metrics};
+use crate::config::{ResolvedConfig, RunConfig};
+use crate::control::{ControlInput, Controller, HoldTarget, RegularController};
+use crate::error::FieldResult;
+use crate::maneuver::{
+    Phase, Reference, Schedule, axis_alignment, check_feasibility, flipping_angle, unwrap_angle,
+};
+use crate::math::{Quat, norm, sub};
+use crate::plant::Plant;
+use crate::sensing::{Estimator, SensedTruth, SensorMode, Sensors, StateEstimate};
 
 /// Validates `cfg`, builds its controller and runs it.
 pub fn simulate(cfg: &RunConfig) -> FieldResult<Run> {
@@ -136,7 +69,7 @@ fn simulate_inner(
     let f_max = v.max_thrust_n(g);
     let ideal_sensors = cfg.sensors.mode == SensorMode::Ideal;
     let mut warnings = Vec::new();
-    let report = feasibility::check(&plan, v, g, &cfg.flight);
+    let report = check_feasibility(&plan, v, g, &cfg.flight);
     for c in report.checks.iter().filter(|c| !c.ok) {
         warnings.push(format!("feasibility ({}): {}", c.check, c.message));
     }

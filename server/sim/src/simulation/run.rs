@@ -6,10 +6,11 @@
 use serde::{Deserialize, Serialize};
 
 use crate::math::Vec3;
-use crate::metrics::Metrics;
-use crate::phases::Phase;
-use crate::plant::{ActuatorInput, AppliedWrench, PlantState};
-use crate::sensors::SensorReading;
+use crate::analysis::Metrics;
+use crate::maneuver::Phase;
+use crate::actuator::{ActuatorInput, AppliedWrench};
+use crate::plant::PlantState;
+use crate::sensing::SensorReading;
 
 /// Version of the [`Run`] JSON schema. Bump on any breaking change.
 pub const RUN_SCHEMA_VERSION: u32 = 1;

@@ -78,11 +78,11 @@ pub struct Vehicle {
 const BUILTIN: &[(&str, &str)] = &[
     (
         "crazyflie1",
-        include_str!("../../../assets/vehicles/crazyflie1.toml"),
+        include_str!("../../../../assets/vehicles/crazyflie1.toml"),
     ),
     (
         "crazyflie2",
-        include_str!("../../../assets/vehicles/crazyflie2.toml"),
+        include_str!("../../../../assets/vehicles/crazyflie2.toml"),
     ),
 ];
 
@@ -313,7 +313,7 @@ mod tests {
 
     #[test]
     fn negative_value_is_rejected_naming_the_field() {
-        let text = include_str!("../../../assets/vehicles/crazyflie2.toml")
+        let text = include_str!("../../../../assets/vehicles/crazyflie2.toml")
             .replace("value = 0.028", "value = -0.028");
         let err = VehicleFile::from_toml(&text)
             .unwrap()
@@ -327,7 +327,7 @@ mod tests {
     fn unknown_field_is_rejected_naming_it() {
         let text = format!(
             "{}\n[wingspan]\nvalue = 1.0\nunit = \"m\"\nsource = \"x\"\n",
-            include_str!("../../../assets/vehicles/crazyflie2.toml")
+            include_str!("../../../../assets/vehicles/crazyflie2.toml")
         );
         let err = VehicleFile::from_toml(&text).unwrap_err();
         assert_eq!(err.field, "wingspan", "{err}");
@@ -335,7 +335,7 @@ mod tests {
 
     #[test]
     fn wrong_unit_is_rejected() {
-        let text = include_str!("../../../assets/vehicles/crazyflie2.toml")
+        let text = include_str!("../../../../assets/vehicles/crazyflie2.toml")
             .replace("unit = \"kg\"\n", "unit = \"g\"\n");
         let err = VehicleFile::from_toml(&text)
             .unwrap()

@@ -1,7 +1,7 @@
 //! Catalogue: health, vehicles, shipped presets, controllers and gains.
 
-use aerobat_sim::controller::controller_catalog;
-use aerobat_sim::plant::PlantConfig;
+use aerobat_sim::control::controller_catalog;
+use aerobat_sim::PlantConfig;
 use aerobat_sim::vehicle::{VehicleFile, builtin_file, builtin_ids};
 use axum::Json;
 use axum::extract::State;
@@ -123,7 +123,7 @@ pub async fn controllers(
 ) -> ApiResult<Json<serde_json::Value>> {
     let id = q.vehicle.as_deref().unwrap_or("crazyflie2");
     let v = aerobat_sim::vehicle::builtin(id)?;
-    let g = aerobat_sim::error::check_range(
+    let g = aerobat_sim::check_range(
         "gravity_m_s2",
         q.gravity_m_s2
             .unwrap_or(PlantConfig::default().gravity_m_s2),

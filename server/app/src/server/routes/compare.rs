@@ -1,14 +1,14 @@
-//! `POST /api/compare`: the controller bake-off ([`aerobat_sim::bakeoff`]) of
+//! `POST /api/compare`: the controller bake-off ([`aerobat_sim::analysis::bake_off`]) of
 //! the compare view — every listed controller flies the editor's maneuver
 //! for seeds `seed .. seed + runs` on the chosen plant and sensors. The whole
 //! bake-off runs on one thread of the server's bounded blocking pool (one
 //! admitted run), so it counts against the same per-client and total limits
 //! as `POST /api/simulate`. Every figure in the answer is a simulation.
 
-use aerobat_sim::bakeoff::{self, BakeOff};
-use aerobat_sim::controller::ControllerConfig;
-use aerobat_sim::plant::ActuatorConfig;
-use aerobat_sim::sensors::SensorMode;
+use aerobat_sim::analysis::{BakeOff, bake_off};
+use aerobat_sim::control::ControllerConfig;
+use aerobat_sim::ActuatorConfig;
+use aerobat_sim::sensing::SensorMode;
 use axum::Json;
 use axum::extract::State;
 use serde::Deserialize;
@@ -69,7 +69,7 @@ pub async fn compare(
     let table = s
         .runs
         .run(ticket, move || {
-            bakeoff::compare(&cfg, &controllers, runs, seed)
+            bake_off(&cfg, &controllers, runs, seed)
         })
         .await??;
     Ok(Json(table))

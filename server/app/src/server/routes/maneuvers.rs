@@ -1,9 +1,9 @@
 //! `POST /api/maneuvers/check`: feasibility of a maneuver for a vehicle and
 //! its sampled reference profile, so the editor draws it without computing it.
 
-use aerobat_sim::feasibility::{self, FeasibilityReport};
+use aerobat_sim::maneuver::{FeasibilityReport, check_feasibility, max_angular_acceleration};
 use aerobat_sim::maneuver::Maneuver;
-use aerobat_sim::plant::PlantConfig;
+use aerobat_sim::PlantConfig;
 use aerobat_sim::{FlightPlan, VehicleSpec};
 use axum::Json;
 use serde::{Deserialize, Serialize};
@@ -91,7 +91,7 @@ pub async fn check(ApiJson(req): ApiJson<CheckRequest>) -> ApiResult<Json<CheckR
         None => FlightPlan::default(),
     };
     flight.validate().map_err(|e| e.within("flight"))?;
-    let g = aerobat_sim::error::check_range(
+    let g = aerobat_sim::check_range(
         "gravity_m_s2",
         req.gravity_m_s2
             .unwrap_or(PlantConfig::default().gravity_m_s2),
@@ -107,7 +107,7 @@ pub async fn check(ApiJson(req): ApiJson<CheckRequest>) -> ApiResult<Json<CheckR
             format!("2 to {MAX_SAMPLES}"),
         ));
     }
-    let report = feasibility::check(&plan, &vehicle, g, &flight);
+    let report = check_feasibility(&plan, &vehicle, g, &flight);
     let mut t_s = Vec::with_capacity(n);
     let mut w: [Vec<f64>; 3] = std::array::from_fn(|_| Vec::with_capacity(n));
     let mut wd: [Vec<f64>; 3] = std::array::from_fn(|_| Vec::with_capacity(n));
@@ -136,7 +136,7 @@ pub async fn check(ApiJson(req): ApiJson<CheckRequest>) -> ApiResult<Json<CheckR
                 omega_max_rad_s: s.profile.omega_max,
                 theta_g_rad: s.profile.theta_g,
                 peak_accel_rad_s2: s.profile.peak_acceleration(),
-                max_accel_rad_s2: finite_or_max(feasibility::max_angular_acceleration(
+                max_accel_rad_s2: finite_or_max(max_angular_acceleration(
                     &vehicle, g, s.axis,
                 )),
             }

@@ -3,7 +3,7 @@
 //! owner token returned at creation (`Authorization: Bearer <token>`).
 
 use aerobat_sim::RunConfig;
-use aerobat_sim::config::CONFIG_SCHEMA_VERSION;
+use aerobat_sim::CONFIG_SCHEMA_VERSION;
 use axum::Json;
 use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, StatusCode, header};

@@ -5,7 +5,7 @@
 //! its serialisation happen on the bounded pool of blocking threads.
 
 use aerobat_sim::Run;
-use aerobat_sim::controller::excitation::AxisExcitation;
+use aerobat_sim::analysis::AxisExcitation;
 use aerobat_sim::simulate as run_sim;
 use axum::extract::State;
 use axum::http::header;

@@ -1,0 +1,14 @@
+//! Figures computed from runs: the per-maneuver and whole-run metrics
+//! (MODEL.md §4), persistent excitation of the adaptive controllers'
+//! regressors, and the bake-off of several controllers over seeds.
+
+mod bakeoff;
+mod excitation;
+mod metrics;
+
+pub use bakeoff::{BakeOff, ControllerResult, MAX_RUNS, Stats, bake_off};
+pub use excitation::{
+    AxisExcitation, PeFigures, excitation_of_run, pe_figures, pe_from_internals,
+    symmetric_eigenvalues,
+};
+pub use metrics::{ManeuverMetrics, Metrics, SETTLE_DEFINITION};
