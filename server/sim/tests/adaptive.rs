@@ -104,7 +104,7 @@ fn fly<C: Controller>(
             Feed::Own => ctrl.update(&input),
             Feed::Truth => {
                 let tau = s.lag_torque_nm();
-                let wd = omega_dot_from_torque(plant.inertia, s.omega_body_rad_s(), tau);
+                let wd = omega_dot_from_torque(plant.body.inertia, s.omega_body_rad_s(), tau);
                 step_with_torque(ctrl, &input, tau, wd)
             }
         };

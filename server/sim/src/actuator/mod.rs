@@ -1,16 +1,155 @@
 //! The truth models of the actuators (MODEL.md §1, "Actuator dynamics"): what
-//! torque and thrust act on the body for a command, in increasing fidelity.
-//! Controllers never read the truth's parameters.
+//! thrust and torque act on the body for a command, in increasing fidelity
+//! — [`Ideal`], the lags [`Lti`] (4.15), [`Ltv4`] (4.4)–(4.6) and [`Ltv5`]
+//! (5.4)–(5.7), and the rotor-level [`Rotors`] (Chapter 4.1.3), one file
+//! each. Controllers never read the truth's parameters.
+//!
+//! Every model implements [`ActuatorModel`]; the plant's RK4 is generic
+//! over it (static dispatch), and [`Actuator`] holds the model of a run and
+//! picks it once per step.
 
+mod ideal;
+mod lagged;
+mod lti;
+mod ltv4;
+mod ltv5;
 mod rotor;
 
-pub use rotor::{MotorModel, RotorAero, RotorLoad, RotorLoads4, hub_climb_velocities, induced_ratio_descent};
+pub use ideal::Ideal;
+pub use lti::Lti;
+pub use ltv4::Ltv4;
+pub use ltv5::Ltv5;
+pub use rotor::{
+    LOAD_EVERY, MotorModel, RotorAero, RotorCmd, RotorLoad, RotorLoads4, Rotors,
+    hub_climb_velocities, induced_ratio_descent,
+};
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{FieldError, FieldResult, check_positive, check_range};
 use crate::math::Vec3;
-use crate::vehicle::Vehicle;
+use crate::plant::{PlantState, RigidBody, STATE_LEN};
+use crate::vehicle::{Mixer, Vehicle};
+
+/// One truth model of the actuators: the wrench it puts on the body at a
+/// plant state and the rates of its own states (the plant state's last
+/// entries, [`crate::plant::PlantState`]).
+pub trait ActuatorModel {
+    /// What the model reads of the command, prepared once per step and held
+    /// over the four RK4 stages.
+    type Command: Copy;
+
+    /// The step's command from the control side's input.
+    fn command(&self, u: &ActuatorInput) -> Self::Command;
+
+    /// ẋ at state `x`: the body's part from [`RigidBody::derivative`] with this
+    /// model's thrust and torque, and the model's own states' part.
+    fn derivative(
+        &self,
+        body: &RigidBody,
+        x: &[f64; STATE_LEN],
+        cmd: &Self::Command,
+        d: &mut [f64; STATE_LEN],
+    );
+
+    /// The wrench at state `x` (for the sensors and the telemetry); models
+    /// without rotors split it over the rotors with `mixer`, unclipped.
+    fn applied(&self, x: &[f64; STATE_LEN], u: &ActuatorInput, mixer: &Mixer) -> AppliedWrench;
+
+    /// Sets the model's states to the hover equilibrium with thrust
+    /// `rotor_thrust_n` per rotor (the lag models start at τ = 0).
+    fn init_hover(&mut self, _s: &mut PlantState, _rotor_thrust_n: f64) {}
+
+    /// After each RK4 step (quaternion renormalised): limits on the model's
+    /// states and the coefficients held over the next step.
+    #[inline(always)]
+    fn end_step(&mut self, _s: &mut PlantState) {}
+}
+
+/// The actuator model of a run, one variant per model.
+#[derive(Debug, Clone)]
+pub enum Actuator {
+    Ideal(Ideal),
+    Lti(Lti),
+    Ltv4(Ltv4),
+    Ltv5(Ltv5),
+    Rotor(Rotors),
+}
+
+impl Actuator {
+    /// The model `cfg` (validated by [`crate::plant::PlantConfig::validate`])
+    /// for vehicle `v` with the X-layout `mixer`.
+    pub fn new(
+        cfg: &ActuatorConfig,
+        v: &Vehicle,
+        gravity_m_s2: f64,
+        air_density_kg_m3: f64,
+        mixer: &Mixer,
+    ) -> FieldResult<Actuator> {
+        Ok(match cfg {
+            ActuatorConfig::Ideal => Actuator::Ideal(Ideal),
+            ActuatorConfig::Lti { a_per_s, b_per_s } => Actuator::Lti(Lti {
+                a_per_s: *a_per_s,
+                b_per_s: *b_per_s,
+            }),
+            ActuatorConfig::Ltv4 {
+                theta,
+                a_min_per_s,
+                b_min_per_s,
+            } => Actuator::Ltv4(Ltv4 {
+                theta: *theta,
+                a_min_per_s: *a_min_per_s,
+                b_min_per_s: *b_min_per_s,
+            }),
+            ActuatorConfig::Ltv5 {
+                theta,
+                eps1,
+                eps2,
+                a_min_per_s,
+                b_min_per_s,
+            } => Actuator::Ltv5(Ltv5 {
+                theta: *theta,
+                eps1: *eps1,
+                eps2: *eps2,
+                a_min_per_s: *a_min_per_s,
+                b_min_per_s: *b_min_per_s,
+            }),
+            ActuatorConfig::Rotor => {
+                Actuator::Rotor(Rotors::new(v, gravity_m_s2, air_density_kg_m3, mixer)?)
+            }
+        })
+    }
+
+    /// The rotor-level model, when it is the truth.
+    pub fn rotors(&self) -> Option<&Rotors> {
+        match self {
+            Actuator::Rotor(r) => Some(r),
+            _ => None,
+        }
+    }
+
+    /// [`ActuatorModel::applied`] of the model.
+    pub fn applied(&self, x: &[f64; STATE_LEN], u: &ActuatorInput, mixer: &Mixer) -> AppliedWrench {
+        match self {
+            Actuator::Ideal(a) => a.applied(x, u, mixer),
+            Actuator::Lti(a) => a.applied(x, u, mixer),
+            Actuator::Ltv4(a) => a.applied(x, u, mixer),
+            Actuator::Ltv5(a) => a.applied(x, u, mixer),
+            Actuator::Rotor(a) => a.applied(x, u, mixer),
+        }
+    }
+
+    /// [`ActuatorModel::init_hover`] of the model.
+    pub fn init_hover(&mut self, s: &mut PlantState, rotor_thrust_n: f64) {
+        match self {
+            Actuator::Ideal(a) => a.init_hover(s, rotor_thrust_n),
+            Actuator::Lti(a) => a.init_hover(s, rotor_thrust_n),
+            Actuator::Ltv4(a) => a.init_hover(s, rotor_thrust_n),
+            Actuator::Ltv5(a) => a.init_hover(s, rotor_thrust_n),
+            Actuator::Rotor(a) => a.init_hover(s, rotor_thrust_n),
+        }
+    }
+}
 
 /// Which actuator model is the truth.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -38,7 +177,7 @@ pub enum ActuatorConfig {
         b_min_per_s: f64,
     },
     /// Four rotors with inflow-dependent aerodynamics and motor dynamics
-    /// ([`crate::actuator::Rotor`]). The default truth.
+    /// ([`Rotors`]). The default truth.
     Rotor,
 }
 

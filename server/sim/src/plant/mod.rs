@@ -3,16 +3,20 @@
 //! renormalisation after every step. Controllers never see this module's
 //! state or parameters; they see [`crate::sensing`] outputs only.
 
+mod rigid_body;
+mod rk4;
+mod state;
+
+pub use rigid_body::RigidBody;
+pub(crate) use state::ACT;
+pub use state::{PlantState, STATE_LEN};
+
 use serde::{Deserialize, Serialize};
 
-use crate::error::{FieldError, FieldResult, check_positive, check_range};
-use crate::math::{Quat, Vec3, cross, hadamard};
-use crate::vehicle::{Mixer, YAW_SIGN};
-use crate::actuator::{
-    ActuatorConfig, ActuatorInput, AppliedWrench, MotorModel, RotorAero, hub_climb_velocities,
-};
-use crate::vehicle::Vehicle;
-use wide::f64x4;
+use crate::actuator::{ActuatorConfig, ActuatorInput, Actuator, AppliedWrench, Rotors};
+use crate::error::{FieldResult, check_positive, check_range};
+use crate::math::Vec3;
+use crate::vehicle::{Mixer, Vehicle};
 
 /// Physical settings of the truth plant.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -77,154 +81,19 @@ impl PlantConfig {
     }
 }
 
-/// Length of the flat state vector.
-pub const STATE_LEN: usize = 17;
-/// Index of the first actuator state (τ for lag models, Ω for rotors).
-const ACT: usize = 13;
-
-/// Rigid body plus actuator state. Flat inside the integrator, named here.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PlantState(pub [f64; STATE_LEN]);
-
-impl PlantState {
-    pub fn pos_world_m(&self) -> Vec3 {
-        [self.0[0], self.0[1], self.0[2]]
-    }
-    pub fn vel_world_m_s(&self) -> Vec3 {
-        [self.0[3], self.0[4], self.0[5]]
-    }
-    pub fn q_world_from_body(&self) -> Quat {
-        Quat([self.0[6], self.0[7], self.0[8], self.0[9]])
-    }
-    pub fn omega_body_rad_s(&self) -> Vec3 {
-        [self.0[10], self.0[11], self.0[12]]
-    }
-    /// Rotor speeds (rotor model), rad/s.
-    pub fn rotor_speed_rad_s(&self) -> [f64; 4] {
-        [self.0[13], self.0[14], self.0[15], self.0[16]]
-    }
-    /// Lagged torque (LTI/LTV models), N·m.
-    pub fn lag_torque_nm(&self) -> Vec3 {
-        [self.0[13], self.0[14], self.0[15]]
-    }
-    pub fn is_finite(&self) -> bool {
-        // A NaN or ±∞ anywhere makes the sum non-finite; finite states of
-        // this model are many orders of magnitude below f64::MAX / 17.
-        // Summed as a tree (five adds deep, not sixteen): the check waits on
-        // the step's last results, and a long chain of adds after them holds
-        // up the next step's work in the reorder buffer.
-        let x = &self.0;
-        let v = |i: usize| f64x4::new([x[i], x[i + 1], x[i + 2], x[i + 3]]);
-        let [a, b, c, d] = ((v(0) + v(4)) + (v(8) + v(12))).to_array();
-        (((a + b) + (c + d)) + x[16]).is_finite()
-    }
-}
-
-/// Motor constants of (4.12) laid out for the inner loop ([`MotorModel`]).
-#[derive(Debug, Clone, Copy, Default)]
-struct MotorFast {
-    damping: f64,
-    hover_torque_per_omega2: f64,
-    rotor_inertia: f64,
-    inv_rotor_inertia: f64,
-}
-
-/// The speed commands of one step and the hover drive torque they call for,
-/// Q_h(Ω_c) = k_m k_f Ω_c² (4.12), one lane per rotor.
-#[derive(Debug, Clone, Copy, Default)]
-struct RotorCmd {
-    omega: f64x4,
-    hold_torque: f64x4,
-}
-
-impl RotorCmd {
-    #[inline(always)]
-    fn new(m: &MotorFast, u: &ActuatorInput) -> RotorCmd {
-        let omega = f64x4::new(u.rotor_speed_cmd_rad_s);
-        RotorCmd {
-            omega,
-            hold_torque: f64x4::splat(m.hover_torque_per_omega2) * omega * omega,
-        }
-    }
-}
-
-/// The truth plant: parameters and the step function.
+/// The truth plant: the body, the actuator model and the step function.
 #[derive(Debug, Clone)]
 pub struct Plant {
-    pub mass_kg: f64,
-    inv_mass: f64,
-    pub inertia: Vec3,
-    inertia_inv: Vec3,
-    pub gravity: f64,
-    pub actuator: ActuatorConfig,
+    pub body: RigidBody,
+    actuator: Actuator,
     pub mixer: Mixer,
-    aero: RotorAero,
-    motor: Option<MotorModel>,
-    motor_fast: MotorFast,
-    hubs: [Vec3; 4],
-    /// Per-rotor T/Ω² and Q/Ω² held over the current step (rotor model),
-    /// one lane per rotor.
-    thrust_coef: f64x4,
-    torque_coef: f64x4,
-    lambda_i: [f64; 4],
-    steps_since_loads: u32,
     /// Physics step, s (read-only: set through `PlantConfig::physics_dt_s`).
     pub dt: f64,
     /// dt/6, the RK4 weight.
     dt_over_6: f64,
 }
 
-/// Physics steps between two evaluations of the rotor aerodynamics.
-const LOAD_EVERY: u32 = 2;
-
 impl Plant {
-    /// Classic RK4 of `f` over one step with the input held, accumulating
-    /// k1 + 2k2 + 2k3 + k4 as it goes.
-    /// `ROTOR` picks the rotor-level derivative with the actuator dispatch
-    /// hoisted out of the stages (direct calls, so both inline).
-    #[inline(always)]
-    fn rk4<const ROTOR: bool>(&self, x: &[f64; STATE_LEN], u: &ActuatorInput) -> [f64; STATE_LEN] {
-        // The rotor commands' part of the drive torque is the same in all four stages.
-        let cmd = if ROTOR {
-            RotorCmd::new(&self.motor_fast, u)
-        } else {
-            RotorCmd::default()
-        };
-        let f = |p: &Plant, x: &[f64; STATE_LEN], u: &ActuatorInput, d: &mut [f64; STATE_LEN]| {
-            if ROTOR {
-                p.derivative_rotor(x, &cmd, d)
-            } else {
-                p.derivative(x, u, d)
-            }
-        };
-        let h = self.dt;
-        let mut k = [0.0; STATE_LEN];
-        let mut acc = [0.0; STATE_LEN];
-        let mut stage = [0.0; STATE_LEN];
-        f(self, x, u, &mut k);
-        for i in 0..STATE_LEN {
-            acc[i] = k[i];
-            stage[i] = x[i] + 0.5 * h * k[i];
-        }
-        f(self, &stage, u, &mut k);
-        for i in 0..STATE_LEN {
-            acc[i] += 2.0 * k[i];
-            stage[i] = x[i] + 0.5 * h * k[i];
-        }
-        f(self, &stage, u, &mut k);
-        for i in 0..STATE_LEN {
-            acc[i] += 2.0 * k[i];
-            stage[i] = x[i] + h * k[i];
-        }
-        f(self, &stage, u, &mut k);
-        let h6 = self.dt_over_6;
-        let mut out = [0.0; STATE_LEN];
-        for i in 0..STATE_LEN {
-            out[i] = x[i] + h6 * (acc[i] + k[i]);
-        }
-        out
-    }
-
     pub fn new(v: &Vehicle, cfg: &PlantConfig) -> FieldResult<Plant> {
         cfg.validate()?;
         let mixer = Mixer {
@@ -232,49 +101,25 @@ impl Plant {
             km_m: v.drag_torque_ratio_m,
             max_rotor_thrust_n: v.max_rotor_thrust_n(cfg.gravity_m_s2),
         };
-        let motor = MotorModel::new(v, cfg.gravity_m_s2);
-        if matches!(cfg.actuator, ActuatorConfig::Rotor) && motor.is_none() {
-            return Err(FieldError::new(
-                "vehicle.rotor_inertia.value",
-                v.rotor_inertia_kg_m2,
-                "large enough that the motor's damping is positive: rotor_inertia/motor_time_constant > 2*Q_hover/Omega_hover",
-            ));
-        }
+        let actuator = Actuator::new(
+            &cfg.actuator,
+            v,
+            cfg.gravity_m_s2,
+            cfg.air_density_kg_m3,
+            &mixer,
+        )?;
         Ok(Plant {
-            mass_kg: v.mass_kg,
-            inv_mass: 1.0 / v.mass_kg,
-            inertia: v.inertia_kg_m2,
-            inertia_inv: v.inertia_kg_m2.map(|j| 1.0 / j),
-            gravity: cfg.gravity_m_s2,
-            actuator: cfg.actuator.clone(),
-            hubs: mixer.hub_positions(),
+            body: RigidBody::new(v, cfg.gravity_m_s2),
+            actuator,
             mixer,
-            aero: RotorAero::new(v, cfg.air_density_kg_m3),
-            motor_fast: motor.map_or(MotorFast::default(), |m| MotorFast {
-                damping: m.damping,
-                hover_torque_per_omega2: m.hover_torque_per_omega2,
-                rotor_inertia: m.rotor_inertia_kg_m2,
-                inv_rotor_inertia: 1.0 / m.rotor_inertia_kg_m2,
-            }),
-            motor,
-            thrust_coef: f64x4::splat(0.0),
-            torque_coef: f64x4::splat(0.0),
-            lambda_i: [0.0; 4],
-            steps_since_loads: 0,
             dt: cfg.physics_dt_s,
             dt_over_6: cfg.physics_dt_s / 6.0,
         })
     }
 
-    /// Rotor speed that gives thrust `t` in hover, rad/s.
-    pub fn hover_speed_for_thrust(&self, t: f64) -> f64 {
-        let kf = self.aero.rho_a_r2 * self.aero.ct_hover;
-        (t.max(0.0) / kf).sqrt()
-    }
-
-    /// The maximum rotor speed, rad/s (rotor model).
-    pub fn max_rotor_speed(&self) -> f64 {
-        self.motor.map_or(f64::INFINITY, |m| m.max_speed_rad_s)
+    /// The rotor-level actuator model, when it is the truth.
+    pub fn rotors(&self) -> Option<&Rotors> {
+        self.actuator.rotors()
     }
 
     /// Initial state: at rest at `pos`, level, actuators in equilibrium with
@@ -283,258 +128,28 @@ impl Plant {
         let mut x = [0.0; STATE_LEN];
         x[0..3].copy_from_slice(&pos);
         x[6] = 1.0;
-        if matches!(self.actuator, ActuatorConfig::Rotor) {
-            let w = self.hover_speed_for_thrust(self.mass_kg * self.gravity / 4.0);
-            x[ACT..ACT + 4].copy_from_slice(&[w; 4]);
-        }
-        let s = PlantState(x);
-        self.update_loads(&s);
+        let mut s = PlantState(x);
+        let rotor_thrust_n = self.body.mass_kg * self.body.gravity / 4.0;
+        self.actuator.init_hover(&mut s, rotor_thrust_n);
         s
     }
 
-    /// Recomputes the inflow-dependent rotor coefficients at the step's start.
-    pub fn update_loads(&mut self, s: &PlantState) {
-        if matches!(self.actuator, ActuatorConfig::Rotor) {
-            self.refresh_rotor_loads(s);
-        }
-    }
-
-    /// [`Plant::update_loads`] for the rotor model, inlined into its step:
-    /// the next step waits on the result, and a call boundary makes the state
-    /// round-trip through memory.
-    #[inline(always)]
-    fn refresh_rotor_loads(&mut self, s: &PlantState) {
-        let q = s.q_world_from_body();
-        let vb = q.rotate_inv(s.vel_world_m_s());
-        let vc = hub_climb_velocities(vb, s.omega_body_rad_s(), &self.hubs);
-        let l = self.aero.loads4(s.rotor_speed_rad_s(), vc, self.lambda_i);
-        self.lambda_i = l.lambda_i;
-        self.thrust_coef = f64x4::new(l.thrust_per_omega2);
-        self.torque_coef = f64x4::new(l.torque_per_omega2);
-    }
-
-    /// Wrench on the body and the rotor accelerations at state `x`.
-    #[inline(always)]
-    fn wrench(
-        &self,
-        x: &[f64; STATE_LEN],
-        u: &ActuatorInput,
-        omega_dot_hint: Vec3,
-    ) -> (AppliedWrench, [f64; 4]) {
-        match &self.actuator {
-            ActuatorConfig::Ideal => (
-                AppliedWrench {
-                    thrust_n: u.thrust_n,
-                    torque_nm: u.torque_nm,
-                    ..Default::default()
-                },
-                [0.0; 4],
-            ),
-            ActuatorConfig::Lti { .. }
-            | ActuatorConfig::Ltv4 { .. }
-            | ActuatorConfig::Ltv5 { .. } => {
-                let _ = omega_dot_hint;
-                (
-                    AppliedWrench {
-                        thrust_n: u.thrust_n,
-                        torque_nm: [x[ACT], x[ACT + 1], x[ACT + 2]],
-                        ..Default::default()
-                    },
-                    [0.0; 4],
-                )
-            }
-            ActuatorConfig::Rotor => self.rotor_wrench(x, &RotorCmd::new(&self.motor_fast, u)),
-        }
-    }
-
-    /// The rotor-level wrench and rotor accelerations at state `x`, one lane
-    /// per rotor: T_i = (T/Ω²)_i Ω_i², Q_i = (Q/Ω²)_i Ω_i², the motor (4.12)
-    /// J_r Ω̇_i = τ_M,i − Q_i with the drive τ_M = max(0, B_eff (Ω_c − Ω) + Q_h(Ω_c))
-    /// (see [`crate::actuator::Rotor`]), and the reactions on the body.
-    #[inline(always)]
-    fn rotor_wrench(&self, x: &[f64; STATE_LEN], cmd: &RotorCmd) -> (AppliedWrench, [f64; 4]) {
-        let k = f64x4::splat;
-        let m = &self.motor_fast;
-        // Ω ≥ 0 is enforced after every step; stages stay within O(h) of it.
-        let w = f64x4::new([x[ACT], x[ACT + 1], x[ACT + 2], x[ACT + 3]]);
-        let w2 = w * w;
-        let t = self.thrust_coef * w2;
-        let q = self.torque_coef * w2;
-        // The drive cannot brake: max(0, ·) (x > 0 ? x : 0, one maxpd).
-        let drive = (k(m.damping) * (cmd.omega - w) + cmd.hold_torque).fast_max(k(0.0));
-        let wdot = (drive - q) * k(m.inv_rotor_inertia);
-        // Reaction of rotor i on the body about b3, (4.12).
-        let reaction = (f64x4::new(YAW_SIGN) * (q + k(m.rotor_inertia) * wdot)).to_array();
-        let mut yaw = 0.0;
-        for r in reaction {
-            yaw += r;
-        }
-        let t = t.to_array();
-        // X layout (crate::vehicle::Mixer): τ1 = d(−T1 − T2 + T3 + T4), τ2 = d(−T1 + T2 + T3 − T4).
-        let d = self.mixer.arm_m;
-        let tau = [
-            d * (-t[0] - t[1] + t[2] + t[3]),
-            d * (-t[0] + t[1] + t[2] - t[3]),
-            yaw,
-        ];
-        (
-            AppliedWrench {
-                thrust_n: t[0] + t[1] + t[2] + t[3],
-                torque_nm: tau,
-                rotor_thrust_n: t,
-            },
-            wdot.to_array(),
-        )
-    }
-
-    /// The wrench applied at state `s` (for telemetry).
+    /// The wrench applied at state `s` (for the sensors and the telemetry).
     pub fn applied(&self, s: &PlantState, u: &ActuatorInput) -> AppliedWrench {
-        let (mut w, _) = self.wrench(&s.0, u, [0.0; 3]);
-        if !matches!(self.actuator, ActuatorConfig::Rotor) {
-            w.rotor_thrust_n = self.mixer.unclipped(w.thrust_n, w.torque_nm);
-        }
-        w
-    }
-
-    /// Rigid-body part of ẋ, (2.1)–(2.3), for thrust `thrust_n` (N) and body
-    /// torque `torque_nm` (N·m); returns ω̇ (rad/s²).
-    #[inline(always)]
-    fn rigid_body_derivative(
-        &self,
-        x: &[f64; STATE_LEN],
-        thrust_n: f64,
-        torque_nm: Vec3,
-        d: &mut [f64; STATE_LEN],
-    ) -> Vec3 {
-        let q = Quat([x[6], x[7], x[8], x[9]]);
-        let w = [x[10], x[11], x[12]];
-        // (2.1) m r̈ = −m g n3 + f b3
-        let b3 = q.b3_world();
-        let acc = thrust_n * self.inv_mass;
-        d[0] = x[3];
-        d[1] = x[4];
-        d[2] = x[5];
-        d[3] = acc * b3[0];
-        d[4] = acc * b3[1];
-        d[5] = acc * b3[2] - self.gravity;
-        // (2.2)
-        let qd = q.derivative(w);
-        d[6..10].copy_from_slice(&qd);
-        // (2.3) J ω̇ = −ω × Jω + τ
-        let jw = hadamard(self.inertia, w);
-        let c = cross(w, jw);
-        let wdot = [
-            (torque_nm[0] - c[0]) * self.inertia_inv[0],
-            (torque_nm[1] - c[1]) * self.inertia_inv[1],
-            (torque_nm[2] - c[2]) * self.inertia_inv[2],
-        ];
-        d[10..13].copy_from_slice(&wdot);
-        wdot
-    }
-
-    /// ẋ for the rotor-level model: the body (2.1)–(2.3) driven by the four
-    /// rotors, and the motor dynamics (4.12). The same arithmetic as
-    /// [`Plant::derivative`] with the actuator dispatch hoisted out of RK4.
-    #[inline(always)]
-    fn derivative_rotor(&self, x: &[f64; STATE_LEN], cmd: &RotorCmd, d: &mut [f64; STATE_LEN]) {
-        let (wr, rotor_dot) = self.rotor_wrench(x, cmd);
-        self.rigid_body_derivative(x, wr.thrust_n, wr.torque_nm, d);
-        d[ACT..ACT + 4].copy_from_slice(&rotor_dot);
-    }
-
-    /// ẋ of the full state (2.1)–(2.3) plus the actuator model.
-    #[inline(always)]
-    fn derivative(&self, x: &[f64; STATE_LEN], u: &ActuatorInput, d: &mut [f64; STATE_LEN]) {
-        let w = [x[10], x[11], x[12]];
-        let (wr, rotor_dot) = self.wrench(x, u, [0.0; 3]);
-        let wdot = self.rigid_body_derivative(x, wr.thrust_n, wr.torque_nm, d);
-        match &self.actuator {
-            ActuatorConfig::Ideal => {}
-            ActuatorConfig::Lti { a_per_s, b_per_s } => {
-                for i in 0..3 {
-                    d[ACT + i] = -a_per_s[i] * x[ACT + i] + b_per_s[i] * u.torque_nm[i];
-                }
-            }
-            ActuatorConfig::Ltv4 {
-                theta,
-                a_min_per_s,
-                b_min_per_s,
-            } => {
-                for i in 0..3 {
-                    let t = &theta[i];
-                    let a =
-                        (t[0] + t[1] * u.omega_d[i] + t[2] * u.omega_d_dot[i]).max(*a_min_per_s);
-                    let b =
-                        (t[3] + t[4] * u.omega_d[i] + t[5] * u.omega_d_dot[i]).max(*b_min_per_s);
-                    d[ACT + i] = -a * x[ACT + i] + b * u.torque_nm[i];
-                }
-            }
-            ActuatorConfig::Ltv5 {
-                theta,
-                eps1,
-                eps2,
-                a_min_per_s,
-                b_min_per_s,
-            } => {
-                let wa = crate::math::dot(w, u.axis);
-                let wda = crate::math::dot(wdot, u.axis);
-                let p1 = wa / (1.0 + eps1 * eps1 * wa * wa).sqrt();
-                let p2 = wda / (1.0 + eps2 * eps2 * wda * wda).sqrt();
-                let a = (theta[0] + theta[1] * p1 + theta[2] * p2).max(*a_min_per_s);
-                let b = (theta[3] + theta[4] * p1 + theta[5] * p2).max(*b_min_per_s);
-                for i in 0..3 {
-                    d[ACT + i] = -a * x[ACT + i] + b * u.torque_nm[i];
-                }
-            }
-            ActuatorConfig::Rotor => {
-                d[ACT..ACT + 4].copy_from_slice(&rotor_dot);
-            }
-        }
+        self.actuator.applied(&s.0, u, &self.mixer)
     }
 
     /// One RK4 step of `dt` with the input held; renormalises the quaternion
-    /// and refreshes the rotor loads for the next step.
+    /// and lets the actuator model finish the step (rotor limits and loads).
     #[inline]
     pub fn step(&mut self, s: &mut PlantState, u: &ActuatorInput) {
-        // One function per path: sharing one body (and its register
-        // allocation) made the lighter models pay for the rotor model's code.
-        if matches!(self.actuator, ActuatorConfig::Rotor) {
-            self.step_rotor(s, u);
-        } else {
-            self.step_lumped(s, u);
-        }
-    }
-
-    #[inline(never)]
-    fn step_rotor(&mut self, s: &mut PlantState, u: &ActuatorInput) {
-        let mut out = self.rk4::<true>(&s.0, u);
-        let q = Quat([out[6], out[7], out[8], out[9]]).normalized();
-        out[6..10].copy_from_slice(&q.0);
-        let wmax = self.max_rotor_speed() * 1.05;
-        for w in &mut out[ACT..ACT + 4] {
-            // clamp(0, wmax), NaN kept out of the comparison chain.
-            *w = if *w > 0.0 { w.min(wmax) } else { 0.0 };
-        }
-        s.0 = out;
-        // Inflow-dependent coefficients: refreshed every LOAD_EVERY steps
-        // (1 ms at the default step), held in between.
-        self.steps_since_loads += 1;
-        if self.steps_since_loads >= LOAD_EVERY {
-            self.steps_since_loads = 0;
-            self.refresh_rotor_loads(s);
-        }
-    }
-
-    /// The ideal and lag models (no inflow-dependent loads to refresh).
-    #[inline(never)]
-    fn step_lumped(&mut self, s: &mut PlantState, u: &ActuatorInput) {
-        let mut out = self.rk4::<false>(&s.0, u);
-        let q = Quat([out[6], out[7], out[8], out[9]]).normalized();
-        out[6..10].copy_from_slice(&q.0);
-        s.0 = out;
-        self.steps_since_loads += 1;
-        if self.steps_since_loads >= LOAD_EVERY {
-            self.steps_since_loads = 0;
+        let (b, h, h6) = (&self.body, self.dt, self.dt_over_6);
+        match &mut self.actuator {
+            Actuator::Ideal(a) => rk4::step(b, a, h, h6, s, u),
+            Actuator::Lti(a) => rk4::step(b, a, h, h6, s, u),
+            Actuator::Ltv4(a) => rk4::step(b, a, h, h6, s, u),
+            Actuator::Ltv5(a) => rk4::step(b, a, h, h6, s, u),
+            Actuator::Rotor(a) => rk4::step(b, a, h, h6, s, u),
         }
     }
 }
@@ -542,7 +157,7 @@ impl Plant {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::{dot, norm};
+    use crate::math::{dot, hadamard, norm};
     use crate::vehicle::builtin;
 
     fn plant(act: ActuatorConfig) -> Plant {
@@ -560,11 +175,11 @@ mod tests {
     #[test]
     fn torque_free_body_conserves_momentum_and_energy() {
         let mut p = plant(ActuatorConfig::Ideal);
-        p.gravity = 0.0;
+        p.body.gravity = 0.0;
         let mut s = p.hover_state([0.0, 0.0, 0.0]);
         // Spin mostly about the intermediate axis region: a tumbling, non-trivial motion.
         s.0[10..13].copy_from_slice(&[3.0, 20.0, -7.0]);
-        let j = p.inertia;
+        let j = p.body.inertia;
         let energy =
             |s: &PlantState| 0.5 * dot(s.omega_body_rad_s(), hadamard(j, s.omega_body_rad_s()));
         let momentum = |s: &PlantState| {
@@ -624,7 +239,7 @@ mod tests {
             ..Default::default()
         };
         let applied = p.applied(&s, &u);
-        let weight = p.mass_kg * p.gravity;
+        let weight = p.body.mass_kg * p.body.gravity;
         assert!(
             (applied.thrust_n - weight).abs() < 1e-9 * weight,
             "{} vs {weight}",

@@ -17,7 +17,7 @@ pub use run::{
 
 use run::TelemetryRecorder;
 
-use crate::actuator::{ActuatorConfig, ActuatorInput};
+use crate::actuator::ActuatorInput;
 use crate::analysis::{ManeuverMetrics, Metrics};
 use crate::config::{ResolvedConfig, RunConfig};
 use crate::control::{ControlInput, Controller, HoldTarget, RegularController};
@@ -114,7 +114,7 @@ fn simulate_inner(
         thrust_n: hover_thrust,
         ..Default::default()
     };
-    if matches!(plant.actuator, ActuatorConfig::Rotor) {
+    if plant.rotors().is_some() {
         cmd.rotor_speed_cmd_rad_s = state.rotor_speed_rad_s();
     }
     let mut saturated = [false; 4];
@@ -292,12 +292,8 @@ fn simulate_inner(
             cmd.omega_d = reference.omega_d;
             cmd.omega_d_dot = reference.omega_d_dot;
             cmd.axis = reference.axis;
-            if matches!(plant.actuator, ActuatorConfig::Rotor) {
-                let wmax = plant.max_rotor_speed();
-                for i in 0..4 {
-                    cmd.rotor_speed_cmd_rad_s[i] =
-                        plant.hover_speed_for_thrust(alloc.thrust_n[i]).min(wmax);
-                }
+            if let Some(rotors) = plant.rotors() {
+                cmd.rotor_speed_cmd_rad_s = rotors.speed_commands(alloc.thrust_n);
             }
             // Discrete PFM (4.48) on control samples, with the true ω.
             if phase.is_aerobatic() {

@@ -1,5 +1,232 @@
-//! The rotor-level truth (MODEL.md §1, Chapter 4.1.3).
+//! The rotor-level truth (MODEL.md §1, Chapter 4.1.3): four rotors in X
+//! configuration whose thrust T_i = (T/Ω²)_i Ω_i² and drag moment
+//! Q_i = (Q/Ω²)_i Ω_i² (4.13) follow each rotor's own inflow ([`RotorAero`]),
+//! driven by motors with their own dynamics (4.12) ([`MotorModel`]). Its
+//! states are the four rotor speeds Ω.
+//!
+//! The coefficients T/Ω² and Q/Ω² are recomputed every [`LOAD_EVERY`] physics
+//! steps and held in between; Ω itself is integrated by RK4 at every step.
 
 mod aero;
+mod motor;
 
-pub use aero::{MotorModel, RotorAero, RotorLoad, RotorLoads4, hub_climb_velocities, induced_ratio_descent};
+pub use aero::{RotorAero, RotorLoad, RotorLoads4, hub_climb_velocities, induced_ratio_descent};
+pub use motor::MotorModel;
+
+use super::{ActuatorInput, ActuatorModel, AppliedWrench};
+use crate::error::{FieldError, FieldResult};
+use crate::math::Vec3;
+use crate::plant::{ACT, PlantState, RigidBody, STATE_LEN};
+use crate::vehicle::{Mixer, Vehicle, YAW_SIGN};
+use wide::f64x4;
+
+/// Physics steps between two evaluations of the rotor aerodynamics.
+pub const LOAD_EVERY: u32 = 2;
+
+/// Motor constants of (4.12) laid out for the inner loop ([`MotorModel`]).
+#[derive(Debug, Clone, Copy, Default)]
+struct MotorFast {
+    damping: f64,
+    hover_torque_per_omega2: f64,
+    rotor_inertia: f64,
+    inv_rotor_inertia: f64,
+}
+
+/// The speed commands of one step and the hover drive torque they call for,
+/// Q_h(Ω_c) = k_m k_f Ω_c² (4.12), one lane per rotor.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RotorCmd {
+    omega: f64x4,
+    hold_torque: f64x4,
+}
+
+impl RotorCmd {
+    #[inline(always)]
+    fn new(m: &MotorFast, u: &ActuatorInput) -> RotorCmd {
+        let omega = f64x4::new(u.rotor_speed_cmd_rad_s);
+        RotorCmd {
+            omega,
+            hold_torque: f64x4::splat(m.hover_torque_per_omega2) * omega * omega,
+        }
+    }
+}
+
+/// The four rotors: aerodynamic and motor constants, and the inflow-dependent
+/// coefficients held over the current step.
+#[derive(Debug, Clone)]
+pub struct Rotors {
+    aero: RotorAero,
+    motor: MotorModel,
+    motor_fast: MotorFast,
+    hubs: [Vec3; 4],
+    /// Moment arm d of the X layout, m.
+    arm_m: f64,
+    /// Per-rotor T/Ω² and Q/Ω² held over the current step, one lane per rotor.
+    thrust_coef: f64x4,
+    torque_coef: f64x4,
+    lambda_i: [f64; 4],
+    steps_since_loads: u32,
+}
+
+impl Rotors {
+    /// The rotors of `v`; an error when the rotor inertia is too small for
+    /// the motor's time constant (no positive damping).
+    pub fn new(
+        v: &Vehicle,
+        gravity_m_s2: f64,
+        air_density_kg_m3: f64,
+        mixer: &Mixer,
+    ) -> FieldResult<Rotors> {
+        let Some(motor) = MotorModel::new(v, gravity_m_s2) else {
+            return Err(FieldError::new(
+                "vehicle.rotor_inertia.value",
+                v.rotor_inertia_kg_m2,
+                "large enough that the motor's damping is positive: rotor_inertia/motor_time_constant > 2*Q_hover/Omega_hover",
+            ));
+        };
+        Ok(Rotors {
+            aero: RotorAero::new(v, air_density_kg_m3),
+            motor_fast: MotorFast {
+                damping: motor.damping,
+                hover_torque_per_omega2: motor.hover_torque_per_omega2,
+                rotor_inertia: motor.rotor_inertia_kg_m2,
+                inv_rotor_inertia: 1.0 / motor.rotor_inertia_kg_m2,
+            },
+            motor,
+            hubs: mixer.hub_positions(),
+            arm_m: mixer.arm_m,
+            thrust_coef: f64x4::splat(0.0),
+            torque_coef: f64x4::splat(0.0),
+            lambda_i: [0.0; 4],
+            steps_since_loads: 0,
+        })
+    }
+
+    /// Rotor speed that gives thrust `t` in hover, rad/s.
+    pub fn hover_speed_for_thrust(&self, t: f64) -> f64 {
+        let kf = self.aero.rho_a_r2 * self.aero.ct_hover;
+        (t.max(0.0) / kf).sqrt()
+    }
+
+    /// The maximum rotor speed, rad/s.
+    pub fn max_speed_rad_s(&self) -> f64 {
+        self.motor.max_speed_rad_s
+    }
+
+    /// Speed commands for the allocated rotor thrusts: each rotor's hover
+    /// speed for its thrust, clipped to the maximum speed, rad/s.
+    pub fn speed_commands(&self, rotor_thrust_n: [f64; 4]) -> [f64; 4] {
+        let wmax = self.max_speed_rad_s();
+        rotor_thrust_n.map(|t| self.hover_speed_for_thrust(t).min(wmax))
+    }
+
+    /// Recomputes the inflow-dependent rotor coefficients at the step's
+    /// start. Inlined into the step: the next step waits on the result, and
+    /// a call boundary makes the state round-trip through memory.
+    #[inline(always)]
+    fn refresh_loads(&mut self, s: &PlantState) {
+        let q = s.q_world_from_body();
+        let vb = q.rotate_inv(s.vel_world_m_s());
+        let vc = hub_climb_velocities(vb, s.omega_body_rad_s(), &self.hubs);
+        let l = self.aero.loads4(s.rotor_speed_rad_s(), vc, self.lambda_i);
+        self.lambda_i = l.lambda_i;
+        self.thrust_coef = f64x4::new(l.thrust_per_omega2);
+        self.torque_coef = f64x4::new(l.torque_per_omega2);
+    }
+
+    /// The rotor-level wrench and rotor accelerations at state `x`, one lane
+    /// per rotor: T_i = (T/Ω²)_i Ω_i², Q_i = (Q/Ω²)_i Ω_i² (4.13), the motor
+    /// (4.12) J_r Ω̇_i = τ_M,i − Q_i with the drive
+    /// τ_M = max(0, B_eff (Ω_c − Ω) + Q_h(Ω_c)) ([`MotorModel`]), and the
+    /// reactions on the body.
+    #[inline(always)]
+    fn wrench(&self, x: &[f64; STATE_LEN], cmd: &RotorCmd) -> (AppliedWrench, [f64; 4]) {
+        let k = f64x4::splat;
+        let m = &self.motor_fast;
+        // Ω ≥ 0 is enforced after every step; stages stay within O(h) of it.
+        let w = f64x4::new([x[ACT], x[ACT + 1], x[ACT + 2], x[ACT + 3]]);
+        let w2 = w * w;
+        let t = self.thrust_coef * w2;
+        let q = self.torque_coef * w2;
+        // The drive cannot brake: max(0, ·) (x > 0 ? x : 0, one maxpd).
+        let drive = (k(m.damping) * (cmd.omega - w) + cmd.hold_torque).fast_max(k(0.0));
+        let wdot = (drive - q) * k(m.inv_rotor_inertia);
+        // Reaction of rotor i on the body about b3, (4.12).
+        let reaction = (f64x4::new(YAW_SIGN) * (q + k(m.rotor_inertia) * wdot)).to_array();
+        let mut yaw = 0.0;
+        for r in reaction {
+            yaw += r;
+        }
+        let t = t.to_array();
+        // X layout (crate::vehicle::Mixer): τ1 = d(−T1 − T2 + T3 + T4), τ2 = d(−T1 + T2 + T3 − T4).
+        let d = self.arm_m;
+        let tau = [
+            d * (-t[0] - t[1] + t[2] + t[3]),
+            d * (-t[0] + t[1] + t[2] - t[3]),
+            yaw,
+        ];
+        (
+            AppliedWrench {
+                thrust_n: t[0] + t[1] + t[2] + t[3],
+                torque_nm: tau,
+                rotor_thrust_n: t,
+            },
+            wdot.to_array(),
+        )
+    }
+}
+
+impl ActuatorModel for Rotors {
+    type Command = RotorCmd;
+
+    /// The rotor commands' part of the drive torque, the same in all four
+    /// RK4 stages.
+    #[inline(always)]
+    fn command(&self, u: &ActuatorInput) -> RotorCmd {
+        RotorCmd::new(&self.motor_fast, u)
+    }
+
+    /// ẋ: the body (2.1)–(2.3) driven by the four rotors, and the motor
+    /// dynamics (4.12).
+    #[inline(always)]
+    fn derivative(
+        &self,
+        body: &RigidBody,
+        x: &[f64; STATE_LEN],
+        cmd: &RotorCmd,
+        d: &mut [f64; STATE_LEN],
+    ) {
+        let (wr, rotor_dot) = self.wrench(x, cmd);
+        body.derivative(x, wr.thrust_n, wr.torque_nm, d);
+        d[ACT..ACT + 4].copy_from_slice(&rotor_dot);
+    }
+
+    fn applied(&self, x: &[f64; STATE_LEN], u: &ActuatorInput, _mixer: &Mixer) -> AppliedWrench {
+        self.wrench(x, &RotorCmd::new(&self.motor_fast, u)).0
+    }
+
+    /// Every rotor at the hover speed of `rotor_thrust_n`, and the loads at
+    /// that state.
+    fn init_hover(&mut self, s: &mut PlantState, rotor_thrust_n: f64) {
+        let w = self.hover_speed_for_thrust(rotor_thrust_n);
+        s.0[ACT..ACT + 4].copy_from_slice(&[w; 4]);
+        self.refresh_loads(s);
+    }
+
+    /// Ω clipped to [0, 1.05 Ω_max]; the inflow-dependent coefficients
+    /// refreshed every [`LOAD_EVERY`] steps (1 ms at the default step), held
+    /// in between.
+    #[inline(always)]
+    fn end_step(&mut self, s: &mut PlantState) {
+        let wmax = self.max_speed_rad_s() * 1.05;
+        for w in &mut s.0[ACT..ACT + 4] {
+            // clamp(0, wmax), NaN kept out of the comparison chain.
+            *w = if *w > 0.0 { w.min(wmax) } else { 0.0 };
+        }
+        self.steps_since_loads += 1;
+        if self.steps_since_loads >= LOAD_EVERY {
+            self.steps_since_loads = 0;
+            self.refresh_loads(s);
+        }
+    }
+}
