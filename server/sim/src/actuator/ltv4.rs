@@ -4,9 +4,8 @@
 //! coefficients are scheduled on the reference. Its states are the lagged
 //! torque τ.
 
-use super::{ActuatorInput, ActuatorModel, AppliedWrench, lagged};
-use crate::plant::{ACT, RigidBody, STATE_LEN};
-use crate::vehicle::Mixer;
+use super::{ActuatorInput, LagRates};
+use crate::math::Vec3;
 
 /// θ per axis (rows) and the floors of a and b, 1/s.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -16,34 +15,16 @@ pub struct Ltv4 {
     pub b_min_per_s: f64,
 }
 
-impl ActuatorModel for Ltv4 {
-    type Command = ActuatorInput;
-
+impl LagRates for Ltv4 {
+    /// (4.5)–(4.6) of the command's ω_d and ω̇_d.
     #[inline(always)]
-    fn command(&self, u: &ActuatorInput) -> ActuatorInput {
-        *u
-    }
-
-    /// ẋ: the body driven by the lagged torque, and (4.4) with the
-    /// coefficients (4.5)–(4.6) of the command's ω_d and ω̇_d.
-    #[inline(always)]
-    fn derivative(
-        &self,
-        body: &RigidBody,
-        x: &[f64; STATE_LEN],
-        u: &ActuatorInput,
-        d: &mut [f64; STATE_LEN],
-    ) {
-        body.derivative(x, u.thrust_n, lagged::torque(x), d);
+    fn rates(&self, u: &ActuatorInput, _omega: Vec3, _omega_dot: Vec3) -> (Vec3, Vec3) {
+        let (mut a, mut b) = ([0.0; 3], [0.0; 3]);
         for i in 0..3 {
             let t = &self.theta[i];
-            let a = (t[0] + t[1] * u.omega_d[i] + t[2] * u.omega_d_dot[i]).max(self.a_min_per_s);
-            let b = (t[3] + t[4] * u.omega_d[i] + t[5] * u.omega_d_dot[i]).max(self.b_min_per_s);
-            d[ACT + i] = -a * x[ACT + i] + b * u.torque_nm[i];
+            a[i] = (t[0] + t[1] * u.omega_d[i] + t[2] * u.omega_d_dot[i]).max(self.a_min_per_s);
+            b[i] = (t[3] + t[4] * u.omega_d[i] + t[5] * u.omega_d_dot[i]).max(self.b_min_per_s);
         }
-    }
-
-    fn applied(&self, x: &[f64; STATE_LEN], u: &ActuatorInput, mixer: &Mixer) -> AppliedWrench {
-        lagged::applied(x, u, mixer)
+        (a, b)
     }
 }

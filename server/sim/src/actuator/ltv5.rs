@@ -4,10 +4,8 @@
 //! ω_a = ωᵀ a_f, ω̇_a = ω̇ᵀ a_f (true values, a_f the flip axis), clipped
 //! below at a_min, b_min. Its states are the lagged torque τ.
 
-use super::{ActuatorInput, ActuatorModel, AppliedWrench, lagged};
-use crate::math::dot;
-use crate::plant::{ACT, RigidBody, STATE_LEN};
-use crate::vehicle::Mixer;
+use super::{ActuatorInput, LagRates};
+use crate::math::{Vec3, dot};
 
 /// θ (shared by the three axes), ε1 (s/rad), ε2 (s²/rad) and the floors of
 /// a and b, 1/s.
@@ -20,39 +18,18 @@ pub struct Ltv5 {
     pub b_min_per_s: f64,
 }
 
-impl ActuatorModel for Ltv5 {
-    type Command = ActuatorInput;
-
+impl LagRates for Ltv5 {
+    /// (5.5)–(5.7) of the true ω and ω̇ along the command's flip axis, the
+    /// same on every axis.
     #[inline(always)]
-    fn command(&self, u: &ActuatorInput) -> ActuatorInput {
-        *u
-    }
-
-    /// ẋ: the body driven by the lagged torque, and (5.4) with the
-    /// coefficients (5.5)–(5.7) of the true ω and ω̇ along the axis.
-    #[inline(always)]
-    fn derivative(
-        &self,
-        body: &RigidBody,
-        x: &[f64; STATE_LEN],
-        u: &ActuatorInput,
-        d: &mut [f64; STATE_LEN],
-    ) {
-        let w = [x[10], x[11], x[12]];
-        let wdot = body.derivative(x, u.thrust_n, lagged::torque(x), d);
+    fn rates(&self, u: &ActuatorInput, omega: Vec3, omega_dot: Vec3) -> (Vec3, Vec3) {
         let (theta, eps1, eps2) = (&self.theta, self.eps1, self.eps2);
-        let wa = dot(w, u.axis);
-        let wda = dot(wdot, u.axis);
+        let wa = dot(omega, u.axis);
+        let wda = dot(omega_dot, u.axis);
         let p1 = wa / (1.0 + eps1 * eps1 * wa * wa).sqrt();
         let p2 = wda / (1.0 + eps2 * eps2 * wda * wda).sqrt();
         let a = (theta[0] + theta[1] * p1 + theta[2] * p2).max(self.a_min_per_s);
         let b = (theta[3] + theta[4] * p1 + theta[5] * p2).max(self.b_min_per_s);
-        for i in 0..3 {
-            d[ACT + i] = -a * x[ACT + i] + b * u.torque_nm[i];
-        }
-    }
-
-    fn applied(&self, x: &[f64; STATE_LEN], u: &ActuatorInput, mixer: &Mixer) -> AppliedWrench {
-        lagged::applied(x, u, mixer)
+        ([a; 3], [b; 3])
     }
 }

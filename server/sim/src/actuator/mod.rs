@@ -16,6 +16,7 @@ mod ltv5;
 mod rotor;
 
 pub use ideal::Ideal;
+pub use lagged::{LagRates, Lagged};
 pub use lti::Lti;
 pub use ltv4::Ltv4;
 pub use ltv5::Ltv5;
@@ -66,13 +67,28 @@ pub trait ActuatorModel {
     fn end_step(&mut self, _s: &mut PlantState) {}
 }
 
+/// `$body` with `$a` bound to the model inside the [`Actuator`] `$actuator`:
+/// one arm per model, each calling its own monomorphised code.
+macro_rules! for_model {
+    ($actuator:expr, $a:ident => $body:expr) => {
+        match $actuator {
+            $crate::actuator::Actuator::Ideal($a) => $body,
+            $crate::actuator::Actuator::Lti($a) => $body,
+            $crate::actuator::Actuator::Ltv4($a) => $body,
+            $crate::actuator::Actuator::Ltv5($a) => $body,
+            $crate::actuator::Actuator::Rotor($a) => $body,
+        }
+    };
+}
+pub(crate) use for_model;
+
 /// The actuator model of a run, one variant per model.
 #[derive(Debug, Clone)]
 pub enum Actuator {
     Ideal(Ideal),
-    Lti(Lti),
-    Ltv4(Ltv4),
-    Ltv5(Ltv5),
+    Lti(Lagged<Lti>),
+    Ltv4(Lagged<Ltv4>),
+    Ltv5(Lagged<Ltv5>),
     Rotor(Rotors),
 }
 
@@ -88,32 +104,32 @@ impl Actuator {
     ) -> FieldResult<Actuator> {
         Ok(match cfg {
             ActuatorConfig::Ideal => Actuator::Ideal(Ideal),
-            ActuatorConfig::Lti { a_per_s, b_per_s } => Actuator::Lti(Lti {
+            ActuatorConfig::Lti { a_per_s, b_per_s } => Actuator::Lti(Lagged(Lti {
                 a_per_s: *a_per_s,
                 b_per_s: *b_per_s,
-            }),
+            })),
             ActuatorConfig::Ltv4 {
                 theta,
                 a_min_per_s,
                 b_min_per_s,
-            } => Actuator::Ltv4(Ltv4 {
+            } => Actuator::Ltv4(Lagged(Ltv4 {
                 theta: *theta,
                 a_min_per_s: *a_min_per_s,
                 b_min_per_s: *b_min_per_s,
-            }),
+            })),
             ActuatorConfig::Ltv5 {
                 theta,
                 eps1,
                 eps2,
                 a_min_per_s,
                 b_min_per_s,
-            } => Actuator::Ltv5(Ltv5 {
+            } => Actuator::Ltv5(Lagged(Ltv5 {
                 theta: *theta,
                 eps1: *eps1,
                 eps2: *eps2,
                 a_min_per_s: *a_min_per_s,
                 b_min_per_s: *b_min_per_s,
-            }),
+            })),
             ActuatorConfig::Rotor => {
                 Actuator::Rotor(Rotors::new(v, gravity_m_s2, air_density_kg_m3, mixer)?)
             }
@@ -130,24 +146,12 @@ impl Actuator {
 
     /// [`ActuatorModel::applied`] of the model.
     pub fn applied(&self, x: &[f64; STATE_LEN], u: &ActuatorInput, mixer: &Mixer) -> AppliedWrench {
-        match self {
-            Actuator::Ideal(a) => a.applied(x, u, mixer),
-            Actuator::Lti(a) => a.applied(x, u, mixer),
-            Actuator::Ltv4(a) => a.applied(x, u, mixer),
-            Actuator::Ltv5(a) => a.applied(x, u, mixer),
-            Actuator::Rotor(a) => a.applied(x, u, mixer),
-        }
+        for_model!(self, a => a.applied(x, u, mixer))
     }
 
     /// [`ActuatorModel::init_hover`] of the model.
     pub fn init_hover(&mut self, s: &mut PlantState, rotor_thrust_n: f64) {
-        match self {
-            Actuator::Ideal(a) => a.init_hover(s, rotor_thrust_n),
-            Actuator::Lti(a) => a.init_hover(s, rotor_thrust_n),
-            Actuator::Ltv4(a) => a.init_hover(s, rotor_thrust_n),
-            Actuator::Ltv5(a) => a.init_hover(s, rotor_thrust_n),
-            Actuator::Rotor(a) => a.init_hover(s, rotor_thrust_n),
-        }
+        for_model!(self, a => a.init_hover(s, rotor_thrust_n))
     }
 }
 
@@ -298,4 +302,3 @@ pub struct AppliedWrench {
     pub torque_nm: Vec3,
     pub rotor_thrust_n: [f64; 4],
 }
-

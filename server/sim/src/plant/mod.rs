@@ -13,7 +13,7 @@ pub use state::{PlantState, STATE_LEN};
 
 use serde::{Deserialize, Serialize};
 
-use crate::actuator::{ActuatorConfig, ActuatorInput, Actuator, AppliedWrench, Rotors};
+use crate::actuator::{Actuator, ActuatorConfig, ActuatorInput, AppliedWrench, Rotors, for_model};
 use crate::error::{FieldResult, check_positive, check_range};
 use crate::math::Vec3;
 use crate::vehicle::{Mixer, Vehicle};
@@ -144,13 +144,7 @@ impl Plant {
     #[inline]
     pub fn step(&mut self, s: &mut PlantState, u: &ActuatorInput) {
         let (b, h, h6) = (&self.body, self.dt, self.dt_over_6);
-        match &mut self.actuator {
-            Actuator::Ideal(a) => rk4::step(b, a, h, h6, s, u),
-            Actuator::Lti(a) => rk4::step(b, a, h, h6, s, u),
-            Actuator::Ltv4(a) => rk4::step(b, a, h, h6, s, u),
-            Actuator::Ltv5(a) => rk4::step(b, a, h, h6, s, u),
-            Actuator::Rotor(a) => rk4::step(b, a, h, h6, s, u),
-        }
+        for_model!(&mut self.actuator, a => rk4::step(b, a, h, h6, s, u));
     }
 }
 
