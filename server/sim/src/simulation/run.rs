@@ -5,10 +5,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::math::Vec3;
+use crate::actuator::{ActuatorInput, AppliedWrench};
 use crate::analysis::Metrics;
 use crate::maneuver::Phase;
-use crate::actuator::{ActuatorInput, AppliedWrench};
+use crate::math::Vec3;
 use crate::plant::PlantState;
 use crate::sensing::SensorReading;
 
