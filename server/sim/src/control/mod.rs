@@ -3,6 +3,11 @@
 //! adaptive, geometric) plug in without touching it. A controller sees the
 //! sensor outputs, the state estimate, the reference and its own parameters
 //! — never the truth model.
+//!
+//! Beside the controllers: `parameter_estimation.rs` (the RLS, projections
+//! and regressor helpers the adaptive designs share) and `torque_observer.rs`
+//! (the τ estimate of the torque-feedback designs). The catalogue of gains is
+//! `gains.rs`.
 
 mod adaptive;
 mod backstepping;
@@ -17,23 +22,23 @@ mod torque_observer;
 
 pub use adaptive::{AdaptiveController, AdaptiveGains};
 pub use backstepping::{BacksteppingController, BacksteppingGains};
-pub use parameter_estimation::{Axes, Projection, Rls, SuperEllipsoid, project_box, psi};
 pub use gains::{ControllerInfo, GainSpec, controller_catalog};
 pub use geometric::{GeometricController, GeometricGains};
 pub use linear::{LinearController, LinearGains};
 pub use lyapunov::{LyapunovController, LyapunovGains, omega_dot_from_torque};
 pub use modular::{ModularController, ModularGains};
-pub use torque_observer::{Differentiator, TorqueObserver};
+pub use parameter_estimation::{Axes, Projection, Rls, SuperEllipsoid, project_box, psi};
 pub use regular::{HoldTarget, RegularController, RegularGains};
+pub use torque_observer::{Differentiator, TorqueObserver};
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::FieldResult;
-use crate::sensing::StateEstimate;
+use crate::maneuver::Phase;
 use crate::maneuver::Reference;
 use crate::math::{Quat, Vec3};
-use crate::maneuver::Phase;
 use crate::sensing::SensorReading;
+use crate::sensing::StateEstimate;
 use crate::vehicle::Vehicle;
 
 /// Everything a controller may look at in one control period.
