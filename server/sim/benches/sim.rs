@@ -76,10 +76,10 @@ fn bench_steps(c: &mut Criterion) {
 /// sensors). Target (issue 6): the slowest keeps the run under 2 ms.
 fn bench_controllers(c: &mut Criterion) {
     use aerobat_sim::control::{ControlInput, ControllerConfig};
-    use aerobat_sim::sensing::StateEstimate;
     use aerobat_sim::maneuver::Reference;
     use aerobat_sim::math::Quat;
     use aerobat_sim::sensing::SensorReading;
+    use aerobat_sim::sensing::StateEstimate;
     let v = aerobat_sim::vehicle::builtin("crazyflie2").expect("shipped");
     let est = StateEstimate {
         q_world_from_body: Quat::IDENTITY,

@@ -13,8 +13,7 @@ fn main() {
     let mut cfg = aerobat_sim::RunConfig::from_json(&text).expect("valid preset");
     if let Some(p) = args.get(3) {
         let v = cfg.vehicle.resolve().expect("vehicle");
-        cfg.plant.actuator =
-            aerobat_sim::ActuatorConfig::default_named(p, &v).expect("plant");
+        cfg.plant.actuator = aerobat_sim::ActuatorConfig::default_named(p, &v).expect("plant");
     }
     if let Some(s) = args.get(4) {
         cfg.sensors.mode = if s == "ideal" {
@@ -28,9 +27,8 @@ fn main() {
     }
     if let Some(c) = args.get(6) {
         let v = cfg.vehicle.resolve().expect("vehicle");
-        cfg.controller = Some(
-            aerobat_sim::control::ControllerConfig::default_named(c, &v).expect("controller"),
-        );
+        cfg.controller =
+            Some(aerobat_sim::control::ControllerConfig::default_named(c, &v).expect("controller"));
     }
     if let Ok(json) = std::env::var("CONTROLLER_JSON") {
         cfg.controller = Some(serde_json::from_str(&json).expect("controller JSON"));

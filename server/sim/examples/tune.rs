@@ -15,9 +15,9 @@
 //! statistic) and the screen is unchanged. Grids are written as JSON lines by
 //! any script (the keys are those of the presets under assets/presets/gains/).
 
+use aerobat_sim::ActuatorConfig;
 use aerobat_sim::RunConfig;
 use aerobat_sim::control::ControllerConfig;
-use aerobat_sim::ActuatorConfig;
 use aerobat_sim::sensing::SensorMode;
 
 const MANEUVERS: [&str; 3] = ["triple-flip", "cobra", "mixed-flip"];

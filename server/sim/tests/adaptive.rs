@@ -5,17 +5,17 @@
 
 #![allow(clippy::unwrap_used)]
 
+use aerobat_sim::actuator::{ActuatorConfig, ActuatorInput};
 use aerobat_sim::control::{
     AdaptiveController, AdaptiveGains, ControlInput, Controller, ControllerConfig,
     LinearController, LyapunovController, LyapunovGains, ModularController, ModularGains,
     Projection, SuperEllipsoid, omega_dot_from_torque, psi,
 };
-use aerobat_sim::sensing::StateEstimate;
 use aerobat_sim::maneuver::Reference;
 use aerobat_sim::math::{Quat, Vec3};
-use aerobat_sim::actuator::{ActuatorConfig, ActuatorInput};
 use aerobat_sim::plant::{Plant, PlantConfig, PlantState};
 use aerobat_sim::sensing::SensorReading;
+use aerobat_sim::sensing::StateEstimate;
 use aerobat_sim::{Phase, RunConfig, vehicle};
 
 /// A rich reference about b1, starting at ω_d = 0: five sines (amplitude
@@ -856,12 +856,8 @@ fn estimates_stay_in_their_sets_in_flight() {
                 let mut c = kind(k);
                 if axes_all {
                     match &mut c {
-                        ControllerConfig::Adaptive(g) => {
-                            g.axes = aerobat_sim::control::Axes::All
-                        }
-                        ControllerConfig::Lyapunov(g) => {
-                            g.axes = aerobat_sim::control::Axes::All
-                        }
+                        ControllerConfig::Adaptive(g) => g.axes = aerobat_sim::control::Axes::All,
+                        ControllerConfig::Lyapunov(g) => g.axes = aerobat_sim::control::Axes::All,
                         ControllerConfig::Modular(g) => g.axes = aerobat_sim::control::Axes::All,
                         _ => unreachable!(),
                     }

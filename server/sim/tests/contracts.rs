@@ -4,10 +4,10 @@
 #![allow(clippy::unwrap_used)] // test helpers outside #[test] fns may unwrap too
 
 use aerobat_sim::control::{Axes, ControlInput, ControllerConfig};
-use aerobat_sim::sensing::StateEstimate;
 use aerobat_sim::maneuver::Reference;
 use aerobat_sim::math::Quat;
 use aerobat_sim::sensing::SensorReading;
+use aerobat_sim::sensing::StateEstimate;
 use aerobat_sim::{Phase, vehicle};
 
 fn every_controller() -> Vec<ControllerConfig> {

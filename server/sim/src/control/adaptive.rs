@@ -30,8 +30,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::parameter_estimation::{Axes, Rls, advance_v, backstep_terms};
 use super::lyapunov::{check_box, check_core};
+use super::parameter_estimation::{Axes, Rls, advance_v, backstep_terms};
 use super::{ControlInput, Controller, LinearController};
 use crate::error::{FieldResult, check_positive, check_range};
 use crate::math::{Vec3, cross, hadamard, sub};

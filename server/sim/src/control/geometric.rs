@@ -148,8 +148,8 @@ impl Controller for GeometricController {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::norm;
     use crate::actuator::{ActuatorConfig, ActuatorInput};
+    use crate::math::norm;
     use crate::plant::{Plant, PlantConfig};
     use crate::vehicle::Vehicle;
 

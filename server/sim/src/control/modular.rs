@@ -28,8 +28,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::parameter_estimation::{Axes, Rls, advance_v, backstep_terms, psi};
 use super::lyapunov::{check_box, check_core};
+use super::parameter_estimation::{Axes, Rls, advance_v, backstep_terms, psi};
 use super::torque_observer::{Differentiator, TorqueObserver};
 use super::{ControlInput, Controller};
 use crate::error::{FieldResult, check_positive, check_range};

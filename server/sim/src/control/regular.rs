@@ -14,8 +14,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{FieldResult, check_range};
-use crate::sensing::StateEstimate;
 use crate::math::Vec3;
+use crate::sensing::StateEstimate;
 use crate::vehicle::Vehicle;
 
 /// Gains of the six PIDs.

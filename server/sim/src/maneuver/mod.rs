@@ -13,7 +13,7 @@ pub use feasibility::{
 };
 pub use phases::Phase;
 pub use plan::{
-    MAX_ANGLE_RAD, MAX_OMEGA_RAD_S, MAX_SEGMENTS, Maneuver, ManeuverPlan, ProfileSample,
-    Reference, Segment, SpeedProfile, SubRotation, axis_alignment, flipping_angle, unwrap_angle,
+    MAX_ANGLE_RAD, MAX_OMEGA_RAD_S, MAX_SEGMENTS, Maneuver, ManeuverPlan, ProfileSample, Reference,
+    Segment, SpeedProfile, SubRotation, axis_alignment, flipping_angle, unwrap_angle,
 };
 pub use schedule::{ManeuverTimes, Schedule};

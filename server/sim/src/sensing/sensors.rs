@@ -8,9 +8,9 @@
 use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
 
+use super::noise::Gauss;
 use crate::error::{FieldResult, check_range};
 use crate::math::Vec3;
-use super::noise::Gauss;
 
 /// Ideal or realistic sensors.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

@@ -6,4 +6,6 @@ mod mixer;
 mod parameters;
 
 pub use mixer::{Allocation, Mixer, ROTOR_XY, YAW_SIGN};
-pub use parameters::{Quantity, Quantity3, Vehicle, VehicleFile, builtin, builtin_file, builtin_ids};
+pub use parameters::{
+    Quantity, Quantity3, Vehicle, VehicleFile, builtin, builtin_file, builtin_ids,
+};

@@ -1,7 +1,7 @@
 //! Catalogue: health, vehicles, shipped presets, controllers and gains.
 
-use aerobat_sim::control::controller_catalog;
 use aerobat_sim::PlantConfig;
+use aerobat_sim::control::controller_catalog;
 use aerobat_sim::vehicle::{VehicleFile, builtin_file, builtin_ids};
 use axum::Json;
 use axum::extract::State;

@@ -5,9 +5,9 @@
 //! admitted run), so it counts against the same per-client and total limits
 //! as `POST /api/simulate`. Every figure in the answer is a simulation.
 
+use aerobat_sim::ActuatorConfig;
 use aerobat_sim::analysis::{BakeOff, bake_off};
 use aerobat_sim::control::ControllerConfig;
-use aerobat_sim::ActuatorConfig;
 use aerobat_sim::sensing::SensorMode;
 use axum::Json;
 use axum::extract::State;
@@ -68,9 +68,7 @@ pub async fn compare(
     let ticket = s.runs.admit(client.0)?;
     let table = s
         .runs
-        .run(ticket, move || {
-            bake_off(&cfg, &controllers, runs, seed)
-        })
+        .run(ticket, move || bake_off(&cfg, &controllers, runs, seed))
         .await??;
     Ok(Json(table))
 }

@@ -1,9 +1,9 @@
 //! `POST /api/maneuvers/check`: feasibility of a maneuver for a vehicle and
 //! its sampled reference profile, so the editor draws it without computing it.
 
-use aerobat_sim::maneuver::{FeasibilityReport, check_feasibility, max_angular_acceleration};
-use aerobat_sim::maneuver::Maneuver;
 use aerobat_sim::PlantConfig;
+use aerobat_sim::maneuver::Maneuver;
+use aerobat_sim::maneuver::{FeasibilityReport, check_feasibility, max_angular_acceleration};
 use aerobat_sim::{FlightPlan, VehicleSpec};
 use axum::Json;
 use serde::{Deserialize, Serialize};
@@ -136,9 +136,7 @@ pub async fn check(ApiJson(req): ApiJson<CheckRequest>) -> ApiResult<Json<CheckR
                 omega_max_rad_s: s.profile.omega_max,
                 theta_g_rad: s.profile.theta_g,
                 peak_accel_rad_s2: s.profile.peak_acceleration(),
-                max_accel_rad_s2: finite_or_max(max_angular_acceleration(
-                    &vehicle, g, s.axis,
-                )),
+                max_accel_rad_s2: finite_or_max(max_angular_acceleration(&vehicle, g, s.axis)),
             }
         })
         .collect();

@@ -2,8 +2,8 @@
 //! delete, history, fork with provenance, import and export. Writes need the
 //! owner token returned at creation (`Authorization: Bearer <token>`).
 
-use aerobat_sim::RunConfig;
 use aerobat_sim::CONFIG_SCHEMA_VERSION;
+use aerobat_sim::RunConfig;
 use axum::Json;
 use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, StatusCode, header};

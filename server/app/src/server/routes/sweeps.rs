@@ -7,8 +7,8 @@
 use std::sync::Arc;
 
 use aerobat_lmi::{Grid, GridFile, LmiError, Shard, SweepRow};
-use aerobat_sim::FieldError;
 use aerobat_sim::ActuatorConfig;
+use aerobat_sim::FieldError;
 use axum::body::Body;
 use axum::extract::ws::rejection::WebSocketUpgradeRejection;
 use axum::extract::ws::{CloseFrame, Message, WebSocket, WebSocketUpgrade, close_code};
