@@ -10,7 +10,7 @@
 //! run ([`crate::excitation`]) are computed from the full-rate record before
 //! downsampling.
 
-use aerobat_sim::controller::excitation::AxisExcitation;
+use aerobat_sim::analysis::AxisExcitation;
 use aerobat_sim::{Crash, ExitStatus, Internals, Metrics, PhaseSpan, Run, Telemetry};
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};

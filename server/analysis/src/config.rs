@@ -1,7 +1,7 @@
 //! The one parser of run configurations, shared by the command line (a
 //! preset file) and the HTTP and WebSocket API (a JSON value inside a
 //! request): older schema versions are migrated
-//! ([`aerobat_sim::migrate::migrate_config`]), the document is deserialised
+//! ([`aerobat_sim::migrate_config`]), the document is deserialised
 //! with errors naming the field path (`maneuver.segments[0].axis`), and
 //! [`load`] resolves it ([`RunConfig::resolve`]: validation and defaults)
 //! once. A front end that changes the configuration after parsing (a
@@ -15,7 +15,7 @@ use serde_json::Value;
 /// A configuration document (JSON value) → its [`RunConfig`], migrated to
 /// the current schema; not yet resolved.
 pub fn parse(mut doc: Value) -> FieldResult<RunConfig> {
-    aerobat_sim::migrate::migrate_config(&mut doc)?;
+    aerobat_sim::migrate_config(&mut doc)?;
     from_value(doc)
 }
 
@@ -182,16 +182,16 @@ mod tests {
         let r = load(doc).expect("resolves");
         let want = serde_json::to_string(&aerobat_sim::simulate(&r.config).expect("flies"))
             .expect("serialises");
-        let run = aerobat_sim::sim::simulate_resolved(&r).expect("flies");
+        let run = aerobat_sim::simulation::simulate_resolved(&r).expect("flies");
         assert_eq!(serde_json::to_string(&run).expect("serialises"), want);
         let go = AtomicBool::new(false);
-        let run = aerobat_sim::sim::simulate_resolved_cancellable(&r, &go)
+        let run = aerobat_sim::simulation::simulate_resolved_cancellable(&r, &go)
             .expect("flies")
             .expect("not cancelled");
         assert_eq!(serde_json::to_string(&run).expect("serialises"), want);
         let stop = AtomicBool::new(true);
         assert!(
-            aerobat_sim::sim::simulate_resolved_cancellable(&r, &stop)
+            aerobat_sim::simulation::simulate_resolved_cancellable(&r, &stop)
                 .expect("valid")
                 .is_none()
         );

@@ -2,7 +2,7 @@
 //! [`excitation_of_run`] from the regressor the adaptive controllers record
 //! (`Run.internals`), over the run's maneuver phases.
 
-use aerobat_sim::controller::excitation::{AxisExcitation, excitation_of_run};
+use aerobat_sim::analysis::{AxisExcitation, excitation_of_run};
 use aerobat_sim::{Phase, Run};
 
 /// Default window T0 of the PE figures, s (Table 4.1's value for the triple

@@ -12,7 +12,7 @@
 //! `crashed` then covers the flight up to that point.
 
 use aerobat_lmi::{GainPoint, PointHook, SubproblemSolution};
-use aerobat_sim::controller::{ControllerConfig, LinearGains};
+use aerobat_sim::control::{ControllerConfig, LinearGains};
 use aerobat_sim::{RunConfig, simulate};
 
 /// Settle flown after the maneuver for ρ_sim, s (when the preset's is longer).

@@ -1,14 +1,15 @@
 //! The catalogue of run settings other than the controllers' gains (those
-//! are in [`crate::controller::controller_catalog`]): plant, actuator truth
+//! are in [`crate::control::controller_catalog`]): plant, actuator truth
 //! models, sensors, flight plan and loop rates, each setting with its unit,
 //! range and default, derived from the types' [`Described::SETTINGS`]. The
 //! API serves it; the front end builds its forms from it.
 
 use serde::Serialize;
 
+use crate::actuator::ActuatorConfig;
 use crate::config::{FlightPlan, SimSettings};
-use crate::plant::{ActuatorConfig, PlantConfig};
-use crate::sensors::SensorConfig;
+use crate::plant::PlantConfig;
+use crate::sensing::SensorConfig;
 use crate::settings::{Described, SettingInfo, describe, describe_value};
 use crate::vehicle::{Vehicle, VehicleFile};
 

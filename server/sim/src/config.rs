@@ -5,11 +5,11 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::controller::{ControllerConfig, LinearGains, RegularGains};
+use crate::control::{ControllerConfig, LinearGains, RegularGains};
 use crate::error::{FieldError, FieldResult, check_positive};
 use crate::maneuver::Maneuver;
 use crate::plant::PlantConfig;
-use crate::sensors::SensorConfig;
+use crate::sensing::SensorConfig;
 use crate::settings::{Described, Setting, validate};
 use crate::vehicle::{Vehicle, VehicleFile, builtin};
 

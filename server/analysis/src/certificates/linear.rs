@@ -4,7 +4,7 @@
 //! `t0` (see the [module documentation](super)).
 
 use aerobat_lmi::{BoundsQuery, Certificate, CertificateInput, CertifySettings, Rhos, certify};
-use aerobat_sim::controller::LinearGains;
+use aerobat_sim::control::LinearGains;
 use aerobat_sim::maneuver::ManeuverPlan;
 use aerobat_sim::{FieldError, FieldResult, ResolvedConfig};
 

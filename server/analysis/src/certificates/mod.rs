@@ -40,9 +40,9 @@ pub use report::{
 };
 
 use aerobat_lmi::ModularWeights;
-use aerobat_sim::controller::ControllerConfig;
+use aerobat_sim::control::ControllerConfig;
 use aerobat_sim::maneuver::ManeuverPlan;
-use aerobat_sim::sim::Schedule;
+use aerobat_sim::maneuver::Schedule;
 use aerobat_sim::{FieldError, FieldResult, ResolvedConfig};
 
 /// The error of a certificate computation, named for the request's `config`.
@@ -87,7 +87,7 @@ pub fn certify_run(
     let window_max = window - tau0;
     let horizon = match opts.horizon_s {
         None => window_max,
-        Some(h) => aerobat_sim::error::check_positive("horizon_s", h, window_max, "s")?,
+        Some(h) => aerobat_sim::check_positive("horizon_s", h, window_max, "s")?,
     };
     let horizons = segment_horizons(&plan, cfg.flight.dr1_s);
     let mut report = CertifyReport {

@@ -48,8 +48,8 @@ impl Default for CertifyOptions {
 impl CertifyOptions {
     /// Checks the options; `e0_field` names `e_omega0_rad_s` (the CLI calls it `e0`).
     pub fn validate(&self, e0_field: &str) -> FieldResult<()> {
-        aerobat_sim::error::check_range(e0_field, self.e_omega0_rad_s, 0.0, 100.0, "rad/s")?;
-        aerobat_sim::error::check_range(
+        aerobat_sim::check_range(e0_field, self.e_omega0_rad_s, 0.0, 100.0, "rad/s")?;
+        aerobat_sim::check_range(
             "theta0_rad",
             self.theta0_rad,
             0.0,

@@ -5,9 +5,9 @@
 
 use std::path::{Path, PathBuf};
 
-use aerobat_sim::plant::ActuatorConfig;
-use aerobat_sim::sensors::SensorMode;
-use aerobat_sim::sim::simulate_resolved;
+use aerobat_sim::ActuatorConfig;
+use aerobat_sim::sensing::SensorMode;
+use aerobat_sim::simulation::simulate_resolved;
 use aerobat_sim::{RunConfig, VehicleSpec};
 
 use super::{CliError, PlantArg, SensorsArg, SummaryArg};

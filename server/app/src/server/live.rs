@@ -14,7 +14,7 @@ use std::time::Instant;
 
 use aerobat_analysis::compact::compact;
 use aerobat_sim::ResolvedConfig;
-use aerobat_sim::sim::simulate_resolved_cancellable;
+use aerobat_sim::simulation::simulate_resolved_cancellable;
 use axum::extract::State;
 use axum::extract::ws::rejection::WebSocketUpgradeRejection;
 use axum::extract::ws::{CloseFrame, Message, Utf8Bytes, WebSocketUpgrade, close_code};

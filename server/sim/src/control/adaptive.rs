@@ -30,7 +30,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::estimation::{Axes, Rls, advance_v, backstep_terms};
+use super::parameter_estimation::{Axes, Rls, advance_v, backstep_terms};
 use super::shared_settings::{
     A_MIN, AXES, B_MIN, K1, K2, K3, LAMBDA, Q2_INV, THETA_A_MAX, THETA_A_MIN, THETA_B_MAX,
     THETA_B_MIN, TORQUE_SCALE, check_boxes,

@@ -179,7 +179,7 @@ pub fn controller_catalog(v: &Vehicle, gravity_m_s2: f64) -> Vec<ControllerInfo>
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::controller::ModularGains;
+    use crate::control::ModularGains;
     use crate::settings::member_names;
     use crate::vehicle::builtin;
 

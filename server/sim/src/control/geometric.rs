@@ -152,8 +152,9 @@ impl Controller for GeometricController {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::actuator::{ActuatorConfig, ActuatorInput};
     use crate::math::norm;
-    use crate::plant::{ActuatorConfig, ActuatorInput, Plant, PlantConfig};
+    use crate::plant::{Plant, PlantConfig};
     use crate::vehicle::Vehicle;
 
     /// The paper's example vehicle (VEHICLES.md): m = 4.34 kg,

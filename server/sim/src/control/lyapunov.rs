@@ -22,14 +22,14 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::estimation::{
+use super::parameter_estimation::{
     Axes, Projection, SuperEllipsoid, advance_v, backstep_terms, project_box, psi,
 };
-use super::observer::{Differentiator, TorqueObserver};
 use super::shared_settings::{
     A_MIN, AXES, B_MIN, DIFFERENTIATOR, EPS1, EPS2, K1, K2, K3, LAMBDA, OBSERVER_PARAM, Q2_INV,
     THETA_A_MAX, THETA_A_MIN, THETA_B_MAX, THETA_B_MIN, check_boxes,
 };
+use super::torque_observer::{Differentiator, TorqueObserver};
 use super::{ControlInput, Controller};
 use crate::error::{FieldError, FieldResult};
 use crate::math::{Vec3, cross, dot, hadamard, sub};

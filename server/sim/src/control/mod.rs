@@ -3,39 +3,43 @@
 //! adaptive, geometric) plug in without touching it. A controller sees the
 //! sensor outputs, the state estimate, the reference and its own parameters
 //! — never the truth model.
+//!
+//! Beside the controllers: `parameter_estimation.rs` (the RLS, projections
+//! and regressor helpers the adaptive designs share) and `torque_observer.rs`
+//! (the τ estimate of the torque-feedback designs). The catalogue of gains is
+//! `gains.rs`.
 
 mod adaptive;
 mod backstepping;
-mod estimation;
-pub mod excitation;
 mod gains;
 mod geometric;
 mod linear;
 mod lyapunov;
 mod modular;
-mod observer;
+mod parameter_estimation;
 mod regular;
 mod shared_settings;
+mod torque_observer;
 
 pub use adaptive::{AdaptiveController, AdaptiveGains};
 pub use backstepping::{BacksteppingController, BacksteppingGains};
-pub use estimation::{Axes, Projection, Rls, SuperEllipsoid, project_box, psi};
 pub use gains::{ControllerInfo, GainSpec, controller_catalog};
 pub use geometric::{GeometricController, GeometricGains};
 pub use linear::{LinearController, LinearGains};
 pub use lyapunov::{LyapunovController, LyapunovGains, omega_dot_from_torque};
 pub use modular::{ModularController, ModularGains};
-pub use observer::{Differentiator, TorqueObserver};
+pub use parameter_estimation::{Axes, Projection, Rls, SuperEllipsoid, project_box, psi};
 pub use regular::{HoldTarget, RegularController, RegularGains};
+pub use torque_observer::{Differentiator, TorqueObserver};
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::FieldResult;
-use crate::estimator::StateEstimate;
+use crate::maneuver::Phase;
 use crate::maneuver::Reference;
 use crate::math::{Quat, Vec3};
-use crate::phases::Phase;
-use crate::sensors::SensorReading;
+use crate::sensing::SensorReading;
+use crate::sensing::StateEstimate;
 use crate::settings::{Described, Setting};
 use crate::vehicle::Vehicle;
 

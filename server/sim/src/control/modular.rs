@@ -28,12 +28,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::estimation::{Axes, Rls, advance_v, backstep_terms, psi};
-use super::observer::{Differentiator, TorqueObserver};
+use super::parameter_estimation::{Axes, Rls, advance_v, backstep_terms, psi};
 use super::shared_settings::{
     A_MIN, AXES, B_MIN, DIFFERENTIATOR, EPS1, EPS2, K1, K2, K3, LAMBDA, OBSERVER_PARAM, Q2_INV,
     THETA_A_MAX, THETA_A_MIN, THETA_B_MAX, THETA_B_MIN, TORQUE_SCALE, check_boxes,
 };
+use super::torque_observer::{Differentiator, TorqueObserver};
 use super::{ControlInput, Controller};
 use crate::error::{FieldResult, check_range};
 use crate::math::{Vec3, dot, sub};

@@ -14,8 +14,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::FieldResult;
-use crate::estimator::StateEstimate;
 use crate::math::Vec3;
+use crate::sensing::StateEstimate;
 use crate::settings::{Described, Setting, validate};
 use crate::vehicle::Vehicle;
 

@@ -8,9 +8,9 @@
 use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
 
+use super::noise::Gauss;
 use crate::error::FieldResult;
 use crate::math::Vec3;
-use crate::noise::Gauss;
 use crate::settings::{Choice, Described, Setting, validate};
 
 /// Ideal or realistic sensors.

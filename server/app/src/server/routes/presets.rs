@@ -2,7 +2,7 @@
 //! delete, history, fork with provenance, import and export. Writes need the
 //! owner token returned at creation (`Authorization: Bearer <token>`).
 
-use aerobat_sim::config::CONFIG_SCHEMA_VERSION;
+use aerobat_sim::CONFIG_SCHEMA_VERSION;
 use axum::Json;
 use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, StatusCode, header};

@@ -240,7 +240,7 @@ async fn picture(
     let run = s
         .runs
         .run(ticket, move || {
-            aerobat_sim::sim::simulate_resolved(&resolved)
+            aerobat_sim::simulation::simulate_resolved(&resolved)
         })
         .await??;
     let png = s

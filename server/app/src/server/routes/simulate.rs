@@ -7,8 +7,8 @@
 use aerobat_analysis::compact::{downsample_indices, internals_at, subset};
 use aerobat_analysis::excitation::{PE_T0_S, excitation};
 use aerobat_sim::Run;
-use aerobat_sim::controller::excitation::AxisExcitation;
-use aerobat_sim::sim::simulate_resolved;
+use aerobat_sim::analysis::AxisExcitation;
+use aerobat_sim::simulation::simulate_resolved;
 use axum::extract::State;
 use axum::http::header;
 use axum::response::{IntoResponse, Response};
