@@ -199,7 +199,7 @@ const scenarios = [
       const { ctx, page, problems } = await open(browser, url);
       const before = await metrics(page);
       const plotBefore = await page.evaluate(() => window.aerobat?.app.run?.columns.omega_b1_rad_s.slice(0, 2000).join(','));
-      const kp = page.locator('input[data-field="controller.kp[0]"]');
+      const kp = page.locator('input[data-field="controller.k_p[0]"]');
       const v = Number(await kp.inputValue());
       await kp.fill(String(Number((v * 0.3).toPrecision(4))));
       await kp.dispatchEvent('change');
@@ -210,14 +210,14 @@ const scenarios = [
       assert(plotAfter !== plotBefore, 'plot data changed');
       const delta = await page.locator('tr[data-metric="rho"] td.delta').textContent();
       assert((delta ?? '').length > 0 && delta !== '=', `change from previous shown (${delta})`);
-      const linked = await page.locator('input[data-field="controller.kp[1]"]').inputValue();
+      const linked = await page.locator('input[data-field="controller.k_p[1]"]').inputValue();
       assert(Number(linked) === Number((v * 0.3).toPrecision(4)), `roll and pitch linked (${linked})`);
       const series = await page.evaluate(() => document.querySelectorAll('[data-plot="omega_b1"] .u-legend .u-series').length);
       assert(series >= 4, `ghost series present (${series} legend rows)`);
       await settle(page);
       await golden(page, 'gain-edit-ghost-1280x720');
       // Drag the λ slider for a while: live re-simulations per second.
-      const slider = page.locator('input[data-field-slider="controller.lambda"]');
+      const slider = page.locator('input[data-field-slider="controller.lambda_per_s"]');
       await slider.scrollIntoViewIfNeeded();
       const sb = await slider.boundingBox();
       assert(sb !== null, 'λ slider visible');
@@ -245,7 +245,7 @@ const scenarios = [
       const stream = await page.evaluate(
         () =>
           new Promise((resolve) => {
-            const range = /** @type {HTMLInputElement} */ (document.querySelector('input[data-field-slider="controller.lambda"]'));
+            const range = /** @type {HTMLInputElement} */ (document.querySelector('input[data-field-slider="controller.lambda_per_s"]'));
             const live = window.aerobat?.app.live;
             const v0 = Number(range.value);
             const runs0 = live?.received ?? 0;
@@ -344,7 +344,7 @@ const scenarios = [
     name: 'save a preset; its permalink in a fresh context gives identical metrics',
     async fn({ browser, url }) {
       const { ctx, page, problems } = await open(browser, url);
-      const lam = page.locator('input[data-field="controller.lambda"]');
+      const lam = page.locator('input[data-field="controller.lambda_per_s"]');
       const before = await metrics(page);
       await lam.fill('80');
       await lam.dispatchEvent('change');
@@ -361,7 +361,7 @@ const scenarios = [
       const fresh = await open(browser, /** @type {string} */ (link));
       const m2 = await metrics(fresh.page);
       assert(m1 === m2, `identical metrics in a fresh browser context\n${m1}\n${m2}`);
-      const lam2 = await fresh.page.locator('input[data-field="controller.lambda"]').inputValue();
+      const lam2 = await fresh.page.locator('input[data-field="controller.lambda_per_s"]').inputValue();
       assert(Number(lam2) === 80, `λ restored (${lam2})`);
       // Fork gives a new id.
       await fresh.page.click('#tab-presets');
@@ -407,7 +407,7 @@ const scenarios = [
     async fn({ browser, url }) {
       const { ctx, page, problems } = await open(browser, url);
       await page.click('#pin-run');
-      const kp = page.locator('input[data-field="controller.kp[0]"]');
+      const kp = page.locator('input[data-field="controller.k_p[0]"]');
       const v = Number(await kp.inputValue());
       const before = await metrics(page);
       await kp.fill(String(Number((v * 2).toPrecision(4))));
@@ -684,7 +684,7 @@ const scenarios = [
         const ms = await page.evaluate(
           (v) =>
             new Promise((resolve) => {
-              const input = /** @type {HTMLInputElement} */ (document.querySelector('input[data-field="controller.lambda"]'));
+              const input = /** @type {HTMLInputElement} */ (document.querySelector('input[data-field="controller.lambda_per_s"]'));
               const before = window.aerobat?.app.certClient?.latest ?? 0;
               const t0 = performance.now();
               input.value = String(v);
@@ -707,7 +707,7 @@ const scenarios = [
       figures.push(`certificate badge, edit → display (performance.now, ${times.length} λ edits): median ${med.toFixed(1)} ms, min ${sorted[0]?.toFixed(1)} ms, max ${sorted[sorted.length - 1]?.toFixed(1)} ms (target ≤ 50 ms); per edit answer/DOM/painted ms: ${parts.join(' ')}`);
       assert((await state()) === 'certified', 'still certified after the λ edits');
       // An infeasible gain: K_P about b1 (and b2, linked) 1e-6 N·m·s/rad.
-      const kp = page.locator('input[data-field="controller.kp[0]"]');
+      const kp = page.locator('input[data-field="controller.k_p[0]"]');
       await kp.fill('0.000001');
       await kp.dispatchEvent('change');
       await page.waitForFunction(() => document.querySelector('#cert-badge')?.getAttribute('data-state') === 'not-certified', null, { timeout: 15000 });
@@ -782,9 +782,9 @@ const scenarios = [
       assert(/\(bound\)/.test((await page.locator('#sweep-point').textContent()) ?? ''), 'the loaded point says bound');
       await waitNewRun(page, before);
       await page.click('#tab-gains');
-      const kp0 = Number(await page.locator('input[data-field="controller.kp[0]"]').inputValue());
+      const kp0 = Number(await page.locator('input[data-field="controller.k_p[0]"]').inputValue());
       assert(Math.abs(kp0 - best.p.gains.k_p[0]) <= 1e-9, `the gains panel shows K_P ${kp0} = ${best.p.gains.k_p[0]}`);
-      const lam = Number(await page.locator('input[data-field="controller.lambda"]').inputValue());
+      const lam = Number(await page.locator('input[data-field="controller.lambda_per_s"]').inputValue());
       assert(lam === best.p.gains.lambda_per_s, `the gains panel shows λ ${lam}`);
       // downloads are offered
       assert((await page.locator('#sweep-csv').getAttribute('href'))?.endsWith('/results.csv') ?? false, 'CSV link');
@@ -805,7 +805,7 @@ const scenarios = [
       await page.waitForFunction(() => /reconnect/.test(document.querySelector('#live-status')?.textContent ?? ''), null, { timeout: 5000 });
       await page.waitForFunction(() => document.querySelector('#live-status')?.textContent === 'live', null, { timeout: 15000 });
       const before = await metrics(page);
-      const lam = page.locator('input[data-field="controller.lambda"]');
+      const lam = page.locator('input[data-field="controller.lambda_per_s"]');
       await lam.fill('150');
       await lam.dispatchEvent('change');
       await waitNewRun(page, before);
@@ -898,7 +898,7 @@ async function socketRate(/** @type {string} */ url, /** @type {number} */ maxPo
   let n = 0;
   let simMs = 0;
   while (Date.now() - t0 < 3000) {
-    const m = /** @type {any} */ (await ask({ type: 'patch', patch: { controller: { kind: 'linear', kp: [0.0033, 0.0033, 0.0058], ki: [1.66e-5, 1.66e-5, 2.93e-5], lambda: 100 + (n % 40) } } }));
+    const m = /** @type {any} */ (await ask({ type: 'patch', patch: { controller: { kind: 'linear', k_p: [0.0033, 0.0033, 0.0058], k_i: [1.66e-5, 1.66e-5, 2.93e-5], lambda_per_s: 100 + (n % 40) } } }));
     if (m.type === 'result') {
       n++;
       simMs += m.elapsed_ms;

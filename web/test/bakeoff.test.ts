@@ -9,7 +9,7 @@ const MAX_RUNS = limits.max_runs;
 const buildRequest = (c: RunConfig, o: Parameters<typeof build>[1]) => build(c, o, limits);
 
 const config: RunConfig = {
-  schema_version: 1,
+  schema_version: 2,
   vehicle: 'crazyflie2',
   maneuver: { name: 'flip', segments: [] },
   controller: { kind: 'adaptive', p0: 1e7 },
@@ -115,7 +115,7 @@ describe('live messages when the controller kind changes', () => {
     delete base.controller;
     const next: RunConfig = { ...config, controller: { kind: 'adaptive', p0: 1e7 } };
     expect(nextMessage(1, base, next, 2000).kind).toBe('config');
-    const linear: RunConfig = { ...config, controller: { kind: 'linear', lambda: 100 } };
+    const linear: RunConfig = { ...config, controller: { kind: 'linear', lambda_per_s: 100 } };
     expect(nextMessage(2, linear, next, 2000).kind).toBe('config');
     // A gain change within one kind stays a patch.
     const next2: RunConfig = { ...config, controller: { kind: 'adaptive', p0: 1e6 } };

@@ -53,7 +53,7 @@ describe('telemetry contract', () => {
 
 describe('export / import round trip', () => {
   it('exports the current config with provenance and parses it back', () => {
-    const config = { schema_version: 1, vehicle: 'crazyflie2', seed: 3, maneuver: { name: 'x', segments: [] } };
+    const config = { schema_version: 2, vehicle: 'crazyflie2', seed: 3, maneuver: { name: 'x', segments: [] } };
     const app = new App(config, false);
     app.preset = { id: 'abc', revision: 2, title: 'T', description: 'D' };
     const f = exportFile(app);

@@ -129,46 +129,46 @@ describe('gains', () => {
   const info: ControllerInfo = {
     kind: 'linear', label: 'Linear', role: 'aerobatic', equation: '(2.12)',
     gains: [
-      { name: 'kp', label: 'K_P', unit: '', len: 3, min: 0, max: 1, min_exclusive: false, integer: false, default: [1, 2, 3], log_scale: true, doc: '', equation: '' },
-      { name: 'lambda', label: 'λ', unit: '', len: 1, min: 0, max: 5000, min_exclusive: true, integer: false, default: [120], log_scale: true, doc: '', equation: '' },
+      { name: 'k_p', label: 'K_P', unit: '', len: 3, min: 0, max: 1, min_exclusive: false, integer: false, default: [1, 2, 3], log_scale: true, doc: '', equation: '' },
+      { name: 'lambda_per_s', label: 'λ', unit: '', len: 1, min: 0, max: 5000, min_exclusive: true, integer: false, default: [120], log_scale: true, doc: '', equation: '' },
     ],
     options: [],
   };
-  const cfg = { schema_version: 1, vehicle: 'crazyflie2', maneuver: { name: '', segments: [] } } as RunConfig;
+  const cfg = { schema_version: 2, vehicle: 'crazyflie2', maneuver: { name: '', segments: [] } } as RunConfig;
   it('fills defaults and writes a complete controller', () => {
     expect(gainValue(cfg, info, info.gains[0]!)).toEqual([1, 2, 3]);
-    expect(fullGains(cfg, info)).toEqual({ kind: 'linear', kp: [1, 2, 3], lambda: 120 });
+    expect(fullGains(cfg, info)).toEqual({ kind: 'linear', k_p: [1, 2, 3], lambda_per_s: 120 });
   });
   it('links roll and pitch', () => {
     const c = structuredClone(cfg);
     setGain(c, info, info.gains[0]!, 1, 9, true);
-    expect(c.controller).toEqual({ kind: 'linear', kp: [9, 9, 3], lambda: 120 });
+    expect(c.controller).toEqual({ kind: 'linear', k_p: [9, 9, 3], lambda_per_s: 120 });
     setGain(c, info, info.gains[0]!, 2, 7, true);
-    expect(c.controller!.kp).toEqual([9, 9, 7]);
+    expect(c.controller!.k_p).toEqual([9, 9, 7]);
     setGain(c, info, info.gains[0]!, 0, 1, false);
-    expect(c.controller!.kp).toEqual([1, 9, 7]);
+    expect(c.controller!.k_p).toEqual([1, 9, 7]);
   });
   it('keeps settings the catalogue does not list when a gain is edited', () => {
     const c = structuredClone(cfg);
-    c.controller = { kind: 'linear', kp: [1, 2, 3], lambda: 120, differentiator: 'levant', axes: 'all' };
+    c.controller = { kind: 'linear', k_p: [1, 2, 3], lambda_per_s: 120, differentiator: 'levant', axes: 'all' };
     setGain(c, info, info.gains[1]!, 0, 80, false);
-    expect(c.controller).toEqual({ kind: 'linear', kp: [1, 2, 3], lambda: 80, differentiator: 'levant', axes: 'all' });
+    expect(c.controller).toEqual({ kind: 'linear', k_p: [1, 2, 3], lambda_per_s: 80, differentiator: 'levant', axes: 'all' });
     // Another controller's settings are not carried over.
-    expect(fullGains(c, { ...info, kind: 'backstepping' })).toEqual({ kind: 'backstepping', kp: [1, 2, 3], lambda: 80 });
+    expect(fullGains(c, { ...info, kind: 'backstepping' })).toEqual({ kind: 'backstepping', k_p: [1, 2, 3], lambda_per_s: 80 });
   });
   it('puts regular gains under `regular`', () => {
     const c = structuredClone(cfg);
     setGain(c, { ...info, kind: 'regular', role: 'regular' }, info.gains[1]!, 0, 5, false);
-    expect(c.regular).toEqual({ kp: [1, 2, 3], lambda: 5 });
+    expect(c.regular).toEqual({ k_p: [1, 2, 3], lambda_per_s: 5 });
   });
   it('matches server error fields to controls', () => {
-    const paths = ['controller.kp[0]', 'controller.kp[1]', 'maneuver.segments[0].omega_max_rad_s'];
-    expect(matchField('controller.kp[1]', paths)).toBe('controller.kp[1]');
+    const paths = ['controller.k_p[0]', 'controller.k_p[1]', 'maneuver.segments[0].omega_max_rad_s'];
+    expect(matchField('controller.k_p[1]', paths)).toBe('controller.k_p[1]');
     expect(matchField('maneuver.segments[0].omega_max_rad_s', paths)).toBe('maneuver.segments[0].omega_max_rad_s');
-    expect(matchField('controller.kp', paths)).toBeDefined();
+    expect(matchField('controller.k_p', paths)).toBeDefined();
     expect(matchField('plant.physics_dt_s', paths)).toBeUndefined();
     expect(matchField('patch.maneuver.segments[0].omega_max_rad_s', paths)).toBe('maneuver.segments[0].omega_max_rad_s');
-    expect(matchField('config.controller.kp[0]', paths)).toBe('controller.kp[0]');
+    expect(matchField('config.controller.k_p[0]', paths)).toBe('controller.k_p[0]');
   });
 });
 
@@ -189,7 +189,7 @@ describe('metrics', () => {
 
 describe('preset files and 3D helpers', () => {
   it('parses exported files and bare configs', () => {
-    const config = { schema_version: 1, vehicle: 'crazyflie2', maneuver: { name: 'x', segments: [] }, title: 'T' };
+    const config = { schema_version: 2, vehicle: 'crazyflie2', maneuver: { name: 'x', segments: [] }, title: 'T' };
     expect(parsePresetFile(JSON.stringify({ aerobat_preset: 1, title: 'A', description: '', config, forked_from: null })).title).toBe('A');
     expect(parsePresetFile(JSON.stringify(config)).title).toBe('T');
     expect(() => parsePresetFile('{"x": 1}')).toThrow(/not an Aerobat preset/);

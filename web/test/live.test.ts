@@ -33,7 +33,7 @@ class FakeWS {
 }
 
 const cfg = (seed: number): RunConfig => ({
-  schema_version: 1,
+  schema_version: 2,
   vehicle: 'crazyflie2',
   seed,
   maneuver: { name: 'f', segments: [{ axis: [1, 0, 0], theta_g_rad: [2, 2, 2], omega_max_rad_s: 20 }] },

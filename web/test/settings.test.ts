@@ -60,7 +60,7 @@ const cat: SettingsCatalog = {
   compare: { max_runs: 20, max_controllers: 6, max_simulated_s: 1200, plants: ['ideal', 'lti', 'ltv4', 'rotor'], sensors: ['ideal', 'real'] },
 };
 
-const base = (): RunConfig => ({ schema_version: 1, vehicle: 'crazyflie2', maneuver: { name: 'flip', segments: [] } });
+const base = (): RunConfig => ({ schema_version: 2, vehicle: 'crazyflie2', maneuver: { name: 'flip', segments: [] } });
 const setting = (key: 'plant' | 'sensors' | 'flight' | 'sim', name: string): Setting => {
   const s = sectionSettings(cat, key).find((x) => x.name === name);
   if (!s) throw new Error(`${key}.${name} not in the catalogue`);

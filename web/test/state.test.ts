@@ -7,10 +7,10 @@ import { nextMessage } from '../src/api/live';
 import type { Json, RunConfig } from '../src/api/types';
 
 const base: RunConfig = {
-  schema_version: 1,
+  schema_version: 2,
   vehicle: 'crazyflie2',
   maneuver: { name: 'flip', segments: [{ axis: [1, 0, 0], theta_g_rad: [2, 2.28, 2], omega_max_rad_s: 25 }] },
-  controller: { kind: 'linear', kp: [0.003, 0.003, 0.005], ki: [1e-5, 1e-5, 2e-5], lambda: 120 },
+  controller: { kind: 'linear', k_p: [0.003, 0.003, 0.005], k_i: [1e-5, 1e-5, 2e-5], lambda_per_s: 120 },
   flight: { start_altitude_m: 2 },
 };
 
@@ -20,9 +20,9 @@ describe('merge patch (RFC 7386)', () => {
   });
   it('replaces arrays whole and nests objects', () => {
     const next = structuredClone(base);
-    next.controller!.kp = [0.004, 0.004, 0.005];
+    next.controller!.k_p = [0.004, 0.004, 0.005];
     const p = buildMergePatch(base as unknown as Json, next as unknown as Json);
-    expect(p).toEqual({ controller: { kp: [0.004, 0.004, 0.005] } });
+    expect(p).toEqual({ controller: { k_p: [0.004, 0.004, 0.005] } });
   });
   it('deletes removed keys with null', () => {
     const next = structuredClone(base);
@@ -67,10 +67,10 @@ describe('live messages', () => {
     const first = nextMessage(1, null, base, 2000);
     expect(first.kind).toBe('config');
     expect(first.msg).toMatchObject({ v: 1, type: 'config', id: 1, max_points: 2000 });
-    const next = setPath(base, 'controller.lambda', 200);
+    const next = setPath(base, 'controller.lambda_per_s', 200);
     const second = nextMessage(2, base, next, 2000);
     expect(second.kind).toBe('patch');
-    expect(second.msg).toEqual({ v: 1, type: 'patch', id: 2, patch: { controller: { lambda: 200 } } });
+    expect(second.msg).toEqual({ v: 1, type: 'patch', id: 2, patch: { controller: { lambda_per_s: 200 } } });
     expect(nextMessage(3, next, next, 2000).kind).toBe('none');
   });
 });
@@ -129,9 +129,9 @@ describe('ConfigStore undo/redo', () => {
 
 describe('diff', () => {
   it('lists changed leaves with server field paths', () => {
-    const next = setPath(setPath(base, 'maneuver.segments[0].omega_max_rad_s', 33), 'controller.kp', [0.01, 0.01, 0.005]);
+    const next = setPath(setPath(base, 'maneuver.segments[0].omega_max_rad_s', 33), 'controller.k_p', [0.01, 0.01, 0.005]);
     const d = diffConfigs(base, next);
-    expect(d.map((e) => e.path)).toEqual(['controller.kp', 'maneuver.segments[0].omega_max_rad_s']);
+    expect(d.map((e) => e.path)).toEqual(['controller.k_p', 'maneuver.segments[0].omega_max_rad_s']);
     expect(d[1]).toMatchObject({ before: 25, after: 33 });
   });
   it('reports added and removed fields', () => {

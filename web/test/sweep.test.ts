@@ -123,10 +123,10 @@ describe('loading a grid point', () => {
     } as unknown as RunConfig;
     const p = pt(128, 80, 0.64, 0.031, 0.22);
     expect(applyGains(c, p.gains)).toBe(true);
-    expect(c.controller).toEqual({ kind: 'linear', kp: [1e-3, 2e-3, 3e-3], ki: [8e-6, 9e-6, 1e-5], lambda: 300 });
+    expect(c.controller).toEqual({ kind: 'linear', k_p: [1e-3, 2e-3, 3e-3], k_i: [8e-6, 9e-6, 1e-5], lambda_per_s: 300 });
     expect(c.maneuver.segments.map((s) => s.omega_max_rad_s)).toEqual([30, 30]);
     // the point's arrays are copies, not shared
-    (c.controller!.kp as number[])[0] = 9;
+    (c.controller!.k_p as number[])[0] = 9;
     expect(p.gains.k_p![0]).toBe(1e-3);
     const none = { ...p.gains, k_p: null };
     const c2 = { maneuver: { name: 'y', segments: [] } } as unknown as RunConfig;

@@ -38,12 +38,12 @@ impl SimulateHook {
     }
 
     /// The configuration flown for the point (gains put in).
-    pub fn config_for(&self, point: &GainPoint, kp: [f64; 3]) -> RunConfig {
+    pub fn config_for(&self, point: &GainPoint, k_p: [f64; 3]) -> RunConfig {
         let mut cfg = self.base.clone();
         cfg.controller = Some(ControllerConfig::Linear(LinearGains {
-            kp,
-            ki: point.k_i,
-            lambda: point.lambda_per_s,
+            k_p,
+            k_i: point.k_i,
+            lambda_per_s: point.lambda_per_s,
         }));
         cfg
     }

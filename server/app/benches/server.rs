@@ -120,7 +120,7 @@ async fn next_result(ws: &mut Ws) -> u64 {
 /// One patch → result round trip.
 async fn roundtrip(ws: &mut Ws, id: u64) -> Duration {
     let lambda = if id.is_multiple_of(2) { 110.0 } else { 120.0 };
-    let m = json!({"v": 1, "type": "patch", "id": id, "patch": {"controller": {"lambda": lambda}}});
+    let m = json!({"v": 1, "type": "patch", "id": id, "patch": {"controller": {"lambda_per_s": lambda}}});
     let t = Instant::now();
     ws.send(Message::text(m.to_string())).await.expect("send");
     let r = next_result(ws).await;

@@ -73,9 +73,9 @@ async fn default_triple_flip_is_certified_with_bounds_and_envelope() {
     let input = CertificateInput {
         inertia_kg_m2: r.vehicle.inertia_kg_m2,
         flip_axis: arr3(&seg["axis"]),
-        k_p: g.kp,
-        k_i: g.ki,
-        lambda_per_s: g.lambda,
+        k_p: g.k_p,
+        k_i: g.k_i,
+        lambda_per_s: g.lambda_per_s,
         gamma_per_s: seg["gamma_per_s"].as_f64().unwrap(),
         omega_max_rad_s: seg["omega_max_rad_s"].as_f64().unwrap(),
         omega_min_rad_s: 0.0,
@@ -131,9 +131,9 @@ async fn default_triple_flip_is_certified_with_bounds_and_envelope() {
 async fn bad_input_names_the_field() {
     let app = test_app().await;
     let mut neg = triple_flip();
-    neg["controller"] = json!({"kind": "linear", "kp": [-0.001, 0.003, 0.005], "ki": [1.6e-5, 1.6e-5, 2.9e-5], "lambda": 120.0});
+    neg["controller"] = json!({"kind": "linear", "k_p": [-0.001, 0.003, 0.005], "k_i": [1.6e-5, 1.6e-5, 2.9e-5], "lambda_per_s": 120.0});
     let cases: Vec<(Value, u16, &str)> = vec![
-        (json!({"config": neg}), 422, "config.controller.kp[0]"),
+        (json!({"config": neg}), 422, "config.controller.k_p[0]"),
         (
             json!({"config": triple_flip(), "e0_rad_s": -1.0}),
             422,
@@ -172,9 +172,9 @@ async fn bad_input_names_the_field() {
         assert!(err["allowed"].is_string(), "{err}");
     }
     let mut lam = triple_flip();
-    lam["controller"] = json!({"kind": "linear", "kp": [0.003, 0.003, 0.005], "ki": [1.6e-5, 1.6e-5, 2.9e-5], "lambda": -5.0});
+    lam["controller"] = json!({"kind": "linear", "k_p": [0.003, 0.003, 0.005], "k_i": [1.6e-5, 1.6e-5, 2.9e-5], "lambda_per_s": -5.0});
     let err = error_of(&certify(&app, &json!({"config": lam})).await, 422);
-    assert_eq!(err["field"], "config.controller.lambda");
+    assert_eq!(err["field"], "config.controller.lambda_per_s");
     // Malformed JSON is a 400, never a 500.
     let a = call(&app, "POST", "/api/certify", Some(b"{\"config\": "), &[]).await;
     assert_eq!(error_of(&a, 400)["code"], "malformed_json");
@@ -185,7 +185,7 @@ async fn infeasible_gains_are_not_certified_and_name_the_block() {
     let app = test_app().await;
     let mut cfg = triple_flip();
     // K_P + λK_I far below ½(D_f + D_fᵀ)ω_max: (2.42) cannot hold.
-    cfg["controller"] = json!({"kind": "linear", "kp": [1e-6, 1e-6, 1e-6], "ki": [1e-6, 1e-6, 1e-6], "lambda": 1.0});
+    cfg["controller"] = json!({"kind": "linear", "k_p": [1e-6, 1e-6, 1e-6], "k_i": [1e-6, 1e-6, 1e-6], "lambda_per_s": 1.0});
     let a = certify(&app, &json!({"config": cfg})).await;
     assert_eq!(a.status, 200, "{}", String::from_utf8_lossy(&a.body));
     let v = a.json();

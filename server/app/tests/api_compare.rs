@@ -73,7 +73,7 @@ async fn compare_answers_the_bake_off_table() {
 
     // A controller given as a whole configuration (the editor's gains) is flown as given.
     let mut lin = serde_json::to_value(&ctrls[0]).unwrap();
-    lin["lambda"] = json!(60.0);
+    lin["lambda_per_s"] = json!(60.0);
     let body = json!({"config": quick_config(), "controllers": ["linear", lin], "runs": 1});
     let v = call_json(&app, "POST", "/api/compare", &body, &[])
         .await
@@ -110,16 +110,16 @@ async fn compare_errors_name_the_field() {
         (ok(json!({"controllers": [3]})), 422, "controllers[0]"),
         // (serde reports shape errors inside the tagged controller at the entry)
         (
-            ok(json!({"controllers": [{"kind": "linear", "kp": [1, 2]}]})),
+            ok(json!({"controllers": [{"kind": "linear", "k_p": [1, 2]}]})),
             422,
             "controllers[0]",
         ),
         (
             ok(
-                json!({"controllers": [{"kind": "linear", "kp": [5.0, 0.001, 0.001], "ki": [1e-6, 1e-6, 1e-6], "lambda": 100}]}),
+                json!({"controllers": [{"kind": "linear", "k_p": [5.0, 0.001, 0.001], "k_i": [1e-6, 1e-6, 1e-6], "lambda_per_s": 100}]}),
             ),
             422,
-            "controllers[0].kp[0]",
+            "controllers[0].k_p[0]",
         ),
         (ok(json!({"plant": "quantum"})), 422, "plant"),
         (ok(json!({"sensors": "perfect"})), 422, "sensors"),

@@ -748,7 +748,7 @@ async fn preset_body_validation() {
     let mut c = triple_flip();
     c.as_object_mut().unwrap().remove("schema_version");
     let p = create(&app, "old", c).await;
-    assert_eq!(p["config"]["schema_version"], 1);
+    assert_eq!(p["config"]["schema_version"], 2);
 }
 
 #[tokio::test]

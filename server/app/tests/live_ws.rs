@@ -58,7 +58,7 @@ fn config_with_lambda(lambda: f64) -> Value {
     let gains = aerobat_sim::control::LinearGains::default_for(&v);
     let mut ctrl =
         serde_json::to_value(aerobat_sim::control::ControllerConfig::Linear(gains)).unwrap();
-    ctrl["lambda"] = json!(lambda);
+    ctrl["lambda_per_s"] = json!(lambda);
     c["controller"] = ctrl;
     c
 }
@@ -116,7 +116,7 @@ async fn config_patch_ping_and_errors() {
     // A gain patch re-simulates from the current configuration.
     send(
         &mut ws,
-        json!({"v": 1, "type": "patch", "id": 4, "patch": {"controller": {"lambda": 60.0}}}),
+        json!({"v": 1, "type": "patch", "id": 4, "patch": {"controller": {"lambda_per_s": 60.0}}}),
     )
     .await;
     let r = recv(&mut ws).await;
@@ -129,7 +129,7 @@ async fn config_patch_ping_and_errors() {
     // A bad patch is refused with the field, and the configuration stays.
     send(
         &mut ws,
-        json!({"v": 1, "type": "patch", "id": 5, "patch": {"controller": {"lambda": -1.0}}}),
+        json!({"v": 1, "type": "patch", "id": 5, "patch": {"controller": {"lambda_per_s": -1.0}}}),
     )
     .await;
     let r = recv(&mut ws).await;
@@ -138,7 +138,7 @@ async fn config_patch_ping_and_errors() {
         (Some("error"), Some(5))
     );
     assert_eq!(r["error"]["status"], 422);
-    assert_eq!(r["error"]["field"], "patch.controller.lambda");
+    assert_eq!(r["error"]["field"], "patch.controller.lambda_per_s");
     send(
         &mut ws,
         json!({"v": 1, "type": "patch", "id": 6, "patch": {}}),
@@ -200,7 +200,7 @@ async fn latest_wins() {
     for (i, l) in lambdas.iter().enumerate() {
         send(
             &mut ws,
-            json!({"v": 1, "type": "patch", "id": 2 + i, "patch": {"controller": {"lambda": l}}}),
+            json!({"v": 1, "type": "patch", "id": 2 + i, "patch": {"controller": {"lambda_per_s": l}}}),
         )
         .await;
     }
@@ -213,7 +213,7 @@ async fn latest_wins() {
         assert!(kind == "result" || kind == "superseded", "{r}");
         if kind == "result" && id == 6 {
             let mut want = c.clone();
-            want["controller"]["lambda"] = json!(60.0);
+            want["controller"]["lambda_per_s"] = json!(60.0);
             assert_eq!(r["run"], expected(&want, 200));
         }
         assert!(answers.insert(id, kind).is_none(), "id {id} answered twice");
@@ -297,7 +297,7 @@ async fn fifty_clients_resimulate_at_once() {
             assert_eq!(r["run"], want[0]);
             for p in 1..=PATCHES {
                 let which = (k + p) % lambdas.len();
-                send(&mut ws, json!({"v": 1, "type": "patch", "id": p, "patch": {"controller": {"lambda": lambdas[which]}}})).await;
+                send(&mut ws, json!({"v": 1, "type": "patch", "id": p, "patch": {"controller": {"lambda_per_s": lambdas[which]}}})).await;
                 let r = recv(&mut ws).await;
                 assert_eq!((r["type"].as_str(), r["id"].as_u64()), (Some("result"), Some(p as u64)), "client {k}");
                 assert!(r["run"] == want[which], "client {k} patch {p}: wrong run");
@@ -432,7 +432,7 @@ async fn binary_results_match_the_json_ones() {
     // The format sticks to the connection: a patch answers in binary too.
     send(
         &mut ws,
-        json!({"v": 1, "type": "patch", "id": 3, "patch": {"controller": {"lambda": 100.0}}}),
+        json!({"v": 1, "type": "patch", "id": 3, "patch": {"controller": {"lambda_per_s": 100.0}}}),
     )
     .await;
     loop {

@@ -313,7 +313,7 @@ impl Grid {
     }
 
     /// Which axes of point `index` are at the first or last value of their
-    /// range, e.g. `["k_i_1=min", "gamma=max"]`. Empty when interior.
+    /// range, e.g. `["k_i_1=min", "gamma_per_s=max"]`. Empty when interior.
     pub fn edges(&self, index: u64) -> Vec<String> {
         let c = self.coords(index);
         let mut out = Vec::new();
@@ -327,8 +327,8 @@ impl Grid {
         for (k, &i) in c.k_i.iter().enumerate() {
             side(["k_i_1", "k_i_2", "k_i_3"][k], i, self.k_i.len());
         }
-        side("lambda", c.lambda, self.lambda.len());
-        side("gamma", c.gamma, self.gamma.len());
+        side("lambda_per_s", c.lambda, self.lambda.len());
+        side("gamma_per_s", c.gamma, self.gamma.len());
         out
     }
 

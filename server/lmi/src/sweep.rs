@@ -208,7 +208,7 @@ pub struct BestPoint {
     /// Its row.
     pub row: SweepRow,
     /// Axes on which it sits at the first or last grid value, e.g.
-    /// `["lambda=max"]`: the optimum may lie outside the grid.
+    /// `["lambda_per_s=max"]`: the optimum may lie outside the grid.
     pub on_edge: Vec<String>,
 }
 

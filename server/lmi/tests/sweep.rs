@@ -79,7 +79,7 @@ fn table_3_1_has_980837_points() {
     assert_eq!((last.lambda_per_s, last.gamma_per_s), (330.0, 230.0));
     let p = g.point(13);
     assert_eq!((p.lambda_per_s, p.gamma_per_s), (60.0, 110.0));
-    assert!(g.edges(0).contains(&"gamma=min".to_string()));
+    assert!(g.edges(0).contains(&"gamma_per_s=min".to_string()));
     assert_eq!(g.edges(g.len() - 1).len(), 5);
 }
 

@@ -14,7 +14,7 @@ use crate::settings::{Described, Setting, validate};
 use crate::vehicle::{Vehicle, VehicleFile, builtin};
 
 /// Current schema version of [`RunConfig`].
-pub const CONFIG_SCHEMA_VERSION: u32 = 1;
+pub const CONFIG_SCHEMA_VERSION: u32 = 2;
 /// Longest simulated time accepted for one run, s.
 pub const MAX_SIM_TIME_S: f64 = 600.0;
 /// Most physics steps accepted for one run.

@@ -245,7 +245,7 @@ export function nearest(pts: ScreenPoint[], x: number, y: number, radius = 8): S
  */
 export function applyGains(c: RunConfig, g: SweepGains): boolean {
   if (!g.k_p) return false;
-  c.controller = { kind: 'linear', kp: [...g.k_p], ki: [...g.k_i], lambda: g.lambda_per_s };
+  c.controller = { kind: 'linear', k_p: [...g.k_p], k_i: [...g.k_i], lambda_per_s: g.lambda_per_s };
   const w = g.omega_max_rad_s;
   const segs = c.maneuver?.segments;
   if (w !== null && Array.isArray(segs)) for (const s of segs) s.omega_max_rad_s = w;

@@ -5,7 +5,7 @@ import { h, nextId } from './dom';
 import { STEPS, sliderToValue, tidy, valueToSlider } from './scale';
 
 export interface NumberFieldOpts {
-  /** Config path, the server's error `field` syntax (e.g. `controller.kp[0]`). */
+  /** Config path, the server's error `field` syntax (e.g. `controller.k_p[0]`). */
   path: string;
   label: string;
   unit?: string;

@@ -78,9 +78,9 @@ fn best_over_gamma(
             gammas.iter().map(move |&gamma| CertificateInput {
                 inertia_kg_m2: r.vehicle.inertia_kg_m2,
                 flip_axis: axis,
-                k_p: gains.kp,
-                k_i: gains.ki,
-                lambda_per_s: gains.lambda,
+                k_p: gains.k_p,
+                k_i: gains.k_i,
+                lambda_per_s: gains.lambda_per_s,
                 gamma_per_s: gamma,
                 omega_max_rad_s: omega_max,
                 omega_min_rad_s: 0.0,

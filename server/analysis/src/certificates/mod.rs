@@ -134,13 +134,13 @@ pub fn certify_run(
             );
             return Ok(report);
         }
-        ControllerConfig::Backstepping(g) => hull::HullGains::new(g.k1, g.k2, g.lambda, None),
-        ControllerConfig::Adaptive(g) => hull::HullGains::new(g.k1, g.k2, g.lambda, None),
-        ControllerConfig::Lyapunov(g) => hull::HullGains::new(g.k1, g.k2, g.lambda, None),
+        ControllerConfig::Backstepping(g) => hull::HullGains::new(g.k1, g.k2, g.lambda_per_s, None),
+        ControllerConfig::Adaptive(g) => hull::HullGains::new(g.k1, g.k2, g.lambda_per_s, None),
+        ControllerConfig::Lyapunov(g) => hull::HullGains::new(g.k1, g.k2, g.lambda_per_s, None),
         ControllerConfig::Modular(g) => hull::HullGains::new(
             g.k1,
             g.k2,
-            g.lambda,
+            g.lambda_per_s,
             Some(ModularWeights { q3: g.q3, k4: g.k4 }),
         ),
     };

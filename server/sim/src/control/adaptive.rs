@@ -52,7 +52,7 @@ const COL: [f64; 6] = [1.0, OMEGA_S, OMEGA_DOT_S, 1.0, OMEGA_S, OMEGA_DOT_S];
 pub struct AdaptiveGains {
     pub k1: Vec3,
     pub k2: Vec3,
-    pub lambda: f64,
+    pub lambda_per_s: f64,
     /// Q2⁻¹, N·m/rad (> 0).
     pub q2_inv: Vec3,
     pub k3: Vec3,
@@ -160,7 +160,7 @@ impl AdaptiveGains {
         AdaptiveGains {
             k1: inertia.map(|j| 125.0 * j),
             k2: inertia.map(|j| 7_200.0 * j),
-            lambda: 120.0,
+            lambda_per_s: 120.0,
             q2_inv: inertia.map(|j| 100_000.0 * j),
             // 80 s⁻¹ on b3, as for backstepping (docs/adaptive.md §6).
             k3: [40.0, 40.0, 80.0],
@@ -352,7 +352,7 @@ impl Controller for AdaptiveController {
         let c = cross(omega, hadamard(j, omega));
         let e = sub(omega, r.omega_d);
         let (tau_a, tau_a_dot) =
-            backstep_terms(j, e, self.v, self.tau_hat, r, g.k1, g.k2, g.lambda);
+            backstep_terms(j, e, self.v, self.tau_hat, r, g.k1, g.k2, g.lambda_per_s);
         let active = g.axes.active(r);
         let eta = g.eta;
         let phi = (-eta * dt).exp();
@@ -451,7 +451,7 @@ impl Controller for AdaptiveController {
             self.tau_hat[i] = pa * th_i + (1.0 - pa) * b_hat / a_hat * u[i];
         }
         self.primed = true;
-        advance_v(&mut self.v, e, g.k2, g.lambda, dt);
+        advance_v(&mut self.v, e, g.k2, g.lambda_per_s, dt);
         u
     }
 

@@ -30,7 +30,7 @@ pub struct BacksteppingGains {
     /// K2, N·m/rad.
     pub k2: Vec3,
     /// λ, 1/s.
-    pub lambda: f64,
+    pub lambda_per_s: f64,
     /// Q2⁻¹, N·m/rad (coupling of e_ω into the torque loop).
     pub q2_inv: Vec3,
     /// K3, 1/s (torque-error gain).
@@ -88,7 +88,7 @@ impl BacksteppingGains {
         BacksteppingGains {
             k1: inertia.map(|j| 80.0 * j),
             k2: inertia.map(|j| 1_800.0 * j),
-            lambda: 120.0,
+            lambda_per_s: 120.0,
             q2_inv: inertia.map(|j| 100_000.0 * j),
             // K3 on b3 is not exercised by the grid (flip axis only, no flip
             // about b3) and stays at 80 s⁻¹ (§6).
@@ -157,13 +157,14 @@ impl Controller for BacksteppingController {
         let h = cross(e, hadamard(j, e));
         let e_dot = sub(sub(sub(self.tau_hat, tau_d), a_f_e), h);
         let dt = input.dt_s;
-        let phi_v = (-g.lambda * dt).exp();
+        let phi_v = (-g.lambda_per_s * dt).exp();
         let active = g.axes.active(r);
         let mut u = [0.0; 3];
         for i in 0..3 {
             let tau_a = -g.k1[i] * e[i] + self.v[i] + tau_d[i];
-            let tau_a_dot =
-                -g.k1[i] * e_dot[i] / j[i] - g.lambda * self.v[i] + g.k2[i] * e[i] + tau_d_dot[i];
+            let tau_a_dot = -g.k1[i] * e_dot[i] / j[i] - g.lambda_per_s * self.v[i]
+                + g.k2[i] * e[i]
+                + tau_d_dot[i];
             u[i] = (g.a_nominal[i] * self.tau_hat[i] + tau_a_dot
                 - g.q2_inv[i] * e[i]
                 - g.k3[i] * (self.tau_hat[i] - tau_a))
@@ -172,7 +173,7 @@ impl Controller for BacksteppingController {
                 u[i] = tau_a;
             }
             // Exact ZOH updates of v̇ = −λv + K2 e and τ̂̇ = −aτ̂ + bu.
-            self.v[i] = phi_v * self.v[i] + (1.0 - phi_v) * g.k2[i] / g.lambda * e[i];
+            self.v[i] = phi_v * self.v[i] + (1.0 - phi_v) * g.k2[i] / g.lambda_per_s * e[i];
             let phi_t = (-g.a_nominal[i] * dt).exp();
             self.tau_hat[i] =
                 phi_t * self.tau_hat[i] + (1.0 - phi_t) * g.b_nominal[i] / g.a_nominal[i] * u[i];

@@ -55,9 +55,9 @@ impl LinearGains {
         let j = v.inertia_kg_m2;
         // Scale with inertia so both Crazyflies get the same closed-loop poles.
         LinearGains {
-            kp: j.map(|x| 200.0 * x),
-            ki: j.map(|x| 1.0 * x),
-            lambda: 120.0,
+            k_p: j.map(|x| 200.0 * x),
+            k_i: j.map(|x| 1.0 * x),
+            lambda_per_s: 120.0,
         }
     }
 }

@@ -24,24 +24,24 @@ use crate::settings::{Described, Setting, validate};
 #[serde(deny_unknown_fields)]
 pub struct LinearGains {
     /// K_P = diag(k_P), N·m·s/rad (torque per angular-velocity error).
-    pub kp: Vec3,
+    pub k_p: Vec3,
     /// K_I = diag(k_I), N·m·s²/rad = kg·m² (torque per angular-acceleration error).
-    pub ki: Vec3,
+    pub k_i: Vec3,
     /// Filter pole λ, 1/s.
-    pub lambda: f64,
+    pub lambda_per_s: f64,
 }
 
 impl Described for LinearGains {
     const SETTINGS: &'static [Setting] = &[
-        Setting::axes("kp", "K_P", "N*m*s/rad", 0.0, 1.0)
+        Setting::axes("k_p", "K_P", "N*m*s/rad", 0.0, 1.0)
             .log()
             .doc("angular-velocity error gain")
             .eq("(2.12)"),
-        Setting::axes("ki", "K_I", "kg*m^2", 0.0, 0.01)
+        Setting::axes("k_i", "K_I", "kg*m^2", 0.0, 0.01)
             .log()
             .doc("filtered angular-acceleration error gain")
             .eq("(2.12)"),
-        Setting::real("lambda", "λ", "1/s", 0.0, 5000.0)
+        Setting::real("lambda_per_s", "λ", "1/s", 0.0, 5000.0)
             .exclusive_min()
             .log()
             .doc("pole of the filter λs/(s+λ)")
@@ -95,11 +95,11 @@ impl Controller for LinearController {
         let e = sub(input.sensors.gyro_rad_s, r.omega_d);
         let tau_d = Self::reference_torque(self.inertia, r.omega_d, r.omega_d_dot);
         let g = &self.gains;
-        let phi = (-g.lambda * input.dt_s).exp();
+        let phi = (-g.lambda_per_s * input.dt_s).exp();
         let mut tau = [0.0; 3];
         for i in 0..3 {
-            tau[i] = -(g.kp[i] + g.lambda * g.ki[i]) * e[i] + self.v[i] + tau_d[i];
-            self.v[i] = phi * self.v[i] + (1.0 - phi) * g.lambda * g.ki[i] * e[i];
+            tau[i] = -(g.k_p[i] + g.lambda_per_s * g.k_i[i]) * e[i] + self.v[i] + tau_d[i];
+            self.v[i] = phi * self.v[i] + (1.0 - phi) * g.lambda_per_s * g.k_i[i] * e[i];
         }
         tau
     }

@@ -44,7 +44,7 @@ pub struct LyapunovGains {
     /// K2, N·m/rad.
     pub k2: Vec3,
     /// λ, 1/s.
-    pub lambda: f64,
+    pub lambda_per_s: f64,
     /// Q2⁻¹, N·m/rad (> 0: Q2 weights z in V1).
     pub q2_inv: Vec3,
     /// K3, 1/s.
@@ -179,7 +179,7 @@ impl LyapunovGains {
         LyapunovGains {
             k1: inertia.map(|j| 80.0 * j),
             k2: inertia.map(|j| 1_800.0 * j),
-            lambda: 120.0,
+            lambda_per_s: 120.0,
             q2_inv: inertia.map(|j| 30_000.0 * j),
             // 80 s⁻¹ on b3, as for backstepping (docs/adaptive.md §6).
             k3: [200.0, 200.0, 80.0],
@@ -278,7 +278,7 @@ impl LyapunovController {
         let omega = input.sensors.gyro_rad_s;
         let e = sub(omega, r.omega_d);
         let (tau_a, tau_a_dot) =
-            backstep_terms(self.inertia, e, self.v, tau, r, g.k1, g.k2, g.lambda);
+            backstep_terms(self.inertia, e, self.v, tau, r, g.k1, g.k2, g.lambda_per_s);
         let phi = [
             1.0,
             psi(dot(omega, r.axis), g.eps1),
@@ -328,7 +328,7 @@ impl LyapunovController {
             project_box(th, &self.lo, &self.hi);
         }
         self.tau = tau;
-        advance_v(&mut self.v, e, g.k2, g.lambda, dt);
+        advance_v(&mut self.v, e, g.k2, g.lambda_per_s, dt);
         u
     }
 }

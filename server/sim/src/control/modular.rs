@@ -45,7 +45,7 @@ use crate::settings::{Described, Setting, validate};
 pub struct ModularGains {
     pub k1: Vec3,
     pub k2: Vec3,
-    pub lambda: f64,
+    pub lambda_per_s: f64,
     /// Q2⁻¹, N·m/rad (> 0).
     pub q2_inv: Vec3,
     /// K4, 1/s (torque-error gain of ξ).
@@ -178,7 +178,7 @@ impl ModularGains {
         ModularGains {
             k1: inertia.map(|j| 80.0 * j),
             k2: inertia.map(|j| 1_800.0 * j),
-            lambda: 120.0,
+            lambda_per_s: 120.0,
             q2_inv: inertia.map(|j| 30_000.0 * j),
             // 80 s⁻¹ on b3, as for backstepping (docs/adaptive.md §6).
             k4: [200.0, 200.0, 80.0],
@@ -305,7 +305,7 @@ impl ModularController {
         let omega = input.sensors.gyro_rad_s;
         let e = sub(omega, r.omega_d);
         let (tau_a, tau_a_dot) =
-            backstep_terms(self.inertia, e, self.v, tau, r, g.k1, g.k2, g.lambda);
+            backstep_terms(self.inertia, e, self.v, tau, r, g.k1, g.k2, g.lambda_per_s);
         // Scaled regressor φ' = φ ⊙ [1, ε1, ε2].
         let phi = [
             1.0,
@@ -370,7 +370,7 @@ impl ModularController {
         self.prev_phi = phi;
         self.primed = true;
         self.tau = tau;
-        advance_v(&mut self.v, e, g.k2, g.lambda, dt);
+        advance_v(&mut self.v, e, g.k2, g.lambda_per_s, dt);
         u
     }
 }

@@ -16,7 +16,7 @@ pub const K2: Setting = Setting::axes("k2", "K2", "N*m/rad", 0.0, 100.0)
     .log()
     .doc("filter-state input gain")
     .eq("(4.28)");
-pub const LAMBDA: Setting = Setting::real("lambda", "λ", "1/s", 0.0, 5000.0)
+pub const LAMBDA: Setting = Setting::real("lambda_per_s", "λ", "1/s", 0.0, 5000.0)
     .exclusive_min()
     .log()
     .doc("filter pole")

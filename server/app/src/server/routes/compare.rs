@@ -41,7 +41,7 @@ pub struct CompareRequest {
     pub config: Value,
     /// 1 to 6 controllers: a kind (`"linear"`, `"adaptive"`, … with the
     /// vehicle's default gains) or a whole controller configuration
-    /// (`{"kind": "linear", "kp": [...], ...}`). The first is the reference of `rho_change_pct`.
+    /// (`{"kind": "linear", "k_p": [...], ...}`). The first is the reference of `rho_change_pct`.
     #[schema(value_type = Vec<Object>)]
     pub controllers: Vec<Value>,
     /// Runs per controller, 1 to 20 (default 10).
