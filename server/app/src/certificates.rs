@@ -123,7 +123,6 @@ pub struct SegmentCertificate {
     /// The Proposition 2.5 certificate (linear): `rhos`, `decay_rate_per_s`,
     /// `overshoot`, `P_z`, `B_z`, `B_e`, `verification`, `diagnosis`.
     #[serde(skip_serializing_if = "Option::is_none")]
-    #[schema(value_type = Option<Object>)]
     pub certificate: Option<Certificate>,
     /// (3.2) over this sub-rotation from `|e_ω| = e0_rad_s`, rad (linear, certified).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -133,7 +132,6 @@ pub struct SegmentCertificate {
     pub attitude_bound_rad: Option<f64>,
     /// The hull check (4.26)–(4.27) or (5.40): both vertices' eigenvalue ranges.
     #[serde(skip_serializing_if = "Option::is_none")]
-    #[schema(value_type = Option<Object>)]
     pub hull: Option<HullCheck>,
     /// The diagonal `Q1` used by the hull check.
     #[serde(skip_serializing_if = "Option::is_none")]

@@ -33,6 +33,8 @@ pub enum Command {
     Sweep(crate::commands::sweep::SweepArgs),
     /// Render a simulated run to PNG (frame or time-lapse).
     Render(crate::commands::render::RenderArgs),
+    /// Print the server's OpenAPI 3 document (no server needed).
+    Openapi(crate::commands::openapi::OpenapiArgs),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -141,6 +143,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Certify(a) => crate::commands::certify::run(&a),
         Command::Sweep(a) => crate::commands::sweep::run(&a),
         Command::Render(a) => crate::commands::render::run(&a),
+        Command::Openapi(a) => crate::commands::openapi::run(&a),
     }
 }
 

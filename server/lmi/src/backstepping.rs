@@ -37,6 +37,7 @@ use serde::{Deserialize, Serialize};
 
 /// Gains and weights of the backstepping / Lyapunov-adaptive design.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct BacksteppingInput {
     /// Diagonal of `J`, kg·m².
     pub inertia_kg_m2: [f64; 3],
@@ -59,6 +60,7 @@ pub struct BacksteppingInput {
 
 /// Extra weights of the modular design (5.34)–(5.40).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct ModularWeights {
     /// `q3 > 0` of `Q3 = q3 I`.
     pub q3: f64,
@@ -68,6 +70,7 @@ pub struct ModularWeights {
 
 /// The smallest eigenvalue at one hull vertex.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct VertexEig {
     /// `ω_d` at this vertex, rad/s.
     pub omega_rad_s: f64,
@@ -79,6 +82,7 @@ pub struct VertexEig {
 
 /// Result of a hull check.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct HullCheck {
     /// Both vertices are positive definite with margin
     /// `λ_min > rel_margin · λ_max`, and `Q1 ≻ 0` (and `q3, K4 ≻ 0`).

@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 
 /// Which certificate is "best" among the feasible `(P_z, B_z, B_e)`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum CertificateObjective {
     /// Maximise the guaranteed decay rate `ρ3 / (2ρ2)` of (2.63), exactly
@@ -26,6 +27,7 @@ pub enum CertificateObjective {
 
 /// Settings of [`certify`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct CertifySettings {
     /// What "best" means.
     #[serde(default)]
@@ -37,6 +39,7 @@ pub struct CertifySettings {
 
 /// `ρ1, ρ2, ρ3` of (2.59)–(2.61), SI (kg·m², kg·m², kg·m²/s).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Rhos {
     /// `½ min(λ_min J, λ_min P_z)`, kg·m².
     pub rho1: f64,
@@ -82,6 +85,7 @@ impl Rhos {
 
 /// Initial condition and horizon for the bounds.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct BoundsQuery {
     /// `|e_ω(t0)|`, rad/s.
     pub e_omega0_rad_s: f64,
@@ -93,6 +97,7 @@ pub struct BoundsQuery {
 
 /// Bounds implied by a certificate for a [`BoundsQuery`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Bounds {
     /// (3.2), rad.
     pub rho_bound_rad: f64,
@@ -106,6 +111,7 @@ pub struct Bounds {
 
 /// A certificate of Proposition 2.5, or the reason there is none.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Certificate {
     /// The SDP found a candidate *and* it passed the independent check.
     pub certified: bool,

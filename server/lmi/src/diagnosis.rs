@@ -19,6 +19,7 @@ use serde::{Deserialize, Serialize};
 
 /// One block at the max-margin point.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct BlockMargin {
     /// One of [`BLOCK_NAMES`].
     pub name: String,
@@ -33,6 +34,7 @@ pub struct BlockMargin {
 
 /// Result of [`diagnose`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Diagnosis {
     /// Largest dimensionless margin `t`; negative when not certifiable.
     pub margin: f64,

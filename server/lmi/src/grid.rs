@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 /// An evenly spaced range `start, start + step, …, stop` (inclusive), or an
 /// explicit list of values.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(untagged)]
 pub enum Axis {
     /// `start ≤ stop`, `step > 0`, `stop − start` a whole number of steps.
@@ -91,6 +92,7 @@ impl Axis {
 /// The swept axes: `k_I` (each of the three components over the same axis),
 /// `λ`, `γ`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct GridAxes {
     /// `k_I,i`, N·m·s²/rad (kg·m²), each component.
@@ -103,6 +105,7 @@ pub struct GridAxes {
 
 /// Settings for the bounds written per point.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct BoundsSettings {
     /// `|e_ω(t0)|` used for `ρ_bound` (3.2), rad/s.
@@ -114,6 +117,7 @@ pub struct BoundsSettings {
 /// Vehicle data the constants of (3.8) were derived from (informational;
 /// [`VehicleInfo::roll_pitch_torque_max_n_m`] recomputes `τ_max`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct VehicleInfo {
     /// Mass, kg.
@@ -142,6 +146,7 @@ impl VehicleInfo {
 
 /// A grid file, as written.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct GridFile {
     /// Short name.

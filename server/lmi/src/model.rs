@@ -23,6 +23,7 @@ pub const SCALE: f64 = 1e5;
 /// SI units; `k_p` in N·m·s/rad, `k_i` in N·m·s²/rad (= kg·m², the filtered
 /// angular-acceleration path of (2.12)).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct CertificateInput {
     /// Diagonal of the inertia matrix `J`, kg·m².
     pub inertia_kg_m2: [f64; 3],

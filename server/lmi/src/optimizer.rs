@@ -34,6 +34,7 @@ use serde::{Deserialize, Serialize};
 
 /// The vehicle and maneuver a sweep is for.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Plant {
     /// Diagonal of `J`, kg·m².
@@ -47,6 +48,7 @@ pub struct Plant {
 
 /// The fixed parameters `(k_I, λ, γ)` of one sub-problem (one grid point).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct GainPoint {
     /// Diagonal of `K_I`, N·m·s²/rad.
     pub k_i: [f64; 3],
@@ -58,6 +60,7 @@ pub struct GainPoint {
 
 /// Constants of sub-problem (3.8).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct SubproblemSettings {
     /// Weight `γ0` of (3.4), seconds (ρ1 is kg·m², ρ3 kg·m²/s).
@@ -211,6 +214,7 @@ impl SubproblemSettings {
 
 /// How to solve sub-problem (3.8).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Method {
     /// One Charnes–Cooper SDP.
@@ -224,6 +228,7 @@ pub enum Method {
 
 /// Outcome class of one sub-problem.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum PointStatus {
     /// Solved and the optimum passed the independent check.
@@ -265,6 +270,7 @@ impl PointStatus {
 
 /// The optimum of one sub-problem.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct SubproblemSolution {
     /// Outcome class.
     pub status: PointStatus,

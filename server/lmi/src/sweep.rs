@@ -58,6 +58,7 @@ pub const COLUMNS: [&str; 19] = [
 
 /// One shard of a grid: points with `index % count == index_1based − 1`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Shard {
     /// 1-based shard number, `1 ≤ number ≤ count`.
     pub number: u32,
@@ -131,6 +132,7 @@ impl Default for SweepOptions<'_> {
 
 /// Progress of a running sweep.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Progress {
     /// Points of the shard with a row (including resumed ones).
     pub done: u64,
@@ -156,6 +158,7 @@ pub trait PointHook: Sync {
 
 /// One row of a sweep file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct SweepRow {
     /// Grid index.
     pub index: u64,
@@ -189,6 +192,7 @@ pub struct SweepRow {
 
 /// Counts of rows by status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct StatusCounts {
     /// `optimal`.
     pub optimal: u64,
@@ -204,6 +208,7 @@ pub struct StatusCounts {
 
 /// The best point of a sweep (smallest `f0`, ties to the smallest index).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct BestPoint {
     /// Its row.
     pub row: SweepRow,
@@ -214,6 +219,7 @@ pub struct BestPoint {
 
 /// What [`run_sweep`] did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct SweepSummary {
     /// Points in the shard.
     pub total: u64,
@@ -234,8 +240,10 @@ pub struct SweepSummary {
     /// Wall time of this run, s.
     pub elapsed_s: f64,
     /// The output file.
+    #[cfg_attr(feature = "openapi", schema(value_type = String))]
     pub path: PathBuf,
     /// The Parquet copy ([`parquet_path`]), written when `complete`.
+    #[cfg_attr(feature = "openapi", schema(value_type = Option<String>))]
     pub parquet_path: Option<PathBuf>,
 }
 

@@ -20,6 +20,7 @@ pub const BLOCK_NAMES: [&str; 5] = ["P_z", "coupling", "A_e1-B_e", "A_e2-B_e", "
 
 /// Strictness margins of the re-verification, SI units.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Margins {
     /// `λ_min(P_z)` must exceed this, kg·m². Default 1e-12 (1e-7 of a
@@ -40,6 +41,7 @@ impl Default for Margins {
 
 /// The smallest and largest eigenvalue of one block, SI units.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct BlockEig {
     /// One of [`BLOCK_NAMES`].
     pub name: String,
@@ -51,6 +53,7 @@ pub struct BlockEig {
 
 /// Outcome of the independent check.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Verification {
     /// Every block passed with its margin.
     pub passed: bool,

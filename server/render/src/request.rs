@@ -19,6 +19,7 @@ pub const VEHICLE_SCALE_RANGE: std::ops::RangeInclusive<f64> = 1.0..=200.0;
 
 /// Output size in pixels, from [`MIN_SIZE`] to [`MAX_SIZE`] per axis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct ImageSize {
     pub width: u32,
     pub height: u32,
@@ -92,6 +93,7 @@ impl FromStr for ImageSize {
 
 /// Named camera placements, framed automatically on the run's bounds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum CameraPreset {
     /// Looking along +n2: n1 to the right, n3 up (the seed's side views).
@@ -135,6 +137,7 @@ impl FromStr for CameraPreset {
 
 /// An explicit pinhole camera in the inertial frame N (n3 up), metres.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct ExplicitCamera {
     pub eye_world_m: [f64; 3],
     pub target_world_m: [f64; 3],
@@ -159,6 +162,7 @@ pub const DEFAULT_VFOV_DEG: f64 = 35.0;
 /// A preset or an explicit camera. JSON: `"oblique"` or
 /// `{"eye_world_m": [..], "target_world_m": [..], "up_world": [..], "vfov_deg": 35}`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(untagged)]
 pub enum CameraSpec {
     Preset(CameraPreset),
@@ -185,6 +189,7 @@ impl From<ExplicitCamera> for CameraSpec {
 
 /// What the trajectory's colour shows (a legend explains it).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum ColorBy {
     /// Time since the start of the run, s (viridis).
@@ -214,6 +219,7 @@ impl FromStr for ColorBy {
 
 /// Which parts of the scene to draw. All on by default.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(default)]
 pub struct Layers {
     /// Ground grid at n3 = 0 with scale numbers in metres.
@@ -245,6 +251,7 @@ impl Default for Layers {
 
 /// One frame: the vehicle at time `t_s` over the whole trajectory.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(default)]
 pub struct FrameRequest {
     pub size: ImageSize,
@@ -272,6 +279,7 @@ impl FrameRequest {
 /// A time-lapse composite: `poses` vehicle poses evenly spaced in time
 /// between `start_s` and `end_s` (the seed's Fig. 2.8 style), over the trajectory.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(default)]
 pub struct TimelapseRequest {
     pub size: ImageSize,

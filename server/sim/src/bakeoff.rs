@@ -14,6 +14,7 @@ pub const MAX_RUNS: u32 = 1000;
 
 /// mean, sample standard deviation, min and max of one figure.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Stats {
     pub mean: f64,
     pub std: f64,
@@ -42,6 +43,7 @@ impl Stats {
 
 /// One controller's results over all seeds.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct ControllerResult {
     pub controller: String,
     pub runs: u32,
@@ -59,6 +61,7 @@ pub struct ControllerResult {
 
 /// The whole table.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct BakeOff {
     /// Always `"simulation"`.
     pub kind: &'static str,

@@ -14,6 +14,7 @@ use crate::vehicle::Vehicle;
 
 /// The settings of one part of a run configuration (`plant`, `sensors`…).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Section {
     /// The member of the run configuration these settings live in.
     pub key: &'static str,
@@ -24,6 +25,7 @@ pub struct Section {
 /// One actuator truth model with its parameters and their defaults for the
 /// vehicle asked about.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct ActuatorInfo {
     pub kind: &'static str,
     pub label: &'static str,
@@ -33,6 +35,7 @@ pub struct ActuatorInfo {
 
 /// Every run setting outside the controllers.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct SettingsCatalog {
     pub sections: Vec<Section>,
     /// The kinds `plant.actuator` takes.

@@ -24,6 +24,7 @@ pub const MAX_CONSECUTIVE: u32 = 100;
 
 /// A vehicle by shipped id or written out in full.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(untagged)]
 pub enum VehicleSpec {
     Id(String),
@@ -41,6 +42,7 @@ impl VehicleSpec {
 
 /// The phase schedule (MODEL.md §2.4).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct FlightPlan {
     /// Hover altitude at the start, and the altitude DR-2 returns to, m.
@@ -132,6 +134,7 @@ impl FlightPlan {
 
 /// Loop rates.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct SimSettings {
     /// Controller and sensor sampling rate, Hz (must divide the physics rate).
@@ -173,6 +176,7 @@ impl Default for SimSettings {
 
 /// A complete, reproducible run configuration.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct RunConfig {
     #[serde(default = "d_schema")]

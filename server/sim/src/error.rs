@@ -6,6 +6,7 @@ use thiserror::Error;
 
 /// A configuration value outside its allowed range (or of the wrong shape).
 #[derive(Debug, Clone, PartialEq, Error, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[error("{field}: {value} is not allowed (allowed: {allowed})")]
 pub struct FieldError {
     /// Dotted path of the field, e.g. `maneuver.segments[0].omega_max_rad_s`.

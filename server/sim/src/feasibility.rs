@@ -14,6 +14,7 @@ use crate::vehicle::Vehicle;
 
 /// One check.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct FeasibilityCheck {
     /// `angular_acceleration`, `gyro_range`, `ends_upright` or `altitude`.
     pub check: &'static str,
@@ -30,6 +31,7 @@ pub struct FeasibilityCheck {
 
 /// All checks of one maneuver.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct FeasibilityReport {
     /// Always `"estimate"`: closed-form models, not a simulation.
     pub kind: &'static str,

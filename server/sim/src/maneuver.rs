@@ -17,10 +17,12 @@ pub const MAX_SEGMENTS: usize = 32;
 
 /// One sub-rotation as written in a preset.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct SubRotation {
     /// Body-fixed rotation axis a_f (normalised on validation). Reverse the
     /// axis to rotate the other way.
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub axis: Vec3,
     /// Angle accumulated in the acceleration, plateau and deceleration
     /// sections [θ_g1, θ_g2, θ_g3], rad. θ_g1, θ_g3 > 0, θ_g2 ≥ 0.
@@ -31,6 +33,7 @@ pub struct SubRotation {
 
 /// A maneuver as written in a preset.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Maneuver {
     pub name: String,

@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 /// is the maneuver phase plus DR-1: the span where the aerobatic controller
 /// tracks ω_d (ω_d = 0 in DR-1).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct ManeuverMetrics {
     pub index: u32,
     /// Start of the maneuver phase, s.
@@ -42,6 +43,7 @@ to the start of that 0.25 s window";
 
 /// Figures of a whole run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Metrics {
     /// Always `"simulation"`.
     pub kind: String,

@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 
 /// One flight phase.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Phase {
     /// Regular controller holding the start position.

@@ -15,12 +15,18 @@ use wide::f64x4;
 
 /// Which actuator model is the truth.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum ActuatorConfig {
     /// τ = commanded torque, f = commanded thrust.
     Ideal,
     /// LTI lag (4.15): τ̇ = −A τ + B u per axis (1/s).
-    Lti { a_per_s: Vec3, b_per_s: Vec3 },
+    Lti {
+        #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
+        a_per_s: Vec3,
+        #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
+        b_per_s: Vec3,
+    },
     /// LTV Chapter-4 form (4.4)–(4.6): a_i = θ_i1 + θ_i2 ω_di + θ_i3 ω̇_di,
     /// b_i = θ_i4 + θ_i5 ω_di + θ_i6 ω̇_di, clipped below at a_min, b_min.
     Ltv4 {
@@ -186,6 +192,7 @@ impl ActuatorConfig {
 
 /// Physical settings of the truth plant.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct PlantConfig {
     #[serde(default = "default_actuator")]

@@ -27,6 +27,7 @@ pub struct ColumnInfo {
 /// has the same length (`t_s.len()`). Frames: `_world` is the inertial frame
 /// N (n3 up), `_body` the body frame B.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Telemetry {
     /// Time since the start of the run, s.
     pub t_s: Vec<f64>,
@@ -197,6 +198,7 @@ impl Telemetry {
 
 /// A contiguous stretch of one flight phase.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct PhaseSpan {
     pub phase: Phase,
     /// Index of the maneuver in a consecutive series (0-based).
@@ -207,6 +209,7 @@ pub struct PhaseSpan {
 
 /// Why the run ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum ExitStatus {
     /// Every phase of every maneuver completed.
@@ -219,6 +222,7 @@ pub enum ExitStatus {
 
 /// Where and when the vehicle hit the ground.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Crash {
     pub t_s: f64,
     pub pos_world_m: [f64; 3],
@@ -230,6 +234,7 @@ pub struct Crash {
 
 /// The result of one simulation run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Run {
     pub schema_version: u32,
     /// Always `"simulation"`: these numbers are computed, not measured.
@@ -252,6 +257,7 @@ pub struct Run {
 /// Internal signals of the aerobatic controller, column-oriented: `values[k]`
 /// is the series of `names[k]` sampled at `t_s`. Units are in the names.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Internals {
     /// Controller name (`Controller::name`).
     pub controller: String,

@@ -15,6 +15,7 @@ use crate::settings::{Choice, Described, Setting, validate};
 
 /// Ideal or realistic sensors.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum SensorMode {
     Ideal,
@@ -24,6 +25,7 @@ pub enum SensorMode {
 /// Sensor settings. Noise figures are standard deviations per sample at the
 /// control rate.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct SensorConfig {
     #[serde(default = "default_mode")]

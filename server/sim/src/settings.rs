@@ -18,6 +18,7 @@ use crate::error::{FieldError, FieldResult, check_positive, check_range};
 
 /// One option of a [`SettingKind::Choice`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Choice {
     /// The value as written in the JSON.
     pub value: &'static str,
@@ -27,6 +28,7 @@ pub struct Choice {
 
 /// What values a setting takes.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(tag = "type", rename_all = "snake_case")]
 pub enum SettingKind {
     /// Real numbers: a scalar (`shape` empty), a per-axis vector (`[3]`) or a
@@ -49,6 +51,7 @@ pub enum SettingKind {
 
 /// The description of one setting.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Setting {
     /// Field name in the JSON.
     pub name: &'static str,
@@ -353,6 +356,7 @@ pub fn check_object(settings: &[Setting], value: &Value) -> FieldResult<()> {
 
 /// A setting with its default value, as the catalogue serves it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct SettingInfo {
     #[serde(flatten)]
     pub setting: Setting,

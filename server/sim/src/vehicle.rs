@@ -9,6 +9,7 @@ use crate::math::Vec3;
 
 /// A scalar with its unit and where it comes from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Quantity {
     pub value: f64,
@@ -18,8 +19,10 @@ pub struct Quantity {
 
 /// A 3-vector with its unit and where it comes from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Quantity3 {
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub value: Vec3,
     pub unit: String,
     pub source: String,
@@ -27,6 +30,7 @@ pub struct Quantity3 {
 
 /// A vehicle file as written (TOML or JSON).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct VehicleFile {
     pub id: String,
@@ -51,6 +55,7 @@ pub struct VehicleFile {
 
 /// Validated vehicle parameters, SI units.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Vehicle {
     pub id: String,
     pub name: String,
@@ -59,6 +64,7 @@ pub struct Vehicle {
     /// Centre of mass to motor axis, m.
     pub arm_length_m: f64,
     /// Principal moments of inertia, kg·m².
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub inertia_kg_m2: Vec3,
     /// k_f in T = k_f Ω² at hover, N/(rad/s)².
     pub thrust_coefficient_n_per_rad2_s2: f64,

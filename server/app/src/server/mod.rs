@@ -18,6 +18,7 @@ pub mod live;
 pub mod openapi;
 pub mod render;
 pub mod routes;
+pub mod schema;
 pub mod state;
 pub mod store;
 pub mod sweeps;

@@ -72,7 +72,6 @@ pub struct LibraryPreset {
     pub title: String,
     pub description: String,
     /// A `RunConfig`.
-    #[schema(value_type = Object)]
     pub config: RunConfig,
 }
 

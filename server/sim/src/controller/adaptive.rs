@@ -48,13 +48,18 @@ const COL: [f64; 6] = [1.0, OMEGA_S, OMEGA_DOT_S, 1.0, OMEGA_S, OMEGA_DOT_S];
 
 /// Gains of (4.28) and the estimator (4.41)–(4.45).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct AdaptiveGains {
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k1: Vec3,
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k2: Vec3,
     pub lambda: f64,
     /// Q2⁻¹, N·m/rad (> 0).
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub q2_inv: Vec3,
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k3: Vec3,
     /// η, 1/s: pole of the torque filters (4.34)–(4.36).
     pub eta: f64,
@@ -69,9 +74,13 @@ pub struct AdaptiveGains {
     pub a_initial: f64,
     pub b_initial: f64,
     /// Box of [θ1, θ2, θ3] (1/s, 1/rad, s/rad) and [θ4, θ5, θ6].
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub theta_a_min: Vec3,
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub theta_a_max: Vec3,
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub theta_b_min: Vec3,
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub theta_b_max: Vec3,
     pub a_min: f64,
     pub b_min: f64,

@@ -23,21 +23,28 @@ use crate::settings::{Described, Setting, validate};
 
 /// Gains and nominal actuator parameters of (4.28).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct BacksteppingGains {
     /// K1, N·m·s/rad.
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k1: Vec3,
     /// K2, N·m/rad.
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k2: Vec3,
     /// λ, 1/s.
     pub lambda: f64,
     /// Q2⁻¹, N·m/rad (coupling of e_ω into the torque loop).
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub q2_inv: Vec3,
     /// K3, 1/s (torque-error gain).
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k3: Vec3,
     /// Nominal (identified) lag A = diag(a), 1/s.
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub a_nominal: Vec3,
     /// Nominal input gain B = diag(b), 1/s.
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub b_nominal: Vec3,
     /// Only the flip axis (the catalogue default, as for the adaptive designs),
     /// with the linear controller (2.12) — τ = τ_a, the same K1, K2, λ — on the

@@ -12,6 +12,7 @@ use crate::math::{Vec3, add, cross, hadamard, sub};
 
 /// Where a backstepping or adaptive design runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Axes {
     /// Only on the axes of the active flip axis (|a_f,i| ≥ 0.3, Chapter 5.3.2);
@@ -89,6 +90,7 @@ pub fn project_box(theta: &mut [f64], lo: &[f64], hi: &[f64]) {
 
 /// Which parameter set the Lyapunov design projects onto.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Projection {
     /// Box clipping, the simplification flown in Chapter 5.3.2.

@@ -135,6 +135,7 @@ pub fn pe_from_internals(
 
 /// The PE figures (4.50)–(4.52) of one body axis of a run.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct AxisExcitation {
     /// `"b1"`, `"b2"` or `"b3"`.
     pub axis: String,

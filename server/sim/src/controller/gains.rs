@@ -12,6 +12,7 @@ use crate::vehicle::Vehicle;
 
 /// One numeric gain (scalar or per-axis vector) with its unit and allowed range.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct GainSpec {
     /// Field name in the controller's JSON.
     pub name: &'static str,
@@ -35,6 +36,7 @@ pub struct GainSpec {
 
 /// One controller of the catalogue.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct ControllerInfo {
     pub kind: &'static str,
     pub label: &'static str,

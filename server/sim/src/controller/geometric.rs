@@ -23,11 +23,14 @@ use crate::settings::{Described, Setting, validate};
 
 /// Gains of the attitude controller (diagonal, per axis).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct GeometricGains {
     /// k_R, N·m/rad (per axis).
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k_r: Vec3,
     /// k_Ω, N·m·s/rad (per axis).
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k_omega: Vec3,
 }
 

@@ -21,11 +21,14 @@ use crate::settings::{Described, Setting, validate};
 
 /// Gains of (2.12), diagonal matrices as vectors.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct LinearGains {
     /// K_P = diag(k_P), N·m·s/rad (torque per angular-velocity error).
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub kp: Vec3,
     /// K_I = diag(k_I), N·m·s²/rad = kg·m² (torque per angular-acceleration error).
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub ki: Vec3,
     /// Filter pole λ, 1/s.
     pub lambda: f64,

@@ -37,29 +37,40 @@ use crate::settings::{Choice, Described, Setting, validate};
 
 /// Gains of (5.18) and its update laws.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct LyapunovGains {
     /// K1, N·m·s/rad.
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k1: Vec3,
     /// K2, N·m/rad.
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k2: Vec3,
     /// λ, 1/s.
     pub lambda: f64,
     /// Q2⁻¹, N·m/rad (> 0: Q2 weights z in V1).
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub q2_inv: Vec3,
     /// K3, 1/s.
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k3: Vec3,
     /// Γ_a = diag(γ_a) for the components [1, ψ1, ψ2] of φ.
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub gamma_a: Vec3,
     /// Γ_b = diag(γ_b).
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub gamma_b: Vec3,
     /// Initial â = θ̂_a1 and b̂ = θ̂_b1 (θ̂_a2,3 = θ̂_b2,3 = 0), 1/s.
     pub a_initial: f64,
     pub b_initial: f64,
     /// Box of θ_a = [θ1, θ2, θ3] and θ_b = [θ4, θ5, θ6].
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub theta_a_min: Vec3,
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub theta_a_max: Vec3,
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub theta_b_min: Vec3,
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub theta_b_max: Vec3,
     /// â ≥ a_min, b̂ ≥ b_min, 1/s.
     pub a_min: f64,

@@ -73,6 +73,7 @@ pub trait Controller: Send {
 
 /// A serialisable choice of aerobatic controller with its gains.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum ControllerConfig {
     /// The linear controller (2.12).

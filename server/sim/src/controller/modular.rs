@@ -41,14 +41,19 @@ use crate::settings::{Described, Setting, validate};
 
 /// Gains of (5.36), the filters and the RLS.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct ModularGains {
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k1: Vec3,
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k2: Vec3,
     pub lambda: f64,
     /// Q2⁻¹, N·m/rad (> 0).
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub q2_inv: Vec3,
     /// K4, 1/s (torque-error gain of ξ).
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k4: Vec3,
     /// q3, 1/s: nonlinear-damping gain.
     pub q3: f64,
@@ -63,9 +68,13 @@ pub struct ModularGains {
     pub r0: f64,
     pub a_initial: f64,
     pub b_initial: f64,
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub theta_a_min: Vec3,
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub theta_a_max: Vec3,
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub theta_b_min: Vec3,
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub theta_b_max: Vec3,
     pub a_min: f64,
     pub b_min: f64,

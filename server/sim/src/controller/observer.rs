@@ -33,6 +33,7 @@ use crate::math::{Vec3, cross, hadamard};
 /// configuration without the field) is the filtered derivative, the choice
 /// of docs/adaptive.md §8.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Differentiator {
     /// Levant's robust exact differentiator (first order).

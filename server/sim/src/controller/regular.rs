@@ -21,13 +21,17 @@ use crate::vehicle::Vehicle;
 
 /// Gains of the six PIDs.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct RegularGains {
     /// Attitude proportional gains (roll, pitch, yaw), N·m/rad.
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub att_kp: Vec3,
     /// Attitude derivative gains on the body rates, N·m·s/rad.
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub att_kd: Vec3,
     /// Attitude integral gains, N·m/(rad·s).
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub att_ki: Vec3,
     /// Altitude gains: N/m, N·s/m, N/(m·s).
     pub z_kp: f64,

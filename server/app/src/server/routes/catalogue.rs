@@ -55,7 +55,6 @@ pub struct VehicleEntry {
     pub id: String,
     pub name: String,
     /// The vehicle file (values with units and sources).
-    #[schema(value_type = Object)]
     pub file: VehicleFile,
     pub derived: VehicleDerived,
 }
@@ -118,7 +117,7 @@ pub struct ControllersQuery {
 
 /// Every controller with its gains: unit, range, default for the vehicle.
 #[utoipa::path(get, path = "/api/controllers", tag = "catalogue", params(ControllersQuery),
-    responses((status = 200, body = [Object]), (status = 400, body = ErrorBody),
+    responses((status = 200, body = [aerobat_sim::controller::ControllerInfo]), (status = 400, body = ErrorBody),
               (status = 422, body = ErrorBody)))]
 pub async fn controllers(
     ApiQuery(q): ApiQuery<ControllersQuery>,
@@ -164,7 +163,6 @@ pub struct CompareLimits {
 #[derive(Debug, Serialize, ToSchema)]
 pub struct SettingsBody {
     #[serde(flatten)]
-    #[schema(value_type = Object)]
     pub catalog: SettingsCatalog,
     pub compare: CompareLimits,
 }

@@ -28,7 +28,7 @@ pub fn router() -> OpenApiRouter<AppState> {
 #[serde(deny_unknown_fields)]
 pub struct CertifyRequest {
     /// A `RunConfig`, as for `POST /api/simulate` (older schema versions are migrated).
-    #[schema(value_type = Object)]
+    #[schema(value_type = aerobat_sim::RunConfig)]
     pub config: Value,
     /// `|e_ω(t0)|` for the bounds, rad/s (0 to 100, default 1).
     pub e0_rad_s: Option<f64>,

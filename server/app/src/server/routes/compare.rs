@@ -37,12 +37,12 @@ pub fn router() -> OpenApiRouter<AppState> {
 #[serde(deny_unknown_fields)]
 pub struct CompareRequest {
     /// A `RunConfig`: the maneuver, flight plan, vehicle (its controller is ignored).
-    #[schema(value_type = Object)]
+    #[schema(value_type = aerobat_sim::RunConfig)]
     pub config: Value,
     /// 1 to 6 controllers: a kind (`"linear"`, `"adaptive"`, … with the
     /// vehicle's default gains) or a whole controller configuration
     /// (`{"kind": "linear", "kp": [...], ...}`). The first is the reference of `rho_change_pct`.
-    #[schema(value_type = Vec<Object>)]
+    #[schema(value_type = Vec<crate::server::schema::ControllerChoice>)]
     pub controllers: Vec<Value>,
     /// Runs per controller, 1 to 20 (default 10).
     pub runs: Option<u32>,
@@ -56,7 +56,7 @@ pub struct CompareRequest {
 
 /// Runs the bake-off; answers the table (simulation).
 #[utoipa::path(post, path = "/api/compare", tag = "simulation", request_body = CompareRequest,
-    responses((status = 200, description = "The bake-off table `BakeOff` (kind \"simulation\")", body = Object),
+    responses((status = 200, description = "The bake-off table `BakeOff` (kind \"simulation\")", body = BakeOff),
               (status = 400, body = ErrorBody), (status = 413, body = ErrorBody),
               (status = 422, body = ErrorBody), (status = 429, body = ErrorBody)))]
 pub async fn compare(

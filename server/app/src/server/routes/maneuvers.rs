@@ -28,13 +28,13 @@ pub fn router() -> OpenApiRouter<AppState> {
 #[serde(deny_unknown_fields)]
 pub struct CheckRequest {
     /// A shipped vehicle id or a whole vehicle file.
-    #[schema(value_type = Object)]
+    #[schema(value_type = VehicleSpec)]
     pub vehicle: Value,
     /// A `Maneuver`: `{"name", "segments": [{"axis", "theta_g_rad", "omega_max_rad_s"}]}`.
-    #[schema(value_type = Object)]
+    #[schema(value_type = Maneuver)]
     pub maneuver: Value,
     /// A `FlightPlan` (defaults when absent).
-    #[schema(value_type = Option<Object>)]
+    #[schema(value_type = Option<FlightPlan>)]
     pub flight: Option<Value>,
     /// g, m/s² (default 9.8).
     pub gravity_m_s2: Option<f64>,
@@ -45,7 +45,6 @@ pub struct CheckRequest {
 /// The answer: the report and the sampled profile.
 #[derive(Debug, Serialize, ToSchema)]
 pub struct CheckResponse {
-    #[schema(value_type = Object)]
     pub report: FeasibilityReport,
     pub profile: Profile,
 }

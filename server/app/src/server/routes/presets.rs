@@ -47,7 +47,7 @@ pub struct PresetBody {
     #[serde(default)]
     pub description: String,
     /// A `RunConfig`.
-    #[schema(value_type = Object)]
+    #[schema(value_type = aerobat_sim::RunConfig)]
     pub config: Value,
 }
 
@@ -66,7 +66,7 @@ pub struct Preset {
     pub title: String,
     pub description: String,
     /// The `RunConfig`, migrated to the current schema.
-    #[schema(value_type = Object)]
+    #[schema(value_type = aerobat_sim::RunConfig)]
     pub config: Value,
     /// The revision shown.
     pub revision: i64,
@@ -147,7 +147,7 @@ pub struct ExportFile {
     #[serde(default)]
     pub description: String,
     /// A `RunConfig` (older schema versions load).
-    #[schema(value_type = Object)]
+    #[schema(value_type = aerobat_sim::RunConfig)]
     pub config: Value,
     #[serde(default)]
     pub forked_from: Option<ForkRef>,

@@ -53,23 +53,23 @@ pub struct ThumbnailQuery {
 #[serde(deny_unknown_fields)]
 pub struct RenderBody {
     /// A `RunConfig` to simulate (give this or `preset`).
-    #[schema(value_type = Option<Object>)]
+    #[schema(value_type = Option<aerobat_sim::RunConfig>)]
     pub config: Option<Value>,
     /// A stored preset's id or a shipped preset's id (e.g. `triple-flip`).
     pub preset: Option<String>,
     /// Revision of the stored preset (default: the current one).
     pub revision: Option<i64>,
     /// `"1280x720"` or `{"width": 1280, "height": 720}`; 320x180 to 3840x2160 (default 1280x720).
-    #[schema(value_type = Option<Object>)]
+    #[schema(value_type = Option<crate::server::schema::SizeChoice>)]
     pub size: Option<Value>,
     /// `"side" | "oblique" | "top" | "follow"` or `{"eye_world_m", "target_world_m", "up_world"?, "vfov_deg"?}`
     /// (default oblique for a frame, side for a time-lapse).
-    #[schema(value_type = Option<Object>)]
+    #[schema(value_type = Option<aerobat_render::CameraSpec>)]
     pub camera: Option<Value>,
     /// time | e_omega | phase (default time).
     pub color_by: Option<String>,
     /// `{"grid", "trajectory", "vehicle", "thrust", "body_axes", "legend"}` booleans (all true by default).
-    #[schema(value_type = Option<Object>)]
+    #[schema(value_type = Option<aerobat_render::Layers>)]
     pub layers: Option<Value>,
     /// A single frame with the vehicle at this time, s (default: the last sample).
     pub t_s: Option<f64>,

@@ -30,7 +30,7 @@ pub fn router() -> OpenApiRouter<AppState> {
 #[serde(deny_unknown_fields)]
 pub struct SimulateRequest {
     /// A `RunConfig` (older schema versions are migrated).
-    #[schema(value_type = Object)]
+    #[schema(value_type = aerobat_sim::RunConfig)]
     pub config: Value,
     /// Telemetry rate, Hz (overrides `config.sim.telemetry_rate_hz`; must divide the physics rate).
     pub telemetry_rate_hz: Option<f64>,
@@ -41,7 +41,7 @@ pub struct SimulateRequest {
 }
 
 /// The answer: the `Run` with the PE figures of its regressor.
-#[derive(Serialize)]
+#[derive(Serialize, ToSchema)]
 struct SimulateResponse<'a> {
     #[serde(flatten)]
     run: &'a Run,
@@ -51,7 +51,7 @@ struct SimulateResponse<'a> {
 
 /// Simulates a configuration; answers the `Run` (gzip when accepted).
 #[utoipa::path(post, path = "/api/simulate", tag = "simulation", request_body = SimulateRequest,
-    responses((status = 200, description = "The `Run`", body = Object),
+    responses((status = 200, description = "The `Run`", body = SimulateResponse),
               (status = 400, body = ErrorBody), (status = 413, body = ErrorBody),
               (status = 422, body = ErrorBody), (status = 429, body = ErrorBody)))]
 pub async fn simulate(

@@ -55,10 +55,10 @@ pub fn router() -> OpenApiRouter<AppState> {
 pub struct SweepRequest {
     /// A shipped grid name (`table-3-1`), grid TOML text, or the grid as a
     /// JSON object with the TOML schema of docs/lmi.md.
-    #[schema(value_type = Object)]
+    #[schema(value_type = crate::server::schema::GridChoice)]
     pub grid: Value,
     /// For `simulate`: a shipped preset id (default `flip3-b1`) or a `RunConfig`.
-    #[schema(value_type = Object)]
+    #[schema(value_type = Option<crate::server::schema::PresetChoice>)]
     pub maneuver: Option<Value>,
     /// Fly every solved point and record ρ_sim (default false).
     pub simulate: Option<bool>,
@@ -81,10 +81,10 @@ pub struct SweepView {
     /// Points in the job (the shard).
     pub points: u64,
     /// `{done, total, resumed, rate_per_s, eta_s}`.
-    #[schema(value_type = Object)]
+    #[schema(value_type = Option<aerobat_lmi::Progress>)]
     pub progress: Value,
     /// `SweepSummary` of aerobat-lmi (counts, pre-screen pass rate, best point with `on_edge`) once ended.
-    #[schema(value_type = Object)]
+    #[schema(value_type = Option<aerobat_lmi::SweepSummary>)]
     pub summary: Option<Value>,
     pub error: Option<String>,
     pub created_at: String,
@@ -524,7 +524,7 @@ pub struct PlotPoint {
     pub crashed: Option<bool>,
     pub f0: Option<f64>,
     /// `{k_p, k_i, lambda_per_s, gamma_per_s, omega_max_rad_s}`.
-    #[schema(value_type = Object)]
+    #[schema(value_type = crate::server::schema::PlotGains)]
     pub gains: Value,
 }
 

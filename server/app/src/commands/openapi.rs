@@ -1,0 +1,25 @@
+//! `aerobat openapi`: the server's OpenAPI 3 document, without a server (the
+//! web's generated types are built from it: `npm run gen:api`).
+
+use std::path::PathBuf;
+
+use crate::cli::CliError;
+
+#[derive(Debug, clap::Args)]
+pub struct OpenapiArgs {
+    /// Write the document to this file instead of stdout.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+pub fn run(a: &OpenapiArgs) -> Result<(), CliError> {
+    let json = crate::server::openapi::spec()
+        .to_pretty_json()
+        .map_err(|e| CliError::Failure(format!("serialising the OpenAPI document: {e}")))?;
+    let text = format!("{json}\n");
+    match &a.out {
+        Some(p) => std::fs::write(p, text)
+            .map_err(|e| CliError::Failure(format!("--out {}: {e}", p.display()))),
+        None => crate::cli::emit(&text),
+    }
+}

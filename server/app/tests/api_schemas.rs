@@ -1,0 +1,140 @@
+//! The OpenAPI document's schemas against real bodies: every shipped preset
+//! is a valid `RunConfig`, and the answers of the GET catalogue routes and
+//! of `POST /api/simulate` match the schema their operation declares. The
+//! schemas are derived from the Rust types (utoipa `ToSchema` behind the
+//! library crates' `openapi` feature); this checks that the serde attributes
+//! (tags, defaults, untagged, flatten, skipped fields) are reflected.
+// Tests may unwrap (clippy.toml allows it in #[test] fns; this covers the helpers).
+#![allow(clippy::unwrap_used)]
+
+mod api_support;
+
+use api_support::*;
+use serde_json::{Value, json};
+
+/// The document as JSON.
+fn document() -> Value {
+    serde_json::to_value(aerobat::server::openapi::spec()).unwrap()
+}
+
+/// A validator for `schema`, resolving `#/components/...` in the document.
+fn validator(doc: &Value, schema: &Value) -> jsonschema::Validator {
+    let mut root = schema.clone();
+    root["components"] = doc["components"].clone();
+    jsonschema::draft202012::new(&root).unwrap()
+}
+
+/// A validator for the component `name`.
+fn component(doc: &Value, name: &str) -> jsonschema::Validator {
+    assert!(
+        doc["components"]["schemas"].get(name).is_some(),
+        "no component {name}"
+    );
+    validator(
+        doc,
+        &json!({"$ref": format!("#/components/schemas/{name}")}),
+    )
+}
+
+/// The schema of an operation's 200 answer (application/json).
+fn answer_schema(doc: &Value, method: &str, path: &str) -> Value {
+    doc["paths"][path][method]["responses"]["200"]["content"]["application/json"]["schema"].clone()
+}
+
+fn errors(v: &jsonschema::Validator, body: &Value) -> Vec<String> {
+    v.iter_errors(body)
+        .take(10)
+        .map(|e| format!("{} at {}", e, e.instance_path()))
+        .collect()
+}
+
+#[test]
+fn every_shipped_preset_is_a_valid_run_config() {
+    let doc = document();
+    let v = component(&doc, "RunConfig");
+    let dir = format!("{}/../../assets/presets", env!("CARGO_MANIFEST_DIR"));
+    let mut n = 0;
+    for e in std::fs::read_dir(dir).unwrap() {
+        let path = e.unwrap().path();
+        if path.extension().and_then(|x| x.to_str()) != Some("json") {
+            continue;
+        }
+        let body: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        let errs = errors(&v, &body);
+        assert!(errs.is_empty(), "{}: {errs:#?}", path.display());
+        n += 1;
+    }
+    assert!(n >= 5, "only {n} presets");
+}
+
+#[test]
+fn the_run_config_schema_refuses_what_serde_refuses() {
+    let doc = document();
+    let v = component(&doc, "RunConfig");
+    let good = triple_flip();
+    assert!(v.is_valid(&good));
+    // Each mutation is refused by the parser (deny_unknown_fields, tagged
+    // enums, fixed-length vectors); the schema must refuse it too.
+    let mut unknown = good.clone();
+    unknown["flight"]["no_such_field"] = json!(1);
+    let mut bad_kind = good.clone();
+    bad_kind["controller"]["kind"] = json!("no-such-controller");
+    let mut short_axis = good.clone();
+    short_axis["maneuver"]["segments"][0]["axis"] = json!([1.0, 0.0]);
+    let mut bad_actuator = good.clone();
+    bad_actuator["plant"]["actuator"] = json!({"kind": "lti", "a_per_s": [1.0, 1.0, 1.0]});
+    for (what, body) in [
+        ("unknown field", unknown),
+        ("unknown controller kind", bad_kind),
+        ("two-component axis", short_axis),
+        ("lti actuator without b_per_s", bad_actuator),
+    ] {
+        let refused = serde_json::from_value::<aerobat_sim::RunConfig>(body.clone()).is_err();
+        assert!(refused, "serde accepted the {what}");
+        assert!(!v.is_valid(&body), "the schema accepted the {what}");
+    }
+}
+
+#[tokio::test]
+async fn catalogue_answers_match_their_schemas() {
+    let doc = document();
+    let app = test_app().await;
+    for path in [
+        "/api/vehicles",
+        "/api/presets/library",
+        "/api/controllers",
+        "/api/settings",
+        "/api/presets",
+    ] {
+        let schema = answer_schema(&doc, "get", path);
+        assert!(schema.is_object(), "{path}: no 200 schema");
+        let a = call(&app, "GET", path, None, &[]).await;
+        assert_eq!(a.status, 200, "{path}");
+        let errs = errors(&validator(&doc, &schema), &a.json());
+        assert!(errs.is_empty(), "{path}: {errs:#?}");
+    }
+}
+
+#[tokio::test]
+async fn a_simulate_answer_matches_its_schema() {
+    let doc = document();
+    let app = test_app().await;
+    let a = call_json(
+        &app,
+        "POST",
+        "/api/simulate",
+        &json!({"config": quick_config(), "max_points": 200}),
+        &[],
+    )
+    .await;
+    assert_eq!(a.status, 200);
+    let run = a.json();
+    let schema = answer_schema(&doc, "post", "/api/simulate");
+    let errs = errors(&validator(&doc, &schema), &run);
+    assert!(errs.is_empty(), "{errs:#?}");
+    // The run's own schema (the CLI's output file) too.
+    let mut plain = run.clone();
+    plain.as_object_mut().unwrap().remove("excitation");
+    let errs = errors(&component(&doc, "Run"), &plain);
+    assert!(errs.is_empty(), "{errs:#?}");
+}
