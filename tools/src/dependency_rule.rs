@@ -9,6 +9,13 @@
 //! 2. Transitively over the non-dev graph (normal and build dependencies),
 //!    the crates of [`NO_HTTP`] reach none of [`HTTP_CRATES`] (nor their
 //!    `name-*` companions such as `tokio-util` or `tower-http`).
+//! 3. The schema-description crates of [`OPTIONAL_ONLY`] (utoipa and its
+//!    `utoipa-gen` macros) reach the crates of [`NO_HTTP`] only as an
+//!    optional dependency of the workspace crate itself (its `openapi`
+//!    feature, which only the server enables). utoipa describes types as
+//!    OpenAPI schemas and does no I/O; its own dependency tree is walked by
+//!    rule 2 like any other, so it stays allowed only while it pulls in no
+//!    HTTP, async or database crate.
 
 use std::collections::{BTreeMap, BTreeSet, VecDeque};
 
@@ -40,10 +47,12 @@ pub const BINARIES: &[&str] = &["aerobat", "aerobat-tools"];
 /// Crates that pull in no HTTP, async or database crate, transitively.
 pub const NO_HTTP: &[&str] = &["aerobat-sim", "aerobat-lmi", "aerobat-render"];
 
-/// HTTP, async runtime, database and OpenAPI crates.
-pub const HTTP_CRATES: &[&str] = &[
-    "axum", "tokio", "hyper", "tower", "sqlx", "reqwest", "utoipa",
-];
+/// HTTP, async runtime and database crates.
+pub const HTTP_CRATES: &[&str] = &["axum", "tokio", "hyper", "tower", "sqlx", "reqwest"];
+
+/// Crates (and `name-*` companions) the [`NO_HTTP`] crates may use only as an
+/// optional dependency of their own (rule 3).
+pub const OPTIONAL_ONLY: &[&str] = &["utoipa"];
 
 /// One resolved dependency edge between two packages (by name).
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -52,6 +61,8 @@ pub struct Edge {
     pub to: String,
     /// A normal or build dependency (not only a dev-dependency).
     pub non_dev: bool,
+    /// Declared `optional = true` by `from` (behind one of its features).
+    pub optional: bool,
 }
 
 /// The resolved package graph: the workspace's crates and every edge.
@@ -66,10 +77,19 @@ impl Graph {
     pub fn from_metadata(meta: &serde_json::Value) -> Result<Graph, String> {
         let packages = meta["packages"].as_array().ok_or("no `packages`")?;
         let mut name_of = BTreeMap::new();
+        // (package, dependency name) declared optional (not as a dev-dependency).
+        let mut optional = BTreeSet::new();
         for p in packages {
             let id = p["id"].as_str().ok_or("package without `id`")?;
             let name = p["name"].as_str().ok_or("package without `name`")?;
             name_of.insert(id, name);
+            for d in p["dependencies"].as_array().into_iter().flatten() {
+                if d["optional"].as_bool() == Some(true) && d["kind"].as_str() != Some("dev") {
+                    if let Some(dep) = d["name"].as_str() {
+                        optional.insert((name.to_owned(), dep.to_owned()));
+                    }
+                }
+            }
         }
         let name = |id: &serde_json::Value| -> Result<String, String> {
             let id = id.as_str().ok_or("id is not a string")?;
@@ -96,14 +116,37 @@ impl Graph {
                     .ok_or("dep without `dep_kinds`")?;
                 // `kind` is null for a normal dependency, "build" or "dev".
                 let non_dev = kinds.iter().any(|k| k["kind"].as_str() != Some("dev"));
+                let to = name(&dep["pkg"])?;
                 edges.push(Edge {
+                    optional: optional.contains(&(from.clone(), to.clone())),
                     from: from.clone(),
-                    to: name(&dep["pkg"])?,
+                    to,
                     non_dev,
                 });
             }
         }
         Ok(Graph { members, edges })
+    }
+
+    /// The non-dev edges reachable from `from`, each with the path to its start.
+    fn non_dev_edges(&self, from: &str) -> Vec<(&Edge, Vec<String>)> {
+        let mut path_to: BTreeMap<&str, Vec<String>> =
+            BTreeMap::from([(from, vec![from.to_owned()])]);
+        let mut queue = VecDeque::from([from]);
+        let mut out = Vec::new();
+        while let Some(at) = queue.pop_front() {
+            let here = path_to.get(at).cloned().unwrap_or_default();
+            for e in self.edges.iter().filter(|e| e.non_dev && e.from == at) {
+                out.push((e, here.clone()));
+                if !path_to.contains_key(e.to.as_str()) {
+                    let mut p = here.clone();
+                    p.push(e.to.clone());
+                    path_to.insert(&e.to, p);
+                    queue.push_back(&e.to);
+                }
+            }
+        }
+        out
     }
 
     /// A shortest non-dev path from `from` to a crate `is_bad` accepts.
@@ -136,6 +179,16 @@ impl Graph {
 /// Whether a crate is one of [`HTTP_CRATES`] or a `name-*` companion of one.
 pub fn is_http_crate(name: &str) -> bool {
     HTTP_CRATES.iter().any(|h| {
+        name == *h
+            || name
+                .strip_prefix(h)
+                .is_some_and(|rest| rest.starts_with(['-', '_']))
+    })
+}
+
+/// Whether a crate is one of [`OPTIONAL_ONLY`] or a `name-*` companion of one.
+pub fn is_optional_only(name: &str) -> bool {
+    OPTIONAL_ONLY.iter().any(|h| {
         name == *h
             || name
                 .strip_prefix(h)
@@ -193,6 +246,18 @@ pub fn violations(g: &Graph) -> Vec<String> {
                 path.join(" → ")
             ));
         }
+        for (e, path) in g.non_dev_edges(krate) {
+            let allowed = is_optional_only(&e.from) || (e.optional && g.members.contains(&e.from));
+            if is_optional_only(&e.to) && !allowed {
+                out.push(format!(
+                    "`{krate}` reaches `{}` other than as an optional dependency of a workspace \
+                     crate: {} → {}",
+                    e.to,
+                    path.join(" → "),
+                    e.to
+                ));
+            }
+        }
     }
     out
 }
@@ -210,6 +275,7 @@ mod tests {
                     from: from.into(),
                     to: to.into(),
                     non_dev,
+                    optional: false,
                 })
                 .collect(),
         }
@@ -317,9 +383,49 @@ mod tests {
                 .any(|s| s.contains("aerobat-sim → serde → some-glue → tokio-util")),
             "{v:?}"
         );
+    }
+
+    /// `GOOD` plus an optional `aerobat-sim → utoipa` (its `openapi` feature)
+    /// and `extra`.
+    fn with_schema_crate(extra: &[(&str, &str, bool)]) -> Vec<String> {
+        let mut g = graph(MEMBERS, GOOD);
+        g.edges.push(Edge {
+            from: "aerobat-sim".into(),
+            to: "utoipa".into(),
+            non_dev: true,
+            optional: true,
+        });
+        g.edges.push(Edge {
+            from: "utoipa".into(),
+            to: "utoipa-gen".into(),
+            non_dev: true,
+            optional: false,
+        });
+        g.edges.extend(graph(&[], extra).edges);
+        violations(&g)
+    }
+
+    #[test]
+    fn utoipa_is_allowed_only_as_an_optional_dependency_without_http_below_it() {
+        assert_eq!(with_schema_crate(&[]), Vec::<String>::new());
+        // Required, not optional: refused, with the path.
         let v = with(&[("aerobat-lmi", "utoipa", true)]);
         assert!(
-            v.len() == 1 && v[0].contains("aerobat-lmi → utoipa"),
+            v.len() == 1 && v[0].contains("aerobat-lmi → utoipa") && v[0].contains("optional"),
+            "{v:?}"
+        );
+        // Through another crate: refused.
+        let v = with(&[("aerobat-sim", "glue", true), ("glue", "utoipa-gen", true)]);
+        assert!(
+            v.len() == 2
+                && v.iter()
+                    .any(|s| s.contains("aerobat-sim → glue → utoipa-gen")),
+            "{v:?}"
+        );
+        // utoipa pulling an HTTP crate: refused by rule 2 (sim and render reach it).
+        let v = with_schema_crate(&[("utoipa", "axum", true)]);
+        assert!(
+            v.len() == 2 && v.iter().any(|s| s.contains("aerobat-sim → utoipa → axum")),
             "{v:?}"
         );
     }

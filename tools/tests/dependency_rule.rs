@@ -1,5 +1,10 @@
 //! The dependency rule (tools/src/dependency_rule.rs) on the graph that
-//! `cargo metadata` resolves for this workspace.
+//! `cargo metadata` resolves for this workspace. The HTTP, async and
+//! database crates (axum, tokio, hyper, tower, sqlx, reqwest) stay out of
+//! the simulator side transitively; utoipa, a schema description crate
+//! with no I/O, is allowed there only as an optional dependency (the
+//! libraries' `openapi` feature, enabled by the server) and only while its
+//! own tree pulls in none of those crates.
 
 use aerobat_tools::dependency_rule::{Graph, is_http_crate, violations};
 
@@ -79,4 +84,8 @@ fn the_parsed_graph_sees_the_binarys_http_crates_and_the_kinds() {
     );
     assert!(direct("aerobat-render", "aerobat-sim").is_some_and(|e| e.non_dev));
     assert!(direct("aerobat-sim", "criterion").is_some_and(|e| !e.non_dev));
+    // The server enables the libraries' `openapi` feature: the optional
+    // edge to utoipa is in the graph and is seen as optional.
+    assert!(direct("aerobat-sim", "utoipa").is_some_and(|e| e.non_dev && e.optional));
+    assert!(direct("aerobat", "utoipa").is_some_and(|e| !e.optional));
 }
