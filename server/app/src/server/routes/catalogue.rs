@@ -107,11 +107,13 @@ pub async fn library(State(s): State<AppState>) -> Json<Vec<LibraryPreset>> {
 
 /// Query of `GET /api/controllers`.
 #[derive(Debug, Deserialize, IntoParams)]
+#[into_params(parameter_in = Query)]
 #[serde(deny_unknown_fields)]
 pub struct ControllersQuery {
     /// A shipped vehicle id (default `crazyflie2`).
     pub vehicle: Option<String>,
     /// Gravity for the defaults, m/s² (default 9.8).
+    #[param(minimum = 0.0, maximum = 30.0)]
     pub gravity_m_s2: Option<f64>,
 }
 
@@ -138,6 +140,7 @@ pub async fn controllers(
 
 /// Query of `GET /api/settings`.
 #[derive(Debug, Deserialize, IntoParams)]
+#[into_params(parameter_in = Query)]
 #[serde(deny_unknown_fields)]
 pub struct SettingsQuery {
     /// A shipped vehicle id for the defaults that depend on it (default `crazyflie2`).

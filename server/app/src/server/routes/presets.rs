@@ -109,13 +109,17 @@ pub struct PresetList {
 
 /// Query of `GET /api/presets`.
 #[derive(Debug, Deserialize, IntoParams)]
+#[into_params(parameter_in = Query)]
 #[serde(deny_unknown_fields)]
 pub struct ListQuery {
     /// Text searched in titles and descriptions (case-insensitive, at most 200 characters).
+    #[param(max_length = 200)]
     pub q: Option<String>,
     /// 1 to 100 (default 20).
+    #[param(minimum = 1, maximum = 100)]
     pub limit: Option<i64>,
     /// 0 to 1000000 (default 0).
+    #[param(minimum = 0, maximum = 1_000_000)]
     pub offset: Option<i64>,
 }
 

@@ -38,6 +38,7 @@ pub fn router() -> OpenApiRouter<AppState> {
 
 /// Query of `GET /api/presets/{id}/thumbnail.png`.
 #[derive(Debug, Deserialize, IntoParams)]
+#[into_params(parameter_in = Query)]
 #[serde(deny_unknown_fields)]
 pub struct ThumbnailQuery {
     /// `WIDTHxHEIGHT`, 320x180 to 3840x2160 (default 320x180).

@@ -502,9 +502,11 @@ pub async fn results_parquet(
 
 /// Query of `GET /api/sweeps/{id}/points`.
 #[derive(Debug, Deserialize, IntoParams)]
+#[into_params(parameter_in = Query)]
 #[serde(deny_unknown_fields)]
 pub struct PointsQuery {
     /// Most points returned, 2 to 20000 (default 4000). The best point is always included.
+    #[param(minimum = 2, maximum = 20000)]
     pub max_points: Option<usize>,
 }
 
