@@ -84,10 +84,11 @@ impl Graph {
             let name = p["name"].as_str().ok_or("package without `name`")?;
             name_of.insert(id, name);
             for d in p["dependencies"].as_array().into_iter().flatten() {
-                if d["optional"].as_bool() == Some(true) && d["kind"].as_str() != Some("dev") {
-                    if let Some(dep) = d["name"].as_str() {
-                        optional.insert((name.to_owned(), dep.to_owned()));
-                    }
+                if d["optional"].as_bool() == Some(true)
+                    && d["kind"].as_str() != Some("dev")
+                    && let Some(dep) = d["name"].as_str()
+                {
+                    optional.insert((name.to_owned(), dep.to_owned()));
                 }
             }
         }

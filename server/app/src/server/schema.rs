@@ -18,7 +18,7 @@ use utoipa::ToSchema;
 #[allow(dead_code)]
 pub enum ControllerChoice {
     Kind(String),
-    Config(ControllerConfig),
+    Config(Box<ControllerConfig>),
 }
 
 /// A sweep grid: a shipped grid name (`table-3-1`), grid TOML text, or the
@@ -28,7 +28,7 @@ pub enum ControllerChoice {
 #[allow(dead_code)]
 pub enum GridChoice {
     NameOrToml(String),
-    Grid(GridFile),
+    Grid(Box<GridFile>),
 }
 
 /// A shipped preset id or a whole `RunConfig`.
