@@ -18,14 +18,14 @@ fn main() -> Result<(), String> {
             .vehicle
             .resolve()
             .map_err(|e| format!("vehicle: {e:?}"))?;
-        cfg.plant.actuator = aerobat_sim::plant::ActuatorConfig::default_named(p, &v)
+        cfg.plant.actuator = aerobat_sim::ActuatorConfig::default_named(p, &v)
             .map_err(|e| format!("plant {p}: {e:?}"))?;
     }
     if let Some(s) = args.get(4) {
         cfg.sensors.mode = if s == "ideal" {
-            aerobat_sim::sensors::SensorMode::Ideal
+            aerobat_sim::sensing::SensorMode::Ideal
         } else {
-            aerobat_sim::sensors::SensorMode::Real
+            aerobat_sim::sensing::SensorMode::Real
         };
     }
     if let Some(s) = args.get(5).and_then(|s| s.parse().ok()) {
@@ -37,7 +37,7 @@ fn main() -> Result<(), String> {
             .resolve()
             .map_err(|e| format!("vehicle: {e:?}"))?;
         cfg.controller = Some(
-            aerobat_sim::controller::ControllerConfig::default_named(c, &v)
+            aerobat_sim::control::ControllerConfig::default_named(c, &v)
                 .map_err(|e| format!("controller {c}: {e:?}"))?,
         );
     }

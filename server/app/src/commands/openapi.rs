@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use crate::cli::CliError;
+use super::CliError;
 
 #[derive(Debug, clap::Args)]
 pub struct OpenapiArgs {
@@ -20,6 +20,6 @@ pub fn run(a: &OpenapiArgs) -> Result<(), CliError> {
     match &a.out {
         Some(p) => std::fs::write(p, text)
             .map_err(|e| CliError::Failure(format!("--out {}: {e}", p.display()))),
-        None => crate::cli::emit(&text),
+        None => super::emit(&text),
     }
 }

@@ -6,8 +6,8 @@
 
 use aerobat_lmi::GridFile;
 use aerobat_render::ImageSize;
+use aerobat_sim::ControllerConfig;
 use aerobat_sim::RunConfig;
-use aerobat_sim::controller::ControllerConfig;
 use serde::Serialize;
 use utoipa::ToSchema;
 

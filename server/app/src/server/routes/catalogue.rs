@@ -1,8 +1,8 @@
 //! Catalogue: health, vehicles, shipped presets, controllers and gains.
 
+use aerobat_sim::PlantConfig;
 use aerobat_sim::catalog::{SettingsCatalog, settings_catalog};
-use aerobat_sim::controller::controller_catalog;
-use aerobat_sim::plant::PlantConfig;
+use aerobat_sim::control::controller_catalog;
 use aerobat_sim::vehicle::{VehicleFile, builtin_file, builtin_ids};
 use axum::Json;
 use axum::extract::State;
@@ -119,14 +119,14 @@ pub struct ControllersQuery {
 
 /// Every controller with its gains: unit, range, default for the vehicle.
 #[utoipa::path(get, path = "/api/controllers", tag = "catalogue", params(ControllersQuery),
-    responses((status = 200, body = [aerobat_sim::controller::ControllerInfo]), (status = 400, body = ErrorBody),
+    responses((status = 200, body = [aerobat_sim::control::ControllerInfo]), (status = 400, body = ErrorBody),
               (status = 422, body = ErrorBody)))]
 pub async fn controllers(
     ApiQuery(q): ApiQuery<ControllersQuery>,
 ) -> ApiResult<Json<serde_json::Value>> {
     let id = q.vehicle.as_deref().unwrap_or("crazyflie2");
     let v = aerobat_sim::vehicle::builtin(id)?;
-    let g = aerobat_sim::error::check_range(
+    let g = aerobat_sim::check_range(
         "gravity_m_s2",
         q.gravity_m_s2
             .unwrap_or(PlantConfig::default().gravity_m_s2),
@@ -185,7 +185,7 @@ pub async fn settings(ApiQuery(q): ApiQuery<SettingsQuery>) -> ApiResult<Json<Se
             max_runs: super::compare::MAX_RUNS,
             max_controllers: super::compare::MAX_CONTROLLERS,
             max_simulated_s: super::compare::MAX_SIMULATED_S,
-            plants: aerobat_sim::plant::ActuatorConfig::KINDS
+            plants: aerobat_sim::ActuatorConfig::KINDS
                 .iter()
                 .map(|k| k.value)
                 .collect(),

@@ -7,8 +7,8 @@
 use std::sync::Arc;
 
 use aerobat_lmi::{Grid, GridFile, LmiError, Shard, SweepRow};
+use aerobat_sim::ActuatorConfig;
 use aerobat_sim::FieldError;
-use aerobat_sim::plant::ActuatorConfig;
 use axum::body::Body;
 use axum::extract::ws::rejection::WebSocketUpgradeRejection;
 use axum::extract::ws::{CloseFrame, Message, WebSocket, WebSocketUpgrade, close_code};
@@ -215,7 +215,7 @@ pub async fn create_sweep(
                         format!("a shipped preset ({}) or a RunConfig", ids.join(", ")),
                     )
                 })?,
-            v @ Value::Object(_) => parse_config(v, "maneuver")?,
+            v @ Value::Object(_) => parse_config(v, "maneuver")?.config,
             other => {
                 return Err(ApiError::field(
                     "maneuver",
