@@ -31,6 +31,8 @@ pub enum Command {
     Sweep(commands::sweep::SweepArgs),
     /// Render a simulated run to PNG (frame or time-lapse).
     Render(commands::render::RenderArgs),
+    /// Print the server's OpenAPI 3 document (no server needed).
+    Openapi(commands::openapi::OpenapiArgs),
 }
 
 /// Entry point used by `main`.
@@ -64,5 +66,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Certify(a) => commands::certify::run(&a),
         Command::Sweep(a) => commands::sweep::run(&a),
         Command::Render(a) => commands::render::run(&a),
+        Command::Openapi(a) => commands::openapi::run(&a),
     }
 }

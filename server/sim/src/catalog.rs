@@ -15,6 +15,7 @@ use crate::vehicle::{Vehicle, VehicleFile};
 
 /// The settings of one part of a run configuration (`plant`, `sensors`…).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Section {
     /// The member of the run configuration these settings live in.
     pub key: &'static str,
@@ -25,6 +26,7 @@ pub struct Section {
 /// One actuator truth model with its parameters and their defaults for the
 /// vehicle asked about.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct ActuatorInfo {
     pub kind: &'static str,
     pub label: &'static str,
@@ -34,6 +36,7 @@ pub struct ActuatorInfo {
 
 /// Every run setting outside the controllers.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct SettingsCatalog {
     /// The quantities of an inline vehicle file (`vehicle` of a run
     /// configuration), each written `{"value", "unit", "source"}` with

@@ -6,6 +6,7 @@
 pub mod args;
 pub mod certify;
 pub mod compare;
+pub mod openapi;
 pub mod render;
 pub mod serve;
 pub mod simulate;

@@ -21,6 +21,7 @@ use crate::vehicle::{Mixer, Vehicle};
 
 /// Physical settings of the truth plant.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct PlantConfig {
     #[serde(default = "default_actuator")]

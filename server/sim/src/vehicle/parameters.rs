@@ -10,6 +10,7 @@ use crate::settings::Setting;
 
 /// A scalar with its unit and where it comes from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Quantity {
     pub value: f64,
@@ -19,8 +20,10 @@ pub struct Quantity {
 
 /// A 3-vector with its unit and where it comes from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Quantity3 {
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub value: Vec3,
     pub unit: String,
     pub source: String,
@@ -28,6 +31,7 @@ pub struct Quantity3 {
 
 /// A vehicle file as written (TOML or JSON).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct VehicleFile {
     pub id: String,
@@ -52,6 +56,7 @@ pub struct VehicleFile {
 
 /// Validated vehicle parameters, SI units.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Vehicle {
     pub id: String,
     pub name: String,
@@ -60,6 +65,7 @@ pub struct Vehicle {
     /// Centre of mass to motor axis, m.
     pub arm_length_m: f64,
     /// Principal moments of inertia, kg·m².
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub inertia_kg_m2: Vec3,
     /// k_f in T = k_f Ω² at hover, N/(rad/s)².
     pub thrust_coefficient_n_per_rad2_s2: f64,

@@ -55,7 +55,6 @@ pub struct VehicleEntry {
     pub id: String,
     pub name: String,
     /// The vehicle file (values with units and sources).
-    #[schema(value_type = Object)]
     pub file: VehicleFile,
     pub derived: VehicleDerived,
 }
@@ -108,17 +107,19 @@ pub async fn library(State(s): State<AppState>) -> Json<Vec<LibraryPreset>> {
 
 /// Query of `GET /api/controllers`.
 #[derive(Debug, Deserialize, IntoParams)]
+#[into_params(parameter_in = Query)]
 #[serde(deny_unknown_fields)]
 pub struct ControllersQuery {
     /// A shipped vehicle id (default `crazyflie2`).
     pub vehicle: Option<String>,
     /// Gravity for the defaults, m/s² (default 9.8).
+    #[param(minimum = 0.0, maximum = 30.0)]
     pub gravity_m_s2: Option<f64>,
 }
 
 /// Every controller with its gains: unit, range, default for the vehicle.
 #[utoipa::path(get, path = "/api/controllers", tag = "catalogue", params(ControllersQuery),
-    responses((status = 200, body = [Object]), (status = 400, body = ErrorBody),
+    responses((status = 200, body = [aerobat_sim::control::ControllerInfo]), (status = 400, body = ErrorBody),
               (status = 422, body = ErrorBody)))]
 pub async fn controllers(
     ApiQuery(q): ApiQuery<ControllersQuery>,
@@ -139,6 +140,7 @@ pub async fn controllers(
 
 /// Query of `GET /api/settings`.
 #[derive(Debug, Deserialize, IntoParams)]
+#[into_params(parameter_in = Query)]
 #[serde(deny_unknown_fields)]
 pub struct SettingsQuery {
     /// A shipped vehicle id for the defaults that depend on it (default `crazyflie2`).
@@ -164,7 +166,6 @@ pub struct CompareLimits {
 #[derive(Debug, Serialize, ToSchema)]
 pub struct SettingsBody {
     #[serde(flatten)]
-    #[schema(value_type = Object)]
     pub catalog: SettingsCatalog,
     pub compare: CompareLimits,
 }

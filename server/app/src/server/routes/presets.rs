@@ -46,7 +46,7 @@ pub struct PresetBody {
     #[serde(default)]
     pub description: String,
     /// A `RunConfig`.
-    #[schema(value_type = Object)]
+    #[schema(value_type = aerobat_sim::RunConfig)]
     pub config: Value,
 }
 
@@ -65,7 +65,7 @@ pub struct Preset {
     pub title: String,
     pub description: String,
     /// The `RunConfig`, migrated to the current schema.
-    #[schema(value_type = Object)]
+    #[schema(value_type = aerobat_sim::RunConfig)]
     pub config: Value,
     /// The revision shown.
     pub revision: i64,
@@ -108,13 +108,17 @@ pub struct PresetList {
 
 /// Query of `GET /api/presets`.
 #[derive(Debug, Deserialize, IntoParams)]
+#[into_params(parameter_in = Query)]
 #[serde(deny_unknown_fields)]
 pub struct ListQuery {
     /// Text searched in titles and descriptions (case-insensitive, at most 200 characters).
+    #[param(max_length = 200)]
     pub q: Option<String>,
     /// 1 to 100 (default 20).
+    #[param(minimum = 1, maximum = 100)]
     pub limit: Option<i64>,
     /// 0 to 1000000 (default 0).
+    #[param(minimum = 0, maximum = 1_000_000)]
     pub offset: Option<i64>,
 }
 
@@ -146,7 +150,7 @@ pub struct ExportFile {
     #[serde(default)]
     pub description: String,
     /// A `RunConfig` (older schema versions load).
-    #[schema(value_type = Object)]
+    #[schema(value_type = aerobat_sim::RunConfig)]
     pub config: Value,
     #[serde(default)]
     pub forked_from: Option<ForkRef>,
