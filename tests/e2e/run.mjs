@@ -778,7 +778,7 @@ const scenarios = [
       await page.mouse.click(box.x + best.pos.x, box.y + best.pos.y);
       await page.waitForFunction((i) => document.querySelector('#sweep-point')?.getAttribute('data-index') === String(i), best.p.index, { timeout: 5000 });
       const ctrl = await page.evaluate(() => window.aerobat?.app.store.config.controller);
-      assert(ctrl.kind === 'linear' && ctrl.kp[0] === best.p.gains.k_p[0] && ctrl.ki[2] === best.p.gains.k_i[2] && ctrl.lambda === best.p.gains.lambda_per_s, `gains loaded (${JSON.stringify(ctrl)})`);
+      assert(ctrl.kind === 'linear' && ctrl.k_p[0] === best.p.gains.k_p[0] && ctrl.k_i[2] === best.p.gains.k_i[2] && ctrl.lambda_per_s === best.p.gains.lambda_per_s, `gains loaded (${JSON.stringify(ctrl)})`);
       assert(/\(bound\)/.test((await page.locator('#sweep-point').textContent()) ?? ''), 'the loaded point says bound');
       await waitNewRun(page, before);
       await page.click('#tab-gains');

@@ -14,7 +14,7 @@ use serde_json::{Value, json};
 
 /// The document as JSON.
 fn document() -> Value {
-    serde_json::to_value(aerobat::server::openapi::spec()).unwrap()
+    aerobat::server::openapi::spec_json()
 }
 
 /// A validator for `schema`, resolving `#/components/...` in the document.
@@ -137,4 +137,58 @@ async fn a_simulate_answer_matches_its_schema() {
     plain.as_object_mut().unwrap().remove("excitation");
     let errs = errors(&component(&doc, "Run"), &plain);
     assert!(errs.is_empty(), "{errs:#?}");
+}
+
+/// Every real or integer setting of every described component carries the
+/// range its description states (on each component of a vector or matrix),
+/// and values just outside it are refused by the schema as by the server.
+#[test]
+fn the_schemas_state_the_settings_ranges() {
+    use aerobat::server::schema_ranges::described_components;
+    use aerobat_sim::settings::SettingKind;
+    let doc = document();
+    let mut checked = 0;
+    for (name, settings) in described_components() {
+        for s in settings {
+            let (depth, lo, hi, exclusive) = match s.kind {
+                SettingKind::Real {
+                    shape,
+                    min,
+                    max,
+                    min_exclusive,
+                    ..
+                } => (shape.len(), min, max, min_exclusive),
+                SettingKind::Integer { min, max } => (0, min as f64, max as f64, false),
+                _ => continue,
+            };
+            let mut p = &doc["components"]["schemas"][name]["properties"][s.name];
+            assert!(p.is_object(), "{name}.{} in the document", s.name);
+            for _ in 0..depth {
+                p = &p["items"];
+            }
+            let key = if exclusive {
+                "exclusiveMinimum"
+            } else {
+                "minimum"
+            };
+            assert_eq!(p[key].as_f64(), Some(lo), "{name}.{} {key}", s.name);
+            assert_eq!(p["maximum"].as_f64(), Some(hi), "{name}.{} maximum", s.name);
+            checked += 1;
+        }
+    }
+    assert!(checked > 100, "{checked} settings checked");
+    // One refusal through the whole RunConfig schema: λ must be > 0.
+    let v = component(&doc, "FlightPlan");
+    assert!(!errors(&v, &json!({"consecutive": 101})).is_empty());
+    assert!(errors(&v, &json!({"consecutive": 100})).is_empty());
+    let v = component(&doc, "LinearGains");
+    let ok =
+        json!({"k_p": [0.003, 0.003, 0.005], "k_i": [1e-5, 1e-5, 2e-5], "lambda_per_s": 120.0});
+    assert!(errors(&v, &ok).is_empty(), "{:?}", errors(&v, &ok));
+    let mut bad = ok.clone();
+    bad["lambda_per_s"] = json!(0.0);
+    assert!(!errors(&v, &bad).is_empty(), "λ = 0 refused");
+    bad["lambda_per_s"] = json!(120.0);
+    bad["k_p"][1] = json!(1.5);
+    assert!(!errors(&v, &bad).is_empty(), "K_P above 1 refused");
 }

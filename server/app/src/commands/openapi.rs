@@ -13,8 +13,7 @@ pub struct OpenapiArgs {
 }
 
 pub fn run(a: &OpenapiArgs) -> Result<(), CliError> {
-    let json = crate::server::openapi::spec()
-        .to_pretty_json()
+    let json = serde_json::to_string_pretty(&crate::server::openapi::spec_json())
         .map_err(|e| CliError::Failure(format!("serialising the OpenAPI document: {e}")))?;
     let text = format!("{json}\n");
     match &a.out {

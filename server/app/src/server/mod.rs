@@ -22,6 +22,7 @@ pub mod openapi;
 pub mod render;
 pub mod routes;
 pub mod schema;
+pub mod schema_ranges;
 pub mod state;
 pub mod store;
 pub mod sweeps;

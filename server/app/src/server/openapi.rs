@@ -66,8 +66,17 @@ pub fn spec() -> utoipa::openapi::OpenApi {
     api
 }
 
+/// The document as JSON with the settings' ranges and units
+/// ([`super::schema_ranges`]): what `/api/openapi.json` serves and
+/// `aerobat openapi` prints.
+pub fn spec_json() -> serde_json::Value {
+    let mut doc = serde_json::to_value(spec()).unwrap_or_default();
+    super::schema_ranges::add_ranges(&mut doc);
+    doc
+}
+
 static SPEC_JSON: LazyLock<String> =
-    LazyLock::new(|| spec().to_json().unwrap_or_else(|_| "{}".to_string()));
+    LazyLock::new(|| serde_json::to_string(&spec_json()).unwrap_or_else(|_| "{}".to_string()));
 
 /// This OpenAPI 3 document.
 #[utoipa::path(get, path = "/api/openapi.json", tag = "meta",
