@@ -22,7 +22,7 @@ export default tseslint.config(
     },
   },
   {
-    files: ['*.js', '*.ts', '../tests/e2e/**/*.mjs'],
+    files: ['*.js', '*.ts', 'scripts/**/*.mjs', '../tests/e2e/**/*.mjs'],
     languageOptions: { globals: globals.node },
   },
 );

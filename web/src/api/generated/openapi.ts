@@ -1,0 +1,3989 @@
+// GENERATED FILE, do not edit. `npm run gen:api` writes it with openapi-typescript
+// from the OpenAPI document of `aerobat openapi` (server/app); `npm run check:api`
+// (part of ./dev test) fails when it is stale.
+export interface paths {
+    "/api/certify": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /** Certificates of a configuration's controller over its maneuver (bounds, not simulations). */
+        post: operations["certify"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/compare": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /** Runs the bake-off; answers the table (simulation). */
+        post: operations["compare"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/controllers": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Every controller with its gains: unit, range, default for the vehicle. */
+        get: operations["controllers"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/live": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Opens a live re-simulation WebSocket (text frames, JSON, `"v": 1`). */
+        get: operations["live"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/maneuvers/check": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /** Feasibility of a maneuver and its reference profile. */
+        post: operations["check"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/openapi.json": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** This OpenAPI 3 document. */
+        get: operations["openapi_json"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/presets": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Searches presets (newest first). */
+        get: operations["list_presets"];
+        put?: never;
+        /** Creates a preset; answers it with its owner token (shown once). */
+        post: operations["create_preset"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/presets/{id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** A preset at its current revision (`ETag` is the revision). */
+        get: operations["get_preset"];
+        /** Writes a new revision (owner token; optional `If-Match: <revision>`). */
+        put: operations["update_preset"];
+        post?: never;
+        /** Deletes a preset and its history (owner token). */
+        delete: operations["delete_preset"];
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/presets/{id}/export": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Exports a preset (current revision) as a file to import elsewhere. */
+        get: operations["export_preset"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/presets/{id}/fork": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Forks a preset: a new preset (with its own token) whose `forked_from`
+         *     names the original and the revision forked.
+         */
+        post: operations["fork_preset"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/presets/{id}/revisions": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** The history of a preset, oldest first. */
+        get: operations["list_revisions"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/presets/{id}/revisions/{n}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** A preset at one revision. */
+        get: operations["get_revision"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/presets/{id}/thumbnail.png": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * A PNG thumbnail of the preset's run (shipped or stored, current revision):
+         *     320x180, oblique camera, unless `size`/`camera` say otherwise.
+         */
+        get: operations["preset_thumbnail"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/presets/import": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /** Imports an exported preset file as a new preset. */
+        post: operations["import_preset"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/presets/library": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** The shipped seed maneuvers (`assets/presets/*.json`, id = file stem). */
+        get: operations["library"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/render": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Renders a run (a configuration, or a preset's) as a PNG: one frame at
+         *     `t_s`, or a time-lapse of `timelapse` poses.
+         */
+        post: operations["render"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/settings": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Every plant, actuator, sensor, flight-plan and loop-rate setting with its
+         *     unit, allowed range (or options) and default; the bake-off's limits. The
+         *     simulator validates with exactly these ranges.
+         */
+        get: operations["settings"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/simulate": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /** Simulates a configuration; answers the `Run` (gzip when accepted). */
+        post: operations["simulate"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/sweeps": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /** Starts a sweep job. */
+        post: operations["create_sweep"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/sweeps/{id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** A sweep job: status, progress, and the summary with the best point once ended. */
+        get: operations["get_sweep"];
+        put?: never;
+        post?: never;
+        /**
+         * Cancels a queued or running job (the rows done are kept); a job that has
+         *     ended is left as it is.
+         */
+        delete: operations["cancel_sweep"];
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/sweeps/{id}/events": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Progress of a job over a WebSocket (text frames, JSON, `"v": 1`). */
+        get: operations["sweep_events"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/sweeps/{id}/points": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * The optimal points, downsampled, for plotting ρ_bound and ρ_sim against
+         *     ρ3/ρ2 and ρ1/ρ2 (also while the job runs: the rows written so far).
+         */
+        get: operations["sweep_points"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/sweeps/{id}/results.csv": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * The results as CSV (the sweep's own file: a comment line, the header, one
+         *     row per point; partial for a cancelled job).
+         */
+        get: operations["results_csv"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/sweeps/{id}/results.parquet": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** The results as Parquet (the same rows and columns as the CSV). */
+        get: operations["results_parquet"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/sweeps/grids": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** The shipped grids. */
+        get: operations["list_grids"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/vehicles": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** The shipped vehicles. */
+        get: operations["vehicles"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/healthz": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Liveness and the database in use. */
+        get: operations["healthz"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+}
+export type webhooks = Record<string, never>;
+export interface components {
+    schemas: {
+        /** @description Which actuator model is the truth. */
+        ActuatorConfig: {
+            /** @enum {string} */
+            kind: "ideal";
+        } | {
+            a_per_s: number[];
+            b_per_s: number[];
+            /** @enum {string} */
+            kind: "lti";
+        } | {
+            /** Format: double */
+            a_min_per_s: number;
+            /** Format: double */
+            b_min_per_s: number;
+            /** @enum {string} */
+            kind: "ltv4";
+            theta: number[][];
+        } | {
+            /** Format: double */
+            a_min_per_s: number;
+            /** Format: double */
+            b_min_per_s: number;
+            /** Format: double */
+            eps1: number;
+            /** Format: double */
+            eps2: number;
+            /** @enum {string} */
+            kind: "ltv5";
+            theta: number[];
+        } | {
+            /** @enum {string} */
+            kind: "rotor";
+        };
+        /**
+         * @description One actuator truth model with its parameters and their defaults for the
+         *     vehicle asked about.
+         */
+        ActuatorInfo: {
+            doc: string;
+            kind: string;
+            label: string;
+            settings: components["schemas"]["SettingInfo"][];
+        };
+        /** @description Gains of (4.28) and the estimator (4.41)–(4.45). */
+        AdaptiveGains: {
+            /** Format: double */
+            a_initial: number;
+            /** Format: double */
+            a_min: number;
+            /**
+             * Format: double
+             * @description α of m_s² = 1 + α ζᵀζ.
+             */
+            alpha: number;
+            axes?: components["schemas"]["Axes"];
+            /** Format: double */
+            b_initial: number;
+            /** Format: double */
+            b_min: number;
+            /**
+             * Format: double
+             * @description Forgetting β, 1/s.
+             */
+            beta: number;
+            /**
+             * Format: double
+             * @description η, 1/s: pole of the torque filters (4.34)–(4.36).
+             */
+            eta: number;
+            k1: number[];
+            k2: number[];
+            k3: number[];
+            /** Format: double */
+            lambda_per_s: number;
+            /**
+             * Format: double
+             * @description Initial P = p0 I (scaled parameters).
+             */
+            p0: number;
+            /** @description Q2⁻¹, N·m/rad (> 0). */
+            q2_inv: number[];
+            /**
+             * Format: double
+             * @description Covariance bound R0 on tr P.
+             */
+            r0: number;
+            theta_a_max: number[];
+            /** @description Box of [θ1, θ2, θ3] (1/s, 1/rad, s/rad) and [θ4, θ5, θ6]. */
+            theta_a_min: number[];
+            theta_b_max: number[];
+            theta_b_min: number[];
+            /**
+             * Format: double
+             * @description τ_s / J_ii, rad/s².
+             */
+            torque_scale: number;
+        };
+        /**
+         * @description Where a backstepping or adaptive design runs.
+         * @enum {string}
+         */
+        Axes: "flip" | "all";
+        /**
+         * @description An evenly spaced range `start, start + step, …, stop` (inclusive), or an
+         *     explicit list of values.
+         */
+        Axis: {
+            /**
+             * Format: double
+             * @description First value.
+             */
+            start: number;
+            /**
+             * Format: double
+             * @description Spacing.
+             */
+            step: number;
+            /**
+             * Format: double
+             * @description Last value (inclusive).
+             */
+            stop: number;
+        } | {
+            /** @description The values. */
+            values: number[];
+        };
+        /** @description The PE figures (4.50)–(4.52) of one body axis of a run. */
+        AxisExcitation: {
+            /** @description `"b1"`, `"b2"` or `"b3"`. */
+            axis: string;
+            /**
+             * Format: double
+             * @description ϱ1 of (4.51): the least eigenvalue over the windows.
+             */
+            rho1: number;
+            /**
+             * Format: double
+             * @description ϱ2 of (4.52): the largest eigenvalue over the windows.
+             */
+            rho2: number;
+            /** @description Samples of ζ/m_s used (maneuver phases only). */
+            samples: number;
+            /** Format: double */
+            t0_s: number;
+            windows: number;
+        };
+        /** @description Gains and nominal actuator parameters of (4.28). */
+        BacksteppingGains: {
+            /** @description Nominal (identified) lag A = diag(a), 1/s. */
+            a_nominal: number[];
+            /**
+             * @description Only the flip axis (the catalogue default, as for the adaptive designs),
+             *     with the linear controller (2.12) — τ = τ_a, the same K1, K2, λ — on the
+             *     others, or all three axes (what a configuration without the field gets).
+             */
+            axes?: components["schemas"]["Axes"];
+            /** @description Nominal input gain B = diag(b), 1/s. */
+            b_nominal: number[];
+            /** @description K1, N·m·s/rad. */
+            k1: number[];
+            /** @description K2, N·m/rad. */
+            k2: number[];
+            /** @description K3, 1/s (torque-error gain). */
+            k3: number[];
+            /**
+             * Format: double
+             * @description λ, 1/s.
+             */
+            lambda_per_s: number;
+            /** @description Q2⁻¹, N·m/rad (coupling of e_ω into the torque loop). */
+            q2_inv: number[];
+        };
+        /** @description The whole table. */
+        BakeOff: {
+            /** @description Always `"simulation"`. */
+            kind: string;
+            maneuver: string;
+            plant: string;
+            results: components["schemas"]["ControllerResult"][];
+            seeds: number[];
+        };
+        /** @description The best point of a sweep (smallest `f0`, ties to the smallest index). */
+        BestPoint: {
+            /**
+             * @description Axes on which it sits at the first or last grid value, e.g.
+             *     `["lambda_per_s=max"]`: the optimum may lie outside the grid.
+             */
+            on_edge: string[];
+            /** @description Its row. */
+            row: components["schemas"]["SweepRow"];
+        };
+        /** @description The smallest and largest eigenvalue of one block, SI units. */
+        BlockEig: {
+            /**
+             * Format: double
+             * @description Largest eigenvalue.
+             */
+            max_eig: number;
+            /**
+             * Format: double
+             * @description Smallest eigenvalue.
+             */
+            min_eig: number;
+            /** @description One of [`BLOCK_NAMES`]. */
+            name: string;
+        };
+        /** @description One block at the max-margin point. */
+        BlockMargin: {
+            /**
+             * Format: double
+             * @description Share of the dual weight (0…1).
+             */
+            dual_share: number;
+            /**
+             * Format: double
+             * @description Smallest eigenvalue at the max-margin point, SI (kg·m² for `P_z`,
+             *     kg·m²/s otherwise).
+             */
+            min_eig: number;
+            /** @description One of [`BLOCK_NAMES`]. */
+            name: string;
+            /**
+             * Format: double
+             * @description `min_eig` divided by its scale (dimensionless, comparable to `margin`).
+             */
+            relative: number;
+        };
+        /** @description Settings for the bounds written per point. */
+        BoundsSettings: {
+            /**
+             * Format: double
+             * @description `|e_ω(t0)|` used for `ρ_bound` (3.2), rad/s.
+             */
+            e_omega0_rad_s: number;
+            /**
+             * Format: double
+             * @description `t_f − t0` of the maneuver, s.
+             */
+            horizon_s: number;
+        };
+        /**
+         * @description Named camera placements, framed automatically on the run's bounds.
+         * @enum {string}
+         */
+        CameraPreset: "side" | "oblique" | "top" | "follow";
+        /**
+         * @description A preset or an explicit camera. JSON: `"oblique"` or
+         *     `{"eye_world_m": [..], "target_world_m": [..], "up_world": [..], "vfov_deg": 35}`.
+         */
+        CameraSpec: components["schemas"]["CameraPreset"] | components["schemas"]["ExplicitCamera"];
+        /** @description A certificate of Proposition 2.5, or the reason there is none. */
+        Certificate: {
+            /** @description `B_e`, kg·m²/s. */
+            b_e?: number[][] | null;
+            /** @description `B_z`, kg·m²/s. */
+            b_z?: number[][] | null;
+            /** @description The SDP found a candidate *and* it passed the independent check. */
+            certified: boolean;
+            /**
+             * Format: double
+             * @description `ρ3/(2ρ2)`, 1/s.
+             */
+            decay_rate_per_s?: number | null;
+            diagnosis?: null | components["schemas"]["Diagnosis"];
+            /**
+             * Format: int32
+             * @description Solver iterations.
+             */
+            iterations: number;
+            /**
+             * Format: double
+             * @description `√(ρ2/ρ1)`.
+             */
+            overshoot?: number | null;
+            /** @description `P_z`, kg·m². */
+            p_z?: number[][] | null;
+            rhos?: null | components["schemas"]["Rhos"];
+            /** @description Solver status of the certificate SDP (`Solved`, `PrimalInfeasible`, …). */
+            solver_status: string;
+            verification?: null | components["schemas"]["Verification"];
+        };
+        /** @description The certificates of a configuration. */
+        CertifyReport: {
+            /**
+             * Format: double
+             * @description (2.72) at the end of the window, chained, rad (linear, certified).
+             */
+            attitude_bound_rad?: number | null;
+            /** @description The failing block of the worst sub-rotation (or its binding hull vertex). */
+            binding_block?: string | null;
+            /** @description Every sub-rotation certified; null when the controller has no certificate. */
+            certified?: boolean | null;
+            /** @description `controller.kind` of the configuration. */
+            controller: string;
+            /**
+             * Format: double
+             * @description Smallest guaranteed decay rate `ρ3/(2ρ2)` over the sub-rotations, 1/s (linear, certified).
+             */
+            decay_rate_per_s?: number | null;
+            /** Format: double */
+            e_omega0_rad_s: number;
+            envelope?: null | components["schemas"]["Envelope"];
+            /**
+             * Format: double
+             * @description Window of the bounds from t0, s.
+             */
+            horizon_s: number;
+            /** @description Always `"bound"`. */
+            kind: string;
+            /** @description Which maneuver of the series (0-based) the bounds cover. */
+            maneuver_index: number;
+            /**
+             * Format: double
+             * @description Start of the maneuver whose window holds `t0`, from the run start, s.
+             */
+            maneuver_start_s: number;
+            /**
+             * Format: double
+             * @description Its margin (see `SegmentCertificate.margin`).
+             */
+            margin?: number | null;
+            /** @description `proposition_2_5`, `hull_4_26_4_27`, `hull_5_40`, or null (no certificate). */
+            method?: string | null;
+            /**
+             * Format: double
+             * @description Largest overshoot `√(ρ2/ρ1)`, (linear, certified).
+             */
+            overshoot?: number | null;
+            /** @description Why there is no certificate (`certified: null`). */
+            reason?: string | null;
+            /**
+             * Format: double
+             * @description (3.2) over the window, chained, rad (linear, certified).
+             */
+            rho_bound_rad?: number | null;
+            segments: components["schemas"]["SegmentCertificate"][];
+            /**
+             * Format: double
+             * @description Start of the bounds (`t0`), from the run start, s.
+             */
+            t0_s: number;
+            /** Format: double */
+            theta0_rad: number;
+            /** @description The sub-rotation that decides the answer (smallest decay or margin, or the first failure). */
+            worst_segment?: number | null;
+        };
+        /** @description Body of `POST /api/certify`. */
+        CertifyRequest: {
+            /** @description A `RunConfig`, as for `POST /api/simulate` (older schema versions are migrated). */
+            config: components["schemas"]["RunConfig"];
+            /**
+             * Format: double
+             * @description `|e_ω(t0)|` for the bounds, rad/s (0 to 100, default 1).
+             */
+            e0_rad_s?: number | null;
+            /**
+             * Format: double
+             * @description Window of the bounds from t0, s (default and most: to the end of that maneuver's DR-1).
+             */
+            horizon_s?: number | null;
+            /** @description Samples of the envelope curves (2 to 5000, default 200). */
+            samples?: number | null;
+            /**
+             * Format: double
+             * @description Start of the bounds `t0` from the run start, s: inside a maneuver window
+             *     (maneuver and DR-1) of the series; default the first maneuver's start.
+             */
+            t0_s?: number | null;
+            /**
+             * Format: double
+             * @description `Θ(t0)`, rad (0 to π, default 0).
+             */
+            theta0_rad?: number | null;
+        };
+        /** @description Body of `POST /api/maneuvers/check`. */
+        CheckRequest: {
+            flight?: null | components["schemas"]["FlightPlan"];
+            /**
+             * Format: double
+             * @description g, m/s² (default 9.8).
+             */
+            gravity_m_s2?: number | null;
+            /** @description A `Maneuver`: `{"name", "segments": [{"axis", "theta_g_rad", "omega_max_rad_s"}]}`. */
+            maneuver: components["schemas"]["Maneuver"];
+            /** @description Profile samples, 2 to 10000 (default 400). */
+            samples?: number | null;
+            /** @description A shipped vehicle id or a whole vehicle file. */
+            vehicle: components["schemas"]["VehicleSpec"];
+        };
+        /** @description The answer: the report and the sampled profile. */
+        CheckResponse: {
+            profile: components["schemas"]["Profile"];
+            report: components["schemas"]["FeasibilityReport"];
+        };
+        /** @description One option of a [`SettingKind::Choice`]. */
+        Choice: {
+            doc: string;
+            label: string;
+            /** @description The value as written in the JSON. */
+            value: string;
+        };
+        /** @description The bake-off's request limits (`POST /api/compare`). */
+        CompareLimits: {
+            /** @description Most controllers in one request. */
+            max_controllers: number;
+            /**
+             * Format: int32
+             * @description Most runs (seeds) per controller.
+             */
+            max_runs: number;
+            /**
+             * Format: double
+             * @description Most simulated seconds in one bake-off (runs × controllers × run length), s.
+             */
+            max_simulated_s: number;
+            /** @description The actuator truth models a bake-off may fly. */
+            plants: string[];
+            /** @description The sensor modes. */
+            sensors: string[];
+        };
+        /** @description Body of `POST /api/compare`. */
+        CompareRequest: {
+            /** @description A `RunConfig`: the maneuver, flight plan, vehicle (its controller is ignored). */
+            config: components["schemas"]["RunConfig"];
+            /**
+             * @description 1 to 6 controllers: a kind (`"linear"`, `"adaptive"`, … with the
+             *     vehicle's default gains) or a whole controller configuration
+             *     (`{"kind": "linear", "k_p": [...], ...}`). The first is the reference of `rho_change_pct`.
+             */
+            controllers: components["schemas"]["ControllerChoice"][];
+            /** @description Actuator truth model: `ideal`, `lti`, `ltv4`, `ltv5` or `rotor` (default: the configuration's). */
+            plant?: string | null;
+            /**
+             * Format: int32
+             * @description Runs per controller, 1 to 20 (default 10).
+             */
+            runs?: number | null;
+            /**
+             * Format: int64
+             * @description First seed (default: the configuration's seed).
+             */
+            seed?: number | null;
+            /** @description `ideal` or `real` sensors (default: the configuration's). */
+            sensors?: string | null;
+        };
+        /**
+         * @description A controller of the bake-off: a kind (`"linear"`, `"adaptive"`, … with
+         *     the vehicle's default gains) or a whole controller configuration.
+         */
+        ControllerChoice: string | components["schemas"]["ControllerConfig"];
+        /** @description A serialisable choice of aerobatic controller with its gains. */
+        ControllerConfig: (components["schemas"]["LinearGains"] & {
+            /** @enum {string} */
+            kind: "linear";
+        }) | (components["schemas"]["BacksteppingGains"] & {
+            /** @enum {string} */
+            kind: "backstepping";
+        }) | (components["schemas"]["GeometricGains"] & {
+            /** @enum {string} */
+            kind: "geometric";
+        }) | (components["schemas"]["AdaptiveGains"] & {
+            /** @enum {string} */
+            kind: "adaptive";
+        }) | (components["schemas"]["LyapunovGains"] & {
+            /** @enum {string} */
+            kind: "lyapunov";
+        }) | (components["schemas"]["ModularGains"] & {
+            /** @enum {string} */
+            kind: "modular";
+        });
+        /** @description One controller of the catalogue. */
+        ControllerInfo: {
+            equation: string;
+            /** @description The numeric gains (sliders). */
+            gains: components["schemas"]["GainSpec"][];
+            kind: string;
+            label: string;
+            /**
+             * @description The other settings (choices such as the torque observer or the axes
+             *     a design flies), with their options and defaults.
+             */
+            options: components["schemas"]["SettingInfo"][];
+            /** @description "aerobatic" or "regular". */
+            role: string;
+        };
+        /** @description One controller's results over all seeds. */
+        ControllerResult: {
+            altitude_lost_m: components["schemas"]["Stats"];
+            controller: string;
+            /**
+             * Format: int32
+             * @description Runs that ended on the ground.
+             */
+            crashes: number;
+            /**
+             * Format: double
+             * @description Change of mean ρ against the first controller of the list, %.
+             */
+            rho_change_pct: number;
+            /** @description ρ (2.75) averaged over the maneuvers of each run, rad. */
+            rho_rad: components["schemas"]["Stats"];
+            /** @description RMS form (4.49). */
+            rho_rms: components["schemas"]["Stats"];
+            /** Format: int32 */
+            runs: number;
+            theta_max_deg: components["schemas"]["Stats"];
+        };
+        /** @description Where and when the vehicle hit the ground. */
+        Crash: {
+            /** Format: int32 */
+            maneuver_index: number;
+            phase: components["schemas"]["Phase"];
+            pos_world_m: number[];
+            /** Format: double */
+            t_s: number;
+            /**
+             * Format: double
+             * @description Vertical speed at impact (negative: downwards), m/s.
+             */
+            vertical_speed_m_s: number;
+        };
+        /** @description Result of [`diagnose`]. */
+        Diagnosis: {
+            /** @description The block that binds (largest dual share). */
+            binding_block: string;
+            /** @description Every block at the max-margin point. */
+            blocks: components["schemas"]["BlockMargin"][];
+            /**
+             * Format: double
+             * @description `s_J`, kg·m².
+             */
+            inertia_scale_kg_m2: number;
+            /**
+             * Format: double
+             * @description Largest dimensionless margin `t`; negative when not certifiable.
+             */
+            margin: number;
+            /**
+             * Format: double
+             * @description `s_r`, kg·m²/s.
+             */
+            rate_scale_kg_m2_s: number;
+            /** @description Solver status of the margin SDP. */
+            solver_status: string;
+        };
+        /**
+         * @description The ω̇ estimator of the torque observer. The default (also for a
+         *     configuration without the field) is the filtered derivative, the choice
+         *     of docs/adaptive.md §8.
+         * @enum {string}
+         */
+        Differentiator: "levant" | "filtered" | "levant2";
+        /** @description Sampled bounds over the maneuver window, on the run's time axis. */
+        Envelope: {
+            /** @description (2.72), chained across sub-rotations, rad. */
+            attitude_bound_rad: number[];
+            /** @description (2.63), chained across sub-rotations, rad/s. */
+            e_omega_bound_rad_s: number[];
+            /** @description `"bound (Prop. 2.5)"`. */
+            label: string;
+            /** @description Time from the run start, s (from `t0`). */
+            t_s: number[];
+        };
+        /** @description The JSON error body: `{"error": {...}}`. */
+        ErrorBody: {
+            error: components["schemas"]["ErrorDetail"];
+        };
+        /** @description One error, with the field at fault when there is one. */
+        ErrorDetail: {
+            allowed?: string | null;
+            /** @description Machine-readable code, e.g. `invalid_field`, `malformed_json`. */
+            code: string;
+            field?: string | null;
+            /** @description Human-readable message. */
+            message: string;
+            /**
+             * Format: int32
+             * @description The HTTP status code (repeated so WebSocket errors carry it too).
+             */
+            status: number;
+            value?: string | null;
+        };
+        /**
+         * @description Why the run ended.
+         * @enum {string}
+         */
+        ExitStatus: "completed" | "crashed" | "diverged";
+        /** @description An explicit pinhole camera in the inertial frame N (n3 up), metres. */
+        ExplicitCamera: {
+            eye_world_m: number[];
+            target_world_m: number[];
+            /** @description Up direction in N; need not be unit, must not be parallel to the view direction. */
+            up_world?: number[];
+            /**
+             * Format: double
+             * @description Vertical field of view, degrees (1..=120).
+             */
+            vfov_deg?: number;
+        };
+        /** @description An exported preset file. */
+        ExportFile: {
+            /**
+             * Format: int64
+             * @description File format version: 1.
+             */
+            aerobat_preset: number;
+            /** @description A `RunConfig` (older schema versions load). */
+            config: components["schemas"]["RunConfig"];
+            description?: string;
+            forked_from?: null | components["schemas"]["ForkRef"];
+            title: string;
+        };
+        /** @description One check. */
+        FeasibilityCheck: {
+            /** @description `angular_acceleration`, `gyro_range`, `ends_upright` or `altitude`. */
+            check: string;
+            /**
+             * Format: double
+             * @description The limit it is compared with.
+             */
+            limit: number;
+            message: string;
+            ok: boolean;
+            /** @description Sub-rotation the check is about, if any. */
+            segment?: number | null;
+            unit: string;
+            /**
+             * Format: double
+             * @description The demanded value.
+             */
+            value: number;
+        };
+        /** @description All checks of one maneuver. */
+        FeasibilityReport: {
+            checks: components["schemas"]["FeasibilityCheck"][];
+            /**
+             * Format: double
+             * @description Maneuver duration, s.
+             */
+            duration_s: number;
+            feasible: boolean;
+            /** @description Always `"estimate"`: closed-form models, not a simulation. */
+            kind: string;
+            /**
+             * Format: double
+             * @description Estimated lowest altitude of the process, m.
+             */
+            min_altitude_estimate_m: number;
+            /**
+             * Format: double
+             * @description Total rotation, rad.
+             */
+            total_angle_rad: number;
+        };
+        /** @description The phase schedule (MODEL.md §2.4). */
+        FlightPlan: {
+            /**
+             * Format: double
+             * @description Climb duration, s.
+             */
+            climb_s?: number;
+            /**
+             * Format: double
+             * @description Collective thrust during the climb as a fraction of the maximum.
+             */
+            climb_thrust_fraction?: number;
+            /**
+             * Format: int32
+             * @description Number of maneuvers flown in a row.
+             */
+            consecutive?: number;
+            /**
+             * Format: double
+             * @description DR-1 duration (aerobatic controller with ω_d = 0), s.
+             */
+            dr1_s?: number;
+            /**
+             * Format: double
+             * @description Hover before the first climb, s.
+             */
+            hover_s?: number;
+            /**
+             * Format: double
+             * @description DR-2 duration before the next climb (or the end of the run), s.
+             */
+            settle_s?: number;
+            /**
+             * Format: double
+             * @description Hover altitude at the start, and the altitude DR-2 returns to, m.
+             */
+            start_altitude_m?: number;
+        };
+        /** @description Body of `POST /api/presets/{id}/fork`. */
+        ForkBody: {
+            /**
+             * Format: int64
+             * @description Revision forked (default: the current one).
+             */
+            revision?: number | null;
+            /** @description Title of the fork (default: the original's title with " (fork)"). */
+            title?: string | null;
+        };
+        /** @description Where a fork came from. */
+        ForkRef: {
+            id: string;
+            /** Format: int64 */
+            revision: number;
+        };
+        /** @description The fixed parameters `(k_I, λ, γ)` of one sub-problem (one grid point). */
+        GainPoint: {
+            /**
+             * Format: double
+             * @description `γ`, 1/s.
+             */
+            gamma_per_s: number;
+            /** @description Diagonal of `K_I`, N·m·s²/rad. */
+            k_i: number[];
+            /**
+             * Format: double
+             * @description `λ`, 1/s.
+             */
+            lambda_per_s: number;
+        };
+        /** @description One numeric gain (scalar or per-axis vector) with its unit and allowed range. */
+        GainSpec: {
+            /** @description Default for the vehicle asked about. */
+            default: number[];
+            doc: string;
+            equation: string;
+            /** @description True for a whole number. */
+            integer: boolean;
+            label: string;
+            /** @description 1 for a scalar, 3 for a per-axis diagonal. */
+            len: number;
+            /** @description True when the gain spans decades and wants a logarithmic slider. */
+            log_scale: boolean;
+            /** Format: double */
+            max: number;
+            /** Format: double */
+            min: number;
+            /** @description True when `min` itself is not allowed. */
+            min_exclusive: boolean;
+            /** @description Field name in the controller's JSON. */
+            name: string;
+            unit: string;
+        };
+        /** @description Gains of the attitude controller (diagonal, per axis). */
+        GeometricGains: {
+            /** @description k_Ω, N·m·s/rad (per axis). */
+            k_omega: number[];
+            /** @description k_R, N·m/rad (per axis). */
+            k_r: number[];
+        };
+        /**
+         * @description The swept axes: `k_I` (each of the three components over the same axis),
+         *     `λ`, `γ`.
+         */
+        GridAxes: {
+            /** @description `γ`, 1/s. */
+            gamma_per_s: components["schemas"]["Axis"];
+            /** @description `k_I,i`, N·m·s²/rad (kg·m²), each component. */
+            k_i: components["schemas"]["Axis"];
+            /** @description `λ`, 1/s. */
+            lambda_per_s: components["schemas"]["Axis"];
+        };
+        /**
+         * @description A sweep grid: a shipped grid name (`table-3-1`), grid TOML text, or the
+         *     grid as a JSON object with the TOML schema of docs/lmi.md.
+         */
+        GridChoice: string | components["schemas"]["GridFile"];
+        /** @description A grid file, as written. */
+        GridFile: {
+            /** @description Bound settings. */
+            bounds: components["schemas"]["BoundsSettings"];
+            /** @description Free text: where the numbers come from. */
+            description?: string;
+            /** @description The swept axes. */
+            grid: components["schemas"]["GridAxes"];
+            /** @description Short name. */
+            name: string;
+            /** @description Vehicle inertia and maneuver axis. */
+            plant: components["schemas"]["Plant"];
+            /** @description Constants of (3.8). */
+            subproblem: components["schemas"]["SubproblemSettings"];
+            vehicle?: null | components["schemas"]["VehicleInfo"];
+        };
+        /** @description One shipped grid. */
+        GridInfo: {
+            description: string;
+            name: string;
+            /**
+             * Format: int64
+             * @description Grid points (sub-problems (3.8)).
+             */
+            points: number;
+            /** @description The grid file, TOML. */
+            toml: string;
+        };
+        /** @description `GET /healthz`. */
+        Health: {
+            /** @description `sqlite` or `postgres`. */
+            database: string;
+            /** @description `ok`, or `degraded` when the database does not answer. */
+            status: string;
+            version: string;
+        };
+        /** @description Result of a hull check. */
+        HullCheck: {
+            /**
+             * @description Both vertices are positive definite with margin
+             *     `λ_min > rel_margin · λ_max`, and `Q1 ≻ 0` (and `q3, K4 ≻ 0`).
+             */
+            certified: boolean;
+            /** @description Which precondition failed, if any. */
+            detail?: string | null;
+            /** @description The two vertices, `ω_min` first. */
+            vertices: components["schemas"]["VertexEig"][];
+        };
+        /** @description Output size in pixels, from [`MIN_SIZE`] to [`MAX_SIZE`] per axis. */
+        ImageSize: {
+            /** Format: int32 */
+            height: number;
+            /** Format: int32 */
+            width: number;
+        };
+        /**
+         * @description Internal signals of the aerobatic controller, column-oriented: `values[k]`
+         *     is the series of `names[k]` sampled at `t_s`. Units are in the names.
+         */
+        Internals: {
+            /** @description Controller name (`Controller::name`). */
+            controller: string;
+            /** @description Signal names, as `Controller::internal_names`. */
+            names: string[];
+            /** @description Sample times, s from the run start. */
+            t_s: number[];
+            /** @description One series per name, each `t_s.len()` long. */
+            values: number[][];
+        };
+        /**
+         * @description Where a job is.
+         * @enum {string}
+         */
+        JobStatus: "queued" | "running" | "done" | "cancelled" | "failed";
+        /** @description Which parts of the scene to draw. All on by default. */
+        Layers: {
+            /**
+             * @description Body axes b1 (red), b2 (green), b3 (blue).
+             * @default true
+             */
+            body_axes: boolean;
+            /**
+             * @description Ground grid at n3 = 0 with scale numbers in metres.
+             * @default true
+             */
+            grid: boolean;
+            /**
+             * @description Colour legend, grid spacing and vehicle scale note.
+             * @default true
+             */
+            legend: boolean;
+            /**
+             * @description Per-rotor thrust arrows along b3, length ∝ thrust.
+             * @default true
+             */
+            thrust: boolean;
+            /**
+             * @description Trajectory tube (and its shadow on the ground).
+             * @default true
+             */
+            trajectory: boolean;
+            /**
+             * @description Vehicle mesh at the pose time(s).
+             * @default true
+             */
+            vehicle: boolean;
+        };
+        /** @description One shipped preset of `assets/presets/`. */
+        LibraryPreset: {
+            /** @description A `RunConfig`. */
+            config: components["schemas"]["RunConfig"];
+            description: string;
+            /** @description The file stem, e.g. `triple-flip`. */
+            id: string;
+            title: string;
+        };
+        /** @description Gains of (2.12), diagonal matrices as vectors. */
+        LinearGains: {
+            /** @description K_I = diag(k_I), N·m·s²/rad = kg·m² (torque per angular-acceleration error). */
+            k_i: number[];
+            /** @description K_P = diag(k_P), N·m·s/rad (torque per angular-velocity error). */
+            k_p: number[];
+            /**
+             * Format: double
+             * @description Filter pole λ, 1/s.
+             */
+            lambda_per_s: number;
+        };
+        /** @description Gains of (5.18) and its update laws. */
+        LyapunovGains: {
+            /**
+             * Format: double
+             * @description Initial â = θ̂_a1 and b̂ = θ̂_b1 (θ̂_a2,3 = θ̂_b2,3 = 0), 1/s.
+             */
+            a_initial: number;
+            /**
+             * Format: double
+             * @description â ≥ a_min, b̂ ≥ b_min, 1/s.
+             */
+            a_min: number;
+            axes?: components["schemas"]["Axes"];
+            /** Format: double */
+            b_initial: number;
+            /** Format: double */
+            b_min: number;
+            /**
+             * @description ω̇ estimator of the torque observer; without the field the filtered
+             *     derivative (the §8 default, which is what `observer_param` of the
+             *     catalogue is for).
+             */
+            differentiator?: components["schemas"]["Differentiator"];
+            /**
+             * Format: double
+             * @description ε1 of ψ1, s/rad; ε2 of ψ2, s²/rad.
+             */
+            eps1: number;
+            /** Format: double */
+            eps2: number;
+            /** @description Γ_a = diag(γ_a) for the components [1, ψ1, ψ2] of φ. */
+            gamma_a: number[];
+            /** @description Γ_b = diag(γ_b). */
+            gamma_b: number[];
+            /** @description K1, N·m·s/rad. */
+            k1: number[];
+            /** @description K2, N·m/rad. */
+            k2: number[];
+            /** @description K3, 1/s. */
+            k3: number[];
+            /**
+             * Format: double
+             * @description λ, 1/s.
+             */
+            lambda_per_s: number;
+            /**
+             * Format: double
+             * @description Levant's L (rad/s³), the second-order Levant's L (rad/s⁴) or the
+             *     filtered derivative's η (1/s, at most 10⁴).
+             */
+            observer_param: number;
+            /** @description Box clipping (default) or the sets S1, S2 of (5.24)–(5.25). */
+            projection?: components["schemas"]["Projection"];
+            /**
+             * Format: int32
+             * @description Exponent n of (5.24)–(5.25) (g uses the power 2n).
+             */
+            projection_n?: number;
+            /** @description Q2⁻¹, N·m/rad (> 0: Q2 weights z in V1). */
+            q2_inv: number[];
+            theta_a_max: number[];
+            /** @description Box of θ_a = [θ1, θ2, θ3] and θ_b = [θ4, θ5, θ6]. */
+            theta_a_min: number[];
+            theta_b_max: number[];
+            theta_b_min: number[];
+        };
+        /** @description A maneuver as written in a preset. */
+        Maneuver: {
+            name: string;
+            segments: components["schemas"]["SubRotation"][];
+        };
+        /**
+         * @description Figures of one maneuver of a run. The evaluation window `[t0_s, tf_s]`
+         *     is the maneuver phase plus DR-1: the span where the aerobatic controller
+         *     tracks ω_d (ω_d = 0 in DR-1).
+         */
+        ManeuverMetrics: {
+            /**
+             * Format: double
+             * @description Altitude at the start of the maneuver minus the lowest altitude before
+             *     the vehicle climbs again in DR-2, m.
+             */
+            altitude_lost_m: number;
+            /**
+             * Format: double
+             * @description max |e_ω|₂ over the window, rad/s.
+             */
+            e_omega_max_rad_s: number;
+            /** Format: int32 */
+            index: number;
+            /**
+             * Format: double
+             * @description Lowest altitude from the maneuver start to the end of DR-2, m.
+             */
+            min_altitude_m: number;
+            /**
+             * Format: double
+             * @description Discrete form (4.48): Σ_k |e_ω(k)|₂ T_c over the control samples, using the
+             *     gyro-independent true ω, rad.
+             */
+            rho_discrete_rad: number;
+            /**
+             * Format: double
+             * @description ρ = ∫|e_ω|₂ dt over the window (2.75), rad — integrated at the physics step.
+             */
+            rho_rad: number;
+            /**
+             * Format: double
+             * @description RMS form (4.49): (∫|e_ω|₂² dt)^{1/2}, rad·s^{-1/2}.
+             */
+            rho_rms: number;
+            /**
+             * Format: double
+             * @description Time from the start of DR-2 until the vehicle is back in hover
+             *     (see [`SETTLE_DEFINITION`]), s; `None` if it never settled.
+             */
+            settle_time_s?: number | null;
+            /**
+             * Format: double
+             * @description Start of the maneuver phase, s.
+             */
+            t0_s: number;
+            /**
+             * Format: double
+             * @description End of DR-1, s.
+             */
+            tf_s: number;
+            /**
+             * Format: double
+             * @description max Θ over the window (2.70), rad.
+             */
+            theta_max_rad: number;
+        };
+        /** @description Strictness margins of the re-verification, SI units. */
+        Margins: {
+            /**
+             * Format: double
+             * @description `λ_min(P_z)` must exceed this, kg·m². Default 1e-12 (1e-7 of a
+             *     Crazyflie's inertia).
+             */
+            inertia_kg_m2: number;
+            /**
+             * Format: double
+             * @description `λ_min` of (2.41)–(2.43) must exceed this, kg·m²/s. Default 1e-10.
+             */
+            rate_kg_m2_s: number;
+        };
+        /** @description Figures of a whole run. */
+        Metrics: {
+            /**
+             * Format: double
+             * @description Largest altitude lost in any maneuver, m.
+             */
+            altitude_lost_m: number;
+            crashed: boolean;
+            /**
+             * Format: double
+             * @description Simulated time, s.
+             */
+            duration_s: number;
+            /**
+             * Format: double
+             * @description Largest |e_ω| of any maneuver, rad/s.
+             */
+            e_omega_max_rad_s: number;
+            /** @description Always `"simulation"`. */
+            kind: string;
+            maneuvers: components["schemas"]["ManeuverMetrics"][];
+            /**
+             * Format: double
+             * @description Lowest altitude of the whole run, m.
+             */
+            min_altitude_m: number;
+            /** @description Time each rotor's command was clipped by the allocator, s. */
+            motor_saturated_s: number[];
+            /**
+             * Format: double
+             * @description Mean of the discrete form (4.48), rad.
+             */
+            rho_discrete_rad: number;
+            /**
+             * Format: double
+             * @description Mean over the maneuvers flown of ρ (2.75), rad.
+             */
+            rho_rad: number;
+            /**
+             * Format: double
+             * @description Mean over the maneuvers flown of the RMS form (4.49).
+             */
+            rho_rms: number;
+            /**
+             * Format: double
+             * @description Largest Θ of any maneuver, rad.
+             */
+            theta_max_rad: number;
+        };
+        /** @description Gains of (5.36), the filters and the RLS. */
+        ModularGains: {
+            /** Format: double */
+            a_initial: number;
+            /** Format: double */
+            a_min: number;
+            axes?: components["schemas"]["Axes"];
+            /** Format: double */
+            b_initial: number;
+            /** Format: double */
+            b_min: number;
+            /**
+             * Format: double
+             * @description Forgetting β, 1/s, and bound R0 on tr Γ.
+             */
+            beta: number;
+            /**
+             * Format: double
+             * @description c0, 1/s: pole of the x-swapping filters.
+             */
+            c0: number;
+            /** @description ω̇ estimator of the torque observer (filtered derivative without the field). */
+            differentiator?: components["schemas"]["Differentiator"];
+            /** Format: double */
+            eps1: number;
+            /** Format: double */
+            eps2: number;
+            /**
+             * Format: double
+             * @description Initial Γ = γ0 I (scaled parameters).
+             */
+            gamma0: number;
+            k1: number[];
+            k2: number[];
+            /** @description K4, 1/s (torque-error gain of ξ). */
+            k4: number[];
+            /** Format: double */
+            lambda_per_s: number;
+            /**
+             * Format: double
+             * @description ν of the RLS normalisation.
+             */
+            nu: number;
+            /**
+             * Format: double
+             * @description L (rad/s³ or rad/s⁴) or η (1/s, at most 10⁴), as for [`super::LyapunovGains`].
+             */
+            observer_param: number;
+            /** @description Q2⁻¹, N·m/rad (> 0). */
+            q2_inv: number[];
+            /**
+             * Format: double
+             * @description q3, 1/s: nonlinear-damping gain.
+             */
+            q3: number;
+            /** Format: double */
+            r0: number;
+            theta_a_max: number[];
+            theta_a_min: number[];
+            theta_b_max: number[];
+            theta_b_min: number[];
+            /**
+             * Format: double
+             * @description Torque scale τ_s / J_ii, rad/s².
+             */
+            torque_scale: number;
+        };
+        /**
+         * @description One flight phase.
+         * @enum {string}
+         */
+        Phase: "hover" | "climb" | "maneuver" | "dr1" | "dr2";
+        /** @description A contiguous stretch of one flight phase. */
+        PhaseSpan: {
+            /** Format: double */
+            end_s: number;
+            /**
+             * Format: int32
+             * @description Index of the maneuver in a consecutive series (0-based).
+             */
+            maneuver_index: number;
+            phase: components["schemas"]["Phase"];
+            /** Format: double */
+            start_s: number;
+        };
+        /** @description The vehicle and maneuver a sweep is for. */
+        Plant: {
+            /** @description Body-fixed flip axis (normalised here). */
+            flip_axis: number[];
+            /** @description Diagonal of `J`, kg·m². */
+            inertia_kg_m2: number[];
+            /**
+             * Format: double
+             * @description Smallest reference speed of the maneuver, rad/s (0 for a flip).
+             */
+            omega_min_rad_s?: number;
+        };
+        /** @description Physical settings of the truth plant. */
+        PlantConfig: {
+            actuator?: components["schemas"]["ActuatorConfig"];
+            /** Format: double */
+            air_density_kg_m3?: number;
+            /**
+             * Format: double
+             * @description g, m/s² (the seed uses 9.8).
+             */
+            gravity_m_s2?: number;
+            /**
+             * Format: double
+             * @description RK4 step, s (default 0.5 ms).
+             */
+            physics_dt_s?: number;
+            /**
+             * Format: double
+             * @description Touching the ground faster than this is a crash, m/s.
+             */
+            touchdown_speed_m_s?: number;
+        };
+        /** @description The gains of a plotted sweep point. */
+        PlotGains: {
+            /**
+             * Format: double
+             * @description `γ`, 1/s.
+             */
+            gamma_per_s: number;
+            /** @description Diagonal of `K_I`, N·m·s²/rad. */
+            k_i: number[];
+            /** @description Diagonal of `K_P`, N·m·s/rad. */
+            k_p?: number[] | null;
+            /**
+             * Format: double
+             * @description `λ`, 1/s.
+             */
+            lambda_per_s: number;
+            /**
+             * Format: double
+             * @description `ω_max`, rad/s.
+             */
+            omega_max_rad_s?: number | null;
+        };
+        /** @description One plotted point (an optimal grid point). */
+        PlotPoint: {
+            /** @description The simulated flight crashed (null without `simulate`). */
+            crashed?: boolean | null;
+            /** Format: double */
+            f0?: number | null;
+            /** @description `{k_p, k_i, lambda_per_s, gamma_per_s, omega_max_rad_s}`. */
+            gains: components["schemas"]["PlotGains"];
+            /** Format: int64 */
+            index: number;
+            /**
+             * Format: double
+             * @description ρ_bound (3.2), rad per rad/s of initial error: a bound.
+             */
+            rho_bound_rad?: number | null;
+            /**
+             * Format: double
+             * @description ρ_sim (2.75), rad: a simulation (null without `simulate`).
+             */
+            rho_sim_rad?: number | null;
+            /**
+             * Format: double
+             * @description ρ1/ρ2 (1/overshoot²).
+             */
+            rho1_over_rho2: number;
+            /**
+             * Format: double
+             * @description ρ3/ρ2, 1/s (twice the guaranteed decay rate of (2.63)).
+             */
+            rho3_over_rho2_per_s: number;
+        };
+        /** @description The downsampled point cloud. */
+        PointsAnswer: {
+            /**
+             * Format: int64
+             * @description Grid index of the best point (smallest f0), if any.
+             */
+            best_index?: number | null;
+            /** @description `sweep_points`. */
+            kind: string;
+            /** @description Optimal points in the results so far. */
+            optimal: number;
+            points: components["schemas"]["PlotPoint"][];
+            /** @description Points returned. */
+            returned: number;
+            /** @description Whether `rho_sim_rad` is present (the job flew the points). */
+            simulated: boolean;
+            status: components["schemas"]["JobStatus"];
+        };
+        /**
+         * @description Outcome class of one sub-problem.
+         * @enum {string}
+         */
+        PointStatus: "optimal" | "screened" | "infeasible" | "not_verified" | "solver_failed";
+        /** @description A preset at one revision. */
+        Preset: {
+            /** @description The `RunConfig`, migrated to the current schema. */
+            config: components["schemas"]["RunConfig"];
+            created_at: string;
+            /**
+             * Format: int64
+             * @description The latest revision.
+             */
+            current_revision: number;
+            description: string;
+            forked_from?: null | components["schemas"]["ForkRef"];
+            id: string;
+            /**
+             * Format: int64
+             * @description The revision shown.
+             */
+            revision: number;
+            title: string;
+            /** @description When this revision was written. */
+            updated_at: string;
+        };
+        /** @description Body of `POST /api/presets` and `PUT /api/presets/{id}`. */
+        PresetBody: {
+            /** @description A `RunConfig`. */
+            config: components["schemas"]["RunConfig"];
+            /** @description At most 10000 characters. */
+            description?: string;
+            /** @description 1 to 200 characters. */
+            title: string;
+        };
+        /** @description A shipped preset id or a whole `RunConfig`. */
+        PresetChoice: string | components["schemas"]["RunConfig"];
+        /** @description A preset just created: the owner token is shown once. */
+        PresetCreated: components["schemas"]["Preset"] & {
+            owner_token: string;
+        };
+        /** @description A page of search results. */
+        PresetList: {
+            items: components["schemas"]["PresetSummary"][];
+            /** Format: int64 */
+            limit: number;
+            /** Format: int64 */
+            offset: number;
+            /** Format: int64 */
+            total: number;
+        };
+        /** @description A preset without its configuration (search results). */
+        PresetSummary: {
+            created_at: string;
+            description: string;
+            forked_from?: null | components["schemas"]["ForkRef"];
+            id: string;
+            /** Format: int64 */
+            revision: number;
+            title: string;
+            updated_at: string;
+        };
+        /** @description The body-frame reference sampled over the maneuver. */
+        Profile: {
+            /** @description ω̇_d per body axis, rad/s². */
+            omega_d_dot_rad_s2: number[][];
+            /** @description ω_d per body axis `[b1[], b2[], b3[]]`, rad/s. */
+            omega_d_rad_s: number[][];
+            segments: components["schemas"]["SegmentInfo"][];
+            t_s: number[];
+        };
+        /** @description Progress of a running sweep. */
+        Progress: {
+            /**
+             * Format: int64
+             * @description Points of the shard with a row (including resumed ones).
+             */
+            done: number;
+            /**
+             * Format: double
+             * @description Estimated seconds left.
+             */
+            eta_s: number;
+            /**
+             * Format: double
+             * @description Points per second in this run.
+             */
+            rate_per_s: number;
+            /**
+             * Format: int64
+             * @description Points found already done in the existing output.
+             */
+            resumed: number;
+            /**
+             * Format: int64
+             * @description Points in the shard.
+             */
+            total: number;
+        };
+        /**
+         * @description Which parameter set the Lyapunov design projects onto.
+         * @enum {string}
+         */
+        Projection: "box" | "superellipsoid";
+        /** @description A scalar with its unit and where it comes from. */
+        Quantity: {
+            source: string;
+            unit: string;
+            /** Format: double */
+            value: number;
+        };
+        /** @description A 3-vector with its unit and where it comes from. */
+        Quantity3: {
+            source: string;
+            unit: string;
+            value: number[];
+        };
+        /** @description Gains of the six PIDs. */
+        RegularGains: {
+            /** @description Attitude derivative gains on the body rates, N·m·s/rad. */
+            att_kd: number[];
+            /** @description Attitude integral gains, N·m/(rad·s). */
+            att_ki: number[];
+            /** @description Attitude proportional gains (roll, pitch, yaw), N·m/rad. */
+            att_kp: number[];
+            /** Format: double */
+            xy_kd: number;
+            /** Format: double */
+            xy_ki: number;
+            /**
+             * Format: double
+             * @description Horizontal gains (position error → tilt): rad/m, rad·s/m, rad/(m·s).
+             */
+            xy_kp: number;
+            /** Format: double */
+            z_kd: number;
+            /** Format: double */
+            z_ki: number;
+            /**
+             * Format: double
+             * @description Altitude gains: N/m, N·s/m, N/(m·s).
+             */
+            z_kp: number;
+        };
+        /** @description Body of `POST /api/render`: what to fly (`config` or `preset`) and how to draw it. */
+        RenderBody: {
+            camera?: null | components["schemas"]["CameraSpec"];
+            /** @description time | e_omega | phase (default time). */
+            color_by?: string | null;
+            config?: null | components["schemas"]["RunConfig"];
+            /**
+             * Format: double
+             * @description Last time-lapse pose, s (default: end of the run).
+             */
+            end_s?: number | null;
+            layers?: null | components["schemas"]["Layers"];
+            /** @description A stored preset's id or a shipped preset's id (e.g. `triple-flip`). */
+            preset?: string | null;
+            /**
+             * Format: int64
+             * @description Revision of the stored preset (default: the current one).
+             */
+            revision?: number | null;
+            size?: null | components["schemas"]["SizeChoice"];
+            /**
+             * Format: double
+             * @description First time-lapse pose, s (default: start of the run).
+             */
+            start_s?: number | null;
+            /**
+             * Format: double
+             * @description A single frame with the vehicle at this time, s (default: the last sample).
+             */
+            t_s?: number | null;
+            /**
+             * Format: int32
+             * @description A time-lapse of this many evenly spaced poses (1 to 64) instead of one frame.
+             */
+            timelapse?: number | null;
+            /**
+             * Format: double
+             * @description Vehicle drawn this many times its size (1 to 200; default: chosen to be visible).
+             */
+            vehicle_scale?: number | null;
+        };
+        /** @description One entry of a preset's history. */
+        RevisionEntry: {
+            created_at: string;
+            /** Format: int64 */
+            revision: number;
+            title: string;
+        };
+        /** @description `ρ1, ρ2, ρ3` of (2.59)–(2.61), SI (kg·m², kg·m², kg·m²/s). */
+        Rhos: {
+            /**
+             * Format: double
+             * @description `½ min(λ_min J, λ_min P_z)`, kg·m².
+             */
+            rho1: number;
+            /**
+             * Format: double
+             * @description `½ max(λ_max J, λ_max P_z)`, kg·m².
+             */
+            rho2: number;
+            /**
+             * Format: double
+             * @description `min` of the smallest eigenvalues of (2.41)–(2.43), kg·m²/s.
+             */
+            rho3: number;
+        };
+        /** @description The result of one simulation run. */
+        Run: {
+            crash?: null | components["schemas"]["Crash"];
+            exit: components["schemas"]["ExitStatus"];
+            internals?: null | components["schemas"]["Internals"];
+            /** @description Always `"simulation"`: these numbers are computed, not measured. */
+            kind: string;
+            metrics: components["schemas"]["Metrics"];
+            phases: components["schemas"]["PhaseSpan"][];
+            /** Format: int32 */
+            schema_version: number;
+            telemetry: components["schemas"]["Telemetry"];
+            /** Format: double */
+            telemetry_rate_hz: number;
+            /** @description Non-fatal findings (feasibility warnings, saturation, estimator resets). */
+            warnings: string[];
+        };
+        /** @description A complete, reproducible run configuration. */
+        RunConfig: {
+            controller?: null | components["schemas"]["ControllerConfig"];
+            description?: string;
+            flight?: components["schemas"]["FlightPlan"];
+            maneuver: components["schemas"]["Maneuver"];
+            plant?: components["schemas"]["PlantConfig"];
+            regular?: null | components["schemas"]["RegularGains"];
+            /** Format: int32 */
+            schema_version?: number;
+            /**
+             * Format: int64
+             * @description Seed of every random number in the run.
+             */
+            seed?: number;
+            sensors?: components["schemas"]["SensorConfig"];
+            sim?: components["schemas"]["SimSettings"];
+            /** @description Title shown in the library. */
+            title?: string;
+            vehicle: components["schemas"]["VehicleSpec"];
+        };
+        /** @description The settings of one part of a run configuration (`plant`, `sensors`…). */
+        Section: {
+            /** @description The member of the run configuration these settings live in. */
+            key: string;
+            label: string;
+            settings: components["schemas"]["SettingInfo"][];
+        };
+        /** @description The certificate (or check) of one sub-rotation. */
+        SegmentCertificate: {
+            /**
+             * Format: double
+             * @description (2.72) at the end of this sub-rotation from `Θ = theta0_rad`, rad (linear, certified).
+             */
+            attitude_bound_rad?: number | null;
+            /** @description Unit flip axis in B. */
+            axis: number[];
+            /** @description The failing (linear: binding) block, or the hull vertex with the smaller margin. */
+            binding_block?: string | null;
+            certificate?: null | components["schemas"]["Certificate"];
+            certified: boolean;
+            /**
+             * Format: double
+             * @description γ of the best certificate, 1/s (linear).
+             */
+            gamma_per_s?: number | null;
+            /**
+             * Format: double
+             * @description Duration covered by this sub-rotation's bounds (the last one includes DR-1), s.
+             */
+            horizon_s: number;
+            hull?: null | components["schemas"]["HullCheck"];
+            /**
+             * Format: double
+             * @description Linear, not certified: the diagnosis margin `t` (dimensionless, > 0 iff feasible).
+             *     Hull checks: `λ_min/|λ_max|` at the worse vertex (> 0 iff positive definite).
+             */
+            margin?: number | null;
+            /** Format: double */
+            omega_max_rad_s: number;
+            /** @description The diagonal `Q1` used by the hull check. */
+            q1?: number[] | null;
+            /**
+             * Format: double
+             * @description (3.2) over this sub-rotation from `|e_ω| = e0_rad_s`, rad (linear, certified).
+             */
+            rho_bound_rad?: number | null;
+            segment: number;
+            /**
+             * Format: double
+             * @description Start relative to the maneuver start, s.
+             */
+            start_s: number;
+        };
+        /** @description One sub-rotation: its handles (section joints) and accelerations. */
+        SegmentInfo: {
+            /** @description Unit axis in B. */
+            axis: number[];
+            /** @description Ends of the acceleration, plateau and deceleration sections, s. */
+            joints_s: number[];
+            /**
+             * Format: double
+             * @description Largest angular acceleration the vehicle reaches about this axis, rad/s².
+             */
+            max_accel_rad_s2: number;
+            /** Format: double */
+            omega_max_rad_s: number;
+            /** @description Peak angular acceleration of the first and last sections, rad/s². */
+            peak_accel_rad_s2: number[];
+            /** Format: double */
+            start_s: number;
+            theta_g_rad: number[];
+        };
+        /**
+         * @description Sensor settings. Noise figures are standard deviations per sample at the
+         *     control rate.
+         */
+        SensorConfig: {
+            /**
+             * Format: double
+             * @description Accelerometer white noise per sample, m/s².
+             */
+            accel_noise_m_s2?: number;
+            /**
+             * Format: double
+             * @description Barometer white noise per sample, m.
+             */
+            baro_noise_m?: number;
+            /**
+             * Format: double
+             * @description Standard deviation of the initial gyro bias, rad/s.
+             */
+            gyro_bias_init_rad_s?: number;
+            /**
+             * Format: double
+             * @description Gyro bias random walk, rad/s/√s.
+             */
+            gyro_bias_walk_rad_s_sqrt_s?: number;
+            /**
+             * Format: double
+             * @description Gyro white noise per sample, rad/s (includes frame vibration).
+             */
+            gyro_noise_rad_s?: number;
+            /**
+             * Format: double
+             * @description Delay from the physical quantity to the controller's sample, s
+             *     (rounded to whole physics steps).
+             */
+            latency_s?: number;
+            mode?: components["schemas"]["SensorMode"];
+            /**
+             * @description A horizontal position fix (n1, n2) each control period. It stands in
+             *     for the pilot of the seed's experiments, who held position in the
+             *     n1–n2 plane by hand (Chapter 2.3.1): without it, horizontal drift is
+             *     unobservable from the IMU and barometer.
+             */
+            position_fix?: boolean;
+            /**
+             * Format: double
+             * @description White noise of the position fix per sample, m.
+             */
+            position_noise_m?: number;
+        };
+        /**
+         * @description Ideal or realistic sensors.
+         * @enum {string}
+         */
+        SensorMode: "ideal" | "real";
+        /** @description The description of one setting. */
+        Setting: components["schemas"]["SettingKind"] & {
+            doc: string;
+            /** @description The equation (or source) the setting enters, e.g. "(2.12)". */
+            equation: string;
+            label: string;
+            /** @description Field name in the JSON. */
+            name: string;
+            /** @description Unit of every component ("" for dimensionless). */
+            unit: string;
+        };
+        /** @description A setting with its default value, as the catalogue serves it. */
+        SettingInfo: components["schemas"]["Setting"] & {
+            /** @description The default, as written in the JSON. */
+            default: unknown;
+            /** @description Number of real components (1 for scalars, flags and choices). */
+            len: number;
+        };
+        /** @description What values a setting takes. */
+        SettingKind: {
+            log_scale: boolean;
+            /** Format: double */
+            max: number;
+            /** Format: double */
+            min: number;
+            min_exclusive: boolean;
+            shape: number[];
+            /** @enum {string} */
+            type: "real";
+        } | {
+            /** Format: int64 */
+            max: number;
+            /** Format: int64 */
+            min: number;
+            /** @enum {string} */
+            type: "integer";
+        } | {
+            /** @enum {string} */
+            type: "flag";
+        } | {
+            options: components["schemas"]["Choice"][];
+            /** @enum {string} */
+            type: "choice";
+        };
+        /** @description `GET /api/settings`: every run setting outside the controllers' gains. */
+        SettingsBody: components["schemas"]["SettingsCatalog"] & {
+            compare: components["schemas"]["CompareLimits"];
+        };
+        /** @description Every run setting outside the controllers. */
+        SettingsCatalog: {
+            /** @description The kinds `plant.actuator` takes. */
+            actuators: components["schemas"]["ActuatorInfo"][];
+            sections: components["schemas"]["Section"][];
+            /**
+             * @description The quantities of an inline vehicle file (`vehicle` of a run
+             *     configuration), each written `{"value", "unit", "source"}` with
+             *     exactly the stated unit; defaults are the vehicle asked about.
+             */
+            vehicle: components["schemas"]["SettingInfo"][];
+        };
+        /** @description Loop rates. */
+        SimSettings: {
+            /**
+             * Format: double
+             * @description Controller and sensor sampling rate, Hz (must divide the physics rate).
+             */
+            control_rate_hz?: number;
+            /**
+             * Format: double
+             * @description Telemetry sampling rate, Hz (must divide the physics rate).
+             */
+            telemetry_rate_hz?: number;
+        };
+        /** @description Body of `POST /api/simulate`. */
+        SimulateRequest: {
+            /** @description A `RunConfig` (older schema versions are migrated). */
+            config: components["schemas"]["RunConfig"];
+            /** @description Downsample the telemetry to at most this many samples (2 to 20000). */
+            max_points?: number | null;
+            /**
+             * Format: double
+             * @description Window T0 of the PE figures, s (0.01 to 10; default 0.35, Table 4.1).
+             */
+            pe_t0_s?: number | null;
+            /**
+             * Format: double
+             * @description Telemetry rate, Hz (overrides `config.sim.telemetry_rate_hz`; must divide the physics rate).
+             */
+            telemetry_rate_hz?: number | null;
+        };
+        /** @description The answer: the `Run` with the PE figures of its regressor. */
+        SimulateResponse: components["schemas"]["Run"] & {
+            excitation?: components["schemas"]["AxisExcitation"][];
+        };
+        /** @description `"1280x720"` or `{"width": 1280, "height": 720}`. */
+        SizeChoice: string | components["schemas"]["ImageSize"];
+        /** @description mean, sample standard deviation, min and max of one figure. */
+        Stats: {
+            /** Format: double */
+            max: number;
+            /** Format: double */
+            mean: number;
+            /** Format: double */
+            min: number;
+            /** Format: double */
+            std: number;
+        };
+        /** @description Counts of rows by status. */
+        StatusCounts: {
+            /**
+             * Format: int64
+             * @description `infeasible`.
+             */
+            infeasible: number;
+            /**
+             * Format: int64
+             * @description `not_verified`.
+             */
+            not_verified: number;
+            /**
+             * Format: int64
+             * @description `optimal`.
+             */
+            optimal: number;
+            /**
+             * Format: int64
+             * @description `screened`.
+             */
+            screened: number;
+            /**
+             * Format: int64
+             * @description `solver_failed`.
+             */
+            solver_failed: number;
+        };
+        /** @description Constants of sub-problem (3.8). */
+        SubproblemSettings: {
+            /**
+             * Format: double
+             * @description Upper bound `b_s` on `ρ2/ρ1` (3.8).
+             */
+            b_s: number;
+            /**
+             * Format: double
+             * @description `ē_α,max`, rad/s².
+             */
+            e_alpha_max_rad_s2: number;
+            /**
+             * Format: double
+             * @description `ē_ω,max`, rad/s.
+             */
+            e_omega_max_rad_s: number;
+            /**
+             * Format: double
+             * @description Weight `γ0` of (3.4), seconds (ρ1 is kg·m², ρ3 kg·m²/s).
+             */
+            gamma0_s: number;
+            /** @description Keep `k_P` a decision variable instead of fixing it at its cap. */
+            k_p_free?: boolean;
+            /** @description Upper bounds `u_kP`, N·m·s/rad. */
+            k_p_max: number[];
+            /** @description Lower bounds `l_kP`, N·m·s/rad. */
+            k_p_min: number[];
+            /** @description Strictness margins of the re-verification. */
+            margins?: components["schemas"]["Margins"];
+            /**
+             * @description Skip the pre-screen and send every point to the SDP (to test the
+             *     screen; results are the same, only slower).
+             */
+            no_prescreen?: boolean;
+            /** @description Let `ω_max` float in `[l_ω, u_ω]` instead of fixing it at `u_ω`. */
+            omega_free?: boolean;
+            /**
+             * Format: double
+             * @description `u_ω`, rad/s (the maneuver's `ω_max`).
+             */
+            omega_max_hi_rad_s: number;
+            /**
+             * Format: double
+             * @description `l_ω`, rad/s.
+             */
+            omega_max_lo_rad_s: number;
+            /**
+             * Format: double
+             * @description Floor on the guaranteed decay term `ρ3`, kg·m²/s (keeps the optimum
+             *     off `ρ3 = 0` for small `γ0`).
+             */
+            rho3_min_kg_m2_s: number;
+            /** @description `τ_max`, N·m, per axis. */
+            tau_max_n_m: number[];
+        };
+        /** @description One sub-rotation as written in a preset. */
+        SubRotation: {
+            /**
+             * @description Body-fixed rotation axis a_f (normalised on validation). Reverse the
+             *     axis to rotate the other way.
+             */
+            axis: number[];
+            /**
+             * Format: double
+             * @description Plateau speed ω_max, rad/s.
+             */
+            omega_max_rad_s: number;
+            /**
+             * @description Angle accumulated in the acceleration, plateau and deceleration
+             *     sections [θ_g1, θ_g2, θ_g3], rad. θ_g1, θ_g3 > 0, θ_g2 ≥ 0.
+             */
+            theta_g_rad: number[];
+        };
+        /** @description Body of `POST /api/sweeps`. */
+        SweepRequest: {
+            /**
+             * @description A shipped grid name (`table-3-1`), grid TOML text, or the grid as a
+             *     JSON object with the TOML schema of docs/lmi.md.
+             */
+            grid: components["schemas"]["GridChoice"];
+            maneuver?: null | components["schemas"]["PresetChoice"];
+            /** @description Plant flown by `simulate`: `ideal`, `lti`, `ltv4`, `ltv5` or `rotor` (default). */
+            plant?: string | null;
+            /** @description Part of the grid, `i/n` (1-based, interleaved; default `1/1`). */
+            shard?: string | null;
+            /** @description Fly every solved point and record ρ_sim (default false). */
+            simulate?: boolean | null;
+        };
+        /** @description One row of a sweep file. */
+        SweepRow: {
+            /**
+             * Format: double
+             * @description `ρ3/(2ρ2)`, 1/s.
+             */
+            decay_rate_per_s?: number | null;
+            /** @description Reason, when not optimal (may be empty). */
+            detail: string;
+            /** @description Hook columns. */
+            extra: string[];
+            /**
+             * Format: double
+             * @description `f0` (3.4).
+             */
+            f0?: number | null;
+            /**
+             * Format: int64
+             * @description Grid index.
+             */
+            index: number;
+            /** @description Optimal `K_P`, N·m·s/rad. */
+            k_p?: number[] | null;
+            /**
+             * Format: double
+             * @description `ω_max`, rad/s.
+             */
+            omega_max_rad_s?: number | null;
+            /**
+             * Format: double
+             * @description `√(ρ2/ρ1)`.
+             */
+            overshoot?: number | null;
+            /** @description The grid point. */
+            point: components["schemas"]["GainPoint"];
+            /**
+             * Format: double
+             * @description `ρ_bound` (3.2), rad.
+             */
+            rho_bound_rad?: number | null;
+            /**
+             * Format: double
+             * @description `ρ1`, kg·m².
+             */
+            rho1?: number | null;
+            /**
+             * Format: double
+             * @description `ρ2`, kg·m².
+             */
+            rho2?: number | null;
+            /**
+             * Format: double
+             * @description `ρ3`, kg·m²/s.
+             */
+            rho3?: number | null;
+            /** @description Outcome. */
+            status: components["schemas"]["PointStatus"];
+        };
+        /** @description What [`run_sweep`] did. */
+        SweepSummary: {
+            best?: null | components["schemas"]["BestPoint"];
+            /** @description All points of the shard have a row (and the file is sorted). */
+            complete: boolean;
+            /**
+             * Format: int64
+             * @description Rows written in this run.
+             */
+            computed: number;
+            /** @description Rows by status. */
+            counts: components["schemas"]["StatusCounts"];
+            /**
+             * Format: double
+             * @description Wall time of this run, s.
+             */
+            elapsed_s: number;
+            /** @description The Parquet copy ([`parquet_path`]), written when `complete`. */
+            parquet_path?: string | null;
+            /** @description The output file. */
+            path: string;
+            /**
+             * Format: double
+             * @description Fraction of rows that passed the pre-screen.
+             */
+            prescreen_pass_rate: number;
+            /**
+             * Format: int64
+             * @description Rows that were already there.
+             */
+            resumed: number;
+            /**
+             * Format: int64
+             * @description Rows in the file now.
+             */
+            rows: number;
+            /**
+             * Format: int64
+             * @description Points in the shard.
+             */
+            total: number;
+        };
+        /** @description A sweep job as the API shows it. */
+        SweepView: {
+            created_at: string;
+            error?: string | null;
+            finished_at?: string | null;
+            /** @description The grid's name. */
+            grid: string;
+            id: string;
+            /**
+             * Format: int64
+             * @description Points in the job (the shard).
+             */
+            points: number;
+            progress?: null | components["schemas"]["Progress"];
+            shard: string;
+            simulate: boolean;
+            started_at?: string | null;
+            /** @description `queued`, `running`, `done`, `cancelled` or `failed`. */
+            status: components["schemas"]["JobStatus"];
+            summary?: null | components["schemas"]["SweepSummary"];
+        };
+        /**
+         * @description Time series sampled at the telemetry rate, column-oriented: every vector
+         *     has the same length (`t_s.len()`). Frames: `_world` is the inertial frame
+         *     N (n3 up), `_body` the body frame B.
+         */
+        Telemetry: {
+            /** @description Attitude error angle Θ to the ideal frame (2.64)–(2.70), rad (zero outside maneuvers). */
+            attitude_error_rad: number[];
+            /** @description |e_ω| = |ω − ω_d|₂ from the true ω, rad/s. */
+            e_omega_norm_rad_s: number[];
+            /** @description Generalized flipping angle θ_g (2.73)–(2.74) of the current sub-rotation, unwrapped, rad. */
+            flip_angle_rad: number[];
+            /** @description Gyro reading as the controller saw it (after clipping and noise), rad/s. */
+            gyro_body_rad_s: number[][];
+            /** @description True angular velocity in B, rad/s. */
+            omega_body_rad_s: number[][];
+            /** @description Reference angular velocity ω_d in B, rad/s (zero outside the maneuver). */
+            omega_d_body_rad_s: number[][];
+            /** @description Flight phase code at each sample ([`Phase::code`]). */
+            phase: number[];
+            /** @description Position of the centre of mass in N, m (`[n1, n2, n3]`, n3 = altitude). */
+            pos_world_m: number[][];
+            /** @description Attitude quaternion rotating body to world, scalar first `[q0, q1, q2, q3]`. */
+            q_world_from_body: number[][];
+            /** @description 1 where rotor i's command was clipped by the allocator at this sample, else 0. */
+            rotor_saturated: number[][];
+            /**
+             * @description Per-rotor thrust, N (rotor-level model: aerodynamic thrust; other models:
+             *     the allocation of the applied wrench).
+             */
+            rotor_thrust_n: number[][];
+            /** @description Time since the start of the run, s. */
+            t_s: number[];
+            /** @description Collective thrust applied, N. */
+            thrust_applied_n: number[];
+            /** @description Collective thrust commanded, N. */
+            thrust_cmd_n: number[];
+            /** @description Torque applied to the rigid body by the actuator truth model, N·m. */
+            torque_applied_body_nm: number[][];
+            /** @description Torque commanded by the controller, body frame, N·m. */
+            torque_cmd_body_nm: number[][];
+            /** @description Velocity of the centre of mass in N, m/s. */
+            vel_world_m_s: number[][];
+        };
+        /** @description Figures derived at the default gravity (9.8 m/s²). */
+        VehicleDerived: {
+            /** Format: double */
+            gravity_m_s2: number;
+            /** Format: double */
+            hover_thrust_n: number;
+            /** Format: double */
+            max_rotor_speed_rad_s: number;
+            /** Format: double */
+            max_rotor_thrust_n: number;
+            /** Format: double */
+            max_thrust_n: number;
+            /** Format: double */
+            moment_arm_m: number;
+        };
+        /** @description One shipped vehicle with figures derived from its file. */
+        VehicleEntry: {
+            derived: components["schemas"]["VehicleDerived"];
+            /** @description The vehicle file (values with units and sources). */
+            file: components["schemas"]["VehicleFile"];
+            id: string;
+            name: string;
+        };
+        /** @description A vehicle file as written (TOML or JSON). */
+        VehicleFile: {
+            arm_length: components["schemas"]["Quantity"];
+            blade_lift_slope: components["schemas"]["Quantity"];
+            control_rate: components["schemas"]["Quantity"];
+            drag_torque_ratio: components["schemas"]["Quantity"];
+            gyro_range: components["schemas"]["Quantity"];
+            id: string;
+            inertia_diag: components["schemas"]["Quantity3"];
+            inertia_products?: null | components["schemas"]["Quantity3"];
+            mass: components["schemas"]["Quantity"];
+            motor_time_constant: components["schemas"]["Quantity"];
+            name: string;
+            rotor_inertia: components["schemas"]["Quantity"];
+            rotor_radius: components["schemas"]["Quantity"];
+            rotor_solidity: components["schemas"]["Quantity"];
+            thrust_coefficient: components["schemas"]["Quantity"];
+            thrust_to_weight: components["schemas"]["Quantity"];
+            tip_to_tip: components["schemas"]["Quantity"];
+        };
+        /**
+         * @description Vehicle data the constants of (3.8) were derived from (informational;
+         *     [`VehicleInfo::roll_pitch_torque_max_n_m`] recomputes `τ_max`).
+         */
+        VehicleInfo: {
+            /**
+             * Format: double
+             * @description Moment arm of each rotor about the roll and pitch axes, m.
+             */
+            arm_moment_m: number;
+            /**
+             * Format: double
+             * @description Gravity, m/s².
+             */
+            gravity_m_s2: number;
+            /**
+             * Format: double
+             * @description Collective thrust during the maneuver as a fraction of the maximum.
+             */
+            maneuver_thrust_fraction: number;
+            /**
+             * Format: double
+             * @description Mass, kg.
+             */
+            mass_kg: number;
+            /**
+             * Format: double
+             * @description Maximum thrust over weight.
+             */
+            thrust_to_weight: number;
+        };
+        /** @description A vehicle by shipped id or written out in full. */
+        VehicleSpec: string | components["schemas"]["VehicleFile"];
+        /** @description Outcome of the independent check. */
+        Verification: {
+            /** @description Eigenvalue ranges after the repair. */
+            blocks: components["schemas"]["BlockEig"][];
+            /**
+             * Format: double
+             * @description `δ` added to `B_z` and `B_e` to make the coupling block PSD, kg·m²/s.
+             */
+            coupling_repair_kg_m2_s: number;
+            /** @description The block that failed, when one did. */
+            failed_block?: string | null;
+            /** @description Every block passed with its margin. */
+            passed: boolean;
+        };
+        /** @description The smallest eigenvalue at one hull vertex. */
+        VertexEig: {
+            /**
+             * Format: double
+             * @description Largest eigenvalue of the vertex matrix.
+             */
+            max_eig: number;
+            /**
+             * Format: double
+             * @description Smallest eigenvalue of the vertex matrix.
+             */
+            min_eig: number;
+            /**
+             * Format: double
+             * @description `ω_d` at this vertex, rad/s.
+             */
+            omega_rad_s: number;
+        };
+    };
+    responses: never;
+    parameters: never;
+    requestBodies: never;
+    headers: never;
+    pathItems: never;
+}
+export type $defs = Record<string, never>;
+export interface operations {
+    certify: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["CertifyRequest"];
+            };
+        };
+        responses: {
+            /** @description The certificates and bounds (`kind: "bound"`); `certified: null` when the controller has none */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CertifyReport"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    compare: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["CompareRequest"];
+            };
+        };
+        responses: {
+            /** @description The bake-off table `BakeOff` (kind "simulation") */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["BakeOff"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    controllers: {
+        parameters: {
+            query?: {
+                /** @description Gravity for the defaults, m/s² (default 9.8). */
+                gravity_m_s2?: number;
+                /** @description A shipped vehicle id (default `crazyflie2`). */
+                vehicle?: string;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ControllerInfo"][];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    live: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Switching to the WebSocket protocol of docs/API.md */
+            101: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    check: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["CheckRequest"];
+            };
+        };
+        responses: {
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CheckResponse"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    openapi_json: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description The OpenAPI 3 document */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": Record<string, never>;
+                };
+            };
+        };
+    };
+    list_presets: {
+        parameters: {
+            query?: {
+                /** @description 1 to 100 (default 20). */
+                limit?: number;
+                /** @description 0 to 1000000 (default 0). */
+                offset?: number;
+                /** @description Text searched in titles and descriptions (case-insensitive, at most 200 characters). */
+                q?: string;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["PresetList"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    create_preset: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["PresetBody"];
+            };
+        };
+        responses: {
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["PresetCreated"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    get_preset: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description Share id */
+                id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Preset"];
+                };
+            };
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    update_preset: {
+        parameters: {
+            query?: never;
+            header?: {
+                /** @description Expected current revision */
+                "If-Match"?: string | null;
+            };
+            path: {
+                /** @description Share id */
+                id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["PresetBody"];
+            };
+        };
+        responses: {
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Preset"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    delete_preset: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description Share id */
+                id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Deleted */
+            204: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    export_preset: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description Share id */
+                id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ExportFile"];
+                };
+            };
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    fork_preset: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description Share id */
+                id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ForkBody"];
+            };
+        };
+        responses: {
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["PresetCreated"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    list_revisions: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description Share id */
+                id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RevisionEntry"][];
+                };
+            };
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    get_revision: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description Share id */
+                id: string;
+                /** @description Revision */
+                n: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Preset"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    preset_thumbnail: {
+        parameters: {
+            query?: {
+                /** @description side | oblique | top | follow (default oblique). */
+                camera?: string;
+                /** @description time | e_omega | phase (default time). */
+                color_by?: string;
+                /** @description `WIDTHxHEIGHT`, 320x180 to 3840x2160 (default 320x180). */
+                size?: string;
+            };
+            header?: {
+                /** @description ETag of a copy held */
+                "If-None-Match"?: string | null;
+            };
+            path: {
+                /** @description Share id or shipped preset id */
+                id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description PNG (`ETag`, `X-Aerobat-Cache: hit|miss`) */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "image/png": number[];
+                };
+            };
+            /** @description Not modified (the ETag matches) */
+            304: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No GPU adapter (the message names the driver packages) or the renderer is busy */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    import_preset: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ExportFile"];
+            };
+        };
+        responses: {
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["PresetCreated"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    library: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["LibraryPreset"][];
+                };
+            };
+        };
+    };
+    render: {
+        parameters: {
+            query?: never;
+            header?: {
+                /** @description ETag of a copy held */
+                "If-None-Match"?: string | null;
+            };
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["RenderBody"];
+            };
+        };
+        responses: {
+            /** @description PNG (`ETag`, `X-Aerobat-Cache: hit|miss`) */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "image/png": number[];
+                };
+            };
+            /** @description Not modified (the ETag matches) */
+            304: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            /** @description No GPU adapter (the message names the driver packages) or the renderer is busy */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    settings: {
+        parameters: {
+            query?: {
+                /** @description A shipped vehicle id for the defaults that depend on it (default `crazyflie2`). */
+                vehicle?: string;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SettingsBody"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    simulate: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["SimulateRequest"];
+            };
+        };
+        responses: {
+            /** @description The `Run` */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SimulateResponse"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    create_sweep: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["SweepRequest"];
+            };
+        };
+        responses: {
+            /** @description Queued; `Location` is the job */
+            202: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SweepView"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    get_sweep: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description Job id */
+                id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SweepView"];
+                };
+            };
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    cancel_sweep: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description Job id */
+                id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description The job (status `cancelled`, or still `running` for the moment it takes the workers to stop) */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SweepView"];
+                };
+            };
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    sweep_events: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description Job id */
+                id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Switching to the WebSocket protocol of docs/API.md */
+            101: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    sweep_points: {
+        parameters: {
+            query?: {
+                /** @description Most points returned, 2 to 20000 (default 4000). The best point is always included. */
+                max_points?: number;
+            };
+            header?: never;
+            path: {
+                /** @description Job id */
+                id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["PointsAnswer"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    results_csv: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description Job id */
+                id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description text/csv */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "text/csv": unknown;
+                };
+            };
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    results_parquet: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description Job id */
+                id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Parquet */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/vnd.apache.parquet": unknown;
+                };
+            };
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    list_grids: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["GridInfo"][];
+                };
+            };
+        };
+    };
+    vehicles: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VehicleEntry"][];
+                };
+            };
+        };
+    };
+    healthz: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Health"];
+                };
+            };
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+}
