@@ -16,7 +16,8 @@ import {
 import { optionValue, setOption } from '../src/views/gains';
 import type { ControllerInfo, RunConfig, Setting, SettingsCatalog } from '../src/api/types';
 
-const real = (name: string, o: Partial<Setting>): Setting => ({
+type RealSetting = Extract<Setting, { type: 'real' }>;
+const real = (name: string, o: Partial<RealSetting>): RealSetting => ({
   name, label: name, unit: '', type: 'real', doc: '', equation: '', len: 1, default: 0, shape: [], min: 0, max: 1, min_exclusive: false, log_scale: false, ...o,
 });
 
@@ -58,6 +59,7 @@ const cat: SettingsCatalog = {
     { kind: 'rotor', label: 'rotor level', doc: '', settings: [] },
   ],
   compare: { max_runs: 20, max_controllers: 6, max_simulated_s: 1200, plants: ['ideal', 'lti', 'ltv4', 'rotor'], sensors: ['ideal', 'real'] },
+  vehicle: [],
 };
 
 const base = (): RunConfig => ({ schema_version: 2, vehicle: 'crazyflie2', maneuver: { name: 'flip', segments: [] } });

@@ -26,7 +26,7 @@ export class ApiError extends Error {
     this.body = body;
   }
   get field(): string | undefined {
-    return this.body.field;
+    return this.body.field ?? undefined;
   }
 }
 

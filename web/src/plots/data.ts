@@ -50,7 +50,7 @@ export function fromFullRun(run: FullRun): CompactRun {
   return {
     kind: run.kind,
     exit: run.exit,
-    crash: run.crash,
+    crash: run.crash ?? null,
     metrics: run.metrics,
     phases: run.phases,
     warnings: run.warnings,

@@ -59,7 +59,7 @@ export function flatten(v: Json | undefined): number[] {
 
 /** `flat` in the shape of `setting` (a scalar, a vector or rows of a matrix). */
 export function reshape(setting: Setting, flat: number[]): Json {
-  const shape = setting.shape ?? [];
+  const shape = shapeOf(setting);
   if (shape.length === 0) return flat[0] ?? 0;
   if (shape.length === 1) return flat.slice();
   const cols = shape[1] ?? 1;
@@ -77,8 +77,13 @@ export function settingTitle(s: Setting | { doc: string; equation: string }, def
   return [s.doc, s.equation, `default ${asText(def)}`].filter(Boolean).join('; ');
 }
 
+/** A setting's shape: `[]` scalar, `[n]` vector, `[rows, cols]` matrix (only `real` ones have one). */
+function shapeOf(s: Setting): number[] {
+  return s.type === 'real' ? s.shape : [];
+}
+
 function componentLabel(s: Setting, i: number): { path: string; label: string } {
-  const shape = s.shape ?? [];
+  const shape = shapeOf(s);
   if (shape.length === 0) return { path: '', label: s.label };
   if (shape.length === 1) return { path: `[${i}]`, label: shape[0] === 3 ? `${s.label} ${AXIS[i]}` : `${s.label}[${i}]` };
   const cols = shape[1] ?? 1;
@@ -109,22 +114,22 @@ export function settingForm(s: Setting, path: string, value: Json | undefined): 
       path: `${path}${c.path}`,
       label: c.label,
       unit: s.unit,
-      ...(s.min !== undefined ? { min: s.min } : {}),
-      ...(s.max !== undefined ? { max: s.max } : {}),
-      log: Boolean(s.log_scale),
-      minExclusive: Boolean(s.min_exclusive),
+      min: s.min,
+      max: s.max,
+      log: s.type === 'real' && s.log_scale,
+      minExclusive: s.type === 'real' && s.min_exclusive,
       integer: s.type === 'integer',
       value: vals[i] ?? defs[i] ?? 0,
       title,
     };
   });
-  const shape = s.shape ?? [];
+  const shape = shapeOf(s);
   return shape.length === 2 ? { setting: s, grid: { rows: shape[0] ?? 0, cols: shape[1] ?? 0 }, fields } : { setting: s, fields };
 }
 
 /** `value` with component `i` set to `x` (the whole value when `s` is a scalar). */
 export function withComponent(s: Setting, value: Json | undefined, i: number, x: number): Json {
-  if (s.len <= 1 && (s.shape ?? []).length === 0) return x;
+  if (s.len <= 1 && shapeOf(s).length === 0) return x;
   const flat = flatten(value === undefined ? s.default : value);
   const defs = flatten(s.default);
   const out = Array.from({ length: s.len }, (_, k) => flat[k] ?? defs[k] ?? 0);

@@ -245,7 +245,7 @@ export class GainsPanel extends Panel {
     };
     const widgets = form.fields.map(widget);
     if (!form.grid) return h('div.setting', { 'data-setting': path }, widgets);
-    const range = s.min !== undefined && s.max !== undefined ? ` ${s.min} … ${s.max}` : '';
+    const range = s.type === 'real' || s.type === 'integer' ? ` ${s.min} … ${s.max}` : '';
     return h(
       'div.setting.matrix',
       { 'data-setting': path, title: settingTitle(s, s.default) },

@@ -306,7 +306,7 @@ export class ManeuverPanel extends Panel {
     ctx.clip();
     ctx.fillStyle = 'rgba(213,94,0,0.22)';
     for (const s of over ? [] : ch.profile.segments) {
-      const [j0, j1, j2] = s.joints_s[2] <= s.start_s && s.start_s > 0 ? s.joints_s.map((x) => x + s.start_s) : s.joints_s;
+      const [j0, j1, j2] = (s.joints_s[2] ?? 0) <= s.start_s && s.start_s > 0 ? s.joints_s.map((x) => x + s.start_s) : s.joints_s;
       const spans: [number, number][] = [];
       if ((s.peak_accel_rad_s2[0] ?? 0) > s.max_accel_rad_s2) spans.push([s.start_s, j0!]);
       if ((s.peak_accel_rad_s2[1] ?? 0) > s.max_accel_rad_s2) spans.push([j1!, j2!]);
@@ -454,7 +454,7 @@ export class ManeuverPanel extends Panel {
     this.checksEl.replaceChildren(
       h('li', { class: r.feasible ? 'ok' : 'fail' }, r.feasible ? 'Feasible (closed-form estimate)' : 'Not feasible (closed-form estimate)'),
       ...r.checks.map((c) =>
-        h('li', { class: c.ok ? 'ok' : 'fail', 'data-check': c.check }, `${c.ok ? 'ok' : 'FAILS'} — ${c.check}${c.segment !== null ? ` (sub-rotation ${c.segment + 1})` : ''}: ${c.message}`),
+        h('li', { class: c.ok ? 'ok' : 'fail', 'data-check': c.check }, `${c.ok ? 'ok' : 'FAILS'} — ${c.check}${c.segment != null ? ` (sub-rotation ${c.segment + 1})` : ''}: ${c.message}`),
       ),
     );
   }

@@ -17,9 +17,14 @@ export interface Handle {
   label: string;
 }
 
+/** A segment's 3-vector (the schema says an array; the server sends three numbers). */
+function vec3(v: number[]): Vec3 {
+  return [v[0] ?? 0, v[1] ?? 0, v[2] ?? 0];
+}
+
 /** Absolute section ends of a server segment (joints may be sent relative to its start). */
 export function absJoints(s: ProfileSegment): Vec3 {
-  const j = s.joints_s;
+  const j = vec3(s.joints_s);
   const relative = s.start_s > 0 && j[2] <= s.start_s + 1e-12;
   return relative ? [s.start_s + j[0], s.start_s + j[1], s.start_s + j[2]] : [j[0], j[1], j[2]];
 }
@@ -50,7 +55,7 @@ function round(x: number): number {
 export function dragSegment(sub: SubRotation, s: ProfileSegment, kind: HandleKind, t: number, w: number): SubRotation {
   const [j0, j1, j2] = absJoints(s);
   const tau = [j0 - s.start_s, j1 - j0, j2 - j1];
-  const th = s.theta_g_rad;
+  const th = vec3(s.theta_g_rad);
   const next: SubRotation = { ...sub, theta_g_rad: [...sub.theta_g_rad] as Vec3 };
   switch (kind) {
     case 'accel': {
