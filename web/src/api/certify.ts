@@ -3,88 +3,20 @@
 // (aerobat-lmi); the browser only shows and plots it.
 
 import type { RunConfig } from './types';
+import type { components } from './generated/openapi';
 import { ApiError, toApiError } from './http';
 
-export interface Rhos {
-  rho1: number;
-  rho2: number;
-  rho3: number;
-}
+type Schemas = components['schemas'];
 
-export interface Diagnosis {
-  margin: number;
-  binding_block: string;
-}
-
-export interface Certificate {
-  certified: boolean;
-  solver_status: string;
-  rhos: Rhos | null;
-  decay_rate_per_s: number | null;
-  overshoot: number | null;
-  diagnosis: Diagnosis | null;
-}
-
-export interface HullVertex {
-  omega_rad_s: number;
-  min_eig: number;
-  max_eig: number;
-}
-
-export interface SegmentCertificate {
-  segment: number;
-  axis: [number, number, number];
-  omega_max_rad_s: number;
-  start_s: number;
-  horizon_s: number;
-  certified: boolean;
-  gamma_per_s?: number;
-  certificate?: Certificate;
-  rho_bound_rad?: number;
-  attitude_bound_rad?: number;
-  hull?: { certified: boolean; vertices: [HullVertex, HullVertex]; detail: string | null };
-  q1?: [number, number, number];
-  binding_block?: string;
-  margin?: number;
-}
-
-export interface Envelope {
-  label: string;
-  t_s: number[];
-  e_omega_bound_rad_s: number[];
-  attitude_bound_rad: number[];
-}
-
-export interface CertifyReport {
-  kind: 'bound';
-  controller: string;
-  method: 'proposition_2_5' | 'hull_4_26_4_27' | 'hull_5_40' | null;
-  certified: boolean | null;
-  reason?: string;
-  e_omega0_rad_s: number;
-  theta0_rad: number;
-  maneuver_start_s: number;
-  maneuver_index: number;
-  t0_s: number;
-  horizon_s: number;
-  worst_segment: number | null;
-  decay_rate_per_s: number | null;
-  overshoot: number | null;
-  rho_bound_rad: number | null;
-  attitude_bound_rad: number | null;
-  binding_block: string | null;
-  margin: number | null;
-  segments: SegmentCertificate[];
-  envelope: Envelope | null;
-}
-
-export interface CertifyBody {
-  config: RunConfig;
-  e0_rad_s?: number;
-  theta0_rad?: number;
-  /** Start of the bounds, s from the run start (default: the first maneuver's start). */
-  t0_s?: number;
-}
+export type Rhos = Schemas['Rhos'];
+export type Diagnosis = Schemas['Diagnosis'];
+export type Certificate = Schemas['Certificate'];
+export type HullVertex = Schemas['VertexEig'];
+export type SegmentCertificate = Schemas['SegmentCertificate'];
+export type Envelope = Schemas['Envelope'];
+export type CertifyReport = Schemas['CertifyReport'];
+/** POST /api/certify's body, with the editor's `RunConfig` (see api/types.ts). */
+export type CertifyBody = Omit<Schemas['CertifyRequest'], 'config'> & { config: RunConfig };
 
 /** POST /api/certify; aborted requests reject with an AbortError. */
 export async function postCertify(body: CertifyBody, signal?: AbortSignal): Promise<CertifyReport> {

@@ -3,21 +3,14 @@
 
 import { ApiError, toApiError } from './http';
 import type { ApiErrorBody, RunConfig } from './types';
+import type { components } from './generated/openapi';
 import { parseEvent, type SweepEvent, type SweepJob, type SweepPoints } from '../state/sweep';
 
-export interface GridInfo {
-  name: string;
-  description: string;
-  points: number;
-}
+type Schemas = components['schemas'];
 
-export interface SweepRequest {
-  grid: string | Record<string, unknown>;
-  maneuver?: string | RunConfig;
-  simulate?: boolean;
-  plant?: string;
-  shard?: string;
-}
+export type GridInfo = Schemas['GridInfo'];
+/** POST /api/sweeps's body; a named maneuver or the editor's `RunConfig` (see api/types.ts). */
+export type SweepRequest = Omit<Schemas['SweepRequest'], 'maneuver'> & { maneuver?: string | RunConfig | null };
 
 async function req<T>(method: string, path: string, body?: unknown): Promise<T> {
   let res: Response;

@@ -218,16 +218,16 @@ const METHOD: Record<string, string> = {
 /** What the badge says for a report (all figures are the server's bounds). */
 export function badgeModel(r: CertifyReport): BadgeModel {
   const m = r.method ? (METHOD[r.method] ?? r.method) : '';
-  if (r.certified === null) {
+  if (r.certified == null) {
     return { state: 'none', title: 'no certificate for this controller', details: r.reason ? [r.reason] : [] };
   }
   const axes = r.segments.length > 1 ? `${r.segments.length} sub-rotations` : '';
   if (r.certified) {
     const details: string[] = [];
-    if (r.decay_rate_per_s !== null) details.push(`decay rate ρ3/(2ρ2) ≥ ${fmtNum(r.decay_rate_per_s, 3)} 1/s`);
-    if (r.rho_bound_rad !== null) details.push(`ρ_bound (3.2) ${fmtNum(r.rho_bound_rad, 3)} rad`);
-    if (r.overshoot !== null) details.push(`overshoot √(ρ2/ρ1) ${fmtNum(r.overshoot, 3)}`);
-    if (r.method !== 'proposition_2_5' && r.margin !== null) details.push(`margin λ_min/|λ_max| ${fmtNum(r.margin, 3)}`);
+    if (r.decay_rate_per_s != null) details.push(`decay rate ρ3/(2ρ2) ≥ ${fmtNum(r.decay_rate_per_s, 3)} 1/s`);
+    if (r.rho_bound_rad != null) details.push(`ρ_bound (3.2) ${fmtNum(r.rho_bound_rad, 3)} rad`);
+    if (r.overshoot != null) details.push(`overshoot √(ρ2/ρ1) ${fmtNum(r.overshoot, 3)}`);
+    if (r.method !== 'proposition_2_5' && r.margin != null) details.push(`margin λ_min/|λ_max| ${fmtNum(r.margin, 3)}`);
     if (r.envelope) {
       const k = r.maneuver_index > 0 ? ` (maneuver ${r.maneuver_index + 1})` : '';
       details.push(`curves from t0 = ${fmtNum(r.t0_s, 4)} s${k}: |e_ω(t0)| = ${fmtNum(r.e_omega0_rad_s, 3)} rad/s, Θ(t0) = ${fmtNum(r.theta0_rad, 3)} rad (simulated state)`);
@@ -235,8 +235,8 @@ export function badgeModel(r: CertifyReport): BadgeModel {
     if (axes) details.push(`all ${axes}`);
     return { state: 'certified', title: `certified (${m})`, details, curves: r.method === 'proposition_2_5' };
   }
-  const seg = r.worst_segment !== null && r.segments.length > 1 ? ` on sub-rotation ${r.worst_segment + 1}` : '';
+  const seg = r.worst_segment != null && r.segments.length > 1 ? ` on sub-rotation ${r.worst_segment + 1}` : '';
   const details = [`block ${r.binding_block ?? '?'} fails${seg}`];
-  if (r.margin !== null) details.push(`margin ${r.method === 'proposition_2_5' ? 't' : 'λ_min/|λ_max|'} = ${fmtNum(r.margin, 3)}`);
+  if (r.margin != null) details.push(`margin ${r.method === 'proposition_2_5' ? 't' : 'λ_min/|λ_max|'} = ${fmtNum(r.margin, 3)}`);
   return { state: 'not-certified', title: `not certified (${m})`, details, curves: r.method === 'proposition_2_5' };
 }

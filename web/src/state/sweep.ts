@@ -5,8 +5,15 @@
 // ρ_bound is a bound (3.2), ρ_sim a simulation (2.75).
 
 import type { JsonObject, RunConfig } from '../api/types';
+import type { components } from '../api/generated/openapi';
 
-export type SweepStatus = 'queued' | 'running' | 'done' | 'cancelled' | 'failed';
+export type SweepStatus = components['schemas']['JobStatus'];
+
+// The job, points and progress below are still hand-written (stricter than the
+// generated SweepView / PointsAnswer / Progress: non-optional fields the server
+// always sends, tuples for the gains); SweepEvent is a WebSocket message, which
+// the OpenAPI document does not describe. test/contract.test.ts checks each of
+// them assignable from / to the generated shapes.
 
 export interface SweepProgress {
   done: number;
