@@ -11,9 +11,10 @@ export type SweepStatus = components['schemas']['JobStatus'];
 
 // The job, points and progress below are still hand-written (stricter than the
 // generated SweepView / PointsAnswer / Progress: non-optional fields the server
-// always sends, tuples for the gains); SweepEvent is a WebSocket message, which
-// the OpenAPI document does not describe. test/contract.test.ts checks each of
-// them assignable from / to the generated shapes.
+// always sends, tuples for the gains, the job's summary as plain JSON); SweepEvent
+// is a WebSocket message, which the OpenAPI document does not describe.
+// test/contract.test.ts checks the points, gains and progress against the
+// generated shapes at compile time.
 
 export interface SweepProgress {
   done: number;
