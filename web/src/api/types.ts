@@ -13,6 +13,9 @@ export type JsonObject = { [k: string]: Json };
 /** A 3-vector as the UI builds it (the wire says `number[]` of length 3). */
 export type Vec3 = [number, number, number];
 
+/** A sub-rotation as the editor holds it: 3-tuples (the generated `SubRotation`
+ * says `number[]`); hand-written with `RunConfig` below, checked against the
+ * generated one in test/contract.test.ts. */
 export interface SubRotation {
   /** Body-fixed rotation axis (normalised by the server). */
   axis: Vec3;
@@ -28,11 +31,12 @@ export interface Maneuver {
 }
 
 /** A preset's content as the editor holds it (server/sim/src/config.rs
- * `RunConfig`). Hand-written, not the generated `RunConfig`: the editor keeps
- * 3-vectors as tuples and edits the members below as JSON patches (a
- * controller carrying only the gains being changed, say), which the generated
- * schema — every gain required — does not describe. The test
- * test/contract.test.ts checks this shape against the generated one. */
+ * `RunConfig`). Hand-written, not the generated `RunConfig` (still to be moved
+ * over): the editor keeps 3-vectors as tuples and reads and writes the members
+ * below as plain JSON by field path (state/patch.ts, the settings forms, the
+ * bake-off's controller list), where the generated type has a union per
+ * controller and actuator kind. test/contract.test.ts checks that both have
+ * the same members and that the sub-rotations are wire ones. */
 export interface RunConfig {
   schema_version: number;
   title?: string;
