@@ -339,10 +339,14 @@ pub trait Described: Serialize {
 /// Checks every setting of `x` against its description, then the relations
 /// between them. Errors name the field (`k3[1]`) and the allowed range.
 pub fn validate<T: Described>(x: &T) -> FieldResult<()> {
-    let value = serde_json::to_value(x)
-        .map_err(|e| FieldError::new("(document)", "(not serialisable)", e.to_string()))?;
-    check_object(T::SETTINGS, &value)?;
+    check_object(T::SETTINGS, &serialised(x)?)?;
     x.check_relations()
+}
+
+/// `x` as the JSON the settings describe.
+pub fn serialised<T: Serialize>(x: &T) -> FieldResult<Value> {
+    serde_json::to_value(x)
+        .map_err(|e| FieldError::new("(document)", "(not serialisable)", e.to_string()))
 }
 
 /// Checks the members of a serialised object against `settings`.

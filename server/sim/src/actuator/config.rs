@@ -179,8 +179,7 @@ impl ActuatorConfig {
     }
 
     pub(crate) fn validate(&self) -> FieldResult<()> {
-        let value = serde_json::to_value(self)
-            .map_err(|e| FieldError::new("(document)", "(not serialisable)", e.to_string()))?;
+        let value = crate::settings::serialised(self)?;
         let settings = Self::settings_of(self.short_name()).unwrap_or(&[]);
         crate::settings::check_object(settings, &value)
     }

@@ -33,10 +33,10 @@ use serde::{Deserialize, Serialize};
 use super::parameter_estimation::{Axes, Rls, advance_v, backstep_terms};
 use super::shared_settings::{
     A_MIN, AXES, B_MIN, K1, K2, K3, LAMBDA, Q2_INV, THETA_A_MAX, THETA_A_MIN, THETA_B_MAX,
-    THETA_B_MIN, TORQUE_SCALE, check_boxes,
+    THETA_B_MIN, TORQUE_SCALE, check_estimates_in_boxes,
 };
 use super::{ControlInput, Controller, LinearController};
-use crate::error::{FieldResult, check_range};
+use crate::error::FieldResult;
 use crate::math::{Vec3, cross, hadamard, sub};
 use crate::settings::{Described, Setting, validate};
 
@@ -137,25 +137,11 @@ impl Described for AdaptiveGains {
     ];
 
     fn check_relations(&self) -> FieldResult<()> {
-        check_boxes(
-            self.theta_a_min,
-            self.theta_a_max,
-            self.theta_b_min,
-            self.theta_b_max,
-        )?;
-        check_range(
-            "a_initial",
+        check_estimates_in_boxes(
+            [self.theta_a_min, self.theta_a_max],
+            [self.theta_b_min, self.theta_b_max],
             self.a_initial,
-            self.theta_a_min[0],
-            self.theta_a_max[0],
-            "1/s",
-        )?;
-        check_range(
-            "b_initial",
             self.b_initial,
-            self.theta_b_min[0],
-            self.theta_b_max[0],
-            "1/s",
         )?;
         Ok(())
     }

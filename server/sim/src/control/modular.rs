@@ -31,11 +31,11 @@ use serde::{Deserialize, Serialize};
 use super::parameter_estimation::{Axes, Rls, advance_v, backstep_terms, psi};
 use super::shared_settings::{
     A_MIN, AXES, B_MIN, DIFFERENTIATOR, EPS1, EPS2, K1, K2, K3, LAMBDA, OBSERVER_PARAM, Q2_INV,
-    THETA_A_MAX, THETA_A_MIN, THETA_B_MAX, THETA_B_MIN, TORQUE_SCALE, check_boxes,
+    THETA_A_MAX, THETA_A_MIN, THETA_B_MAX, THETA_B_MIN, TORQUE_SCALE, check_estimates_in_boxes,
 };
 use super::torque_observer::{Differentiator, TorqueObserver};
 use super::{ControlInput, Controller};
-use crate::error::{FieldResult, check_range};
+use crate::error::FieldResult;
 use crate::math::{Vec3, dot, sub};
 use crate::settings::{Described, Setting, validate};
 
@@ -153,25 +153,11 @@ impl Described for ModularGains {
     ];
 
     fn check_relations(&self) -> FieldResult<()> {
-        check_boxes(
-            self.theta_a_min,
-            self.theta_a_max,
-            self.theta_b_min,
-            self.theta_b_max,
-        )?;
-        check_range(
-            "a_initial",
+        check_estimates_in_boxes(
+            [self.theta_a_min, self.theta_a_max],
+            [self.theta_b_min, self.theta_b_max],
             self.a_initial,
-            self.theta_a_min[0],
-            self.theta_a_max[0],
-            "1/s",
-        )?;
-        check_range(
-            "b_initial",
             self.b_initial,
-            self.theta_b_min[0],
-            self.theta_b_max[0],
-            "1/s",
         )?;
         self.differentiator
             .check_param("observer_param", self.observer_param)

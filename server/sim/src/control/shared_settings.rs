@@ -129,3 +129,17 @@ pub fn check_boxes(a_min: Vec3, a_max: Vec3, b_min: Vec3, b_max: Vec3) -> FieldR
     }
     Ok(())
 }
+
+/// The parameter boxes ([`check_boxes`]) and the initial estimates â(0),
+/// b̂(0) inside the first component of their box (4.44)–(4.45).
+pub fn check_estimates_in_boxes(
+    theta_a: [Vec3; 2],
+    theta_b: [Vec3; 2],
+    a_initial: f64,
+    b_initial: f64,
+) -> FieldResult<()> {
+    check_boxes(theta_a[0], theta_a[1], theta_b[0], theta_b[1])?;
+    check_range("a_initial", a_initial, theta_a[0][0], theta_a[1][0], "1/s")?;
+    check_range("b_initial", b_initial, theta_b[0][0], theta_b[1][0], "1/s")?;
+    Ok(())
+}

@@ -14,7 +14,7 @@ pub use state::{PlantState, STATE_LEN};
 use serde::{Deserialize, Serialize};
 
 use crate::actuator::{Actuator, ActuatorConfig, ActuatorInput, AppliedWrench, Rotors, for_model};
-use crate::error::{FieldError, FieldResult};
+use crate::error::FieldResult;
 use crate::math::Vec3;
 use crate::settings::{Described, Setting};
 use crate::vehicle::{Mixer, Vehicle};
@@ -98,8 +98,7 @@ impl Described for PlantConfig {
 
 impl PlantConfig {
     pub fn validate(&self) -> FieldResult<()> {
-        let mut value = serde_json::to_value(self)
-            .map_err(|e| FieldError::new("(document)", "(not serialisable)", e.to_string()))?;
+        let mut value = crate::settings::serialised(self)?;
         // The actuator's kind is the choice; its parameters follow the kind.
         value["actuator"] = value["actuator"]["kind"].take();
         crate::settings::check_object(Self::SETTINGS, &value)?;

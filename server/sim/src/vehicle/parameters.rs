@@ -193,8 +193,7 @@ impl VehicleFile {
                 "non-empty, letters, digits, '-' and '_'",
             ));
         }
-        let doc = serde_json::to_value(self)
-            .map_err(|e| FieldError::new("(document)", "(not serialisable)", e.to_string()))?;
+        let doc = crate::settings::serialised(self)?;
         for s in Self::SETTINGS {
             let Some(q) = doc.get(s.name) else {
                 // Only the optional products of inertia may be missing.
