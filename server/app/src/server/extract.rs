@@ -5,7 +5,7 @@
 
 use std::net::{IpAddr, SocketAddr};
 
-use aerobat_sim::{FieldError, ResolvedConfig};
+use aerobat_sim::{FieldError, ResolvedConfig, RunConfig};
 use axum::body::Bytes;
 use axum::extract::{ConnectInfo, FromRequest, FromRequestParts, Request};
 use axum::http::StatusCode;
@@ -74,6 +74,14 @@ pub fn nest(e: FieldError, parent: &str) -> FieldError {
 /// `prefix`.
 pub fn parse_config(v: Value, prefix: &str) -> Result<ResolvedConfig, FieldError> {
     aerobat_analysis::config::load(v).map_err(|e| nest(e, prefix))
+}
+
+/// Parses a run configuration inside a request without resolving it
+/// ([`aerobat_analysis::config::parse`]), for a route that changes it (a
+/// request's plant, sensors or telemetry rate) and then resolves the changed
+/// configuration once; errors are prefixed by `prefix`.
+pub fn parse_unresolved(v: Value, prefix: &str) -> Result<RunConfig, FieldError> {
+    aerobat_analysis::config::parse(v).map_err(|e| nest(e, prefix))
 }
 
 /// `axum::extract::Path` with the API's error shape.

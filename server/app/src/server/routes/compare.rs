@@ -18,7 +18,7 @@ use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 
 use crate::server::error::{ApiError, ApiResult, ErrorBody};
-use crate::server::extract::{ApiJson, ClientAddr, from_value, nest, parse_config};
+use crate::server::extract::{ApiJson, ClientAddr, from_value, nest, parse_unresolved};
 use crate::server::state::AppState;
 
 /// Most runs (seeds) per controller in one request.
@@ -77,8 +77,9 @@ pub async fn compare(
 fn validate(
     req: CompareRequest,
 ) -> Result<(aerobat_sim::RunConfig, Vec<ControllerConfig>, u32, u64), ApiError> {
-    let parsed = parse_config(req.config, "config")?;
-    let mut cfg = parsed.config.clone();
+    // Parsed once; the request's plant and sensors replace the configuration's
+    // before the one resolve below.
+    let mut cfg = parse_unresolved(req.config, "config")?;
     let runs = req.runs.unwrap_or(10);
     if !(1..=MAX_RUNS).contains(&runs) {
         return Err(ApiError::field("runs", runs, format!("1 to {MAX_RUNS}")));
@@ -90,8 +91,8 @@ fn validate(
             format!("1 to {MAX_CONTROLLERS} controllers"),
         ));
     }
-    let vehicle = &parsed.vehicle;
     if let Some(p) = &req.plant {
+        let vehicle = cfg.vehicle.resolve().map_err(|e| e.within("config"))?;
         const PLANTS: [&str; 5] = ["ideal", "lti", "ltv4", "ltv5", "rotor"];
         if !PLANTS.contains(&p.as_str()) {
             return Err(ApiError::field(
@@ -101,7 +102,7 @@ fn validate(
             ));
         }
         cfg.plant.actuator =
-            ActuatorConfig::default_named(p, vehicle).map_err(|e| e.within("plant"))?;
+            ActuatorConfig::default_named(p, &vehicle).map_err(|e| e.within("plant"))?;
     }
     if let Some(m) = &req.sensors {
         cfg.sensors.mode = match m.as_str() {
@@ -116,6 +117,8 @@ fn validate(
             }
         };
     }
+    let resolved = cfg.resolve().map_err(|e| e.within("config"))?;
+    let vehicle = &resolved.vehicle;
     let mut controllers = Vec::with_capacity(req.controllers.len());
     for (i, c) in req.controllers.into_iter().enumerate() {
         let path = format!("controllers[{i}]");
@@ -137,25 +140,10 @@ fn validate(
                 ));
             }
         };
-        // Validate the gains with this vehicle before anything runs.
-        let mut probe = cfg.clone();
-        probe.controller = Some(c.clone());
-        probe.resolve().map_err(|mut e| {
-            if let Some(rest) = e.field.strip_prefix("controller").map(str::to_string) {
-                e.field = format!("{path}{rest}");
-                e
-            } else {
-                e.within("config")
-            }
-        })?;
+        // Validate the gains before anything runs (what the resolve checks of a controller).
+        c.validate().map_err(|e| e.within(&path))?;
         controllers.push(c);
     }
-    // Resolved once by the parser; again only when the request changed it.
-    let resolved = if req.plant.is_some() || req.sensors.is_some() {
-        cfg.resolve().map_err(|e| e.within("config"))?
-    } else {
-        parsed
-    };
     let per_run = resolved.duration_s().map_err(|e| e.within("config"))?;
     let total = per_run * f64::from(runs) * controllers.len() as f64;
     if total > MAX_SIMULATED_S {

@@ -19,7 +19,7 @@ use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 
 use crate::server::error::{ApiError, ApiResult, ErrorBody};
-use crate::server::extract::{ApiJson, ClientAddr, parse_config};
+use crate::server::extract::{ApiJson, ClientAddr, parse_unresolved};
 use crate::server::state::AppState;
 
 pub fn router() -> OpenApiRouter<AppState> {
@@ -60,23 +60,19 @@ pub async fn simulate(
     client: ClientAddr,
     ApiJson(req): ApiJson<SimulateRequest>,
 ) -> ApiResult<Response> {
-    let resolved = parse_config(req.config, "config")?;
-    let resolved = match req.telemetry_rate_hz {
-        None => resolved,
-        // The request changes the configuration: the changed one is resolved.
-        Some(hz) => {
-            let mut cfg = resolved.config;
-            cfg.sim.telemetry_rate_hz = hz;
-            cfg.resolve().map_err(|mut e| {
-                if e.field == "sim.telemetry_rate_hz" {
-                    e.field = "telemetry_rate_hz".into();
-                    e
-                } else {
-                    e.within("config")
-                }
-            })?
+    // A request's telemetry rate replaces the configuration's before the one resolve.
+    let mut cfg = parse_unresolved(req.config, "config")?;
+    if let Some(hz) = req.telemetry_rate_hz {
+        cfg.sim.telemetry_rate_hz = hz;
+    }
+    let resolved = cfg.resolve().map_err(|mut e| {
+        if req.telemetry_rate_hz.is_some() && e.field == "sim.telemetry_rate_hz" {
+            e.field = "telemetry_rate_hz".into();
+            e
+        } else {
+            e.within("config")
         }
-    };
+    })?;
     let rate_hz = resolved.config.sim.telemetry_rate_hz;
     let max = s.limits.max_points;
     if let Some(m) = req.max_points
