@@ -14,6 +14,7 @@ import {
   writeSetting,
 } from '../src/state/settings';
 import { optionValue, setOption } from '../src/views/gains';
+import { defaultSubRotation } from '../src/views/maneuver';
 import type { ControllerInfo, RunConfig, Setting, SettingsCatalog } from '../src/api/types';
 
 type RealSetting = Extract<Setting, { type: 'real' }>;
@@ -60,6 +61,12 @@ const cat: SettingsCatalog = {
   ],
   compare: { max_runs: 20, max_controllers: 6, max_simulated_s: 1200, plants: ['ideal', 'lti', 'ltv4', 'rotor'], sensors: ['ideal', 'real'] },
   vehicle: [],
+  run: [{ name: 'seed', label: 'random seed', unit: '', type: 'integer', doc: '', equation: '', len: 1, default: 0, min: 0, max: 2 ** 53 }],
+  sub_rotation: [
+    real('axis', { shape: [3], len: 3, min: -1e9, max: 1e9, default: [0, 1, 0] }),
+    real('theta_g_rad', { unit: 'rad', shape: [3], len: 3, min: 0, max: 40, default: [1.5, 3, 1.5] }),
+    real('omega_max_rad_s', { unit: 'rad/s', min: 0.5, max: 150, default: 31 }),
+  ],
 };
 
 const base = (): RunConfig => ({ schema_version: 2, vehicle: 'crazyflie2', maneuver: { name: 'flip', segments: [] } });
@@ -155,5 +162,13 @@ describe('controller options', () => {
     expect(optionValue(c, info, axes)).toBe('all');
     // Another controller's option is not read as this one's.
     expect(optionValue({ ...c, controller: { kind: 'adaptive', axes: 'all' } }, info, axes)).toBe('flip');
+  });
+});
+
+describe('maneuver editor settings', () => {
+  it('adds the catalogue’s default sub-rotation, not one of its own', () => {
+    expect(defaultSubRotation(cat)).toEqual({ axis: [0, 1, 0], theta_g_rad: [1.5, 3, 1.5], omega_max_rad_s: 31 });
+    // A catalogue without a complete sub-rotation gives none (the button stays off).
+    expect(defaultSubRotation({ ...cat, sub_rotation: cat.sub_rotation.slice(1) })).toBeNull();
   });
 });

@@ -7,7 +7,8 @@
 use serde::Serialize;
 
 use crate::actuator::ActuatorConfig;
-use crate::config::{FlightPlan, SimSettings};
+use crate::config::{FlightPlan, RunConfig, SimSettings};
+use crate::maneuver::SubRotation;
 use crate::plant::PlantConfig;
 use crate::sensing::SensorConfig;
 use crate::settings::{Described, SettingInfo, describe, describe_value};
@@ -45,6 +46,11 @@ pub struct SettingsCatalog {
     pub sections: Vec<Section>,
     /// The kinds `plant.actuator` takes.
     pub actuators: Vec<ActuatorInfo>,
+    /// The run configuration's own settings outside its sections (`seed`).
+    pub run: Vec<SettingInfo>,
+    /// The settings of one sub-rotation (`maneuver.segments[k]`); the
+    /// defaults are the sub-rotation an editor adds.
+    pub sub_rotation: Vec<SettingInfo>,
 }
 
 fn section<T: Described>(key: &'static str, label: &'static str, d: &T) -> Section {
@@ -100,6 +106,11 @@ pub fn settings_catalog(v: &Vehicle) -> SettingsCatalog {
             section("sim", "Loop rates", &SimSettings::default()),
         ],
         actuators,
+        run: describe_value(
+            RunConfig::SETTINGS,
+            &serde_json::json!({ "seed": RunConfig::DEFAULT_SEED }),
+        ),
+        sub_rotation: describe(&SubRotation::default()),
     }
 }
 
@@ -137,6 +148,38 @@ mod tests {
             fields.sort();
             assert_eq!(fields, names(&s.settings), "{key}");
         }
+        let mut fields = member_names(
+            &serde_json::to_value(SubRotation::default()).expect("serialisable"),
+            &[],
+        );
+        fields.sort();
+        assert_eq!(fields, names(&cat.sub_rotation), "sub-rotation");
+        // The run's own members: the sections, the vehicle and the maneuver
+        // are described elsewhere; title and description are free text; the
+        // schema version is the migration's.
+        let cfg: RunConfig = serde_json::from_value(serde_json::json!({
+            "vehicle": "crazyflie2",
+            "maneuver": {"name": "m", "segments": [SubRotation::default()]}
+        }))
+        .expect("minimal config");
+        let mut fields = member_names(
+            &serde_json::to_value(cfg).expect("serialisable"),
+            &[
+                "schema_version",
+                "title",
+                "description",
+                "vehicle",
+                "maneuver",
+                "plant",
+                "sensors",
+                "flight",
+                "sim",
+                "controller",
+                "regular",
+            ],
+        );
+        fields.sort();
+        assert_eq!(fields, names(&cat.run), "run");
         for a in &cat.actuators {
             let value = serde_json::to_value(
                 ActuatorConfig::default_named(a.kind, &v).expect("named kind"),

@@ -10,7 +10,7 @@ use crate::error::{FieldError, FieldResult, check_positive};
 use crate::maneuver::Maneuver;
 use crate::plant::PlantConfig;
 use crate::sensing::SensorConfig;
-use crate::settings::{Described, Setting, validate};
+use crate::settings::{Described, Setting, check_object, validate};
 use crate::vehicle::{Vehicle, VehicleFile, builtin};
 
 /// Current schema version of [`RunConfig`].
@@ -212,6 +212,20 @@ fn d_schema() -> u32 {
     CONFIG_SCHEMA_VERSION
 }
 
+impl RunConfig {
+    /// The configuration's own settings outside its sections.
+    pub const SETTINGS: &'static [Setting] = &[Setting::integer(
+        "seed",
+        "random seed",
+        0,
+        u64::MAX,
+    )
+    .doc("Seed of every random number in the run (sensor noise and biases); the same seed gives the same run")];
+
+    /// `seed` when a configuration gives none.
+    pub const DEFAULT_SEED: u64 = 0;
+}
+
 /// A validated configuration with every default made explicit.
 #[derive(Debug, Clone)]
 pub struct ResolvedConfig {
@@ -255,6 +269,7 @@ impl RunConfig {
                 format!("{CONFIG_SCHEMA_VERSION} (older versions are migrated on load)"),
             ));
         }
+        check_object(Self::SETTINGS, &serde_json::json!({ "seed": self.seed }))?;
         let vehicle = self.vehicle.resolve()?;
         self.plant.validate().map_err(|e| e.within("plant"))?;
         self.sensors.validate().map_err(|e| e.within("sensors"))?;

@@ -259,7 +259,8 @@ impl Setting {
 }
 
 /// The range text of [`check_range`] and [`check_positive`].
-fn range_text(min: f64, max: f64, min_exclusive: bool, unit: &str) -> String {
+/// The allowed range as error messages and the catalogue state it.
+pub fn range_text(min: f64, max: f64, min_exclusive: bool, unit: &str) -> String {
     if min_exclusive && min == 0.0 {
         format!("greater than 0 and at most {max} {unit}")
     } else if min_exclusive {

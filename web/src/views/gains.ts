@@ -279,16 +279,24 @@ export class GainsPanel extends Panel {
     const kind = actuatorKind(c, cat);
     const kindSetting = actuatorSetting(cat);
     const info = actuatorInfo(cat, kind);
-    const seed = numberField({
-      path: 'seed',
-      label: 'random seed',
-      integer: true,
-      value: c.seed ?? 0,
-      onValue: (x, final) => {
-        this.edit((d) => (d.seed = Math.max(0, Math.round(x))), { coalesce: 'seed', label: 'seed' });
-        if (final) this.app.store.endGesture();
-      },
-    });
+    // The seed's range and doc from the catalogue (GET /api/settings `run`); a
+    // seed is typed, not slid. Out-of-range values go to the server, which names them.
+    const seedSetting = cat.run.find((s) => s.name === 'seed');
+    const seed = seedSetting
+      ? numberField({
+          path: 'seed',
+          label: seedSetting.label,
+          integer: true,
+          slider: false,
+          ...(seedSetting.type === 'integer' ? { min: seedSetting.min, max: seedSetting.max } : {}),
+          value: c.seed ?? (typeof seedSetting.default === 'number' ? seedSetting.default : 0),
+          title: settingTitle(seedSetting, seedSetting.default),
+          onValue: (x, final) => {
+            this.edit((d) => (d.seed = x), { coalesce: 'seed', label: seedSetting.label });
+            if (final) this.app.store.endGesture();
+          },
+        })
+      : null;
     const actuator = kindSetting
       ? this.fieldsOf(
           kindSetting,

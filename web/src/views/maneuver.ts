@@ -4,10 +4,11 @@
 
 import uPlot from 'uplot';
 import type { App } from '../app';
-import type { ManeuverCheck, ProfileSegment, RunConfig, SubRotation, Vec3 } from '../api/types';
+import type { Json, ManeuverCheck, ProfileSegment, RunConfig, Setting, SettingsCatalog, SubRotation, Vec3 } from '../api/types';
 import { api, toApiError } from '../api/http';
 import { palette } from '../plots/defs';
 import { fmtNum } from '../state/diff';
+import { settingTitle } from '../state/settings';
 import { jsonEqual } from '../state/patch';
 import { h, nextId } from '../ui/dom';
 import { numberField, selectField, showFieldError } from '../ui/fields';
@@ -15,6 +16,24 @@ import { Panel } from './panel';
 import { AXES, axisId, dragSegment, handlesFor, speedColumn, type Handle } from './profile';
 
 const DEG = 180 / Math.PI;
+
+/** A sub-rotation setting of the catalogue (undefined until it is loaded). */
+function subRotationSetting(cat: SettingsCatalog | null, name: string): Setting | undefined {
+  return cat?.sub_rotation.find((s) => s.name === name);
+}
+
+/** A real setting's unit and range as number-field options (none until the catalogue is loaded). */
+function rangeOf(s: Setting | undefined): { unit?: string; min?: number; max?: number; minExclusive?: boolean } {
+  return s?.type === 'real' ? { unit: s.unit, min: s.min, max: s.max, minExclusive: s.min_exclusive } : {};
+}
+
+/** The sub-rotation "Add" appends: the catalogue's defaults. */
+export function defaultSubRotation(cat: SettingsCatalog): SubRotation | null {
+  const d = Object.fromEntries(cat.sub_rotation.map((s) => [s.name, s.default]));
+  const isVec3 = (v: Json | undefined): v is Vec3 => Array.isArray(v) && v.length === 3 && v.every((x) => typeof x === 'number');
+  const { axis, theta_g_rad: theta, omega_max_rad_s: w } = d;
+  return isVec3(axis) && isVec3(theta) && typeof w === 'number' ? { axis: [...axis], theta_g_rad: [...theta], omega_max_rad_s: w } : null;
+}
 
 interface CheckInput {
   vehicle: RunConfig['vehicle'];
@@ -85,11 +104,12 @@ export class ManeuverPanel extends Panel {
         'button',
         {
           type: 'button',
-          onclick: () =>
-            this.app.store.update(
-              (d) => d.maneuver.segments.push({ axis: [1, 0, 0], theta_g_rad: [2, 2.283, 2], omega_max_rad_s: 25 }),
-              { label: 'add sub-rotation' },
-            ),
+          // The catalogue's default sub-rotation (GET /api/settings `sub_rotation`).
+          disabled: !this.app.settings,
+          onclick: () => {
+            const seg = this.app.settings ? defaultSubRotation(this.app.settings) : null;
+            if (seg) this.app.store.update((d) => d.maneuver.segments.push(seg), { label: 'add sub-rotation' });
+          },
         },
         'Add sub-rotation',
       ),
@@ -135,24 +155,24 @@ export class ManeuverPanel extends Panel {
       if ((e.target as HTMLSelectElement).value === 'free') this.freeOpen.add(k);
       else this.freeOpen.delete(k);
     });
+    // Units and ranges from the catalogue (GET /api/settings `sub_rotation`).
+    const thetaSpec = subRotationSetting(this.app.settings, 'theta_g_rad');
+    const wSpec = subRotationSetting(this.app.settings, 'omega_max_rad_s');
     const theta = [0, 1, 2].map((i) =>
       numberField({
         path: `${p}.theta_g_rad[${i}]`,
         label: `θ_g${i + 1}${['', ' (plateau)', ''][i]}`,
-        unit: 'rad',
-        min: 0,
-        max: 20,
+        ...rangeOf(thetaSpec),
         value: s.theta_g_rad[i] ?? 0,
-        title: `${fmtNum((s.theta_g_rad[i] ?? 0) * DEG)} deg`,
+        title: [`${fmtNum((s.theta_g_rad[i] ?? 0) * DEG)} deg`, thetaSpec ? settingTitle(thetaSpec, thetaSpec.default) : ''].filter(Boolean).join('; '),
         onValue: (v, final) => set((x) => (x.theta_g_rad[i] = v), `theta${i}`, final, `θ_g${i + 1}`),
       }),
     );
     const wmax = numberField({
       path: `${p}.omega_max_rad_s`,
-      label: 'ω_max (plateau speed)',
-      unit: 'rad/s',
-      min: 0.1,
-      max: 60,
+      label: wSpec?.label ?? 'omega_max_rad_s',
+      ...rangeOf(wSpec),
+      title: wSpec ? settingTitle(wSpec, wSpec.default) : undefined,
       value: s.omega_max_rad_s,
       onValue: (v, final) => set((x) => (x.omega_max_rad_s = v), 'wmax', final, 'ω_max'),
     });

@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{FieldError, FieldResult};
 use crate::math::{Quat, Vec3, norm, scale};
+use crate::settings::{Described, Setting, range_text, validate};
 
 /// Largest rotation of one sub-rotation accepted, rad (10 turns).
 pub const MAX_ANGLE_RAD: f64 = 20.0 * std::f64::consts::PI;
@@ -14,6 +15,9 @@ pub const MAX_ANGLE_RAD: f64 = 20.0 * std::f64::consts::PI;
 pub const MAX_OMEGA_RAD_S: f64 = 200.0;
 /// Most sub-rotations in one maneuver.
 pub const MAX_SEGMENTS: usize = 32;
+/// Smallest acceleration or deceleration angle θ_g1, θ_g3 accepted, rad
+/// (exclusive): (2.6) and (2.8) divide by it.
+pub const MIN_RAMP_ANGLE_RAD: f64 = 1e-3;
 
 /// One sub-rotation as written in a preset.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -237,40 +241,61 @@ impl Maneuver {
     }
 }
 
-impl SubRotation {
-    fn validate(&self) -> FieldResult<Vec3> {
-        if self.axis.iter().any(|x| !x.is_finite()) || norm(self.axis) < 1e-6 {
+impl Described for SubRotation {
+    const SETTINGS: &'static [Setting] = &[
+        // Any finite, non-zero vector (normalised on validation): no range of
+        // its own beyond finiteness; the non-zero check is a relation below.
+        Setting::axes("axis", "rotation axis a_f", "", -f64::MAX, f64::MAX)
+            .doc("Body-fixed rotation axis, any non-zero vector (normalised); reverse it to rotate the other way")
+            .eq("Definition 5.1"),
+        Setting::axes("theta_g_rad", "θ_g", "rad", 0.0, MAX_ANGLE_RAD)
+            .doc("Angles of the acceleration, plateau and deceleration sections [θ_g1, θ_g2, θ_g3]; θ_g1 and θ_g3 greater than 0.001 rad")
+            .eq("(2.6)–(2.9)"),
+        Setting::real("omega_max_rad_s", "ω_max (plateau speed)", "rad/s", 0.1, MAX_OMEGA_RAD_S)
+            .doc("Plateau speed of the profile (the gyro range is checked by the feasibility report)")
+            .eq("(2.7)"),
+    ];
+
+    /// The axis is not zero; the acceleration and deceleration angles are
+    /// greater than [`MIN_RAMP_ANGLE_RAD`].
+    fn check_relations(&self) -> FieldResult<()> {
+        if norm(self.axis) < 1e-6 {
             return Err(FieldError::new(
                 "axis",
                 format!("{:?}", self.axis),
                 "a finite non-zero vector",
             ));
         }
-        let [a, b, c] = self.theta_g_rad;
-        for (k, v) in [a, c].into_iter().enumerate() {
-            if !(v.is_finite() && v > 1e-3 && v <= MAX_ANGLE_RAD) {
+        for k in [0, 2] {
+            let v = self.theta_g_rad[k];
+            if v <= MIN_RAMP_ANGLE_RAD {
                 return Err(FieldError::new(
-                    format!("theta_g_rad[{}]", 2 * k),
+                    format!("theta_g_rad[{k}]"),
                     v,
-                    format!("0.001 to {MAX_ANGLE_RAD:.4} rad"),
+                    range_text(MIN_RAMP_ANGLE_RAD, MAX_ANGLE_RAD, true, "rad"),
                 ));
             }
         }
-        if !(b.is_finite() && (0.0..=MAX_ANGLE_RAD).contains(&b)) {
-            return Err(FieldError::new(
-                "theta_g_rad[1]",
-                b,
-                format!("0 to {MAX_ANGLE_RAD:.4} rad"),
-            ));
+        Ok(())
+    }
+}
+
+impl Default for SubRotation {
+    /// One flip about b1: 2 rad to accelerate and to decelerate, the rest of
+    /// 2π on the plateau at 25 rad/s.
+    fn default() -> Self {
+        SubRotation {
+            axis: [1.0, 0.0, 0.0],
+            theta_g_rad: [2.0, 2.0 * std::f64::consts::PI - 4.0, 2.0],
+            omega_max_rad_s: 25.0,
         }
-        let w = self.omega_max_rad_s;
-        if !(w.is_finite() && (0.1..=MAX_OMEGA_RAD_S).contains(&w)) {
-            return Err(FieldError::new(
-                "omega_max_rad_s",
-                w,
-                format!("0.1 to {MAX_OMEGA_RAD_S} rad/s"),
-            ));
-        }
+    }
+}
+
+impl SubRotation {
+    /// Checks every field ([`Described`]); the unit rotation axis.
+    fn validate(&self) -> FieldResult<Vec3> {
+        validate(self)?;
         Ok(scale(self.axis, 1.0 / norm(self.axis)))
     }
 }
