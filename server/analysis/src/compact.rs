@@ -17,8 +17,10 @@ use serde::ser::{SerializeMap, Serializer};
 
 use crate::excitation::{PE_T0_S, excitation};
 
-/// A run with downsampled columns.
+/// A run with downsampled columns: the `run` of the live protocol's
+/// `result` message (docs/API.md).
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct CompactRun {
     pub kind: String,
     pub exit: ExitStatus,
@@ -31,6 +33,9 @@ pub struct CompactRun {
     pub samples_full: usize,
     /// Samples in each column here.
     pub samples: usize,
+    /// Every telemetry column by name: its values in a JSON text frame, its
+    /// place in the data section in a binary frame.
+    #[cfg_attr(feature = "openapi", schema(value_type = std::collections::BTreeMap<String, ColumnWire>))]
     pub columns: Columns,
     /// The controller's internals at the kept instants of the aerobatic
     /// phases (absent for controllers that expose none).
@@ -43,6 +48,7 @@ pub struct CompactRun {
 
 /// `Run.internals` with its series rounded to `f32` (`t_s` at full precision).
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct CompactInternals {
     pub controller: String,
     pub names: Vec<String>,
@@ -170,6 +176,45 @@ impl Columns {
     pub fn serialize_layout_only(&mut self) {
         self.layout_only = true;
     }
+}
+
+/// One column as [`Columns`] serialises it (the schema of the wire form;
+/// the columns themselves are never built from it).
+#[cfg(feature = "openapi")]
+#[derive(Serialize, utoipa::ToSchema)]
+#[allow(dead_code)]
+#[serde(untagged)]
+pub enum ColumnWire {
+    /// The values (JSON text frames): `t_s` in full precision, flags and
+    /// phase codes as integers, every other signal rounded to `f32`.
+    Values(Vec<f64>),
+    /// Where the values lie in a binary frame's data section.
+    Layout(ColumnLayout),
+}
+
+/// A column's place in a binary frame (docs/API.md, "Binary results").
+#[cfg(feature = "openapi")]
+#[derive(Serialize, utoipa::ToSchema)]
+#[allow(dead_code)]
+pub struct ColumnLayout {
+    /// The values' type (little-endian).
+    #[serde(rename = "type")]
+    ty: ColumnTypeName,
+    /// Byte offset from the start of the data section (a multiple of 8).
+    offset: usize,
+    /// Number of values.
+    len: usize,
+}
+
+/// The element types of a binary column.
+#[cfg(feature = "openapi")]
+#[derive(Serialize, utoipa::ToSchema)]
+#[allow(dead_code)]
+#[serde(rename_all = "lowercase")]
+pub enum ColumnTypeName {
+    F64,
+    F32,
+    U8,
 }
 
 impl Serialize for Columns {

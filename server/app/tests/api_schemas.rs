@@ -17,41 +17,14 @@ fn document() -> Value {
     aerobat::server::openapi::spec_json()
 }
 
-/// A validator for `schema`, resolving `#/components/...` in the document.
-fn validator(doc: &Value, schema: &Value) -> jsonschema::Validator {
-    let mut root = schema.clone();
-    root["components"] = doc["components"].clone();
-    jsonschema::draft202012::new(&root).unwrap()
-}
-
-/// A validator for the component `name`.
-fn component(doc: &Value, name: &str) -> jsonschema::Validator {
-    assert!(
-        doc["components"]["schemas"].get(name).is_some(),
-        "no component {name}"
-    );
-    validator(
-        doc,
-        &json!({"$ref": format!("#/components/schemas/{name}")}),
-    )
-}
-
 /// The schema of an operation's 200 answer (application/json).
 fn answer_schema(doc: &Value, method: &str, path: &str) -> Value {
     doc["paths"][path][method]["responses"]["200"]["content"]["application/json"]["schema"].clone()
 }
 
-fn errors(v: &jsonschema::Validator, body: &Value) -> Vec<String> {
-    v.iter_errors(body)
-        .take(10)
-        .map(|e| format!("{} at {}", e, e.instance_path()))
-        .collect()
-}
-
 #[test]
 fn every_shipped_preset_is_a_valid_run_config() {
-    let doc = document();
-    let v = component(&doc, "RunConfig");
+    let v = component_validator("RunConfig");
     let dir = format!("{}/../../assets/presets", env!("CARGO_MANIFEST_DIR"));
     let mut n = 0;
     for e in std::fs::read_dir(dir).unwrap() {
@@ -60,17 +33,50 @@ fn every_shipped_preset_is_a_valid_run_config() {
             continue;
         }
         let body: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
-        let errs = errors(&v, &body);
+        let errs = schema_errors(&v, &body);
         assert!(errs.is_empty(), "{}: {errs:#?}", path.display());
         n += 1;
     }
     assert!(n >= 5, "only {n} presets");
 }
 
+/// Every controller and regular-flight gain set the server writes out (the
+/// defaults of each kind, as the live socket holds them) fits the schema,
+/// alone and inside a run configuration; a misspelt gain does not.
+#[test]
+fn every_controller_kind_fits_the_controller_schema() {
+    let v = component_validator("ControllerConfig");
+    let run = component_validator("RunConfig");
+    let vehicle = aerobat_sim::vehicle::builtin("crazyflie2").unwrap();
+    for kind in [
+        "linear",
+        "backstepping",
+        "geometric",
+        "adaptive",
+        "lyapunov",
+        "modular",
+    ] {
+        let c = aerobat_sim::control::ControllerConfig::default_named(kind, &vehicle).unwrap();
+        let body = serde_json::to_value(&c).unwrap();
+        let errs = schema_errors(&v, &body);
+        assert!(errs.is_empty(), "{kind}: {errs:#?}");
+        let mut cfg = triple_flip();
+        cfg["controller"] = body.clone();
+        let errs = schema_errors(&run, &cfg);
+        assert!(errs.is_empty(), "{kind} in a RunConfig: {errs:#?}");
+        let mut typo = body;
+        typo["lambda_per_sec"] = serde_json::json!(1.0);
+        assert!(!v.is_valid(&typo), "{kind} with an unknown gain fits");
+        assert!(
+            aerobat_sim::RunConfig::from_value(cfg.clone()).is_ok(),
+            "{kind}: the parser refuses what the schema takes"
+        );
+    }
+}
+
 #[test]
 fn the_run_config_schema_refuses_what_serde_refuses() {
-    let doc = document();
-    let v = component(&doc, "RunConfig");
+    let v = component_validator("RunConfig");
     let good = triple_flip();
     assert!(v.is_valid(&good));
     // Each mutation is refused by the parser (deny_unknown_fields, tagged
@@ -110,7 +116,7 @@ async fn catalogue_answers_match_their_schemas() {
         assert!(schema.is_object(), "{path}: no 200 schema");
         let a = call(&app, "GET", path, None, &[]).await;
         assert_eq!(a.status, 200, "{path}");
-        let errs = errors(&validator(&doc, &schema), &a.json());
+        let errs = schema_errors(&schema_validator(&doc, &schema), &a.json());
         assert!(errs.is_empty(), "{path}: {errs:#?}");
     }
 }
@@ -130,12 +136,12 @@ async fn a_simulate_answer_matches_its_schema() {
     assert_eq!(a.status, 200);
     let run = a.json();
     let schema = answer_schema(&doc, "post", "/api/simulate");
-    let errs = errors(&validator(&doc, &schema), &run);
+    let errs = schema_errors(&schema_validator(&doc, &schema), &run);
     assert!(errs.is_empty(), "{errs:#?}");
     // The run's own schema (the CLI's output file) too.
     let mut plain = run.clone();
     plain.as_object_mut().unwrap().remove("excitation");
-    let errs = errors(&component(&doc, "Run"), &plain);
+    let errs = schema_errors(&component_validator("Run"), &plain);
     assert!(errs.is_empty(), "{errs:#?}");
 }
 
@@ -178,17 +184,21 @@ fn the_schemas_state_the_settings_ranges() {
     }
     assert!(checked > 100, "{checked} settings checked");
     // One refusal through the whole RunConfig schema: λ must be > 0.
-    let v = component(&doc, "FlightPlan");
-    assert!(!errors(&v, &json!({"consecutive": 101})).is_empty());
-    assert!(errors(&v, &json!({"consecutive": 100})).is_empty());
-    let v = component(&doc, "LinearGains");
+    let v = component_validator("FlightPlan");
+    assert!(!schema_errors(&v, &json!({"consecutive": 101})).is_empty());
+    assert!(schema_errors(&v, &json!({"consecutive": 100})).is_empty());
+    let v = component_validator("LinearGains");
     let ok =
         json!({"k_p": [0.003, 0.003, 0.005], "k_i": [1e-5, 1e-5, 2e-5], "lambda_per_s": 120.0});
-    assert!(errors(&v, &ok).is_empty(), "{:?}", errors(&v, &ok));
+    assert!(
+        schema_errors(&v, &ok).is_empty(),
+        "{:?}",
+        schema_errors(&v, &ok)
+    );
     let mut bad = ok.clone();
     bad["lambda_per_s"] = json!(0.0);
-    assert!(!errors(&v, &bad).is_empty(), "λ = 0 refused");
+    assert!(!schema_errors(&v, &bad).is_empty(), "λ = 0 refused");
     bad["lambda_per_s"] = json!(120.0);
     bad["k_p"][1] = json!(1.5);
-    assert!(!errors(&v, &bad).is_empty(), "K_P above 1 refused");
+    assert!(!schema_errors(&v, &bad).is_empty(), "K_P above 1 refused");
 }

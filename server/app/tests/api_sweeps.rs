@@ -109,6 +109,8 @@ async fn a_small_user_grid_runs_streams_progress_and_downloads_agree() {
             .await
             .unwrap();
     let mut msgs = Vec::new();
+    // Every event is a `SweepEvent` of the OpenAPI document (the web's type).
+    let schema = component_validator("SweepEvent");
     loop {
         let m = tokio::time::timeout(Duration::from_secs(300), ws.next())
             .await
@@ -118,6 +120,8 @@ async fn a_small_user_grid_runs_streams_progress_and_downloads_agree() {
                 let v: Value = serde_json::from_str(t.as_str()).unwrap();
                 assert_eq!(v["v"], 1, "{v}");
                 assert_eq!(v["id"], id.as_str());
+                let broken = schema_errors(&schema, &v);
+                assert!(broken.is_empty(), "{v}: {broken:?}");
                 msgs.push(v);
             }
             Some(Ok(Message::Close(f))) => {

@@ -8,6 +8,7 @@ mod api_support;
 
 use std::collections::HashMap;
 use std::net::SocketAddr;
+use std::sync::LazyLock;
 use std::time::{Duration, Instant};
 
 use aerobat::server::compact::compact;
@@ -16,6 +17,9 @@ use api_support::*;
 use futures_util::{SinkExt, StreamExt};
 use serde_json::{Value, json};
 use tokio_tungstenite::tungstenite::Message;
+
+/// The document's `LiveReply`: every message the server sends fits it.
+static REPLY: LazyLock<jsonschema::Validator> = LazyLock::new(|| component_validator("LiveReply"));
 
 type Ws =
     tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
@@ -46,6 +50,8 @@ async fn recv(ws: &mut Ws) -> Value {
         if let Message::Text(t) = m {
             let v: Value = serde_json::from_str(t.as_str()).unwrap();
             assert_eq!(v["v"], 1, "{v}");
+            let broken = schema_errors(&REPLY, &v);
+            assert!(broken.is_empty(), "{v}: {broken:?}");
             return v;
         }
     }
@@ -406,6 +412,8 @@ async fn binary_results_match_the_json_ones() {
     assert_eq!(&frame[..4], b"ABR1");
     let h = u32::from_le_bytes(frame[4..8].try_into().unwrap()) as usize;
     let msg: Value = serde_json::from_slice(&frame[8..8 + h]).unwrap();
+    let broken = schema_errors(&REPLY, &msg);
+    assert!(broken.is_empty(), "binary header: {broken:?}");
     assert_eq!(msg["v"], 1);
     assert_eq!(msg["type"], "result");
     assert_eq!(msg["id"], 2);
@@ -449,5 +457,32 @@ async fn binary_results_match_the_json_ones() {
             Message::Text(t) => panic!("expected a binary frame, got {t}"),
             _ => continue,
         }
+    }
+}
+
+/// The requests the protocol accepts fit the document's `LiveRequest`, and
+/// the ones it refuses for their shape do not (the web's type is generated
+/// from it).
+#[test]
+fn requests_fit_the_live_request_schema() {
+    let v = component_validator("LiveRequest");
+    let good = [
+        json!({"v": 1, "type": "ping", "id": 1}),
+        json!({"v": 1, "type": "config", "id": 2, "config": quick_config(), "max_points": 300, "format": "binary"}),
+        json!({"v": 1, "type": "patch", "id": 3, "patch": {"controller": {"lambda_per_s": 60.0}}}),
+    ];
+    for m in &good {
+        let broken = schema_errors(&v, m);
+        assert!(broken.is_empty(), "{m}: {broken:?}");
+    }
+    let bad = [
+        json!({"v": 2, "type": "ping", "id": 1}),
+        json!({"v": 1, "type": "jump", "id": 1}),
+        json!({"v": 1, "type": "patch", "id": 1, "patch": [1]}),
+        json!({"v": 1, "type": "config", "id": 1}),
+        json!({"v": 1, "type": "config", "id": 1, "config": quick_config(), "format": "xml"}),
+    ];
+    for m in &bad {
+        assert!(!v.is_valid(m), "{m} fits the schema");
     }
 }

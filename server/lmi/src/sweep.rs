@@ -239,12 +239,19 @@ pub struct SweepSummary {
     pub best: Option<BestPoint>,
     /// Wall time of this run, s.
     pub elapsed_s: f64,
-    /// The output file.
+    /// The output file (left out where no file is named, as in the server's
+    /// job summaries, whose files are the job's downloads).
+    #[serde(default, skip_serializing_if = "is_unnamed")]
     #[cfg_attr(feature = "openapi", schema(value_type = String))]
     pub path: PathBuf,
     /// The Parquet copy ([`parquet_path`]), written when `complete`.
+    #[serde(default)]
     #[cfg_attr(feature = "openapi", schema(value_type = Option<String>))]
     pub parquet_path: Option<PathBuf>,
+}
+
+fn is_unnamed(p: &Path) -> bool {
+    p.as_os_str().is_empty()
 }
 
 /// Where the Parquet copy of the sweep CSV `out` goes: same path with the

@@ -1,6 +1,6 @@
-//! The `result` message of the live protocol ([`ResultMsg`]: the whole
-//! JSON text frame, and the header of a binary one) and its binary frames
-//! (docs/API.md, "Binary results"): the result's metadata as JSON and the
+//! The binary frames of the live protocol's `result` message
+//! ([`LiveReply::Result`] is the whole JSON text frame, and the header of a
+//! binary one; docs/API.md, "Binary results"): the result's metadata as JSON and the
 //! telemetry columns as little-endian typed arrays, so a browser reads them
 //! as `Float32Array` views instead of parsing a megabyte of number text.
 //!
@@ -12,18 +12,8 @@
 //! multiple of 8, so every column is aligned for a typed-array view.
 
 use aerobat_analysis::compact::{ColumnType, CompactRun};
-use serde::Serialize;
 
-/// A `result` message: the JSON text frame, and the header of a binary one.
-#[derive(Debug, Serialize)]
-pub(crate) struct ResultMsg<'a> {
-    pub(crate) v: u64,
-    #[serde(rename = "type")]
-    pub(crate) kind: &'static str,
-    pub(crate) id: u64,
-    pub(crate) elapsed_ms: f64,
-    pub(crate) run: &'a CompactRun,
-}
+use super::live_messages::LiveReply;
 
 /// The first four bytes of every binary frame.
 pub const MAGIC: &[u8; 4] = b"ABR1";
@@ -40,9 +30,8 @@ pub fn encode_result(
     mut run: CompactRun,
 ) -> Result<Vec<u8>, serde_json::Error> {
     run.columns.serialize_layout_only();
-    let header = serde_json::to_vec(&ResultMsg {
+    let header = serde_json::to_vec(&LiveReply::Result {
         v: version,
-        kind: "result",
         id,
         elapsed_ms,
         run: &run,

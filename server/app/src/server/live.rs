@@ -20,16 +20,18 @@ use axum::extract::ws::rejection::WebSocketUpgradeRejection;
 use axum::extract::ws::{CloseFrame, Message, Utf8Bytes, WebSocketUpgrade, close_code};
 use axum::response::Response;
 use futures_util::{Sink, SinkExt, Stream, StreamExt};
-use serde::{Deserialize, Serialize};
+use serde::Deserialize;
 use serde_json::{Map, Value};
 use tokio::sync::{Notify, mpsc};
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 
-use super::binary::{ResultMsg, encode_result};
+use super::binary::encode_result;
 use super::error::{ApiError, ApiResult, ErrorBody};
 use super::extract::{ClientAddr, parse_config};
 use super::limits::RateLimiter;
+pub use super::live_messages::Format;
+use super::live_messages::{LiveReply, LiveRequest};
 use super::state::AppState;
 
 /// Version of the live protocol.
@@ -67,35 +69,6 @@ pub async fn live(
         }))
 }
 
-/// How results travel: JSON text frames, or binary frames
-/// ([`super::binary`]) with the columns as little-endian typed arrays.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Format {
-    #[default]
-    Json,
-    Binary,
-}
-
-/// A client request, parsed.
-#[derive(Debug)]
-enum Request {
-    Config {
-        id: u64,
-        config: Value,
-        max_points: Option<usize>,
-        format: Option<Format>,
-    },
-    Patch {
-        id: u64,
-        patch: Value,
-        max_points: Option<usize>,
-        format: Option<Format>,
-    },
-    Ping {
-        id: u64,
-    },
-}
-
 #[derive(Debug, Deserialize)]
 struct Envelope {
     v: Option<Value>,
@@ -108,44 +81,37 @@ struct Envelope {
     format: Option<Value>,
 }
 
-/// A server message other than a result.
-#[derive(Debug, Serialize)]
-struct Reply<'a> {
-    v: u64,
-    #[serde(rename = "type")]
-    kind: &'static str,
-    id: Option<u64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    error: Option<&'a super::error::ErrorDetail>,
+fn text(reply: &LiveReply) -> Message {
+    Message::Text(Utf8Bytes::from(
+        serde_json::to_string(reply).unwrap_or_default(),
+    ))
 }
 
-fn reply(kind: &'static str, id: Option<u64>) -> Message {
-    let r = Reply {
+fn pong(id: u64) -> Message {
+    text(&LiveReply::Pong {
         v: PROTOCOL_VERSION,
-        kind,
         id,
-        error: None,
-    };
-    Message::Text(Utf8Bytes::from(
-        serde_json::to_string(&r).unwrap_or_default(),
-    ))
+    })
+}
+
+fn superseded_msg(id: u64) -> Message {
+    text(&LiveReply::Superseded {
+        v: PROTOCOL_VERSION,
+        id,
+    })
 }
 
 fn error_msg(id: Option<u64>, e: &ApiError) -> Message {
     let body = e.body();
-    let r = Reply {
+    text(&LiveReply::Error {
         v: PROTOCOL_VERSION,
-        kind: "error",
         id,
-        error: Some(&body.error),
-    };
-    Message::Text(Utf8Bytes::from(
-        serde_json::to_string(&r).unwrap_or_default(),
-    ))
+        error: &body.error,
+    })
 }
 
 /// Parses one text message; errors carry the request id when it was readable.
-fn parse_request(text: &str, max_allowed: usize) -> Result<Request, (Option<u64>, ApiError)> {
+fn parse_request(text: &str, max_allowed: usize) -> Result<LiveRequest, (Option<u64>, ApiError)> {
     let env: Envelope = super::extract::parse_json(text.as_bytes()).map_err(|e| (None, e))?;
     let id = match &env.id {
         Some(v) => Some(v.as_u64().ok_or_else(|| {
@@ -192,7 +158,8 @@ fn parse_request(text: &str, max_allowed: usize) -> Result<Request, (Option<u64>
     };
     let kind = env.kind.as_ref().and_then(Value::as_str).unwrap_or("");
     match kind {
-        "config" => Ok(Request::Config {
+        "config" => Ok(LiveRequest::Config {
+            v: PROTOCOL_VERSION,
             id,
             config: env
                 .config
@@ -215,14 +182,18 @@ fn parse_request(text: &str, max_allowed: usize) -> Result<Request, (Option<u64>
                     "a JSON object (RFC 7386 merge patch)",
                 )));
             }
-            Ok(Request::Patch {
+            Ok(LiveRequest::Patch {
+                v: PROTOCOL_VERSION,
                 id,
                 patch,
                 max_points,
                 format,
             })
         }
-        "ping" => Ok(Request::Ping { id }),
+        "ping" => Ok(LiveRequest::Ping {
+            v: PROTOCOL_VERSION,
+            id,
+        }),
         _ => Err(fail(ApiError::field(
             "type",
             env.kind
@@ -381,17 +352,18 @@ where
             }
         };
         let (id, next, mp, fmt) = match req {
-            Request::Ping { id } => {
-                if tx.send(reply("pong", Some(id))).await.is_err() {
+            LiveRequest::Ping { id, .. } => {
+                if tx.send(pong(id)).await.is_err() {
                     break;
                 }
                 continue;
             }
-            Request::Config {
+            LiveRequest::Config {
                 id,
                 config,
                 max_points,
                 format,
+                ..
             } => (
                 id,
                 parse_config(config, "config")
@@ -400,11 +372,12 @@ where
                 max_points,
                 format,
             ),
-            Request::Patch {
+            LiveRequest::Patch {
                 id,
                 patch,
                 max_points,
                 format,
+                ..
             } => {
                 let r = match &current {
                     None => Err(ApiError::Conflict {
@@ -468,7 +441,7 @@ where
         wake.notify_one();
         let mut dead = false;
         for old in superseded {
-            if tx.send(reply("superseded", Some(old))).await.is_err() {
+            if tx.send(superseded_msg(old)).await.is_err() {
                 dead = true;
             }
         }
@@ -547,9 +520,8 @@ async fn run_job(
                 let elapsed_ms = job.received.elapsed().as_secs_f64() * 1e3;
                 let msg = match job.format {
                     Format::Json => {
-                        let msg = ResultMsg {
+                        let msg = LiveReply::Result {
                             v: PROTOCOL_VERSION,
-                            kind: "result",
                             id: job.id,
                             elapsed_ms,
                             run: &c,
@@ -592,7 +564,7 @@ mod tests {
     fn requests_parse_and_errors_name_the_field() {
         assert!(matches!(
             parse_request(r#"{"v":1,"type":"ping","id":3}"#, 100),
-            Ok(Request::Ping { id: 3 })
+            Ok(LiveRequest::Ping { v: 1, id: 3 })
         ));
         let (id, e) = parse_request(r#"{"v":2,"type":"ping","id":3}"#, 100).unwrap_err();
         assert_eq!(id, Some(3));

@@ -19,9 +19,17 @@ use super::state::AppState;
         title = "Aerobat API",
         description = "Simulation, feasibility, live re-simulation and shared presets of Aerobat. \
                        Errors: `{\"error\": {status, code, message, field?, value?, allowed?}}`. \
-                       The live WebSocket protocol is described in docs/API.md."
+                       The WebSocket messages are the components `LiveRequest` and `LiveReply` \
+                       (`/api/live`) and `SweepEvent` (`/api/sweeps/{id}/events`); docs/API.md \
+                       describes the protocols."
     ),
     modifiers(&OwnerToken),
+    // The WebSocket messages: no HTTP operation names them as a body.
+    components(schemas(
+        super::live_messages::LiveRequest,
+        super::live_messages::LiveReply,
+        super::routes::sweeps::SweepEvent
+    )),
     tags(
         (name = "catalogue", description = "Vehicles, shipped presets, controllers"),
         (name = "maneuvers", description = "Feasibility and reference profiles"),
@@ -66,11 +74,13 @@ pub fn spec() -> utoipa::openapi::OpenApi {
     api
 }
 
-/// The document as JSON with the settings' ranges and units
+/// The document as JSON with the tagged variants closed
+/// ([`super::schema_tags`]) and the settings' ranges and units
 /// ([`super::schema_ranges`]): what `/api/openapi.json` serves and
 /// `aerobat openapi` prints.
 pub fn spec_json() -> serde_json::Value {
     let mut doc = serde_json::to_value(spec()).unwrap_or_default();
+    super::schema_tags::inline_tagged_variants(&mut doc);
     super::schema_ranges::add_ranges(&mut doc);
     doc
 }

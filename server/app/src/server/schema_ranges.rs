@@ -6,8 +6,9 @@
 //! states the ranges the server enforces.
 
 use aerobat_sim::control::{ControllerConfig, RegularGains};
+use aerobat_sim::maneuver::SubRotation;
 use aerobat_sim::settings::{Described, Setting, SettingKind};
-use aerobat_sim::{FlightPlan, PlantConfig, SensorConfig, SimSettings};
+use aerobat_sim::{FlightPlan, PlantConfig, RunConfig, SensorConfig, SimSettings};
 use serde_json::{Value, json};
 
 /// The described component schemas, by their name in the document.
@@ -18,6 +19,8 @@ pub fn described_components() -> Vec<(&'static str, &'static [Setting])> {
         ("SimSettings", SimSettings::SETTINGS),
         ("SensorConfig", SensorConfig::SETTINGS),
         ("PlantConfig", PlantConfig::SETTINGS),
+        ("SubRotation", SubRotation::SETTINGS),
+        ("RunConfig", RunConfig::SETTINGS),
     ];
     for (kind, name) in [
         ("linear", "LinearGains"),
@@ -35,11 +38,15 @@ pub fn described_components() -> Vec<(&'static str, &'static [Setting])> {
 }
 
 /// Puts the range of a number setting on `schema` (the innermost items of
-/// an array of the setting's shape).
-fn bound(schema: &mut Value, depth: usize, s: &Setting) {
-    if depth > 0 {
+/// an array of the setting's shape, each array level with its length).
+fn bound(schema: &mut Value, shape: &[usize], s: &Setting) {
+    if let Some((&n, rest)) = shape.split_first() {
+        if let Some(o) = schema.as_object_mut() {
+            o.insert("minItems".into(), json!(n));
+            o.insert("maxItems".into(), json!(n));
+        }
         if let Some(items) = schema.get_mut("items") {
-            bound(items, depth - 1, s);
+            bound(items, rest, s);
         }
         return;
     }
@@ -82,12 +89,12 @@ pub fn add_ranges(doc: &mut Value) {
             let Some(p) = props.get_mut(s.name) else {
                 continue;
             };
-            let depth = match s.kind {
-                SettingKind::Real { shape, .. } => shape.len(),
-                SettingKind::Integer { .. } => 0,
+            let shape: &[usize] = match s.kind {
+                SettingKind::Real { shape, .. } => shape,
+                SettingKind::Integer { .. } => &[],
                 SettingKind::Flag | SettingKind::Choice { .. } => continue,
             };
-            bound(p, depth, s);
+            bound(p, shape, s);
             if !s.unit.is_empty()
                 && let Some(o) = p.as_object_mut()
             {

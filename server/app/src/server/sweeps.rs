@@ -27,7 +27,9 @@ use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Duration;
 
 use aerobat_analysis::sweep::SimulateHook;
-use aerobat_lmi::{Grid, PointHook, Progress, Shard, SweepOptions, SweepRow, run_sweep};
+use aerobat_lmi::{
+    Grid, PointHook, Progress, Shard, SweepOptions, SweepRow, SweepSummary, run_sweep,
+};
 use aerobat_sim::RunConfig;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -539,12 +541,13 @@ fn execute(job: &Job, threads: usize) {
                 };
                 s.progress.done = summary.rows;
                 s.progress.eta_s = if summary.complete { Some(0.0) } else { None };
-                let mut v = serde_json::to_value(&summary).unwrap_or(Value::Null);
-                if let Some(o) = v.as_object_mut() {
-                    o.remove("path");
-                    o.remove("parquet_path");
-                }
-                s.summary = Some(v);
+                // The job's files are its downloads: no server path goes out.
+                let summary = SweepSummary {
+                    path: PathBuf::new(),
+                    parquet_path: None,
+                    ..summary
+                };
+                s.summary = serde_json::to_value(&summary).ok();
             }
             Err(e) => {
                 tracing::error!(job = %job.id, error = %e, "sweep job failed");

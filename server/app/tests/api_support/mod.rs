@@ -223,3 +223,32 @@ fn dechunk(mut b: &[u8]) -> Vec<u8> {
     }
     out
 }
+
+/// A validator for the OpenAPI document's component `name` (draft 2020-12,
+/// `#/components/...` resolved in the document the server serves).
+pub fn component_validator(name: &str) -> jsonschema::Validator {
+    let doc = aerobat::server::openapi::spec_json();
+    assert!(
+        doc["components"]["schemas"].get(name).is_some(),
+        "no component {name}"
+    );
+    schema_validator(
+        &doc,
+        &serde_json::json!({"$ref": format!("#/components/schemas/{name}")}),
+    )
+}
+
+/// A validator for `schema`, resolving `#/components/...` in `doc`.
+pub fn schema_validator(doc: &Value, schema: &Value) -> jsonschema::Validator {
+    let mut root = schema.clone();
+    root["components"] = doc["components"].clone();
+    jsonschema::draft202012::new(&root).expect("a valid JSON schema")
+}
+
+/// The first few ways `body` breaks the schema of `v` (empty when it fits).
+pub fn schema_errors(v: &jsonschema::Validator, body: &Value) -> Vec<String> {
+    v.iter_errors(body)
+        .take(10)
+        .map(|e| format!("{} at {}", e, e.instance_path()))
+        .collect()
+}

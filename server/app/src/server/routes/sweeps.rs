@@ -24,10 +24,10 @@ use utoipa_axum::routes;
 
 use crate::server::error::{ApiError, ApiResult, ErrorBody};
 use crate::server::extract::{
-    ApiJson, ApiPath, ApiQuery, ClientAddr, from_value, nest, parse_config,
+    ApiJson, ApiPath, ApiQuery, ClientAddr, from_value, nest, parse_unresolved,
 };
 use crate::server::state::AppState;
-use crate::server::sweeps::{Job, JobSpec, JobState, JobStatus};
+use crate::server::sweeps::{Job, JobProgress, JobSpec, JobState, JobStatus};
 
 /// Version of the sweep event protocol.
 pub const EVENTS_VERSION: u64 = 1;
@@ -80,9 +80,7 @@ pub struct SweepView {
     pub simulate: bool,
     /// Points in the job (the shard).
     pub points: u64,
-    /// `{done, total, resumed, rate_per_s, eta_s}`.
-    #[schema(value_type = Option<aerobat_lmi::Progress>)]
-    pub progress: Value,
+    pub progress: JobProgress,
     /// `SweepSummary` of aerobat-lmi (counts, pre-screen pass rate, best point with `on_edge`) once ended.
     #[schema(value_type = Option<aerobat_lmi::SweepSummary>)]
     pub summary: Option<Value>,
@@ -101,7 +99,7 @@ fn view(job: &Job) -> SweepView {
         shard: job.spec.shard.clone(),
         simulate: job.spec.simulate,
         points: job.spec.points,
-        progress: serde_json::to_value(st.progress).unwrap_or(Value::Null),
+        progress: st.progress,
         summary: st.summary,
         error: st.error,
         created_at: st.created_at,
@@ -215,7 +213,7 @@ pub async fn create_sweep(
                         format!("a shipped preset ({}) or a RunConfig", ids.join(", ")),
                     )
                 })?,
-            v @ Value::Object(_) => parse_config(v, "maneuver")?.config,
+            v @ Value::Object(_) => parse_unresolved(v, "maneuver")?,
             other => {
                 return Err(ApiError::field(
                     "maneuver",
@@ -304,28 +302,58 @@ pub async fn cancel_sweep(
     Ok(axum::Json(view(&job)))
 }
 
-/// The event message for a state (protocol v1, docs/API.md).
-pub fn event_message(job: &Job, st: &JobState) -> Value {
-    let kind = match st.status {
-        JobStatus::Queued | JobStatus::Running => "progress",
-        JobStatus::Done => "done",
-        JobStatus::Cancelled => "cancelled",
-        JobStatus::Failed => "failed",
-    };
-    let mut m = json!({
-        "v": EVENTS_VERSION,
-        "type": kind,
-        "id": job.id,
-        "status": st.status,
-        "progress": st.progress,
-    });
-    if let Some(sum) = &st.summary {
-        m["summary"] = sum.clone();
+/// What a sweep event says happened.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum SweepEventKind {
+    /// The job is queued or running; `progress` is current.
+    Progress,
+    /// Every point has a row; `summary` is the job's.
+    Done,
+    /// Stopped by `DELETE`; the rows done so far are kept.
+    Cancelled,
+    /// Stopped by an error (in `error`).
+    Failed,
+}
+
+/// A message of `/api/sweeps/{id}/events` (protocol v1, docs/API.md): the
+/// job's state, sent on connecting and on every change; the server closes
+/// the socket after the final one.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct SweepEvent {
+    /// Protocol version (1).
+    #[schema(minimum = 1, maximum = 1)]
+    pub v: u64,
+    #[serde(rename = "type")]
+    pub kind: SweepEventKind,
+    /// The job's id.
+    pub id: String,
+    pub status: JobStatus,
+    pub progress: JobProgress,
+    /// As in `SweepView`, once the job ended.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(value_type = Option<aerobat_lmi::SweepSummary>)]
+    pub summary: Option<Value>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+}
+
+/// The event message for a state.
+pub fn event_message(job: &Job, st: &JobState) -> SweepEvent {
+    SweepEvent {
+        v: EVENTS_VERSION,
+        kind: match st.status {
+            JobStatus::Queued | JobStatus::Running => SweepEventKind::Progress,
+            JobStatus::Done => SweepEventKind::Done,
+            JobStatus::Cancelled => SweepEventKind::Cancelled,
+            JobStatus::Failed => SweepEventKind::Failed,
+        },
+        id: job.id.clone(),
+        status: st.status,
+        progress: st.progress,
+        summary: st.summary.clone(),
+        error: st.error.clone(),
     }
-    if let Some(e) = &st.error {
-        m["error"] = json!(e);
-    }
-    m
 }
 
 /// Progress of a job over a WebSocket (text frames, JSON, `"v": 1`).
@@ -362,7 +390,7 @@ async fn stream_events(
     loop {
         if send {
             let st = rx.borrow_and_update().clone();
-            let text = event_message(&job, &st).to_string();
+            let text = serde_json::to_string(&event_message(&job, &st)).unwrap_or_default();
             if socket.send(Message::Text(text.into())).await.is_err() {
                 return;
             }
