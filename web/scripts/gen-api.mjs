@@ -28,7 +28,7 @@ let text;
 try {
   const doc = join(tmp, 'openapi.json');
   execFileSync(bin, ['openapi', '--out', doc], { stdio: ['ignore', 'ignore', 'inherit'] });
-  const ast = await openapiTS(pathToFileURL(doc), { alphabetize: true });
+  const ast = await openapiTS(pathToFileURL(doc), { alphabetize: true, arrayLength: true });
   text = HEADER + astToString(ast);
 } finally {
   rmSync(tmp, { recursive: true, force: true });

@@ -121,6 +121,6 @@ describe('live messages when the controller kind changes', () => {
     const next2: RunConfig = { ...config, controller: { kind: 'adaptive', p0: 1e6 } };
     const m = nextMessage(3, next, next2, 2000);
     expect(m.kind).toBe('patch');
-    expect(m.msg.patch).toEqual({ controller: { p0: 1e6 } });
+    expect(m.msg?.type === 'patch' ? m.msg.patch : null).toEqual({ controller: { p0: 1e6 } });
   });
 });

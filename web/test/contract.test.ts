@@ -10,7 +10,6 @@ import { PLOTS, palette, OKABE_ITO } from '../src/plots/defs';
 import { fromFullRun } from '../src/plots/data';
 import type { CompactRun, FullRun, Metrics, RunConfig, SubRotation, Telemetry } from '../src/api/types';
 import type { components } from '../src/api/generated/openapi';
-import type { SweepGains, SweepPoint, SweepPoints, SweepProgress } from '../src/state/sweep';
 import { METRIC_ROWS } from '../src/views/results';
 import { exportFile, parsePresetFile } from '../src/views/presets';
 import { App } from '../src/app';
@@ -22,24 +21,17 @@ type Assignable<A, B> = [A] extends [B] ? true : false;
 /** `true` when `K` are all keys of `T`. */
 type KeysOf<K extends PropertyKey, T> = [Exclude<K, keyof T>] extends [never] ? true : false;
 
-// Hand-written shapes that stay (see their comments) against the generated ones.
+// The shapes derived from generated ones (api/types.ts) against them.
 const typeChecks: [
-  // The editor's RunConfig only has members the server's RunConfig has ...
+  // The editor's RunConfig has exactly the server's RunConfig's members ...
   KeysOf<keyof RunConfig, Schemas['RunConfig']>,
-  // ... and every generated member is one the editor carries.
   KeysOf<keyof Schemas['RunConfig'], RunConfig>,
-  // Its sub-rotations (3-tuples) are wire sub-rotations.
-  Assignable<SubRotation, Schemas['SubRotation']>,
-  Assignable<SubRotation['axis'], Schemas['SubRotation']['axis']>,
+  // ... and its sub-rotations are the generated ones (3-tuples).
+  Assignable<SubRotation['axis'], [number, number, number]>,
+  Assignable<SubRotation['theta_g_rad'], [number, number, number]>,
   // The live socket's run shares the Run's fields, with the generated types.
-  Assignable<Omit<CompactRun, 'columns'>, Pick<FullRun, Exclude<keyof CompactRun, 'columns'>>>,
-  // The sweep page's points, gains and progress are (narrower) wire ones.
-  Assignable<SweepPoint, Schemas['PlotPoint']>,
-  Assignable<SweepGains, Schemas['PlotGains']>,
-  Assignable<SweepPoints, Schemas['PointsAnswer']>,
-  // Progress: the page also takes a null ETA (an unknown one), so the wire one is a page one.
-  Assignable<Schemas['Progress'], SweepProgress>,
-] = [true, true, true, true, true, true, true, true, true];
+  Assignable<Omit<CompactRun, 'columns' | 'samples' | 'samples_full'>, Pick<FullRun, Exclude<keyof CompactRun, 'columns' | 'samples' | 'samples_full'>>>,
+] = [true, true, true, true, true];
 
 /** Every generated telemetry field, once: adding or removing one in the document fails to compile. */
 const TELEMETRY_FIELDS: { [K in keyof Telemetry]-?: true } = {

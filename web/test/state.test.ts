@@ -21,7 +21,7 @@ describe('merge patch (RFC 7386)', () => {
   it('replaces arrays whole and nests objects', () => {
     const next = structuredClone(base);
     next.controller!.k_p = [0.004, 0.004, 0.005];
-    const p = buildMergePatch(base as unknown as Json, next as unknown as Json);
+    const p = buildMergePatch(base, next);
     expect(p).toEqual({ controller: { k_p: [0.004, 0.004, 0.005] } });
   });
   it('deletes removed keys with null', () => {
@@ -34,7 +34,7 @@ describe('merge patch (RFC 7386)', () => {
     next.maneuver.segments.push({ axis: [0, 1, 0], theta_g_rad: [1, 0, 1], omega_max_rad_s: 10 });
     next.seed = 7;
     delete next.controller;
-    const p = buildMergePatch(base as unknown as Json, next as unknown as Json)!;
+    const p = buildMergePatch(base, next)!;
     expect(jsonEqual(applyMergePatch(base as unknown as Json, p), next)).toBe(true);
   });
   it('applies the RFC 7386 appendix examples', () => {

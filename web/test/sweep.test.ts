@@ -16,6 +16,9 @@ import {
 } from '../src/state/sweep';
 import type { RunConfig } from '../src/api/types';
 
+/** A job's summary (only passed through by applyEvent). */
+const SUMMARY = { rows: 491 } as unknown as NonNullable<SweepJob['summary']>;
+
 function job(over: Partial<SweepJob> = {}): SweepJob {
   return {
     id: 'abc',
@@ -27,6 +30,7 @@ function job(over: Partial<SweepJob> = {}): SweepJob {
     progress: { done: 10, total: 491, resumed: 0, rate_per_s: 2000, eta_s: 0.24 },
     summary: null,
     error: null,
+    created_at: '2026-12-18T17:00:00Z',
     ...over,
   };
 }
@@ -63,9 +67,9 @@ describe('sweep events', () => {
     expect(j2.progress.rate_per_s).toBe(900);
     expect(applyEvent(j2, { ...ev, progress: { ...ev.progress, done: 150 } }).progress.done).toBe(200);
     expect(applyEvent(j2, { ...ev, id: 'other', progress: { ...ev.progress, done: 400 } })).toBe(j2);
-    const done = applyEvent(j2, { ...ev, type: 'done', status: 'done', progress: { ...ev.progress, done: 491 }, summary: { rows: 491 } });
+    const done = applyEvent(j2, { ...ev, type: 'done', status: 'done', progress: { ...ev.progress, done: 491 }, summary: SUMMARY });
     expect(done.status).toBe('done');
-    expect(done.summary).toEqual({ rows: 491 });
+    expect(done.summary).toEqual(SUMMARY);
     expect(applyEvent(done, ev).status).toBe('done');
   });
   it('writes progress with rate and ETA, or the final status', () => {

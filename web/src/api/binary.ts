@@ -3,22 +3,14 @@
 // copying or parsing number text. The server writes them in
 // server/app/src/server/binary.rs.
 
-import type { CompactRun } from './types';
+import type { components } from './generated/openapi';
+import type { CompactRun, LiveReply } from './types';
 
-/** A result message as the JSON form has it, with typed-array columns. */
-export interface BinaryResult {
-  v: number;
-  type: 'result';
-  id: number;
-  elapsed_ms: number;
-  run: CompactRun;
-}
+/** A `result` message with its columns decoded (typed-array views). */
+export type BinaryResult = Omit<Extract<LiveReply, { type: 'result' }>, 'run'> & { run: CompactRun };
 
-interface Layout {
-  type: 'f64' | 'f32' | 'u8';
-  offset: number;
-  len: number;
-}
+/** A column's place in the data section (the header's `run.columns`). */
+type Layout = components['schemas']['ColumnLayout'];
 
 const MAGIC = 'ABR1';
 

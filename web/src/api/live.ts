@@ -3,9 +3,12 @@
 // wins), sent as a merge patch against the configuration the server holds.
 // A lost socket reconnects with backoff and re-sends the whole configuration.
 
-import type { ApiErrorBody, CompactRun, Json, RunConfig } from './types';
+import type { ApiErrorBody, CompactRun, LiveReply, LiveRequest, RunConfig } from './types';
 import { buildMergePatch, clone, containsNull } from '../state/patch';
-import { decodeBinaryResult } from './binary';
+import { decodeBinaryResult, type BinaryResult } from './binary';
+
+/** A server message as the client reads it: a result's columns decoded. */
+type Reply = Exclude<LiveReply, { type: 'result' }> | BinaryResult;
 
 export type LiveStatus = 'connecting' | 'open' | 'reconnecting' | 'closed';
 
@@ -23,24 +26,26 @@ export function nextMessage(
   next: RunConfig,
   maxPoints: number,
   baseMaxPoints: number | null = maxPoints,
-): { msg: Record<string, Json>; kind: 'config' | 'patch' | 'none' } {
+): { msg: LiveRequest | null; kind: 'config' | 'patch' | 'none' } {
   // The server writes out every default of `controller` and `regular`, which
   // the client's base does not hold: a patch that changes their kind could
   // not remove the old kind's fields, so such a change sends the whole config.
   const kindChanged = (k: 'controller' | 'regular') => base !== null && (base[k]?.kind ?? null) !== (next[k]?.kind ?? null);
   if (base && !kindChanged('controller') && !kindChanged('regular')) {
     const samePoints = baseMaxPoints === maxPoints;
-    const patch = buildMergePatch(base as unknown as Json, next as unknown as Json) ?? (samePoints ? undefined : {});
-    if (patch === undefined) return { msg: {}, kind: 'none' };
-    if (!containsNull(next as unknown as Json) && typeof patch === 'object' && patch !== null && !Array.isArray(patch)) {
+    const patch = buildMergePatch(base, next) ?? (samePoints ? undefined : {});
+    if (patch === undefined) return { msg: null, kind: 'none' };
+    if (!containsNull(next) && typeof patch === 'object' && patch !== null && !Array.isArray(patch)) {
       // The server takes max_points on patches too; sent only when it changes.
-      return { msg: { v: 1, type: 'patch', id, patch, ...(samePoints ? {} : { max_points: maxPoints }) }, kind: 'patch' };
+      const msg: LiveRequest = { v: 1, type: 'patch', id, patch, ...(samePoints ? {} : { max_points: maxPoints }) };
+      return { msg, kind: 'patch' };
     }
   }
   // Results as binary frames (typed-array columns, no number text to parse);
   // the format sticks to the connection, and every connection starts with a config.
   return {
-    msg: { v: 1, type: 'config', id, config: next as unknown as Json, max_points: maxPoints, format: 'binary' },
+    // The editor's sections are JSON objects (api/types.ts): the wire type's are typed.
+    msg: { v: 1, type: 'config', id, config: next as unknown as Extract<LiveRequest, { type: 'config' }>['config'], max_points: maxPoints, format: 'binary' },
     kind: 'config',
   };
 }
@@ -163,7 +168,7 @@ export class LiveClient {
     this.pending = null;
     const id = this.nextId++;
     const { msg, kind } = nextMessage(id, this.base, config, points, this.base ? this.basePoints : null);
-    if (kind === 'none') return;
+    if (kind === 'none' || !msg) return;
     this.inFlight = { id, config, sentAt: performance.now(), prevBase: this.base };
     this.lastSend = performance.now();
     // Assume the server takes it; on error we fall back to the previous base.
@@ -174,9 +179,10 @@ export class LiveClient {
   }
 
   private onMessage(data: string | ArrayBuffer): void {
-    let m: { v?: number; type?: string; id?: number; run?: CompactRun; error?: ApiErrorBody; elapsed_ms?: number };
+    let m: Reply;
     try {
-      m = typeof data === 'string' ? (JSON.parse(data) as typeof m) : decodeBinaryResult(data);
+      // A text frame's columns are number arrays, already the decoded form.
+      m = typeof data === 'string' ? (JSON.parse(data) as Reply) : decodeBinaryResult(data);
     } catch {
       return;
     }
@@ -184,16 +190,16 @@ export class LiveClient {
     if (!f || m.id !== f.id) return;
     this.inFlight = null;
     this.ev.busy(false);
-    if (m.type === 'result' && m.run) {
+    if (m.type === 'result') {
       const now = performance.now();
       this.results.push(now);
       this.received += 1;
       // Send the edit made meanwhile first, so the server simulates it while
       // this result is drawn.
       this.pump();
-      this.ev.result(m.run, { id: f.id, elapsedMs: m.elapsed_ms ?? NaN, roundTripMs: now - f.sentAt, config: f.config });
+      this.ev.result(m.run, { id: f.id, elapsedMs: m.elapsed_ms, roundTripMs: now - f.sentAt, config: f.config });
       return;
-    } else if (m.type === 'error' && m.error) {
+    } else if (m.type === 'error') {
       // The server kept the configuration it had before the bad request.
       this.base = f.prevBase;
       this.ev.error(m.error, f.id);

@@ -1,8 +1,10 @@
 // Wire types of docs/API.md (v1). Field names carry their units, as on the
 // server. The shapes come from the server's OpenAPI document: each wire type
 // here is an alias of a schema in ./generated/openapi.ts (`npm run gen:api`
-// writes it, `npm run check:api` fails when it is stale). Only what is not in
-// the document — the live socket's compact run, UI helpers — is written by hand.
+// writes it, `npm run check:api` fails when it is stale); the WebSocket
+// messages are components of the document too. Written here by hand: JSON and
+// 3-vector helpers, and narrowings of generated types where the schema says
+// less than the client holds (decoded columns, a setting's JSON default).
 import type { components } from './generated/openapi';
 
 type Schemas = components['schemas'];
@@ -10,49 +12,19 @@ type Schemas = components['schemas'];
 export type Json = null | boolean | number | string | Json[] | { [k: string]: Json };
 export type JsonObject = { [k: string]: Json };
 
-/** A 3-vector as the UI builds it (the wire says `number[]` of length 3). */
+/** A 3-vector (the wire's arrays of 3 numbers are tuples in the generated types). */
 export type Vec3 = [number, number, number];
 
-/** A sub-rotation as the editor holds it: 3-tuples (the generated `SubRotation`
- * says `number[]`); hand-written with `RunConfig` below, checked against the
- * generated one in test/contract.test.ts. */
-export interface SubRotation {
-  /** Body-fixed rotation axis (normalised by the server). */
-  axis: Vec3;
-  /** [θ_g1, θ_g2, θ_g3], rad. */
-  theta_g_rad: Vec3;
-  /** Plateau speed ω_max, rad/s. */
-  omega_max_rad_s: number;
-}
-
-export interface Maneuver {
-  name: string;
-  segments: SubRotation[];
-}
-
-/** A preset's content as the editor holds it (server/sim/src/config.rs
- * `RunConfig`). Hand-written, not the generated `RunConfig` (still to be moved
- * over): the editor keeps 3-vectors as tuples and reads and writes the members
- * below as plain JSON by field path (state/patch.ts, the settings forms, the
- * bake-off's controller list), where the generated type has a union per
- * controller and actuator kind. test/contract.test.ts checks that both have
- * the same members and that the sub-rotations are wire ones. */
-export interface RunConfig {
-  schema_version: number;
-  title?: string;
-  description?: string;
-  vehicle: string | JsonObject;
-  plant?: JsonObject;
-  sensors?: JsonObject;
-  seed?: number;
-  maneuver: Maneuver;
-  flight?: JsonObject;
-  controller?: JsonObject;
-  regular?: JsonObject;
-  sim?: JsonObject;
-}
-/** The generated (server-side, complete) shape of a run configuration. */
-export type WireRunConfig = Schemas['RunConfig'];
+export type SubRotation = Schemas['SubRotation'];
+export type Maneuver = Schemas['Maneuver'];
+/** The members of a `RunConfig` the forms edit by setting name (state/settings.ts,
+ * state/patch.ts, the bake-off's controller list): held as JSON objects, since
+ * a partial controller or actuator is an edit in progress; the server checks
+ * them against the same settings. */
+type EditedByName = 'plant' | 'sensors' | 'flight' | 'controller' | 'regular' | 'sim';
+/** A preset's content (server/sim/src/config.rs `RunConfig`): the generated
+ * type, with the members edited by name as JSON objects. */
+export type RunConfig = Omit<Schemas['RunConfig'], EditedByName> & { [K in EditedByName]?: JsonObject };
 export type ControllerConfig = Schemas['ControllerConfig'];
 
 export type PhaseName = Schemas['Phase'];
@@ -70,23 +42,14 @@ export type RunInternals = Schemas['Internals'];
 /** Persistent-excitation figures (4.50)–(4.52) of one body axis (simulation). */
 export type AxisExcitation = Schemas['AxisExcitation'];
 
-/** The live socket's run: telemetry as named columns. Hand-written: the
- * WebSocket's messages are not HTTP bodies, so the OpenAPI document has no
- * schema for them; the parts it shares with a `Run` are the generated ones. */
-export interface CompactRun {
-  kind: string;
-  exit: ExitStatus;
-  crash: Crash | null;
-  metrics: Metrics;
-  phases: PhaseSpan[];
-  warnings: string[];
-  /** Plain arrays from JSON, typed-array views from binary frames. */
-  columns: Record<string, ArrayLike<number>>;
-  /** Absent for controllers without internals (and from older servers). */
-  internals?: RunInternals | null;
-  /** Absent when the controller records no regressor. */
-  excitation?: AxisExcitation[];
-}
+/** The live socket's run as the server sends it (`LiveReply` `result`). */
+export type WireCompactRun = Schemas['CompactRun'];
+/** The live socket's run as the client holds it: the columns decoded (plain
+ * arrays from JSON text frames, typed-array views from binary ones). */
+export type CompactRun = Omit<WireCompactRun, 'columns'> & { columns: Record<string, ArrayLike<number>> };
+/** A message to the live socket, and one from it (docs/API.md, `/api/live`). */
+export type LiveRequest = Schemas['LiveRequest'];
+export type LiveReply = Schemas['LiveReply'];
 
 /** POST /api/simulate's full `Run` (server/sim/src/run.rs). */
 export type FullRun = Schemas['SimulateResponse'];
@@ -126,14 +89,16 @@ export type SettingsSection = Omit<Schemas['Section'], 'key' | 'settings'> & {
 export type ActuatorInfo = Omit<Schemas['ActuatorInfo'], 'settings'> & { settings: Setting[] };
 /** POST /api/compare's limits. */
 export type CompareLimits = Schemas['CompareLimits'];
-export type SettingsCatalog = Omit<Schemas['SettingsBody'], 'sections' | 'actuators' | 'vehicle'> & {
+export type SettingsCatalog = Omit<Schemas['SettingsBody'], 'sections' | 'actuators' | 'vehicle' | 'run' | 'sub_rotation'> & {
   sections: SettingsSection[];
   actuators: ActuatorInfo[];
   vehicle: Setting[];
+  run: Setting[];
+  sub_rotation: Setting[];
 };
 
 export type VehicleInfo = Schemas['VehicleEntry'];
-/** A generated body type whose `config` is the editor's `RunConfig` (see there). */
+/** A generated body type with its `config` as the editor holds it (see `RunConfig`). */
 type WithConfig<T> = Omit<T, 'config'> & { config: RunConfig };
 
 export type LibraryPreset = WithConfig<Schemas['LibraryPreset']>;

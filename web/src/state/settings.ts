@@ -144,7 +144,7 @@ export function readSetting(config: RunConfig, section: Section, name: string): 
   return config[section]?.[name];
 }
 
-/** Writes section setting `name`. */
+/** Writes section setting `name` (the server validates the value against the same setting). */
 export function writeSetting(config: RunConfig, section: Section, name: string, v: Json): void {
   config[section] = { ...(config[section] ?? {}), [name]: v };
 }

@@ -4,76 +4,20 @@
 // edit that loads a grid point's gains. Every value comes from the server:
 // ρ_bound is a bound (3.2), ρ_sim a simulation (2.75).
 
-import type { JsonObject, RunConfig } from '../api/types';
+import type { RunConfig } from '../api/types';
 import type { components } from '../api/generated/openapi';
 
 export type SweepStatus = components['schemas']['JobStatus'];
 
-// The job, points and progress below are still hand-written (stricter than the
-// generated SweepView / PointsAnswer / Progress: non-optional fields the server
-// always sends, tuples for the gains, the job's summary as plain JSON); SweepEvent
-// is a WebSocket message, which the OpenAPI document does not describe.
-// test/contract.test.ts checks the points, gains and progress against the
-// generated shapes at compile time.
+type Schemas = components['schemas'];
 
-export interface SweepProgress {
-  done: number;
-  total: number;
-  resumed: number;
-  rate_per_s: number;
-  eta_s: number | null;
-}
-
-export interface SweepGains {
-  k_p: [number, number, number] | null;
-  k_i: [number, number, number];
-  lambda_per_s: number;
-  gamma_per_s: number;
-  omega_max_rad_s: number | null;
-}
-
-export interface SweepPoint {
-  index: number;
-  rho3_over_rho2_per_s: number;
-  rho1_over_rho2: number;
-  rho_bound_rad: number | null;
-  rho_sim_rad: number | null;
-  crashed: boolean | null;
-  f0: number | null;
-  gains: SweepGains;
-}
-
-export interface SweepPoints {
-  kind: 'sweep_points';
-  status: SweepStatus;
-  optimal: number;
-  returned: number;
-  best_index: number | null;
-  simulated: boolean;
-  points: SweepPoint[];
-}
-
-export interface SweepJob {
-  id: string;
-  status: SweepStatus;
-  grid: string;
-  shard: string;
-  simulate: boolean;
-  points: number;
-  progress: SweepProgress;
-  summary: JsonObject | null;
-  error: string | null;
-}
-
-export interface SweepEvent {
-  v: 1;
-  type: 'progress' | 'done' | 'cancelled' | 'failed';
-  id: string;
-  status: SweepStatus;
-  progress: SweepProgress;
-  summary?: JsonObject;
-  error?: string;
-}
+export type SweepProgress = Schemas['JobProgress'];
+export type SweepGains = Schemas['PlotGains'];
+export type SweepPoint = Schemas['PlotPoint'];
+export type SweepPoints = Schemas['PointsAnswer'];
+export type SweepJob = Schemas['SweepView'];
+/** A message of /api/sweeps/{id}/events. */
+export type SweepEvent = Schemas['SweepEvent'];
 
 const STATUSES: readonly SweepStatus[] = ['queued', 'running', 'done', 'cancelled', 'failed'];
 
@@ -134,7 +78,7 @@ export function progressText(job: Pick<SweepJob, 'status' | 'progress'>): string
   const parts = [`${fmtInt(p.done)} / ${fmtInt(p.total)} points (${pct} %)`];
   if (job.status === 'running' || job.status === 'queued') {
     parts.push(job.status === 'queued' ? 'queued' : `${fmtInt(p.rate_per_s)} points/s`);
-    parts.push(`ETA ${p.eta_s === null ? '—' : fmtDuration(p.eta_s)}`);
+    parts.push(`ETA ${p.eta_s == null ? '—' : fmtDuration(p.eta_s)}`);
   } else {
     parts.push(job.status);
   }
@@ -147,7 +91,7 @@ export type Metric = 'bound' | 'sim';
 /** The plotted value of a point: ρ_bound (a bound) or ρ_sim (a simulation). */
 export function metricValue(p: SweepPoint, m: Metric): number | null {
   const v = m === 'bound' ? p.rho_bound_rad : p.rho_sim_rad;
-  return v !== null && Number.isFinite(v) ? v : null;
+  return v != null && Number.isFinite(v) ? v : null;
 }
 
 export function metricLabel(m: Metric): string {
@@ -256,7 +200,7 @@ export function applyGains(c: RunConfig, g: SweepGains): boolean {
   c.controller = { kind: 'linear', k_p: [...g.k_p], k_i: [...g.k_i], lambda_per_s: g.lambda_per_s };
   const w = g.omega_max_rad_s;
   const segs = c.maneuver?.segments;
-  if (w !== null && Array.isArray(segs)) for (const s of segs) s.omega_max_rad_s = w;
+  if (w != null && Array.isArray(segs)) for (const s of segs) s.omega_max_rad_s = w;
   return true;
 }
 
@@ -272,8 +216,8 @@ export function describePoint(p: SweepPoint): string {
     `λ = ${g.lambda_per_s} 1/s`,
     `γ = ${g.gamma_per_s} 1/s (certificate)`,
     `ω_max = ${g.omega_max_rad_s ?? '—'} rad/s`,
-    `ρ_bound = ${p.rho_bound_rad === null ? '—' : p.rho_bound_rad.toPrecision(4)} rad (bound)`,
-    `ρ_sim = ${p.rho_sim_rad === null ? '— (not simulated)' : `${p.rho_sim_rad.toPrecision(4)} rad (simulation)`}`,
+    `ρ_bound = ${p.rho_bound_rad == null ? '—' : p.rho_bound_rad.toPrecision(4)} rad (bound)`,
+    `ρ_sim = ${p.rho_sim_rad == null ? '— (not simulated)' : `${p.rho_sim_rad.toPrecision(4)} rad (simulation)`}`,
   ];
   if (p.crashed) parts.push('crashed in simulation');
   return parts.join(' · ');

@@ -80,7 +80,7 @@ export class Sweep3D {
     }
     const xs = extent(points.map((p) => p.rho3_over_rho2_per_s));
     const zs = extent(points.map((p) => p.rho1_over_rho2));
-    const hs = extent(points.flatMap((p) => [p.rho_bound_rad, p.rho_sim_rad]));
+    const hs = extent(points.flatMap((p) => [p.rho_bound_rad ?? null, p.rho_sim_rad ?? null]));
     this.counts = [0, 0];
     if (!xs || !zs || !hs) {
       this.dirty = true;
@@ -94,7 +94,7 @@ export class Sweep3D {
       const pos: number[] = [];
       for (const p of points) {
         const v = p[key];
-        if (v === null || !Number.isFinite(v)) continue;
+        if (v == null || !Number.isFinite(v)) continue;
         pos.push(unit(p.rho3_over_rho2_per_s, xs), unit(v, hs), unit(p.rho1_over_rho2, zs));
       }
       this.counts[k] = pos.length / 3;

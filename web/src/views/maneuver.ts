@@ -78,6 +78,11 @@ export class ManeuverPanel extends Panel {
       this.checksEl,
       this.listEl,
     );
+    // The sub-rotation fields take their units and ranges from the catalogue.
+    app.ev.on('catalog', () => {
+      if (this.el.hidden) this.markStale();
+      else this.rerender();
+    });
     this.ro = new ResizeObserver(() => this.resize());
     this.ro.observe(this.plotBox);
     app.store.subscribe((c) => this.requestCheck(c));

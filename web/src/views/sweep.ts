@@ -254,7 +254,7 @@ export class SweepPanel {
     try {
       const p = await sweepsApi.points(j.id, 4000);
       this.points = p.points;
-      this.bestIndex = p.best_index;
+      this.bestIndex = p.best_index ?? null;
       this.metricSel.value = p.simulated ? this.metricSel.value : 'bound';
       (this.metricSel.querySelector('option[value="sim"]') as HTMLOptionElement).disabled = !p.simulated;
       this.plotsEl.dataset.points = String(p.points.length);

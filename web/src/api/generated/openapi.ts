@@ -496,8 +496,16 @@ export interface components {
             /** @enum {string} */
             kind: "ideal";
         } | {
-            a_per_s: number[];
-            b_per_s: number[];
+            a_per_s: [
+                number,
+                number,
+                number
+            ];
+            b_per_s: [
+                number,
+                number,
+                number
+            ];
             /** @enum {string} */
             kind: "lti";
         } | {
@@ -560,9 +568,21 @@ export interface components {
              * @description η, 1/s: pole of the torque filters (4.34)–(4.36).
              */
             eta: number;
-            k1: number[];
-            k2: number[];
-            k3: number[];
+            k1: [
+                number,
+                number,
+                number
+            ];
+            k2: [
+                number,
+                number,
+                number
+            ];
+            k3: [
+                number,
+                number,
+                number
+            ];
             /** Format: double */
             lambda_per_s: number;
             /**
@@ -571,17 +591,37 @@ export interface components {
              */
             p0: number;
             /** @description Q2⁻¹, N·m/rad (> 0). */
-            q2_inv: number[];
+            q2_inv: [
+                number,
+                number,
+                number
+            ];
             /**
              * Format: double
              * @description Covariance bound R0 on tr P.
              */
             r0: number;
-            theta_a_max: number[];
+            theta_a_max: [
+                number,
+                number,
+                number
+            ];
             /** @description Box of [θ1, θ2, θ3] (1/s, 1/rad, s/rad) and [θ4, θ5, θ6]. */
-            theta_a_min: number[];
-            theta_b_max: number[];
-            theta_b_min: number[];
+            theta_a_min: [
+                number,
+                number,
+                number
+            ];
+            theta_b_max: [
+                number,
+                number,
+                number
+            ];
+            theta_b_min: [
+                number,
+                number,
+                number
+            ];
             /**
              * Format: double
              * @description τ_s / J_ii, rad/s².
@@ -640,7 +680,11 @@ export interface components {
         /** @description Gains and nominal actuator parameters of (4.28). */
         BacksteppingGains: {
             /** @description Nominal (identified) lag A = diag(a), 1/s. */
-            a_nominal: number[];
+            a_nominal: [
+                number,
+                number,
+                number
+            ];
             /**
              * @description Only the flip axis (the catalogue default, as for the adaptive designs),
              *     with the linear controller (2.12) — τ = τ_a, the same K1, K2, λ — on the
@@ -648,20 +692,40 @@ export interface components {
              */
             axes?: components["schemas"]["Axes"];
             /** @description Nominal input gain B = diag(b), 1/s. */
-            b_nominal: number[];
+            b_nominal: [
+                number,
+                number,
+                number
+            ];
             /** @description K1, N·m·s/rad. */
-            k1: number[];
+            k1: [
+                number,
+                number,
+                number
+            ];
             /** @description K2, N·m/rad. */
-            k2: number[];
+            k2: [
+                number,
+                number,
+                number
+            ];
             /** @description K3, 1/s (torque-error gain). */
-            k3: number[];
+            k3: [
+                number,
+                number,
+                number
+            ];
             /**
              * Format: double
              * @description λ, 1/s.
              */
             lambda_per_s: number;
             /** @description Q2⁻¹, N·m/rad (coupling of e_ω into the torque loop). */
-            q2_inv: number[];
+            q2_inv: [
+                number,
+                number,
+                number
+            ];
         };
         /** @description The whole table. */
         BakeOff: {
@@ -892,6 +956,60 @@ export interface components {
             /** @description The value as written in the JSON. */
             value: string;
         };
+        /** @description A column's place in a binary frame (docs/API.md, "Binary results"). */
+        ColumnLayout: {
+            /** @description Number of values. */
+            len: number;
+            /** @description Byte offset from the start of the data section (a multiple of 8). */
+            offset: number;
+            /** @description The values' type (little-endian). */
+            type: components["schemas"]["ColumnTypeName"];
+        };
+        /**
+         * @description The element types of a binary column.
+         * @enum {string}
+         */
+        ColumnTypeName: "f64" | "f32" | "u8";
+        /**
+         * @description One column as [`Columns`] serialises it (the schema of the wire form;
+         *     the columns themselves are never built from it).
+         */
+        ColumnWire: number[] | components["schemas"]["ColumnLayout"];
+        /** @description `Run.internals` with its series rounded to `f32` (`t_s` at full precision). */
+        CompactInternals: {
+            controller: string;
+            names: string[];
+            t_s: number[];
+            values: number[][];
+        };
+        /**
+         * @description A run with downsampled columns: the `run` of the live protocol's
+         *     `result` message (docs/API.md).
+         */
+        CompactRun: {
+            /**
+             * @description Every telemetry column by name: its values in a JSON text frame, its
+             *     place in the data section in a binary frame.
+             */
+            columns: {
+                [key: string]: components["schemas"]["ColumnWire"];
+            };
+            crash?: null | components["schemas"]["Crash"];
+            /** @description PE figures (4.50)–(4.52) per body axis (controllers with a regressor only). */
+            excitation?: components["schemas"]["AxisExcitation"][];
+            exit: components["schemas"]["ExitStatus"];
+            internals?: null | components["schemas"]["CompactInternals"];
+            kind: string;
+            metrics: components["schemas"]["Metrics"];
+            phases: components["schemas"]["PhaseSpan"][];
+            /** @description Samples in each column here. */
+            samples: number;
+            /** @description Samples of the full run (before downsampling). */
+            samples_full: number;
+            /** Format: double */
+            telemetry_rate_hz: number;
+            warnings: string[];
+        };
         /** @description The bake-off's request limits (`POST /api/compare`). */
         CompareLimits: {
             /** @description Most controllers in one request. */
@@ -942,25 +1060,383 @@ export interface components {
          */
         ControllerChoice: string | components["schemas"]["ControllerConfig"];
         /** @description A serialisable choice of aerobatic controller with its gains. */
-        ControllerConfig: (components["schemas"]["LinearGains"] & {
+        ControllerConfig: {
+            /** @description K_I = diag(k_I), N·m·s²/rad = kg·m² (torque per angular-acceleration error). */
+            k_i: [
+                number,
+                number,
+                number
+            ];
+            /** @description K_P = diag(k_P), N·m·s/rad (torque per angular-velocity error). */
+            k_p: [
+                number,
+                number,
+                number
+            ];
             /** @enum {string} */
             kind: "linear";
-        }) | (components["schemas"]["BacksteppingGains"] & {
+            /**
+             * Format: double
+             * @description Filter pole λ, 1/s.
+             */
+            lambda_per_s: number;
+        } | {
+            /** @description Nominal (identified) lag A = diag(a), 1/s. */
+            a_nominal: [
+                number,
+                number,
+                number
+            ];
+            /**
+             * @description Only the flip axis (the catalogue default, as for the adaptive designs),
+             *     with the linear controller (2.12) — τ = τ_a, the same K1, K2, λ — on the
+             *     others, or all three axes (what a configuration without the field gets).
+             */
+            axes?: components["schemas"]["Axes"];
+            /** @description Nominal input gain B = diag(b), 1/s. */
+            b_nominal: [
+                number,
+                number,
+                number
+            ];
+            /** @description K1, N·m·s/rad. */
+            k1: [
+                number,
+                number,
+                number
+            ];
+            /** @description K2, N·m/rad. */
+            k2: [
+                number,
+                number,
+                number
+            ];
+            /** @description K3, 1/s (torque-error gain). */
+            k3: [
+                number,
+                number,
+                number
+            ];
             /** @enum {string} */
             kind: "backstepping";
-        }) | (components["schemas"]["GeometricGains"] & {
+            /**
+             * Format: double
+             * @description λ, 1/s.
+             */
+            lambda_per_s: number;
+            /** @description Q2⁻¹, N·m/rad (coupling of e_ω into the torque loop). */
+            q2_inv: [
+                number,
+                number,
+                number
+            ];
+        } | {
+            /** @description k_Ω, N·m·s/rad (per axis). */
+            k_omega: [
+                number,
+                number,
+                number
+            ];
+            /** @description k_R, N·m/rad (per axis). */
+            k_r: [
+                number,
+                number,
+                number
+            ];
             /** @enum {string} */
             kind: "geometric";
-        }) | (components["schemas"]["AdaptiveGains"] & {
+        } | {
+            /** Format: double */
+            a_initial: number;
+            /** Format: double */
+            a_min: number;
+            /**
+             * Format: double
+             * @description α of m_s² = 1 + α ζᵀζ.
+             */
+            alpha: number;
+            axes?: components["schemas"]["Axes"];
+            /** Format: double */
+            b_initial: number;
+            /** Format: double */
+            b_min: number;
+            /**
+             * Format: double
+             * @description Forgetting β, 1/s.
+             */
+            beta: number;
+            /**
+             * Format: double
+             * @description η, 1/s: pole of the torque filters (4.34)–(4.36).
+             */
+            eta: number;
+            k1: [
+                number,
+                number,
+                number
+            ];
+            k2: [
+                number,
+                number,
+                number
+            ];
+            k3: [
+                number,
+                number,
+                number
+            ];
             /** @enum {string} */
             kind: "adaptive";
-        }) | (components["schemas"]["LyapunovGains"] & {
+            /** Format: double */
+            lambda_per_s: number;
+            /**
+             * Format: double
+             * @description Initial P = p0 I (scaled parameters).
+             */
+            p0: number;
+            /** @description Q2⁻¹, N·m/rad (> 0). */
+            q2_inv: [
+                number,
+                number,
+                number
+            ];
+            /**
+             * Format: double
+             * @description Covariance bound R0 on tr P.
+             */
+            r0: number;
+            theta_a_max: [
+                number,
+                number,
+                number
+            ];
+            /** @description Box of [θ1, θ2, θ3] (1/s, 1/rad, s/rad) and [θ4, θ5, θ6]. */
+            theta_a_min: [
+                number,
+                number,
+                number
+            ];
+            theta_b_max: [
+                number,
+                number,
+                number
+            ];
+            theta_b_min: [
+                number,
+                number,
+                number
+            ];
+            /**
+             * Format: double
+             * @description τ_s / J_ii, rad/s².
+             */
+            torque_scale: number;
+        } | {
+            /**
+             * Format: double
+             * @description Initial â = θ̂_a1 and b̂ = θ̂_b1 (θ̂_a2,3 = θ̂_b2,3 = 0), 1/s.
+             */
+            a_initial: number;
+            /**
+             * Format: double
+             * @description â ≥ a_min, b̂ ≥ b_min, 1/s.
+             */
+            a_min: number;
+            axes?: components["schemas"]["Axes"];
+            /** Format: double */
+            b_initial: number;
+            /** Format: double */
+            b_min: number;
+            /**
+             * @description ω̇ estimator of the torque observer; without the field the filtered
+             *     derivative (the §8 default, which is what `observer_param` of the
+             *     catalogue is for).
+             */
+            differentiator?: components["schemas"]["Differentiator"];
+            /**
+             * Format: double
+             * @description ε1 of ψ1, s/rad; ε2 of ψ2, s²/rad.
+             */
+            eps1: number;
+            /** Format: double */
+            eps2: number;
+            /** @description Γ_a = diag(γ_a) for the components [1, ψ1, ψ2] of φ. */
+            gamma_a: [
+                number,
+                number,
+                number
+            ];
+            /** @description Γ_b = diag(γ_b). */
+            gamma_b: [
+                number,
+                number,
+                number
+            ];
+            /** @description K1, N·m·s/rad. */
+            k1: [
+                number,
+                number,
+                number
+            ];
+            /** @description K2, N·m/rad. */
+            k2: [
+                number,
+                number,
+                number
+            ];
+            /** @description K3, 1/s. */
+            k3: [
+                number,
+                number,
+                number
+            ];
             /** @enum {string} */
             kind: "lyapunov";
-        }) | (components["schemas"]["ModularGains"] & {
+            /**
+             * Format: double
+             * @description λ, 1/s.
+             */
+            lambda_per_s: number;
+            /**
+             * Format: double
+             * @description Levant's L (rad/s³), the second-order Levant's L (rad/s⁴) or the
+             *     filtered derivative's η (1/s, at most 10⁴).
+             */
+            observer_param: number;
+            /** @description Box clipping (default) or the sets S1, S2 of (5.24)–(5.25). */
+            projection?: components["schemas"]["Projection"];
+            /**
+             * Format: int32
+             * @description Exponent n of (5.24)–(5.25) (g uses the power 2n).
+             */
+            projection_n?: number;
+            /** @description Q2⁻¹, N·m/rad (> 0: Q2 weights z in V1). */
+            q2_inv: [
+                number,
+                number,
+                number
+            ];
+            theta_a_max: [
+                number,
+                number,
+                number
+            ];
+            /** @description Box of θ_a = [θ1, θ2, θ3] and θ_b = [θ4, θ5, θ6]. */
+            theta_a_min: [
+                number,
+                number,
+                number
+            ];
+            theta_b_max: [
+                number,
+                number,
+                number
+            ];
+            theta_b_min: [
+                number,
+                number,
+                number
+            ];
+        } | {
+            /** Format: double */
+            a_initial: number;
+            /** Format: double */
+            a_min: number;
+            axes?: components["schemas"]["Axes"];
+            /** Format: double */
+            b_initial: number;
+            /** Format: double */
+            b_min: number;
+            /**
+             * Format: double
+             * @description Forgetting β, 1/s, and bound R0 on tr Γ.
+             */
+            beta: number;
+            /**
+             * Format: double
+             * @description c0, 1/s: pole of the x-swapping filters.
+             */
+            c0: number;
+            /** @description ω̇ estimator of the torque observer (filtered derivative without the field). */
+            differentiator?: components["schemas"]["Differentiator"];
+            /** Format: double */
+            eps1: number;
+            /** Format: double */
+            eps2: number;
+            /**
+             * Format: double
+             * @description Initial Γ = γ0 I (scaled parameters).
+             */
+            gamma0: number;
+            k1: [
+                number,
+                number,
+                number
+            ];
+            k2: [
+                number,
+                number,
+                number
+            ];
+            /** @description K4, 1/s (torque-error gain of ξ). */
+            k4: [
+                number,
+                number,
+                number
+            ];
             /** @enum {string} */
             kind: "modular";
-        });
+            /** Format: double */
+            lambda_per_s: number;
+            /**
+             * Format: double
+             * @description ν of the RLS normalisation.
+             */
+            nu: number;
+            /**
+             * Format: double
+             * @description L (rad/s³ or rad/s⁴) or η (1/s, at most 10⁴), as for [`super::LyapunovGains`].
+             */
+            observer_param: number;
+            /** @description Q2⁻¹, N·m/rad (> 0). */
+            q2_inv: [
+                number,
+                number,
+                number
+            ];
+            /**
+             * Format: double
+             * @description q3, 1/s: nonlinear-damping gain.
+             */
+            q3: number;
+            /** Format: double */
+            r0: number;
+            theta_a_max: [
+                number,
+                number,
+                number
+            ];
+            theta_a_min: [
+                number,
+                number,
+                number
+            ];
+            theta_b_max: [
+                number,
+                number,
+                number
+            ];
+            theta_b_min: [
+                number,
+                number,
+                number
+            ];
+            /**
+             * Format: double
+             * @description Torque scale τ_s / J_ii, rad/s².
+             */
+            torque_scale: number;
+        };
         /** @description One controller of the catalogue. */
         ControllerInfo: {
             equation: string;
@@ -1199,6 +1675,12 @@ export interface components {
             /** Format: int64 */
             revision: number;
         };
+        /**
+         * @description How results travel: JSON text frames, or binary frames
+         *     ([`super::binary`]) with the columns as little-endian typed arrays.
+         * @enum {string}
+         */
+        Format: "json" | "binary";
         /** @description The fixed parameters `(k_I, λ, γ)` of one sub-problem (one grid point). */
         GainPoint: {
             /**
@@ -1240,9 +1722,17 @@ export interface components {
         /** @description Gains of the attitude controller (diagonal, per axis). */
         GeometricGains: {
             /** @description k_Ω, N·m·s/rad (per axis). */
-            k_omega: number[];
+            k_omega: [
+                number,
+                number,
+                number
+            ];
             /** @description k_R, N·m/rad (per axis). */
-            k_r: number[];
+            k_r: [
+                number,
+                number,
+                number
+            ];
         };
         /**
          * @description The swept axes: `k_I` (each of the three components over the same axis),
@@ -1330,6 +1820,34 @@ export interface components {
             /** @description One series per name, each `t_s.len()` long. */
             values: number[][];
         };
+        /** @description Progress of a job (from `aerobat_lmi::Progress`). */
+        JobProgress: {
+            /**
+             * Format: int64
+             * @description Points of the shard with a row.
+             */
+            done: number;
+            /**
+             * Format: double
+             * @description Estimated seconds left (`null` while unknown).
+             */
+            eta_s?: number | null;
+            /**
+             * Format: double
+             * @description Points per second in this run.
+             */
+            rate_per_s: number;
+            /**
+             * Format: int64
+             * @description Points found done in the existing CSV (a resume after a restart).
+             */
+            resumed: number;
+            /**
+             * Format: int64
+             * @description Points in the shard.
+             */
+            total: number;
+        };
         /**
          * @description Where a job is.
          * @enum {string}
@@ -1380,14 +1898,130 @@ export interface components {
         /** @description Gains of (2.12), diagonal matrices as vectors. */
         LinearGains: {
             /** @description K_I = diag(k_I), N·m·s²/rad = kg·m² (torque per angular-acceleration error). */
-            k_i: number[];
+            k_i: [
+                number,
+                number,
+                number
+            ];
             /** @description K_P = diag(k_P), N·m·s/rad (torque per angular-velocity error). */
-            k_p: number[];
+            k_p: [
+                number,
+                number,
+                number
+            ];
             /**
              * Format: double
              * @description Filter pole λ, 1/s.
              */
             lambda_per_s: number;
+        };
+        /** @description A message from the server. */
+        LiveReply: {
+            /**
+             * Format: double
+             * @description Server time from receiving the request to the result, ms.
+             */
+            elapsed_ms: number;
+            /** Format: int64 */
+            id: number;
+            run: components["schemas"]["CompactRun"];
+            /** @enum {string} */
+            type: "result";
+            /**
+             * Format: int64
+             * @description Protocol version (1).
+             */
+            v: number;
+        } | {
+            error: components["schemas"]["ErrorDetail"];
+            /** Format: int64 */
+            id?: number | null;
+            /** @enum {string} */
+            type: "error";
+            /**
+             * Format: int64
+             * @description Protocol version (1).
+             */
+            v: number;
+        } | {
+            /** Format: int64 */
+            id: number;
+            /** @enum {string} */
+            type: "pong";
+            /**
+             * Format: int64
+             * @description Protocol version (1).
+             */
+            v: number;
+        } | {
+            /** Format: int64 */
+            id: number;
+            /** @enum {string} */
+            type: "superseded";
+            /**
+             * Format: int64
+             * @description Protocol version (1).
+             */
+            v: number;
+        };
+        /**
+         * @description A message from the client. Every accepted `config` or `patch` asks for a
+         *     run; a newer one supersedes every older one not yet answered.
+         */
+        LiveRequest: {
+            /** @description A `RunConfig`. */
+            config: components["schemas"]["RunConfig"];
+            format?: null | components["schemas"]["Format"];
+            /**
+             * Format: int64
+             * @description The client's number for the request, echoed in its answer.
+             */
+            id: number;
+            /**
+             * @description Most samples per column (2 to the server's limit; kept for the
+             *     connection; default 2000).
+             */
+            max_points?: number | null;
+            /** @enum {string} */
+            type: "config";
+            /**
+             * Format: int64
+             * @description Protocol version (1).
+             */
+            v: number;
+        } | {
+            format?: null | components["schemas"]["Format"];
+            /**
+             * Format: int64
+             * @description The client's number for the request, echoed in its answer.
+             */
+            id: number;
+            /** @description As in `config`. */
+            max_points?: number | null;
+            /** @description The merge patch (an object; `null` removes a member). */
+            patch: {
+                [key: string]: unknown;
+            };
+            /** @enum {string} */
+            type: "patch";
+            /**
+             * Format: int64
+             * @description Protocol version (1).
+             */
+            v: number;
+        } | {
+            /**
+             * Format: int64
+             * @description Echoed in the `pong`.
+             */
+            id: number;
+            /** @enum {string} */
+            type: "ping";
+            /**
+             * Format: int64
+             * @description Protocol version (1).
+             */
+            v: number;
         };
         /** @description Gains of (5.18) and its update laws. */
         LyapunovGains: {
@@ -1420,15 +2054,35 @@ export interface components {
             /** Format: double */
             eps2: number;
             /** @description Γ_a = diag(γ_a) for the components [1, ψ1, ψ2] of φ. */
-            gamma_a: number[];
+            gamma_a: [
+                number,
+                number,
+                number
+            ];
             /** @description Γ_b = diag(γ_b). */
-            gamma_b: number[];
+            gamma_b: [
+                number,
+                number,
+                number
+            ];
             /** @description K1, N·m·s/rad. */
-            k1: number[];
+            k1: [
+                number,
+                number,
+                number
+            ];
             /** @description K2, N·m/rad. */
-            k2: number[];
+            k2: [
+                number,
+                number,
+                number
+            ];
             /** @description K3, 1/s. */
-            k3: number[];
+            k3: [
+                number,
+                number,
+                number
+            ];
             /**
              * Format: double
              * @description λ, 1/s.
@@ -1448,12 +2102,32 @@ export interface components {
              */
             projection_n?: number;
             /** @description Q2⁻¹, N·m/rad (> 0: Q2 weights z in V1). */
-            q2_inv: number[];
-            theta_a_max: number[];
+            q2_inv: [
+                number,
+                number,
+                number
+            ];
+            theta_a_max: [
+                number,
+                number,
+                number
+            ];
             /** @description Box of θ_a = [θ1, θ2, θ3] and θ_b = [θ4, θ5, θ6]. */
-            theta_a_min: number[];
-            theta_b_max: number[];
-            theta_b_min: number[];
+            theta_a_min: [
+                number,
+                number,
+                number
+            ];
+            theta_b_max: [
+                number,
+                number,
+                number
+            ];
+            theta_b_min: [
+                number,
+                number,
+                number
+            ];
         };
         /** @description A maneuver as written in a preset. */
         Maneuver: {
@@ -1617,10 +2291,22 @@ export interface components {
              * @description Initial Γ = γ0 I (scaled parameters).
              */
             gamma0: number;
-            k1: number[];
-            k2: number[];
+            k1: [
+                number,
+                number,
+                number
+            ];
+            k2: [
+                number,
+                number,
+                number
+            ];
             /** @description K4, 1/s (torque-error gain of ξ). */
-            k4: number[];
+            k4: [
+                number,
+                number,
+                number
+            ];
             /** Format: double */
             lambda_per_s: number;
             /**
@@ -1634,7 +2320,11 @@ export interface components {
              */
             observer_param: number;
             /** @description Q2⁻¹, N·m/rad (> 0). */
-            q2_inv: number[];
+            q2_inv: [
+                number,
+                number,
+                number
+            ];
             /**
              * Format: double
              * @description q3, 1/s: nonlinear-damping gain.
@@ -1642,10 +2332,26 @@ export interface components {
             q3: number;
             /** Format: double */
             r0: number;
-            theta_a_max: number[];
-            theta_a_min: number[];
-            theta_b_max: number[];
-            theta_b_min: number[];
+            theta_a_max: [
+                number,
+                number,
+                number
+            ];
+            theta_a_min: [
+                number,
+                number,
+                number
+            ];
+            theta_b_max: [
+                number,
+                number,
+                number
+            ];
+            theta_b_min: [
+                number,
+                number,
+                number
+            ];
             /**
              * Format: double
              * @description Torque scale τ_s / J_ii, rad/s².
@@ -1711,9 +2417,17 @@ export interface components {
              */
             gamma_per_s: number;
             /** @description Diagonal of `K_I`, N·m·s²/rad. */
-            k_i: number[];
+            k_i: [
+                number,
+                number,
+                number
+            ];
             /** @description Diagonal of `K_P`, N·m·s/rad. */
-            k_p?: number[] | null;
+            k_p?: [
+                number,
+                number,
+                number
+            ] | null;
             /**
              * Format: double
              * @description `λ`, 1/s.
@@ -1846,34 +2560,6 @@ export interface components {
             segments: components["schemas"]["SegmentInfo"][];
             t_s: number[];
         };
-        /** @description Progress of a running sweep. */
-        Progress: {
-            /**
-             * Format: int64
-             * @description Points of the shard with a row (including resumed ones).
-             */
-            done: number;
-            /**
-             * Format: double
-             * @description Estimated seconds left.
-             */
-            eta_s: number;
-            /**
-             * Format: double
-             * @description Points per second in this run.
-             */
-            rate_per_s: number;
-            /**
-             * Format: int64
-             * @description Points found already done in the existing output.
-             */
-            resumed: number;
-            /**
-             * Format: int64
-             * @description Points in the shard.
-             */
-            total: number;
-        };
         /**
          * @description Which parameter set the Lyapunov design projects onto.
          * @enum {string}
@@ -1890,16 +2576,32 @@ export interface components {
         Quantity3: {
             source: string;
             unit: string;
-            value: number[];
+            value: [
+                number,
+                number,
+                number
+            ];
         };
         /** @description Gains of the six PIDs. */
         RegularGains: {
             /** @description Attitude derivative gains on the body rates, N·m·s/rad. */
-            att_kd: number[];
+            att_kd: [
+                number,
+                number,
+                number
+            ];
             /** @description Attitude integral gains, N·m/(rad·s). */
-            att_ki: number[];
+            att_ki: [
+                number,
+                number,
+                number
+            ];
             /** @description Attitude proportional gains (roll, pitch, yaw), N·m/rad. */
-            att_kp: number[];
+            att_kp: [
+                number,
+                number,
+                number
+            ];
             /** Format: double */
             xy_kd: number;
             /** Format: double */
@@ -2202,7 +2904,14 @@ export interface components {
         SettingsCatalog: {
             /** @description The kinds `plant.actuator` takes. */
             actuators: components["schemas"]["ActuatorInfo"][];
+            /** @description The run configuration's own settings outside its sections (`seed`). */
+            run: components["schemas"]["SettingInfo"][];
             sections: components["schemas"]["Section"][];
+            /**
+             * @description The settings of one sub-rotation (`maneuver.segments[k]`); the
+             *     defaults are the sub-rotation an editor adds.
+             */
+            sub_rotation: components["schemas"]["SettingInfo"][];
             /**
              * @description The quantities of an inline vehicle file (`vehicle` of a run
              *     configuration), each written `{"value", "unit", "source"}` with
@@ -2347,7 +3056,11 @@ export interface components {
              * @description Body-fixed rotation axis a_f (normalised on validation). Reverse the
              *     axis to rotate the other way.
              */
-            axis: number[];
+            axis: [
+                number,
+                number,
+                number
+            ];
             /**
              * Format: double
              * @description Plateau speed ω_max, rad/s.
@@ -2357,8 +3070,36 @@ export interface components {
              * @description Angle accumulated in the acceleration, plateau and deceleration
              *     sections [θ_g1, θ_g2, θ_g3], rad. θ_g1, θ_g3 > 0, θ_g2 ≥ 0.
              */
-            theta_g_rad: number[];
+            theta_g_rad: [
+                number,
+                number,
+                number
+            ];
         };
+        /**
+         * @description A message of `/api/sweeps/{id}/events` (protocol v1, docs/API.md): the
+         *     job's state, sent on connecting and on every change; the server closes
+         *     the socket after the final one.
+         */
+        SweepEvent: {
+            error?: string | null;
+            /** @description The job's id. */
+            id: string;
+            progress: components["schemas"]["JobProgress"];
+            status: components["schemas"]["JobStatus"];
+            summary?: null | components["schemas"]["SweepSummary"];
+            type: components["schemas"]["SweepEventKind"];
+            /**
+             * Format: int64
+             * @description Protocol version (1).
+             */
+            v: number;
+        };
+        /**
+         * @description What a sweep event says happened.
+         * @enum {string}
+         */
+        SweepEventKind: "progress" | "done" | "cancelled" | "failed";
         /** @description Body of `POST /api/sweeps`. */
         SweepRequest: {
             /**
@@ -2451,8 +3192,11 @@ export interface components {
             elapsed_s: number;
             /** @description The Parquet copy ([`parquet_path`]), written when `complete`. */
             parquet_path?: string | null;
-            /** @description The output file. */
-            path: string;
+            /**
+             * @description The output file (left out where no file is named, as in the server's
+             *     job summaries, whose files are the job's downloads).
+             */
+            path?: string;
             /**
              * Format: double
              * @description Fraction of rows that passed the pre-screen.
@@ -2487,7 +3231,7 @@ export interface components {
              * @description Points in the job (the shard).
              */
             points: number;
-            progress?: null | components["schemas"]["Progress"];
+            progress: components["schemas"]["JobProgress"];
             shard: string;
             simulate: boolean;
             started_at?: string | null;
