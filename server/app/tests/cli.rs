@@ -385,3 +385,96 @@ fn a_closed_stdout_is_not_a_panic() {
         assert!(o.status.success(), "{args:?}: {} {err}", o.status);
     }
 }
+
+/// One blocking HTTP/1.1 GET: the status code and the body.
+fn http_get(addr: &str, path: &str) -> (u16, String) {
+    use std::io::{Read, Write};
+    let mut s = std::net::TcpStream::connect(addr).unwrap();
+    s.set_read_timeout(Some(std::time::Duration::from_secs(10)))
+        .unwrap();
+    write!(
+        s,
+        "GET {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n"
+    )
+    .unwrap();
+    let mut text = String::new();
+    s.read_to_string(&mut text).unwrap();
+    let status = text
+        .split(' ')
+        .nth(1)
+        .and_then(|c| c.parse().ok())
+        .unwrap_or_else(|| panic!("not an HTTP answer: {text:?}"));
+    let body = text.split_once("\r\n\r\n").map_or("", |(_, b)| b);
+    (status, body.to_string())
+}
+
+/// `aerobat serve` with no flags takes its configuration from the
+/// environment (as the container image does: AEROBAT_ADDR, AEROBAT_DATA_DIR,
+/// AEROBAT_WEB_DIR; no DATABASE_URL: SQLite in the data directory), and
+/// SIGTERM stops it cleanly: exit status 0 within 15 s.
+#[test]
+fn serve_takes_its_configuration_from_the_environment_and_stops_on_sigterm() {
+    use std::io::{BufRead, BufReader};
+    use std::process::Stdio;
+    use std::time::{Duration, Instant};
+
+    let dir = out_dir().join("serve-env");
+    let _ = std::fs::remove_dir_all(&dir);
+    let (data, web) = (dir.join("data"), dir.join("web"));
+    std::fs::create_dir_all(&web).unwrap();
+    std::fs::write(
+        web.join("index.html"),
+        "<!doctype html><p>from AEROBAT_WEB_DIR</p>",
+    )
+    .unwrap();
+    let mut child = aerobat()
+        .arg("serve")
+        .env("AEROBAT_ADDR", "127.0.0.1:0")
+        .env("AEROBAT_DATA_DIR", &data)
+        .env("AEROBAT_WEB_DIR", &web)
+        .env_remove("DATABASE_URL")
+        .env("RUST_LOG", "warn")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::inherit())
+        .spawn()
+        .unwrap();
+    let mut lines = BufReader::new(child.stdout.take().unwrap()).lines();
+    let line = lines.next().expect("the server printed nothing").unwrap();
+    let addr = line
+        .rsplit("http://")
+        .next()
+        .filter(|a| a.starts_with("127.0.0.1:") && !a.ends_with(":0"))
+        .unwrap_or_else(|| panic!("not listening on AEROBAT_ADDR: {line:?}"))
+        .trim()
+        .to_string();
+    std::thread::spawn(move || for _ in lines {});
+
+    let (status, body) = http_get(&addr, "/healthz");
+    assert_eq!(status, 200, "{body}");
+    let health: serde_json::Value = serde_json::from_str(&body).unwrap();
+    assert_eq!(health["status"], "ok", "{health}");
+    assert_eq!(health["database"], "sqlite", "{health}");
+    assert!(
+        data.join("aerobat.db").is_file(),
+        "no SQLite file in AEROBAT_DATA_DIR"
+    );
+    let (status, body) = http_get(&addr, "/");
+    assert_eq!(status, 200, "{body}");
+    assert!(body.contains("from AEROBAT_WEB_DIR"), "{body}");
+
+    let ok = Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .unwrap()
+        .success();
+    assert!(ok);
+    let deadline = Instant::now() + Duration::from_secs(15);
+    let st = loop {
+        if let Some(st) = child.try_wait().unwrap() {
+            break st;
+        }
+        assert!(Instant::now() < deadline, "no exit 15 s after SIGTERM");
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    assert!(st.success(), "exit status after SIGTERM: {st}");
+}
