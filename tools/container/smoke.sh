@@ -65,7 +65,9 @@ argv = (json.loads(sys.argv[1]) or []) + (json.loads(sys.argv[2]) or [])
 sys.stdout.write("".join(a + "\0" for a in argv))' "$(image_json Entrypoint)" "$(image_json Cmd)")
 [ ${#argv[@]} -gt 0 ] || fail "the image has no ENTRYPOINT or CMD"
 user=$(image_json User | python3 -c 'import json, sys; print(json.load(sys.stdin))')
-[ -n "$user" ] && [ "$user" != root ] && [ "$user" != 0 ] || fail "the image runs as root (USER '$user')"
+case "$user" in
+  "" | root | root:* | 0 | 0:*) fail "the image runs as root (USER '$user')" ;;
+esac
 healthcheck=$(image_json Healthcheck)
 grep -q '/healthz' <<<"$healthcheck" || fail "no HEALTHCHECK on /healthz: $healthcheck"
 log "entrypoint: ${argv[*]} (user $user)"
