@@ -78,6 +78,9 @@ export class ComparePanel {
       });
       return h('label', { for: `bake-ctrl-${k}` }, box, ` ${k}${k === current ? ' (editor gains)' : ''}`);
     });
+    // The seed's range is the run's own (GET /api/settings `run`).
+    const seedSetting = this.app.settings?.run.find((x) => x.name === 'seed');
+    const seedRange = seedSetting?.type === 'integer' ? seedSetting : undefined;
     const num = (id: string, label: string, value: number, min: number, max: number, set: (v: number) => void) => {
       const input = h('input', { type: 'number', id, min: String(min), max: String(max), step: '1', value: String(value) });
       input.addEventListener('change', () => set(Number(input.value)));
@@ -97,7 +100,7 @@ export class ComparePanel {
         'div.row',
         {},
         num('bake-runs', `runs per controller (1–${limits.max_runs})`, this.runs, 1, limits.max_runs, (v) => (this.runs = v)),
-        num('bake-seed', 'first seed', this.seed, 0, 2 ** 31, (v) => (this.seed = v)),
+        num('bake-seed', 'first seed', this.seed, seedRange?.min ?? 0, seedRange?.max ?? 0, (v) => (this.seed = v)),
         sel('bake-plant', 'plant', limits.plants, this.plant, (v) => (this.plant = v)),
         sel('bake-sensors', 'sensors', limits.sensors, this.sensors, (v) => (this.sensors = v)),
       ),
