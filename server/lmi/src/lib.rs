@@ -15,10 +15,12 @@ mod diagnosis;
 mod error;
 mod formulation;
 mod grid;
+mod merge;
 mod model;
 mod optimizer;
 pub mod parquet_out;
 mod sdp;
+mod shard_env;
 mod sweep;
 mod verify;
 
@@ -35,11 +37,16 @@ pub use error::{LmiError, LmiResult};
 pub use grid::{
     Axis, BoundsSettings, Grid, GridAxes, GridCoords, GridFile, MAX_AXIS_POINTS, VehicleInfo,
 };
+pub use merge::{
+    Assumptions, MANIFEST_FORMAT, MergeSummary, ShardManifest, merge_shards, shard_csv,
+    shard_manifest_path, shard_stem, write_manifest,
+};
 pub use model::{CertificateInput, SCALE, flip_jacobian, flip_jacobian_sym};
 pub use optimizer::{
     GainPoint, Method, Plant, PointStatus, SubproblemSettings, SubproblemSolution, solve_subproblem,
 };
 pub use parquet_out::{csv_to_parquet, read_parquet, write_parquet};
+pub use shard_env::{SHARD_COUNT_VAR, shard_from_env};
 pub use sweep::{
     BestPoint, COLUMNS, PointHook, Progress, Shard, StatusCounts, SweepOptions, SweepRow,
     SweepSummary, parquet_path, read_sweep, run_sweep,

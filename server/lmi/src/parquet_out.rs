@@ -13,8 +13,11 @@
 //! Schema (one column per CSV column, same names and order): `index`
 //! INT64; `k_i_1..3`, `lambda_per_s`, `gamma_per_s` required DOUBLE;
 //! `status`, `detail` required UTF8; `k_p_1` … `overshoot` optional DOUBLE
-//! (null where the CSV is empty); hook columns (e.g. `rho_sim_rad`,
-//! `crashed`) required UTF8, verbatim. The CSV's first line (grid name,
+//! (null where the CSV is empty); the simulate hook's columns typed
+//! ([`hook_kind`]): `rho_sim_rad` optional DOUBLE, `crashed` optional
+//! BOOLEAN (null where the CSV has no number or `true`/`false`, e.g. an
+//! unsolved point or a flight that failed to start, `error: …` in the CSV);
+//! any other hook column required UTF8, verbatim. The CSV's first line (grid name,
 //! fingerprint, shard) is the key-value metadata `aerobat.sweep.header`.
 //! Uncompressed (the `parquet` crate is built without codecs, see
 //! docs/lmi.md), one row group per 65,536 rows.
@@ -23,7 +26,7 @@ use std::fs::File;
 use std::path::Path;
 use std::sync::Arc;
 
-use parquet::data_type::{ByteArray, ByteArrayType, DoubleType, Int64Type};
+use parquet::data_type::{BoolType, ByteArray, ByteArrayType, DoubleType, Int64Type};
 use parquet::file::metadata::KeyValue;
 use parquet::file::properties::WriterProperties;
 use parquet::file::reader::{FileReader, SerializedFileReader};
@@ -62,15 +65,30 @@ enum Kind {
     Double,
     Text,
     OptDouble,
+    /// A hook column holding a number as text (null when not a number).
+    HookDouble,
+    /// A hook column holding `true`/`false` (null otherwise).
+    HookBool,
 }
 
-fn kind_of(i: usize) -> Kind {
+/// The Parquet type of a hook column, by name: the simulate hook's
+/// `rho_sim_rad` (ρ_sim (2.75), rad) is a DOUBLE and `crashed` a BOOLEAN;
+/// other hook columns stay text.
+fn hook_kind(name: &str) -> Kind {
+    match name {
+        "rho_sim_rad" => Kind::HookDouble,
+        "crashed" => Kind::HookBool,
+        _ => Kind::Text,
+    }
+}
+
+fn kind_of(columns: &[String], i: usize) -> Kind {
     match i {
         0 => Kind::Index,
         1..=5 => Kind::Double,
         6 | 7 => Kind::Text,
         8..=18 => Kind::OptDouble,
-        _ => Kind::Text,
+        _ => hook_kind(columns.get(i).map_or("", String::as_str)),
     }
 }
 
@@ -78,10 +96,11 @@ fn message_type(columns: &[String]) -> String {
     let mut s = String::from("message aerobat_sweep {\n");
     for (i, c) in columns.iter().enumerate() {
         let name = sanitize(c);
-        let line = match kind_of(i) {
+        let line = match kind_of(columns, i) {
             Kind::Index => format!("  required int64 {name};\n"),
             Kind::Double => format!("  required double {name};\n"),
-            Kind::OptDouble => format!("  optional double {name};\n"),
+            Kind::OptDouble | Kind::HookDouble => format!("  optional double {name};\n"),
+            Kind::HookBool => format!("  optional boolean {name};\n"),
             Kind::Text => format!("  required binary {name} (UTF8);\n"),
         };
         s.push_str(&line);
@@ -180,7 +199,7 @@ pub fn write_parquet(
         let mut rg = w.next_row_group().map_err(pq_err(&tmp))?;
         let mut i = 0usize;
         while let Some(mut col) = rg.next_column().map_err(pq_err(&tmp))? {
-            match kind_of(i) {
+            match kind_of(columns, i) {
                 Kind::Index => {
                     let v: Vec<i64> = chunk
                         .iter()
@@ -201,6 +220,37 @@ pub fn write_parquet(
                     let def: Vec<i16> = all.iter().map(|v| i16::from(v.is_some())).collect();
                     let v: Vec<f64> = all.into_iter().flatten().collect();
                     col.typed::<DoubleType>()
+                        .write_batch(&v, Some(&def), None)
+                        .map_err(pq_err(&tmp))?;
+                }
+                Kind::HookDouble => {
+                    let all: Vec<Option<f64>> = chunk
+                        .iter()
+                        .map(|r| {
+                            text_value(r, i)
+                                .parse::<f64>()
+                                .ok()
+                                .filter(|x| x.is_finite())
+                        })
+                        .collect();
+                    let def: Vec<i16> = all.iter().map(|v| i16::from(v.is_some())).collect();
+                    let v: Vec<f64> = all.into_iter().flatten().collect();
+                    col.typed::<DoubleType>()
+                        .write_batch(&v, Some(&def), None)
+                        .map_err(pq_err(&tmp))?;
+                }
+                Kind::HookBool => {
+                    let all: Vec<Option<bool>> = chunk
+                        .iter()
+                        .map(|r| match text_value(r, i).as_str() {
+                            "true" => Some(true),
+                            "false" => Some(false),
+                            _ => None,
+                        })
+                        .collect();
+                    let def: Vec<i16> = all.iter().map(|v| i16::from(v.is_some())).collect();
+                    let v: Vec<bool> = all.into_iter().flatten().collect();
+                    col.typed::<BoolType>()
                         .write_batch(&v, Some(&def), None)
                         .map_err(pq_err(&tmp))?;
                 }
@@ -235,7 +285,9 @@ pub fn csv_to_parquet(csv: &Path, parquet: &Path) -> LmiResult<u64> {
 }
 
 /// Reads a Parquet file written by [`write_parquet`]: the header line, the
-/// column names and the rows, in file order.
+/// column names and the rows, in file order. Typed hook columns come back
+/// as the CSV writes them (`{}` of the number, `true`/`false`), nulls as
+/// empty text.
 pub fn read_parquet(path: &Path) -> LmiResult<(String, Vec<String>, Vec<SweepRow>)> {
     let file = File::open(path).map_err(io_err(path))?;
     let reader = SerializedFileReader::new(file).map_err(pq_err(path))?;
@@ -271,6 +323,9 @@ pub fn read_parquet(path: &Path) -> LmiResult<(String, Vec<String>, Vec<SweepRow
         let req = |i: usize| dbl(i)?.ok_or_else(malformed);
         let text = |i: usize| match f.get(i) {
             Some(Field::Str(s)) => Ok(s.clone()),
+            Some(Field::Double(v)) if i >= COLUMNS.len() => Ok(format!("{v}")),
+            Some(Field::Bool(b)) if i >= COLUMNS.len() => Ok(format!("{b}")),
+            Some(Field::Null) if i >= COLUMNS.len() => Ok(String::new()),
             _ => Err(malformed()),
         };
         let index = match f.first() {

@@ -260,7 +260,7 @@ fn io_err(path: &Path) -> impl Fn(std::io::Error) -> LmiError + '_ {
     }
 }
 
-fn header_line(grid: &Grid, shard: Shard) -> String {
+pub(crate) fn header_line(grid: &Grid, shard: Shard) -> String {
     format!(
         "# aerobat-lmi sweep v1 grid={} fingerprint={} shard={}/{} points={}",
         grid.file.name.replace(char::is_whitespace, "_"),
@@ -393,7 +393,7 @@ impl SweepRow {
 /// Reads the rows of an existing sweep file whose first two lines must be
 /// `header` and `columns`. Returns the rows and the byte length of the
 /// valid prefix (a torn or malformed *last* line is not part of it).
-fn read_existing(
+pub(crate) fn read_existing(
     path: &Path,
     header: &str,
     columns: &str,
@@ -470,7 +470,7 @@ pub fn read_sweep(path: &Path) -> LmiResult<(String, Vec<String>, Vec<SweepRow>)
     Ok((header, columns, rows))
 }
 
-fn summarize(grid: &Grid, rows: &[SweepRow]) -> (StatusCounts, f64, Option<BestPoint>) {
+pub(crate) fn summarize(grid: &Grid, rows: &[SweepRow]) -> (StatusCounts, f64, Option<BestPoint>) {
     let mut c = StatusCounts::default();
     let mut best: Option<&SweepRow> = None;
     for r in rows {

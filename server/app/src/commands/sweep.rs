@@ -1,57 +1,196 @@
 //! `aerobat sweep --grid assets/grids/table-3-1.toml --maneuver <preset> --out DIR
-//! [--shard i/n] [--simulate] [--plant rotor]`: the Chapter 3 optimizer over a
-//! grid (aerobat-lmi), streamed to `DIR/sweep.csv`, resumable after a kill.
-//! With `--simulate` every solution is also flown on the chosen plant and its
+//! [--shard i/n | --shard auto [--shard-count N]] [--simulate] [--plant rotor]`:
+//! the Chapter 3 optimizer over a grid (aerobat-lmi), streamed to
+//! `DIR/sweep.csv` (the whole grid) or `DIR/sweep-shard-IIII-of-NNNN.csv`
+//! (one shard, [`aerobat_lmi::shard_stem`]), resumable after a kill. With
+//! `--simulate` every solution is also flown on the chosen plant and its
 //! ρ_sim (a simulation) is written next to ρ_bound (a bound), as the seed's
-//! Figs. 3.1–3.2.
+//! Figs. 3.1–3.2. `--shard auto` reads the shard from a Slurm job array's or
+//! a Kubernetes Indexed Job's environment ([`aerobat_lmi::shard_from_env`]).
+//!
+//! - `aerobat sweep merge DIR… --out OUT`: the shards of one sweep merged
+//!   into `OUT/sweep.csv`, `OUT/sweep.parquet` (byte for byte a
+//!   single-machine sweep's) and `OUT/summary.json`
+//!   ([`aerobat_lmi::merge_shards`]).
+//! - `aerobat sweep slurm … --shards N (--emit job.sbatch | --submit)`: a
+//!   Slurm job array over the shards and a merge job after it
+//!   ([`crate::server::slurm`]).
 //!
 //! The hook that flies the points is [`aerobat_analysis::sweep`], shared with
 //! the server's sweep jobs: the flight flown for ρ_sim ends
 //! [`SWEEP_SETTLE_S`](aerobat_analysis::sweep::SWEEP_SETTLE_S) after the
 //! maneuver unless `--full-settle` (ρ_sim (2.75) is bit-for-bit the same).
 
-use std::path::PathBuf;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use aerobat_analysis::sweep::SimulateHook;
-use aerobat_lmi::{Grid, PointHook, Shard, SweepOptions, run_sweep};
+use aerobat_lmi::{
+    Grid, PointHook, Shard, ShardManifest, SweepOptions, merge_shards, run_sweep, shard_csv,
+    shard_from_env, write_manifest,
+};
+use clap::ValueEnum;
 
 use super::simulate::SimulateArgs;
 use super::{CliError, PlantArg, SummaryArg, apply_overrides, load_config};
+use crate::server::slurm;
 
 #[derive(Debug, clap::Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
 pub struct SweepArgs {
+    #[command(subcommand)]
+    pub command: Option<SweepCommand>,
+    #[command(flatten)]
+    pub run: SweepRunArgs,
+}
+
+#[derive(Debug, clap::Subcommand)]
+pub enum SweepCommand {
+    /// Merge the shards of one sweep (in one or more directories) into one
+    /// CSV, one Parquet file and the global summary.
+    Merge(MergeArgs),
+    /// Write (or submit) a Slurm job array over the shards and a merge job
+    /// that runs after it.
+    Slurm(SlurmArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct SweepRunArgs {
     /// Grid file (TOML), e.g. assets/grids/table-3-1.toml.
-    #[arg(long)]
-    pub grid: PathBuf,
+    #[arg(long, required = true)]
+    pub grid: Option<PathBuf>,
     /// Maneuver preset flown by `--simulate`.
-    #[arg(long)]
-    pub maneuver: PathBuf,
-    /// Output directory (created); results go to DIR/sweep.csv.
-    #[arg(long)]
-    pub out: PathBuf,
-    /// Part of the grid, i/n (1-based).
+    #[arg(long, required = true)]
+    pub maneuver: Option<PathBuf>,
+    /// Output directory (created, may be shared by the shards); results go
+    /// to DIR/sweep.csv (1/1) or DIR/sweep-shard-IIII-of-NNNN.csv.
+    #[arg(long, required = true)]
+    pub out: Option<PathBuf>,
+    /// Part of the grid, i/n (1-based), or `auto`: from the scheduler's
+    /// environment (SLURM_ARRAY_TASK_ID…, JOB_COMPLETION_INDEX).
     #[arg(long, default_value = "1/1")]
     pub shard: String,
+    /// Number of shards for `--shard auto` (a Kubernetes Indexed Job's
+    /// completions; with Slurm the task ID is then the 0-based shard index).
+    #[arg(long)]
+    pub shard_count: Option<u64>,
+    #[command(flatten)]
+    pub flight: FlightArgs,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+}
+
+/// How the points are flown (shared by a sweep and its Slurm jobs).
+#[derive(Debug, Clone, clap::Args)]
+pub struct FlightArgs {
     /// Fly every solution and record ρ_sim.
     #[arg(long)]
     pub simulate: bool,
     /// Plant for `--simulate`.
     #[arg(long, value_enum, default_value = "rotor")]
     pub plant: PlantArg,
-    /// Worker threads (default: all cores).
-    #[arg(long)]
-    pub threads: Option<usize>,
     /// Fly the preset's whole settle after the maneuver (default: cut to
     /// 0.5 s; ρ_sim is the same either way).
     #[arg(long)]
     pub full_settle: bool,
 }
 
+#[derive(Debug, clap::Args)]
+pub struct MergeArgs {
+    /// Directories holding the shards (their sweep-shard-*.json and .csv).
+    #[arg(required = true)]
+    pub dirs: Vec<PathBuf>,
+    /// Output directory: sweep.csv, sweep.parquet, summary.json.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+#[derive(Debug, clap::Args)]
+pub struct SlurmArgs {
+    /// Grid file (TOML).
+    #[arg(long)]
+    pub grid: PathBuf,
+    /// Maneuver preset.
+    #[arg(long)]
+    pub maneuver: PathBuf,
+    /// Shared output directory of the shards (on a file system every node
+    /// sees); the merge goes to DIR/merged unless `--merge-out`.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Where the merge job writes (default DIR/merged).
+    #[arg(long)]
+    pub merge_out: Option<PathBuf>,
+    /// Array tasks (shards), 1 to 100000.
+    #[arg(long)]
+    pub shards: u32,
+    /// Slurm partition.
+    #[arg(long)]
+    pub partition: Option<String>,
+    /// Time limit of each task (Slurm syntax, e.g. 02:00:00).
+    #[arg(long)]
+    pub time: Option<String>,
+    /// CPUs per task (the task's worker threads), 1 to 256.
+    #[arg(long, default_value_t = 1)]
+    pub cpus_per_task: u32,
+    #[command(flatten)]
+    pub flight: FlightArgs,
+    /// Write the array job script here (and the merge job next to it,
+    /// `<stem>-merge.sbatch`).
+    #[arg(long)]
+    pub emit: Option<PathBuf>,
+    /// Submit both with sbatch (the scripts go to `--emit`, or DIR/job.sbatch).
+    #[arg(long)]
+    pub submit: bool,
+    /// The `aerobat` binary the tasks run (default: this one).
+    #[arg(long)]
+    pub aerobat: Option<PathBuf>,
+}
+
 pub fn run(a: &SweepArgs) -> Result<(), CliError> {
-    let grid = Grid::from_path(&a.grid)
-        .map_err(|e| CliError::Input(format!("--grid {}: {e}", a.grid.display())))?;
-    let shard = Shard::parse(&a.shard).map_err(|e| CliError::Input(format!("--shard: {e}")))?;
+    match &a.command {
+        Some(SweepCommand::Merge(m)) => merge(m),
+        Some(SweepCommand::Slurm(s)) => slurm_jobs(s),
+        None => sweep(&a.run),
+    }
+}
+
+fn required<'a>(v: &'a Option<PathBuf>, flag: &str) -> Result<&'a Path, CliError> {
+    v.as_deref()
+        .ok_or_else(|| CliError::Input(format!("{flag} is required")))
+}
+
+/// FNV-1a of `text` (16 hex digits).
+fn fingerprint(text: &str) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in text.bytes() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    format!("{h:016x}")
+}
+
+fn sweep(a: &SweepRunArgs) -> Result<(), CliError> {
+    let (grid_path, maneuver, out_dir) = (
+        required(&a.grid, "--grid")?,
+        required(&a.maneuver, "--maneuver")?,
+        required(&a.out, "--out")?,
+    );
+    let grid = Grid::from_path(grid_path)
+        .map_err(|e| CliError::Input(format!("--grid {}: {e}", grid_path.display())))?;
+    let shard = if a.shard.trim() == "auto" {
+        let env: BTreeMap<String, String> = std::env::vars().collect();
+        shard_from_env(&env, a.shard_count)
+            .map_err(|e| CliError::Input(format!("--shard auto: {e}")))?
+    } else {
+        if a.shard_count.is_some() {
+            return Err(CliError::Input(
+                "--shard-count goes with --shard auto only".into(),
+            ));
+        }
+        Shard::parse(&a.shard).map_err(|e| CliError::Input(format!("--shard: {e}")))?
+    };
     let threads = a
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, usize::from));
@@ -60,11 +199,11 @@ pub fn run(a: &SweepArgs) -> Result<(), CliError> {
             "--threads: {threads} is not allowed (allowed: 1 to 256)"
         )));
     }
-    let mut base = load_config(&a.maneuver)?;
+    let mut base = load_config(maneuver)?;
     let overrides = SimulateArgs {
-        preset: a.maneuver.clone(),
+        preset: maneuver.to_path_buf(),
         vehicle: None,
-        plant: Some(a.plant),
+        plant: Some(a.flight.plant),
         sensors: None,
         seed: None,
         consecutive: None,
@@ -73,10 +212,26 @@ pub fn run(a: &SweepArgs) -> Result<(), CliError> {
     };
     apply_overrides(&mut base, &overrides)?;
     base.resolve()?;
-    std::fs::create_dir_all(&a.out)
-        .map_err(|e| CliError::Failure(format!("--out {}: {e}", a.out.display())))?;
-    let out = a.out.join("sweep.csv");
-    let hook = SimulateHook::new(base, a.full_settle);
+    std::fs::create_dir_all(out_dir)
+        .map_err(|e| CliError::Failure(format!("--out {}: {e}", out_dir.display())))?;
+    let out = shard_csv(out_dir, shard);
+    let config_json = serde_json::to_string(&base).map_err(|e| CliError::Failure(e.to_string()))?;
+    let hook = SimulateHook::new(base, a.flight.full_settle);
+    let hook_ref = a.flight.simulate.then_some(&hook as &dyn PointHook);
+    let mut columns: Vec<String> = aerobat_lmi::COLUMNS.iter().map(|c| c.to_string()).collect();
+    if let Some(h) = hook_ref {
+        columns.extend(h.columns());
+    }
+    // what the points are flown with: a merge refuses shards that differ
+    let run = serde_json::json!({
+        "maneuver": maneuver.file_name().map(|n| n.to_string_lossy().into_owned()),
+        "maneuver_fingerprint": fingerprint(&config_json),
+        "plant": a.flight.plant.to_possible_value().map(|v| v.get_name().to_string()),
+        "simulate": a.flight.simulate,
+        "full_settle": a.flight.full_settle,
+    });
+    write_manifest(out_dir, &ShardManifest::new(&grid, shard, columns, run))
+        .map_err(|e| CliError::Failure(e.to_string()))?;
     let opts = SweepOptions {
         threads,
         shard,
@@ -89,18 +244,129 @@ pub fn run(a: &SweepArgs) -> Result<(), CliError> {
             p.done, p.total, p.resumed, p.rate_per_s, p.eta_s
         );
     };
-    let summary = run_sweep(
-        &grid,
-        &out,
-        &opts,
-        a.simulate.then_some(&hook as &dyn PointHook),
-        &mut report,
-    )
-    .map_err(|e| CliError::Failure(e.to_string()))?;
+    let summary = run_sweep(&grid, &out, &opts, hook_ref, &mut report)
+        .map_err(|e| CliError::Failure(e.to_string()))?;
     outln!(
         "{}",
         serde_json::to_string_pretty(&summary).map_err(|e| CliError::Failure(e.to_string()))?
     );
     eprintln!("wrote {}", out.display());
+    Ok(())
+}
+
+fn merge(m: &MergeArgs) -> Result<(), CliError> {
+    let summary = merge_shards(&m.dirs, &m.out).map_err(|e| match e {
+        aerobat_lmi::LmiError::BadInput { .. } | aerobat_lmi::LmiError::ResumeMismatch { .. } => {
+            CliError::Input(e.to_string())
+        }
+        other => CliError::Failure(other.to_string()),
+    })?;
+    outln!(
+        "{}",
+        serde_json::to_string_pretty(&summary).map_err(|e| CliError::Failure(e.to_string()))?
+    );
+    eprintln!(
+        "wrote {}, {} and {}",
+        summary.csv.display(),
+        summary.parquet.display(),
+        m.out.join("summary.json").display()
+    );
+    Ok(())
+}
+
+fn absolute(p: &Path, flag: &str) -> Result<PathBuf, CliError> {
+    std::fs::canonicalize(p).map_err(|e| CliError::Input(format!("{flag} {}: {e}", p.display())))
+}
+
+fn slurm_jobs(s: &SlurmArgs) -> Result<(), CliError> {
+    if s.shards == 0 || s.shards > 100_000 {
+        return Err(CliError::Input(format!(
+            "--shards: {} is not allowed (allowed: 1 to 100000)",
+            s.shards
+        )));
+    }
+    if s.cpus_per_task == 0 || s.cpus_per_task > 256 {
+        return Err(CliError::Input(format!(
+            "--cpus-per-task: {} is not allowed (allowed: 1 to 256)",
+            s.cpus_per_task
+        )));
+    }
+    if s.emit.is_none() && !s.submit {
+        return Err(CliError::Input(
+            "give --emit job.sbatch (write the scripts) or --submit (and submit them)".into(),
+        ));
+    }
+    // the tasks read these on the nodes: check them here, once
+    let grid = Grid::from_path(&s.grid)
+        .map_err(|e| CliError::Input(format!("--grid {}: {e}", s.grid.display())))?;
+    load_config(&s.maneuver)?;
+    std::fs::create_dir_all(&s.out)
+        .map_err(|e| CliError::Failure(format!("--out {}: {e}", s.out.display())))?;
+    let out = absolute(&s.out, "--out")?;
+    let merge_out = match &s.merge_out {
+        Some(p) => std::path::absolute(p)
+            .map_err(|e| CliError::Input(format!("--merge-out {}: {e}", p.display())))?,
+        None => out.join("merged"),
+    };
+    let aerobat = match &s.aerobat {
+        Some(p) => absolute(p, "--aerobat")?,
+        None => std::env::current_exe()
+            .map_err(|e| CliError::Failure(format!("finding this binary: {e}")))?,
+    };
+    let job = slurm::ArrayJob {
+        aerobat,
+        grid: absolute(&s.grid, "--grid")?,
+        maneuver: absolute(&s.maneuver, "--maneuver")?,
+        out: out.clone(),
+        merge_out: merge_out.clone(),
+        shards: s.shards,
+        simulate: s.flight.simulate.then(|| {
+            s.flight
+                .plant
+                .to_possible_value()
+                .map(|v| v.get_name().to_string())
+                .unwrap_or_default()
+        }),
+        full_settle: s.flight.full_settle,
+        partition: s.partition.clone(),
+        time: s.time.clone(),
+        cpus_per_task: s.cpus_per_task,
+        name: format!(
+            "aerobat-sweep-{}",
+            grid.file.name.replace(char::is_whitespace, "_")
+        ),
+    };
+    let script = s.emit.clone().unwrap_or_else(|| out.join("job.sbatch"));
+    let merge = slurm::write_scripts(&job, &script)
+        .map_err(|e| CliError::Failure(format!("writing {}: {e}", script.display())))?;
+    outln!(
+        "wrote {} (array of {} tasks over {} points) and {} (the merge)",
+        script.display(),
+        s.shards,
+        grid.len(),
+        merge.display()
+    );
+    if !s.submit {
+        outln!(
+            "submit them with:\n  jid=$(sbatch --parsable {})\n  sbatch --dependency=afterok:$jid {}",
+            slurm::sh_quote(&script.display().to_string()),
+            slurm::sh_quote(&merge.display().to_string())
+        );
+        outln!(
+            "a task that failed or was cancelled resumes alone: sbatch --array=ID {}",
+            slurm::sh_quote(&script.display().to_string())
+        );
+        return Ok(());
+    }
+    let (a, m) = slurm::submit(&script, &merge).map_err(|e| CliError::Failure(format!("{e:#}")))?;
+    outln!(
+        "submitted array job {a} ({} tasks) and merge job {m} (after it)",
+        s.shards
+    );
+    out!("{}", slurm::follow_lines(&[&a, &m]));
+    outln!(
+        "merged results: {}/sweep.csv, sweep.parquet, summary.json",
+        merge_out.display()
+    );
     Ok(())
 }

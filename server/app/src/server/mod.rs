@@ -23,6 +23,7 @@ pub mod render;
 pub mod routes;
 pub mod schema;
 pub mod schema_ranges;
+pub mod slurm;
 pub mod state;
 pub mod store;
 pub mod sweeps;
