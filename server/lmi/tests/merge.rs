@@ -72,8 +72,11 @@ impl PointHook for SimLike {
     fn evaluate(&self, index: u64, _p: &GainPoint, s: &SubproblemSolution) -> Vec<String> {
         match s.f0 {
             None => vec![String::new(), String::new()],
-            Some(_) if index % 7 == 0 => vec![String::new(), "error: plant".into()],
-            Some(f) => vec![format!("{}", f / 3.0), format!("{}", index % 3 == 0)],
+            Some(_) if index.is_multiple_of(7) => vec![String::new(), "error: plant".into()],
+            Some(f) => vec![
+                format!("{}", f / 3.0),
+                format!("{}", index.is_multiple_of(3)),
+            ],
         }
     }
 }

@@ -60,8 +60,8 @@ pub struct SweepRunArgs {
     /// Grid file (TOML), e.g. assets/grids/table-3-1.toml.
     #[arg(long, required = true)]
     pub grid: Option<PathBuf>,
-    /// Maneuver preset flown by `--simulate`.
-    #[arg(long, required = true)]
+    /// Maneuver preset flown by `--simulate` (needed with it only).
+    #[arg(long, required_if_eq("simulate", "true"))]
     pub maneuver: Option<PathBuf>,
     /// Output directory (created, may be shared by the shards); results go
     /// to DIR/sweep.csv (1/1) or DIR/sweep-shard-IIII-of-NNNN.csv.
@@ -112,9 +112,9 @@ pub struct SlurmArgs {
     /// Grid file (TOML).
     #[arg(long)]
     pub grid: PathBuf,
-    /// Maneuver preset.
-    #[arg(long)]
-    pub maneuver: PathBuf,
+    /// Maneuver preset (needed with `--simulate` only).
+    #[arg(long, required_if_eq("simulate", "true"))]
+    pub maneuver: Option<PathBuf>,
     /// Shared output directory of the shards (on a file system every node
     /// sees); the merge goes to DIR/merged unless `--merge-out`.
     #[arg(long)]
@@ -172,11 +172,7 @@ fn fingerprint(text: &str) -> String {
 }
 
 fn sweep(a: &SweepRunArgs) -> Result<(), CliError> {
-    let (grid_path, maneuver, out_dir) = (
-        required(&a.grid, "--grid")?,
-        required(&a.maneuver, "--maneuver")?,
-        required(&a.out, "--out")?,
-    );
+    let (grid_path, out_dir) = (required(&a.grid, "--grid")?, required(&a.out, "--out")?);
     let grid = Grid::from_path(grid_path)
         .map_err(|e| CliError::Input(format!("--grid {}: {e}", grid_path.display())))?;
     let shard = if a.shard.trim() == "auto" {
@@ -199,37 +195,49 @@ fn sweep(a: &SweepRunArgs) -> Result<(), CliError> {
             "--threads: {threads} is not allowed (allowed: 1 to 256)"
         )));
     }
-    let mut base = load_config(maneuver)?;
-    let overrides = SimulateArgs {
-        preset: maneuver.to_path_buf(),
-        vehicle: None,
-        plant: Some(a.flight.plant),
-        sensors: None,
-        seed: None,
-        consecutive: None,
-        out: None,
-        summary: SummaryArg::Table,
+    let flown = match &a.maneuver {
+        Some(maneuver) => {
+            let mut base = load_config(maneuver)?;
+            let overrides = SimulateArgs {
+                preset: maneuver.clone(),
+                vehicle: None,
+                plant: Some(a.flight.plant),
+                sensors: None,
+                seed: None,
+                consecutive: None,
+                out: None,
+                summary: SummaryArg::Table,
+            };
+            apply_overrides(&mut base, &overrides)?;
+            base.resolve()?;
+            let json =
+                serde_json::to_string(&base).map_err(|e| CliError::Failure(e.to_string()))?;
+            Some((maneuver, fingerprint(&json), base))
+        }
+        None => None,
     };
-    apply_overrides(&mut base, &overrides)?;
-    base.resolve()?;
     std::fs::create_dir_all(out_dir)
         .map_err(|e| CliError::Failure(format!("--out {}: {e}", out_dir.display())))?;
     let out = shard_csv(out_dir, shard);
-    let config_json = serde_json::to_string(&base).map_err(|e| CliError::Failure(e.to_string()))?;
-    let hook = SimulateHook::new(base, a.flight.full_settle);
-    let hook_ref = a.flight.simulate.then_some(&hook as &dyn PointHook);
-    let mut columns: Vec<String> = aerobat_lmi::COLUMNS.iter().map(|c| c.to_string()).collect();
-    if let Some(h) = hook_ref {
-        columns.extend(h.columns());
-    }
     // what the points are flown with: a merge refuses shards that differ
     let run = serde_json::json!({
-        "maneuver": maneuver.file_name().map(|n| n.to_string_lossy().into_owned()),
-        "maneuver_fingerprint": fingerprint(&config_json),
+        "maneuver": flown.as_ref().and_then(|(m, _, _)| m.file_name()).map(|n| n.to_string_lossy().into_owned()),
+        "maneuver_fingerprint": flown.as_ref().map(|(_, f, _)| f.clone()),
         "plant": a.flight.plant.to_possible_value().map(|v| v.get_name().to_string()),
         "simulate": a.flight.simulate,
         "full_settle": a.flight.full_settle,
     });
+    let hook = match flown {
+        Some((_, _, base)) if a.flight.simulate => {
+            Some(SimulateHook::new(base, a.flight.full_settle))
+        }
+        _ => None,
+    };
+    let hook_ref = hook.as_ref().map(|h| h as &dyn PointHook);
+    let mut columns: Vec<String> = aerobat_lmi::COLUMNS.iter().map(|c| c.to_string()).collect();
+    if let Some(h) = hook_ref {
+        columns.extend(h.columns());
+    }
     write_manifest(out_dir, &ShardManifest::new(&grid, shard, columns, run))
         .map_err(|e| CliError::Failure(e.to_string()))?;
     let opts = SweepOptions {
@@ -299,7 +307,9 @@ fn slurm_jobs(s: &SlurmArgs) -> Result<(), CliError> {
     // the tasks read these on the nodes: check them here, once
     let grid = Grid::from_path(&s.grid)
         .map_err(|e| CliError::Input(format!("--grid {}: {e}", s.grid.display())))?;
-    load_config(&s.maneuver)?;
+    if let Some(m) = &s.maneuver {
+        load_config(m)?;
+    }
     std::fs::create_dir_all(&s.out)
         .map_err(|e| CliError::Failure(format!("--out {}: {e}", s.out.display())))?;
     let out = absolute(&s.out, "--out")?;
@@ -316,7 +326,10 @@ fn slurm_jobs(s: &SlurmArgs) -> Result<(), CliError> {
     let job = slurm::ArrayJob {
         aerobat,
         grid: absolute(&s.grid, "--grid")?,
-        maneuver: absolute(&s.maneuver, "--maneuver")?,
+        maneuver: match &s.maneuver {
+            Some(m) => Some(absolute(m, "--maneuver")?),
+            None => None,
+        },
         out: out.clone(),
         merge_out: merge_out.clone(),
         shards: s.shards,

@@ -95,6 +95,38 @@ pub struct ServeArgs {
     /// Worker threads of a running sweep (default: the CPU count).
     #[arg(long, env = "AEROBAT_SWEEP_THREADS")]
     pub sweep_threads: Option<usize>,
+    /// Where sweep jobs run: in this process, or as Slurm job arrays
+    /// (sbatch, squeue, sacct on PATH; the data directory on a file system
+    /// the nodes share).
+    #[arg(
+        long,
+        env = "AEROBAT_SWEEP_BACKEND",
+        value_enum,
+        default_value = "in-process"
+    )]
+    pub sweep_backend: SweepBackendArg,
+    /// Slurm backend: array tasks per sweep job (1 to 100000).
+    #[arg(long, env = "AEROBAT_SLURM_SHARDS", default_value_t = 4)]
+    pub slurm_shards: u32,
+    /// Slurm backend: partition.
+    #[arg(long, env = "AEROBAT_SLURM_PARTITION")]
+    pub slurm_partition: Option<String>,
+    /// Slurm backend: time limit of each task (e.g. 02:00:00).
+    #[arg(long, env = "AEROBAT_SLURM_TIME")]
+    pub slurm_time: Option<String>,
+    /// Slurm backend: CPUs per task (1 to 256).
+    #[arg(long, env = "AEROBAT_SLURM_CPUS_PER_TASK", default_value_t = 1)]
+    pub slurm_cpus_per_task: u32,
+    /// Slurm backend: seconds between two looks at squeue.
+    #[arg(long, env = "AEROBAT_SLURM_POLL_S", default_value_t = 5.0)]
+    pub slurm_poll_s: f64,
+}
+
+/// `--sweep-backend`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SweepBackendArg {
+    InProcess,
+    Slurm,
 }
 
 /// The whole application router over `state`: the API, its spec, and the
@@ -181,6 +213,35 @@ pub async fn serve(args: ServeArgs) -> anyhow::Result<()> {
     };
     if let Some(n) = args.sweep_threads {
         sweep_limits.threads = n.clamp(1, 256);
+    }
+    if args.sweep_backend == SweepBackendArg::Slurm {
+        if !(1..=100_000).contains(&args.slurm_shards) {
+            anyhow::bail!(
+                "--slurm-shards: {} is not allowed (allowed: 1 to 100000)",
+                args.slurm_shards
+            );
+        }
+        if !(1..=256).contains(&args.slurm_cpus_per_task) {
+            anyhow::bail!(
+                "--slurm-cpus-per-task: {} is not allowed (allowed: 1 to 256)",
+                args.slurm_cpus_per_task
+            );
+        }
+        if !(args.slurm_poll_s.is_finite() && (0.1..=3600.0).contains(&args.slurm_poll_s)) {
+            anyhow::bail!(
+                "--slurm-poll-s: {} is not allowed (allowed: 0.1 to 3600)",
+                args.slurm_poll_s
+            );
+        }
+        sweep_limits.backend = sweeps::SweepBackend::Slurm(sweeps::SlurmBackend {
+            aerobat: std::env::current_exe()
+                .map_err(|e| anyhow::anyhow!("finding this binary for the Slurm tasks: {e}"))?,
+            shards: args.slurm_shards,
+            partition: args.slurm_partition.clone(),
+            time: args.slurm_time.clone(),
+            cpus_per_task: args.slurm_cpus_per_task,
+            poll: Duration::from_secs_f64(args.slurm_poll_s),
+        });
     }
     let jobs = sweeps::SweepJobs::open(&args.data_dir, sweep_limits)?;
     let router = app(state.with_web_dir(web_dir.clone()).with_sweeps(jobs));

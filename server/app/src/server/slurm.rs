@@ -15,8 +15,8 @@ pub struct ArrayJob {
     pub aerobat: PathBuf,
     /// Grid file.
     pub grid: PathBuf,
-    /// Maneuver preset.
-    pub maneuver: PathBuf,
+    /// Maneuver preset (needed by `simulate`).
+    pub maneuver: Option<PathBuf>,
     /// Shared output directory of the shards.
     pub out: PathBuf,
     /// Where the merge job writes the merged sweep.
@@ -81,11 +81,15 @@ impl ArrayJob {
         ));
         s.push_str("set -euo pipefail\n");
         s.push_str(&format!(
-            "exec {} sweep --grid {} --maneuver {} --out {} --shard auto --shard-count {} \
-             --threads \"${{SLURM_CPUS_PER_TASK:-{}}}\"",
+            "exec {} sweep --grid {}",
             q(&self.aerobat),
-            q(&self.grid),
-            q(&self.maneuver),
+            q(&self.grid)
+        ));
+        if let Some(m) = &self.maneuver {
+            s.push_str(&format!(" --maneuver {}", q(m)));
+        }
+        s.push_str(&format!(
+            " --out {} --shard auto --shard-count {} --threads \"${{SLURM_CPUS_PER_TASK:-{}}}\"",
             q(&self.out),
             self.shards,
             self.cpus_per_task
@@ -278,7 +282,7 @@ mod tests {
         ArrayJob {
             aerobat: "/opt/aerobat/bin/aerobat".into(),
             grid: "/data/grids/table 3.1.toml".into(),
-            maneuver: "/data/flip3-b1.json".into(),
+            maneuver: Some("/data/flip3-b1.json".into()),
             out: "/scratch/sweep".into(),
             merge_out: "/scratch/sweep/merged".into(),
             shards: 4,

@@ -19,6 +19,16 @@
 //!   what was done.
 //! - **Progress**: a `watch` channel per job carries its latest state; the
 //!   WebSocket of `routes::sweeps` and `GET /api/sweeps/{id}` read it.
+//! - **Backend** ([`SweepBackend`]): the job runs in this process (the
+//!   default) or, with `aerobat serve --sweep-backend slurm`, as a Slurm job
+//!   array of `aerobat sweep --shard auto` tasks writing into
+//!   `<job>/shards/` and a merge job after it writing `<job>/sweep.csv` and
+//!   `sweep.parquet` (byte for byte the in-process files), see
+//!   [`super::slurm`]. The job's blocking thread then follows the two Slurm
+//!   jobs with `squeue`/`sacct` (ids in `<job>/slurm.json`, so a restarted
+//!   server follows them instead of submitting again), counts the shards'
+//!   rows for the progress, and `scancel`s them on `DELETE`. A job asking
+//!   for a shard other than `1/1` runs in-process either way.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -36,6 +46,33 @@ use utoipa::ToSchema;
 
 use super::error::ApiError;
 
+/// Where sweep jobs run.
+#[derive(Debug, Clone, Default)]
+pub enum SweepBackend {
+    /// On this server's threads.
+    #[default]
+    InProcess,
+    /// As Slurm job arrays.
+    Slurm(SlurmBackend),
+}
+
+/// How the Slurm backend submits a job.
+#[derive(Debug, Clone)]
+pub struct SlurmBackend {
+    /// The `aerobat` binary the tasks run (a path the nodes see).
+    pub aerobat: PathBuf,
+    /// Array tasks per job.
+    pub shards: u32,
+    /// `--partition`.
+    pub partition: Option<String>,
+    /// `--time` of each task.
+    pub time: Option<String>,
+    /// `--cpus-per-task`.
+    pub cpus_per_task: u32,
+    /// Time between two looks at the queue.
+    pub poll: Duration,
+}
+
 /// Limits of the sweep jobs.
 #[derive(Debug, Clone)]
 pub struct SweepLimits {
@@ -47,6 +84,8 @@ pub struct SweepLimits {
     pub max_points: u64,
     /// Sweep worker threads of a running job (the CPU count).
     pub threads: usize,
+    /// Where jobs run.
+    pub backend: SweepBackend,
 }
 
 impl Default for SweepLimits {
@@ -58,6 +97,7 @@ impl Default for SweepLimits {
             threads: std::thread::available_parallelism()
                 .map(|n| n.get())
                 .unwrap_or(1),
+            backend: SweepBackend::InProcess,
         }
     }
 }
@@ -143,6 +183,9 @@ pub struct JobSpec {
     pub config: Option<RunConfig>,
     /// Points of the shard.
     pub points: u64,
+    /// The plant `simulate` flies (its name; absent in older jobs).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub plant: Option<String>,
 }
 
 /// One job.
@@ -446,6 +489,7 @@ impl SweepJobs {
     fn start(&self, job: Arc<Job>) {
         let slots = self.inner.slots.clone();
         let threads = self.inner.limits.threads.max(1);
+        let backend = self.inner.limits.backend.clone();
         tokio::spawn(async move {
             let Ok(permit) = slots.acquire_owned().await else {
                 return;
@@ -456,7 +500,10 @@ impl SweepJobs {
             let j = job.clone();
             let r = tokio::task::spawn_blocking(move || {
                 let _permit = permit;
-                execute(&j, threads);
+                match backend {
+                    SweepBackend::Slurm(b) if j.shard == Shard::ALL => execute_slurm(&j, &b),
+                    _ => execute(&j, threads),
+                }
             })
             .await;
             if r.is_err() {
@@ -553,4 +600,188 @@ fn execute(job: &Job, threads: usize) {
             }
         }
     });
+}
+
+/// The ids of a job's Slurm jobs (`slurm.json`).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct SlurmIds {
+    array: String,
+    merge: String,
+}
+
+/// Rows in the shards' CSV journals (complete lines after the two header
+/// lines of each file).
+fn shard_rows(dir: &Path) -> u64 {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return 0;
+    };
+    entries
+        .filter_map(|e| e.ok())
+        .filter(|e| {
+            let n = e.file_name();
+            let n = n.to_string_lossy();
+            n.starts_with("sweep-shard-") && n.ends_with(".csv")
+        })
+        .map(|e| {
+            std::fs::read(e.path())
+                .map(|b| {
+                    let lines = b.iter().filter(|&&c| c == b'\n').count() as u64;
+                    lines.saturating_sub(2)
+                })
+                .unwrap_or(0)
+        })
+        .sum()
+}
+
+/// Submits the job's array and merge jobs (or finds them, after a restart).
+fn submit_slurm(job: &Job, b: &SlurmBackend) -> anyhow::Result<SlurmIds> {
+    let ids_path = job.dir.join("slurm.json");
+    if let Ok(bytes) = std::fs::read(&ids_path) {
+        return Ok(serde_json::from_slice(&bytes)?);
+    }
+    let inputs = job.dir.join("slurm");
+    std::fs::create_dir_all(&inputs)?;
+    let grid = inputs.join("grid.toml");
+    std::fs::write(&grid, &job.spec.grid_toml)?;
+    let maneuver = match &job.spec.config {
+        Some(cfg) => {
+            let p = inputs.join("maneuver.json");
+            std::fs::write(&p, serde_json::to_vec_pretty(cfg)?)?;
+            Some(p)
+        }
+        None => None,
+    };
+    let shards_dir = job.dir.join("shards");
+    std::fs::create_dir_all(&shards_dir)?;
+    let abs = |p: &Path| std::path::absolute(p);
+    let array = super::slurm::ArrayJob {
+        aerobat: b.aerobat.clone(),
+        grid: abs(&grid)?,
+        maneuver: maneuver.as_deref().map(abs).transpose()?,
+        out: abs(&shards_dir)?,
+        merge_out: abs(&job.dir)?,
+        shards: b.shards.max(1),
+        simulate: job
+            .spec
+            .simulate
+            .then(|| job.spec.plant.clone().unwrap_or_else(|| "rotor".into())),
+        full_settle: false,
+        partition: b.partition.clone(),
+        time: b.time.clone(),
+        cpus_per_task: b.cpus_per_task.max(1),
+        name: format!("aerobat-sweep-{}", job.id),
+    };
+    let script = inputs.join("job.sbatch");
+    let merge = super::slurm::write_scripts(&array, &script)?;
+    let (a, m) = super::slurm::submit(&script, &merge)?;
+    let ids = SlurmIds { array: a, merge: m };
+    write_json(&ids_path, &ids)?;
+    tracing::info!(job = %job.id, array = %ids.array, merge = %ids.merge, "sweep submitted to Slurm");
+    Ok(ids)
+}
+
+/// The summary of a merged job in the shape of `aerobat_lmi::SweepSummary`
+/// without file paths (what the in-process backend stores).
+fn merged_summary(job: &Job, elapsed_s: f64) -> anyhow::Result<Value> {
+    let m: aerobat_lmi::MergeSummary =
+        serde_json::from_slice(&std::fs::read(job.dir.join("summary.json"))?)?;
+    Ok(serde_json::json!({
+        "total": m.points,
+        "rows": m.points,
+        "resumed": 0,
+        "computed": m.points,
+        "complete": true,
+        "counts": m.counts,
+        "prescreen_pass_rate": m.prescreen_pass_rate,
+        "best": m.best,
+        "elapsed_s": elapsed_s,
+    }))
+}
+
+/// Runs one job on Slurm and follows it to its end (on a blocking thread).
+fn execute_slurm(job: &Job, b: &SlurmBackend) {
+    use super::slurm::{SlurmState, cancel, job_state};
+    let t0 = std::time::Instant::now();
+    job.update_state(|s| {
+        s.status = JobStatus::Running;
+        s.started_at = Some(now());
+    });
+    let fail = |e: String| {
+        tracing::error!(job = %job.id, error = %e, "slurm sweep job failed");
+        job.update_state(|s| {
+            s.status = JobStatus::Failed;
+            s.error = Some(e);
+            s.finished_at = Some(now());
+        });
+    };
+    let ids = match submit_slurm(job, b) {
+        Ok(ids) => ids,
+        Err(e) => return fail(format!("submitting to Slurm: {e:#}")),
+    };
+    let shards_dir = job.dir.join("shards");
+    let total = job.spec.points;
+    let mut last_rows = shard_rows(&shards_dir);
+    let resumed = last_rows;
+    loop {
+        if job.cancel.load(Ordering::SeqCst) {
+            for id in [&ids.merge, &ids.array] {
+                if let Err(e) = cancel(id) {
+                    tracing::warn!(job = %job.id, error = %e, "scancel");
+                }
+            }
+            job.update_state(|s| {
+                s.status = JobStatus::Cancelled;
+                s.progress.eta_s = None;
+                s.finished_at = Some(now());
+            });
+            return;
+        }
+        let rows = shard_rows(&shards_dir).min(total);
+        let el = t0.elapsed().as_secs_f64().max(1e-9);
+        let rate = (rows.saturating_sub(resumed)) as f64 / el;
+        last_rows = last_rows.max(rows);
+        job.state.send_modify(|s| {
+            s.progress = JobProgress {
+                done: last_rows,
+                total,
+                resumed,
+                rate_per_s: rate,
+                eta_s: (rate > 0.0).then(|| (total - last_rows) as f64 / rate),
+            }
+        });
+        let merge = match job_state(&ids.merge) {
+            Ok(st) => st,
+            Err(e) => return fail(format!("following Slurm job {}: {e:#}", ids.merge)),
+        };
+        match merge {
+            SlurmState::Pending | SlurmState::Running => {}
+            SlurmState::Gone
+                if job.csv_path().is_file() && job.dir.join("summary.json").is_file() =>
+            {
+                let summary = match merged_summary(job, t0.elapsed().as_secs_f64()) {
+                    Ok(v) => v,
+                    Err(e) => return fail(format!("reading the merged summary: {e:#}")),
+                };
+                job.update_state(|s| {
+                    s.status = JobStatus::Done;
+                    s.progress.done = total;
+                    s.progress.eta_s = Some(0.0);
+                    s.summary = Some(summary);
+                    s.finished_at = Some(now());
+                });
+                return;
+            }
+            SlurmState::Gone | SlurmState::Failed => {
+                return fail(format!(
+                    "Slurm job {} (merge of array {}) ended without a merged sweep ({} of {total} \
+                     rows in the shards); see {}/slurm-*.out",
+                    ids.merge,
+                    ids.array,
+                    shard_rows(&shards_dir),
+                    shards_dir.display()
+                ));
+            }
+        }
+        std::thread::sleep(b.poll);
+    }
 }

@@ -239,6 +239,7 @@ pub async fn create_sweep(
         simulate,
         config,
         points,
+        plant: simulate.then_some(plant),
     };
     let jobs = s.sweeps.clone();
     let job = jobs.create(spec, grid, shard)?;
