@@ -48,7 +48,7 @@ pub use optimizer::{
 pub use parquet_out::{csv_to_parquet, read_parquet, write_parquet};
 pub use shard_env::{SHARD_COUNT_VAR, shard_from_env};
 pub use sweep::{
-    BestPoint, COLUMNS, PointHook, Progress, Shard, StatusCounts, SweepOptions, SweepRow,
-    SweepSummary, parquet_path, read_sweep, run_sweep,
+    BestPoint, COLUMNS, LEGACY_COLUMNS, PointHook, Progress, Shard, StatusCounts, SweepOptions,
+    SweepRow, SweepSummary, migrate_columns, parquet_path, read_sweep, run_sweep,
 };
 pub use verify::{BLOCK_NAMES, BlockEig, Margins, Verification};

@@ -11,8 +11,9 @@
 //! [`csv_to_parquet`] converts any sweep CSV (a partial one too).
 //!
 //! Schema (one column per CSV column, same names and order): `index`
-//! INT64; `k_i_1..3`, `lambda_per_s`, `gamma_per_s` required DOUBLE;
-//! `status`, `detail` required UTF8; `k_p_1` … `overshoot` optional DOUBLE
+//! INT64; `k_i_1_kg_m2..k_i_3_kg_m2`, `lambda_per_s`, `gamma_per_s` required
+//! DOUBLE; `status`, `detail` required UTF8; `k_p_1_n_m_s_rad` …
+//! `overshoot_ratio` optional DOUBLE
 //! (null where the CSV is empty); the simulate hook's columns typed
 //! ([`hook_kind`]): `rho_sim_rad` optional DOUBLE, `crashed` optional
 //! BOOLEAN (null where the CSV has no number or `true`/`false`, e.g. an
@@ -303,6 +304,7 @@ pub fn read_parquet(path: &Path) -> LmiResult<(String, Vec<String>, Vec<SweepRow
         .iter()
         .map(|c| c.name().to_string())
         .collect();
+    let columns = crate::sweep::migrate_columns(&columns);
     let bad = |reason: String| LmiError::ResumeMismatch {
         path: path.display().to_string(),
         reason,

@@ -33,8 +33,37 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
-/// The fixed columns of a sweep CSV, in order.
+/// The fixed columns of a sweep CSV, in order, each with its unit: `k_I`
+/// in N·m·s²/rad = kg·m², `K_P` in N·m·s/rad, `ρ1`, `ρ2` in kg·m², `ρ3` in
+/// kg·m²/s; `f0` (3.4) and the overshoot `√(ρ2/ρ1)` are ratios. `index`,
+/// `status` and `detail` are no quantities.
 pub const COLUMNS: [&str; 19] = [
+    "index",
+    "k_i_1_kg_m2",
+    "k_i_2_kg_m2",
+    "k_i_3_kg_m2",
+    "lambda_per_s",
+    "gamma_per_s",
+    "status",
+    "detail",
+    "k_p_1_n_m_s_rad",
+    "k_p_2_n_m_s_rad",
+    "k_p_3_n_m_s_rad",
+    "omega_max_rad_s",
+    "rho1_kg_m2",
+    "rho2_kg_m2",
+    "rho3_kg_m2_s",
+    "f0_ratio",
+    "rho_bound_rad",
+    "decay_rate_per_s",
+    "overshoot_ratio",
+];
+
+/// The same columns as files written before the units were in every name
+/// had them; [`read_sweep`], [`crate::read_parquet`] and a resume read such
+/// files (the rows are the same), and a resume that completes one rewrites
+/// it with [`COLUMNS`].
+pub const LEGACY_COLUMNS: [&str; 19] = [
     "index",
     "k_i_1",
     "k_i_2",
@@ -55,6 +84,24 @@ pub const COLUMNS: [&str; 19] = [
     "decay_rate_per_s",
     "overshoot",
 ];
+
+/// Column names with [`LEGACY_COLUMNS`] renamed to [`COLUMNS`] (hook
+/// columns unchanged); other names as they are.
+pub fn migrate_columns(columns: &[String]) -> Vec<String> {
+    let legacy = columns.len() >= LEGACY_COLUMNS.len()
+        && columns[..LEGACY_COLUMNS.len()]
+            .iter()
+            .zip(LEGACY_COLUMNS)
+            .all(|(a, b)| a == b);
+    columns
+        .iter()
+        .enumerate()
+        .map(|(i, c)| match COLUMNS.get(i) {
+            Some(new) if legacy => new.to_string(),
+            _ => c.clone(),
+        })
+        .collect()
+}
 
 /// One shard of a grid: points with `index % count == index_1based − 1`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -430,7 +477,8 @@ pub(crate) fn read_existing(
                 }
             }
             1 => {
-                if line != columns {
+                let found: Vec<String> = line.split(',').map(str::to_string).collect();
+                if line != columns && migrate_columns(&found).join(",") != columns {
                     return Err(mismatch(format!("columns {line:?}, expected {columns:?}")));
                 }
             }
@@ -449,7 +497,8 @@ pub(crate) fn read_existing(
     Ok((rows, offset as u64))
 }
 
-/// Reads a sweep file written for `grid` (any shard, any hook columns).
+/// Reads a sweep file written for `grid` (any shard, any hook columns; the
+/// columns of a file with [`LEGACY_COLUMNS`] come back as [`COLUMNS`]).
 pub fn read_sweep(path: &Path) -> LmiResult<(String, Vec<String>, Vec<SweepRow>)> {
     let mut text = String::new();
     File::open(path)
@@ -463,6 +512,7 @@ pub fn read_sweep(path: &Path) -> LmiResult<(String, Vec<String>, Vec<SweepRow>)
         .split(',')
         .map(str::to_string)
         .collect();
+    let columns = migrate_columns(&columns);
     let n_extra = columns.len().saturating_sub(COLUMNS.len());
     let rows = lines
         .filter_map(|l| SweepRow::from_csv(l, n_extra))

@@ -458,3 +458,65 @@ fn a_file_that_is_not_a_sweep_parquet_is_refused() {
     std::fs::write(&p, b"PAR1 not really").unwrap();
     assert!(aerobat_lmi::read_parquet(&p).is_err());
 }
+
+/// Every fixed column name carries its unit (or `_ratio`), but for the
+/// three that are no quantities.
+#[test]
+fn every_quantity_column_names_its_unit() {
+    const UNITS: [&str; 7] = [
+        "_kg_m2",
+        "_kg_m2_s",
+        "_n_m_s_rad",
+        "_per_s",
+        "_rad_s",
+        "_rad",
+        "_ratio",
+    ];
+    for c in aerobat_lmi::COLUMNS {
+        if ["index", "status", "detail"].contains(&c) {
+            continue;
+        }
+        assert!(UNITS.iter().any(|u| c.ends_with(u)), "{c} names no unit");
+    }
+}
+
+/// A file written with the column names of before the units (a sweep
+/// cancelled then resumed by a newer binary) is read and resumed: the
+/// completed file is the uninterrupted one, with the new names.
+#[test]
+fn a_sweep_file_with_the_legacy_column_names_resumes() {
+    let g = small_grid();
+    let want = reference(&g, "legacy");
+    let out = tmp("legacy.csv");
+    let cancel = AtomicBool::new(false);
+    let o = SweepOptions {
+        cancel: Some(&cancel),
+        ..opts(2)
+    };
+    let s = run_sweep(&g, &out, &o, None, &mut |p| {
+        if p.done >= 20 {
+            cancel.store(true, Ordering::Relaxed);
+        }
+    })
+    .unwrap();
+    assert!(!s.complete);
+    let text = std::fs::read_to_string(&out).unwrap();
+    let new_cols = aerobat_lmi::COLUMNS.join(",");
+    let old_cols = aerobat_lmi::LEGACY_COLUMNS.join(",");
+    assert!(text.contains(&new_cols));
+    std::fs::write(&out, text.replacen(&new_cols, &old_cols, 1)).unwrap();
+    let (_, cols, rows) = read_sweep(&out).unwrap();
+    assert_eq!(cols, aerobat_lmi::COLUMNS);
+    assert_eq!(rows.len() as u64, s.rows);
+    let s2 = run_sweep(&g, &out, &opts(2), None, &mut |_| {}).unwrap();
+    assert!(s2.complete);
+    assert_eq!(s2.resumed, s.rows);
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), want);
+    // other column names are still refused
+    let text = std::fs::read_to_string(&out).unwrap();
+    std::fs::write(&out, text.replacen("rho1_kg_m2", "rho_one", 1)).unwrap();
+    assert!(matches!(
+        run_sweep(&g, &out, &opts(2), None, &mut |_| {}),
+        Err(LmiError::ResumeMismatch { .. })
+    ));
+}
