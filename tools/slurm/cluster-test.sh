@@ -8,7 +8,9 @@
 #     it, the task resubmitted alone: it resumes, and the merge still equals;
 #  3. the server's Slurm backend: `aerobat serve --sweep-backend slurm`, a
 #     sweep POSTed to /api/sweeps, polled until done, its results.csv and
-#     results.parquet equal to the single-machine files;
+#     results.parquet equal to the single-machine files; a second sweep
+#     cancelled with DELETE while running: its Slurm jobs are scancelled and
+#     its partial results kept;
 #  4. with --scaling: the slice as 1, 2 and 4 array tasks, wall times.
 # Every daemon it starts is stopped on exit. Needs root (the daemons) and
 # the release binary (target/release/aerobat).
@@ -131,6 +133,27 @@ assert s["best"]["row"]["status"] == "optimal", s["best"]
 ' || fail "the server's summary"
 ls "$T/data/sweeps/$id/shards"/sweep-shard-000{1,2,3,4}-of-0004.csv >/dev/null || fail "the server's job ran no array"
 say "server (--sweep-backend slurm): job $id done ($status) in ${t_server}s; results.csv and results.parquet equal the single-machine sweep (cmp)"
+# a second sweep cancelled (DELETE) while its tasks run: scancel, partial results kept
+id=$(curl -sf -X POST -H 'content-type: application/json' -d "$body" "http://127.0.0.1:$port/api/sweeps" \
+  | python3 -c 'import json,sys; print(json.load(sys.stdin)["id"])') || fail "POST /api/sweeps (2)"
+for _ in $(seq 600); do
+  done_rows=$(curl -sf "http://127.0.0.1:$port/api/sweeps/$id" | python3 -c 'import json,sys; print(json.load(sys.stdin)["progress"]["done"])')
+  [ "$done_rows" -ge 100 ] && break
+  sleep 0.05
+done
+curl -sf -X DELETE "http://127.0.0.1:$port/api/sweeps/$id" >/dev/null || fail "DELETE /api/sweeps/$id"
+for _ in $(seq 200); do
+  status=$(curl -sf "http://127.0.0.1:$port/api/sweeps/$id" | python3 -c 'import json,sys; v=json.load(sys.stdin); print(v["status"], v["progress"]["done"])')
+  case $status in cancelled*|done*|failed*) break ;; esac
+  sleep 0.1
+done
+[ "${status%% *}" = cancelled ] || fail "the cancelled sweep ended '$status'"
+ids=$(python3 -c 'import json,sys; v=json.load(open(sys.argv[1])); print(v["array"] + "," + v["merge"])' "$T/data/sweeps/$id/slurm.json")
+WAIT_S=30 wait_jobs "$ids"
+curl -sf "http://127.0.0.1:$port/api/sweeps/$id/results.csv" -o "$T/cancelled.csv" || fail "results.csv of a cancelled job"
+rows=$(( $(wc -l <"$T/cancelled.csv") - 2 ))
+[ "$rows" -gt 0 ] && [ "$rows" -lt 6480 ] || fail "the cancelled job's CSV has $rows rows"
+say "server: job $id cancelled (DELETE) at ${status#* } rows: its Slurm jobs $ids scancelled, results.csv keeps $rows rows"
 kill "$SERVER_PID"; wait "$SERVER_PID" 2>/dev/null || true; SERVER_PID=""
 
 # 4. scaling: the same slice as 1, 2 and 4 array tasks (1 CPU each)

@@ -38,8 +38,8 @@ pub use grid::{
     Axis, BoundsSettings, Grid, GridAxes, GridCoords, GridFile, MAX_AXIS_POINTS, VehicleInfo,
 };
 pub use merge::{
-    Assumptions, MANIFEST_FORMAT, MergeSummary, ShardManifest, merge_shards, shard_csv,
-    shard_manifest_path, shard_stem, write_manifest,
+    Assumptions, MANIFEST_FORMAT, MergeSummary, ShardManifest, join_partial, merge_shards,
+    shard_csv, shard_manifest_path, shard_stem, write_manifest,
 };
 pub use model::{CertificateInput, SCALE, flip_jacobian, flip_jacobian_sym};
 pub use optimizer::{

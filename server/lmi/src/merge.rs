@@ -420,6 +420,59 @@ pub fn merge_shards(dirs: &[PathBuf], out: &Path) -> LmiResult<MergeSummary> {
     Ok(summary)
 }
 
+/// Joins whatever rows the shards in `dir` hold for `grid` (complete or
+/// not) into the CSV `out`, sorted, under the whole grid's header and
+/// `columns`: the partial results of a cancelled or failed sharded sweep (a
+/// torn last line is left out). Returns the number of rows.
+pub fn join_partial(grid: &Grid, dir: &Path, columns: &[String], out: &Path) -> LmiResult<u64> {
+    let fingerprint = grid.fingerprint();
+    let mut rows: BTreeMap<u64, SweepRow> = BTreeMap::new();
+    if let Ok(entries) = std::fs::read_dir(dir) {
+        let mut names: Vec<String> = entries
+            .filter_map(|e| e.ok())
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .filter(|n| is_manifest_name(n))
+            .collect();
+        names.sort();
+        for n in names {
+            let Ok(m) = read_manifest(&dir.join(&n)) else {
+                continue;
+            };
+            if m.fingerprint != fingerprint || m.columns != columns {
+                continue;
+            }
+            let csv = shard_csv(dir, m.shard);
+            let Ok((_, _, shard_rows)) = crate::sweep::read_sweep(&csv) else {
+                continue;
+            };
+            for r in shard_rows {
+                if r.index < grid.len() && m.shard.contains(r.index) {
+                    rows.entry(r.index).or_insert(r);
+                }
+            }
+        }
+    }
+    let tmp = out.with_extension("csv.tmp");
+    {
+        let f = File::create(&tmp).map_err(io_err(&tmp))?;
+        let mut w = BufWriter::new(f);
+        writeln!(
+            w,
+            "{}\n{}",
+            header_line(grid, Shard::ALL),
+            columns.join(",")
+        )
+        .map_err(io_err(&tmp))?;
+        for r in rows.values() {
+            writeln!(w, "{}", r.to_csv()).map_err(io_err(&tmp))?;
+        }
+        w.flush().map_err(io_err(&tmp))?;
+        w.get_ref().sync_all().map_err(io_err(&tmp))?;
+    }
+    std::fs::rename(&tmp, out).map_err(io_err(out))?;
+    Ok(rows.len() as u64)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -316,3 +316,23 @@ fn parquet_types_rho_sim_as_double_and_crashed_as_boolean() {
     }
     assert_eq!(seen, [true; 3], "false, true and a failed flight all seen");
 }
+
+#[test]
+fn the_partial_rows_of_unfinished_shards_join_sorted() {
+    let g = small_grid();
+    let d = dir("partial");
+    shard(&g, &d, 1, 3, run());
+    shard(&g, &d, 3, 3, run());
+    // a shard of another grid in the same directory is left out
+    let other = Grid::from_toml_str(&small_grid_text().replace("b_s = 10.0", "b_s = 9.0")).unwrap();
+    shard(&other, &d, 2, 3, run());
+    let out = d.join("joined.csv");
+    let n = aerobat_lmi::join_partial(&g, &d, &columns(), &out).unwrap();
+    assert_eq!(n, 72);
+    let (header, cols, rows) = aerobat_lmi::read_sweep(&out).unwrap();
+    assert!(header.contains("shard=1/1"), "{header}");
+    assert_eq!(cols, columns());
+    assert_eq!(rows.len(), 72);
+    assert!(rows.windows(2).all(|w| w[0].index < w[1].index));
+    assert!(rows.iter().all(|r| r.index % 3 != 1));
+}

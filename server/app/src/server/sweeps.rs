@@ -633,6 +633,27 @@ fn shard_rows(dir: &Path) -> u64 {
         .sum()
 }
 
+/// The rows the shards of a cancelled or failed Slurm job hold, joined into
+/// the job's CSV (what the results pages offer, as for an in-process job).
+fn keep_partial(job: &Job) -> Option<u64> {
+    let mut columns: Vec<String> = aerobat_lmi::COLUMNS.iter().map(|c| c.to_string()).collect();
+    if let (Some(cfg), true) = (&job.spec.config, job.spec.simulate) {
+        columns.extend(SimulateHook::new(cfg.clone(), false).columns());
+    }
+    match aerobat_lmi::join_partial(
+        &job.grid,
+        &job.dir.join("shards"),
+        &columns,
+        &job.csv_path(),
+    ) {
+        Ok(n) => Some(n),
+        Err(e) => {
+            tracing::warn!(job = %job.id, error = %e, "joining the shards' rows");
+            None
+        }
+    }
+}
+
 /// Submits the job's array and merge jobs (or finds them, after a restart).
 fn submit_slurm(job: &Job, b: &SlurmBackend) -> anyhow::Result<SlurmIds> {
     let ids_path = job.dir.join("slurm.json");
@@ -708,6 +729,7 @@ fn execute_slurm(job: &Job, b: &SlurmBackend) {
     });
     let fail = |e: String| {
         tracing::error!(job = %job.id, error = %e, "slurm sweep job failed");
+        keep_partial(job);
         job.update_state(|s| {
             s.status = JobStatus::Failed;
             s.error = Some(e);
@@ -729,8 +751,10 @@ fn execute_slurm(job: &Job, b: &SlurmBackend) {
                     tracing::warn!(job = %job.id, error = %e, "scancel");
                 }
             }
+            let rows = keep_partial(job);
             job.update_state(|s| {
                 s.status = JobStatus::Cancelled;
+                s.progress.done = rows.unwrap_or(s.progress.done);
                 s.progress.eta_s = None;
                 s.finished_at = Some(now());
             });
