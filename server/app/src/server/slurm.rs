@@ -200,20 +200,32 @@ pub enum SlurmState {
     Failed,
 }
 
-/// Parses `squeue -h -o %T` lines of one job (its tasks).
+/// Parses `squeue -h -o %T` lines of one job (its tasks): `None` when no
+/// task is pending or active any more (finished ones may still be listed).
 pub fn parse_squeue(text: &str) -> Option<SlurmState> {
+    const ACTIVE: [&str; 10] = [
+        "RUNNING",
+        "CONFIGURING",
+        "COMPLETING",
+        "SUSPENDED",
+        "REQUEUED",
+        "REQUEUE_FED",
+        "REQUEUE_HOLD",
+        "RESIZING",
+        "SIGNALING",
+        "STAGE_OUT",
+    ];
     let states: Vec<&str> = text
         .lines()
         .map(str::trim)
         .filter(|l| !l.is_empty())
         .collect();
-    if states.is_empty() {
-        return None;
-    }
-    if states.iter().all(|s| *s == "PENDING") {
+    if states.iter().any(|s| ACTIVE.contains(s)) {
+        Some(SlurmState::Running)
+    } else if states.contains(&"PENDING") {
         Some(SlurmState::Pending)
     } else {
-        Some(SlurmState::Running)
+        None
     }
 }
 
@@ -246,11 +258,17 @@ pub fn job_state(id: &str) -> anyhow::Result<SlurmState> {
         .args(["-h", "-j", id, "-o", "%T"])
         .output()
         .map_err(|e| anyhow::anyhow!("running squeue: {e}"))?;
-    // squeue fails for a job id it no longer knows: gone
-    if out.status.success()
-        && let Some(s) = parse_squeue(&String::from_utf8_lossy(&out.stdout))
-    {
-        return Ok(s);
+    if out.status.success() {
+        if let Some(s) = parse_squeue(&String::from_utf8_lossy(&out.stdout)) {
+            return Ok(s);
+        }
+    } else {
+        // squeue fails for a job id it no longer knows (gone); any other
+        // failure (the controller unreachable) is an error, to retry
+        let err = String::from_utf8_lossy(&out.stderr);
+        if !err.contains("Invalid job id") {
+            anyhow::bail!("squeue -j {id}: {}", err.trim());
+        }
     }
     // accounting, where the cluster has it (else no lines: gone)
     let acct = Command::new("sacct")

@@ -744,6 +744,7 @@ fn execute_slurm(job: &Job, b: &SlurmBackend) {
     let total = job.spec.points;
     let mut last_rows = shard_rows(&shards_dir);
     let resumed = last_rows;
+    let mut errors = 0u32;
     loop {
         if job.cancel.load(Ordering::SeqCst) {
             for id in [&ids.merge, &ids.array] {
@@ -774,7 +775,16 @@ fn execute_slurm(job: &Job, b: &SlurmBackend) {
             }
         });
         let merge = match job_state(&ids.merge) {
-            Ok(st) => st,
+            Ok(st) => {
+                errors = 0;
+                st
+            }
+            // a controller briefly unreachable: look again, up to 20 times
+            Err(e) if errors < 20 => {
+                errors += 1;
+                tracing::warn!(job = %job.id, error = %e, "following the Slurm jobs");
+                SlurmState::Running
+            }
             Err(e) => return fail(format!("following Slurm job {}: {e:#}", ids.merge)),
         };
         match merge {
