@@ -371,7 +371,8 @@ fn slurm_jobs(s: &SlurmArgs) -> Result<(), CliError> {
         );
         return Ok(());
     }
-    let (a, m) = slurm::submit(&script, &merge).map_err(|e| CliError::Failure(format!("{e:#}")))?;
+    let (a, m) = slurm::submit(&slurm::SlurmTools::default(), &script, &merge)
+        .map_err(|e| CliError::Failure(format!("{e:#}")))?;
     outln!(
         "submitted array job {a} ({} tasks) and merge job {m} (after it)",
         s.shards

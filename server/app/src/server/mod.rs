@@ -117,6 +117,10 @@ pub struct ServeArgs {
     /// Slurm backend: CPUs per task (1 to 256).
     #[arg(long, env = "AEROBAT_SLURM_CPUS_PER_TASK", default_value_t = 1)]
     pub slurm_cpus_per_task: u32,
+    /// Slurm backend: directory of sbatch, squeue, sacct and scancel
+    /// (default: PATH).
+    #[arg(long, env = "AEROBAT_SLURM_BIN_DIR")]
+    pub slurm_bin_dir: Option<PathBuf>,
     /// Slurm backend: seconds between two looks at squeue.
     #[arg(long, env = "AEROBAT_SLURM_POLL_S", default_value_t = 5.0)]
     pub slurm_poll_s: f64,
@@ -241,6 +245,9 @@ pub async fn serve(args: ServeArgs) -> anyhow::Result<()> {
             time: args.slurm_time.clone(),
             cpus_per_task: args.slurm_cpus_per_task,
             poll: Duration::from_secs_f64(args.slurm_poll_s),
+            tools: slurm::SlurmTools {
+                bin_dir: args.slurm_bin_dir.clone(),
+            },
         });
     }
     let jobs = sweeps::SweepJobs::open(&args.data_dir, sweep_limits)?;

@@ -8,6 +8,23 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+/// Where the Slurm commands (`sbatch`, `squeue`, `sacct`, `scancel`) are:
+/// a directory, or `PATH` (`None`).
+#[derive(Debug, Clone, Default)]
+pub struct SlurmTools {
+    /// The directory holding them.
+    pub bin_dir: Option<PathBuf>,
+}
+
+impl SlurmTools {
+    fn cmd(&self, name: &str) -> Command {
+        match &self.bin_dir {
+            Some(d) => Command::new(d.join(name)),
+            None => Command::new(name),
+        }
+    }
+}
+
 /// What an array job runs.
 #[derive(Debug, Clone)]
 pub struct ArrayJob {
@@ -144,8 +161,9 @@ pub fn write_scripts(job: &ArrayJob, path: &Path) -> std::io::Result<PathBuf> {
 }
 
 /// Runs `sbatch --parsable ARGS… SCRIPT` and returns the job id.
-pub fn sbatch(args: &[String], script: &Path) -> anyhow::Result<String> {
-    let out = Command::new("sbatch")
+pub fn sbatch(tools: &SlurmTools, args: &[String], script: &Path) -> anyhow::Result<String> {
+    let out = tools
+        .cmd("sbatch")
         .arg("--parsable")
         .args(args)
         .arg(script)
@@ -173,9 +191,9 @@ pub fn sbatch(args: &[String], script: &Path) -> anyhow::Result<String> {
 }
 
 /// Submits the array and the merge job after it; returns both ids.
-pub fn submit(array: &Path, merge: &Path) -> anyhow::Result<(String, String)> {
-    let a = sbatch(&[], array)?;
-    let m = sbatch(&[format!("--dependency=afterok:{a}")], merge)?;
+pub fn submit(tools: &SlurmTools, array: &Path, merge: &Path) -> anyhow::Result<(String, String)> {
+    let a = sbatch(tools, &[], array)?;
+    let m = sbatch(tools, &[format!("--dependency=afterok:{a}")], merge)?;
     Ok((a, m))
 }
 
@@ -253,8 +271,9 @@ pub fn parse_sacct(text: &str) -> SlurmState {
 }
 
 /// The state of job `id` (all its array tasks).
-pub fn job_state(id: &str) -> anyhow::Result<SlurmState> {
-    let out = Command::new("squeue")
+pub fn job_state(tools: &SlurmTools, id: &str) -> anyhow::Result<SlurmState> {
+    let out = tools
+        .cmd("squeue")
         .args(["-h", "-j", id, "-o", "%T"])
         .output()
         .map_err(|e| anyhow::anyhow!("running squeue: {e}"))?;
@@ -271,7 +290,8 @@ pub fn job_state(id: &str) -> anyhow::Result<SlurmState> {
         }
     }
     // accounting, where the cluster has it (else no lines: gone)
-    let acct = Command::new("sacct")
+    let acct = tools
+        .cmd("sacct")
         .args(["-n", "-X", "-P", "-o", "State", "-j", id])
         .output();
     Ok(match acct {
@@ -281,8 +301,9 @@ pub fn job_state(id: &str) -> anyhow::Result<SlurmState> {
 }
 
 /// Cancels job `id` (`scancel`).
-pub fn cancel(id: &str) -> anyhow::Result<()> {
-    let st = Command::new("scancel")
+pub fn cancel(tools: &SlurmTools, id: &str) -> anyhow::Result<()> {
+    let st = tools
+        .cmd("scancel")
         .arg(id)
         .status()
         .map_err(|e| anyhow::anyhow!("running scancel: {e}"))?;

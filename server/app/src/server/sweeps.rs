@@ -71,6 +71,8 @@ pub struct SlurmBackend {
     pub cpus_per_task: u32,
     /// Time between two looks at the queue.
     pub poll: Duration,
+    /// Where `sbatch`, `squeue`, `sacct` and `scancel` are.
+    pub tools: super::slurm::SlurmTools,
 }
 
 /// Limits of the sweep jobs.
@@ -694,7 +696,7 @@ fn submit_slurm(job: &Job, b: &SlurmBackend) -> anyhow::Result<SlurmIds> {
     };
     let script = inputs.join("job.sbatch");
     let merge = super::slurm::write_scripts(&array, &script)?;
-    let (a, m) = super::slurm::submit(&script, &merge)?;
+    let (a, m) = super::slurm::submit(&b.tools, &script, &merge)?;
     let ids = SlurmIds { array: a, merge: m };
     write_json(&ids_path, &ids)?;
     tracing::info!(job = %job.id, array = %ids.array, merge = %ids.merge, "sweep submitted to Slurm");
@@ -748,7 +750,7 @@ fn execute_slurm(job: &Job, b: &SlurmBackend) {
     loop {
         if job.cancel.load(Ordering::SeqCst) {
             for id in [&ids.merge, &ids.array] {
-                if let Err(e) = cancel(id) {
+                if let Err(e) = cancel(&b.tools, id) {
                     tracing::warn!(job = %job.id, error = %e, "scancel");
                 }
             }
@@ -774,7 +776,7 @@ fn execute_slurm(job: &Job, b: &SlurmBackend) {
                 eta_s: (rate > 0.0).then(|| (total - last_rows) as f64 / rate),
             }
         });
-        let merge = match job_state(&ids.merge) {
+        let merge = match job_state(&b.tools, &ids.merge) {
             Ok(st) => {
                 errors = 0;
                 st
