@@ -590,13 +590,7 @@ fn execute(job: &Job, threads: usize) {
                 };
                 s.progress.done = summary.rows;
                 s.progress.eta_s = if summary.complete { Some(0.0) } else { None };
-                // The job's files are its downloads: no server path goes out.
-                let summary = SweepSummary {
-                    path: PathBuf::new(),
-                    parquet_path: None,
-                    ..summary
-                };
-                s.summary = serde_json::to_value(&summary).ok();
+                s.summary = job_summary(summary);
             }
             Err(e) => {
                 tracing::error!(job = %job.id, error = %e, "sweep job failed");
@@ -706,21 +700,33 @@ fn submit_slurm(job: &Job, b: &SlurmBackend) -> anyhow::Result<SlurmIds> {
     Ok(ids)
 }
 
-/// The summary of a merged job in the shape of `aerobat_lmi::SweepSummary`
-/// without file paths (what the in-process backend stores).
-fn merged_summary(job: &Job, elapsed_s: f64) -> anyhow::Result<Value> {
+/// A job's summary as the API shows it: the sweep's, without its file
+/// paths (the job's files are its downloads).
+fn job_summary(summary: SweepSummary) -> Option<Value> {
+    serde_json::to_value(SweepSummary {
+        path: PathBuf::new(),
+        parquet_path: None,
+        ..summary
+    })
+    .ok()
+}
+
+/// The summary of a merged job, as an in-process job of the same grid has it.
+fn merged_summary(job: &Job, elapsed_s: f64) -> anyhow::Result<Option<Value>> {
     let m: aerobat_lmi::MergeSummary =
         serde_json::from_slice(&std::fs::read(job.dir.join("summary.json"))?)?;
-    Ok(serde_json::json!({
-        "total": m.points,
-        "rows": m.points,
-        "resumed": 0,
-        "computed": m.points,
-        "complete": true,
-        "counts": m.counts,
-        "prescreen_pass_rate": m.prescreen_pass_rate,
-        "best": m.best,
-        "elapsed_s": elapsed_s,
+    Ok(job_summary(SweepSummary {
+        total: m.points,
+        rows: m.points,
+        resumed: 0,
+        computed: m.points,
+        complete: true,
+        counts: m.counts,
+        prescreen_pass_rate: m.prescreen_pass_rate,
+        best: m.best,
+        elapsed_s,
+        path: PathBuf::new(),
+        parquet_path: None,
     }))
 }
 
@@ -805,7 +811,7 @@ fn execute_slurm(job: &Job, b: &SlurmBackend) {
                     s.status = JobStatus::Done;
                     s.progress.done = total;
                     s.progress.eta_s = Some(0.0);
-                    s.summary = Some(summary);
+                    s.summary = summary;
                     s.finished_at = Some(now());
                 });
                 return;
