@@ -433,11 +433,18 @@ fn serve_takes_its_configuration_from_the_environment_and_stops_on_sigterm() {
         .env("AEROBAT_DATA_DIR", &data)
         .env("AEROBAT_WEB_DIR", &web)
         .env_remove("DATABASE_URL")
-        .env("RUST_LOG", "warn")
+        .env("RUST_LOG", "info")
         .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
+        .stderr(Stdio::piped())
         .spawn()
         .unwrap();
+    // The log goes to a pipe here: plain text, no terminal colour codes.
+    let stderr = child.stderr.take().unwrap();
+    let log = std::thread::spawn(move || {
+        let mut text = String::new();
+        std::io::Read::read_to_string(&mut BufReader::new(stderr), &mut text).unwrap();
+        text
+    });
     let mut lines = BufReader::new(child.stdout.take().unwrap()).lines();
     let line = lines.next().expect("the server printed nothing").unwrap();
     let addr = line
@@ -477,4 +484,10 @@ fn serve_takes_its_configuration_from_the_environment_and_stops_on_sigterm() {
         std::thread::sleep(Duration::from_millis(50));
     };
     assert!(st.success(), "exit status after SIGTERM: {st}");
+    let log = log.join().unwrap();
+    assert!(log.contains("INFO"), "no log lines: {log:?}");
+    assert!(
+        !log.contains('\u{1b}'),
+        "ANSI escape codes in a log written to a pipe: {log:?}"
+    );
 }
