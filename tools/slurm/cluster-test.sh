@@ -10,7 +10,8 @@
 #     sweep POSTed to /api/sweeps, polled until done, its results.csv and
 #     results.parquet equal to the single-machine files; a second sweep
 #     cancelled with DELETE while running: its Slurm jobs are scancelled and
-#     its partial results kept;
+#     its partial results kept; a sweep of one shard (2/3) split over the 4
+#     tasks equals a single-machine sweep of that shard;
 #  4. with --scaling: the slice as 1, 2 and 4 array tasks, wall times.
 # Every daemon it starts is stopped on exit. Needs root (the daemons) and
 # the release binary (target/release/aerobat).
@@ -154,6 +155,23 @@ curl -sf "http://127.0.0.1:$port/api/sweeps/$id/results.csv" -o "$T/cancelled.cs
 rows=$(( $(wc -l <"$T/cancelled.csv") - 2 ))
 [ "$rows" -gt 0 ] && [ "$rows" -lt 6480 ] || fail "the cancelled job's CSV has $rows rows"
 say "server: job $id cancelled (DELETE) at ${status#* } rows: its Slurm jobs $ids scancelled, results.csv keeps $rows rows"
+# a sweep of one shard (2/3) of the slice: its 4 tasks split that shard
+"$BIN" sweep --grid "$GRID" --shard 2/3 --threads 2 --out "$T/single-shard" >/dev/null 2>"$T/single-shard.log"
+body=$(python3 -c 'import json,sys; print(json.dumps({"grid": open(sys.argv[1]).read(), "shard": "2/3"}))' "$GRID")
+id=$(curl -sf -X POST -H 'content-type: application/json' -d "$body" "http://127.0.0.1:$port/api/sweeps" \
+  | python3 -c 'import json,sys; print(json.load(sys.stdin)["id"])') || fail "POST /api/sweeps (shard 2/3)"
+for _ in $(seq 1200); do
+  status=$(curl -sf "http://127.0.0.1:$port/api/sweeps/$id" | python3 -c 'import json,sys; v=json.load(sys.stdin); print(v["status"], v["progress"]["done"], v["progress"]["total"])')
+  case $status in done*|failed*|cancelled*) break ;; esac
+  sleep 0.1
+done
+[ "${status%% *}" = done ] || { cat "$T/server.log" >&2; fail "the server's shard sweep ended '$status'"; }
+curl -sf "http://127.0.0.1:$port/api/sweeps/$id/results.csv" -o "$T/server-shard.csv"
+curl -sf "http://127.0.0.1:$port/api/sweeps/$id/results.parquet" -o "$T/server-shard.parquet"
+same "$T/server-shard.csv" "$T/single-shard/sweep-shard-0002-of-0003.csv"
+same "$T/server-shard.parquet" "$T/single-shard/sweep-shard-0002-of-0003.parquet"
+ls "$T/data/sweeps/$id/shards"/sweep-shard-00{02,05,08,11}-of-0012.csv >/dev/null || fail "the shard job ran no array"
+say "server: shard 2/3 as 4 tasks (2/12, 5/12, 8/12, 11/12) and a merge: results equal a single-machine sweep of 2/3 (cmp)"
 kill "$SERVER_PID"; wait "$SERVER_PID" 2>/dev/null || true; SERVER_PID=""
 
 # 4. scaling: the same slice as 1, 2 and 4 array tasks (1 CPU each)

@@ -153,6 +153,44 @@ async fn a_web_sweep_on_slurm_equals_the_in_process_one() {
     assert!(script.contains("--simulate --plant rotor"), "{script}");
 }
 
+/// A web sweep of one shard (2/3) of the grid runs on Slurm too: its three
+/// tasks split that shard (2/9, 5/9, 8/9), and the merge gives the files
+/// the in-process job writes for 2/3.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_web_sweep_of_one_shard_on_slurm_equals_the_in_process_one() {
+    let dir = temp_dir("slurm-backend-shard");
+    let bin = fake_slurm(&dir);
+    let body = json!({"grid": grid_toml(), "shard": "2/3"});
+    let local = sweep_app(&dir.join("local"), SweepLimits::default()).await;
+    let (lid, lv) = run_job(&local, &body).await;
+    assert_eq!(lv["status"], "done", "{lv}");
+    let slurm = sweep_app(
+        &dir.join("slurm"),
+        slurm_limits(&bin, env!("CARGO_BIN_EXE_aerobat")),
+    )
+    .await;
+    let (sid, sv) = run_job(&slurm, &body).await;
+    assert_eq!(sv["status"], "done", "{sv}");
+    assert_eq!(sv["shard"], "2/3");
+    assert_eq!(sv["progress"]["done"], lv["progress"]["done"]);
+    for f in ["results.csv", "results.parquet"] {
+        let a = body_of(&local, &format!("/api/sweeps/{lid}/{f}")).await;
+        let b = body_of(&slurm, &format!("/api/sweeps/{sid}/{f}")).await;
+        assert!(a == b, "{f} differs between the backends");
+    }
+    assert_eq!(
+        without_time(lv["summary"].clone()),
+        without_time(sv["summary"].clone())
+    );
+    let job = dir.join("slurm/sweeps").join(&sid);
+    for k in [2, 5, 8] {
+        let f = job.join(format!("shards/sweep-shard-000{k}-of-0009.csv"));
+        assert!(f.is_file(), "{}", f.display());
+    }
+    let merge = std::fs::read_to_string(job.join("slurm/job-merge.sbatch")).unwrap();
+    assert!(merge.contains("--shard 2/3"), "{merge}");
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_failing_array_fails_the_job() {
     let dir = temp_dir("slurm-backend-fail");

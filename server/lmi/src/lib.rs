@@ -39,7 +39,7 @@ pub use grid::{
 };
 pub use merge::{
     Assumptions, MANIFEST_FORMAT, MergeSummary, ShardManifest, join_partial, merge_shards,
-    shard_csv, shard_manifest_path, shard_stem, write_manifest,
+    merge_shards_of, shard_csv, shard_manifest_path, shard_stem, write_manifest,
 };
 pub use model::{CertificateInput, SCALE, flip_jacobian, flip_jacobian_sym};
 pub use optimizer::{

@@ -234,6 +234,16 @@ fn refuse(reason: String) -> LmiError {
 /// runs, shard counts or columns, and missing, duplicated or incomplete
 /// shards, naming them.
 pub fn merge_shards(dirs: &[PathBuf], out: &Path) -> LmiResult<MergeSummary> {
+    merge_shards_of(dirs, out, Shard::ALL)
+}
+
+/// [`merge_shards`] for the shards that split the shard `within` of a grid:
+/// with shards `k/N`, `N` a multiple of `within.count`, those with
+/// `k ≡ within.number (mod within.count)`, which together hold exactly the
+/// points of `within`. The merged files are the ones a sweep of `within`
+/// alone writes (its header, its rows), byte for byte; any other shard
+/// found is refused by name.
+pub fn merge_shards_of(dirs: &[PathBuf], out: &Path, within: Shard) -> LmiResult<MergeSummary> {
     if dirs.is_empty() {
         return Err(refuse("no shard directories given".into()));
     }
@@ -305,8 +315,28 @@ pub fn merge_shards(dirs: &[PathBuf], out: &Path) -> LmiResult<MergeSummary> {
         )));
     }
     let n = first.shard.count;
+    if n % within.count != 0 {
+        return Err(refuse(format!(
+            "{}: shards of {n} do not split shard {}/{} (the count must be a multiple of {})",
+            first_path.display(),
+            within.number,
+            within.count,
+            within.count
+        )));
+    }
+    // Shard k/n lies in `within` when k ≡ within.number (mod within.count).
+    let part_of = |k: u32| (k - 1) % within.count == within.number - 1;
     let mut by_number: BTreeMap<u32, PathBuf> = BTreeMap::new();
     for (path, m) in &found {
+        if !part_of(m.shard.number) {
+            return Err(refuse(format!(
+                "{}: shard {}/{n} is not a part of shard {}/{}",
+                path.display(),
+                m.shard.number,
+                within.number,
+                within.count
+            )));
+        }
         if let Some(other) = by_number.insert(m.shard.number, path.clone()) {
             return Err(refuse(format!(
                 "shard {}/{n} is there twice: {} and {}",
@@ -317,7 +347,7 @@ pub fn merge_shards(dirs: &[PathBuf], out: &Path) -> LmiResult<MergeSummary> {
         }
     }
     let missing: Vec<String> = (1..=n)
-        .filter(|k| !by_number.contains_key(k))
+        .filter(|&k| part_of(k) && !by_number.contains_key(&k))
         .map(|k| {
             format!(
                 "{k}/{n} ({}.csv)",
@@ -337,7 +367,7 @@ pub fn merge_shards(dirs: &[PathBuf], out: &Path) -> LmiResult<MergeSummary> {
     let columns = first.columns.join(",");
     let n_extra = first.columns.len().saturating_sub(COLUMNS.len());
     let total = grid.len();
-    let mut rows: Vec<SweepRow> = Vec::with_capacity(total as usize);
+    let mut rows: Vec<SweepRow> = Vec::with_capacity(within.size(total) as usize);
     let mut incomplete = Vec::new();
     for (&k, manifest) in &by_number {
         let shard = Shard {
@@ -378,7 +408,7 @@ pub fn merge_shards(dirs: &[PathBuf], out: &Path) -> LmiResult<MergeSummary> {
     rows.sort_by_key(|r| r.index);
     std::fs::create_dir_all(out).map_err(io_err(out))?;
     let csv = out.join("sweep.csv");
-    let header = header_line(&grid, Shard::ALL);
+    let header = header_line(&grid, within);
     let tmp = csv.with_extension("csv.tmp");
     {
         let f = File::create(&tmp).map_err(io_err(&tmp))?;
@@ -420,11 +450,17 @@ pub fn merge_shards(dirs: &[PathBuf], out: &Path) -> LmiResult<MergeSummary> {
     Ok(summary)
 }
 
-/// Joins whatever rows the shards in `dir` hold for `grid` (complete or
-/// not) into the CSV `out`, sorted, under the whole grid's header and
-/// `columns`: the partial results of a cancelled or failed sharded sweep (a
-/// torn last line is left out). Returns the number of rows.
-pub fn join_partial(grid: &Grid, dir: &Path, columns: &[String], out: &Path) -> LmiResult<u64> {
+/// Joins whatever rows the shards in `dir` hold for the shard `within` of
+/// `grid` (complete or not) into the CSV `out`, sorted, under the header of
+/// `within` and `columns`: the partial results of a cancelled or failed
+/// sharded sweep (a torn last line is left out). Returns the number of rows.
+pub fn join_partial(
+    grid: &Grid,
+    within: Shard,
+    dir: &Path,
+    columns: &[String],
+    out: &Path,
+) -> LmiResult<u64> {
     let fingerprint = grid.fingerprint();
     let mut rows: BTreeMap<u64, SweepRow> = BTreeMap::new();
     if let Ok(entries) = std::fs::read_dir(dir) {
@@ -446,7 +482,7 @@ pub fn join_partial(grid: &Grid, dir: &Path, columns: &[String], out: &Path) -> 
                 continue;
             };
             for r in shard_rows {
-                if r.index < grid.len() && m.shard.contains(r.index) {
+                if r.index < grid.len() && m.shard.contains(r.index) && within.contains(r.index) {
                     rows.entry(r.index).or_insert(r);
                 }
             }
@@ -456,13 +492,8 @@ pub fn join_partial(grid: &Grid, dir: &Path, columns: &[String], out: &Path) -> 
     {
         let f = File::create(&tmp).map_err(io_err(&tmp))?;
         let mut w = BufWriter::new(f);
-        writeln!(
-            w,
-            "{}\n{}",
-            header_line(grid, Shard::ALL),
-            columns.join(",")
-        )
-        .map_err(io_err(&tmp))?;
+        writeln!(w, "{}\n{}", header_line(grid, within), columns.join(","))
+            .map_err(io_err(&tmp))?;
         for r in rows.values() {
             writeln!(w, "{}", r.to_csv()).map_err(io_err(&tmp))?;
         }

@@ -9,7 +9,7 @@
 
 use aerobat_lmi::{
     GainPoint, Grid, PointHook, Shard, ShardManifest, SubproblemSolution, SweepOptions,
-    merge_shards, read_parquet, run_sweep, shard_csv, write_manifest,
+    merge_shards, merge_shards_of, read_parquet, run_sweep, shard_csv, write_manifest,
 };
 use parquet::basic::Type as PhysicalType;
 use parquet::file::reader::{FileReader, SerializedFileReader};
@@ -157,6 +157,55 @@ fn merged_shards_are_byte_identical_to_a_single_machine_sweep() {
         serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["points"], 108);
     assert!(summary["best"]["on_edge"].is_array());
+}
+
+/// The shards that split one shard `2/3` (tasks `2/6` and `5/6`) merge into
+/// the files of a sweep of `2/3` alone; a shard outside it, or one of its
+/// parts missing, is refused by name.
+#[test]
+fn the_parts_of_one_shard_merge_into_that_shard() {
+    let g = small_grid();
+    let within = Shard {
+        number: 2,
+        count: 3,
+    };
+    let alone = dir("alone");
+    shard(&g, &alone, 2, 3, run());
+    let parts = dir("parts");
+    shard(&g, &parts, 2, 6, run());
+    shard(&g, &parts, 5, 6, run());
+    let out = dir("parts-merged");
+    let m = merge_shards_of(std::slice::from_ref(&parts), &out, within).unwrap();
+    assert_eq!(m.points, within.size(g.len()));
+    for (merged, single) in [
+        ("sweep.csv", "sweep-shard-0002-of-0003.csv"),
+        ("sweep.parquet", "sweep-shard-0002-of-0003.parquet"),
+    ] {
+        let (x, y) = (
+            std::fs::read(out.join(merged)).unwrap(),
+            std::fs::read(alone.join(single)).unwrap(),
+        );
+        assert!(
+            x == y,
+            "merged {merged} differs from the sweep of 2/3 alone"
+        );
+    }
+    // The whole grid is not what these shards hold.
+    let e = merge_shards(std::slice::from_ref(&parts), &dir("not-all")).unwrap_err();
+    assert!(e.to_string().contains("1/6"), "{e}");
+    // A shard that is not a part of 2/3.
+    shard(&g, &parts, 3, 6, run());
+    let e = merge_shards_of(std::slice::from_ref(&parts), &dir("outside"), within).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("shard 3/6 is not a part of shard 2/3"),
+        "{e}"
+    );
+    // A part missing.
+    let only = dir("only-one");
+    shard(&g, &only, 2, 6, run());
+    let e = merge_shards_of(&[only], &dir("missing-part"), within).unwrap_err();
+    assert!(e.to_string().contains("missing shards: 5/6"), "{e}");
 }
 
 #[test]
@@ -327,7 +376,7 @@ fn the_partial_rows_of_unfinished_shards_join_sorted() {
     let other = Grid::from_toml_str(&small_grid_text().replace("b_s = 10.0", "b_s = 9.0")).unwrap();
     shard(&other, &d, 2, 3, run());
     let out = d.join("joined.csv");
-    let n = aerobat_lmi::join_partial(&g, &d, &columns(), &out).unwrap();
+    let n = aerobat_lmi::join_partial(&g, Shard::ALL, &d, &columns(), &out).unwrap();
     assert_eq!(n, 72);
     let (header, cols, rows) = aerobat_lmi::read_sweep(&out).unwrap();
     assert!(header.contains("shard=1/1"), "{header}");

@@ -27,7 +27,7 @@ use std::time::Duration;
 
 use aerobat_analysis::sweep::SimulateHook;
 use aerobat_lmi::{
-    Grid, PointHook, Shard, ShardManifest, SweepOptions, merge_shards, run_sweep, shard_csv,
+    Grid, PointHook, Shard, ShardManifest, SweepOptions, merge_shards_of, run_sweep, shard_csv,
     shard_from_env, write_manifest,
 };
 use clap::ValueEnum;
@@ -105,6 +105,10 @@ pub struct MergeArgs {
     /// Output directory: sweep.csv, sweep.parquet, summary.json.
     #[arg(long)]
     pub out: PathBuf,
+    /// The part of the grid the shards split, i/n (default 1/1, the whole
+    /// grid): the merged files are those of a sweep of that shard alone.
+    #[arg(long, default_value = "1/1")]
+    pub shard: String,
 }
 
 #[derive(Debug, clap::Args)]
@@ -263,7 +267,8 @@ fn sweep(a: &SweepRunArgs) -> Result<(), CliError> {
 }
 
 fn merge(m: &MergeArgs) -> Result<(), CliError> {
-    let summary = merge_shards(&m.dirs, &m.out).map_err(|e| match e {
+    let within = Shard::parse(&m.shard).map_err(|e| CliError::Input(format!("--shard: {e}")))?;
+    let summary = merge_shards_of(&m.dirs, &m.out, within).map_err(|e| match e {
         aerobat_lmi::LmiError::BadInput { .. } | aerobat_lmi::LmiError::ResumeMismatch { .. } => {
             CliError::Input(e.to_string())
         }
@@ -333,6 +338,7 @@ fn slurm_jobs(s: &SlurmArgs) -> Result<(), CliError> {
         out: out.clone(),
         merge_out: merge_out.clone(),
         shards: s.shards,
+        within: Shard::ALL,
         simulate: s.flight.simulate.then(|| {
             s.flight
                 .plant

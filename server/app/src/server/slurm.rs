@@ -8,6 +8,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use aerobat_lmi::Shard;
+
 /// Where the Slurm commands (`sbatch`, `squeue`, `sacct`, `scancel`) are:
 /// a directory, or `PATH` (`None`).
 #[derive(Debug, Clone, Default)]
@@ -40,6 +42,10 @@ pub struct ArrayJob {
     pub merge_out: PathBuf,
     /// Array tasks (= shards).
     pub shards: u32,
+    /// The part of the grid the tasks split (`Shard::ALL`: the whole grid).
+    /// Task `t` of a shard `i/n` runs shard `i + n·t` of `n·shards`, and
+    /// the merge gives the files of a sweep of `i/n` alone.
+    pub within: Shard,
     /// `--simulate` and its plant (`--plant`), when flown.
     pub simulate: Option<String>,
     /// `--full-settle`.
@@ -105,10 +111,21 @@ impl ArrayJob {
         if let Some(m) = &self.maneuver {
             s.push_str(&format!(" --maneuver {}", q(m)));
         }
+        let shard = if self.within == Shard::ALL {
+            format!("auto --shard-count {}", self.shards)
+        } else {
+            // i + n·t of n·shards, t the 0-based task id: resubmitted alone,
+            // a task still runs (and resumes) its own shard.
+            let n = self.within.count;
+            format!(
+                "\"$(( {} + {n} * SLURM_ARRAY_TASK_ID ))/{}\"",
+                self.within.number,
+                u64::from(n) * u64::from(self.shards)
+            )
+        };
         s.push_str(&format!(
-            " --out {} --shard auto --shard-count {} --threads \"${{SLURM_CPUS_PER_TASK:-{}}}\"",
+            " --out {} --shard {shard} --threads \"${{SLURM_CPUS_PER_TASK:-{}}}\"",
             q(&self.out),
-            self.shards,
             self.cpus_per_task
         ));
         if let Some(plant) = &self.simulate {
@@ -131,11 +148,18 @@ impl ArrayJob {
         );
         s.push_str("set -euo pipefail\n");
         s.push_str(&format!(
-            "exec {} sweep merge {} --out {}\n",
+            "exec {} sweep merge {} --out {}",
             q(&self.aerobat),
             q(&self.out),
             q(&self.merge_out)
         ));
+        if self.within != Shard::ALL {
+            s.push_str(&format!(
+                " --shard {}/{}",
+                self.within.number, self.within.count
+            ));
+        }
+        s.push('\n');
         s
     }
 }
@@ -325,6 +349,7 @@ mod tests {
             out: "/scratch/sweep".into(),
             merge_out: "/scratch/sweep/merged".into(),
             shards: 4,
+            within: Shard::ALL,
             simulate: Some("rotor".into()),
             full_settle: false,
             partition: Some("short".into()),

@@ -27,8 +27,9 @@
 //!   [`super::slurm`]. The job's blocking thread then follows the two Slurm
 //!   jobs with `squeue`/`sacct` (ids in `<job>/slurm.json`, so a restarted
 //!   server follows them instead of submitting again), counts the shards'
-//!   rows for the progress, and `scancel`s them on `DELETE`. A job asking
-//!   for a shard other than `1/1` runs in-process either way.
+//!   rows for the progress, and `scancel`s them on `DELETE`. A job for a
+//!   shard `i/n` of the grid is split the same way (task `t` runs shard
+//!   `i + n·t` of `n·tasks`) and merged into the files of `i/n` alone.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -505,8 +506,8 @@ impl SweepJobs {
             let r = tokio::task::spawn_blocking(move || {
                 let _permit = permit;
                 match backend {
-                    SweepBackend::Slurm(b) if j.shard == Shard::ALL => execute_slurm(&j, &b),
-                    _ => execute(&j, threads),
+                    SweepBackend::Slurm(b) => execute_slurm(&j, &b),
+                    SweepBackend::InProcess => execute(&j, threads),
                 }
             })
             .await;
@@ -641,6 +642,7 @@ fn keep_partial(job: &Job) -> Option<u64> {
     }
     match aerobat_lmi::join_partial(
         &job.grid,
+        job.shard,
         &job.dir.join("shards"),
         &columns,
         &job.csv_path(),
@@ -681,6 +683,7 @@ fn submit_slurm(job: &Job, b: &SlurmBackend) -> anyhow::Result<SlurmIds> {
         out: abs(&shards_dir)?,
         merge_out: abs(&job.dir)?,
         shards: b.shards.max(1),
+        within: job.shard,
         simulate: job
             .spec
             .simulate
