@@ -23,7 +23,7 @@
 
 use std::collections::BTreeMap;
 use std::fs::File;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
@@ -34,7 +34,7 @@ use crate::grid::{BoundsSettings, Grid, GridFile, VehicleInfo};
 use crate::optimizer::{Plant, SubproblemSettings};
 use crate::sweep::{
     BestPoint, COLUMNS, Shard, StatusCounts, SweepRow, header_line, parquet_path, read_existing,
-    summarize,
+    summarize, write_sweep_csv,
 };
 
 /// The `format` of a [`ShardManifest`].
@@ -409,18 +409,7 @@ pub fn merge_shards_of(dirs: &[PathBuf], out: &Path, within: Shard) -> LmiResult
     std::fs::create_dir_all(out).map_err(io_err(out))?;
     let csv = out.join("sweep.csv");
     let header = header_line(&grid, within);
-    let tmp = csv.with_extension("csv.tmp");
-    {
-        let f = File::create(&tmp).map_err(io_err(&tmp))?;
-        let mut w = BufWriter::new(f);
-        writeln!(w, "{header}\n{columns}").map_err(io_err(&tmp))?;
-        for r in &rows {
-            writeln!(w, "{}", r.to_csv()).map_err(io_err(&tmp))?;
-        }
-        w.flush().map_err(io_err(&tmp))?;
-        w.get_ref().sync_all().map_err(io_err(&tmp))?;
-    }
-    std::fs::rename(&tmp, &csv).map_err(io_err(&csv))?;
+    write_sweep_csv(&csv, &header, &columns, &rows)?;
     let parquet = parquet_path(&csv);
     crate::parquet_out::write_parquet(&parquet, &header, &first.columns, &rows)?;
     let (counts, pass, best) = summarize(&grid, &rows);
@@ -488,19 +477,12 @@ pub fn join_partial(
             }
         }
     }
-    let tmp = out.with_extension("csv.tmp");
-    {
-        let f = File::create(&tmp).map_err(io_err(&tmp))?;
-        let mut w = BufWriter::new(f);
-        writeln!(w, "{}\n{}", header_line(grid, within), columns.join(","))
-            .map_err(io_err(&tmp))?;
-        for r in rows.values() {
-            writeln!(w, "{}", r.to_csv()).map_err(io_err(&tmp))?;
-        }
-        w.flush().map_err(io_err(&tmp))?;
-        w.get_ref().sync_all().map_err(io_err(&tmp))?;
-    }
-    std::fs::rename(&tmp, out).map_err(io_err(out))?;
+    write_sweep_csv(
+        out,
+        &header_line(grid, within),
+        &columns.join(","),
+        rows.values(),
+    )?;
     Ok(rows.len() as u64)
 }
 

@@ -301,6 +301,31 @@ fn is_unnamed(p: &Path) -> bool {
     p.as_os_str().is_empty()
 }
 
+/// Writes a whole sweep CSV at `out`: the header line, the column names
+/// and `rows` in the order given, through a temporary file renamed into
+/// place (a reader never sees half a file). Every complete sweep file —
+/// a finished run, a merge of shards, the joined rows of unfinished
+/// shards — is written by this one function, so they agree byte for byte.
+pub(crate) fn write_sweep_csv<'a>(
+    out: &Path,
+    header: &str,
+    columns: &str,
+    rows: impl IntoIterator<Item = &'a SweepRow>,
+) -> LmiResult<()> {
+    let tmp = out.with_extension("csv.tmp");
+    {
+        let f = File::create(&tmp).map_err(io_err(&tmp))?;
+        let mut w = BufWriter::new(f);
+        writeln!(w, "{header}\n{columns}").map_err(io_err(&tmp))?;
+        for r in rows {
+            writeln!(w, "{}", r.to_csv()).map_err(io_err(&tmp))?;
+        }
+        w.flush().map_err(io_err(&tmp))?;
+        w.get_ref().sync_all().map_err(io_err(&tmp))?;
+    }
+    std::fs::rename(&tmp, out).map_err(io_err(out))
+}
+
 /// Where the Parquet copy of the sweep CSV `out` goes: same path with the
 /// extension `parquet` (`sweep.csv` → `sweep.parquet`).
 pub fn parquet_path(out: &Path) -> PathBuf {
@@ -742,18 +767,7 @@ pub fn run_sweep(
     let complete = rows.len() as u64 == total;
     if complete {
         rows.sort_by_key(|r| r.index);
-        let tmp = out.with_extension("csv.tmp");
-        {
-            let f = File::create(&tmp).map_err(io_err(&tmp))?;
-            let mut w = BufWriter::new(f);
-            writeln!(w, "{header}\n{columns}").map_err(io_err(&tmp))?;
-            for r in &rows {
-                writeln!(w, "{}", r.to_csv()).map_err(io_err(&tmp))?;
-            }
-            w.flush().map_err(io_err(&tmp))?;
-            w.get_ref().sync_all().map_err(io_err(&tmp))?;
-        }
-        std::fs::rename(&tmp, out).map_err(io_err(out))?;
+        write_sweep_csv(out, &header, &columns, &rows)?;
         let cols: Vec<String> = columns.split(',').map(str::to_string).collect();
         crate::parquet_out::write_parquet(&parquet_path(out), &header, &cols, &rows)?;
     }
