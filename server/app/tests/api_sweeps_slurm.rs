@@ -107,37 +107,68 @@ fn without_time(mut v: Value) -> Value {
     v
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_web_sweep_on_slurm_equals_the_in_process_one() {
-    let dir = temp_dir("slurm-backend");
-    let bin = fake_slurm(&dir);
-    let body =
-        json!({"grid": grid_toml(), "simulate": true, "maneuver": "flip3-b1", "plant": "rotor"});
+/// The same job run by the in-process backend and by the Slurm one (the
+/// stand-ins in `dir`), each to its end: the two apps, ids and final views.
+struct BothBackends {
+    local: Router,
+    lid: String,
+    lv: Value,
+    slurm: Router,
+    sid: String,
+    sv: Value,
+}
+
+async fn run_on_both(dir: &Path, body: &Value) -> BothBackends {
+    let bin = fake_slurm(dir);
     let local = sweep_app(&dir.join("local"), SweepLimits::default()).await;
-    let (lid, lv) = run_job(&local, &body).await;
+    let (lid, lv) = run_job(&local, body).await;
     assert_eq!(lv["status"], "done", "{lv}");
     let slurm = sweep_app(
         &dir.join("slurm"),
         slurm_limits(&bin, env!("CARGO_BIN_EXE_aerobat")),
     )
     .await;
-    let (sid, sv) = run_job(&slurm, &body).await;
+    let (sid, sv) = run_job(&slurm, body).await;
     assert_eq!(sv["status"], "done", "{sv}");
-    assert_eq!(sv["progress"]["done"], 16);
-    for f in ["results.csv", "results.parquet"] {
-        let a = body_of(&local, &format!("/api/sweeps/{lid}/{f}")).await;
-        let b = body_of(&slurm, &format!("/api/sweeps/{sid}/{f}")).await;
-        assert!(a == b, "{f} differs between the backends");
+    BothBackends {
+        local,
+        lid,
+        lv,
+        slurm,
+        sid,
+        sv,
     }
-    let a = body_of(&local, &format!("/api/sweeps/{lid}/points")).await;
-    let b = body_of(&slurm, &format!("/api/sweeps/{sid}/points")).await;
+}
+
+impl BothBackends {
+    /// The downloads are the same bytes, the summaries the same (but for times).
+    async fn assert_same_results(&self) {
+        for f in ["results.csv", "results.parquet"] {
+            let a = body_of(&self.local, &format!("/api/sweeps/{}/{f}", self.lid)).await;
+            let b = body_of(&self.slurm, &format!("/api/sweeps/{}/{f}", self.sid)).await;
+            assert!(a == b, "{f} differs between the backends");
+        }
+        assert_eq!(
+            without_time(self.lv["summary"].clone()),
+            without_time(self.sv["summary"].clone())
+        );
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_web_sweep_on_slurm_equals_the_in_process_one() {
+    let dir = temp_dir("slurm-backend");
+    let body =
+        json!({"grid": grid_toml(), "simulate": true, "maneuver": "flip3-b1", "plant": "rotor"});
+    let both = run_on_both(&dir, &body).await;
+    let (lid, sid) = (&both.lid, &both.sid);
+    assert_eq!(both.sv["progress"]["done"], 16);
+    both.assert_same_results().await;
+    let a = body_of(&both.local, &format!("/api/sweeps/{lid}/points")).await;
+    let b = body_of(&both.slurm, &format!("/api/sweeps/{sid}/points")).await;
     assert!(a == b, "points differ between the backends");
-    assert_eq!(
-        without_time(lv["summary"].clone()),
-        without_time(sv["summary"].clone())
-    );
     // it ran as an array of three shards and a merge
-    let job = dir.join("slurm/sweeps").join(&sid);
+    let job = dir.join("slurm/sweeps").join(sid);
     for k in 1..=3 {
         let f = job.join(format!("shards/sweep-shard-000{k}-of-0003.csv"));
         assert!(f.is_file(), "{}", f.display());
@@ -159,30 +190,12 @@ async fn a_web_sweep_on_slurm_equals_the_in_process_one() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_web_sweep_of_one_shard_on_slurm_equals_the_in_process_one() {
     let dir = temp_dir("slurm-backend-shard");
-    let bin = fake_slurm(&dir);
     let body = json!({"grid": grid_toml(), "shard": "2/3"});
-    let local = sweep_app(&dir.join("local"), SweepLimits::default()).await;
-    let (lid, lv) = run_job(&local, &body).await;
-    assert_eq!(lv["status"], "done", "{lv}");
-    let slurm = sweep_app(
-        &dir.join("slurm"),
-        slurm_limits(&bin, env!("CARGO_BIN_EXE_aerobat")),
-    )
-    .await;
-    let (sid, sv) = run_job(&slurm, &body).await;
-    assert_eq!(sv["status"], "done", "{sv}");
-    assert_eq!(sv["shard"], "2/3");
-    assert_eq!(sv["progress"]["done"], lv["progress"]["done"]);
-    for f in ["results.csv", "results.parquet"] {
-        let a = body_of(&local, &format!("/api/sweeps/{lid}/{f}")).await;
-        let b = body_of(&slurm, &format!("/api/sweeps/{sid}/{f}")).await;
-        assert!(a == b, "{f} differs between the backends");
-    }
-    assert_eq!(
-        without_time(lv["summary"].clone()),
-        without_time(sv["summary"].clone())
-    );
-    let job = dir.join("slurm/sweeps").join(&sid);
+    let both = run_on_both(&dir, &body).await;
+    assert_eq!(both.sv["shard"], "2/3");
+    assert_eq!(both.sv["progress"]["done"], both.lv["progress"]["done"]);
+    both.assert_same_results().await;
+    let job = dir.join("slurm/sweeps").join(&both.sid);
     for k in [2, 5, 8] {
         let f = job.join(format!("shards/sweep-shard-000{k}-of-0009.csv"));
         assert!(f.is_file(), "{}", f.display());
