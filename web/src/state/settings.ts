@@ -169,11 +169,21 @@ export function actuatorInfo(cat: SettingsCatalog, kind: string): ActuatorInfo |
   return cat.actuators.find((a) => a.kind === kind);
 }
 
+/** Every setting of `settings` at its catalogue default, as the JSON object it configures. */
+export function settingDefaults(settings: readonly Setting[]): JsonObject {
+  const out: JsonObject = {};
+  for (const s of settings) out[s.name] = structuredClone(s.default);
+  return out;
+}
+
+/** The run configuration's own setting `name` (GET /api/settings `run`, e.g. `seed`). */
+export function runSetting(cat: SettingsCatalog | null, name: string): Setting | undefined {
+  return cat?.run.find((s) => s.name === name);
+}
+
 /** A complete actuator of `kind` with the catalogue's defaults (for the catalogue's vehicle). */
 export function actuatorDefaults(cat: SettingsCatalog, kind: string): JsonObject {
-  const out: JsonObject = { kind };
-  for (const s of actuatorInfo(cat, kind)?.settings ?? []) out[s.name] = structuredClone(s.default);
-  return out;
+  return { kind, ...settingDefaults(actuatorInfo(cat, kind)?.settings ?? []) };
 }
 
 /** Switches the actuator truth model to `kind`, with that kind's defaults. */

@@ -7,6 +7,7 @@ import { fromFullRun } from '../plots/data';
 import { palette } from '../plots/defs';
 import { diffConfigs, showValue } from '../state/diff';
 import { clone } from '../state/patch';
+import { runSetting } from '../state/settings';
 import { permalink } from '../state/codec';
 import { fill, h } from '../ui/dom';
 import { OnScreen } from '../ui/visible';
@@ -79,7 +80,7 @@ export class ComparePanel {
       return h('label', { for: `bake-ctrl-${k}` }, box, ` ${k}${k === current ? ' (editor gains)' : ''}`);
     });
     // The seed's range is the run's own (GET /api/settings `run`).
-    const seedSetting = this.app.settings?.run.find((x) => x.name === 'seed');
+    const seedSetting = runSetting(this.app.settings, 'seed');
     const seedRange = seedSetting?.type === 'integer' ? seedSetting : undefined;
     const num = (id: string, label: string, value: number, min: number, max: number, set: (v: number) => void) => {
       const input = h('input', { type: 'number', id, min: String(min), max: String(max), step: '1', value: String(value) });

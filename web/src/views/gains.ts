@@ -17,6 +17,7 @@ import {
   asText,
   readActuator,
   readSetting,
+  runSetting,
   sectionSettings,
   setActuatorKind,
   settingForm,
@@ -281,7 +282,7 @@ export class GainsPanel extends Panel {
     const info = actuatorInfo(cat, kind);
     // The seed's range and doc from the catalogue (GET /api/settings `run`); a
     // seed is typed, not slid. Out-of-range values go to the server, which names them.
-    const seedSetting = cat.run.find((s) => s.name === 'seed');
+    const seedSetting = runSetting(cat, 'seed');
     const seed = seedSetting
       ? numberField({
           path: 'seed',

@@ -8,7 +8,7 @@ import type { Json, ManeuverCheck, ProfileSegment, RunConfig, Setting, SettingsC
 import { api, toApiError } from '../api/http';
 import { palette } from '../plots/defs';
 import { fmtNum } from '../state/diff';
-import { settingTitle } from '../state/settings';
+import { settingDefaults, settingTitle } from '../state/settings';
 import { jsonEqual } from '../state/patch';
 import { h, nextId } from '../ui/dom';
 import { numberField, selectField, showFieldError } from '../ui/fields';
@@ -29,7 +29,7 @@ function rangeOf(s: Setting | undefined): { unit?: string; min?: number; max?: n
 
 /** The sub-rotation "Add" appends: the catalogue's defaults. */
 export function defaultSubRotation(cat: SettingsCatalog): SubRotation | null {
-  const d = Object.fromEntries(cat.sub_rotation.map((s) => [s.name, s.default]));
+  const d = settingDefaults(cat.sub_rotation);
   const isVec3 = (v: Json | undefined): v is Vec3 => Array.isArray(v) && v.length === 3 && v.every((x) => typeof x === 'number');
   const { axis, theta_g_rad: theta, omega_max_rad_s: w } = d;
   return isVec3(axis) && isVec3(theta) && typeof w === 'number' ? { axis: [...axis], theta_g_rad: [...theta], omega_max_rad_s: w } : null;
