@@ -11,7 +11,8 @@
 //! - [`sweep`]: the simulate hook of a gain sweep (ρ_sim (2.75) next to
 //!   ρ_bound (3.2));
 //! - [`compact`]: a run downsampled for plots and the live socket;
-//! - [`excitation`]: the persistent-excitation figures (4.50)–(4.52) of a run.
+//! - [`excitation`]: the persistent-excitation figures (4.50)–(4.52) of a run;
+//! - [`region`]: certified-region maps over two parameters of a configuration.
 //!
 //! Why a crate of its own rather than `aerobat-lmi` depending on
 //! `aerobat-sim`: `aerobat-lmi` stays a pure numerics crate (SDPs, bounds,
@@ -24,4 +25,5 @@ pub mod certificates;
 pub mod compact;
 pub mod config;
 pub mod excitation;
+pub mod region;
 pub mod sweep;

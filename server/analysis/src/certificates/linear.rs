@@ -15,18 +15,16 @@ pub fn gamma_values() -> impl Iterator<Item = f64> {
     (0..13).map(|k| 110.0 + 10.0 * f64::from(k))
 }
 
-/// Most threads one request solves its certificate SDPs on (the calling one included).
-const CERT_THREADS: usize = 2;
-
 /// The Proposition 2.5 certificate of every input, in input order, solved on
-/// up to [`CERT_THREADS`] threads: the 13 γ values of each sub-rotation are
-/// independent SDPs, and the live badge waits for all of them.
-fn certify_all(inputs: &[CertificateInput]) -> Vec<FieldResult<Certificate>> {
+/// up to `threads` threads ([`CertifyOptions::sdp_threads`]): the 13 γ values
+/// of each sub-rotation are independent SDPs, and the live badge waits for
+/// all of them.
+fn certify_all(inputs: &[CertificateInput], threads: usize) -> Vec<FieldResult<Certificate>> {
     use std::sync::Mutex;
     use std::sync::atomic::{AtomicUsize, Ordering};
     let workers = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
-        .min(CERT_THREADS)
+        .min(threads)
         .min(inputs.len())
         .max(1);
     let next = AtomicUsize::new(0);
@@ -66,13 +64,26 @@ fn certify_all(inputs: &[CertificateInput]) -> Vec<FieldResult<Certificate>> {
 
 /// The best Proposition 2.5 certificate over γ of every sub-rotation
 /// `(axis, ω_max)`: `(γ, certificate)` per sub-rotation, in order.
+/// Sub-rotations with the same axis and `ω_max` share one certificate (it
+/// depends on nothing else), solved once.
 fn best_over_gamma(
     r: &ResolvedConfig,
     gains: &LinearGains,
     segments: &[([f64; 3], f64)],
+    opts: &CertifyOptions,
 ) -> FieldResult<Vec<(f64, Certificate)>> {
-    let gammas: Vec<f64> = gamma_values().collect();
-    let inputs: Vec<CertificateInput> = segments
+    let threads = opts.sdp_threads;
+    let mut distinct: Vec<([f64; 3], f64)> = Vec::new();
+    for s in segments {
+        if !distinct.contains(s) {
+            distinct.push(*s);
+        }
+    }
+    let gammas: Vec<f64> = match opts.gamma_per_s {
+        Some(g) => vec![g],
+        None => gamma_values().collect(),
+    };
+    let inputs: Vec<CertificateInput> = distinct
         .iter()
         .flat_map(|&(axis, omega_max)| {
             gammas.iter().map(move |&gamma| CertificateInput {
@@ -87,9 +98,9 @@ fn best_over_gamma(
             })
         })
         .collect();
-    let mut answers = certify_all(&inputs).into_iter();
-    let mut out = Vec::with_capacity(segments.len());
-    for _ in segments {
+    let mut answers = certify_all(&inputs, threads).into_iter();
+    let mut best_of = Vec::with_capacity(distinct.len());
+    for _ in &distinct {
         let mut best: Option<(f64, Certificate)> = None;
         for &gamma in &gammas {
             let Some(c) = answers.next() else { break };
@@ -109,9 +120,13 @@ fn best_over_gamma(
                 best = Some((gamma, c));
             }
         }
-        out.push(best.ok_or_else(|| FieldError::new("gamma", "none", "110 to 230 1/s"))?);
+        best_of.push(best.ok_or_else(|| FieldError::new("gamma", "none", "110 to 230 1/s"))?);
     }
-    Ok(out)
+    Ok(segments
+        .iter()
+        .filter_map(|s| distinct.iter().position(|d| d == s))
+        .filter_map(|k| best_of.get(k).cloned())
+        .collect())
 }
 
 fn diag_margin(c: &Certificate) -> f64 {
@@ -142,7 +157,7 @@ pub(super) fn certify_linear(
         .iter()
         .map(|s| (s.axis, s.profile.omega_max))
         .collect();
-    let best = best_over_gamma(r, gains, &axes)?;
+    let best = best_over_gamma(r, gains, &axes, opts)?;
     for ((i, s), (gamma, c)) in plan.segments.iter().enumerate().zip(best) {
         let bounds = c.bounds(&q(horizons[i]));
         let (binding, margin) = match (&c.diagnosis, c.certified) {

@@ -10,7 +10,8 @@
 //!   margin `t`, binding block) where one fails. γ (the rescaling
 //!   `K = (γJ)⁻¹` of the filter state) is an analysis freedom, not a gain:
 //!   the best certificate over the Table 3.1 values γ = 110…230 s⁻¹ (step 10)
-//!   is reported, with its γ.
+//!   is reported, with its γ (or the certificate at one given γ,
+//!   [`CertifyOptions::gamma_per_s`]).
 //! - Backstepping, adaptive (4.31)–(4.46) and Lyapunov-adaptive
 //!   (5.15)–(5.27) ([`hull`]): the hull check (4.26)–(4.27) of `G(t) ≻ 0`
 //!   (also (5.17)) with the best diagonal `Q1` (closed form, docs/lmi.md).
@@ -36,7 +37,8 @@ pub mod report;
 
 pub use linear::gamma_values;
 pub use report::{
-    CertifyOptions, CertifyReport, Envelope, KIND, LEGEND, MAX_SAMPLES, SegmentCertificate,
+    CertifyOptions, CertifyReport, Envelope, KIND, LEGEND, MAX_GAMMA_PER_S, MAX_SAMPLES,
+    SegmentCertificate,
 };
 
 use aerobat_lmi::ModularWeights;

@@ -13,6 +13,9 @@ pub const KIND: &str = "bound";
 /// Legend of the drawn bounds.
 pub const LEGEND: &str = "bound (Prop. 2.5)";
 
+/// Largest fixed γ accepted, 1/s (Table 3.1 spans 110 to 230).
+pub const MAX_GAMMA_PER_S: f64 = 1e5;
+
 /// Most envelope samples per answer.
 pub const MAX_SAMPLES: usize = 5000;
 
@@ -31,6 +34,14 @@ pub struct CertifyOptions {
     pub horizon_s: Option<f64>,
     /// Envelope samples (field `samples`).
     pub samples: usize,
+    /// Threads the certificate SDPs of one call may use (the calling one
+    /// included); 1 where the caller already runs calls in parallel (a
+    /// region map).
+    pub sdp_threads: usize,
+    /// The rescaling γ of the filter state, 1/s (field `gamma_per_s`):
+    /// `None` takes the best certificate over the Table 3.1 values
+    /// ([`gamma_values`](super::gamma_values)); a value certifies at that γ only.
+    pub gamma_per_s: Option<f64>,
 }
 
 impl Default for CertifyOptions {
@@ -41,6 +52,8 @@ impl Default for CertifyOptions {
             t0_s: None,
             horizon_s: None,
             samples: 200,
+            sdp_threads: 2,
+            gamma_per_s: None,
         }
     }
 }
@@ -56,6 +69,9 @@ impl CertifyOptions {
             std::f64::consts::PI,
             "rad",
         )?;
+        if let Some(g) = self.gamma_per_s {
+            aerobat_sim::check_positive("gamma_per_s", g, MAX_GAMMA_PER_S, "1/s")?;
+        }
         if !(2..=MAX_SAMPLES).contains(&self.samples) {
             return Err(FieldError::new(
                 "samples",
