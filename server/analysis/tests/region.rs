@@ -206,7 +206,7 @@ fn bad_requests_name_their_field_and_range() {
     let ok = spec("controller.lambda_per_s", 50.0, 500.0, AxisScale::Linear);
     let ki = spec("controller.k_i[0]", 1e-7, 1e-4, AxisScale::Log);
     let field = |x: &AxisSpec, y: &AxisSpec, n: usize| {
-        Region::new(&r, &req(&x, &y, n))
+        Region::new(&r, &req(x, y, n))
             .err()
             .map(|e| (e.field, e.allowed))
     };

@@ -61,6 +61,7 @@ pub async fn certify(
         t0_s: req.t0_s,
         horizon_s: req.horizon_s,
         samples: req.samples.unwrap_or(d.samples),
+        ..d
     };
     // Cheap checks before taking a thread.
     opts.validate("e0_rad_s")?;
