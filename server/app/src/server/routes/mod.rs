@@ -6,6 +6,7 @@ pub mod certify;
 pub mod compare;
 pub mod maneuvers;
 pub mod presets;
+pub mod region;
 pub mod render;
 pub mod simulate;
 pub mod sweeps;
@@ -26,6 +27,7 @@ pub fn router() -> OpenApiRouter<AppState> {
         .merge(compare::router())
         .merge(certify::router())
         .merge(presets::router())
+        .merge(region::router())
         .merge(sweeps::router())
         .merge(render::router())
         .merge(super::live::router())
