@@ -45,7 +45,9 @@ pub use model::{CertificateInput, SCALE, flip_jacobian, flip_jacobian_sym};
 pub use optimizer::{
     GainPoint, Method, Plant, PointStatus, SubproblemSettings, SubproblemSolution, solve_subproblem,
 };
-pub use parquet_out::{csv_to_parquet, read_parquet, write_parquet};
+pub use parquet_out::{
+    ColumnData, ColumnKind, csv_to_parquet, read_parquet, write_parquet, write_table,
+};
 pub use shard_env::{SHARD_COUNT_VAR, shard_from_env};
 pub use sweep::{
     BestPoint, COLUMNS, LEGACY_COLUMNS, PointHook, Progress, Shard, StatusCounts, SweepOptions,

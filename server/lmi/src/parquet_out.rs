@@ -1,4 +1,5 @@
-//! Parquet copy of a sweep file (issue #5: "CSV and Parquet").
+//! Parquet copy of a sweep file (issue #5: "CSV and Parquet"), and the
+//! one Parquet table writer ([`write_table`]) other tables (a region map) use too.
 //!
 //! The CSV written by [`run_sweep`](crate::run_sweep) stays the resumable
 //! journal: rows are appended as points finish, and a killed sweep resumes
@@ -93,23 +94,6 @@ fn kind_of(columns: &[String], i: usize) -> Kind {
     }
 }
 
-fn message_type(columns: &[String]) -> String {
-    let mut s = String::from("message aerobat_sweep {\n");
-    for (i, c) in columns.iter().enumerate() {
-        let name = sanitize(c);
-        let line = match kind_of(columns, i) {
-            Kind::Index => format!("  required int64 {name};\n"),
-            Kind::Double => format!("  required double {name};\n"),
-            Kind::OptDouble | Kind::HookDouble => format!("  optional double {name};\n"),
-            Kind::HookBool => format!("  optional boolean {name};\n"),
-            Kind::Text => format!("  required binary {name} (UTF8);\n"),
-        };
-        s.push_str(&line);
-    }
-    s.push('}');
-    s
-}
-
 /// Parquet's schema parser takes identifiers only.
 fn sanitize(c: &str) -> String {
     let s: String = c
@@ -168,9 +152,167 @@ fn text_value(row: &SweepRow, i: usize) -> String {
     }
 }
 
+/// The Parquet type of one column of a [`write_table`] table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ColumnKind {
+    /// required INT64
+    Int64,
+    /// required DOUBLE
+    Double,
+    /// optional DOUBLE
+    OptDouble,
+    /// optional BOOLEAN
+    OptBool,
+    /// required BYTE_ARRAY (UTF8)
+    Text,
+    /// optional BYTE_ARRAY (UTF8)
+    OptText,
+}
+
+/// The values of one column of a row group, of its [`ColumnKind`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum ColumnData {
+    Int64(Vec<i64>),
+    Double(Vec<f64>),
+    OptDouble(Vec<Option<f64>>),
+    OptBool(Vec<Option<bool>>),
+    Text(Vec<String>),
+    OptText(Vec<Option<String>>),
+}
+
+/// Definition levels of an optional column, and its present values.
+fn levels<T: Clone>(all: &[Option<T>]) -> (Vec<i16>, Vec<T>) {
+    let def = all.iter().map(|v| i16::from(v.is_some())).collect();
+    (def, all.iter().flatten().cloned().collect())
+}
+
+fn bytes(v: &[String]) -> Vec<ByteArray> {
+    v.iter()
+        .map(|s| ByteArray::from(s.as_bytes().to_vec()))
+        .collect()
+}
+
+/// Writes a table to `path`, atomically (`path.tmp`, fsync, rename): the
+/// schema `message` with `columns` (names are sanitised to identifiers),
+/// `metadata` as key-value metadata, and one row group per item of
+/// `groups` (each one [`ColumnData`] per column, in order, of its kind).
+/// Uncompressed, the writer's default encodings.
+pub fn write_table(
+    path: &Path,
+    message: &str,
+    created_by: &str,
+    metadata: Vec<(String, String)>,
+    columns: &[(String, ColumnKind)],
+    groups: impl IntoIterator<Item = Vec<ColumnData>>,
+) -> LmiResult<()> {
+    let mut schema_text = format!("message {message} {{\n");
+    for (name, kind) in columns {
+        let name = sanitize(name);
+        schema_text.push_str(&match kind {
+            ColumnKind::Int64 => format!("  required int64 {name};\n"),
+            ColumnKind::Double => format!("  required double {name};\n"),
+            ColumnKind::OptDouble => format!("  optional double {name};\n"),
+            ColumnKind::OptBool => format!("  optional boolean {name};\n"),
+            ColumnKind::Text => format!("  required binary {name} (UTF8);\n"),
+            ColumnKind::OptText => format!("  optional binary {name} (UTF8);\n"),
+        });
+    }
+    schema_text.push('}');
+    let tmp = path.with_extension("parquet.tmp");
+    let schema = parquet::schema::parser::parse_message_type(&schema_text).map_err(pq_err(path))?;
+    let kv = metadata
+        .into_iter()
+        .map(|(k, v)| KeyValue::new(k, v))
+        .collect();
+    let props = WriterProperties::builder()
+        .set_key_value_metadata(Some(kv))
+        .set_created_by(created_by.to_string())
+        .build();
+    let file = File::create(&tmp).map_err(io_err(&tmp))?;
+    let mut w = SerializedFileWriter::new(file, Arc::new(schema as Type), Arc::new(props))
+        .map_err(pq_err(&tmp))?;
+    for group in groups {
+        let mut rg = w.next_row_group().map_err(pq_err(&tmp))?;
+        let mut data = group.iter();
+        while let Some(mut col) = rg.next_column().map_err(pq_err(&tmp))? {
+            let Some(d) = data.next() else {
+                return Err(LmiError::BadInput {
+                    field: "columns",
+                    reason: format!("a row group has fewer than {} columns", columns.len()),
+                });
+            };
+            let written = match d {
+                ColumnData::Int64(v) => col.typed::<Int64Type>().write_batch(v, None, None),
+                ColumnData::Double(v) => col.typed::<DoubleType>().write_batch(v, None, None),
+                ColumnData::OptDouble(all) => {
+                    let (def, v) = levels(all);
+                    col.typed::<DoubleType>().write_batch(&v, Some(&def), None)
+                }
+                ColumnData::OptBool(all) => {
+                    let (def, v) = levels(all);
+                    col.typed::<BoolType>().write_batch(&v, Some(&def), None)
+                }
+                ColumnData::Text(v) => {
+                    col.typed::<ByteArrayType>()
+                        .write_batch(&bytes(v), None, None)
+                }
+                ColumnData::OptText(all) => {
+                    let (def, v) = levels(all);
+                    col.typed::<ByteArrayType>()
+                        .write_batch(&bytes(&v), Some(&def), None)
+                }
+            };
+            written.map_err(pq_err(&tmp))?;
+            col.close().map_err(pq_err(&tmp))?;
+        }
+        rg.close().map_err(pq_err(&tmp))?;
+    }
+    let file = w.into_inner().map_err(pq_err(&tmp))?;
+    file.sync_all().map_err(io_err(&tmp))?;
+    drop(file);
+    std::fs::rename(&tmp, path).map_err(io_err(path))?;
+    Ok(())
+}
+
+/// The sweep column `i` of `chunk`, as [`write_table`] data.
+fn sweep_column(columns: &[String], chunk: &[SweepRow], i: usize) -> ColumnData {
+    match kind_of(columns, i) {
+        Kind::Index => ColumnData::Int64(
+            chunk
+                .iter()
+                .map(|r| i64::try_from(r.index).unwrap_or(i64::MAX))
+                .collect(),
+        ),
+        Kind::Double => ColumnData::Double(chunk.iter().map(|r| req_value(r, i)).collect()),
+        Kind::OptDouble => ColumnData::OptDouble(chunk.iter().map(|r| opt_values(r, i)).collect()),
+        Kind::HookDouble => ColumnData::OptDouble(
+            chunk
+                .iter()
+                .map(|r| {
+                    text_value(r, i)
+                        .parse::<f64>()
+                        .ok()
+                        .filter(|x| x.is_finite())
+                })
+                .collect(),
+        ),
+        Kind::HookBool => ColumnData::OptBool(
+            chunk
+                .iter()
+                .map(|r| match text_value(r, i).as_str() {
+                    "true" => Some(true),
+                    "false" => Some(false),
+                    _ => None,
+                })
+                .collect(),
+        ),
+        Kind::Text => ColumnData::Text(chunk.iter().map(|r| text_value(r, i)).collect()),
+    }
+}
+
 /// Writes `rows` (in the given order) with the CSV's `header` line and
 /// `columns` (the fixed [`COLUMNS`] then any hook columns) to `path`,
-/// atomically: `path.tmp`, fsync, rename.
+/// atomically ([`write_table`], one row group per [`ROW_GROUP_ROWS`] rows).
 pub fn write_parquet(
     path: &Path,
     header: &str,
@@ -183,98 +325,31 @@ pub fn write_parquet(
             reason: format!("must start with the {} sweep columns", COLUMNS.len()),
         });
     }
-    let tmp = path.with_extension("parquet.tmp");
-    let schema = parquet::schema::parser::parse_message_type(&message_type(columns))
-        .map_err(pq_err(path))?;
-    let props = WriterProperties::builder()
-        .set_key_value_metadata(Some(vec![KeyValue::new(
-            HEADER_KEY.to_string(),
-            header.to_string(),
-        )]))
-        .set_created_by("aerobat-lmi sweep".to_string())
-        .build();
-    let file = File::create(&tmp).map_err(io_err(&tmp))?;
-    let mut w = SerializedFileWriter::new(file, Arc::new(schema as Type), Arc::new(props))
-        .map_err(pq_err(&tmp))?;
-    for chunk in rows.chunks(ROW_GROUP_ROWS) {
-        let mut rg = w.next_row_group().map_err(pq_err(&tmp))?;
-        let mut i = 0usize;
-        while let Some(mut col) = rg.next_column().map_err(pq_err(&tmp))? {
-            match kind_of(columns, i) {
-                Kind::Index => {
-                    let v: Vec<i64> = chunk
-                        .iter()
-                        .map(|r| i64::try_from(r.index).unwrap_or(i64::MAX))
-                        .collect();
-                    col.typed::<Int64Type>()
-                        .write_batch(&v, None, None)
-                        .map_err(pq_err(&tmp))?;
-                }
-                Kind::Double => {
-                    let v: Vec<f64> = chunk.iter().map(|r| req_value(r, i)).collect();
-                    col.typed::<DoubleType>()
-                        .write_batch(&v, None, None)
-                        .map_err(pq_err(&tmp))?;
-                }
-                Kind::OptDouble => {
-                    let all: Vec<Option<f64>> = chunk.iter().map(|r| opt_values(r, i)).collect();
-                    let def: Vec<i16> = all.iter().map(|v| i16::from(v.is_some())).collect();
-                    let v: Vec<f64> = all.into_iter().flatten().collect();
-                    col.typed::<DoubleType>()
-                        .write_batch(&v, Some(&def), None)
-                        .map_err(pq_err(&tmp))?;
-                }
-                Kind::HookDouble => {
-                    let all: Vec<Option<f64>> = chunk
-                        .iter()
-                        .map(|r| {
-                            text_value(r, i)
-                                .parse::<f64>()
-                                .ok()
-                                .filter(|x| x.is_finite())
-                        })
-                        .collect();
-                    let def: Vec<i16> = all.iter().map(|v| i16::from(v.is_some())).collect();
-                    let v: Vec<f64> = all.into_iter().flatten().collect();
-                    col.typed::<DoubleType>()
-                        .write_batch(&v, Some(&def), None)
-                        .map_err(pq_err(&tmp))?;
-                }
-                Kind::HookBool => {
-                    let all: Vec<Option<bool>> = chunk
-                        .iter()
-                        .map(|r| match text_value(r, i).as_str() {
-                            "true" => Some(true),
-                            "false" => Some(false),
-                            _ => None,
-                        })
-                        .collect();
-                    let def: Vec<i16> = all.iter().map(|v| i16::from(v.is_some())).collect();
-                    let v: Vec<bool> = all.into_iter().flatten().collect();
-                    col.typed::<BoolType>()
-                        .write_batch(&v, Some(&def), None)
-                        .map_err(pq_err(&tmp))?;
-                }
-                Kind::Text => {
-                    let v: Vec<ByteArray> = chunk
-                        .iter()
-                        .map(|r| ByteArray::from(text_value(r, i).into_bytes()))
-                        .collect();
-                    col.typed::<ByteArrayType>()
-                        .write_batch(&v, None, None)
-                        .map_err(pq_err(&tmp))?;
-                }
-            }
-            col.close().map_err(pq_err(&tmp))?;
-            i += 1;
-        }
-        rg.close().map_err(pq_err(&tmp))?;
-    }
-    let file = w.into_inner().map_err(pq_err(&tmp))?;
-    file.sync_all().map_err(io_err(&tmp))?;
-    drop(file);
-    std::fs::rename(&tmp, path).map_err(io_err(path))?;
-    Ok(())
+    let schema: Vec<(String, ColumnKind)> = (0..columns.len())
+        .map(|i| {
+            let kind = match kind_of(columns, i) {
+                Kind::Index => ColumnKind::Int64,
+                Kind::Double => ColumnKind::Double,
+                Kind::OptDouble | Kind::HookDouble => ColumnKind::OptDouble,
+                Kind::HookBool => ColumnKind::OptBool,
+                Kind::Text => ColumnKind::Text,
+            };
+            (columns[i].clone(), kind)
+        })
+        .collect();
+    let groups = rows.chunks(ROW_GROUP_ROWS).map(|chunk| {
+        (0..columns.len())
+            .map(|i| sweep_column(columns, chunk, i))
+            .collect()
+    });
+    write_table(
+        path,
+        "aerobat_sweep",
+        "aerobat-lmi sweep",
+        vec![(HEADER_KEY.to_string(), header.to_string())],
+        &schema,
+        groups,
+    )
 }
 
 /// Converts the sweep CSV `csv` (complete or partial; rows in file order)

@@ -21,14 +21,23 @@ pub struct CertifyArgs {
     /// |e_ω(t0)| for the bounds, rad/s.
     #[arg(long, default_value_t = 1.0)]
     pub e0: f64,
+    /// Certify at this γ only, 1/s (default: the best over the Table 3.1
+    /// values 110 to 230, as a region map's `--gamma best`).
+    #[arg(long)]
+    pub gamma: Option<f64>,
     #[arg(long, value_enum, default_value = "table")]
     pub summary: SummaryArg,
 }
 
 /// Certifies every sub-rotation of `cfg`'s maneuver for its linear gains.
-pub fn certify_config(cfg: &RunConfig, e0: f64) -> Result<CertifyReport, CliError> {
+pub fn certify_config(
+    cfg: &RunConfig,
+    e0: f64,
+    gamma_per_s: Option<f64>,
+) -> Result<CertifyReport, CliError> {
     let opts = CertifyOptions {
         e_omega0_rad_s: e0,
+        gamma_per_s,
         ..CertifyOptions::default()
     };
     opts.validate("e0")?;
@@ -44,7 +53,7 @@ pub fn certify_config(cfg: &RunConfig, e0: f64) -> Result<CertifyReport, CliErro
 
 pub fn run(a: &CertifyArgs) -> Result<(), CliError> {
     let cfg = load_config(&a.preset)?;
-    let pc = certify_config(&cfg, a.e0)?;
+    let pc = certify_config(&cfg, a.e0, a.gamma)?;
     match a.summary {
         SummaryArg::Json => outln!(
             "{}",

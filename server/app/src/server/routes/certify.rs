@@ -41,6 +41,9 @@ pub struct CertifyRequest {
     pub horizon_s: Option<f64>,
     /// Samples of the envelope curves (2 to 5000, default 200).
     pub samples: Option<usize>,
+    /// Certify at this γ only, 1/s (greater than 0, at most 1e5); default the
+    /// best certificate over the Table 3.1 values 110 to 230.
+    pub gamma_per_s: Option<f64>,
 }
 
 /// Certificates of a configuration's controller over its maneuver (bounds, not simulations).
@@ -61,6 +64,7 @@ pub async fn certify(
         t0_s: req.t0_s,
         horizon_s: req.horizon_s,
         samples: req.samples.unwrap_or(d.samples),
+        gamma_per_s: req.gamma_per_s,
         ..d
     };
     // Cheap checks before taking a thread.
