@@ -3,7 +3,8 @@
 //! Draws a [`aerobat_sim::Run`] offscreen — ground grid with scale numbers,
 //! the trajectory as a tube coloured by time, |e_ω| or phase (with a legend),
 //! an X-quadrotor at the chosen times with per-rotor thrust arrows and body
-//! axes — and returns 8-bit sRGB RGBA pixels or PNG bytes. Runs on a GPU or
+//! axes — and returns 8-bit sRGB RGBA pixels or PNG bytes; also draws
+//! figures for papers (a heat map over two parameters, [`HeatmapFigure`]). Runs on a GPU or
 //! on Mesa's software Vulkan (lavapipe) / GL (llvmpipe); `WGPU_BACKEND`
 //! (`vulkan`, `gl`) picks the API. Frames: N is the inertial frame (n3 up),
 //! metres; attitude `q_world_from_body` scalar-first. See `docs/render.md`.
@@ -20,6 +21,7 @@ mod adapter;
 mod camera;
 mod color;
 mod error;
+mod figure;
 mod font;
 mod frame;
 mod image;
@@ -35,6 +37,7 @@ mod tiles;
 
 pub use self::adapter::{AdapterSummary, BackendChoice, RenderOptions};
 pub use self::error::{RenderError, RenderResult};
+pub use self::figure::{FigureAxis, HEATMAP_CELLS_RANGE, HeatmapFigure, HeatmapLayout};
 pub use self::image::{ImageDiff, RgbaImage};
 pub use self::renderer::{FrameTimings, Renderer};
 pub use self::request::{

@@ -1,6 +1,6 @@
 //! The renderer: a device, its pipelines and the state reused between
-//! frames; frame and time-lapse requests validated and turned into scenes,
-//! drawn, and read back.
+//! frames; frame and time-lapse requests and heat map figures validated
+//! and turned into scenes, drawn, and read back.
 
 use std::sync::Mutex;
 
@@ -8,12 +8,13 @@ use aerobat_sim::Run;
 
 use crate::adapter::{AdapterSummary, Gpu, RenderOptions};
 use crate::error::{RenderError, RenderResult};
+use crate::figure::HeatmapFigure;
 use crate::frame::FrameState;
 use crate::image::RgbaImage;
 use crate::passes::encode_frame;
 use crate::pipelines::Pipelines;
-use crate::request::{FrameRequest, POSES_RANGE, TimelapseRequest};
-use crate::scene::{SceneSpec, time_range, validate_run};
+use crate::request::{FrameRequest, ImageSize, POSES_RANGE, TimelapseRequest};
+use crate::scene::{SceneBuilder, SceneSpec, time_range, validate_run};
 use crate::targets::Targets;
 
 /// Wall time per stage of one frame, ms (see [`Renderer::last_timings`]).
@@ -164,8 +165,33 @@ impl Renderer {
         )
     }
 
+    /// A heat map figure for a paper (see [`HeatmapFigure`]): white
+    /// background, the cells, the contour, the marker, axes with ticks and
+    /// labels, the colour bar, the title and the legend.
+    ///
+    /// # Errors
+    /// [`RenderError::BadField`] naming the field of an invalid figure
+    /// ([`HeatmapFigure::validate`]), [`RenderError::Gpu`].
+    pub fn render_heatmap(&self, fig: &HeatmapFigure) -> RenderResult<RgbaImage> {
+        let layout = fig.layout()?;
+        self.draw(fig.size, |scene| {
+            scene.heatmap(fig, &layout);
+            Ok(())
+        })
+    }
+
     fn render_spec(&self, run: &Run, spec: &SceneSpec) -> RenderResult<RgbaImage> {
         spec.size.validate()?;
+        self.draw(spec.size, |scene| scene.build(run, spec).map(|_| ()))
+    }
+
+    /// Builds the scene of a `size` image with `build`, draws it and reads
+    /// it back.
+    fn draw(
+        &self,
+        size: ImageSize,
+        build: impl FnOnce(&mut SceneBuilder) -> RenderResult<()>,
+    ) -> RenderResult<RgbaImage> {
         let Gpu { device, queue, .. } = &self.gpu;
         let mut guard = self
             .state
@@ -173,8 +199,8 @@ impl Renderer {
             .map_err(|_| RenderError::Gpu("renderer lock poisoned".into()))?;
         let st = &mut *guard;
         let t_start = std::time::Instant::now();
-        st.scene.build(run, spec)?;
-        let (w, h) = (spec.size.width, spec.size.height);
+        build(&mut st.scene)?;
+        let (w, h) = (size.width, size.height);
         if self.gpu.shader_resolve {
             st.resolve_tiles.build(&st.scene, w, h);
             st.buffers.tiles.write(

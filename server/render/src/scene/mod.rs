@@ -3,8 +3,9 @@
 //! Buffers are reused between frames so repeated renders do not allocate.
 
 mod framing;
+mod heatmap;
 mod legend;
-mod numbers;
+pub(crate) mod numbers;
 mod overlay;
 mod scale_labels;
 mod telemetry;
@@ -104,6 +105,22 @@ impl Globals {
             ],
             ground_color: srgb8(228, 231, 236, 1.0),
             line_color: srgb8(160, 166, 178, 1.0),
+        }
+    }
+}
+
+impl Globals {
+    /// The uniform block of an overlay-only image (a figure): the viewport
+    /// of `size`, nothing else used.
+    pub(crate) fn overlay_only(size: ImageSize) -> Globals {
+        Globals {
+            viewport: [
+                size.width as f32,
+                size.height as f32,
+                1.0 / size.width as f32,
+                1.0 / size.height as f32,
+            ],
+            ..Globals::zeroed()
         }
     }
 }
