@@ -223,3 +223,14 @@ fn flip_crash_oblique_frame() {
         &renderer().render_frame(&run, &req).unwrap(),
     );
 }
+
+#[test]
+fn heatmap_figures() {
+    for (w, h) in [(1200, 900), (600, 450)] {
+        let fig = common::heatmap_figure(ImageSize::new(w, h));
+        check(
+            &format!("heatmap_{w}x{h}"),
+            &renderer().render_heatmap(&fig).unwrap(),
+        );
+    }
+}

@@ -4,6 +4,7 @@
 //! made up for drawing, not a result.
 #![allow(dead_code)]
 
+use aerobat_render::{FigureAxis, HeatmapFigure, ImageSize};
 use aerobat_sim::{Crash, ExitStatus, Metrics, Phase, Run, Telemetry};
 
 const G: f64 = 9.81;
@@ -279,4 +280,75 @@ pub fn crash_at(run: &mut Run, t_s: f64) {
         maneuver_index: 0,
     });
     run.metrics.crashed = true;
+}
+
+/// Columns of [`heatmap_figure`]; the left half (`ix < HEATMAP_NX / 2`)
+/// is in the mask.
+pub const HEATMAP_NX: usize = 40;
+/// Rows of [`heatmap_figure`].
+pub const HEATMAP_NY: usize = 30;
+/// Grid node of [`heatmap_figure`]'s marker (ix, iy).
+pub const HEATMAP_MARKER_CELL: (usize, usize) = (6, 20);
+
+/// A synthetic heat map figure of `size`: x linear 1..20, y log 1e-4..1,
+/// the left half of the columns in the mask with a value rising to the
+/// right and falling upwards, the other half out of it (some with values,
+/// which must not be drawn), the boundary between them as a vertical
+/// contour of one segment per row, and a marker on the node
+/// [`HEATMAP_MARKER_CELL`]. Made up for drawing.
+pub fn heatmap_figure(size: ImageSize) -> HeatmapFigure {
+    let x = FigureAxis {
+        label: "λ, 1/s".into(),
+        lo: 1.0,
+        hi: 20.0,
+        log: false,
+    };
+    let y = FigureAxis {
+        label: "K_I, N·m·s/rad".into(),
+        lo: 1e-4,
+        hi: 1.0,
+        log: true,
+    };
+    let (nx, ny) = (HEATMAP_NX, HEATMAP_NY);
+    let mut values = Vec::with_capacity(nx * ny);
+    let mut mask = Vec::with_capacity(nx * ny);
+    for iy in 0..ny {
+        for ix in 0..nx {
+            let (xv, yv) = (x.node(ix, nx), y.node(iy, ny));
+            values.push(Some(
+                0.4 * xv / (1.0 + 2.0 * yv.log10().abs().recip().min(4.0)),
+            ));
+            mask.push(ix < nx / 2);
+        }
+    }
+    // The boundary between columns nx/2 - 1 and nx/2, midway between their nodes.
+    let xb = 0.5 * (x.node(nx / 2 - 1, nx) + x.node(nx / 2, nx));
+    let contour = (0..ny)
+        .map(|iy| {
+            let edge = |k: usize| {
+                let s = ((k as f64 - 0.5) / (ny - 1) as f64).clamp(0.0, 1.0);
+                10f64.powf(y.lo.log10() + s * (y.hi.log10() - y.lo.log10()))
+            };
+            [[xb, edge(iy)], [xb, edge(iy + 1)]]
+        })
+        .collect();
+    let (mx, my) = HEATMAP_MARKER_CELL;
+    HeatmapFigure {
+        title: "Certified region (bound), synthetic".into(),
+        marker: Some(([x.node(mx, nx), y.node(my, ny)], "current gains".into())),
+        x,
+        y,
+        nx,
+        ny,
+        values,
+        mask,
+        color_label: "guaranteed decay ρ3/(2ρ2), 1/s".into(),
+        contour,
+        legend: vec![
+            "grey: not certified".into(),
+            "— certified boundary".into(),
+            "+ current gains".into(),
+        ],
+        size,
+    }
 }
