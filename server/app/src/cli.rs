@@ -29,6 +29,8 @@ pub enum Command {
     Certify(commands::certify::CertifyArgs),
     /// Chapter 3 gain optimizer over a grid (resumable, sharded).
     Sweep(commands::sweep::SweepArgs),
+    /// Certified-region map over two fields of a preset (bounds): CSV, Parquet, PNG, JSON.
+    Region(commands::region::RegionArgs),
     /// Render a simulated run to PNG (frame or time-lapse).
     Render(commands::render::RenderArgs),
     /// Print the server's OpenAPI 3 document (no server needed).
@@ -65,6 +67,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Compare(a) => commands::compare::run(&a),
         Command::Certify(a) => commands::certify::run(&a),
         Command::Sweep(a) => commands::sweep::run(&a),
+        Command::Region(a) => commands::region::run(&a),
         Command::Render(a) => commands::render::run(&a),
         Command::Openapi(a) => commands::openapi::run(&a),
     }

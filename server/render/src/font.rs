@@ -1,7 +1,7 @@
 //! A tiny built-in 5×7 bitmap font (no system fonts), drawn as one quad per
 //! lit pixel. Upper case, digits and the punctuation the legends use;
 //! lower-case letters are drawn as upper case, unknown characters as a box.
-//! Greek: ω (Ω), λ, ρ; the minus sign and the em dash are drawn as a hyphen.
+//! Greek: ω (Ω), λ, ρ, γ; the superscript ²; the minus sign and the em dash are drawn as a hyphen.
 
 /// Glyph cell: 5 columns × 7 rows, plus one column of spacing.
 pub(crate) const GLYPH_W: u32 = 5;
@@ -180,6 +180,21 @@ fn glyph(c: char) -> [u8; 7] {
         'ρ' => [
             ".....", ".###.", "#...#", "#...#", "####.", "#....", "#....",
         ],
+        ';' => [
+            ".....", "..#..", ".....", ".....", "..#..", "..#..", ".#...",
+        ],
+        '*' => [
+            ".....", "#.#.#", ".###.", "#####", ".###.", "#.#.#", ".....",
+        ],
+        '^' => [
+            "..#..", ".#.#.", "#...#", ".....", ".....", ".....", ".....",
+        ],
+        '²' => [
+            ".##..", "#..#.", "..#..", ".#...", "####.", ".....", ".....",
+        ],
+        'γ' => [
+            "#...#", ".#.#.", ".#.#.", "..#..", "..#..", ".#.#.", "..#..",
+        ],
         '°' => [
             ".##..", "#..#.", ".##..", ".....", ".....", ".....", ".....",
         ],
@@ -221,7 +236,7 @@ mod tests {
 
     #[test]
     fn glyphs_are_distinct_and_one_has_expected_pixels() {
-        let chars = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ.,:-+=_/|()[]%×ω°λρ·";
+        let chars = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ.,:-+=_/|()[]%×ω°λρ·γ²;*^";
         let all: Vec<[u8; 7]> = chars.chars().map(glyph).collect();
         for (i, a) in all.iter().enumerate() {
             for b in &all[i + 1..] {
@@ -235,7 +250,7 @@ mod tests {
         assert_eq!(text_width("AB"), 11);
         assert_eq!(glyph('—'), glyph('-'));
         assert_eq!(glyph('−'), glyph('-'));
-        for c in "λρ·".chars() {
+        for c in "λρ·γ²;*^".chars() {
             assert_ne!(glyph(c), glyph('?'), "{c} is drawn as the unknown box");
         }
     }

@@ -11,6 +11,7 @@
 pub mod contour;
 pub mod fields;
 pub mod levels;
+pub mod table;
 
 pub use contour::Segment;
 pub use fields::{INERTIA_SCALE, INERTIA_SCALE_RANGE, RegionField, region_fields};

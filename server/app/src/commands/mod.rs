@@ -7,6 +7,8 @@ pub mod args;
 pub mod certify;
 pub mod compare;
 pub mod openapi;
+pub mod region;
+pub mod region_png;
 pub mod render;
 pub mod serve;
 pub mod simulate;
