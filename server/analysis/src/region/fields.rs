@@ -48,6 +48,10 @@ pub struct RegionField {
     pub value: f64,
     /// A logarithmic axis suits it.
     pub log: bool,
+    /// The value is a number of the configuration document at `field` (a
+    /// front end can write a node's value there); `false` for
+    /// [`INERTIA_SCALE`], which scales the resolved vehicle.
+    pub writable: bool,
 }
 
 /// One step of a field path.
@@ -201,6 +205,7 @@ fn entry(doc: &Value, field: &str, s: &Setting, component: Option<usize>) -> Opt
         min_exclusive,
         value,
         log,
+        writable: true,
     })
 }
 
@@ -214,6 +219,7 @@ fn inertia_scale_field() -> RegionField {
         min_exclusive: false,
         value: 1.0,
         log: true,
+        writable: false,
     }
 }
 

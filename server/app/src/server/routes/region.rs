@@ -8,9 +8,10 @@
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
+use aerobat_analysis::certificates::CertifyOptions;
 use aerobat_analysis::region::{
-    AxisSpec, DEFAULT_N, GammaMode, Region, RegionEvent, RegionField, RegionMap, RegionSpec,
-    region_fields,
+    AxisSpec, DEFAULT_N, GammaMode, MAX_N, MIN_N, Region, RegionEvent, RegionField, RegionMap,
+    RegionSpec, region_fields,
 };
 use axum::Json;
 use axum::extract::State;
@@ -57,6 +58,20 @@ pub struct FieldsReply {
     /// sub-rotation's `ω_max`, the inertia scale; empty for a controller
     /// without a certificate.
     pub fields: Vec<RegionField>,
+    /// Nodes per axis: `{min, max, default}`.
+    pub n: NodeRange,
+    /// `|e_ω(t0)|` of the bounds by default, rad/s.
+    pub e0_rad_s_default: f64,
+    /// `gamma` by default.
+    pub gamma_default: GammaMode,
+}
+
+/// The allowed and default number of nodes per axis.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct NodeRange {
+    pub min: usize,
+    pub max: usize,
+    pub default: usize,
 }
 
 /// Body of `POST /api/region` (and each message of `GET /api/region/ws`).
@@ -86,7 +101,9 @@ impl RegionRequest {
             x: self.x.clone(),
             y: self.y.clone(),
             n: self.n.unwrap_or(DEFAULT_N),
-            e0_rad_s: self.e0_rad_s.unwrap_or(1.0),
+            e0_rad_s: self
+                .e0_rad_s
+                .unwrap_or(CertifyOptions::default().e_omega0_rad_s),
             gamma: self.gamma.unwrap_or_default(),
             gamma_per_s: self.gamma_per_s,
         }
@@ -102,6 +119,13 @@ pub async fn fields(ApiJson(req): ApiJson<FieldsRequest>) -> ApiResult<Json<Fiel
     let r = parse_config(req.config, "config")?;
     Ok(Json(FieldsReply {
         fields: region_fields(&r)?,
+        n: NodeRange {
+            min: MIN_N,
+            max: MAX_N,
+            default: DEFAULT_N,
+        },
+        e0_rad_s_default: CertifyOptions::default().e_omega0_rad_s,
+        gamma_default: GammaMode::default(),
     }))
 }
 
