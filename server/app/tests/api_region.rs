@@ -64,7 +64,7 @@ async fn fields_list_the_certificate_gains_with_units_and_ranges() {
             .any(|f| f["field"] == "maneuver.segments[0].omega_max_rad_s")
     );
     // the geometric controller has none
-    let geo = preset_json("gains/geometric.json");
+    let geo = preset_json("gains/geometric");
     let a = call_json(
         &app,
         "POST",
@@ -137,11 +137,9 @@ async fn bad_maps_name_their_field() {
     ];
     for (pointer, value, field) in cases {
         let mut body = request(4);
-        *body
-            .pointer_mut(pointer)
-            .unwrap_or_else(|| panic!("{pointer}")) = value.clone();
-        if pointer == "/gamma" {
-            body["gamma"] = value.clone();
+        match body.pointer_mut(pointer) {
+            Some(v) => *v = value.clone(),
+            None => body[&pointer[1..]] = value.clone(),
         }
         let a = call_json(&app, "POST", "/api/region", &body, &[]).await;
         let e = error_of(&a, 422);
@@ -230,7 +228,7 @@ async fn the_socket_streams_coarse_to_fine_and_a_new_request_wins() {
                 }
             }
             "level" => levels.push(v["stride"].as_u64().unwrap()),
-            "done" => break v["map"].clone(),
+            "done" => break v, // the map itself, tagged
             other => panic!("unexpected {other}: {v}"),
         }
     };
