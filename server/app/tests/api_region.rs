@@ -146,6 +146,18 @@ async fn bad_maps_name_their_field() {
         assert_eq!(e["field"], field, "{pointer} = {value}: {e}");
         assert!(e["allowed"].as_str().is_some_and(|s| !s.is_empty()), "{e}");
     }
+    // a map over the server's SDP budget names n, with the n that fits
+    let mut body = request(100);
+    body["gamma"] = json!("best");
+    let e = error_of(
+        &call_json(&app, "POST", "/api/region", &body, &[]).await,
+        422,
+    );
+    assert_eq!(e["field"], "n", "{e}");
+    assert!(
+        e["allowed"].as_str().unwrap().contains("at most 39 nodes"),
+        "{e}"
+    );
     // unknown request fields and a config error are named too
     let mut body = request(4);
     body["nodes"] = json!(3);
@@ -191,7 +203,6 @@ async fn the_socket_streams_coarse_to_fine_and_a_new_request_wins() {
     // a big map first, replaced at once by a small one
     let mut big = request(100);
     big["id"] = json!(1);
-    big["gamma"] = json!("best");
     ws.send(Message::text(big.to_string())).await.unwrap();
     let mut small = request(9);
     small["id"] = json!(2);

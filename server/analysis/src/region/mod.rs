@@ -425,6 +425,31 @@ impl Region {
         self.n
     }
 
+    /// The certificate SDPs the whole map solves at most: per node, one per
+    /// distinct sub-rotation and γ tried (13 for [`GammaMode::Best`]), and
+    /// one more where it fails (the diagnosis); 0 for the hull checks,
+    /// which are eigenvalue checks.
+    pub fn sdp_count(&self) -> usize {
+        if self.method != "proposition_2_5" {
+            return 0;
+        }
+        let mut distinct: Vec<([f64; 3], f64)> = Vec::new();
+        if let Ok(plan) = self.base.config.maneuver.plan() {
+            for s in &plan.segments {
+                let key = (s.axis, s.profile.omega_max);
+                if !distinct.contains(&key) {
+                    distinct.push(key);
+                }
+            }
+        }
+        let gammas = if self.opts.gamma_per_s.is_some() {
+            1
+        } else {
+            crate::certificates::gamma_values().count()
+        };
+        self.n * self.n * distinct.len().max(1) * gammas * 2
+    }
+
     /// The announcement of this map.
     pub fn start(&self) -> RegionStart {
         RegionStart {

@@ -35,6 +35,9 @@ pub struct Limits {
     pub ws_connections_per_client: usize,
     /// Largest `max_points` of a compact run (20 000).
     pub max_points: usize,
+    /// Most certificate SDPs one region map may solve (40 000, about 20
+    /// CPU-seconds: a 100 × 100 map at one γ, or 55 × 55 at each node's best).
+    pub region_sdps: usize,
 }
 
 impl Default for Limits {
@@ -52,6 +55,7 @@ impl Default for Limits {
             ws_messages_per_s: 60,
             ws_connections_per_client: 64,
             max_points: 20_000,
+            region_sdps: 40_000,
         }
     }
 }

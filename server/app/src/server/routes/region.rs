@@ -129,6 +129,29 @@ pub async fn fields(ApiJson(req): ApiJson<FieldsRequest>) -> ApiResult<Json<Fiel
     }))
 }
 
+/// The map of a request, refused (naming `n`) when it would solve more than
+/// `max_sdps` certificate SDPs.
+fn prepare(
+    r: &aerobat_sim::ResolvedConfig,
+    spec: &RegionSpec,
+    max_sdps: usize,
+) -> ApiResult<Region> {
+    let region = Region::new(r, spec)?;
+    let sdps = region.sdp_count();
+    if sdps > max_sdps {
+        let per_node = sdps / (spec.n * spec.n).max(1);
+        let n_max = ((max_sdps / per_node.max(1)) as f64).sqrt().floor() as usize;
+        return Err(ApiError::field(
+            "n",
+            spec.n,
+            format!(
+                "at most {n_max} nodes per axis for this map ({per_node} SDPs per node at most, {max_sdps} per map on this server; gamma \"configured\" solves 13 times fewer)"
+            ),
+        ));
+    }
+    Ok(region)
+}
+
 /// Sets the flag when dropped: a request whose client went away stops its map.
 struct CancelOnDrop(Arc<AtomicBool>);
 
@@ -157,13 +180,14 @@ pub async fn region(
     }
     let spec = req.spec();
     let r = parse_config(req.config, "config")?;
+    let max_sdps = s.limits.region_sdps;
     let ticket = s.runs.admit(client.0)?;
     let cancel = Arc::new(AtomicBool::new(false));
     let _stop = CancelOnDrop(cancel.clone());
     let map = s
         .runs
         .run(ticket, move || {
-            let region = Region::new(&r, &spec)?;
+            let region = prepare(&r, &spec, max_sdps)?;
             Ok::<_, ApiError>(region.compute(map_threads(), &cancel))
         })
         .await??;
@@ -278,11 +302,12 @@ async fn serve(socket: axum::extract::ws::WebSocket, s: AppState, client: Client
                     let cancel = Arc::new(AtomicBool::new(false));
                     running = Some(cancel.clone());
                     let (pool, tx) = (s.runs.clone(), tx.clone());
+                    let max_sdps = s.limits.region_sdps;
                     tokio::spawn(async move {
                         let out = tx.clone();
                         let done = pool
                             .run(ticket, move || {
-                                let region = Region::new(&r, &spec).map_err(ApiError::from)?;
+                                let region = prepare(&r, &spec, max_sdps)?;
                                 region.run(map_threads(), &cancel, &mut |e| {
                                     if !cancel.load(Ordering::Relaxed) {
                                         let _ = out.send(reply_text(id, RegionReplyBody::Event(e)));
