@@ -25,9 +25,9 @@ pub(crate) fn encode_frame(
     }
 }
 
-/// Clear colour of the image.
-fn background() -> wgpu::Color {
-    let bg = crate::color::background();
+/// Clear colour of the image: the scene's background (linear).
+fn background(scene: &SceneBuilder) -> wgpu::Color {
+    let bg = scene.background;
     wgpu::Color {
         r: f64::from(bg[0]),
         g: f64::from(bg[1]),
@@ -51,7 +51,7 @@ fn encode_single(p: &Pipelines, encoder: &mut wgpu::CommandEncoder, st: &FrameSt
                 depth_slice: None,
                 resolve_target,
                 ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(background()),
+                    load: wgpu::LoadOp::Clear(background(&st.scene)),
                     store: if t.msaa.is_some() {
                         wgpu::StoreOp::Discard
                     } else {
@@ -145,7 +145,7 @@ fn encode_msaa(
             depth_slice: None,
             resolve_target: None,
             ops: wgpu::Operations {
-                load: wgpu::LoadOp::Clear(background()),
+                load: wgpu::LoadOp::Clear(background(&st.scene)),
                 store: wgpu::StoreOp::Store,
             },
         })],
@@ -222,10 +222,17 @@ fn draw_overlay(p: &Pipelines, pass: &mut wgpu::RenderPass<'_>, st: &FrameState)
     if n_ov == 0 {
         return;
     }
-    pass.set_pipeline(&p.overlay);
     let ob = std::mem::size_of_val(st.scene.overlay.as_slice()) as u64;
     pass.set_vertex_buffer(0, st.buffers.overlay.buffer.slice(..ob));
-    pass.draw(0..n_ov, 0..1);
+    let n_opaque = (st.scene.opaque_overlay as u32).min(n_ov);
+    if n_opaque > 0 {
+        pass.set_pipeline(&p.overlay_opaque);
+        pass.draw(0..n_opaque, 0..1);
+    }
+    if n_opaque < n_ov {
+        pass.set_pipeline(&p.overlay);
+        pass.draw(n_opaque..n_ov, 0..1);
+    }
 }
 
 /// Whether the ground can hide part of a mesh: a mesh below n3 = 0, or the

@@ -54,6 +54,7 @@ pub(crate) struct Pipelines {
     pub resolve: wgpu::RenderPipeline,
     pub tile_clear: wgpu::RenderPipeline,
     pub overlay: wgpu::RenderPipeline,
+    pub overlay_opaque: wgpu::RenderPipeline,
 }
 
 impl Pipelines {
@@ -135,6 +136,7 @@ impl Pipelines {
         let tile_clear = f.tile_clear();
         let resolve = f.resolve(&resolve_layout);
         let overlay = f.overlay();
+        let overlay_opaque = f.overlay_opaque();
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Gpu(format!("pipeline creation: {e}")));
         }
@@ -151,6 +153,7 @@ impl Pipelines {
             resolve,
             tile_clear,
             overlay,
+            overlay_opaque,
         })
     }
 }
@@ -365,6 +368,19 @@ impl Factory<'_> {
             fs: "fs_overlay",
             buffers: OVERLAY_BUFFERS,
             blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+            ..PipelineSpec::default()
+        })
+    }
+
+    /// The overlay's opaque quads (a figure's background, cells and colour
+    /// bar), not blended: blending into the sRGB target costs software
+    /// rasterizers a decode and an encode per pixel.
+    fn overlay_opaque(&self) -> wgpu::RenderPipeline {
+        self.make(PipelineSpec {
+            label: "overlay opaque",
+            vs: "vs_overlay",
+            fs: "fs_overlay",
+            buffers: OVERLAY_BUFFERS,
             ..PipelineSpec::default()
         })
     }

@@ -1,4 +1,4 @@
-//! The overlay of a heat map figure (`crate::figure`): white paper, the
+//! The overlay of a heat map figure (`crate::figure`) on white paper: the
 //! cells, the contour, the axes' frame, ticks and labels, the marker, the
 //! colour bar, the title and the legend, all 2D quads in pixels drawn by
 //! the overlay pipeline (no meshes, no ground).
@@ -40,20 +40,23 @@ impl SceneBuilder {
         self.open_indices.clear();
         self.closed_index_count = 0;
         self.overlay.clear();
+        self.opaque_overlay = 0;
         self.draw_ground = false;
         self.globals = Globals::overlay_only(fig.size);
-        let (w, h) = (f64::from(fig.size.width), f64::from(fig.size.height));
-        let white = [1.0; 4];
-        self.rect(0.0, 0.0, w, h, white, white);
-
+        // White paper (the clear colour); the opaque quads first (drawn
+        // without blending), then the rest blended.
+        self.background = [1.0; 4];
         self.cells(fig, layout);
+        self.color_gradient(layout);
+        self.opaque_overlay = self.overlay.len();
+
         self.contour(fig, layout);
         self.frame(layout.plot, layout.line_w);
         self.axis_ticks(layout);
         if let Some((at, label)) = &fig.marker {
             self.marker(layout, *at, label);
         }
-        self.color_bar(layout);
+        self.color_bar_ticks(layout);
 
         for l in [&layout.title, &layout.x_label, &layout.legend] {
             for (s, [x, y]) in &l.lines {
@@ -196,9 +199,9 @@ impl SceneBuilder {
         self.text(label, lx, ly, p, ink());
     }
 
-    /// The colour bar: viridis from the lowest value (bottom) to the
-    /// highest, framed, ticks and labels on its right.
-    fn color_bar(&mut self, layout: &HeatmapLayout) {
+    /// The colour bar's gradient: viridis from the lowest value (bottom)
+    /// to the highest.
+    fn color_gradient(&mut self, layout: &HeatmapLayout) {
         let [bx0, by0, bx1, by1] = layout.color_bar;
         for i in 0..BAR_SEGMENTS {
             let s0 = f64::from(i) / f64::from(BAR_SEGMENTS);
@@ -210,6 +213,11 @@ impl SceneBuilder {
                 [c0, c0, c1, c1],
             );
         }
+    }
+
+    /// The colour bar's frame, ticks and labels on its right.
+    fn color_bar_ticks(&mut self, layout: &HeatmapLayout) {
+        let [_, by0, bx1, by1] = layout.color_bar;
         let (p, lw) = (layout.px, layout.line_w);
         self.frame(layout.color_bar, lw);
         let gh = f64::from(font::GLYPH_H) * p;

@@ -137,7 +137,12 @@ pub(crate) struct SceneBuilder {
     pub mesh_indices: Vec<u32>,
     pub closed_index_count: usize,
     pub overlay: Vec<OverlayVertex>,
+    /// The first `opaque_overlay` overlay vertices are opaque quads, drawn
+    /// without blending (a figure's background, cells and colour bar).
+    pub opaque_overlay: usize,
     pub globals: Globals,
+    /// The image's clear colour (linear).
+    pub background: Rgba,
     pub draw_ground: bool,
     // Scratch.
     valid: Vec<usize>,
@@ -164,7 +169,9 @@ impl SceneBuilder {
             mesh_indices: Vec::new(),
             closed_index_count: 0,
             overlay: Vec::new(),
+            opaque_overlay: 0,
             globals: Globals::zeroed(),
+            background: color::background(),
             draw_ground: false,
             valid: Vec::new(),
             keep: Vec::new(),
@@ -181,6 +188,8 @@ impl SceneBuilder {
         self.mesh_indices.clear();
         self.open_indices.clear();
         self.overlay.clear();
+        self.opaque_overlay = 0;
+        self.background = color::background();
         let tel = &run.telemetry;
         let n = tel.t_s.len();
         let (t0, t1) = time_range(run);
