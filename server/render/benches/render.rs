@@ -1,7 +1,8 @@
 //! Render + readback timings on the current adapter (`WGPU_BACKEND`):
 //! 1280×720 with 4× MSAA (target ≤ 15 ms median on lavapipe), a 320×180
 //! thumbnail (≤ 3 ms), a 12-pose time-lapse, and PNG encoding (separate:
-//! the targets are render + readback). `memory/1000_renders` times batches
+//! the targets are render + readback), a 50 × 50 heat map figure at
+//! 1200×900 and 600×450 (with and without PNG encoding). `memory/1000_renders` times batches
 //! of 1,000 renders and prints the RSS growth of each batch (target: flat).
 //! Also prints the adapter, the CPU time per frame (all threads) with 4×
 //! and 1× MSAA, and the median wall time per stage (`last_timings`).
@@ -38,6 +39,20 @@ fn cpu_per_frame(n: u32, mut f: impl FnMut()) -> f64 {
         f();
     }
     (cpu_ms().unwrap_or(0.0) - c0) / f64::from(n)
+}
+
+/// The synthetic heat map figure on a 50 × 50 grid (left half in the mask).
+fn heatmap_50x50(size: ImageSize) -> aerobat_render::HeatmapFigure {
+    let n = 50;
+    aerobat_render::HeatmapFigure {
+        nx: n,
+        ny: n,
+        values: (0..n * n)
+            .map(|k| Some((k % n) as f64 * 0.05 + 0.1))
+            .collect(),
+        mask: (0..n * n).map(|k| k % n < n / 2).collect(),
+        ..common::heatmap_figure(size)
+    }
 }
 
 fn bench(c: &mut Criterion) {
@@ -82,6 +97,20 @@ fn bench(c: &mut Criterion) {
         });
     }
     g.finish();
+
+    // Heat map figures of 50 × 50 cells (the region map's default grid).
+    let mut f = c.benchmark_group("figure");
+    f.throughput(Throughput::Elements(1));
+    for (w, h) in [(1200, 900), (600, 450)] {
+        let fig = heatmap_50x50(ImageSize::new(w, h));
+        f.bench_function(format!("heatmap_50x50_{w}x{h}"), |b| {
+            b.iter(|| black_box(renderer.render_heatmap(&fig)))
+        });
+        f.bench_function(format!("heatmap_50x50_{w}x{h}_png"), |b| {
+            b.iter(|| black_box(renderer.render_heatmap(&fig).and_then(|i| i.to_png())))
+        });
+    }
+    f.finish();
 
     // CPU time per frame (all threads), with 4× and 1× MSAA.
     let single = Renderer::new(RenderOptions {
