@@ -128,7 +128,7 @@ impl HeatmapLayout {
         let plot_y0 = if title.is_empty() {
             pad
         } else {
-            pad + block(title.len(), title_px) + 5.0 * p
+            pad + block(title.len(), title_px) + 7.0 * p
         }
         .round();
 

@@ -47,11 +47,12 @@ pub(crate) fn bar_ticks(
         return ticks;
     }
     let step = (hi - lo) / 10.0;
+    let max_abs = lo.abs().max(hi.abs());
     [(0.0, lo), (1.0, hi)]
         .into_iter()
         .map(|(frac, v)| Tick {
             frac,
-            label: Some(format_tick(v, step)),
+            label: Some(format_tick(v, step, max_abs)),
             major: true,
         })
         .collect()
@@ -67,6 +68,7 @@ fn linear_ticks(
     extent: &dyn Fn(&str) -> f64,
 ) -> Vec<Tick> {
     let range = hi - lo;
+    let max_abs = lo.abs().max(hi.abs());
     let mut best = Vec::new();
     for n in (1..=6).rev() {
         let step = nice_step(range / f64::from(n));
@@ -77,7 +79,7 @@ fn linear_ticks(
                 let v = k as f64 * step;
                 Tick {
                     frac: ((v - lo) / range).clamp(0.0, 1.0),
-                    label: Some(format_tick(v, step)),
+                    label: Some(format_tick(v, step, max_abs)),
                     major: true,
                 }
             })
@@ -199,6 +201,10 @@ mod tests {
             ["0.2", "0.3", "0.4", "0.5", "0.6", "0.7", "0.8"]
         );
         assert!(t.iter().all(|t| (0.0..=1.0).contains(&t.frac)));
+        // Small values: one exponent for the whole axis.
+        let t = axis_ticks(&axis(0.0, 2e-5, false), 600.0, 12.0, &width);
+        assert_eq!(labels(&t)[..3], ["0", "0.2E-5", "0.4E-5"]);
+        assert_eq!(labels(&t).last(), Some(&"2.0E-5"));
     }
 
     #[test]

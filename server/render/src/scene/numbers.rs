@@ -42,29 +42,20 @@ pub(crate) fn format_number(v: f64, step: f64) -> String {
     format!("{v:.decimals$}")
 }
 
-/// A tick label of `v` on a scale of step `step`: as [`format_number`],
-/// or `2.5E-4` style when the step is below 0.001 or `v` reaches 10^5.
-pub(crate) fn format_tick(v: f64, step: f64) -> String {
-    if v.abs() < step * 1e-6 {
-        return if step >= 1e-3 {
-            format_number(0.0, step)
-        } else {
-            "0".into()
-        };
-    }
-    if step >= 1e-3 && v.abs() < 1e5 {
+/// A tick label of `v` on a scale of step `step` whose largest magnitude
+/// is `max_abs`: as [`format_number`] when the step is at least 10^-4 and
+/// `max_abs` below 10^5, else `2.5E-4` style with the exponent of
+/// `max_abs` shared by every label of the scale (`0.8E-3`, `1.0E-3`).
+pub(crate) fn format_tick(v: f64, step: f64, max_abs: f64) -> String {
+    if step >= 1e-4 && max_abs < 1e5 {
         return format_number(v, step);
     }
-    let e = v.abs().log10().floor();
+    if v.abs() < step * 1e-6 {
+        return "0".into();
+    }
+    let e = max_abs.log10().floor();
     let decimals = (e - step.log10().floor()).clamp(0.0, 4.0) as usize;
-    let m = v / 10f64.powf(e);
-    // Rounding may carry the mantissa to 10 (9.96 → "10.0").
-    let (m, e) = if format!("{:.decimals$}", m.abs()).starts_with("10") {
-        (m / 10.0, e + 1.0)
-    } else {
-        (m, e)
-    };
-    format!("{m:.decimals$}E{e}")
+    format!("{:.decimals$}E{e}", v / 10f64.powf(e))
 }
 
 /// The label of `m` · 10^`k` on a log axis: plain from 0.01 to 1000
@@ -92,12 +83,14 @@ mod tests {
         assert_eq!(format_number(1.5, 0.5), "1.5");
         assert_eq!(format_number(-0.0, 0.5), "0.0");
         assert_eq!(format_number(2.0, 1.0), "2");
-        assert_eq!(format_tick(0.25, 0.05), "0.25");
-        assert_eq!(format_tick(2.5e-4, 5e-5), "2.5E-4");
-        assert_eq!(format_tick(-3e-6, 1e-6), "-3E-6");
-        assert_eq!(format_tick(200_000.0, 50_000.0), "2.0E5");
-        assert_eq!(format_tick(0.0, 1e-6), "0");
-        assert_eq!(format_tick(9.96e-4, 1e-5), "1.0E-3");
+        assert_eq!(format_tick(0.25, 0.05, 1.0), "0.25");
+        assert_eq!(format_tick(1.8e-3, 2e-4, 2e-3), "0.0018");
+        assert_eq!(format_tick(0.0, 2e-4, 2e-3), "0.0000");
+        assert_eq!(format_tick(2.5e-4, 5e-5, 1e-3), "0.25E-3");
+        assert_eq!(format_tick(1e-3, 5e-5, 1e-3), "1.00E-3");
+        assert_eq!(format_tick(-3e-6, 1e-6, 5e-6), "-3E-6");
+        assert_eq!(format_tick(0.0, 1e-6, 5e-6), "0");
+        assert_eq!(format_tick(250_000.0, 50_000.0, 1e6), "0.25E6");
         assert_eq!(format_decade(1, -6), "1E-6");
         assert_eq!(format_decade(1, -2), "0.01");
         assert_eq!(format_decade(5, 2), "500");
