@@ -305,3 +305,23 @@ fn too_small(fig: &HeatmapFigure, axis: &str) -> RenderError {
         ),
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn labels_wrap_at_the_balancing_space_or_shrink() {
+        // 6 px a character at font pixel 1, 12 at 2.
+        let (l, q) = wrap("ab cd", 100.0, 2.0);
+        assert_eq!((l, q), (vec!["ab cd".to_owned()], 2.0));
+        let (l, q) = wrap("guaranteed decay ρ3/(2ρ2), 1/s", 200.0, 2.0);
+        assert_eq!(l, ["guaranteed decay", "ρ3/(2ρ2), 1/s"]);
+        assert_eq!(q, 2.0);
+        // No space to split at: smaller.
+        let (l, q) = wrap("abcdefghij", 70.0, 3.0);
+        assert_eq!((l.len(), q), (1, 1.0));
+        assert_eq!(wrapped("", 10.0, 2.0).0.len(), 0);
+        assert_eq!(block(2, 2.0), 2.0 * 7.0 * 2.0 + 3.0 * 2.0);
+    }
+}
