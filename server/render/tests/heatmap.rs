@@ -401,6 +401,13 @@ fn edge_cases_render() {
     tiny.y.lo = 1e-12;
     tiny.y.hi = 1e12;
     render(&tiny);
+    // Extreme finite values and ranges (spans that overflow to infinity).
+    let mut huge = base.clone();
+    huge.x.lo = -1e308;
+    huge.x.hi = 1e308;
+    huge.values[0] = Some(-1e308);
+    huge.values[1] = Some(1e308);
+    render(&huge);
     let mut small = heatmap_figure(ImageSize::new(320, 180));
     small.legend.clear();
     render(&small);
