@@ -12,7 +12,12 @@
 //! A 1×1 matrix inequality is written as a nonnegative-cone row instead.
 
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use clarabel::solver::traits::ProblemData;
+use clarabel::solver::{
+    DefaultEquilibrationData, DefaultSettings, DefaultSolver, IPSolver, SolverStatus,
+    SupportedConeT,
+};
+use std::cell::RefCell;
 
 /// Index of the upper-triangle entry `(r, c)` (`r ≤ c`) in svec order.
 pub(crate) fn svec_index(r: usize, c: usize) -> usize {
@@ -436,30 +441,146 @@ impl Program {
             obj: f64::NAN,
             iterations: 0,
         };
-        let Ok(mut solver) = DefaultSolver::new(&p, &cost, &a, &b, &cones, settings) else {
+        let key = Structure::of(&a, &cones, self.refine);
+        let solved = SOLVERS.with_borrow_mut(|cache| {
+            let solver = match cache.iter().position(|c| c.key == key) {
+                Some(k) => {
+                    let mut hit = cache.remove(k);
+                    reload(&mut hit.solver, &hit.settings, &a, &b, &cost).ok()?;
+                    hit
+                }
+                None => Cached {
+                    solver: DefaultSolver::new(&p, &cost, &a, &b, &cones, settings.clone()).ok()?,
+                    settings,
+                    key,
+                },
+            };
+            // most recently used first; a few structures per thread (the
+            // sweep's one, the certificate's and the diagnosis's)
+            cache.insert(0, solver);
+            cache.truncate(CACHED_SOLVERS);
+            let solver = &mut cache[0].solver;
+            solver.solve();
+            let sol = &solver.solution;
+            Some((
+                sol.status,
+                sol.x.clone(),
+                sol.z.clone(),
+                sol.obj_val,
+                sol.iterations,
+            ))
+        });
+        let Some((status, sol_x, sol_z, obj, iterations)) = solved else {
             return failed();
         };
-        solver.solve();
-        let sol = &solver.solution;
         let duals = self
             .rows
             .iter()
             .zip(&offsets)
-            .map(|(r, &o)| sol.z[o..o + r.b.len()].to_vec())
+            .map(|(r, &o)| sol_z[o..o + r.b.len()].to_vec())
             .collect();
         let x = col
             .iter()
-            .map(|&c| if c == usize::MAX { 0.0 } else { sol.x[c] })
+            .map(|&c| if c == usize::MAX { 0.0 } else { sol_x[c] })
             .collect();
         Outcome {
-            status: sol.status,
+            status,
             x,
             duals,
             kinds,
-            obj: sol.obj_val,
-            iterations: sol.iterations,
+            obj,
+            iterations,
         }
     }
+}
+
+/// How many solvers (one per program structure) each thread keeps.
+const CACHED_SOLVERS: usize = 4;
+
+thread_local! {
+    /// This thread's solvers, most recently used first (see [`reload`]).
+    static SOLVERS: RefCell<Vec<Cached>> = const { RefCell::new(Vec::new()) };
+}
+
+/// A Clarabel solver kept for the next program of the same structure.
+struct Cached {
+    key: Structure,
+    solver: DefaultSolver<f64>,
+    settings: DefaultSettings<f64>,
+}
+
+/// What must match for a solver to be reused: the sparsity pattern of `A`,
+/// the cones and the settings (`P` is always zero here).
+#[derive(Debug, Clone, PartialEq, Eq)]
+struct Structure {
+    m: usize,
+    n: usize,
+    colptr: Vec<usize>,
+    rowval: Vec<usize>,
+    cones: Vec<(u8, usize)>,
+    refine: bool,
+}
+
+impl Structure {
+    fn of(a: &CscMatrix<f64>, cones: &[SupportedConeT<f64>], refine: bool) -> Self {
+        let cones = cones
+            .iter()
+            .map(|c| match c {
+                SupportedConeT::ZeroConeT(k) => (0, *k),
+                SupportedConeT::NonnegativeConeT(k) => (1, *k),
+                SupportedConeT::SecondOrderConeT(k) => (2, *k),
+                SupportedConeT::PSDTriangleConeT(k) => (3, *k),
+                _ => (u8::MAX, 0),
+            })
+            .collect();
+        Self {
+            m: a.m,
+            n: a.n,
+            colptr: a.colptr.clone(),
+            rowval: a.rowval.clone(),
+            cones,
+            refine,
+        }
+    }
+}
+
+/// Loads a new program of the same structure into a used solver so that it
+/// solves exactly as a fresh `DefaultSolver::new` would: the raw data is
+/// written back and Clarabel's own Ruiz equilibration is run on it from the
+/// identity (Clarabel's `update_A/b/q` alone would keep the *previous*
+/// problem's scaling, making a result depend on what the thread solved
+/// before). The equilibrated values are then pushed into the KKT system
+/// through `update_*` with an identity scaling in place (multiplying by 1
+/// is exact) and the scaling is put back. What is saved is the setup: the
+/// AMD ordering, the symbolic factorisation and the allocations.
+fn reload(
+    solver: &mut DefaultSolver<f64>,
+    settings: &DefaultSettings<f64>,
+    a: &CscMatrix<f64>,
+    b: &[f64],
+    q: &[f64],
+) -> Result<(), clarabel::solver::DataUpdateError> {
+    let (n, m) = (a.n, a.m);
+    let data = &mut solver.data;
+    data.A.nzval.copy_from_slice(&a.nzval);
+    data.b.copy_from_slice(b);
+    data.q.copy_from_slice(q);
+    data.equilibration = DefaultEquilibrationData::new(n, m);
+    data.equilibrate(&solver.cones, settings);
+    let scaling = std::mem::replace(
+        &mut solver.data.equilibration,
+        DefaultEquilibrationData::new(n, m),
+    );
+    let (a_eq, b_eq, q_eq) = (
+        solver.data.A.nzval.clone(),
+        solver.data.b.clone(),
+        solver.data.q.clone(),
+    );
+    solver.update_A(&a_eq)?;
+    solver.update_b(&b_eq)?;
+    solver.update_q(&q_eq)?;
+    solver.data.equilibration = scaling;
+    Ok(())
 }
 
 #[cfg(test)]
