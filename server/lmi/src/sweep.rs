@@ -650,7 +650,10 @@ pub fn run_sweep(
         .collect();
     let total = shard.size(total_points);
     let cursor = AtomicUsize::new(0);
-    let (tx, rx) = mpsc::sync_channel::<SweepRow>(4096);
+    // rows travel in batches of one chunk of points: one hand-over (and at
+    // most one wake-up of the writer) per chunk, not per row
+    const CHUNK: usize = 8;
+    let (tx, rx) = mpsc::sync_channel::<Vec<SweepRow>>(4096 / CHUNK);
     let settings = &grid.file.subproblem;
     let plant = &grid.file.plant;
     let stop = |c: Option<&AtomicBool>| c.is_some_and(|c| c.load(Ordering::Relaxed));
@@ -662,7 +665,6 @@ pub fn run_sweep(
             let tx = tx.clone();
             let (pending, cursor) = (&pending, &cursor);
             s.spawn(move || {
-                const CHUNK: usize = 8;
                 loop {
                     if stop(opts.cancel) {
                         return;
@@ -671,7 +673,9 @@ pub fn run_sweep(
                     if k >= pending.len() {
                         return;
                     }
-                    for &index in &pending[k..(k + CHUNK).min(pending.len())] {
+                    let chunk = &pending[k..(k + CHUNK).min(pending.len())];
+                    let mut batch = Vec::with_capacity(chunk.len());
+                    for &index in chunk {
                         let point = grid.point(index);
                         // one bad point (a panic in the solver or the hook)
                         // must not end a million-point sweep: it gets a
@@ -699,10 +703,10 @@ pub fn run_sweep(
                             })
                             .unwrap_or_default();
                         extra.resize(n_extra, String::new());
-                        let row = solution_row(grid, index, point, &sol, extra);
-                        if tx.send(row).is_err() {
-                            return;
-                        }
+                        batch.push(solution_row(grid, index, point, &sol, extra));
+                    }
+                    if tx.send(batch).is_err() {
+                        return;
                     }
                 }
             });
@@ -730,7 +734,7 @@ pub fn run_sweep(
             }
         };
         loop {
-            let row = match rx.try_recv() {
+            let batch = match rx.try_recv() {
                 Ok(r) => r,
                 Err(mpsc::TryRecvError::Empty) => {
                     // flush what we have before blocking
@@ -744,14 +748,16 @@ pub fn run_sweep(
                 }
                 Err(mpsc::TryRecvError::Disconnected) => break,
             };
-            if write_result.is_ok()
-                && let Err(e) = writeln!(w, "{}", row.to_csv())
-            {
-                write_result = Err(io_err(out)(e));
+            for row in batch {
+                if write_result.is_ok()
+                    && let Err(e) = writeln!(w, "{}", row.to_csv())
+                {
+                    write_result = Err(io_err(out)(e));
+                }
+                new_rows.push(row);
+                computed += 1;
+                report(computed, false);
             }
-            new_rows.push(row);
-            computed += 1;
-            report(computed, false);
             if stop(opts.cancel) {
                 // rows still in flight are dropped unwritten (redone on resume)
                 break;
