@@ -1,5 +1,6 @@
 //! Criterion benchmarks: one certificate, one sub-problem (3.8) by both
-//! methods, and a small slice of the Table 3.1 grid.
+//! methods, and a small fixed slice of the Table 3.1 grid (the whole sweep,
+//! and its SDP points alone).
 
 use aerobat_lmi::{
     CertificateInput, CertifySettings, GainPoint, Grid, Margins, Method, Plant, Shard,
@@ -111,6 +112,31 @@ fn bench_grid_slice(c: &mut Criterion) {
     });
     g.finish();
     let _ = std::fs::remove_file(&out);
+    // The same slice's points that pass the pre-screen (the ones that reach
+    // the SDP, ≈ 15 %), solved one after the other on this thread: the
+    // solver alone, without threads, files or the screened points.
+    let (plant, settings) = (&grid.file.plant, &grid.file.subproblem);
+    let points: Vec<GainPoint> = (0..grid.len())
+        .filter(|&i| opts.shard.contains(i))
+        .map(|i| grid.point(i))
+        .filter(|p| settings.prescreen(plant, p).is_ok())
+        .collect();
+    let mut g = c.benchmark_group("grid_slice_sdp");
+    g.sample_size(10);
+    g.throughput(criterion::Throughput::Elements(points.len() as u64));
+    g.bench_function("table_3_1_shard_1_of_2000_sdp_points", |b| {
+        b.iter(|| {
+            for p in &points {
+                let _ = black_box(solve_subproblem(
+                    plant,
+                    black_box(p),
+                    settings,
+                    Method::CharnesCooper,
+                ));
+            }
+        })
+    });
+    g.finish();
 }
 
 criterion_group!(

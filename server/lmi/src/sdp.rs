@@ -441,18 +441,20 @@ impl Program {
             obj: f64::NAN,
             iterations: 0,
         };
-        let key = Structure::of(&a, &cones, self.refine);
         let solved = SOLVERS.with_borrow_mut(|cache| {
-            let solver = match cache.iter().position(|c| c.key == key) {
+            let hit = cache
+                .iter()
+                .position(|c| c.key.matches(&a, &cones, self.refine));
+            let solver = match hit {
                 Some(k) => {
                     let mut hit = cache.remove(k);
                     reload(&mut hit.solver, &hit.settings, &a, &b, &cost).ok()?;
                     hit
                 }
                 None => Cached {
+                    key: Structure::of(&a, &cones, self.refine),
                     solver: DefaultSolver::new(&p, &cost, &a, &b, &cones, settings.clone()).ok()?,
                     settings,
-                    key,
                 },
             };
             // most recently used first; a few structures per thread (the
@@ -511,7 +513,7 @@ struct Cached {
 
 /// What must match for a solver to be reused: the sparsity pattern of `A`,
 /// the cones and the settings (`P` is always zero here).
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone)]
 struct Structure {
     m: usize,
     n: usize,
@@ -522,17 +524,33 @@ struct Structure {
 }
 
 impl Structure {
+    fn cone(c: &SupportedConeT<f64>) -> (u8, usize) {
+        match c {
+            SupportedConeT::ZeroConeT(k) => (0, *k),
+            SupportedConeT::NonnegativeConeT(k) => (1, *k),
+            SupportedConeT::SecondOrderConeT(k) => (2, *k),
+            SupportedConeT::PSDTriangleConeT(k) => (3, *k),
+            _ => (u8::MAX, 0),
+        }
+    }
+
+    /// Whether a program has this structure (compared without allocating).
+    fn matches(&self, a: &CscMatrix<f64>, cones: &[SupportedConeT<f64>], refine: bool) -> bool {
+        self.m == a.m
+            && self.n == a.n
+            && self.refine == refine
+            && self.colptr == a.colptr
+            && self.rowval == a.rowval
+            && self.cones.len() == cones.len()
+            && self
+                .cones
+                .iter()
+                .zip(cones)
+                .all(|(&k, c)| k == Self::cone(c))
+    }
+
     fn of(a: &CscMatrix<f64>, cones: &[SupportedConeT<f64>], refine: bool) -> Self {
-        let cones = cones
-            .iter()
-            .map(|c| match c {
-                SupportedConeT::ZeroConeT(k) => (0, *k),
-                SupportedConeT::NonnegativeConeT(k) => (1, *k),
-                SupportedConeT::SecondOrderConeT(k) => (2, *k),
-                SupportedConeT::PSDTriangleConeT(k) => (3, *k),
-                _ => (u8::MAX, 0),
-            })
-            .collect();
+        let cones = cones.iter().map(Self::cone).collect();
         Self {
             m: a.m,
             n: a.n,
@@ -612,6 +630,58 @@ mod tests {
         let out = p.solve();
         assert!(out.solved(), "{:?}", out.status);
         assert!((out.x[0] - 1.0).abs() < 1e-7, "{}", out.x[0]);
+    }
+
+    /// `min x  s.t.  M₀ + x I ⪰ 0, x ≤ cap` with a full 3×3 `M₀` (one PSD
+    /// cone): `x = −λ_min(M₀)`, infeasible when `cap` is below that.
+    fn shifted(m0: [[f64; 3]; 3], cap: f64) -> Program {
+        let mut p = Program::new(1);
+        let mut m = SymAffine::new(3);
+        for c in 0..3 {
+            for r in 0..=c {
+                m.add_const(r, c, m0[r][c]);
+            }
+        }
+        m.add_identity_var(0, 1.0);
+        p.add_lmi(&m);
+        p.add_ge0(cap, &[(0, -1.0)]);
+        p.set_cost(0, 1.0);
+        p
+    }
+
+    /// A reused solver (same structure, other data, after an infeasible
+    /// problem) gives bit for bit what a fresh one (a new thread) gives.
+    #[test]
+    fn reused_solver_matches_a_fresh_one_exactly() {
+        let a = [[2.0, 0.5, 0.1], [0.5, 3.0, -0.4], [0.1, -0.4, 1.5]];
+        let b = [[40.0, -3.0, 7.0], [-3.0, 0.2, 1.0], [7.0, 1.0, 9.0]];
+        let mut seen = Vec::new();
+        for (m0, cap) in [(a, 10.0), (b, -1e3), (b, 10.0), (a, 10.0)] {
+            let here = shifted(m0, cap).solve();
+            let fresh = std::thread::spawn(move || shifted(m0, cap).solve())
+                .join()
+                .unwrap();
+            assert_eq!(here.status, fresh.status);
+            assert_eq!(here.iterations, fresh.iterations);
+            assert_eq!(here.x[0].to_bits(), fresh.x[0].to_bits(), "{m0:?}");
+            seen.push(here.status);
+        }
+        assert_eq!(
+            seen,
+            [
+                SolverStatus::Solved,
+                SolverStatus::PrimalInfeasible,
+                SolverStatus::Solved,
+                SolverStatus::Solved
+            ]
+        );
+        // the answer itself: x = −λ_min(a)
+        let x = shifted(a, 10.0).solve().x[0];
+        let lmin = nalgebra::Matrix3::from_fn(|r, c| a[r][c])
+            .symmetric_eigen()
+            .eigenvalues
+            .min();
+        assert!((x + lmin).abs() < 1e-7, "{x} vs {lmin}");
     }
 
     /// x ⪰ I and x ≤ 0 is infeasible.
