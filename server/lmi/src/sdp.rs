@@ -441,40 +441,49 @@ impl Program {
             obj: f64::NAN,
             iterations: 0,
         };
-        let solved = SOLVERS.with_borrow_mut(|cache| {
-            let hit = cache
+        // A solver of the same structure from this thread's cache, reloaded
+        // (see `reload`), or a new one. It is out of the cache while it
+        // solves and goes back only after a normal return, so a panic inside
+        // Clarabel (caught by the sweep) cannot leave a broken solver behind.
+        let cached = SOLVERS.with_borrow_mut(|cache| {
+            let k = cache
                 .iter()
-                .position(|c| c.key.matches(&a, &cones, self.refine));
-            let solver = match hit {
-                Some(k) => {
-                    let mut hit = cache.remove(k);
-                    reload(&mut hit.solver, &hit.settings, &a, &b, &cost).ok()?;
-                    hit
-                }
-                None => Cached {
-                    key: Structure::of(&a, &cones, self.refine),
-                    solver: DefaultSolver::new(&p, &cost, &a, &b, &cones, settings.clone()).ok()?,
-                    settings,
-                },
-            };
-            // most recently used first; a few structures per thread (the
-            // sweep's one, the certificate's and the diagnosis's)
-            cache.insert(0, solver);
-            cache.truncate(CACHED_SOLVERS);
-            let solver = &mut cache[0].solver;
-            solver.solve();
-            let sol = &solver.solution;
-            Some((
-                sol.status,
-                sol.x.clone(),
-                sol.z.clone(),
-                sol.obj_val,
-                sol.iterations,
-            ))
+                .position(|c| c.key.matches(&a, &cones, self.refine))?;
+            Some(cache.remove(k))
         });
-        let Some((status, sol_x, sol_z, obj, iterations)) = solved else {
-            return failed();
+        let reloaded = cached.and_then(|mut c| {
+            reload(&mut c.solver, &c.settings, &a, &b, &cost).ok()?;
+            Some(c)
+        });
+        let mut cached = match reloaded {
+            Some(c) => c,
+            None => {
+                let Ok(solver) = DefaultSolver::new(&p, &cost, &a, &b, &cones, settings.clone())
+                else {
+                    return failed();
+                };
+                Cached {
+                    key: Structure::of(&a, &cones, self.refine),
+                    solver,
+                    settings,
+                }
+            }
         };
+        cached.solver.solve();
+        let sol = &cached.solver.solution;
+        let (status, sol_x, sol_z, obj, iterations) = (
+            sol.status,
+            sol.x.clone(),
+            sol.z.clone(),
+            sol.obj_val,
+            sol.iterations,
+        );
+        // most recently used first; a few structures per thread (the
+        // sweep's one, the certificate's and the diagnosis's)
+        SOLVERS.with_borrow_mut(|cache| {
+            cache.insert(0, cached);
+            cache.truncate(CACHED_SOLVERS);
+        });
         let duals = self
             .rows
             .iter()
