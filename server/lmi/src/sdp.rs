@@ -12,7 +12,12 @@
 //! A 1×1 matrix inequality is written as a nonnegative-cone row instead.
 
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use clarabel::solver::traits::ProblemData;
+use clarabel::solver::{
+    DefaultEquilibrationData, DefaultSettings, DefaultSolver, IPSolver, SolverStatus,
+    SupportedConeT,
+};
+use std::cell::RefCell;
 
 /// Index of the upper-triangle entry `(r, c)` (`r ≤ c`) in svec order.
 pub(crate) fn svec_index(r: usize, c: usize) -> usize {
@@ -436,30 +441,173 @@ impl Program {
             obj: f64::NAN,
             iterations: 0,
         };
-        let Ok(mut solver) = DefaultSolver::new(&p, &cost, &a, &b, &cones, settings) else {
-            return failed();
+        // A solver of the same structure from this thread's cache, reloaded
+        // (see `reload`), or a new one. It is out of the cache while it
+        // solves and goes back only after a normal return, so a panic inside
+        // Clarabel (caught by the sweep) cannot leave a broken solver behind.
+        let cached = SOLVERS.with_borrow_mut(|cache| {
+            let k = cache
+                .iter()
+                .position(|c| c.key.matches(&a, &cones, self.refine))?;
+            Some(cache.remove(k))
+        });
+        let reloaded = cached.and_then(|mut c| {
+            reload(&mut c.solver, &c.settings, &a, &b, &cost).ok()?;
+            Some(c)
+        });
+        let mut cached = match reloaded {
+            Some(c) => c,
+            None => {
+                let Ok(solver) = DefaultSolver::new(&p, &cost, &a, &b, &cones, settings.clone())
+                else {
+                    return failed();
+                };
+                Cached {
+                    key: Structure::of(&a, &cones, self.refine),
+                    solver,
+                    settings,
+                }
+            }
         };
-        solver.solve();
-        let sol = &solver.solution;
+        cached.solver.solve();
+        let sol = &cached.solver.solution;
+        let (status, sol_x, sol_z, obj, iterations) = (
+            sol.status,
+            sol.x.clone(),
+            sol.z.clone(),
+            sol.obj_val,
+            sol.iterations,
+        );
+        // most recently used first; a few structures per thread (the
+        // sweep's one, the certificate's and the diagnosis's)
+        SOLVERS.with_borrow_mut(|cache| {
+            cache.insert(0, cached);
+            cache.truncate(CACHED_SOLVERS);
+        });
         let duals = self
             .rows
             .iter()
             .zip(&offsets)
-            .map(|(r, &o)| sol.z[o..o + r.b.len()].to_vec())
+            .map(|(r, &o)| sol_z[o..o + r.b.len()].to_vec())
             .collect();
         let x = col
             .iter()
-            .map(|&c| if c == usize::MAX { 0.0 } else { sol.x[c] })
+            .map(|&c| if c == usize::MAX { 0.0 } else { sol_x[c] })
             .collect();
         Outcome {
-            status: sol.status,
+            status,
             x,
             duals,
             kinds,
-            obj: sol.obj_val,
-            iterations: sol.iterations,
+            obj,
+            iterations,
         }
     }
+}
+
+/// How many solvers (one per program structure) each thread keeps.
+const CACHED_SOLVERS: usize = 4;
+
+thread_local! {
+    /// This thread's solvers, most recently used first (see [`reload`]).
+    static SOLVERS: RefCell<Vec<Cached>> = const { RefCell::new(Vec::new()) };
+}
+
+/// A Clarabel solver kept for the next program of the same structure.
+struct Cached {
+    key: Structure,
+    solver: DefaultSolver<f64>,
+    settings: DefaultSettings<f64>,
+}
+
+/// What must match for a solver to be reused: the sparsity pattern of `A`,
+/// the cones and the settings (`P` is always zero here).
+#[derive(Debug, Clone)]
+struct Structure {
+    m: usize,
+    n: usize,
+    colptr: Vec<usize>,
+    rowval: Vec<usize>,
+    cones: Vec<(u8, usize)>,
+    refine: bool,
+}
+
+impl Structure {
+    fn cone(c: &SupportedConeT<f64>) -> (u8, usize) {
+        match c {
+            SupportedConeT::ZeroConeT(k) => (0, *k),
+            SupportedConeT::NonnegativeConeT(k) => (1, *k),
+            SupportedConeT::SecondOrderConeT(k) => (2, *k),
+            SupportedConeT::PSDTriangleConeT(k) => (3, *k),
+            _ => (u8::MAX, 0),
+        }
+    }
+
+    /// Whether a program has this structure (compared without allocating).
+    fn matches(&self, a: &CscMatrix<f64>, cones: &[SupportedConeT<f64>], refine: bool) -> bool {
+        self.m == a.m
+            && self.n == a.n
+            && self.refine == refine
+            && self.colptr == a.colptr
+            && self.rowval == a.rowval
+            && self.cones.len() == cones.len()
+            && self
+                .cones
+                .iter()
+                .zip(cones)
+                .all(|(&k, c)| k == Self::cone(c))
+    }
+
+    fn of(a: &CscMatrix<f64>, cones: &[SupportedConeT<f64>], refine: bool) -> Self {
+        let cones = cones.iter().map(Self::cone).collect();
+        Self {
+            m: a.m,
+            n: a.n,
+            colptr: a.colptr.clone(),
+            rowval: a.rowval.clone(),
+            cones,
+            refine,
+        }
+    }
+}
+
+/// Loads a new program of the same structure into a used solver so that it
+/// solves exactly as a fresh `DefaultSolver::new` would: the raw data is
+/// written back and Clarabel's own Ruiz equilibration is run on it from the
+/// identity (Clarabel's `update_A/b/q` alone would keep the *previous*
+/// problem's scaling, making a result depend on what the thread solved
+/// before). The equilibrated values are then pushed into the KKT system
+/// through `update_*` with an identity scaling in place (multiplying by 1
+/// is exact) and the scaling is put back. What is saved is the setup: the
+/// AMD ordering, the symbolic factorisation and the allocations.
+fn reload(
+    solver: &mut DefaultSolver<f64>,
+    settings: &DefaultSettings<f64>,
+    a: &CscMatrix<f64>,
+    b: &[f64],
+    q: &[f64],
+) -> Result<(), clarabel::solver::DataUpdateError> {
+    let (n, m) = (a.n, a.m);
+    let data = &mut solver.data;
+    data.A.nzval.copy_from_slice(&a.nzval);
+    data.b.copy_from_slice(b);
+    data.q.copy_from_slice(q);
+    data.equilibration = DefaultEquilibrationData::new(n, m);
+    data.equilibrate(&solver.cones, settings);
+    let scaling = std::mem::replace(
+        &mut solver.data.equilibration,
+        DefaultEquilibrationData::new(n, m),
+    );
+    let (a_eq, b_eq, q_eq) = (
+        solver.data.A.nzval.clone(),
+        solver.data.b.clone(),
+        solver.data.q.clone(),
+    );
+    solver.update_A(&a_eq)?;
+    solver.update_b(&b_eq)?;
+    solver.update_q(&q_eq)?;
+    solver.data.equilibration = scaling;
+    Ok(())
 }
 
 #[cfg(test)]
@@ -491,6 +639,58 @@ mod tests {
         let out = p.solve();
         assert!(out.solved(), "{:?}", out.status);
         assert!((out.x[0] - 1.0).abs() < 1e-7, "{}", out.x[0]);
+    }
+
+    /// `min x  s.t.  M₀ + x I ⪰ 0, x ≤ cap` with a full 3×3 `M₀` (one PSD
+    /// cone): `x = −λ_min(M₀)`, infeasible when `cap` is below that.
+    fn shifted(m0: [[f64; 3]; 3], cap: f64) -> Program {
+        let mut p = Program::new(1);
+        let mut m = SymAffine::new(3);
+        for c in 0..3 {
+            for r in 0..=c {
+                m.add_const(r, c, m0[r][c]);
+            }
+        }
+        m.add_identity_var(0, 1.0);
+        p.add_lmi(&m);
+        p.add_ge0(cap, &[(0, -1.0)]);
+        p.set_cost(0, 1.0);
+        p
+    }
+
+    /// A reused solver (same structure, other data, after an infeasible
+    /// problem) gives bit for bit what a fresh one (a new thread) gives.
+    #[test]
+    fn reused_solver_matches_a_fresh_one_exactly() {
+        let a = [[2.0, 0.5, 0.1], [0.5, 3.0, -0.4], [0.1, -0.4, 1.5]];
+        let b = [[40.0, -3.0, 7.0], [-3.0, 0.2, 1.0], [7.0, 1.0, 9.0]];
+        let mut seen = Vec::new();
+        for (m0, cap) in [(a, 10.0), (b, -1e3), (b, 10.0), (a, 10.0)] {
+            let here = shifted(m0, cap).solve();
+            let fresh = std::thread::spawn(move || shifted(m0, cap).solve())
+                .join()
+                .unwrap();
+            assert_eq!(here.status, fresh.status);
+            assert_eq!(here.iterations, fresh.iterations);
+            assert_eq!(here.x[0].to_bits(), fresh.x[0].to_bits(), "{m0:?}");
+            seen.push(here.status);
+        }
+        assert_eq!(
+            seen,
+            [
+                SolverStatus::Solved,
+                SolverStatus::PrimalInfeasible,
+                SolverStatus::Solved,
+                SolverStatus::Solved
+            ]
+        );
+        // the answer itself: x = −λ_min(a)
+        let x = shifted(a, 10.0).solve().x[0];
+        let lmin = nalgebra::Matrix3::from_fn(|r, c| a[r][c])
+            .symmetric_eigen()
+            .eigenvalues
+            .min();
+        assert!((x + lmin).abs() < 1e-7, "{x} vs {lmin}");
     }
 
     /// x ⪰ I and x ≤ 0 is infeasible.
