@@ -16,12 +16,13 @@ import { ComparePanel } from './views/compare';
 import { InternalsView } from './views/internals';
 import { View3D } from './views/view3d';
 import { SweepPanel } from './views/sweep';
+import { RegionPanel } from './views/region';
 import { delayedBusy } from './ui/busy';
 
 declare global {
   interface Window {
     /** Handles for the e2e tests (read-only use). */
-    aerobat?: { app: App; results: ResultsView; maneuver: ManeuverPanel; view3d: View3D; internals: InternalsView; sweep: SweepPanel };
+    aerobat?: { app: App; results: ResultsView; maneuver: ManeuverPanel; view3d: View3D; internals: InternalsView; sweep: SweepPanel; region: RegionPanel };
   }
 }
 
@@ -80,7 +81,8 @@ async function boot(): Promise<void> {
   const internals = new InternalsView(app);
   const view3d = new View3D(app);
   const sweep = new SweepPanel(app);
-  window.aerobat = { app, results, maneuver, view3d, internals, sweep };
+  const region = new RegionPanel(app);
+  window.aerobat = { app, results, maneuver, view3d, internals, sweep, region };
 
   // ---- header: status, undo/redo, theme ----
   const status = h('span.status', { id: 'live-status', role: 'status', 'aria-live': 'polite' }, 'connecting…');
@@ -168,6 +170,7 @@ async function boot(): Promise<void> {
     { id: 'maneuver', label: 'Maneuver', el: maneuver.el },
     { id: 'presets', label: 'Presets', el: presets.el },
     { id: 'sweep', label: 'Sweep', el: sweep.el },
+    { id: 'region', label: 'Region', el: region.el },
     {
       id: 'json',
       label: 'JSON',
@@ -187,6 +190,7 @@ async function boot(): Promise<void> {
     if (id === 'json') fillJson();
     if (id === 'gains') gains.show();
     if (id === 'maneuver') maneuver.show();
+    if (id === 'region') void region.show();
   };
   tabs.forEach((t, i) => {
     const b = h('button', { type: 'button', role: 'tab', id: `tab-${t.id}`, 'aria-controls': `panel-${t.id}` }, t.label);
@@ -225,7 +229,7 @@ async function boot(): Promise<void> {
       'main.layout',
       {},
       h('aside.editor', { 'aria-label': 'Editor' }, tablist, panels),
-      h('div.output', {}, errBanner, sweep.plotsEl, h('div.overview', {}, results.metricsSection, view3d.el), results.el, internals.el, compare.el),
+      h('div.output', {}, errBanner, region.plotsEl, sweep.plotsEl, h('div.overview', {}, results.metricsSection, view3d.el), results.el, internals.el, compare.el),
     ),
   );
   select('gains');

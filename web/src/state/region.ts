@@ -1,0 +1,276 @@
+// Certified-region map state and data shaping (no DOM): the axes' value ↔
+// position maps and ticks (linear or log), the progressive grid (each
+// computed node drawn as the block of cells around it until finer levels
+// fill in), the decay-rate colour scale, and the configuration edit that
+// loads a cell's values. Every value comes from the server and is a bound.
+
+import type { JsonObject, RunConfig } from '../api/types';
+import type { RegionAxisOut, RegionCell, RegionScale } from '../api/region';
+import { clone, parsePath } from './patch';
+import { extent, ramp, unit, type Extent } from './sweep';
+import type { ConfigStore } from './store';
+
+// ---------- axes ----------
+
+/** A map axis as drawn: `n` equal cells, node i at the centre of cell i. */
+export interface AxisMap {
+  lo: number;
+  hi: number;
+  scale: RegionScale;
+  n: number;
+}
+
+function warp(v: number, scale: RegionScale): number {
+  return scale === 'log' ? Math.log10(v) : v;
+}
+
+/** Where value `v` lies along the axis, in cells: node i is at i + 0.5, the axis runs 0..n. */
+export function cellCoord(v: number, a: AxisMap): number {
+  const lo = warp(a.lo, a.scale);
+  const hi = warp(a.hi, a.scale);
+  const t = a.n > 1 && hi !== lo ? (warp(v, a.scale) - lo) / (hi - lo) : 0.5;
+  return a.n > 1 ? t * (a.n - 1) + 0.5 : t;
+}
+
+/** The value at cell coordinate `c` (the inverse of cellCoord). */
+export function coordValue(c: number, a: AxisMap): number {
+  const lo = warp(a.lo, a.scale);
+  const hi = warp(a.hi, a.scale);
+  const w = a.n > 1 ? lo + ((c - 0.5) / (a.n - 1)) * (hi - lo) : lo;
+  return a.scale === 'log' ? 10 ** w : w;
+}
+
+/** The value range the drawn axis spans (half a cell beyond lo and hi). */
+export function axisSpan(a: AxisMap): [number, number] {
+  return [coordValue(0, a), coordValue(a.n, a)];
+}
+
+/** Tick values inside [lo, hi]: 1-2-5 steps on a linear axis, decades (and 2, 5 within them when few) on a log one. */
+export function ticks(lo: number, hi: number, scale: RegionScale, target = 5): number[] {
+  if (!(hi > lo) || !Number.isFinite(lo) || !Number.isFinite(hi)) return [];
+  if (scale === 'log' && lo > 0) {
+    const d0 = Math.floor(Math.log10(lo));
+    const d1 = Math.ceil(Math.log10(hi));
+    const decades = Math.log10(hi / lo);
+    const mult = decades <= 1.3 ? [1, 2, 3, 5] : decades <= 3 ? [1, 2, 5] : [1];
+    const step = Math.max(1, Math.ceil((d1 - d0) / target));
+    const out: number[] = [];
+    for (let d = d0; d <= d1; d += mult.length > 1 ? 1 : step) {
+      for (const m of mult) {
+        const v = Number((m * 10 ** d).toPrecision(12));
+        if (v >= lo * (1 - 1e-12) && v <= hi * (1 + 1e-12)) out.push(v);
+      }
+    }
+    return out;
+  }
+  const raw = (hi - lo) / (target + 1);
+  const mag = 10 ** Math.floor(Math.log10(raw));
+  const step = ([1, 2, 5, 10].find((m) => m * mag >= raw) ?? 10) * mag;
+  const out: number[] = [];
+  for (let k = Math.ceil(lo / step - 1e-9); k * step <= hi + step * 1e-9; k++) out.push(Number((k * step).toPrecision(12)));
+  return out;
+}
+
+/** A tick label: short, exponent form for very small or large values. */
+export function tickLabel(v: number): string {
+  if (v === 0) return '0';
+  const a = Math.abs(v);
+  if (a >= 1e4 || a < 1e-2) return v.toExponential(0).replace('e+', 'e');
+  return String(Number(v.toPrecision(3)));
+}
+
+/** The lo..hi a map starts with: around the configured value, inside the field's range. */
+export function initialRange(f: { min: number; max: number; value: number }, scale: RegionScale): [number, number] {
+  const v = f.value;
+  let lo: number;
+  let hi: number;
+  if (scale === 'log' && v > 0) {
+    lo = v / 4;
+    hi = v * 4;
+  } else {
+    const d = Math.abs(v) / 2 || (f.max - f.min) / 2;
+    lo = v - d;
+    hi = v + d;
+  }
+  lo = Math.max(f.min, lo);
+  hi = Math.min(f.max, hi);
+  if (scale === 'log' && lo <= 0) lo = Math.min(hi, v) / 4;
+  if (!(hi > lo)) return [f.min, f.max];
+  const r = (x: number) => Number(x.toPrecision(3));
+  return [r(lo), r(hi)];
+}
+
+// ---------- progressive grid ----------
+
+/** The cells [lo, hi] (one axis) that node `i` of stride `s` stands for: those nearest to it among that stride's nodes. */
+export function nodeBlock(i: number, s: number, n: number): [number, number] {
+  if (s <= 1) return [i, i];
+  const half = Math.floor(s / 2);
+  const lo = Math.max(0, i - half);
+  // The last node of the stride also covers the cells beyond it.
+  const hi = i + s > n - 1 ? n - 1 : Math.min(n - 1, i + s - half - 1);
+  return [lo, hi];
+}
+
+/**
+ * The cells of a map as they arrive, level by level (strides 16, 8, 4, 2, 1):
+ * every computed node is drawn over the block of cells nearest to it, until
+ * a finer node (a smaller stride) claims part of that block.
+ */
+export class RegionGrid {
+  readonly n: number;
+  /** The computed cell at each index (row-major, iy·n + ix), or null. */
+  readonly computed: (RegionCell | null)[];
+  /** For each index, the index of the computed node drawn there (−1: none yet). */
+  readonly owner: Int32Array;
+  private ownerStride: Float64Array;
+  count = 0;
+
+  constructor(n: number) {
+    this.n = n;
+    this.computed = new Array<RegionCell | null>(n * n).fill(null);
+    this.owner = new Int32Array(n * n).fill(-1);
+    this.ownerStride = new Float64Array(n * n).fill(Infinity);
+  }
+
+  /** Adds the cells of one batch, computed at `stride`. */
+  add(cells: RegionCell[], stride: number): void {
+    const n = this.n;
+    for (const c of cells) {
+      if (c.ix < 0 || c.iy < 0 || c.ix >= n || c.iy >= n) continue;
+      const k = c.iy * n + c.ix;
+      if (!this.computed[k]) this.count += 1;
+      this.computed[k] = c;
+      const [x0, x1] = nodeBlock(c.ix, stride, n);
+      const [y0, y1] = nodeBlock(c.iy, stride, n);
+      for (let iy = y0; iy <= y1; iy++) {
+        for (let ix = x0; ix <= x1; ix++) {
+          const j = iy * n + ix;
+          const own = j === k;
+          if (own || this.ownerStride[j]! > stride) {
+            this.owner[j] = k;
+            this.ownerStride[j] = own ? 0 : stride;
+          }
+        }
+      }
+    }
+  }
+
+  /** The cell drawn at (ix, iy): the computed cell there or the nearest computed node standing for it. */
+  shown(ix: number, iy: number): RegionCell | null {
+    if (ix < 0 || iy < 0 || ix >= this.n || iy >= this.n) return null;
+    const o = this.owner[iy * this.n + ix]!;
+    return o >= 0 ? (this.computed[o] ?? null) : null;
+  }
+
+  /** Every drawn block: runs of equal owner along each row, for a cheap redraw. */
+  runs(): { iy: number; ix0: number; ix1: number; cell: RegionCell }[] {
+    const out: { iy: number; ix0: number; ix1: number; cell: RegionCell }[] = [];
+    const n = this.n;
+    for (let iy = 0; iy < n; iy++) {
+      let ix = 0;
+      while (ix < n) {
+        const o = this.owner[iy * n + ix]!;
+        let end = ix;
+        while (end + 1 < n && this.owner[iy * n + end + 1] === o) end++;
+        const cell = o >= 0 ? this.computed[o] : null;
+        if (cell) out.push({ iy, ix0: ix, ix1: end, cell });
+        ix = end + 1;
+      }
+    }
+    return out;
+  }
+}
+
+// ---------- colour ----------
+
+/** Grey of a cell the certificate does not hold in. */
+export const UNCERTIFIED = 'rgb(150,150,150)';
+
+/** The decay rates' extent over the certified cells (null: none has one). */
+export function decayExtent(cells: Iterable<RegionCell | null>): Extent | null {
+  const v: number[] = [];
+  for (const c of cells) if (c?.certified && c.decay_rate_per_s != null) v.push(c.decay_rate_per_s);
+  return extent(v);
+}
+
+/** The colour of a cell: viridis of its decay rate ρ3/(2ρ2) over `e` when certified, grey when not. */
+export function cellColor(c: RegionCell, e: Extent | null): string {
+  if (!c.certified) return UNCERTIFIED;
+  if (c.decay_rate_per_s == null || !e) return ramp(1);
+  return ramp(unit(c.decay_rate_per_s, e));
+}
+
+// ---------- loading a cell into the editor ----------
+
+/**
+ * Writes `value` at a field path such as `controller.k_i[0]` of `config` (in place).
+ * `complete(config, key)` gives the whole member `key` when the configuration
+ * leaves parts of it to defaults (the controller's gains from the catalogue),
+ * so that writing one component of a vector keeps the others. False (and
+ * `config` possibly half-written: use a copy) when the path cannot be written.
+ */
+export function writeField(config: RunConfig, path: string, value: number, complete?: (config: RunConfig, key: string) => JsonObject | null): boolean {
+  const keys = parsePath(path);
+  const head = keys[0];
+  if (typeof head !== 'string' || keys.length === 0) return false;
+  const root = config as unknown as Record<string, unknown>;
+  const full = complete?.(config, head);
+  if (full) root[head] = full;
+  let cur: unknown = root;
+  for (let i = 0; i < keys.length - 1; i++) {
+    const k = keys[i]!;
+    const obj = cur as Record<string | number, unknown>;
+    let next = obj[k];
+    if (next === undefined && typeof keys[i + 1] === 'string' && typeof k === 'string') next = obj[k] = {};
+    if (typeof next !== 'object' || next === null) return false;
+    cur = next;
+  }
+  const last = keys[keys.length - 1]!;
+  if (typeof last === 'number') {
+    if (!Array.isArray(cur) || last >= cur.length) return false;
+  } else if (Array.isArray(cur) || typeof cur !== 'object' || cur === null) return false;
+  (cur as Record<string | number, unknown>)[last] = value;
+  return true;
+}
+
+/** Loads a cell's (x, y) into the editor as one undo step; false (nothing changed) when a path cannot be written. */
+export function loadCell(
+  store: ConfigStore,
+  x: { field: string; value: number },
+  y: { field: string; value: number },
+  complete?: (config: RunConfig, key: string) => JsonObject | null,
+): boolean {
+  const draft = clone(store.config);
+  if (!writeField(draft, x.field, x.value, complete) || !writeField(draft, y.field, y.value, complete)) return false;
+  store.set(draft, { label: `region cell ${x.field} = ${x.value}, ${y.field} = ${y.value}` });
+  return true;
+}
+
+/** An axis as the map draws it, from the server's axis. */
+export function axisMap(a: RegionAxisOut): AxisMap {
+  return { lo: a.lo, hi: a.hi, scale: a.scale, n: a.values.length };
+}
+
+// ---------- read-out ----------
+
+/** A number as the read-out shows it (4 significant digits). */
+export function fmt(v: number): string {
+  return Number(v.toPrecision(4)).toString();
+}
+
+/** A cell's certificate in words; every number a bound. */
+export function describeCell(c: RegionCell): string {
+  const parts: string[] = [];
+  if (c.certified) {
+    parts.push('certified (bound)');
+    if (c.decay_rate_per_s != null) parts.push(`decay rate ρ3/(2ρ2) = ${fmt(c.decay_rate_per_s)} 1/s`);
+    if (c.rho_bound_rad != null) parts.push(`ρ_bound (3.2) = ${fmt(c.rho_bound_rad)} rad`);
+    if (c.margin != null) parts.push(`margin ${fmt(c.margin)}`);
+  } else {
+    parts.push('not certified (bound)');
+    if (c.margin != null) parts.push(`margin t = ${fmt(c.margin)}`);
+    if (c.binding_block) parts.push(`binding block ${c.binding_block}`);
+  }
+  return parts.join(' · ');
+}
