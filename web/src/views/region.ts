@@ -10,7 +10,7 @@ import type { App } from '../app';
 import { toApiError } from '../api/http';
 import type { ApiErrorBody, JsonObject, RunConfig } from '../api/types';
 import { RegionStream, regionFields, type RegionAxisOut, type RegionField, type RegionMessage, type RegionScale, type RegionSegment } from '../api/region';
-import { getPath } from '../state/patch';
+import { clone, getPath, jsonEqual } from '../state/patch';
 import { matchField } from '../ui/fields';
 import { h, nextId, setText } from '../ui/dom';
 import { ramp } from '../state/sweep';
@@ -26,6 +26,7 @@ import {
   describeCell,
   fmt,
   loadCell,
+  writeField,
   tickLabel,
   ticks,
   type AxisMap,
@@ -75,6 +76,9 @@ export class RegionPanel {
   private legend: HTMLElement;
   private readout: HTMLElement;
   private loaded: HTMLElement;
+  private staleEl: HTMLElement;
+  /** The configuration the shown map was asked for. */
+  private requested: RunConfig | null = null;
   private stream: RegionStream | null = null;
   private frame = 0;
   /** The map shown (the e2e test reads it). */
@@ -115,10 +119,12 @@ export class RegionPanel {
     this.legend = h('p.region-legend', { id: 'region-legend' });
     this.readout = h('p.region-readout', { id: 'region-readout', 'aria-live': 'polite' }, 'Move the cursor over the map to read a cell.');
     this.loaded = h('p', { id: 'region-loaded', 'aria-live': 'polite' });
+    this.staleEl = h('p.notice', { id: 'region-stale', hidden: true }, 'The configuration has changed since this map was computed (beyond its two parameters): Compute again for a map of the new one.');
     this.plotsEl = h(
       'section.region-plots',
       { id: 'region-plots', 'aria-label': 'Certified-region map', hidden: true },
       h('h2', {}, 'Certified region ', h('span.bound-label', { id: 'region-bound-label' }, 'bound — computed guarantees, not simulations')),
+      this.staleEl,
       this.canvas,
       this.colorbar,
       this.legend,
@@ -126,7 +132,10 @@ export class RegionPanel {
       this.loaded,
     );
     // The marker follows the editor (a loaded cell, an undo).
-    app.store.subscribe(() => this.scheduleDraw());
+    app.store.subscribe(() => {
+      this.checkStale();
+      this.scheduleDraw();
+    });
     app.ev.on('theme', () => this.scheduleDraw());
   }
 
@@ -151,18 +160,18 @@ export class RegionPanel {
       h('option', { value: 'linear' }, 'linear'),
       h('option', { value: 'log' }, 'log'),
     );
-    const range = h('span.range');
+    const range = h('span.hint.region-range', { 'data-region-range': key });
     field.addEventListener('change', () => this.prefill(key));
     scale.addEventListener('change', () => this.prefill(key, false));
     const el = h(
       'fieldset',
       { 'data-region-axis': key },
       h('legend', {}, `${key} axis`),
-      h('div.field', {}, h('label', { for: ids.field }, 'parameter'), field, this.errOut(`${key}.field`, `${ids.field}-err`)),
+      h('div.field', {}, h('label', { for: ids.field }, 'parameter'), field, range, this.errOut(`${key}.field`, `${ids.field}-err`)),
       h(
         'div.row',
         {},
-        h('div.field', {}, h('label', { for: ids.lo }, 'from ', range), lo, this.errOut(`${key}.lo`, `${ids.lo}-err`)),
+        h('div.field', {}, h('label', { for: ids.lo }, 'from'), lo, this.errOut(`${key}.lo`, `${ids.lo}-err`)),
         h('div.field', {}, h('label', { for: ids.hi }, 'to'), hi, this.errOut(`${key}.hi`, `${ids.hi}-err`)),
         h('div.field', {}, h('label', { for: ids.scale }, 'scale'), scale, this.errOut(`${key}.scale`, `${ids.scale}-err`)),
       ),
@@ -208,7 +217,7 @@ export class RegionPanel {
 
   private showRange(key: 'x' | 'y'): void {
     const f = this.field(key);
-    setText(this.axes[key].range, f ? `(${f.min} … ${f.max}${f.unit ? ` ${f.unit}` : ''}; configured ${f.value})` : '');
+    setText(this.axes[key].range, f ? `range ${f.min} … ${f.max}${f.unit ? ` ${f.unit}` : ''}${f.log ? ', log' : ''}; configured ${f.value}` : '');
   }
 
   private clearErrors(): void {
@@ -231,6 +240,7 @@ export class RegionPanel {
       out.parentElement?.querySelector('input, select')?.setAttribute('aria-invalid', 'true');
     }
     this.msg.textContent = `The server refused the map${e.field ? ` (field ${e.field})` : ''}: ${text}`;
+    this.progressOut.textContent = 'No map: the request was refused.';
     this.progressOut.dataset.status = 'error';
     this.computeBtn.disabled = false;
   }
@@ -250,6 +260,7 @@ export class RegionPanel {
         this.computeBtn.disabled = false;
       });
     }
+    this.requested = this.app.store.config;
     this.progressOut.textContent = 'Asking the server…';
     this.progressOut.dataset.status = 'running';
     this.stream.request({ config: this.app.store.config, x: axis('x'), y: axis('y'), ...(n === undefined ? {} : { n }) });
@@ -265,12 +276,13 @@ export class RegionPanel {
       this.map = { x: m.x, y: m.y, ax: axisMap(m.x), ay: axisMap(m.y), grid: new RegionGrid(m.n), contour: [], current: m.current, controller: m.controller, done: false };
       this.plotsEl.hidden = false;
       this.plotsEl.dataset.state = 'running';
+      this.checkStale();
       this.progressOut.textContent = `0 / ${m.total_cells} cells`;
     } else if (this.map) {
       const s = this.map;
       if (m.type === 'cells') {
         s.grid.add(m.cells, m.stride);
-        this.progressOut.textContent = `${m.done_cells} / ${m.total_cells} cells · level ${m.level} (every ${m.stride}${m.stride === 1 ? 'st' : 'th'} node)`;
+        this.progressOut.textContent = `${m.done_cells} / ${m.total_cells} cells · level ${m.level} (stride ${m.stride})`;
       } else if (m.type === 'level') {
         s.contour = m.contour;
         this.plotsEl.dataset.level = String(m.level);
@@ -286,6 +298,21 @@ export class RegionPanel {
       }
     }
     this.scheduleDraw();
+  }
+
+  /** Whether the editor differs from the map's configuration in more than the map's two fields. */
+  private checkStale(): void {
+    const s = this.map;
+    const req = this.requested;
+    if (!s || !req) return;
+    const c = this.app.store.config;
+    const same = clone(req);
+    const complete = (d: RunConfig, key: string) => this.complete(d, key, s.controller);
+    for (const f of [s.x.field, s.y.field]) {
+      const v = getPath(c, f);
+      if (typeof v === 'number') writeField(same, f, v, complete);
+    }
+    this.staleEl.hidden = jsonEqual(same, c);
   }
 
   private scheduleDraw(): void {
