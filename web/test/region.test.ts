@@ -11,6 +11,8 @@ import {
   initialRange,
   loadCell,
   nodeBlock,
+  nodeSpan,
+  contourCoord,
   ticks,
   writeField,
   type AxisMap,
@@ -59,6 +61,29 @@ describe('progressive levels: node → block', () => {
     expect(nodeBlock(8, 8, 10)).toEqual([4, 9]);
   });
 
+  it('draws each node over half a stride either side, tiling the axis, coarsest first', () => {
+    for (const n of [2, 7, 8, 10, 31, 50, 100]) {
+      for (const s of [1, 2, 4, 8, 16].filter((x) => x < n || x === 1)) {
+        let end = 0;
+        for (let i = 0; i < n; i += s) {
+          const [c0, c1] = nodeSpan(i, s, n);
+          expect(c0, `n = ${n}, stride ${s}, node ${i}`).toBeCloseTo(end);
+          expect(c0).toBeLessThanOrEqual(i + 0.5);
+          expect(c1).toBeGreaterThanOrEqual(i + 0.5);
+          end = c1;
+        }
+        expect(end, `n = ${n}, stride ${s}`).toBe(n);
+      }
+    }
+    // The edge between two nodes of stride s is at the server's contour: node index i + s/2, cell i + s/2 + 0.5.
+    expect(nodeSpan(0, 4, 8)).toEqual([0, 2.5]);
+    expect(nodeSpan(4, 4, 8)).toEqual([2.5, 8]);
+    const g = new RegionGrid(8);
+    g.add([cell(2, 2)], 2);
+    g.add([cell(0, 0), cell(4, 4)], 4);
+    expect(g.blocks().map((q) => [q.cell.ix, q.cell.iy])).toEqual([[0, 0], [4, 4], [2, 2]]);
+  });
+
   it('draws each node over the cells nearest to it until finer nodes arrive', () => {
     const n = 8;
     const g = new RegionGrid(n);
@@ -69,7 +94,6 @@ describe('progressive levels: node → block', () => {
     expect(g.shown(1, 1)).toMatchObject({ ix: 0, iy: 0 });
     expect(g.shown(2, 1)).toMatchObject({ ix: 4, iy: 0 });
     expect(g.shown(7, 7)).toMatchObject({ ix: 4, iy: 4 });
-    expect(g.runs().every((r) => r.cell.ix % 4 === 0 && r.cell.iy % 4 === 0)).toBe(true);
     g.add(level(n, 2, done), 2);
     expect(g.count).toBe(16);
     // (0, 0) was not computed again: it keeps the cells nearest to it on the stride-2 lattice
@@ -83,8 +107,15 @@ describe('progressive levels: node → block', () => {
     g.add(level(n, 1, done), 1);
     expect(g.count).toBe(64);
     for (let iy = 0; iy < n; iy++) for (let ix = 0; ix < n; ix++) expect(g.shown(ix, iy)).toMatchObject({ ix, iy });
-    // Row runs: one cell each now.
-    expect(g.runs()).toHaveLength(64);
+    // Drawn in order, the last block over each cell's centre is that cell.
+    const b = g.blocks();
+    expect(b).toHaveLength(64);
+    for (let iy = 0; iy < n; iy++) {
+      for (let ix = 0; ix < n; ix++) {
+        const top = b.filter((q) => q.x0 < ix + 0.5 && ix + 0.5 < q.x1 && q.y0 < iy + 0.5 && iy + 0.5 < q.y1).at(-1);
+        expect(top?.cell).toMatchObject({ ix, iy });
+      }
+    }
   });
 
   it('keeps a finer node when a coarser one arrives later', () => {
@@ -111,6 +142,14 @@ describe('axes', () => {
     expect(cellCoord(100, log)).toBeCloseTo(2.5);
     expect(cellCoord(1000, log)).toBeCloseTo(3.5);
     for (const a of [lin, log]) for (const c of [0, 0.7, 2, 3.9]) expect(cellCoord(coordValue(c, a), a)).toBeCloseTo(c);
+  });
+
+  it('takes contour ends on lo or hi to the edge of the drawn cells', () => {
+    expect(contourCoord(0, lin)).toBe(0);
+    expect(contourCoord(10, lin)).toBe(11);
+    expect(contourCoord(4.5, lin)).toBeCloseTo(5);
+    expect(contourCoord(1000, log)).toBe(4);
+    expect(contourCoord(Math.sqrt(10), log)).toBeCloseTo(1);
   });
 
   it('spans half a cell beyond lo and hi (geometric on a log axis)', () => {

@@ -40,6 +40,18 @@ export function coordValue(c: number, a: AxisMap): number {
   return a.scale === 'log' ? 10 ** w : w;
 }
 
+/**
+ * Where a contour point lies along the axis, in cells. The server's boundary
+ * ends at the first and last node (it claims nothing beyond them); drawn
+ * cells reach half a cell further, so an end on lo or hi goes to the edge.
+ */
+export function contourCoord(v: number, a: AxisMap): number {
+  const c = cellCoord(v, a);
+  if (c <= 0.5 + 1e-9) return 0;
+  if (c >= a.n - 0.5 - 1e-9) return a.n;
+  return c;
+}
+
 /** The value range the drawn axis spans (half a cell beyond lo and hi). */
 export function axisSpan(a: AxisMap): [number, number] {
   return [coordValue(0, a), coordValue(a.n, a)];
@@ -113,6 +125,18 @@ export function nodeBlock(i: number, s: number, n: number): [number, number] {
 }
 
 /**
+ * The span [c0, c1] (one axis, in cells) drawn for node `i` of stride `s`:
+ * half a stride either side of the node's centre, the same edges as the
+ * server's contour of that stride; the last node of the stride reaches the
+ * end of the axis. The spans of one stride's nodes tile [0, n].
+ */
+export function nodeSpan(i: number, s: number, n: number): [number, number] {
+  const c0 = Math.max(0, i + 0.5 - s / 2);
+  const c1 = i + s > n - 1 ? n : Math.min(n, i + 0.5 + s / 2);
+  return [c0, c1];
+}
+
+/**
  * The cells of a map as they arrive, level by level (strides 16, 8, 4, 2, 1):
  * every computed node is drawn over the block of cells nearest to it, until
  * a finer node (a smaller stride) claims part of that block.
@@ -124,6 +148,8 @@ export class RegionGrid {
   /** For each index, the index of the computed node drawn there (−1: none yet). */
   readonly owner: Int32Array;
   private ownerStride: Float64Array;
+  /** The stride each computed cell arrived with (0: not computed). */
+  private strideOf: Float64Array;
   count = 0;
 
   constructor(n: number) {
@@ -131,6 +157,7 @@ export class RegionGrid {
     this.computed = new Array<RegionCell | null>(n * n).fill(null);
     this.owner = new Int32Array(n * n).fill(-1);
     this.ownerStride = new Float64Array(n * n).fill(Infinity);
+    this.strideOf = new Float64Array(n * n);
   }
 
   /** Adds the cells of one batch, computed at `stride`. */
@@ -141,6 +168,7 @@ export class RegionGrid {
       const k = c.iy * n + c.ix;
       if (!this.computed[k]) this.count += 1;
       this.computed[k] = c;
+      this.strideOf[k] = this.strideOf[k] ? Math.min(this.strideOf[k], stride) : stride;
       const [x0, x1] = nodeBlock(c.ix, stride, n);
       const [y0, y1] = nodeBlock(c.iy, stride, n);
       for (let iy = y0; iy <= y1; iy++) {
@@ -163,21 +191,17 @@ export class RegionGrid {
     return o >= 0 ? (this.computed[o] ?? null) : null;
   }
 
-  /** Every drawn block: runs of equal owner along each row, for a cheap redraw. */
-  runs(): { iy: number; ix0: number; ix1: number; cell: RegionCell }[] {
-    const out: { iy: number; ix0: number; ix1: number; cell: RegionCell }[] = [];
-    const n = this.n;
-    for (let iy = 0; iy < n; iy++) {
-      let ix = 0;
-      while (ix < n) {
-        const o = this.owner[iy * n + ix]!;
-        let end = ix;
-        while (end + 1 < n && this.owner[iy * n + end + 1] === o) end++;
-        const cell = o >= 0 ? this.computed[o] : null;
-        if (cell) out.push({ iy, ix0: ix, ix1: end, cell });
-        ix = end + 1;
-      }
+  /** The blocks to draw, in cells (`nodeSpan` per axis), coarsest first: each finer block is drawn over the coarser ones. */
+  blocks(): { x0: number; x1: number; y0: number; y1: number; cell: RegionCell }[] {
+    const out: { x0: number; x1: number; y0: number; y1: number; cell: RegionCell; s: number }[] = [];
+    for (const [k, cell] of this.computed.entries()) {
+      if (!cell) continue;
+      const s = this.strideOf[k]!;
+      const [x0, x1] = nodeSpan(cell.ix, s, this.n);
+      const [y0, y1] = nodeSpan(cell.iy, s, this.n);
+      out.push({ x0, x1, y0, y1, cell, s });
     }
+    out.sort((a, b) => b.s - a.s);
     return out;
   }
 }

@@ -21,6 +21,7 @@ import {
   axisSpan,
   cellColor,
   cellCoord,
+  contourCoord,
   decayExtent,
   initialRange,
   describeCell,
@@ -64,7 +65,8 @@ export class RegionPanel {
   /** The map (output column), hidden until a map has been asked for. */
   readonly plotsEl: HTMLElement;
   private app: App;
-  private fields: RegionField[] = [];
+  /** The fields of the configuration a map can vary (POST /api/region/fields). */
+  fields: RegionField[] = [];
   private axes: { x: AxisForm; y: AxisForm };
   private nInput: HTMLInputElement;
   private computeBtn: HTMLButtonElement;
@@ -261,6 +263,7 @@ export class RegionPanel {
       });
     }
     this.requested = this.app.store.config;
+    if (this.map) this.plotsEl.dataset.state = 'pending';
     this.progressOut.textContent = 'Asking the server…';
     this.progressOut.dataset.status = 'running';
     this.stream.request({ config: this.app.store.config, x: axis('x'), y: axis('y'), ...(n === undefined ? {} : { n }) });
@@ -341,6 +344,12 @@ export class RegionPanel {
     return [p.left + (cellCoord(x, s.ax) / s.ax.n) * p.w, p.top + p.hgt - (cellCoord(y, s.ay) / s.ay.n) * p.hgt];
   }
 
+  /** Canvas pixel of a contour point (ends on lo or hi reach the map's edge). */
+  private contourPx(s: Shown, x: number, y: number): [number, number] {
+    const p = this.plotArea();
+    return [p.left + (contourCoord(x, s.ax) / s.ax.n) * p.w, p.top + p.hgt - (contourCoord(y, s.ay) / s.ay.n) * p.hgt];
+  }
+
   private draw(): void {
     const s = this.map;
     const ctx = this.canvas.getContext('2d');
@@ -354,13 +363,13 @@ export class RegionPanel {
     const cw = w / n;
     const ch = hgt / n;
     const ext = decayExtent(s.grid.computed);
-    for (const r of s.grid.runs()) {
-      ctx.fillStyle = cellColor(r.cell, ext);
-      // Whole pixels, overlapping by one, so no seams show between cells.
-      const x0 = Math.floor(left + r.ix0 * cw);
-      const x1 = Math.ceil(left + (r.ix1 + 1) * cw);
-      const y0 = Math.floor(top + hgt - (r.iy + 1) * ch);
-      const y1 = Math.ceil(top + hgt - r.iy * ch);
+    for (const b of s.grid.blocks()) {
+      ctx.fillStyle = cellColor(b.cell, ext);
+      // Whole pixels, rounded outwards, so no seams show between blocks.
+      const x0 = Math.floor(left + b.x0 * cw);
+      const x1 = Math.ceil(left + b.x1 * cw);
+      const y0 = Math.floor(top + hgt - b.y1 * ch);
+      const y1 = Math.ceil(top + hgt - b.y0 * ch);
       ctx.fillRect(x0, y0, x1 - x0, y1 - y0);
     }
     // The certified boundary (the server's contour of the finest complete level).
@@ -371,9 +380,9 @@ export class RegionPanel {
     ctx.strokeStyle = dark ? '#ffffff' : '#000000';
     ctx.lineWidth = 2;
     ctx.beginPath();
-    for (const [[x0, y0], [x1, y1]] of s.contour) {
-      const a = this.toPx(s, x0, y0);
-      const b = this.toPx(s, x1, y1);
+    for (const seg of s.contour) {
+      const [a, b] = seg.map(([x, y]) => this.contourPx(s, x, y));
+      if (!a || !b) continue;
       ctx.moveTo(a[0], a[1]);
       ctx.lineTo(b[0], b[1]);
     }
@@ -486,6 +495,17 @@ export class RegionPanel {
     const [px, py] = this.toPx(s, vx, vy);
     const r = this.canvas.getBoundingClientRect();
     return { x: (px / this.canvas.width) * r.width, y: (py / this.canvas.height) * r.height };
+  }
+
+  /** Where the middle of contour segment `i` is drawn, in CSS pixels from the canvas's corner (for tests). */
+  contourPosition(i: number): { x: number; y: number } | null {
+    const s = this.map;
+    const seg = s?.contour[i];
+    if (!s || !seg) return null;
+    const a = this.contourPx(s, seg[0][0], seg[0][1]);
+    const b = this.contourPx(s, seg[1][0], seg[1][1]);
+    const r = this.canvas.getBoundingClientRect();
+    return { x: ((a[0] + b[0]) / 2 / this.canvas.width) * r.width, y: ((a[1] + b[1]) / 2 / this.canvas.height) * r.height };
   }
 
   private hover(e: MouseEvent): void {
