@@ -224,17 +224,26 @@ describe('loading a cell into the configuration', () => {
     expect(c.maneuver.segments[0]!.omega_max_rad_s).toBe(30);
   });
 
-  it('refuses a path it cannot write (no guessed vector, no index past the end)', () => {
+  it('writes only where the configuration holds a number (nothing created, nothing guessed)', () => {
     const c = structuredClone(base);
     expect(writeField(c, 'controller.k_i[0]', 1)).toBe(false);
     expect(writeField(c, 'maneuver.segments[3].omega_max_rad_s', 1)).toBe(false);
     expect(writeField(c, 'vehicle.inertia_scale', 1)).toBe(false);
     expect(writeField(c, 'maneuver.segments[0].axis[5]', 1)).toBe(false);
+    expect(writeField(c, 'maneuver.segments[0].new_key', 1)).toBe(false);
+    expect(writeField(c, 'controller.no_such_gain', 1, complete)).toBe(false);
+    expect(writeField(c, 'vehicle', 1)).toBe(false);
+    expect(c).toEqual(base);
+    expect(writeField(c, 'seed', 1)).toBe(false);
+    c.seed = 4;
+    expect(writeField(c, 'seed', 5)).toBe(true);
+    expect(c.seed).toBe(5);
   });
 
   it('loads both values as one undo step; undo restores them', () => {
     const store = new ConfigStore(base);
-    expect(loadCell(store, { field: 'controller.lambda_per_s', value: 300 }, { field: 'controller.k_i[0]', value: 7e-6 }, complete)).toBe(true);
+    const r = loadCell(store, { field: 'controller.lambda_per_s', value: 300 }, { field: 'controller.k_i[0]', value: 7e-6 }, complete);
+    expect(r).toEqual({ written: ['controller.lambda_per_s', 'controller.k_i[0]'], skipped: [] });
     expect(store.config.controller).toMatchObject({ lambda_per_s: 300, k_i: [7e-6, 1e-5, 2e-5] });
     expect(store.canUndo).toBe(true);
     expect(store.undo()).toBe(true);
@@ -244,9 +253,19 @@ describe('loading a cell into the configuration', () => {
     expect(store.config.controller).toMatchObject({ lambda_per_s: 300 });
   });
 
-  it('changes nothing when a path cannot be written', () => {
+  it('loads the field it can and names the one it cannot (the inertia scale)', () => {
     const store = new ConfigStore(base);
-    expect(loadCell(store, { field: 'controller.lambda_per_s', value: 300 }, { field: 'vehicle.inertia_scale', value: 2 }, complete)).toBe(false);
+    const r = loadCell(store, { field: 'maneuver.segments[0].omega_max_rad_s', value: 30 }, { field: 'vehicle.inertia_scale', value: 2 }, complete);
+    expect(r).toEqual({ written: ['maneuver.segments[0].omega_max_rad_s'], skipped: ['vehicle.inertia_scale'] });
+    expect(store.config.maneuver.segments[0]!.omega_max_rad_s).toBe(30);
+    expect(store.config.vehicle).toBe('crazyflie2');
+    store.undo();
+    expect(store.config).toEqual(base);
+  });
+
+  it('changes nothing when neither field can be written', () => {
+    const store = new ConfigStore(base);
+    expect(loadCell(store, { field: 'controller.k_i[0]', value: 1 }, { field: 'vehicle.inertia_scale', value: 2 })).toEqual({ written: [], skipped: ['controller.k_i[0]', 'vehicle.inertia_scale'] });
     expect(store.config).toEqual(base);
     expect(store.canUndo).toBe(false);
   });

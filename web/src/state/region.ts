@@ -228,47 +228,56 @@ export function cellColor(c: RegionCell, e: Extent | null): string {
 // ---------- loading a cell into the editor ----------
 
 /**
- * Writes `value` at a field path such as `controller.k_i[0]` of `config` (in place).
- * `complete(config, key)` gives the whole member `key` when the configuration
- * leaves parts of it to defaults (the controller's gains from the catalogue),
- * so that writing one component of a vector keeps the others. False (and
- * `config` possibly half-written: use a copy) when the path cannot be written.
+ * Writes `value` at a field path such as `controller.k_i[0]` of `config` (in
+ * place), where the configuration holds a number: as the server patches a
+ * map's fields, nothing is created. `complete(config, key)` gives the whole
+ * member `key` when the configuration leaves parts of it to defaults (the
+ * controller's gains from the catalogue), so that writing one component of a
+ * vector keeps the others. False, with `config` unchanged, when the path holds
+ * no number (a pseudo-field such as the inertia scale, which no setting of
+ * the configuration holds).
  */
 export function writeField(config: RunConfig, path: string, value: number, complete?: (config: RunConfig, key: string) => JsonObject | null): boolean {
   const keys = parsePath(path);
   const head = keys[0];
-  if (typeof head !== 'string' || keys.length === 0) return false;
+  if (typeof head !== 'string') return false;
   const root = config as unknown as Record<string, unknown>;
-  const full = complete?.(config, head);
-  if (full) root[head] = full;
-  let cur: unknown = root;
-  for (let i = 0; i < keys.length - 1; i++) {
-    const k = keys[i]!;
-    const obj = cur as Record<string | number, unknown>;
-    let next = obj[k];
-    if (next === undefined && typeof keys[i + 1] === 'string' && typeof k === 'string') next = obj[k] = {};
-    if (typeof next !== 'object' || next === null) return false;
-    cur = next;
-  }
-  const last = keys[keys.length - 1]!;
-  if (typeof last === 'number') {
-    if (!Array.isArray(cur) || last >= cur.length) return false;
-  } else if (Array.isArray(cur) || typeof cur !== 'object' || cur === null) return false;
-  (cur as Record<string | number, unknown>)[last] = value;
+  const full = complete?.(config, head) ?? null;
+  const holder = (start: unknown): Record<string | number, unknown> | null => {
+    let cur = start;
+    for (const k of keys.slice(1, -1)) {
+      if (typeof cur !== 'object' || cur === null) return null;
+      cur = (cur as Record<string | number, unknown>)[k];
+    }
+    const last = keys[keys.length - 1]!;
+    if (typeof cur !== 'object' || cur === null || typeof (cur as Record<string | number, unknown>)[last] !== 'number') return null;
+    return cur as Record<string | number, unknown>;
+  };
+  const member = keys.length === 1 ? root : (full ?? root[head]);
+  const at = keys.length === 1 ? (typeof root[head] === 'number' ? root : null) : holder(member);
+  if (!at) return false;
+  if (full && keys.length > 1) root[head] = full;
+  at[keys[keys.length - 1]!] = value;
   return true;
 }
 
-/** Loads a cell's (x, y) into the editor as one undo step; false (nothing changed) when a path cannot be written. */
+/**
+ * Loads a cell's (x, y) into the editor as one undo step: the fields the
+ * configuration holds (see writeField); the others are returned as skipped.
+ * Nothing changes when neither can be written.
+ */
 export function loadCell(
   store: ConfigStore,
   x: { field: string; value: number },
   y: { field: string; value: number },
   complete?: (config: RunConfig, key: string) => JsonObject | null,
-): boolean {
+): { written: string[]; skipped: string[] } {
   const draft = clone(store.config);
-  if (!writeField(draft, x.field, x.value, complete) || !writeField(draft, y.field, y.value, complete)) return false;
-  store.set(draft, { label: `region cell ${x.field} = ${x.value}, ${y.field} = ${y.value}` });
-  return true;
+  const written: string[] = [];
+  const skipped: string[] = [];
+  for (const f of [x, y]) (writeField(draft, f.field, f.value, complete) ? written : skipped).push(f.field);
+  if (written.length) store.set(draft, { label: `region cell ${[x, y].map((f) => `${f.field} = ${fmt(f.value)}`).join(', ')}` });
+  return { written, skipped };
 }
 
 /** An axis as the map draws it, from the server's axis. */

@@ -546,10 +546,14 @@ export class RegionPanel {
     const vx = s?.x.values[ix];
     const vy = s?.y.values[iy];
     if (!s || vx === undefined || vy === undefined) return;
-    const ok = loadCell(this.app.store, { field: s.x.field, value: vx }, { field: s.y.field, value: vy }, (c, key) => this.complete(c, key, s.controller));
-    this.loaded.textContent = ok
-      ? `Loaded into the editor: ${s.x.label} = ${fmt(vx)}${unitText(s.x)}, ${s.y.label} = ${fmt(vy)}${unitText(s.y)} (undo restores the previous values).`
-      : `Cannot write ${s.x.field} and ${s.y.field} into this configuration.`;
+    const r = loadCell(this.app.store, { field: s.x.field, value: vx }, { field: s.y.field, value: vy }, (c, key) => this.complete(c, key, s.controller));
+    const said = [
+      { a: s.x, v: vx },
+      { a: s.y, v: vy },
+    ].filter((q) => r.written.includes(q.a.field));
+    const loaded = said.map((q) => `${q.a.label} = ${fmt(q.v)}${unitText(q.a)}`).join(', ');
+    const skipped = r.skipped.length ? ` ${r.skipped.join(' and ')}: not a setting the configuration holds, not loaded.` : '';
+    this.loaded.textContent = (r.written.length ? `Loaded into the editor: ${loaded} (one undo step).` : 'Nothing loaded.') + skipped;
     this.loaded.dataset.cell = `${ix},${iy}`;
   }
 
