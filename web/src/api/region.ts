@@ -55,6 +55,8 @@ export interface RegionCell {
   rho_bound_rad: number | null;
   margin: number | null;
   binding_block: string | null;
+  /** Why the node has no answer. */
+  error?: string;
   level: number;
 }
 /** A boundary segment between certified and uncertified cells, in axis values. */
@@ -83,12 +85,12 @@ export type RegionMessage =
       controller: string;
       total_cells: number;
       levels: number[];
-      id?: number;
+      id?: number | null;
     }
-  | { type: 'cells'; level: number; stride: number; cells: RegionCell[]; done_cells: number; total_cells: number; id?: number }
-  | { type: 'level'; level: number; stride: number; contour: RegionSegment[]; id?: number }
-  | { type: 'done'; map: RegionMap; id?: number }
-  | ({ type: 'error'; id?: number } & ApiErrorBody);
+  | { type: 'cells'; level: number; stride: number; cells: RegionCell[]; done_cells: number; total_cells: number; id?: number | null }
+  | { type: 'level'; level: number; stride: number; contour: RegionSegment[]; id?: number | null }
+  | { type: 'done'; map: RegionMap; id?: number | null }
+  | { type: 'error'; id?: number | null; error: ApiErrorBody };
 
 /** POST /api/region/fields: the fields of `config` a map can vary, with their ranges and values. */
 export async function regionFields(config: RunConfig): Promise<RegionFields> {
@@ -114,15 +116,15 @@ export async function regionFields(config: RunConfig): Promise<RegionFields> {
 
 /**
  * The map stream: one socket, one map at a time. `request` sends a map
- * request (the server cancels the running one); messages of an older
- * request are dropped (by the echoed `id`, or else by counting: every
- * request is answered, in order, by one `start` or `error`).
+ * request (the server cancels the running one); each request carries an
+ * `id` the server echoes in every reply, and replies to an older request
+ * are dropped. (A reply with a null `id` answers a request the server could
+ * not read: the latest one.)
  */
 export class RegionStream {
   private ws: WebSocket | null = null;
   private queued: string | null = null;
   private sent = 0;
-  private answered = 0;
   private readonly url: string;
   private readonly onMessage: (m: RegionMessage) => void;
   private readonly onClose: (reason: string) => void;
@@ -154,8 +156,6 @@ export class RegionStream {
   private open(): void {
     const ws = new WebSocket(this.url);
     this.ws = ws;
-    // A new socket answers only what is sent on it.
-    this.answered = this.sent - 1;
     ws.addEventListener('open', () => {
       if (this.queued) ws.send(this.queued);
       this.queued = null;
@@ -168,18 +168,12 @@ export class RegionStream {
       } catch {
         return;
       }
-      if (this.isCurrent(m)) this.onMessage(m);
+      if (m.id == null || m.id === this.sent) this.onMessage(m);
     });
     ws.addEventListener('close', (c) => {
       if (this.ws !== ws) return;
       this.ws = null;
       this.onClose(c.reason || `the map stream closed (${c.code})`);
     });
-  }
-
-  private isCurrent(m: RegionMessage): boolean {
-    if (typeof m.id === 'number') return m.id === this.sent;
-    if (m.type === 'start' || m.type === 'error') this.answered += 1;
-    return this.answered === this.sent;
   }
 }

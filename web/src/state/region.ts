@@ -295,6 +295,7 @@ export function fmt(v: number): string {
 /** A cell's certificate in words; every number a bound. */
 export function describeCell(c: RegionCell): string {
   const parts: string[] = [];
+  if (c.error) return `no answer (bound): ${c.error}`;
   if (c.certified) {
     parts.push('certified (bound)');
     if (c.decay_rate_per_s != null) parts.push(`decay rate ρ3/(2ρ2) = ${fmt(c.decay_rate_per_s)} 1/s`);

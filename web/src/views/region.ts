@@ -271,8 +271,7 @@ export class RegionPanel {
 
   private onMessage(m: RegionMessage): void {
     if (m.type === 'error') {
-      const body = (m as { error?: ApiErrorBody }).error ?? m;
-      this.showError(body);
+      this.showError(m.error);
       return;
     }
     if (m.type === 'start') {
