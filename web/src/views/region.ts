@@ -97,7 +97,7 @@ export class RegionPanel {
     this.msg = h('div.notice', { id: 'region-msg', role: 'status' });
     this.el = h(
       'section.panel',
-      { 'aria-label': 'Certified-region map' },
+      { 'aria-label': 'Certified-region map settings' },
       h('p.hint', {}, 'Where the certificate holds over two parameters of the current configuration, everything else as configured: each cell is a bound computed by the server (Prop. 2.5, or the hull checks (4.26)–(4.27), (5.40)), not a simulation.'),
       this.axes.x.el,
       this.axes.y.el,
