@@ -798,6 +798,133 @@ const scenarios = [
     },
   },
   {
+    name: 'region: a small certified-region map streams in, hover reads a cell, a click loads it, undo restores',
+    async fn({ browser, url }) {
+      const { ctx, page, problems } = await open(browser, url);
+      await page.click('#tab-region');
+      await page.waitForFunction(() => (window.aerobat?.region.fields.length ?? 0) >= 2, null, { timeout: 10000 });
+      const X = 'controller.lambda_per_s';
+      const Y = 'controller.k_i[0]';
+      await page.selectOption('select[data-region="x.field"]', X);
+      await page.selectOption('select[data-region="y.field"]', Y);
+      // Ranges from the server's fields, around the configured values (inside the
+      // fields' ranges): λ/30 … 30 λ and K_I,1/30 … 300 K_I,1, so the map holds both kinds of cell.
+      const fields = await page.evaluate(() => window.aerobat?.region.fields);
+      for (const [axis, name, up] of /** @type {[string, string, number][]} */ ([['x', X, 30], ['y', Y, 300]])) {
+        const f = fields.find((/** @type {any} */ q) => q.field === name);
+        assert(f && f.value > 0, `field ${name} offered with its value (${JSON.stringify(f)})`);
+        await page.selectOption(`select[data-region="${axis}.scale"]`, 'log');
+        await page.fill(`input[data-region="${axis}.lo"]`, String(Math.max(f.min, f.value / 30).toPrecision(3)));
+        await page.fill(`input[data-region="${axis}.hi"]`, String(Math.min(f.max, f.value * up).toPrecision(3)));
+      }
+      await page.fill('input[data-region="n"]', '8');
+      // record what the progress line shows while the map streams in
+      await page.evaluate(() => {
+        const w = /** @type {any} */ (window);
+        w.__regionTexts = [];
+        const out = document.querySelector('#region-progress');
+        if (out) new MutationObserver(() => w.__regionTexts.push(out.textContent)).observe(out, { childList: true, characterData: true, subtree: true });
+      });
+      const t0 = Date.now();
+      await page.click('#region-compute');
+      await page.waitForFunction(() => document.querySelector('#region-plots')?.getAttribute('data-state') === 'done', null, { timeout: 60000 });
+      figures.push(`region 8 × 8 (λ × K_I,1, log) from the page: done in ${Date.now() - t0} ms`);
+      const texts = /** @type {string[]} */ (await page.evaluate(() => /** @type {any} */ (window).__regionTexts));
+      assert(texts.some((t) => /level \d+ \(stride/.test(t)), `progress by level shown (${texts.join(' / ')})`);
+      const m = await page.evaluate(() => {
+        const s = window.aerobat?.region.map;
+        const cells = s.grid.computed;
+        return { n: s.grid.n, count: s.grid.count, certified: cells.filter((/** @type {any} */ c) => c?.certified).length, contour: s.contour.length, x: s.x, y: s.y };
+      });
+      assert(m.n === 8 && m.count === 64, `every cell computed (${m.count} of ${m.n}²)`);
+      assert(m.certified > 0 && m.certified < 64, `certified and uncertified cells (${m.certified} of 64 certified)`);
+      assert(m.contour > 0, `the certified boundary has segments (${m.contour})`);
+      figures.push(`region 8 × 8: ${m.certified} of 64 cells certified, ${m.contour} boundary segments`);
+      assert(/bound/.test((await page.locator('#region-bound-label').textContent()) ?? '') && (await page.locator('#region-bound-label').isVisible()), 'the map is labelled bound');
+      // Pixels: certified cells coloured, uncertified grey, the contour drawn.
+      const px = await page.evaluate(() => {
+        const r = window.aerobat?.region;
+        const c = /** @type {HTMLCanvasElement} */ (document.querySelector('#region-map'));
+        const box = c.getBoundingClientRect();
+        const img = c.getContext('2d')?.getImageData(0, 0, c.width, c.height);
+        const at = (/** @type {{x: number, y: number}} */ p) => {
+          const i = 4 * (Math.round((p.y / box.height) * c.height) * c.width + Math.round((p.x / box.width) * c.width));
+          return img ? [img.data[i], img.data[i + 1], img.data[i + 2]] : [];
+        };
+        const cells = r.map.grid.computed;
+        const cert = cells.find((/** @type {any} */ q) => q.certified);
+        const unc = cells.find((/** @type {any} */ q) => !q.certified);
+        const seg = [...r.map.contour.keys()].map((/** @type {number} */ i) => at(r.contourPosition(i)));
+        return { cert: at(r.cellPosition(cert.ix, cert.iy)), unc: at(r.cellPosition(unc.ix, unc.iy)), certCell: [cert.ix, cert.iy], uncCell: [unc.ix, unc.iy], seg };
+      });
+      const grey = (/** @type {number[]} */ p) => p[0] === p[1] && p[1] === p[2];
+      assert(!grey(px.cert), `a certified cell is coloured (${px.cert})`);
+      assert(grey(px.unc) && px.unc[0] > 100 && px.unc[0] < 200, `an uncertified cell is grey (${px.unc})`);
+      const dark = px.seg.filter((p) => p[0] < 60 && p[1] < 60 && p[2] < 60).length;
+      assert(dark >= px.seg.length * 0.8, `the contour is drawn (${dark} of ${px.seg.length} segment midpoints black)`);
+      // Hover: the read-out of a certified and of an uncertified cell.
+      const box = await page.locator('#region-map').boundingBox();
+      if (!box) throw new Error('map not on the page');
+      const pos = (/** @type {number[]} */ c) => page.evaluate((c) => window.aerobat?.region.cellPosition(c[0], c[1]), c);
+      const pc = await pos(px.certCell);
+      await page.mouse.move(box.x + pc.x, box.y + pc.y);
+      await page.waitForFunction((c) => document.querySelector('#region-readout')?.getAttribute('data-cell') === c.join(','), px.certCell, { timeout: 5000 });
+      const rc = (await page.locator('#region-readout').textContent()) ?? '';
+      assert(/certified \(bound\)/.test(rc) && /decay rate ρ3\/\(2ρ2\) = [0-9.e+-]+ 1\/s/.test(rc) && /ρ_bound \(3\.2\) = /.test(rc), `read-out of a certified cell (${rc})`);
+      const pu = await pos(px.uncCell);
+      await page.mouse.move(box.x + pu.x, box.y + pu.y);
+      await page.waitForFunction((c) => document.querySelector('#region-readout')?.getAttribute('data-cell') === c.join(','), px.uncCell, { timeout: 5000 });
+      const ru = (await page.locator('#region-readout').textContent()) ?? '';
+      assert(/not certified \(bound\)/.test(ru) && /binding block \S+/.test(ru) && /margin t = /.test(ru), `read-out of an uncertified cell (${ru})`);
+      figures.push(`region read-outs: "${rc}" | "${ru}"`);
+      // Click the certified cell: its (λ, K_I,1) go into the editor as one undo step.
+      const lamBefore = await page.evaluate(() => window.aerobat?.app.store.config.controller ?? null);
+      const markerBefore = await page.locator('#region-map').getAttribute('data-marker');
+      const before = await metrics(page);
+      await page.mouse.click(box.x + pc.x, box.y + pc.y);
+      await page.waitForFunction((c) => document.querySelector('#region-loaded')?.getAttribute('data-cell') === c.join(','), px.certCell, { timeout: 5000 });
+      const want = { lam: m.x.values[px.certCell[0]], ki: m.y.values[px.certCell[1]] };
+      const ctrl = await page.evaluate(() => window.aerobat?.app.store.config.controller);
+      assert(ctrl.lambda_per_s === want.lam && ctrl.k_i[0] === want.ki, `the cell's values are in the editor (${JSON.stringify(ctrl)}, want ${JSON.stringify(want)})`);
+      assert(ctrl.k_p.length === 3 && ctrl.k_i.length === 3, 'the other gains are kept');
+      await page.waitForFunction((b) => document.querySelector('#region-map')?.getAttribute('data-marker') !== b, markerBefore, { timeout: 5000 });
+      await waitNewRun(page, before);
+      await page.click('#tab-gains');
+      const shownLam = Number(await page.locator('input[data-field="controller.lambda_per_s"]').inputValue());
+      const shownKi = Number(await page.locator('input[data-field="controller.k_i[0]"]').inputValue());
+      assert(shownLam === want.lam && shownKi === want.ki, `the gains form shows them (λ ${shownLam}, K_I,1 ${shownKi})`);
+      await page.waitForFunction(() => document.querySelector('#cert-badge')?.getAttribute('data-state') === 'certified', null, { timeout: 15000 });
+      // One undo restores the configuration as it was before the click.
+      await page.click('#undo');
+      await page.waitForFunction((b) => JSON.stringify(window.aerobat?.app.store.config.controller ?? null) === JSON.stringify(b), lamBefore, { timeout: 5000 });
+      assert(!(await page.evaluate(() => window.aerobat?.app.store.canUndo)), 'the click was one undo step');
+      const backLam = Number(await page.locator('input[data-field="controller.lambda_per_s"]').inputValue());
+      assert(backLam !== want.lam, `the gains form shows λ restored (${backLam})`);
+      // A refused request names its field next to the control; a new request cancels the running one.
+      await page.click('#tab-region');
+      await page.fill('input[data-region="n"]', '100000');
+      await page.click('#region-compute');
+      await page.waitForFunction(() => document.querySelector('#region-progress')?.getAttribute('data-status') === 'error', null, { timeout: 10000 });
+      const nErr = page.locator('[data-region="n"] ~ output.err');
+      assert(await nErr.isVisible(), `the error is shown next to n (${await page.locator('#region-msg').textContent()})`);
+      figures.push(`region, n = 100000: "${(await nErr.textContent())?.trim()}"`);
+      await page.fill('input[data-region="n"]', '');
+      const t1 = Date.now();
+      await page.click('#region-compute');
+      await page.waitForFunction(() => (window.aerobat?.region.map?.grid.count ?? 0) > 0 && window.aerobat?.region.map?.grid.n > 8, null, { timeout: 20000 });
+      const first = Date.now() - t1;
+      await page.fill('input[data-region="n"]', '8');
+      await page.click('#region-compute');
+      await page.waitForFunction(() => document.querySelector('#region-plots')?.getAttribute('data-state') === 'done', null, { timeout: 60000 });
+      const last = await page.evaluate(() => ({ n: window.aerobat?.region.map.grid.n, count: window.aerobat?.region.map.grid.count }));
+      assert(last.n === 8 && last.count === 64, `the newer request's map alone is shown (${JSON.stringify(last)})`);
+      figures.push(`region at the server's default n from the page: first coarse picture after ${first} ms (then cancelled by an 8 × 8 request)`);
+      await golden(page, 'region-map', page.locator('#region-plots'));
+      assert(problems.length === 0, `console: ${problems.join(' | ')}`);
+      await ctx.close();
+    },
+  },
+  {
     name: 'lost WebSocket reconnects and says so; dark theme',
     async fn({ browser, url }) {
       const { ctx, page, problems } = await open(browser, url);

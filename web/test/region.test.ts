@@ -7,6 +7,9 @@ import {
   cellCoord,
   coordValue,
   decayExtent,
+  decayScale,
+  scaleUnit,
+  scaleValue,
   describeCell,
   initialRange,
   loadCell,
@@ -187,8 +190,9 @@ describe('axes', () => {
 describe('colour scale', () => {
   it('colours certified cells by decay rate, uncertified cells grey', () => {
     const cells = [cell(0, 0, { decay_rate_per_s: 5 }), cell(1, 0, { decay_rate_per_s: 25 }), cell(2, 0, { certified: false, decay_rate_per_s: null }), null];
-    const e = decayExtent(cells);
-    expect(e).toEqual({ min: 5, max: 25 });
+    expect(decayExtent(cells)).toEqual({ min: 5, max: 25 });
+    const e = decayScale(cells);
+    expect(e).toEqual({ min: 5, max: 25, log: false });
     expect(cellColor(cells[0]!, e)).toBe(ramp(0));
     expect(cellColor(cells[1]!, e)).toBe(ramp(1));
     expect(cellColor(cell(3, 0, { decay_rate_per_s: 15 }), e)).toBe(ramp(0.5));
@@ -196,8 +200,19 @@ describe('colour scale', () => {
     expect(ramp(0)).not.toBe(ramp(1));
     expect([ramp(0), ramp(1)]).not.toContain(UNCERTIFIED);
   });
+  it('turns logarithmic when the decay rates span a decade or more', () => {
+    const e = decayScale([cell(0, 0, { decay_rate_per_s: 0.1 }), cell(1, 0, { decay_rate_per_s: 100 })]);
+    expect(e).toEqual({ min: 0.1, max: 100, log: true });
+    expect(scaleUnit(10 ** 0.5, e!)).toBeCloseTo(0.5);
+    expect(scaleValue(0.5, e!)).toBeCloseTo(10 ** 0.5);
+    expect(cellColor(cell(2, 0, { decay_rate_per_s: 10 ** 0.5 }), e)).toBe(ramp(0.5));
+    const lin = decayScale([cell(0, 0, { decay_rate_per_s: 2 }), cell(1, 0, { decay_rate_per_s: 19 })])!;
+    expect(lin.log).toBe(false);
+    expect(scaleValue(0.5, lin)).toBeCloseTo(10.5);
+    expect(scaleUnit(10.5, lin)).toBeCloseTo(0.5);
+  });
   it('has no extent without a certified decay rate (hull checks)', () => {
-    expect(decayExtent([cell(0, 0, { certified: false }), cell(1, 0, { decay_rate_per_s: null })])).toBeNull();
+    expect(decayScale([cell(0, 0, { certified: false }), cell(1, 0, { decay_rate_per_s: null })])).toBeNull();
     expect(cellColor(cell(1, 0, { decay_rate_per_s: null }), null)).toMatch(/^rgb\(/);
   });
   it('describes a cell as a bound', () => {

@@ -5,92 +5,32 @@
 
 import { ApiError, toApiError } from './http';
 import type { ApiErrorBody, RunConfig } from './types';
+import type { components } from './generated/openapi';
 
-// PROVISIONAL wire types, written from the wire format until the server's
-// OpenAPI document has them (then aliases of the generated schemas).
+type Schemas = components['schemas'];
 
-/** A numeric parameter of the configuration a map can vary. */
-export interface RegionField {
-  field: string;
-  label: string;
-  unit: string;
-  min: number;
-  max: number;
-  /** As configured (defaults filled). */
-  value: number;
-  /** The suggested scale. */
-  log: boolean;
-}
-export interface RegionFields {
-  fields: RegionField[];
-}
-export type RegionScale = 'linear' | 'log';
-export interface RegionAxis {
-  field: string;
-  lo: number;
-  hi: number;
-  scale: RegionScale;
-}
-export interface RegionRequest {
-  config: RunConfig;
-  x: RegionAxis;
-  y: RegionAxis;
-  n?: number;
-  e0_rad_s?: number;
-  id?: number;
-}
-export interface RegionAxisOut extends RegionAxis {
-  label: string;
-  unit: string;
-  /** The grid nodes lo..hi (even in log10 on a log axis). */
-  values: number[];
-}
-export interface RegionCell {
-  ix: number;
-  iy: number;
-  x: number;
-  y: number;
-  certified: boolean;
-  decay_rate_per_s: number | null;
-  rho_bound_rad: number | null;
-  margin: number | null;
-  binding_block: string | null;
-  /** Why the node has no answer. */
-  error?: string;
-  level: number;
-}
-/** A boundary segment between certified and uncertified cells, in axis values. */
+/** A numeric parameter of the configuration a map can vary (label, unit, range, configured value, suggested scale). */
+export type RegionField = Schemas['RegionField'];
+export type RegionFields = Schemas['FieldsReply'];
+export type RegionScale = Schemas['AxisScale'];
+export type RegionAxis = Schemas['AxisSpec'];
+/** A map request, with the editor's `RunConfig` (see api/types.ts). */
+export type RegionRequest = Omit<Schemas['RegionRequest'], 'config'> & { config: RunConfig };
+/** An axis of a computed map: `values` are its n nodes, lo..hi (evenly in log10 on a log axis). */
+export type RegionAxisOut = Schemas['RegionAxis'];
+export type RegionCell = Schemas['RegionCell'];
+/** A boundary segment between certified and uncertified nodes, in axis values. */
 export type RegionSegment = [[number, number], [number, number]];
-export interface RegionMap {
-  kind: 'bound';
-  controller: string;
-  method: string;
-  x: RegionAxisOut;
-  y: RegionAxisOut;
-  current: { x: number; y: number };
-  n: number;
-  cells: RegionCell[];
-  contour: RegionSegment[];
-  counts: { cells: number; certified: number };
-  elapsed_ms: number;
-}
-export type RegionMessage =
-  | {
-      type: 'start';
-      x: RegionAxisOut;
-      y: RegionAxisOut;
-      n: number;
-      current: { x: number; y: number };
-      method: string;
-      controller: string;
-      total_cells: number;
-      levels: number[];
-      id?: number | null;
-    }
-  | { type: 'cells'; level: number; stride: number; cells: RegionCell[]; done_cells: number; total_cells: number; id?: number | null }
-  | { type: 'level'; level: number; stride: number; contour: RegionSegment[]; id?: number | null }
-  | { type: 'done'; map: RegionMap; id?: number | null }
-  | { type: 'error'; id?: number | null; error: ApiErrorBody };
+/** A whole map, with its contour as segments (the schema says nested number arrays). */
+export type RegionMap = Omit<Schemas['RegionMap'], 'contour'> & { contour: RegionSegment[] };
+type Event = Schemas['RegionEvent'];
+/** A message of GET /api/region/ws: a map's event (`done` carries the whole map), or an error; with the request's id. */
+export type RegionMessage = { id?: number | null } & (
+  | Extract<Event, { type: 'start' | 'cells' }>
+  | (Omit<Extract<Event, { type: 'level' }>, 'contour'> & { contour: RegionSegment[] })
+  | (RegionMap & { type: 'done' })
+  | { type: 'error'; error: ApiErrorBody }
+);
 
 /** POST /api/region/fields: the fields of `config` a map can vary, with their ranges and values. */
 export async function regionFields(config: RunConfig): Promise<RegionFields> {

@@ -218,11 +218,32 @@ export function decayExtent(cells: Iterable<RegionCell | null>): Extent | null {
   return extent(v);
 }
 
-/** The colour of a cell: viridis of its decay rate ρ3/(2ρ2) over `e` when certified, grey when not. */
-export function cellColor(c: RegionCell, e: Extent | null): string {
+/** The colour scale of the decay rate: its extent, logarithmic when it spans a decade or more. */
+export interface ColourScale extends Extent {
+  log: boolean;
+}
+
+export function decayScale(cells: Iterable<RegionCell | null>): ColourScale | null {
+  const e = decayExtent(cells);
+  return e ? { ...e, log: e.min > 0 && e.max / e.min >= 10 } : null;
+}
+
+/** 0..1 of `v` on the scale (clamped). */
+export function scaleUnit(v: number, s: ColourScale): number {
+  if (!s.log) return unit(v, s);
+  return unit(Math.log10(Math.max(v, s.min)), { min: Math.log10(s.min), max: Math.log10(s.max) });
+}
+
+/** The value at `t` ∈ [0, 1] of the scale (the colour bar's labels). */
+export function scaleValue(t: number, s: ColourScale): number {
+  return s.log ? s.min * (s.max / s.min) ** t : s.min + t * (s.max - s.min);
+}
+
+/** The colour of a cell: viridis of its decay rate ρ3/(2ρ2) on the scale when certified, grey when not. */
+export function cellColor(c: RegionCell, s: ColourScale | null): string {
   if (!c.certified) return UNCERTIFIED;
-  if (c.decay_rate_per_s == null || !e) return ramp(1);
-  return ramp(unit(c.decay_rate_per_s, e));
+  if (c.decay_rate_per_s == null || !s) return ramp(1);
+  return ramp(scaleUnit(c.decay_rate_per_s, s));
 }
 
 // ---------- loading a cell into the editor ----------

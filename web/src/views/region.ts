@@ -14,7 +14,6 @@ import { clone, getPath, jsonEqual } from '../state/patch';
 import { matchField } from '../ui/fields';
 import { h, nextId, setText } from '../ui/dom';
 import { ramp } from '../state/sweep';
-import type { Extent } from '../state/sweep';
 import {
   RegionGrid,
   axisMap,
@@ -22,7 +21,9 @@ import {
   cellColor,
   cellCoord,
   contourCoord,
-  decayExtent,
+  decayScale,
+  scaleValue,
+  type ColourScale,
   initialRange,
   describeCell,
   fmt,
@@ -117,7 +118,7 @@ export class RegionPanel {
     this.canvas.addEventListener('mousemove', (e) => this.hover(e));
     this.canvas.addEventListener('mouseleave', () => this.showReadout(null));
     this.canvas.addEventListener('click', (e) => this.click(e));
-    this.colorbar = h('canvas', { id: 'region-colorbar', width: 640, height: 36, role: 'img', 'aria-label': 'Colour bar of the decay rate' });
+    this.colorbar = h('canvas', { id: 'region-colorbar', width: 640, height: 48, role: 'img', 'aria-label': 'Colour bar of the decay rate' });
     this.legend = h('p.region-legend', { id: 'region-legend' });
     this.readout = h('p.region-readout', { id: 'region-readout', 'aria-live': 'polite' }, 'Move the cursor over the map to read a cell.');
     this.loaded = h('p', { id: 'region-loaded', 'aria-live': 'polite' });
@@ -233,7 +234,7 @@ export class RegionPanel {
 
   /** A server error next to the control it names (else in the message line). */
   private showError(e: ApiErrorBody): void {
-    const text = `${e.message}${e.allowed ? ` (allowed: ${e.allowed})` : ''}`;
+    const text = e.allowed && !e.message.includes(e.allowed) ? `${e.message} (allowed: ${e.allowed})` : e.message;
     const key = e.field ? matchField(e.field, this.errs.keys()) : undefined;
     const out = key ? this.errs.get(key) : undefined;
     if (out) {
@@ -289,7 +290,7 @@ export class RegionPanel {
         s.contour = m.contour;
         this.plotsEl.dataset.level = String(m.level);
       } else if (m.type === 'done') {
-        const map = m.map;
+        const map = m;
         s.grid.add(map.cells, 1);
         s.contour = map.contour;
         s.current = map.current;
@@ -343,10 +344,10 @@ export class RegionPanel {
     return [p.left + (cellCoord(x, s.ax) / s.ax.n) * p.w, p.top + p.hgt - (cellCoord(y, s.ay) / s.ay.n) * p.hgt];
   }
 
-  /** Canvas pixel of a contour point (ends on lo or hi reach the map's edge). */
+  /** Canvas pixel of a contour point (ends on lo or hi reach the map's edge), on the pixel grid so a 2 px line covers whole pixels. */
   private contourPx(s: Shown, x: number, y: number): [number, number] {
     const p = this.plotArea();
-    return [p.left + (contourCoord(x, s.ax) / s.ax.n) * p.w, p.top + p.hgt - (contourCoord(y, s.ay) / s.ay.n) * p.hgt];
+    return [Math.round(p.left + (contourCoord(x, s.ax) / s.ax.n) * p.w), Math.round(p.top + p.hgt - (contourCoord(y, s.ay) / s.ay.n) * p.hgt)];
   }
 
   private draw(): void {
@@ -361,7 +362,7 @@ export class RegionPanel {
     const n = s.grid.n;
     const cw = w / n;
     const ch = hgt / n;
-    const ext = decayExtent(s.grid.computed);
+    const ext = decayScale(s.grid.computed);
     for (const b of s.grid.blocks()) {
       ctx.fillStyle = cellColor(b.cell, ext);
       // Whole pixels, rounded outwards, so no seams show between blocks.
@@ -408,7 +409,7 @@ export class RegionPanel {
     this.drawColorbar(ext, fg, dark);
     setText(
       this.legend,
-      `colour: the guaranteed decay rate ρ3/(2ρ2) (1/s, a bound) of certified cells${ext ? ` from ${ext.min.toPrecision(3)} (purple) to ${ext.max.toPrecision(3)} (yellow)` : ''}; grey: not certified; line: the certified boundary; orange cross: the editor's values. ${s.grid.count} of ${n * n} cells computed${s.done ? '' : ' so far (each drawn over the cells nearest to it until finer ones arrive)'}.`,
+      `colour: the guaranteed decay rate ρ3/(2ρ2) (1/s, a bound) of certified cells${ext ? ` from ${ext.min.toPrecision(3)} (purple) to ${ext.max.toPrecision(3)} (yellow)${ext.log ? ', log scale' : ''}` : ''}; grey: not certified; line: the certified boundary; orange cross: the editor's values. ${s.grid.count} of ${n * n} cells computed${s.done ? '' : ' so far (each drawn over the cells nearest to it until finer ones arrive)'}.`,
     );
   }
 
@@ -450,7 +451,7 @@ export class RegionPanel {
     ctx.restore();
   }
 
-  private drawColorbar(ext: Extent | null, fg: string, dark: boolean): void {
+  private drawColorbar(ext: ColourScale | null, fg: string, dark: boolean): void {
     const c = this.colorbar;
     const ctx = c.getContext('2d');
     if (!ctx) return;
@@ -464,12 +465,15 @@ export class RegionPanel {
     ctx.fillStyle = fg;
     ctx.font = '11px system-ui, sans-serif';
     ctx.textBaseline = 'top';
+    const label = (t: number) => (ext ? scaleValue(t, ext).toPrecision(3) : '—');
     ctx.textAlign = 'left';
-    ctx.fillText(ext ? ext.min.toPrecision(3) : '—', left, 17);
+    ctx.fillText(label(0), left, 17);
     ctx.textAlign = 'right';
-    ctx.fillText(ext ? ext.max.toPrecision(3) : '—', left + w, 17);
+    ctx.fillText(label(1), left + w, 17);
     ctx.textAlign = 'center';
-    ctx.fillText('decay rate ρ3/(2ρ2), 1/s (bound)', left + w / 2, 17);
+    ctx.fillText(label(0.25), left + w / 4, 17);
+    ctx.fillText(label(0.75), left + (3 * w) / 4, 17);
+    ctx.fillText(`decay rate ρ3/(2ρ2), 1/s (bound)${ext?.log ? ', log scale' : ''}`, left + w / 2, 32);
   }
 
   /** The cell under a mouse event. */

@@ -266,6 +266,62 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/region": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /** A certified-region map over two fields of a configuration (bounds, not simulations). */
+        post: operations["region"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/region/fields": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /** The fields a region map of a configuration can vary, with units and ranges. */
+        post: operations["fields"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/region/ws": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Streams certified-region maps over a WebSocket: send a `RegionRequest`
+         *     (JSON text, with an optional `id`); the server answers `start`, `cells`
+         *     batches, a `level` after each refinement level and `done`, each with the
+         *     request's `id`. A new request cancels the running map; closing cancels it too.
+         */
+        get: operations["region_ws"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/render": {
         parameters: {
             query?: never;
@@ -676,6 +732,27 @@ export interface components {
             /** Format: double */
             t0_s: number;
             windows: number;
+        };
+        /**
+         * @description Spacing of an axis's nodes.
+         * @enum {string}
+         */
+        AxisScale: "linear" | "log";
+        /** @description One axis of a map as requested. */
+        AxisSpec: {
+            /** @description A field of [`region_fields`], e.g. `controller.lambda_per_s`. */
+            field: string;
+            /**
+             * Format: double
+             * @description Last node, in the field's unit (greater than `lo`).
+             */
+            hi: number;
+            /**
+             * Format: double
+             * @description First node, in the field's unit.
+             */
+            lo: number;
+            scale?: components["schemas"]["AxisScale"];
         };
         /** @description Gains and nominal actuator parameters of (4.28). */
         BacksteppingGains: {
@@ -1621,6 +1698,20 @@ export interface components {
              */
             total_angle_rad: number;
         };
+        /** @description The parameters a map of the configuration can vary. */
+        FieldsReply: {
+            /**
+             * @description The controller's certificate gains (one per component), each
+             *     sub-rotation's `ω_max`, the inertia scale; empty for a controller
+             *     without a certificate.
+             */
+            fields: components["schemas"]["RegionField"][];
+        };
+        /** @description Body of `POST /api/region/fields`. */
+        FieldsRequest: {
+            /** @description A `RunConfig`, as for `POST /api/simulate`. */
+            config: components["schemas"]["RunConfig"];
+        };
         /** @description The phase schedule (MODEL.md §2.4). */
         FlightPlan: {
             /**
@@ -1719,6 +1810,12 @@ export interface components {
             name: string;
             unit: string;
         };
+        /**
+         * @description How a map treats γ, the rescaling of the filter state in Proposition 2.5
+         *     (an analysis freedom, not a gain; the hull checks have none).
+         * @enum {string}
+         */
+        GammaMode: "configured" | "best" | "fixed";
         /** @description Gains of the attitude controller (diagonal, per axis). */
         GeometricGains: {
             /** @description k_Ω, N·m·s/rad (per axis). */
@@ -2581,6 +2678,222 @@ export interface components {
                 number,
                 number
             ];
+        };
+        /** @description One axis of a computed map. */
+        RegionAxis: {
+            field: string;
+            /** Format: double */
+            hi: number;
+            label: string;
+            /** Format: double */
+            lo: number;
+            scale: components["schemas"]["AxisScale"];
+            unit: string;
+            /** @description The `n` node values, `lo` first and `hi` last. */
+            values: number[];
+        };
+        /**
+         * @description One node of a map: what [`certify_run`] answers for the configuration
+         *     with the two fields set to `(x, y)`.
+         */
+        RegionCell: {
+            /** @description The block (or hull vertex) that binds, where not certified. */
+            binding_block?: string | null;
+            /** @description Every sub-rotation certified (Proposition 2.5) or its hull check holds. */
+            certified: boolean;
+            /**
+             * Format: double
+             * @description Guaranteed decay rate `ρ3/(2ρ2)` of (2.63) of the worst sub-rotation,
+             *     1/s (certified linear nodes).
+             */
+            decay_rate_per_s?: number | null;
+            /**
+             * @description Why this node has no answer (a configuration the setting ranges allow
+             *     but the maneuver or certificate refuses).
+             */
+            error?: string | null;
+            ix: number;
+            iy: number;
+            /** @description Refinement level the node was computed in (0 = coarsest). */
+            level: number;
+            /**
+             * Format: double
+             * @description Diagnosis margin `t` (uncertified linear nodes) or the hull check's
+             *     relative margin (hull designs).
+             */
+            margin?: number | null;
+            /**
+             * Format: double
+             * @description `ρ_bound` (3.2), rad (certified linear nodes).
+             */
+            rho_bound_rad?: number | null;
+            /** Format: double */
+            x: number;
+            /** Format: double */
+            y: number;
+        };
+        /** @description A batch of computed nodes. */
+        RegionCells: {
+            cells: components["schemas"]["RegionCell"][];
+            done_cells: number;
+            level: number;
+            stride: number;
+            total_cells: number;
+        };
+        /** @description Node counts of a map. */
+        RegionCounts: {
+            cells: number;
+            certified: number;
+            errors: number;
+        };
+        /** @description The configured values of the two fields, and their certificate. */
+        RegionCurrent: {
+            certified: boolean;
+            /** Format: double */
+            decay_rate_per_s?: number | null;
+            /** Format: double */
+            x: number;
+            /** Format: double */
+            y: number;
+        };
+        /** @description The error reply of the region socket. */
+        RegionError: {
+            error: components["schemas"]["ErrorDetail"];
+            /** @description Always `error`. */
+            type: string;
+        };
+        /**
+         * @description The progress of a map, in order: `start`, then `cells` batches and a
+         *     `level` after each level, then `done` with the whole map.
+         */
+        RegionEvent: (components["schemas"]["RegionStart"] & {
+            /** @enum {string} */
+            type: "start";
+        }) | (components["schemas"]["RegionCells"] & {
+            /** @enum {string} */
+            type: "cells";
+        }) | (components["schemas"]["RegionLevel"] & {
+            /** @enum {string} */
+            type: "level";
+        }) | (components["schemas"]["RegionMap"] & {
+            /** @enum {string} */
+            type: "done";
+        });
+        /** @description One parameter a map can vary, as the configuration holds it. */
+        RegionField: {
+            /** @description Field path, e.g. `controller.k_i[0]`. */
+            field: string;
+            label: string;
+            /** @description A logarithmic axis suits it. */
+            log: boolean;
+            /** Format: double */
+            max: number;
+            /**
+             * Format: double
+             * @description Allowed range (the setting's own).
+             */
+            min: number;
+            /** @description `min` itself excluded. */
+            min_exclusive: boolean;
+            /** @description Unit ("" for dimensionless). */
+            unit: string;
+            /**
+             * Format: double
+             * @description The configured value (defaults filled in).
+             */
+            value: number;
+        };
+        /** @description The γ of a map's certificates. */
+        RegionGamma: {
+            /**
+             * Format: double
+             * @description The γ of every node, 1/s (`None`: each node's best, or no γ for a hull check).
+             */
+            gamma_per_s?: number | null;
+            mode: components["schemas"]["GammaMode"];
+        };
+        /** @description A refinement level is complete: the boundary on its subgrid. */
+        RegionLevel: {
+            contour: number[][][];
+            level: number;
+            stride: number;
+        };
+        /** @description A finished map. */
+        RegionMap: {
+            /** @description `n × n` nodes, row-major: index `iy · n + ix`. */
+            cells: components["schemas"]["RegionCell"][];
+            /** @description The certified boundary ([`contour`]). */
+            contour: number[][][];
+            controller: string;
+            counts: components["schemas"]["RegionCounts"];
+            current: components["schemas"]["RegionCurrent"];
+            /**
+             * Format: double
+             * @description `|e_ω(t0)|` of the bounds, rad/s.
+             */
+            e0_rad_s: number;
+            /**
+             * Format: double
+             * @description Wall time of the computation, ms.
+             */
+            elapsed_ms: number;
+            gamma: components["schemas"]["RegionGamma"];
+            /** @description Always [`KIND`]: bounds, not simulations. */
+            kind: string;
+            /** @description `proposition_2_5`, `hull_4_26_4_27` or `hull_5_40`. */
+            method: string;
+            n: number;
+            x: components["schemas"]["RegionAxis"];
+            y: components["schemas"]["RegionAxis"];
+        };
+        /** @description What the socket sends: an event of the map `id`, or an error. */
+        RegionReply: components["schemas"]["RegionReplyBody"] & {
+            /**
+             * Format: int64
+             * @description The request's `id` (null when it gave none or was unreadable).
+             */
+            id?: number | null;
+        };
+        /** @description The `type`-tagged body of a [`RegionReply`]. */
+        RegionReplyBody: components["schemas"]["RegionEvent"] | components["schemas"]["RegionError"];
+        /** @description Body of `POST /api/region` (and each message of `GET /api/region/ws`). */
+        RegionRequest: {
+            /** @description A `RunConfig`, as for `POST /api/simulate`. */
+            config: components["schemas"]["RunConfig"];
+            /**
+             * Format: double
+             * @description `|e_ω(t0)|` of the bounds, rad/s (0 to 100, default 1).
+             */
+            e0_rad_s?: number | null;
+            gamma?: null | components["schemas"]["GammaMode"];
+            /**
+             * Format: double
+             * @description γ when `gamma` is `fixed`, 1/s.
+             */
+            gamma_per_s?: number | null;
+            /**
+             * Format: int64
+             * @description WebSocket only: echoed in every reply to this request.
+             */
+            id?: number | null;
+            /** @description Nodes per axis, 2 to 100 (default 50). */
+            n?: number | null;
+            x: components["schemas"]["AxisSpec"];
+            y: components["schemas"]["AxisSpec"];
+        };
+        /** @description What a map announces before its first node. */
+        RegionStart: {
+            controller: string;
+            current: components["schemas"]["RegionCurrent"];
+            gamma: components["schemas"]["RegionGamma"];
+            kind: string;
+            /** @description Strides of the refinement levels, coarsest first ([`levels`]). */
+            levels: number[];
+            method: string;
+            n: number;
+            total_cells: number;
+            x: components["schemas"]["RegionAxis"];
+            y: components["schemas"]["RegionAxis"];
         };
         /** @description Gains of the six PIDs. */
         RegularGains: {
@@ -4195,6 +4508,146 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["LibraryPreset"][];
+                };
+            };
+        };
+    };
+    region: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["RegionRequest"];
+            };
+        };
+        responses: {
+            /** @description The whole map (`kind: "bound"`) */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RegionMap"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    fields: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["FieldsRequest"];
+            };
+        };
+        responses: {
+            /** @description The mappable fields */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["FieldsReply"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    region_ws: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Switching to the WebSocket protocol of docs/API.md; replies are RegionReply */
+            101: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RegionReply"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
                 };
             };
         };
