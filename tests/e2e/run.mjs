@@ -900,8 +900,18 @@ const scenarios = [
       assert(!(await page.evaluate(() => window.aerobat?.app.store.canUndo)), 'the click was one undo step');
       const backLam = Number(await page.locator('input[data-field="controller.lambda_per_s"]').inputValue());
       assert(backLam !== want.lam, `the gains form shows λ restored (${backLam})`);
-      // A refused request names its field next to the control; a new request cancels the running one.
+      // The keyboard: arrow keys move the read-out's cell (from the middle), Enter loads it, Ctrl+Z undoes.
       await page.click('#tab-region');
+      await page.focus('#region-map');
+      await page.keyboard.press('ArrowLeft');
+      await page.waitForFunction(() => document.querySelector('#region-readout')?.getAttribute('data-cell') === '3,4', null, { timeout: 5000 });
+      await page.keyboard.press('Enter');
+      await page.waitForFunction(() => document.querySelector('#region-loaded')?.getAttribute('data-cell') === '3,4', null, { timeout: 5000 });
+      const keyLam = await page.evaluate(() => window.aerobat?.app.store.config.controller?.lambda_per_s);
+      assert(keyLam === m.x.values[3], `Enter loads the cell (λ ${keyLam})`);
+      await page.keyboard.press('Control+z');
+      await page.waitForFunction((b) => JSON.stringify(window.aerobat?.app.store.config.controller ?? null) === JSON.stringify(b), lamBefore, { timeout: 5000 });
+      // A refused request names its field next to the control; a new request cancels the running one.
       await page.fill('input[data-region="n"]', '100000');
       await page.click('#region-compute');
       await page.waitForFunction(() => document.querySelector('#region-progress')?.getAttribute('data-status') === 'error', null, { timeout: 10000 });

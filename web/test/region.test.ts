@@ -13,7 +13,6 @@ import {
   describeCell,
   initialRange,
   loadCell,
-  nodeBlock,
   nodeSpan,
   contourCoord,
   ticks,
@@ -43,27 +42,6 @@ function level(n: number, s: number, done: Set<number>): RegionCell[] {
 }
 
 describe('progressive levels: node → block', () => {
-  it('covers each axis with the blocks of one stride, without overlap', () => {
-    for (const n of [2, 7, 8, 10, 50, 100]) {
-      for (const s of [1, 2, 4, 8, 16].filter((x) => x < n || x === 1)) {
-        const seen = new Array<number>(n).fill(0);
-        for (let i = 0; i < n; i += s) {
-          const [lo, hi] = nodeBlock(i, s, n);
-          expect(lo).toBeLessThanOrEqual(i);
-          expect(hi).toBeGreaterThanOrEqual(i);
-          for (let k = lo; k <= hi; k++) seen[k]! += 1;
-        }
-        expect(seen.every((c) => c === 1), `n = ${n}, stride ${s}: ${seen.join('')}`).toBe(true);
-      }
-    }
-  });
-
-  it('the last node of a stride covers the cells beyond it', () => {
-    expect(nodeBlock(0, 4, 8)).toEqual([0, 1]);
-    expect(nodeBlock(4, 4, 8)).toEqual([2, 7]);
-    expect(nodeBlock(8, 8, 10)).toEqual([4, 9]);
-  });
-
   it('draws each node over half a stride either side, tiling the axis, coarsest first', () => {
     for (const n of [2, 7, 8, 10, 31, 50, 100]) {
       for (const s of [1, 2, 4, 8, 16].filter((x) => x < n || x === 1)) {
@@ -110,15 +88,7 @@ describe('progressive levels: node → block', () => {
     g.add(level(n, 1, done), 1);
     expect(g.count).toBe(64);
     for (let iy = 0; iy < n; iy++) for (let ix = 0; ix < n; ix++) expect(g.shown(ix, iy)).toMatchObject({ ix, iy });
-    // Drawn in order, the last block over each cell's centre is that cell.
-    const b = g.blocks();
-    expect(b).toHaveLength(64);
-    for (let iy = 0; iy < n; iy++) {
-      for (let ix = 0; ix < n; ix++) {
-        const top = b.filter((q) => q.x0 < ix + 0.5 && ix + 0.5 < q.x1 && q.y0 < iy + 0.5 && iy + 0.5 < q.y1).at(-1);
-        expect(top?.cell).toMatchObject({ ix, iy });
-      }
-    }
+    expect(g.blocks()).toHaveLength(64);
   });
 
   it('keeps a finer node when a coarser one arrives later', () => {

@@ -114,21 +114,12 @@ export function initialRange(f: { min: number; max: number; value: number }, sca
 
 // ---------- progressive grid ----------
 
-/** The cells [lo, hi] (one axis) that node `i` of stride `s` stands for: those nearest to it among that stride's nodes. */
-export function nodeBlock(i: number, s: number, n: number): [number, number] {
-  if (s <= 1) return [i, i];
-  const half = Math.floor(s / 2);
-  const lo = Math.max(0, i - half);
-  // The last node of the stride also covers the cells beyond it.
-  const hi = i + s > n - 1 ? n - 1 : Math.min(n - 1, i + s - half - 1);
-  return [lo, hi];
-}
-
 /**
- * The span [c0, c1] (one axis, in cells) drawn for node `i` of stride `s`:
+ * The span [c0, c1) (one axis, in cells) drawn for node `i` of stride `s`:
  * half a stride either side of the node's centre, the same edges as the
  * server's contour of that stride; the last node of the stride reaches the
- * end of the axis. The spans of one stride's nodes tile [0, n].
+ * end of the axis. The spans of one stride's nodes tile [0, n] (a cell whose
+ * centre lies on an edge, halfway between two nodes, goes to the upper one).
  */
 export function nodeSpan(i: number, s: number, n: number): [number, number] {
   const c0 = Math.max(0, i + 0.5 - s / 2);
@@ -136,27 +127,34 @@ export function nodeSpan(i: number, s: number, n: number): [number, number] {
   return [c0, c1];
 }
 
+/** A computed node as drawn: its span per axis, in cells. */
+export interface Block {
+  x0: number;
+  x1: number;
+  y0: number;
+  y1: number;
+  cell: RegionCell;
+  stride: number;
+}
+
 /**
  * The cells of a map as they arrive, level by level (strides 16, 8, 4, 2, 1):
- * every computed node is drawn over the block of cells nearest to it, until
- * a finer node (a smaller stride) claims part of that block.
+ * every computed node is drawn as the block of its stride's span, and finer
+ * nodes (smaller strides) are drawn over coarser ones, until every cell is
+ * its own node.
  */
 export class RegionGrid {
   readonly n: number;
   /** The computed cell at each index (row-major, iy·n + ix), or null. */
   readonly computed: (RegionCell | null)[];
-  /** For each index, the index of the computed node drawn there (−1: none yet). */
-  readonly owner: Int32Array;
-  private ownerStride: Float64Array;
   /** The stride each computed cell arrived with (0: not computed). */
   private strideOf: Float64Array;
+  private drawn: Block[] | null = null;
   count = 0;
 
   constructor(n: number) {
     this.n = n;
     this.computed = new Array<RegionCell | null>(n * n).fill(null);
-    this.owner = new Int32Array(n * n).fill(-1);
-    this.ownerStride = new Float64Array(n * n).fill(Infinity);
     this.strideOf = new Float64Array(n * n);
   }
 
@@ -169,40 +167,36 @@ export class RegionGrid {
       if (!this.computed[k]) this.count += 1;
       this.computed[k] = c;
       this.strideOf[k] = this.strideOf[k] ? Math.min(this.strideOf[k], stride) : stride;
-      const [x0, x1] = nodeBlock(c.ix, stride, n);
-      const [y0, y1] = nodeBlock(c.iy, stride, n);
-      for (let iy = y0; iy <= y1; iy++) {
-        for (let ix = x0; ix <= x1; ix++) {
-          const j = iy * n + ix;
-          const own = j === k;
-          if (own || this.ownerStride[j]! > stride) {
-            this.owner[j] = k;
-            this.ownerStride[j] = own ? 0 : stride;
-          }
-        }
-      }
     }
+    this.drawn = null;
   }
 
-  /** The cell drawn at (ix, iy): the computed cell there or the nearest computed node standing for it. */
-  shown(ix: number, iy: number): RegionCell | null {
-    if (ix < 0 || iy < 0 || ix >= this.n || iy >= this.n) return null;
-    const o = this.owner[iy * this.n + ix]!;
-    return o >= 0 ? (this.computed[o] ?? null) : null;
-  }
-
-  /** The blocks to draw, in cells (`nodeSpan` per axis), coarsest first: each finer block is drawn over the coarser ones. */
-  blocks(): { x0: number; x1: number; y0: number; y1: number; cell: RegionCell }[] {
-    const out: { x0: number; x1: number; y0: number; y1: number; cell: RegionCell; s: number }[] = [];
+  /** The blocks to draw, coarsest first: each finer block is drawn over the coarser ones. */
+  blocks(): Block[] {
+    if (this.drawn) return this.drawn;
+    const out: Block[] = [];
     for (const [k, cell] of this.computed.entries()) {
       if (!cell) continue;
-      const s = this.strideOf[k]!;
-      const [x0, x1] = nodeSpan(cell.ix, s, this.n);
-      const [y0, y1] = nodeSpan(cell.iy, s, this.n);
-      out.push({ x0, x1, y0, y1, cell, s });
+      const stride = this.strideOf[k]!;
+      const [x0, x1] = nodeSpan(cell.ix, stride, this.n);
+      const [y0, y1] = nodeSpan(cell.iy, stride, this.n);
+      out.push({ x0, x1, y0, y1, cell, stride });
     }
-    out.sort((a, b) => b.s - a.s);
-    return out;
+    out.sort((a, b) => b.stride - a.stride);
+    return (this.drawn = out);
+  }
+
+  /** The node drawn at cell (ix, iy): the cell itself once computed, else the nearest computed node standing for it. */
+  shown(ix: number, iy: number): RegionCell | null {
+    if (ix < 0 || iy < 0 || ix >= this.n || iy >= this.n) return null;
+    const cx = ix + 0.5;
+    const cy = iy + 0.5;
+    const b = this.blocks();
+    for (let k = b.length - 1; k >= 0; k--) {
+      const q = b[k]!;
+      if (q.x0 <= cx && cx < q.x1 && q.y0 <= cy && cy < q.y1) return q.cell;
+    }
+    return null;
   }
 }
 

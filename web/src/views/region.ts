@@ -84,6 +84,8 @@ export class RegionPanel {
   private requested: RunConfig | null = null;
   private stream: RegionStream | null = null;
   private frame = 0;
+  /** The cell the read-out shows (mouse or arrow keys). */
+  private cursor: { ix: number; iy: number } | null = null;
   /** The map shown (the e2e test reads it). */
   map: Shown | null = null;
 
@@ -113,11 +115,13 @@ export class RegionPanel {
       width: 640,
       height: 480,
       role: 'img',
-      'aria-label': 'Certified-region map: certified cells coloured by the guaranteed decay rate, uncertified cells grey, the certified boundary as a line; click a cell to load its values',
+      tabindex: 0,
+      'aria-label': 'Certified-region map: certified cells coloured by the guaranteed decay rate, uncertified cells grey, the certified boundary as a line; click a cell (or move with the arrow keys and press Enter) to load its values',
     });
     this.canvas.addEventListener('mousemove', (e) => this.hover(e));
-    this.canvas.addEventListener('mouseleave', () => this.showReadout(null));
+    this.canvas.addEventListener('mouseleave', () => this.showReadout((this.cursor = null)));
     this.canvas.addEventListener('click', (e) => this.click(e));
+    this.canvas.addEventListener('keydown', (e) => this.key(e));
     this.colorbar = h('canvas', { id: 'region-colorbar', width: 640, height: 48, role: 'img', 'aria-label': 'Colour bar of the decay rate' });
     this.legend = h('p.region-legend', { id: 'region-legend' });
     this.readout = h('p.region-readout', { id: 'region-readout', 'aria-live': 'polite' }, 'Move the cursor over the map to read a cell.');
@@ -191,6 +195,9 @@ export class RegionPanel {
   private setFields(fields: RegionField[]): void {
     const first = this.fields.length === 0;
     this.fields = fields;
+    this.computeBtn.disabled = fields.length === 0;
+    if (fields.length === 0) this.msg.textContent = 'This controller has no certificate or hull check: there is nothing to map.';
+    else if (first) this.msg.textContent = '';
     (['x', 'y'] as const).forEach((key, i) => {
       const a = this.axes[key];
       const was = a.field.value;
@@ -245,7 +252,6 @@ export class RegionPanel {
     this.msg.textContent = `The server refused the map${e.field ? ` (field ${e.field})` : ''}: ${text}`;
     this.progressOut.textContent = 'No map: the request was refused.';
     this.progressOut.dataset.status = 'error';
-    this.computeBtn.disabled = false;
   }
 
   /** Sends the map request for the current configuration (a running map is cancelled). */
@@ -260,7 +266,6 @@ export class RegionPanel {
       const proto = location.protocol === 'https:' ? 'wss:' : 'ws:';
       this.stream = new RegionStream(`${proto}//${location.host}/api/region/ws`, (m) => this.onMessage(m), (reason) => {
         if (this.map && !this.map.done) this.msg.textContent = reason;
-        this.computeBtn.disabled = false;
       });
     }
     this.requested = this.app.store.config;
@@ -277,6 +282,7 @@ export class RegionPanel {
     }
     if (m.type === 'start') {
       this.map = { x: m.x, y: m.y, ax: axisMap(m.x), ay: axisMap(m.y), grid: new RegionGrid(m.n), contour: [], current: m.current, controller: m.controller, done: false };
+      this.cursor = null;
       this.plotsEl.hidden = false;
       this.plotsEl.dataset.state = 'running';
       this.checkStale();
@@ -297,7 +303,8 @@ export class RegionPanel {
         s.done = true;
         this.plotsEl.dataset.state = 'done';
         this.progressOut.dataset.status = 'done';
-        this.progressOut.textContent = `${map.counts.cells} cells, ${map.counts.certified} certified · ${map.elapsed_ms.toFixed(0)} ms on the server · ${map.method} (bound)`;
+        const errors = map.counts.errors ? `, ${map.counts.errors} without an answer` : '';
+        this.progressOut.textContent = `${map.counts.cells} cells, ${map.counts.certified} certified${errors} · ${map.elapsed_ms.toFixed(0)} ms on the server · ${map.method} (bound)`;
       }
     }
     this.scheduleDraw();
@@ -403,6 +410,14 @@ export class RegionPanel {
     ctx.moveTo(mx, my - 11);
     ctx.lineTo(mx, my + 11);
     ctx.stroke();
+    // The read-out's cell.
+    if (this.cursor) {
+      ctx.strokeStyle = fg;
+      ctx.lineWidth = 1;
+      ctx.setLineDash([3, 2]);
+      ctx.strokeRect(Math.round(left + this.cursor.ix * cw) + 0.5, Math.round(top + hgt - (this.cursor.iy + 1) * ch) + 0.5, Math.round(cw) - 1, Math.round(ch) - 1);
+      ctx.setLineDash([]);
+    }
     ctx.restore();
     this.canvas.dataset.marker = `${mx.toFixed(1)},${my.toFixed(1)}`;
     this.drawAxes(ctx, s, fg);
@@ -512,12 +527,31 @@ export class RegionPanel {
   }
 
   private hover(e: MouseEvent): void {
-    const at = this.cellAt(e);
-    this.showReadout(at);
+    this.cursor = this.cellAt(e);
+    this.showReadout(this.cursor);
+  }
+
+  /** Arrow keys move the read-out's cell, Enter or Space loads it. */
+  private key(e: KeyboardEvent): void {
+    const s = this.map;
+    if (!s) return;
+    const n = s.grid.n;
+    const c = this.cursor ?? { ix: Math.floor(n / 2), iy: Math.floor(n / 2) };
+    const d: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+    const step = d[e.key];
+    if (step) {
+      this.cursor = { ix: Math.min(n - 1, Math.max(0, c.ix + step[0])), iy: Math.min(n - 1, Math.max(0, c.iy + step[1])) };
+      this.showReadout(this.cursor);
+    } else if (e.key === 'Enter' || e.key === ' ') {
+      this.cursor = c;
+      this.load(c.ix, c.iy);
+    } else return;
+    e.preventDefault();
   }
 
   private showReadout(at: { ix: number; iy: number } | null): void {
     const s = this.map;
+    this.scheduleDraw();
     if (!s || !at) {
       this.readout.textContent = 'Move the cursor over the map to read a cell.';
       delete this.readout.dataset.cell;

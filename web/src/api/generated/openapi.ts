@@ -989,6 +989,12 @@ export interface components {
             e0_rad_s?: number | null;
             /**
              * Format: double
+             * @description Certify at this γ only, 1/s (greater than 0, at most 1e5); default the
+             *     best certificate over the Table 3.1 values 110 to 230.
+             */
+            gamma_per_s?: number | null;
+            /**
+             * Format: double
              * @description Window of the bounds from t0, s (default and most: to the end of that maneuver's DR-1).
              */
             horizon_s?: number | null;
