@@ -817,7 +817,10 @@ const scenarios = [
         await page.fill(`input[data-region="${axis}.lo"]`, String(Math.max(f.min, f.value / 30).toPrecision(3)));
         await page.fill(`input[data-region="${axis}.hi"]`, String(Math.min(f.max, f.value * up).toPrecision(3)));
       }
-      await page.fill('input[data-region="n"]', '8');
+      const nBox = page.locator('input[data-region="n"]');
+      const nAttrs = await nBox.evaluate((/** @type {HTMLInputElement} */ el) => ({ value: el.value, min: el.min, max: el.max, placeholder: el.placeholder }));
+      assert(nAttrs.min !== '' && nAttrs.max !== '' && nAttrs.placeholder === `default ${nAttrs.value}`, `n starts at the server's default, with its range (${JSON.stringify(nAttrs)})`);
+      await nBox.fill('8');
       // record what the progress line shows while the map streams in
       await page.evaluate(() => {
         const w = /** @type {any} */ (window);

@@ -248,6 +248,14 @@ describe('loading a cell into the configuration', () => {
     expect(store.config).toEqual(base);
   });
 
+  it('skips a field the server calls unwritable', () => {
+    const store = new ConfigStore(base);
+    const r = loadCell(store, { field: 'maneuver.segments[0].omega_max_rad_s', value: 30, writable: false }, { field: 'controller.lambda_per_s', value: 90, writable: true }, complete);
+    expect(r).toEqual({ written: ['controller.lambda_per_s'], skipped: ['maneuver.segments[0].omega_max_rad_s'] });
+    expect(store.config.maneuver.segments[0]!.omega_max_rad_s).toBe(25);
+    expect(store.config.controller).toMatchObject({ lambda_per_s: 90 });
+  });
+
   it('changes nothing when neither field can be written', () => {
     const store = new ConfigStore(base);
     expect(loadCell(store, { field: 'controller.k_i[0]', value: 1 }, { field: 'vehicle.inertia_scale', value: 2 })).toEqual({ written: [], skipped: ['controller.k_i[0]', 'vehicle.inertia_scale'] });

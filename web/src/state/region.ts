@@ -278,19 +278,20 @@ export function writeField(config: RunConfig, path: string, value: number, compl
 
 /**
  * Loads a cell's (x, y) into the editor as one undo step: the fields the
- * configuration holds (see writeField); the others are returned as skipped.
+ * configuration holds (see writeField) and the server does not call
+ * unwritable (`writable: false`); the others are returned as skipped.
  * Nothing changes when neither can be written.
  */
 export function loadCell(
   store: ConfigStore,
-  x: { field: string; value: number },
-  y: { field: string; value: number },
+  x: { field: string; value: number; writable?: boolean },
+  y: { field: string; value: number; writable?: boolean },
   complete?: (config: RunConfig, key: string) => JsonObject | null,
 ): { written: string[]; skipped: string[] } {
   const draft = clone(store.config);
   const written: string[] = [];
   const skipped: string[] = [];
-  for (const f of [x, y]) (writeField(draft, f.field, f.value, complete) ? written : skipped).push(f.field);
+  for (const f of [x, y]) (f.writable !== false && writeField(draft, f.field, f.value, complete) ? written : skipped).push(f.field);
   if (written.length) store.set(draft, { label: `region cell ${[x, y].map((f) => `${f.field} = ${fmt(f.value)}`).join(', ')}` });
   return { written, skipped };
 }

@@ -9,7 +9,7 @@
 import type { App } from '../app';
 import { toApiError } from '../api/http';
 import type { ApiErrorBody, JsonObject, RunConfig } from '../api/types';
-import { RegionStream, regionFields, type RegionAxisOut, type RegionField, type RegionMessage, type RegionScale, type RegionSegment } from '../api/region';
+import { RegionStream, regionFields, type RegionAxisOut, type RegionField, type RegionFields, type RegionMessage, type RegionScale, type RegionSegment } from '../api/region';
 import { clone, getPath, jsonEqual } from '../state/patch';
 import { matchField } from '../ui/fields';
 import { h, nextId, setText } from '../ui/dom';
@@ -70,6 +70,7 @@ export class RegionPanel {
   fields: RegionField[] = [];
   private axes: { x: AxisForm; y: AxisForm };
   private nInput: HTMLInputElement;
+  private nRange: HTMLElement;
   private computeBtn: HTMLButtonElement;
   private progressOut: HTMLOutputElement;
   private msg: HTMLElement;
@@ -94,6 +95,7 @@ export class RegionPanel {
     this.axes = { x: this.axisForm('x'), y: this.axisForm('y') };
     const nid = nextId('region-n');
     this.nInput = h('input', { id: nid, type: 'number', step: '1', 'data-region': 'n', placeholder: 'server default', 'aria-describedby': `${nid}-err` });
+    this.nRange = h('span.range');
     this.computeBtn = h('button.primary', { type: 'button', id: 'region-compute' }, 'Compute');
     this.computeBtn.addEventListener('click', () => this.compute());
     this.progressOut = h('output', { id: 'region-progress', 'aria-live': 'polite' }, 'No map yet.');
@@ -104,7 +106,7 @@ export class RegionPanel {
       h('p.hint', {}, 'Where the certificate holds over two parameters of the current configuration, everything else as configured: each cell is a bound computed by the server (Prop. 2.5, or the hull checks (4.26)–(4.27), (5.40)), not a simulation.'),
       this.axes.x.el,
       this.axes.y.el,
-      h('div.field', {}, h('label', { for: nid }, 'resolution n (points per axis)'), this.nInput, this.errOut('n', `${nid}-err`)),
+      h('div.field', {}, h('label', { for: nid }, 'resolution n (points per axis) ', this.nRange), this.nInput, this.errOut('n', `${nid}-err`)),
       h('div.row', {}, this.computeBtn),
       this.progressOut,
       this.msg,
@@ -150,6 +152,7 @@ export class RegionPanel {
   async show(): Promise<void> {
     try {
       const r = await regionFields(this.app.store.config);
+      this.setNodes(r.n);
       this.setFields(r.fields);
     } catch (e) {
       this.showError(toApiError(e).body);
@@ -190,6 +193,15 @@ export class RegionPanel {
     const out = h('output.err', { id, role: 'alert', hidden: true });
     this.errs.set(key, out);
     return out;
+  }
+
+  /** The resolution's range and default, from the server (the default filled in once). */
+  private setNodes(n: RegionFields['n']): void {
+    this.nInput.min = String(n.min);
+    this.nInput.max = String(n.max);
+    this.nInput.placeholder = `default ${n.default}`;
+    setText(this.nRange, `${n.min} … ${n.max}, default ${n.default}`);
+    if (this.fields.length === 0 && this.nInput.value === '') this.nInput.value = String(n.default);
   }
 
   private setFields(fields: RegionField[]): void {
@@ -583,7 +595,13 @@ export class RegionPanel {
     const vx = s?.x.values[ix];
     const vy = s?.y.values[iy];
     if (!s || vx === undefined || vy === undefined) return;
-    const r = loadCell(this.app.store, { field: s.x.field, value: vx }, { field: s.y.field, value: vy }, (c, key) => this.complete(c, key, s.controller));
+    const writable = (field: string) => this.fields.find((f) => f.field === field)?.writable;
+    const r = loadCell(
+      this.app.store,
+      { field: s.x.field, value: vx, writable: writable(s.x.field) },
+      { field: s.y.field, value: vy, writable: writable(s.y.field) },
+      (c, key) => this.complete(c, key, s.controller),
+    );
     const said = [
       { a: s.x, v: vx },
       { a: s.y, v: vy },

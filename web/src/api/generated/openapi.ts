@@ -1707,11 +1707,20 @@ export interface components {
         /** @description The parameters a map of the configuration can vary. */
         FieldsReply: {
             /**
+             * Format: double
+             * @description `|e_ω(t0)|` of the bounds by default, rad/s.
+             */
+            e0_rad_s_default: number;
+            /**
              * @description The controller's certificate gains (one per component), each
              *     sub-rotation's `ω_max`, the inertia scale; empty for a controller
              *     without a certificate.
              */
             fields: components["schemas"]["RegionField"][];
+            /** @description `gamma` by default. */
+            gamma_default: components["schemas"]["GammaMode"];
+            /** @description Nodes per axis: `{min, max, default}`. */
+            n: components["schemas"]["NodeRange"];
         };
         /** @description Body of `POST /api/region/fields`. */
         FieldsRequest: {
@@ -2461,6 +2470,12 @@ export interface components {
              */
             torque_scale: number;
         };
+        /** @description The allowed and default number of nodes per axis. */
+        NodeRange: {
+            default: number;
+            max: number;
+            min: number;
+        };
         /**
          * @description One flight phase.
          * @enum {string}
@@ -2808,6 +2823,12 @@ export interface components {
              * @description The configured value (defaults filled in).
              */
             value: number;
+            /**
+             * @description The value is a number of the configuration document at `field` (a
+             *     front end can write a node's value there); `false` for
+             *     [`INERTIA_SCALE`], which scales the resolved vehicle.
+             */
+            writable: boolean;
         };
         /** @description The γ of a map's certificates. */
         RegionGamma: {
