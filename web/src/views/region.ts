@@ -9,7 +9,7 @@
 import type { App } from '../app';
 import { toApiError } from '../api/http';
 import type { ApiErrorBody, JsonObject, RunConfig } from '../api/types';
-import { RegionStream, regionFields, type RegionAxisOut, type RegionField, type RegionFields, type RegionMessage, type RegionScale, type RegionSegment } from '../api/region';
+import { RegionStream, regionFields, type RegionAxisOut, type RegionField, type RegionFields, type RegionMessage, type RegionRequest, type RegionScale, type RegionSegment } from '../api/region';
 import { clone, getPath, jsonEqual } from '../state/patch';
 import { matchField } from '../ui/fields';
 import { h, nextId, setText } from '../ui/dom';
@@ -57,7 +57,17 @@ interface Shown {
   contour: RegionSegment[];
   current: { x: number; y: number };
   controller: string;
+  /** The γ of every node (null: each node's best, or a hull check). */
+  gamma: { mode: string; gamma_per_s?: number | null };
+  method: string;
   done: boolean;
+}
+
+/** What γ the shown map's certificates use. */
+function gammaText(s: Shown): string {
+  if (s.method !== 'proposition_2_5') return `${s.method}: no γ`;
+  const g = s.gamma.gamma_per_s;
+  return g === null || g === undefined ? 'γ: each cell at its own best of the Table 3.1 values' : `γ = ${g} 1/s at every cell (${s.gamma.mode})`;
 }
 
 export class RegionPanel {
@@ -71,6 +81,9 @@ export class RegionPanel {
   private axes: { x: AxisForm; y: AxisForm };
   private nInput: HTMLInputElement;
   private nRange: HTMLElement;
+  private gammaSelect: HTMLSelectElement;
+  private gammaValue: HTMLInputElement;
+  private gammaDoc: HTMLElement;
   private computeBtn: HTMLButtonElement;
   private progressOut: HTMLOutputElement;
   private msg: HTMLElement;
@@ -96,6 +109,12 @@ export class RegionPanel {
     const nid = nextId('region-n');
     this.nInput = h('input', { id: nid, type: 'number', step: '1', 'data-region': 'n', placeholder: 'server default', 'aria-describedby': `${nid}-err` });
     this.nRange = h('span.range');
+    const gid = nextId('region-gamma');
+    const gvid = nextId('region-gamma-value');
+    this.gammaSelect = h('select', { id: gid, 'data-region': 'gamma' });
+    this.gammaValue = h('input', { id: gvid, type: 'number', step: 'any', 'data-region': 'gamma_per_s', 'aria-describedby': `${gvid}-err`, hidden: true });
+    this.gammaDoc = h('span.hint');
+    this.gammaSelect.addEventListener('change', () => this.showGammaDoc());
     this.computeBtn = h('button.primary', { type: 'button', id: 'region-compute' }, 'Compute');
     this.computeBtn.addEventListener('click', () => this.compute());
     this.progressOut = h('output', { id: 'region-progress', 'aria-live': 'polite' }, 'No map yet.');
@@ -107,6 +126,8 @@ export class RegionPanel {
       this.axes.x.el,
       this.axes.y.el,
       h('div.field', {}, h('label', { for: nid }, 'resolution n (points per axis) ', this.nRange), this.nInput, this.errOut('n', `${nid}-err`)),
+      h('div.field', {}, h('label', { for: gid }, 'γ of the certificates (Prop. 2.5) '), this.gammaSelect, this.gammaDoc),
+      h('div.field', {}, h('label', { for: gvid }, 'fixed γ, 1/s'), this.gammaValue, this.errOut('gamma_per_s', `${gvid}-err`)),
       h('div.row', {}, this.computeBtn),
       this.progressOut,
       this.msg,
@@ -153,6 +174,7 @@ export class RegionPanel {
     try {
       const r = await regionFields(this.app.store.config);
       this.setNodes(r.n);
+      this.setGammaModes(r);
       this.setFields(r.fields);
     } catch (e) {
       this.showError(toApiError(e).body);
@@ -202,6 +224,28 @@ export class RegionPanel {
     this.nInput.placeholder = `default ${n.default}`;
     setText(this.nRange, `${n.min} … ${n.max}, default ${n.default}`);
     if (this.fields.length === 0 && this.nInput.value === '') this.nInput.value = String(n.default);
+  }
+
+  /** The γ modes and their default, from the server (the choice kept once made). */
+  private setGammaModes(r: RegionFields): void {
+    const was = this.gammaSelect.value;
+    this.gammaSelect.replaceChildren(...r.gamma_modes.map((m) => h('option', { value: m.value, title: m.doc }, m.label)));
+    this.gammaSelect.value = was !== '' && r.gamma_modes.some((m) => m.value === was) ? was : r.gamma_default;
+    this.gammaValue.min = '0';
+    this.gammaValue.max = String(r.gamma_per_s_max);
+    this.gammaModes = r.gamma_modes;
+    this.showGammaDoc();
+  }
+
+  private gammaModes: RegionFields['gamma_modes'] = [];
+
+  private showGammaDoc(): void {
+    const m = this.gammaModes.find((g) => g.value === this.gammaSelect.value);
+    setText(this.gammaDoc, m ? m.doc : '');
+    const fixed = this.gammaSelect.value === 'fixed';
+    this.gammaValue.hidden = !fixed;
+    const label = this.gammaValue.labels?.[0];
+    if (label) label.hidden = !fixed;
   }
 
   private setFields(fields: RegionField[]): void {
@@ -284,7 +328,9 @@ export class RegionPanel {
     if (this.map) this.plotsEl.dataset.state = 'pending';
     this.progressOut.textContent = 'Asking the server…';
     this.progressOut.dataset.status = 'running';
-    this.stream.request({ config: this.app.store.config, x: axis('x'), y: axis('y'), ...(n === undefined ? {} : { n }) });
+    const gamma = (this.gammaSelect.value || undefined) as RegionRequest['gamma'];
+    const fixed = gamma === 'fixed' ? { gamma_per_s: this.gammaValue.valueAsNumber } : {};
+    this.stream.request({ config: this.app.store.config, x: axis('x'), y: axis('y'), ...(n === undefined ? {} : { n }), ...(gamma ? { gamma } : {}), ...fixed });
   }
 
   private onMessage(m: RegionMessage): void {
@@ -293,7 +339,7 @@ export class RegionPanel {
       return;
     }
     if (m.type === 'start') {
-      this.map = { x: m.x, y: m.y, ax: axisMap(m.x), ay: axisMap(m.y), grid: new RegionGrid(m.n), contour: [], current: m.current, controller: m.controller, done: false };
+      this.map = { x: m.x, y: m.y, ax: axisMap(m.x), ay: axisMap(m.y), grid: new RegionGrid(m.n), contour: [], current: m.current, controller: m.controller, gamma: m.gamma, method: m.method, done: false };
       this.cursor = null;
       this.plotsEl.hidden = false;
       this.plotsEl.dataset.state = 'running';
@@ -436,7 +482,7 @@ export class RegionPanel {
     this.drawColorbar(ext, fg, dark);
     setText(
       this.legend,
-      `colour: the guaranteed decay rate ρ3/(2ρ2) (1/s, a bound) of certified cells${ext ? ` from ${ext.min.toPrecision(3)} (purple) to ${ext.max.toPrecision(3)} (yellow)${ext.log ? ', log scale' : ''}` : ''}; grey: not certified; line: the certified boundary; orange cross: the editor's values. ${s.grid.count} of ${n * n} cells computed${s.done ? '' : ' so far (each drawn over the cells nearest to it until finer ones arrive)'}.`,
+      `colour: the guaranteed decay rate ρ3/(2ρ2) (1/s, a bound) of certified cells${ext ? ` from ${ext.min.toPrecision(3)} (purple) to ${ext.max.toPrecision(3)} (yellow)${ext.log ? ', log scale' : ''}` : ''}; grey: not certified; line: the certified boundary; orange cross: the editor's values. ${gammaText(s)}. ${s.grid.count} of ${n * n} cells computed${s.done ? '' : ' so far (each drawn over the cells nearest to it until finer ones arrive)'}.`,
     );
   }
 

@@ -68,6 +68,27 @@ pub enum GammaMode {
     Fixed,
 }
 
+impl GammaMode {
+    /// Every mode with its label and what it costs, for the forms.
+    pub const CHOICES: [(GammaMode, &'static str, &'static str); 3] = [
+        (
+            GammaMode::Configured,
+            "γ of the configured gains",
+            "every node at the γ certify picks for the configured gains: one SDP per node, how far that certificate reaches",
+        ),
+        (
+            GammaMode::Best,
+            "best γ per node",
+            "every node at its own best γ of 110…230 1/s, exactly as certify: 13 SDPs per node",
+        ),
+        (
+            GammaMode::Fixed,
+            "fixed γ",
+            "every node at the γ given in gamma_per_s (1/s)",
+        ),
+    ];
+}
+
 /// One axis of a map as requested.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]

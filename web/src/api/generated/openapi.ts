@@ -1719,6 +1719,13 @@ export interface components {
             fields: components["schemas"]["RegionField"][];
             /** @description `gamma` by default. */
             gamma_default: components["schemas"]["GammaMode"];
+            /** @description Every `gamma` mode, with its label and what it costs. */
+            gamma_modes: components["schemas"]["GammaChoice"][];
+            /**
+             * Format: double
+             * @description Largest `gamma_per_s` of a `fixed` γ, 1/s (above 0).
+             */
+            gamma_per_s_max: number;
             /** @description Nodes per axis: `{min, max, default}`. */
             n: components["schemas"]["NodeRange"];
         };
@@ -1824,6 +1831,12 @@ export interface components {
             /** @description Field name in the controller's JSON. */
             name: string;
             unit: string;
+        };
+        /** @description One `gamma` mode of a map. */
+        GammaChoice: {
+            doc: string;
+            label: string;
+            value: components["schemas"]["GammaMode"];
         };
         /**
          * @description How a map treats γ, the rescaling of the filter state in Proposition 2.5

@@ -64,6 +64,18 @@ pub struct FieldsReply {
     pub e0_rad_s_default: f64,
     /// `gamma` by default.
     pub gamma_default: GammaMode,
+    /// Every `gamma` mode, with its label and what it costs.
+    pub gamma_modes: Vec<GammaChoice>,
+    /// Largest `gamma_per_s` of a `fixed` γ, 1/s (above 0).
+    pub gamma_per_s_max: f64,
+}
+
+/// One `gamma` mode of a map.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct GammaChoice {
+    pub value: GammaMode,
+    pub label: &'static str,
+    pub doc: &'static str,
 }
 
 /// The allowed and default number of nodes per axis.
@@ -126,6 +138,11 @@ pub async fn fields(ApiJson(req): ApiJson<FieldsRequest>) -> ApiResult<Json<Fiel
         },
         e0_rad_s_default: CertifyOptions::default().e_omega0_rad_s,
         gamma_default: GammaMode::default(),
+        gamma_modes: GammaMode::CHOICES
+            .iter()
+            .map(|&(value, label, doc)| GammaChoice { value, label, doc })
+            .collect(),
+        gamma_per_s_max: aerobat_analysis::certificates::MAX_GAMMA_PER_S,
     }))
 }
 
