@@ -5,8 +5,8 @@
 #   docker build -t aerobat .
 #   docker run -p 8080:8080 -v aerobat-data:/data aerobat
 #
-# Three stages: the web bundle (Node), the binary (Rust, with the C/Fortran
-# tools clarabel's reference LAPACK needs), and a slim Debian runtime.
+# Three stages: the web bundle (Node), the binary (Rust, linked to Debian's
+# prebuilt reference BLAS/LAPACK for clarabel), and a slim Debian runtime.
 
 # --- web bundle: npm ci + type-checked Vite build of web/ into web/dist ---
 FROM node:20-bookworm-slim AS web
@@ -20,7 +20,7 @@ RUN npm run build
 # --- the `aerobat` binary ---
 FROM rust:1.95-bookworm AS build
 RUN apt-get update -q \
- && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends cmake gfortran pkg-config \
+ && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends liblapack-dev libblas-dev pkg-config \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY Cargo.toml Cargo.lock clippy.toml ./
@@ -38,11 +38,11 @@ RUN --mount=type=cache,id=aerobat-cargo-registry,target=/usr/local/cargo/registr
 # --- runtime ---
 FROM debian:bookworm-slim
 # Mesa's software Vulkan (lavapipe) and GL (llvmpipe via EGL) drivers for the
-# headless renderer (docs/render.md); the Fortran runtime of the reference
-# LAPACK the binary links; curl for the health check.
+# headless renderer (docs/render.md); the reference BLAS/LAPACK the binary
+# links (docs/lmi.md); curl for the health check.
 RUN apt-get update -q \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
-      libvulkan1 mesa-vulkan-drivers libegl1 libegl-mesa0 libgl1-mesa-dri libgfortran5 ca-certificates curl \
+      libvulkan1 mesa-vulkan-drivers libegl1 libegl-mesa0 libgl1-mesa-dri liblapack3 libblas3 ca-certificates curl \
  && rm -rf /var/lib/apt/lists/*
 RUN groupadd --system --gid 10001 aerobat \
  && useradd --system --uid 10001 --gid aerobat --home-dir /data --no-create-home --shell /usr/sbin/nologin aerobat \

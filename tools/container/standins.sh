@@ -3,8 +3,8 @@
 # machine that reaches Debian's mirrors but no container registry. Each one is
 # tagged with exactly the name the Dockerfile uses (docker.io/library/...):
 #   debian:bookworm-slim    Debian 12 from Debian's packages (mmdebstrap, minbase)
-#   rust:<X.Y>-bookworm     that base + build-essential, git, curl, cmake,
-#                           gfortran, pkg-config (apt) + this machine's Rust
+#   rust:<X.Y>-bookworm     that base + build-essential, git, curl,
+#                           pkg-config (apt) + this machine's Rust
 #                           toolchain under /usr/local (the official image's
 #                           layout: CARGO_HOME=/usr/local/cargo, RUSTUP_HOME=/usr/local/rustup)
 #   node:<N>-bookworm-slim  that base + this machine's Node.js and npm under
@@ -101,7 +101,7 @@ make_rust() {
   sysroot=$(rustc --print sysroot)
   tc="$have-x86_64-unknown-linux-gnu"
   ctr=$(buildah from "$base")
-  apt_in "$ctr" ca-certificates curl git build-essential cmake gfortran pkg-config
+  apt_in "$ctr" ca-certificates curl git build-essential pkg-config
   mnt=$(buildah mount "$ctr")
   mkdir -p "$mnt/usr/local/rustup/toolchains/$tc" "$mnt/usr/local/cargo/bin"
   # The toolchain without its documentation and sources (the official image's
