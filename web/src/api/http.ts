@@ -37,7 +37,8 @@ export function toApiError(e: unknown): ApiError {
   return new ApiError({ status: 0, code: 'network', message: `network error: ${message}` });
 }
 
-async function request<T>(method: string, path: string, body?: unknown, headers: Record<string, string> = {}): Promise<T> {
+/** One JSON request; any failure (network or the server's error body) becomes an ApiError. */
+export async function request<T>(method: string, path: string, body?: unknown, headers: Record<string, string> = {}): Promise<T> {
   let res: Response;
   try {
     res = await fetch(path, {

@@ -3,7 +3,7 @@
 // (GET /api/region/ws). Every number of a map is a bound computed by the
 // server (aerobat-lmi); the browser only shows it.
 
-import { ApiError, toApiError } from './http';
+import { request } from './http';
 import type { ApiErrorBody, RunConfig } from './types';
 import type { components } from './generated/openapi';
 
@@ -34,24 +34,7 @@ export type RegionMessage = { id?: number | null } & (
 
 /** POST /api/region/fields: the fields of `config` a map can vary, with their ranges and values. */
 export async function regionFields(config: RunConfig): Promise<RegionFields> {
-  let res: Response;
-  try {
-    res = await fetch('/api/region/fields', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ config }) });
-  } catch (e) {
-    throw toApiError(e);
-  }
-  const text = await res.text();
-  let parsed: unknown;
-  try {
-    parsed = text ? JSON.parse(text) : undefined;
-  } catch {
-    parsed = undefined;
-  }
-  if (!res.ok) {
-    const err = (parsed as { error?: ApiErrorBody } | undefined)?.error;
-    throw new ApiError(err ?? { status: res.status, code: 'http', message: `${res.status} ${res.statusText}` });
-  }
-  return parsed as RegionFields;
+  return request<RegionFields>('POST', '/api/region/fields', { config });
 }
 
 /**

@@ -161,10 +161,14 @@ pub(crate) fn base_document(r: &ResolvedConfig) -> FieldResult<Value> {
 /// certificate gains (one entry per component), each sub-rotation's plateau
 /// speed, the inertia scale. Empty for a controller without a certificate.
 pub fn region_fields(r: &ResolvedConfig) -> FieldResult<Vec<RegionField>> {
-    let doc = base_document(r)?;
+    Ok(fields_in(r, &base_document(r)?))
+}
+
+/// [`region_fields`] of `r` whose [`base_document`] is `doc`.
+pub(crate) fn fields_in(r: &ResolvedConfig, doc: &Value) -> Vec<RegionField> {
     let kind = r.controller.kind();
     let Some((_, names)) = CERTIFIED_GAINS.iter().find(|(k, _)| *k == kind) else {
-        return Ok(Vec::new());
+        return Vec::new();
     };
     let settings = ControllerConfig::settings_of(kind).unwrap_or(&[]);
     let mut out = Vec::new();
@@ -176,7 +180,7 @@ pub fn region_fields(r: &ResolvedConfig) -> FieldResult<Vec<RegionField>> {
             } else {
                 format!("controller.{}[{c}]", s.name)
             };
-            if let Some(entry) = entry(&doc, &field, s, Some(c)) {
+            if let Some(entry) = entry(doc, &field, s, Some(c)) {
                 out.push(entry);
             }
         }
@@ -185,12 +189,12 @@ pub fn region_fields(r: &ResolvedConfig) -> FieldResult<Vec<RegionField>> {
     let segments = doc["maneuver"]["segments"].as_array().map_or(0, Vec::len);
     for k in 0..segments {
         let field = format!("maneuver.segments[{k}].omega_max_rad_s");
-        if let Some(e) = omega.and_then(|s| entry(&doc, &field, s, None)) {
+        if let Some(e) = omega.and_then(|s| entry(doc, &field, s, None)) {
             out.push(e);
         }
     }
     out.push(inertia_scale_field());
-    Ok(out)
+    out
 }
 
 fn entry(doc: &Value, field: &str, s: &Setting, component: Option<usize>) -> Option<RegionField> {
@@ -223,14 +227,14 @@ fn inertia_scale_field() -> RegionField {
     }
 }
 
-/// The field called `name` of `r`, with where its value lives; errors name
-/// `at` and list what is allowed.
+/// The field called `name` among `fields` (those of `r`), with where its
+/// value lives; errors name `at` and list what is allowed.
 pub(crate) fn lookup(
     r: &ResolvedConfig,
+    fields: &[RegionField],
     name: &str,
     at: &str,
 ) -> FieldResult<(RegionField, Target)> {
-    let fields = region_fields(r)?;
     if fields.is_empty() {
         return Err(FieldError::new(
             "config.controller.kind",

@@ -339,8 +339,9 @@ impl Region {
             ));
         }
         let doc = fields::base_document(r)?;
-        let ax = axis(r, x, n, "x")?;
-        let ay = axis(r, y, n, "y")?;
+        let all = fields::fields_in(r, &doc);
+        let ax = axis(r, &all, x, n, "x")?;
+        let ay = axis(r, &all, y, n, "y")?;
         let mut region = Region {
             base: r.clone(),
             doc,
@@ -638,17 +639,13 @@ impl Region {
 /// Validates one axis request against the field's setting.
 fn axis(
     r: &ResolvedConfig,
+    fields: &[RegionField],
     spec: &AxisSpec,
     n: usize,
     name: &str,
 ) -> FieldResult<(RegionAxis, Target)> {
-    let (f, target) = fields::lookup(r, &spec.field, &format!("{name}.field"))?;
-    let range = if f.min_exclusive {
-        format!("greater than {} and at most {} {}", f.min, f.max, f.unit)
-    } else {
-        format!("{} to {} {}", f.min, f.max, f.unit)
-    };
-    let range = range.trim_end().to_string();
+    let (f, target) = fields::lookup(r, fields, &spec.field, &format!("{name}.field"))?;
+    let range = aerobat_sim::settings::range_text(f.min, f.max, f.min_exclusive, &f.unit);
     let ok =
         |v: f64| v.is_finite() && v <= f.max && (v > f.min || (!f.min_exclusive && v == f.min));
     if !ok(spec.lo) {
