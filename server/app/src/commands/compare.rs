@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use aerobat_sim::analysis::{BakeOff, Stats, bake_off};
-use aerobat_sim::control::ControllerConfig;
+use aerobat_sim::control::choose;
 
 use super::simulate::SimulateArgs;
 use super::{CliError, PlantArg, SensorsArg, SummaryArg, apply_overrides, load_config};
@@ -15,7 +15,9 @@ pub struct CompareArgs {
     /// The maneuver: a run configuration (preset) file.
     #[arg(long)]
     pub maneuver: PathBuf,
-    /// Comma-separated controller kinds; the first is the reference for the % column.
+    /// Comma-separated controllers, each a kind (its catalogue default) or
+    /// `kind:set` for a named gain set (`linear:seed-style`, `geometric:formula`);
+    /// the first is the reference for the % column.
     #[arg(long, default_value = "linear,backstepping,geometric")]
     pub controllers: String,
     #[arg(long, value_enum, default_value = "rotor")]
@@ -55,8 +57,7 @@ pub fn run(a: &CompareArgs) -> Result<(), CliError> {
         .map(str::trim)
         .filter(|s| !s.is_empty())
     {
-        let c = ControllerConfig::default_named(kind, &vehicle)
-            .map_err(|e| CliError::Input(format!("--controllers: {e}")))?;
+        let c = choose(kind, &vehicle, "--controllers").map_err(|e| CliError::Input(e.to_string()))?;
         controllers.push(c);
     }
     let table = bake_off(&cfg, &controllers, a.runs, a.seed)
@@ -92,8 +93,9 @@ pub fn format_table(t: &BakeOff) -> String {
         t.seeds.last().copied().unwrap_or(0)
     );
     s.push_str(&format!(
-        "{:<13}{:>36}{:>8}{:>36}{:>32}{:>30}{:>9}\n",
+        "{:<13}{:<12}{:>36}{:>8}{:>36}{:>32}{:>30}{:>9}\n",
         "controller",
+        "gains",
         "rho (2.75) [rad]",
         "Δρ %",
         "RMS rho (4.49)",
@@ -103,8 +105,9 @@ pub fn format_table(t: &BakeOff) -> String {
     ));
     for r in &t.results {
         s.push_str(&format!(
-            "{:<13}{:>36}{:>8.1}{:>36}{:>32}{:>30}{:>9}\n",
+            "{:<13}{:<12}{:>36}{:>8.1}{:>36}{:>32}{:>30}{:>9}\n",
             r.controller,
+            r.gains,
             cell(&r.rho_rad, 4),
             r.rho_change_pct,
             cell(&r.rho_rms, 4),
@@ -112,6 +115,15 @@ pub fn format_table(t: &BakeOff) -> String {
             cell(&r.altitude_lost_m, 3),
             format!("{}/{}", r.crashes, r.runs)
         ));
+    }
+    s.push_str("gains:\n");
+    let mut seen = Vec::new();
+    for r in &t.results {
+        let key = (r.controller.as_str(), r.gains.as_str());
+        if !seen.contains(&key) {
+            seen.push(key);
+            s.push_str(&format!("  {} {}: {}\n", r.controller, r.gains, r.gains_source));
+        }
     }
     s
 }

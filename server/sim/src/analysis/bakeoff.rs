@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use crate::config::RunConfig;
-use crate::control::ControllerConfig;
+use crate::control::{ControllerConfig, provenance};
 use crate::error::{FieldError, FieldResult};
 use crate::simulation::simulate;
 
@@ -46,6 +46,11 @@ impl Stats {
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct ControllerResult {
     pub controller: String,
+    /// The gain set flown: `"default"`, a named set (`"seed-style"`,
+    /// `"formula"`) or `"custom"` (control/gain_sets.rs).
+    pub gains: String,
+    /// Where those gains come from (tuned by which method, seed-style, formula).
+    pub gains_source: String,
     pub runs: u32,
     /// ρ (2.75) averaged over the maneuvers of each run, rad.
     pub rho_rad: Stats,
@@ -89,6 +94,7 @@ pub fn bake_off(
         ));
     }
     let seeds: Vec<u64> = (0..u64::from(runs)).map(|k| seed.wrapping_add(k)).collect();
+    let vehicle = base.vehicle.resolve()?;
     let mut results = Vec::with_capacity(controllers.len());
     for c in controllers {
         let mut rho = Vec::new();
@@ -108,8 +114,11 @@ pub fn bake_off(
             lost.push(m.altitude_lost_m);
             crashes += u32::from(m.crashed);
         }
+        let (gains, gains_source) = provenance(c, &vehicle);
         results.push(ControllerResult {
             controller: c.kind().to_string(),
+            gains,
+            gains_source,
             runs,
             rho_rad: Stats::of(&rho),
             rho_rms: Stats::of(&rms),

@@ -6,7 +6,7 @@
 use serde::Serialize;
 use serde_json::Value;
 
-use super::{ControllerConfig, LinearGains, RegularGains};
+use super::{ControllerConfig, GainSet, LinearGains, RegularGains, gain_sets};
 use crate::settings::{Described, SettingInfo, SettingKind, describe};
 use crate::vehicle::Vehicle;
 
@@ -48,14 +48,29 @@ pub struct ControllerInfo {
     /// The other settings (choices such as the torque observer or the axes
     /// a design flies), with their options and defaults.
     pub options: Vec<SettingInfo>,
+    /// The named gain sets of this kind, the default first, each with how
+    /// its numbers were found (empty for the regular-flight PIDs).
+    pub gain_sets: Vec<GainSet>,
 }
 
 impl LinearGains {
-    /// Defaults for a vehicle: chosen inside the seed's Table 3.1 ranges and
-    /// tuned on the simulator (see docs/simulator.md, "Default gains").
+    /// The catalogue default for a vehicle: tuned by the docs/adaptive.md §8
+    /// method on the Crazyflie 2.0 (docs/adaptive.md, "Baselines"), in units
+    /// of each axis' J so that both Crazyflies get the same closed-loop poles.
     pub fn default_for(v: &Vehicle) -> LinearGains {
         let j = v.inertia_kg_m2;
-        // Scale with inertia so both Crazyflies get the same closed-loop poles.
+        LinearGains {
+            k_p: j.map(|x| TUNED_LINEAR_K_P_J * x),
+            k_i: j.map(|x| TUNED_LINEAR_K_I_J * x),
+            lambda_per_s: TUNED_LINEAR_LAMBDA_PER_S,
+        }
+    }
+
+    /// The `"seed-style"` set: the hand-picked baseline K_P = 200 J,
+    /// K_I = 1 J, λ = 120 1/s, chosen inside the seed's Table 3.1 ranges in
+    /// the spirit of its heuristic gains (docs/simulator.md, "Default gains").
+    pub fn seed_style(v: &Vehicle) -> LinearGains {
+        let j = v.inertia_kg_m2;
         LinearGains {
             k_p: j.map(|x| 200.0 * x),
             k_i: j.map(|x| 1.0 * x),
@@ -63,6 +78,11 @@ impl LinearGains {
         }
     }
 }
+
+/// The tuned linear default in units of J (docs/adaptive.md, "Baselines").
+const TUNED_LINEAR_K_P_J: f64 = 320.0;
+const TUNED_LINEAR_K_I_J: f64 = 10.0;
+const TUNED_LINEAR_LAMBDA_PER_S: f64 = 30.0;
 
 fn numbers(v: &Value) -> Vec<f64> {
     match v {
@@ -120,6 +140,7 @@ fn entry<T: Described>(
         equation,
         gains,
         options,
+        gain_sets: Vec::new(),
     }
 }
 
@@ -175,6 +196,10 @@ pub fn controller_catalog(v: &Vehicle, gravity_m_s2: f64) -> Vec<ControllerInfo>
         "(2.10)-(2.11)",
         &RegularGains::for_vehicle(v, gravity_m_s2),
     ));
+    let sets = gain_sets(v);
+    for info in &mut out {
+        info.gain_sets = sets.iter().filter(|s| s.kind == info.kind).cloned().collect();
+    }
     out
 }
 

@@ -52,16 +52,30 @@ impl GeometricGains {
         validate(self)
     }
 
-    /// Defaults: k_Ω equal to the linear controller's K_P (200 J) and
-    /// k_R = 2500 J, i.e. ω_n = 50 rad/s and ζ = 2 about each principal axis.
+    /// The catalogue default: tuned by the docs/adaptive.md §8 method on the
+    /// Crazyflie 2.0 (docs/adaptive.md, "Baselines"), in units of each
+    /// axis' J.
     pub fn default_for(inertia: Vec3) -> GeometricGains {
-        let k_omega = inertia.map(|j| 200.0 * j);
+        GeometricGains {
+            k_r: inertia.map(|j| TUNED_K_R_J * j),
+            k_omega: inertia.map(|j| TUNED_K_OMEGA_J * j),
+        }
+    }
+
+    /// The `"formula"` set: k_Ω equal to the seed-style linear K_P (200 J)
+    /// and k_R = 2500 J, i.e. ω_n = 50 rad/s and ζ = 2 about each principal
+    /// axis of the rigid body (no actuator lag, no saturation).
+    pub fn formula(inertia: Vec3) -> GeometricGains {
         GeometricGains {
             k_r: inertia.map(|j| 2500.0 * j),
-            k_omega,
+            k_omega: inertia.map(|j| 200.0 * j),
         }
     }
 }
+
+/// The tuned default in units of J (docs/adaptive.md, "Baselines").
+const TUNED_K_R_J: f64 = 1250.0;
+const TUNED_K_OMEGA_J: f64 = 500.0;
 
 /// State of the geometric controller.
 #[derive(Debug, Clone)]

@@ -11,6 +11,7 @@
 
 mod adaptive;
 mod backstepping;
+mod gain_sets;
 mod gains;
 mod geometric;
 mod linear;
@@ -23,6 +24,7 @@ mod torque_observer;
 
 pub use adaptive::{AdaptiveController, AdaptiveGains};
 pub use backstepping::{BacksteppingController, BacksteppingGains};
+pub use gain_sets::{CUSTOM_SET, DEFAULT_SET, GainSet, choose, default_source, gain_sets, provenance};
 pub use gains::{ControllerInfo, GainSpec, controller_catalog};
 pub use geometric::{GeometricController, GeometricGains};
 pub use linear::{LinearController, LinearGains};

@@ -7,7 +7,7 @@
 
 use aerobat_sim::ActuatorConfig;
 use aerobat_sim::analysis::{BakeOff, bake_off};
-use aerobat_sim::control::ControllerConfig;
+use aerobat_sim::control::{ControllerConfig, choose};
 use aerobat_sim::sensing::SensorMode;
 use axum::Json;
 use axum::extract::State;
@@ -40,7 +40,9 @@ pub struct CompareRequest {
     #[schema(value_type = aerobat_sim::RunConfig)]
     pub config: Value,
     /// 1 to 6 controllers: a kind (`"linear"`, `"adaptive"`, … with the
-    /// vehicle's default gains) or a whole controller configuration
+    /// vehicle's default gains), `kind:set` for a named gain set
+    /// (`"linear:seed-style"`, `"geometric:formula"`; `GET /api/controllers`
+    /// lists them) or a whole controller configuration
     /// (`{"kind": "linear", "k_p": [...], ...}`). The first is the reference of `rho_change_pct`.
     #[schema(value_type = Vec<crate::server::schema::ControllerChoice>)]
     pub controllers: Vec<Value>,
@@ -56,7 +58,7 @@ pub struct CompareRequest {
 
 /// Runs the bake-off; answers the table (simulation).
 #[utoipa::path(post, path = "/api/compare", tag = "simulation", request_body = CompareRequest,
-    responses((status = 200, description = "The bake-off table `BakeOff` (kind \"simulation\")", body = BakeOff),
+    responses((status = 200, description = "The bake-off table `BakeOff` (kind \"simulation\"); each row names its gain set and where it comes from", body = BakeOff),
               (status = 400, body = ErrorBody), (status = 413, body = ErrorBody),
               (status = 422, body = ErrorBody), (status = 429, body = ErrorBody)))]
 pub async fn compare(
@@ -123,12 +125,7 @@ fn validate(
     for (i, c) in req.controllers.into_iter().enumerate() {
         let path = format!("controllers[{i}]");
         let c = match c {
-            Value::String(kind) => {
-                ControllerConfig::default_named(&kind, vehicle).map_err(|mut e| {
-                    e.field = path.clone();
-                    e
-                })?
-            }
+            Value::String(spec) => choose(&spec, vehicle, &path)?,
             v @ Value::Object(_) => {
                 from_value::<ControllerConfig>(v).map_err(|e| nest(e, &path))?
             }
