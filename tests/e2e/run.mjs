@@ -486,7 +486,11 @@ const scenarios = [
       assert(rows === 'linear,adaptive', `bake-off rows (${rows})`);
       const cap = (await page.locator('#bakeoff-table caption').textContent()) ?? '';
       assert(/simulation/.test(cap) && /seeds 1–2/.test(cap), `labelled simulation with its seeds (${cap})`);
-      const rho = (await page.locator('#bakeoff-table tbody tr >> nth=1 >> td >> nth=0').textContent()) ?? '';
+      const gains = (await page.locator('#bakeoff-table tbody tr >> nth=0 >> td >> nth=0').textContent()) ?? '';
+      assert(gains.trim() === 'default', `each row names its gain set (${gains})`);
+      const sources = (await page.locator('#bakeoff-gains').textContent()) ?? '';
+      assert(/tuned by the docs\/adaptive\.md §8 method/.test(sources), `and where the gains come from (${sources.slice(0, 80)})`);
+      const rho = (await page.locator('#bakeoff-table tbody tr >> nth=1 >> td >> nth=1').textContent()) ?? '';
       assert(/^[0-9.]+ ± [0-9.]+ \[[0-9.]+, [0-9.]+\]$/.test(rho.trim()), `mean ± std [min, max] (${rho})`);
       figures.push(`bake-off 2 runs × 2 controllers (triple flip): ${ms} ms from click to table`);
       await settle(page);
@@ -498,6 +502,29 @@ const scenarios = [
       await page.click('#run-bakeoff');
       const err = (await page.locator('#bakeoff-error').textContent({ timeout: 5000 })) ?? '';
       assert(/runs/.test(err) && /1 to 20/.test(err), `bad runs refused (${err})`);
+      assert(problems.length === 0, `console: ${problems.join(' | ')}`);
+      await ctx.close();
+    },
+  },
+  {
+    name: 'reproduction: the seed figures of MODEL.md §6 next to ours, from the server',
+    async fn({ browser, url }) {
+      const { ctx, page, problems } = await open(browser, url);
+      await page.click('#tab-reproduce');
+      await page.fill('#reproduce-runs', '1');
+      await page.dispatchEvent('#reproduce-runs', 'change');
+      const t0 = Date.now();
+      await page.click('#run-reproduce');
+      await page.waitForSelector('#reproduce-table', { timeout: 120000 });
+      const ms = Date.now() - t0;
+      const rows = await page.locator('#reproduce-table tbody tr').count();
+      const want = await page.evaluate(async () => (await (await fetch('/api/reproduce?runs=1')).json()).rows.length);
+      assert(rows === want && rows >= 30, `one row per seed figure (${rows} of ${want})`);
+      const kinds = await page.locator('#reproduce-table tbody tr >> nth=3 >> td').allTextContents();
+      assert(kinds.includes('flight experiment') && kinds.includes('simulation'), `labelled flight experiment vs simulation (${kinds.join(' | ')})`);
+      const flags = await page.locator('#reproduce-table tbody tr').evaluateAll((tr) => tr.map((r) => /** @type {HTMLElement} */ (r).dataset.ordering));
+      assert(flags.every((f) => ['holds', 'fails', 'reference', 'undecided'].includes(f ?? '')), `ordering flags (${flags.join(',')})`);
+      figures.push(`reproduction report, 1 seed per figure: ${ms} ms from click to table`);
       assert(problems.length === 0, `console: ${problems.join(' | ')}`);
       await ctx.close();
     },

@@ -17,6 +17,7 @@ import { InternalsView } from './views/internals';
 import { View3D } from './views/view3d';
 import { SweepPanel } from './views/sweep';
 import { RegionPanel } from './views/region';
+import { ReproducePanel } from './views/reproduce';
 import { delayedBusy } from './ui/busy';
 
 declare global {
@@ -82,6 +83,7 @@ async function boot(): Promise<void> {
   const view3d = new View3D(app);
   const sweep = new SweepPanel(app);
   const region = new RegionPanel(app);
+  const reproduce = new ReproducePanel(app);
   window.aerobat = { app, results, maneuver, view3d, internals, sweep, region };
 
   // ---- header: status, undo/redo, theme ----
@@ -171,6 +173,7 @@ async function boot(): Promise<void> {
     { id: 'presets', label: 'Presets', el: presets.el },
     { id: 'sweep', label: 'Sweep', el: sweep.el },
     { id: 'region', label: 'Region', el: region.el },
+    { id: 'reproduce', label: 'Reproduction', el: reproduce.el },
     {
       id: 'json',
       label: 'JSON',
@@ -263,6 +266,7 @@ async function boot(): Promise<void> {
   maneuver.render();
   presets.render();
   compare.render();
+  reproduce.render();
   void sweep.render();
   syncUndo();
   void loadCatalog(vehicleId(app.store.config));

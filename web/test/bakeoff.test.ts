@@ -47,8 +47,8 @@ const table: BakeOff = {
   plant: 'rotor',
   seeds: [1, 2],
   results: [
-    { controller: 'linear', runs: 2, rho_rad: stats(0.2), rho_rms: stats(0.3), theta_max_deg: stats(2), altitude_lost_m: stats(2), crashes: 0, rho_change_pct: 0 },
-    { controller: 'modular', runs: 2, rho_rad: stats(0.1), rho_rms: stats(0.2), theta_max_deg: stats(1), altitude_lost_m: stats(2), crashes: 1, rho_change_pct: -50 },
+    { controller: 'linear', gains: 'default', gains_source: 'tuned by the docs/adaptive.md §8 method', runs: 2, rho_rad: stats(0.2), rho_rms: stats(0.3), theta_max_deg: stats(2), altitude_lost_m: stats(2), crashes: 0, rho_change_pct: 0 },
+    { controller: 'modular', gains: 'custom', gains_source: 'user-supplied gains (not a catalogue set)', runs: 2, rho_rad: stats(0.1), rho_rms: stats(0.2), theta_max_deg: stats(1), altitude_lost_m: stats(2), crashes: 1, rho_change_pct: -50 },
   ],
 };
 
@@ -82,6 +82,9 @@ describe('bake-off job and table', () => {
     expect(rows[0]!.change).toBe('reference');
     expect(rows[1]!.change).toBe('-50 %');
     expect(rows[1]!.crashes).toBe('1/2');
+    // Each row carries the server's gain set and its source, as given.
+    expect(rows.map((r) => r.gains)).toEqual(['default', 'custom']);
+    expect(rows[0]!.gainsSource).toBe('tuned by the docs/adaptive.md §8 method');
     expect(statCell(stats(0.1), 3)).toBe('0.100 ± 0.010 [0.080, 0.120]');
   });
 });

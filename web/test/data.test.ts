@@ -127,7 +127,7 @@ describe('profile handles', () => {
 
 describe('gains', () => {
   const info: ControllerInfo = {
-    kind: 'linear', label: 'Linear', role: 'aerobatic', equation: '(2.12)',
+    kind: 'linear', label: 'Linear', role: 'aerobatic', equation: '(2.12)', gain_sets: [],
     gains: [
       { name: 'k_p', label: 'K_P', unit: '', len: 3, min: 0, max: 1, min_exclusive: false, integer: false, default: [1, 2, 3], log_scale: true, doc: '', equation: '' },
       { name: 'lambda_per_s', label: 'λ', unit: '', len: 1, min: 0, max: 5000, min_exclusive: true, integer: false, default: [120], log_scale: true, doc: '', equation: '' },

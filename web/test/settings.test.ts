@@ -60,6 +60,7 @@ const cat: SettingsCatalog = {
     { kind: 'rotor', label: 'rotor level', doc: '', settings: [] },
   ],
   compare: { max_runs: 20, max_controllers: 6, max_simulated_s: 1200, plants: ['ideal', 'lti', 'ltv4', 'rotor'], sensors: ['ideal', 'real'] },
+  reproduce: { max_runs: 20, default_runs: 3 },
   vehicle: [],
   run: [{ name: 'seed', label: 'random seed', unit: '', type: 'integer', doc: '', equation: '', len: 1, default: 0, min: 0, max: 2 ** 53 }],
   sub_rotation: [
@@ -151,7 +152,7 @@ describe('controller options', () => {
     options: [{ value: 'flip', label: 'flip axis only', doc: '' }, { value: 'all', label: 'all axes', doc: '' }],
   };
   const info: ControllerInfo = {
-    kind: 'lyapunov', label: 'Lyapunov', role: 'aerobatic', equation: '(5.18)', options: [axes],
+    kind: 'lyapunov', label: 'Lyapunov', role: 'aerobatic', equation: '(5.18)', options: [axes], gain_sets: [],
     gains: [{ name: 'projection_n', label: 'n', unit: '', len: 1, min: 1, max: 50, min_exclusive: false, integer: true, default: [4], log_scale: false, doc: '', equation: '' }],
   };
   it('read the catalogue default, and are written with every gain', () => {

@@ -12,6 +12,7 @@ import type {
   Maneuver,
   Preset,
   PresetFile,
+  Reproduction,
   RunConfig,
   SettingsCatalog,
   VehicleInfo,
@@ -80,6 +81,7 @@ export const api = {
   simulate: (config: RunConfig, maxPoints = 2000) =>
     request<FullRun>('POST', '/api/simulate', { config, max_points: maxPoints }),
   compare: (req: CompareRequest) => request<BakeOff>('POST', '/api/compare', req),
+  reproduce: (runs: number) => request<Reproduction>('GET', `/api/reproduce?runs=${encodeURIComponent(String(runs))}`),
   getPreset: (id: string) => request<Preset>('GET', `/api/presets/${encodeURIComponent(id)}`),
   listPresets: (q: string, limit = 20) =>
     request<{ items: Omit<Preset, 'config'>[]; total: number }>('GET', `/api/presets?q=${encodeURIComponent(q)}&limit=${limit}&offset=0`),

@@ -68,6 +68,11 @@ export type CompareRequest = Omit<Schemas['CompareRequest'], 'config' | 'control
   controllers: (string | JsonObject)[];
 };
 export type ControllerChoice = Schemas['ControllerChoice'];
+/** GET /api/reproduce's answer: every MODEL.md §6 figure next to ours (server/analysis/src/reproduction). */
+export type Reproduction = Schemas['Reproduction'];
+export type ReproductionRow = Schemas['ReproductionRow'];
+/** A named gain set of the catalogue, with where its numbers come from (server/sim/src/control/gain_sets.rs). */
+export type GainSet = Schemas['GainSet'];
 
 export type GainSpec = Schemas['GainSpec'];
 export type ControllerInfo = Omit<Schemas['ControllerInfo'], 'options'> & { options: Setting[] };

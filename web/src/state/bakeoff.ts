@@ -91,6 +91,9 @@ export function statCell(s: Stats, digits: number): string {
 
 export interface BakeoffRow {
   controller: string;
+  /** The gain set flown (`default`, `seed-style`, `formula`, `custom`) and where it comes from — the server's words. */
+  gains: string;
+  gainsSource: string;
   rho: string;
   change: string;
   rms: string;
@@ -105,6 +108,8 @@ export function bakeoffRows(t: BakeOff): BakeoffRow[] {
   const best = Math.min(...t.results.map((r) => r.rho_rad.mean));
   return t.results.map((r: BakeOffResult, i) => ({
     controller: r.controller,
+    gains: r.gains,
+    gainsSource: r.gains_source,
     rho: statCell(r.rho_rad, 4),
     change: i === 0 ? 'reference' : `${r.rho_change_pct > 0 ? '+' : ''}${fmtNum(r.rho_change_pct, 3)} %`,
     rms: statCell(r.rho_rms, 4),

@@ -66,18 +66,22 @@ export class ComparePanel {
     if (!limits) return h('p.hint', {}, 'Loading the bake-off limits…');
     const cfg = this.app.store.config;
     const current = typeof cfg.controller?.kind === 'string' ? cfg.controller.kind : 'linear';
-    const kinds = this.app.controllers.filter((c) => c.role === 'aerobatic').map((c) => c.kind);
+    // Every aerobatic kind (its default gains) and each named alternative set (`kind:set`, GET /api/controllers `gain_sets`).
+    const kinds = this.app.controllers
+      .filter((c) => c.role === 'aerobatic')
+      .flatMap((c) => [c.kind, ...c.gain_sets.filter((g) => g.name !== 'default').map((g) => `${c.kind}:${g.name}`)]);
     const actuator = (cfg.plant?.actuator as JsonObject | undefined)?.kind;
     if (!this.plant) this.plant = typeof actuator === 'string' && limits.plants.includes(actuator) ? actuator : 'rotor';
     const mode = cfg.sensors?.mode;
     if (!this.sensors) this.sensors = typeof mode === 'string' && limits.sensors.includes(mode) ? mode : 'real';
     const boxes = kinds.map((k) => {
-      const box = h('input', { type: 'checkbox', id: `bake-ctrl-${k}`, value: k, checked: this.chosen.has(k) });
+      const id = `bake-ctrl-${k.replace(':', '-')}`;
+      const box = h('input', { type: 'checkbox', id, value: k, checked: this.chosen.has(k) });
       box.addEventListener('change', () => {
         if (box.checked) this.chosen.add(k);
         else this.chosen.delete(k);
       });
-      return h('label', { for: `bake-ctrl-${k}` }, box, ` ${k}${k === current ? ' (editor gains)' : ''}`);
+      return h('label', { for: id }, box, ` ${k}${k === current ? ' (editor gains)' : ''}`);
     });
     // The seed's range is the run's own (GET /api/settings `run`).
     const seedSetting = runSetting(this.app.settings, 'seed');
@@ -131,6 +135,7 @@ export class ComparePanel {
     } else {
       const t = s.table;
       const rows = bakeoffRows(t);
+      const sources = [...new Map(rows.map((r) => [`${r.controller} ${r.gains}`, r.gainsSource])).entries()];
       fill(
         this.bakeOut,
         h(
@@ -143,7 +148,7 @@ export class ComparePanel {
             h(
               'tr',
               {},
-              ['controller', 'ρ (2.75), rad', 'Δρ vs first', 'RMS ρ (4.49)', 'Θ max, deg', 'altitude lost, m', 'crashes'].map((c) => h('th', { scope: 'col' }, c)),
+              ['controller', 'gains', 'ρ (2.75), rad', 'Δρ vs first', 'RMS ρ (4.49)', 'Θ max, deg', 'altitude lost, m', 'crashes'].map((c) => h('th', { scope: 'col' }, c)),
             ),
           ),
           h(
@@ -154,6 +159,7 @@ export class ComparePanel {
                 'tr',
                 { 'data-controller': r.controller, 'data-best': r.best ? 'true' : null },
                 h('th', { scope: 'row' }, r.controller),
+                h('td.gains', { title: r.gainsSource }, r.gains),
                 h('td.num', {}, r.rho),
                 h('td.num', {}, r.change),
                 h('td.num', {}, r.rms),
@@ -164,6 +170,7 @@ export class ComparePanel {
             ),
           ),
         ),
+        h('ul.gain-sources', { id: 'bakeoff-gains' }, sources.map(([k, src]) => h('li', {}, h('strong', {}, k), `: ${src}`))),
       );
     }
   }
