@@ -12,7 +12,9 @@
 //!   ρ_bound (3.2));
 //! - [`compact`]: a run downsampled for plots and the live socket;
 //! - [`excitation`]: the persistent-excitation figures (4.50)–(4.52) of a run;
-//! - [`region`]: certified-region maps over two parameters of a configuration.
+//! - [`region`]: certified-region maps over two parameters of a configuration;
+//! - [`reproduction`]: the reproduction report — every figure of MODEL.md §6
+//!   next to ours, computed when it is asked for.
 //!
 //! Why a crate of its own rather than `aerobat-lmi` depending on
 //! `aerobat-sim`: `aerobat-lmi` stays a pure numerics crate (SDPs, bounds,
@@ -26,4 +28,5 @@ pub mod compact;
 pub mod config;
 pub mod excitation;
 pub mod region;
+pub mod reproduction;
 pub mod sweep;

@@ -35,6 +35,8 @@ pub enum Command {
     Render(commands::render::RenderArgs),
     /// Print the server's OpenAPI 3 document (no server needed).
     Openapi(commands::openapi::OpenapiArgs),
+    /// Every seed figure of MODEL.md §6 next to ours (simulations, computed now).
+    Reproduce(commands::reproduce::ReproduceArgs),
 }
 
 /// Entry point used by `main`.
@@ -70,5 +72,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Region(a) => commands::region::run(&a),
         Command::Render(a) => commands::render::run(&a),
         Command::Openapi(a) => commands::openapi::run(&a),
+        Command::Reproduce(a) => commands::reproduce::run(&a),
     }
 }

@@ -274,6 +274,24 @@ fn compare_prints_the_bakeoff_table() {
     assert_eq!(v["kind"], "simulation");
     assert_eq!(v["results"].as_array().unwrap().len(), 2);
     assert_eq!(v["seeds"], serde_json::json!([1, 2]));
+    assert_eq!(v["results"][0]["gains"], "default");
+    // A named gain set, and the table says where each row's gains come from.
+    let o = aerobat()
+        .args([
+            "compare",
+            "--maneuver",
+            "assets/presets/cobra.json",
+            "--controllers",
+            "linear,linear:seed-style",
+            "--runs",
+            "1",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let table = String::from_utf8_lossy(&o.stdout);
+    assert!(table.contains("linear seed-style: seed-style: hand-picked"), "{table}");
+    assert!(table.contains("linear default: tuned by the docs/adaptive.md §8 method"), "{table}");
 }
 
 #[test]

@@ -10,6 +10,7 @@ pub mod openapi;
 pub mod region;
 pub mod region_png;
 pub mod render;
+pub mod reproduce;
 pub mod serve;
 pub mod simulate;
 pub mod sweep;

@@ -162,12 +162,22 @@ pub struct CompareLimits {
     pub sensors: Vec<&'static str>,
 }
 
+/// The reproduction report's request limits (`GET /api/reproduce`).
+#[derive(Debug, Serialize, ToSchema)]
+pub struct ReproduceLimits {
+    /// Most seeds per stochastic figure.
+    pub max_runs: u32,
+    /// Seeds per stochastic figure when the request names none.
+    pub default_runs: u32,
+}
+
 /// `GET /api/settings`: every run setting outside the controllers' gains.
 #[derive(Debug, Serialize, ToSchema)]
 pub struct SettingsBody {
     #[serde(flatten)]
     pub catalog: SettingsCatalog,
     pub compare: CompareLimits,
+    pub reproduce: ReproduceLimits,
 }
 
 /// Every plant, actuator, sensor, flight-plan and loop-rate setting with its
@@ -190,6 +200,10 @@ pub async fn settings(ApiQuery(q): ApiQuery<SettingsQuery>) -> ApiResult<Json<Se
                 .map(|k| k.value)
                 .collect(),
             sensors: vec!["ideal", "real"],
+        },
+        reproduce: ReproduceLimits {
+            max_runs: aerobat_analysis::reproduction::MAX_RUNS,
+            default_runs: super::reproduce::DEFAULT_RUNS,
         },
     }))
 }

@@ -8,6 +8,7 @@ pub mod maneuvers;
 pub mod presets;
 pub mod region;
 pub mod render;
+pub mod reproduce;
 pub mod simulate;
 pub mod sweeps;
 
@@ -30,5 +31,6 @@ pub fn router() -> OpenApiRouter<AppState> {
         .merge(region::router())
         .merge(sweeps::router())
         .merge(render::router())
+        .merge(reproduce::router())
         .merge(super::live::router())
 }
