@@ -24,7 +24,8 @@ async fn reproduce_answers_one_labelled_row_per_seed_figure() {
     assert_eq!(ids, want);
     for r in rows {
         assert!(
-            ["flight experiment", "simulation", "vehicle data"].contains(&r["seed_kind"].as_str().unwrap()),
+            ["flight experiment", "simulation", "vehicle data"]
+                .contains(&r["seed_kind"].as_str().unwrap()),
             "{r}"
         );
         assert!(
@@ -38,7 +39,10 @@ async fn reproduce_answers_one_labelled_row_per_seed_figure() {
         assert!(!r["conditions"].as_str().unwrap().is_empty(), "{r}");
     }
     // The seed's Chapter 4.3 triple flip is a flight experiment, ours a simulation.
-    let t = rows.iter().find(|r| r["id"] == "ch4.triple.linear").unwrap();
+    let t = rows
+        .iter()
+        .find(|r| r["id"] == "ch4.triple.linear")
+        .unwrap();
     assert_eq!(t["seed_kind"], "flight experiment");
     assert_eq!(t["ours_kind"], "simulation");
     assert_eq!(t["seed"], 0.9391);
@@ -69,8 +73,19 @@ async fn bake_off_rows_name_their_gain_set_and_source() {
     let r = v["results"].as_array().unwrap();
     let sets: Vec<&str> = r.iter().map(|x| x["gains"].as_str().unwrap()).collect();
     assert_eq!(sets, ["default", "seed-style", "formula"]);
-    assert!(r[0]["gains_source"].as_str().unwrap().contains("§8"), "{}", r[0]);
-    assert!(r[1]["gains_source"].as_str().unwrap().starts_with("seed-style"), "{}", r[1]);
+    assert!(
+        r[0]["gains_source"].as_str().unwrap().contains("§8"),
+        "{}",
+        r[0]
+    );
+    assert!(
+        r[1]["gains_source"]
+            .as_str()
+            .unwrap()
+            .starts_with("seed-style"),
+        "{}",
+        r[1]
+    );
     // Hand-written gains are "custom".
     let mut custom = serde_json::to_value(aerobat_sim::control::LinearGains::seed_style(
         &aerobat_sim::vehicle::builtin("crazyflie2").unwrap(),
@@ -83,7 +98,11 @@ async fn bake_off_rows_name_their_gain_set_and_source() {
     assert_eq!(a.status, 200, "{}", String::from_utf8_lossy(&a.body));
     assert_eq!(a.json()["results"][0]["gains"], "custom");
     // An unknown set is refused naming the entry.
-    let body = json!({"config": quick_config(), "controllers": ["linear", "linear:best"], "runs": 1});
-    let e = error_of(&call_json(&app, "POST", "/api/compare", &body, &[]).await, 422);
+    let body =
+        json!({"config": quick_config(), "controllers": ["linear", "linear:best"], "runs": 1});
+    let e = error_of(
+        &call_json(&app, "POST", "/api/compare", &body, &[]).await,
+        422,
+    );
     assert_eq!(e["field"], "controllers[1]", "{e}");
 }

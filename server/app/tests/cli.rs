@@ -290,8 +290,14 @@ fn compare_prints_the_bakeoff_table() {
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let table = String::from_utf8_lossy(&o.stdout);
-    assert!(table.contains("linear seed-style: seed-style: hand-picked"), "{table}");
-    assert!(table.contains("linear default: tuned by the docs/adaptive.md §8 method"), "{table}");
+    assert!(
+        table.contains("linear seed-style: seed-style: hand-picked"),
+        "{table}"
+    );
+    assert!(
+        table.contains("linear default: tuned by the docs/adaptive.md §8 method"),
+        "{table}"
+    );
 }
 
 #[test]

@@ -28,7 +28,13 @@ fn the_checked_in_reproduction_report_is_current() {
     let doc = std::fs::read_to_string(path).unwrap();
     let runs = recorded_runs(&doc);
     let o = aerobat()
-        .args(["reproduce", "--runs", &runs.to_string(), "--summary", "markdown"])
+        .args([
+            "reproduce",
+            "--runs",
+            &runs.to_string(),
+            "--summary",
+            "markdown",
+        ])
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -43,7 +49,10 @@ fn the_checked_in_reproduction_report_is_current() {
 #[test]
 fn bad_runs_exit_2_naming_the_option() {
     for bad in ["0", "21"] {
-        let o = aerobat().args(["reproduce", "--runs", bad]).output().unwrap();
+        let o = aerobat()
+            .args(["reproduce", "--runs", bad])
+            .output()
+            .unwrap();
         assert_eq!(o.status.code(), Some(2));
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(err.contains("--runs") && err.contains("1 to 20"), "{err}");

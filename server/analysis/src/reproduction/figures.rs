@@ -72,7 +72,10 @@ pub fn parse_figures(text: &str) -> Result<Vec<SeedFigure>, String> {
         match (&f.reference, f.check) {
             (Some(r), Check::VsReference) => {
                 let Some(g) = figs.iter().find(|g| &g.id == r) else {
-                    return Err(format!("figure {:?}: reference {r:?} is not a figure", f.id));
+                    return Err(format!(
+                        "figure {:?}: reference {r:?} is not a figure",
+                        f.id
+                    ));
                 };
                 if g.group != f.group {
                     return Err(format!(
@@ -88,7 +91,10 @@ pub fn parse_figures(text: &str) -> Result<Vec<SeedFigure>, String> {
                 }
             }
             (None, Check::VsReference) => {
-                return Err(format!("figure {:?}: check vs_reference needs a reference", f.id));
+                return Err(format!(
+                    "figure {:?}: check vs_reference needs a reference",
+                    f.id
+                ));
             }
             (Some(_), _) => {
                 return Err(format!(
@@ -97,7 +103,10 @@ pub fn parse_figures(text: &str) -> Result<Vec<SeedFigure>, String> {
                 ));
             }
             (None, Check::Sign) if f.seed.is_none() => {
-                return Err(format!("figure {:?}: check sign needs the seed's number", f.id));
+                return Err(format!(
+                    "figure {:?}: check sign needs the seed's number",
+                    f.id
+                ));
             }
             _ => {}
         }

@@ -104,9 +104,20 @@ pub fn ordering(
         },
         Check::Sign => match (value, f.seed) {
             (Some(o), Some(s)) if sign(s) != 0 => {
-                let basis = if s < 0.0 { "below 0 (a reduction)" } else { "above 0 (an increase)" };
+                let basis = if s < 0.0 {
+                    "below 0 (a reduction)"
+                } else {
+                    "above 0 (an increase)"
+                };
                 let holds = sign(o) == sign(s);
-                (if holds { Ordering::Holds } else { Ordering::Fails }, basis.into())
+                (
+                    if holds {
+                        Ordering::Holds
+                    } else {
+                        Ordering::Fails
+                    },
+                    basis.into(),
+                )
             }
             _ => (Ordering::Undecided, "sign".into()),
         },
@@ -122,7 +133,14 @@ pub fn ordering(
             match (value, r_ours.and_then(|o| o.value)) {
                 (Some(o), Some(ro)) if want != 0 => {
                     let holds = sign(o - ro) == want;
-                    (if holds { Ordering::Holds } else { Ordering::Fails }, basis)
+                    (
+                        if holds {
+                            Ordering::Holds
+                        } else {
+                            Ordering::Fails
+                        },
+                        basis,
+                    )
                 }
                 _ => (Ordering::Undecided, basis),
             }
@@ -200,7 +218,9 @@ pub fn reproduce(runs: u32) -> FieldResult<Reproduction> {
 
 fn num(x: Option<f64>) -> String {
     match x {
-        Some(v) if v.is_finite() && (v.abs() >= 1e4 || (v != 0.0 && v.abs() < 1e-3)) => format!("{v:.3e}"),
+        Some(v) if v.is_finite() && (v.abs() >= 1e4 || (v != 0.0 && v.abs() < 1e-3)) => {
+            format!("{v:.3e}")
+        }
         Some(v) if v.is_finite() => format!("{v:.4}"),
         Some(v) => format!("{v}"),
         None => "—".into(),
@@ -250,8 +270,16 @@ pub fn to_markdown(r: &Reproduction) -> String {
             esc(&row.conditions),
         ));
     }
-    let holds = r.rows.iter().filter(|x| x.ordering == Ordering::Holds).count();
-    let fails = r.rows.iter().filter(|x| x.ordering == Ordering::Fails).count();
+    let holds = r
+        .rows
+        .iter()
+        .filter(|x| x.ordering == Ordering::Holds)
+        .count();
+    let fails = r
+        .rows
+        .iter()
+        .filter(|x| x.ordering == Ordering::Fails)
+        .count();
     s.push_str(&format!(
         "\nOrderings: {holds} hold, {fails} fail, {} undecided, of {} rows ({} references or inputs).\n",
         r.rows.iter().filter(|x| x.ordering == Ordering::Undecided).count(),
@@ -285,7 +313,10 @@ pub fn to_table(r: &Reproduction) -> String {
     }
     s.push_str("conditions:\n");
     for row in &r.rows {
-        s.push_str(&format!("  {}: {} [{}]\n", row.id, row.conditions, row.ordering_basis));
+        s.push_str(&format!(
+            "  {}: {} [{}]\n",
+            row.id, row.conditions, row.ordering_basis
+        ));
     }
     s
 }
@@ -339,8 +370,20 @@ mod tests {
         ours.insert("c".to_string(), val(0.15));
         ours.insert("d".to_string(), val(-80.0));
         ours.insert("e".to_string(), val(3.0));
-        ours.insert("f".to_string(), Ours { claim: Some(true), ..val(1.0) });
-        ours.insert("g".to_string(), Ours { claim: Some(false), ..val(1.0) });
+        ours.insert(
+            "f".to_string(),
+            Ours {
+                claim: Some(true),
+                ..val(1.0)
+            },
+        );
+        ours.insert(
+            "g".to_string(),
+            Ours {
+                claim: Some(false),
+                ..val(1.0)
+            },
+        );
         let r = rows(&figs, &ours);
         let flag = |id: &str| r.iter().find(|x| x.id == id).map(|x| x.ordering);
         assert_eq!(flag("a"), Some(Ordering::Reference));

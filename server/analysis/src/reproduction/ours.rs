@@ -8,7 +8,9 @@ use std::collections::HashMap;
 
 use aerobat_lmi::{Grid, Method, solve_subproblem};
 use aerobat_sim::control::{ControllerConfig, LinearGains, choose, provenance};
-use aerobat_sim::{ActuatorConfig, FieldError, FieldResult, Metrics, RunConfig, SensorMode, simulate};
+use aerobat_sim::{
+    ActuatorConfig, FieldError, FieldResult, Metrics, RunConfig, SensorMode, simulate,
+};
 
 use super::figures::SeedFigure;
 use crate::sweep::SimulateHook;
@@ -125,7 +127,9 @@ fn six_flips(out: &mut HashMap<String, Ours>) -> FieldResult<()> {
     let mut worst: f64 = 0.0;
     let mut crashes = 0;
     let mut label = String::new();
-    for p in ["flip1-b1", "flip2-b1", "flip3-b1", "flip1-45", "flip2-45", "flip3-45"] {
+    for p in [
+        "flip1-b1", "flip2-b1", "flip3-b1", "flip1-45", "flip2-45", "flip3-45",
+    ] {
         let cfg = on(preset(p)?, "ideal", SensorMode::Ideal)?;
         let v = cfg.vehicle.resolve()?;
         let c = choose("linear", &v, "controller")?;
@@ -170,10 +174,16 @@ fn consecutive(out: &mut HashMap<String, Ours>, runs: u32) -> FieldResult<()> {
             "preset flip3-b1 (Crazyflie 1.0) ×{FLIPS} in a row, rotor plant, real sensors, {}, seeds 1–{seeds}; {crashed}/{seeds} runs crashed",
             gains_label(&c, &cfg)
         );
-        out.insert(format!("ch2.consecutive.{kind}.flips"), sim(done, cond.clone()));
+        out.insert(
+            format!("ch2.consecutive.{kind}.flips"),
+            sim(done, cond.clone()),
+        );
         out.insert(
             format!("ch2.consecutive.{kind}.pfm"),
-            sim(mean(ms.iter().map(|m| m.rho_rad)), format!("{cond}; mean over the flips flown")),
+            sim(
+                mean(ms.iter().map(|m| m.rho_rad)),
+                format!("{cond}; mean over the flips flown"),
+            ),
         );
     }
     Ok(())
@@ -182,8 +192,10 @@ fn consecutive(out: &mut HashMap<String, Ours>, runs: u32) -> FieldResult<()> {
 /// Chapter 3.2: the optimizer (3.8) on the shipped Table 3.1 slice, its
 /// optimal points flown; the best point against the seed-style gains.
 fn chapter3(out: &mut HashMap<String, Ours>, runs: u32) -> FieldResult<()> {
-    let grid = Grid::from_toml_str(include_str!("../../../../assets/grids/table-3-1-slice.toml"))
-        .map_err(|e| FieldError::new("grid", "table-3-1-slice", e.to_string()))?;
+    let grid = Grid::from_toml_str(include_str!(
+        "../../../../assets/grids/table-3-1-slice.toml"
+    ))
+    .map_err(|e| FieldError::new("grid", "table-3-1-slice", e.to_string()))?;
     let mut base = on(preset("flip3-b1")?, "ideal", SensorMode::Ideal)?;
     base.seed = 1;
     let hook = SimulateHook::new(base.clone(), false);
@@ -193,8 +205,13 @@ fn chapter3(out: &mut HashMap<String, Ours>, runs: u32) -> FieldResult<()> {
     let mut index = 0;
     while index < grid.len() {
         let point = grid.point(index);
-        let sol = solve_subproblem(&grid.file.plant, &point, &grid.file.subproblem, Method::CharnesCooper)
-            .map_err(|e| FieldError::new("grid", index, e.to_string()))?;
+        let sol = solve_subproblem(
+            &grid.file.plant,
+            &point,
+            &grid.file.subproblem,
+            Method::CharnesCooper,
+        )
+        .map_err(|e| FieldError::new("grid", index, e.to_string()))?;
         if let (Some(kp), Some(rh), Some(f0)) = (sol.k_p, sol.rhos, sol.f0) {
             let run = simulate(&hook.config_for(&point, kp))?;
             if !run.metrics.crashed && run.metrics.rho_rad.is_finite() {
@@ -232,7 +249,10 @@ fn chapter3(out: &mut HashMap<String, Ours>, runs: u32) -> FieldResult<()> {
     let fl = format!("flip3-b1 (Crazyflie 1.0), rotor plant, real sensors, seeds 1–{runs}");
     out.insert(
         "ch3.heuristic.pfm".into(),
-        sim(mean(h.iter().map(|m| m.rho_rad)), format!("{fl}, linear (seed-style gains)")),
+        sim(
+            mean(h.iter().map(|m| m.rho_rad)),
+            format!("{fl}, linear (seed-style gains)"),
+        ),
     );
     if let Some((f0, point, kp)) = best {
         let c = ControllerConfig::Linear(LinearGains {
@@ -257,7 +277,11 @@ fn chapter3(out: &mut HashMap<String, Ours>, runs: u32) -> FieldResult<()> {
 
 /// Chapters 4.3 and 5.3: the three Chapter 4 maneuvers, every design.
 fn chapters_4_5(out: &mut HashMap<String, Ours>, runs: u32) -> FieldResult<()> {
-    for (preset_name, key) in [("triple-flip", "triple"), ("cobra", "cobra"), ("mixed-flip", "mixed")] {
+    for (preset_name, key) in [
+        ("triple-flip", "triple"),
+        ("cobra", "cobra"),
+        ("mixed-flip", "mixed"),
+    ] {
         let cfg = on(preset(preset_name)?, "rotor", SensorMode::Real)?;
         let v = cfg.vehicle.resolve()?;
         let mut by: HashMap<&str, (Vec<Metrics>, String)> = HashMap::new();
@@ -274,20 +298,36 @@ fn chapters_4_5(out: &mut HashMap<String, Ours>, runs: u32) -> FieldResult<()> {
         let discrete = |kind: &str| mean(by[kind].0.iter().map(|m| m.rho_discrete_rad));
         let rms = |kind: &str| mean(by[kind].0.iter().map(|m| m.rho_rms));
         for kind in ["linear", "lyapunov", "modular"] {
-            out.insert(format!("ch5.{key}.{kind}"), sim(discrete(kind), cond(kind, "mean of (4.48)")));
+            out.insert(
+                format!("ch5.{key}.{kind}"),
+                sim(discrete(kind), cond(kind, "mean of (4.48)")),
+            );
         }
         for kind in ["linear", "adaptive"] {
-            out.insert(format!("ch4.maneuvers.{key}.{kind}"), sim(rms(kind), cond(kind, "mean of (4.49)")));
+            out.insert(
+                format!("ch4.maneuvers.{key}.{kind}"),
+                sim(rms(kind), cond(kind, "mean of (4.49)")),
+            );
         }
         if key == "triple" {
             for kind in ["linear", "backstepping", "adaptive"] {
-                out.insert(format!("ch4.triple.{kind}"), sim(discrete(kind), cond(kind, "mean of (4.48)")));
+                out.insert(
+                    format!("ch4.triple.{kind}"),
+                    sim(discrete(kind), cond(kind, "mean of (4.48)")),
+                );
             }
             for kind in ["backstepping", "adaptive"] {
                 let pct = 100.0 * (discrete(kind) - discrete("linear")) / discrete("linear");
                 out.insert(
                     format!("ch4.average.{kind}"),
-                    sim(pct, format!("{} against {}", cond(kind, "means of (4.48)"), by["linear"].1)),
+                    sim(
+                        pct,
+                        format!(
+                            "{} against {}",
+                            cond(kind, "means of (4.48)"),
+                            by["linear"].1
+                        ),
+                    ),
                 );
             }
         }
@@ -307,10 +347,16 @@ fn vehicles(out: &mut HashMap<String, Ours>) -> FieldResult<()> {
         out.insert(format!("vehicle.{key}.mass"), input(v.mass_kg, "mass"));
         out.insert(
             format!("vehicle.{key}.thrust-to-weight"),
-            input(v.max_thrust_n(9.8) / (v.mass_kg * 9.8), "4 rotors' maximum thrust / weight at g = 9.8 m/s²"),
+            input(
+                v.max_thrust_n(9.8) / (v.mass_kg * 9.8),
+                "4 rotors' maximum thrust / weight at g = 9.8 m/s²",
+            ),
         );
         if key == "cf2" {
-            out.insert(format!("vehicle.{key}.control-rate"), input(v.control_rate_hz, "control rate"));
+            out.insert(
+                format!("vehicle.{key}.control-rate"),
+                input(v.control_rate_hz, "control rate"),
+            );
         }
     }
     Ok(())

@@ -57,7 +57,8 @@ pub fn run(a: &CompareArgs) -> Result<(), CliError> {
         .map(str::trim)
         .filter(|s| !s.is_empty())
     {
-        let c = choose(kind, &vehicle, "--controllers").map_err(|e| CliError::Input(e.to_string()))?;
+        let c =
+            choose(kind, &vehicle, "--controllers").map_err(|e| CliError::Input(e.to_string()))?;
         controllers.push(c);
     }
     let table = bake_off(&cfg, &controllers, a.runs, a.seed)
@@ -122,7 +123,10 @@ pub fn format_table(t: &BakeOff) -> String {
         let key = (r.controller.as_str(), r.gains.as_str());
         if !seen.contains(&key) {
             seen.push(key);
-            s.push_str(&format!("  {} {}: {}\n", r.controller, r.gains, r.gains_source));
+            s.push_str(&format!(
+                "  {} {}: {}\n",
+                r.controller, r.gains, r.gains_source
+            ));
         }
     }
     s

@@ -156,9 +156,6 @@ mod tests {
         assert!(choose("pid", &v, "controllers").is_err());
         let mut g = LinearGains::default_for(&v);
         g.k_p[0] *= 1.01;
-        assert_eq!(
-            provenance(&ControllerConfig::Linear(g), &v).0,
-            CUSTOM_SET
-        );
+        assert_eq!(provenance(&ControllerConfig::Linear(g), &v).0, CUSTOM_SET);
     }
 }

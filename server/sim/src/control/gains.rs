@@ -198,7 +198,11 @@ pub fn controller_catalog(v: &Vehicle, gravity_m_s2: f64) -> Vec<ControllerInfo>
     ));
     let sets = gain_sets(v);
     for info in &mut out {
-        info.gain_sets = sets.iter().filter(|s| s.kind == info.kind).cloned().collect();
+        info.gain_sets = sets
+            .iter()
+            .filter(|s| s.kind == info.kind)
+            .cloned()
+            .collect();
     }
     out
 }

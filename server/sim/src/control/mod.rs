@@ -24,7 +24,9 @@ mod torque_observer;
 
 pub use adaptive::{AdaptiveController, AdaptiveGains};
 pub use backstepping::{BacksteppingController, BacksteppingGains};
-pub use gain_sets::{CUSTOM_SET, DEFAULT_SET, GainSet, choose, default_source, gain_sets, provenance};
+pub use gain_sets::{
+    CUSTOM_SET, DEFAULT_SET, GainSet, choose, default_source, gain_sets, provenance,
+};
 pub use gains::{ControllerInfo, GainSpec, controller_catalog};
 pub use geometric::{GeometricController, GeometricGains};
 pub use linear::{LinearController, LinearGains};
