@@ -139,10 +139,57 @@ fn bench_grid_slice(c: &mut Criterion) {
     g.finish();
 }
 
+/// A fixed slice of Table 3.1 along the split axis: every `k_I` combination
+/// (6,859 points) at `λ = 150` 1/s, `γ = 170` 1/s, 2 threads, with the
+/// component split (the default: the 19 points that differ only in `k_I,1`
+/// share one SDP where they can) and with one SDP per point.
+fn bench_split_slice(c: &mut Criterion) {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/grids/table-3-1.toml");
+    let Ok(text) = std::fs::read_to_string(&path) else {
+        eprintln!("grid file missing: {}", path.display());
+        return;
+    };
+    let text = text
+        .replace(
+            "lambda_per_s = { start = 30.0, stop = 330.0, step = 30.0 }",
+            "lambda_per_s = { values = [150.0] }",
+        )
+        .replace(
+            "gamma_per_s = { start = 110.0, stop = 230.0, step = 10.0 }",
+            "gamma_per_s = { values = [170.0] }",
+        );
+    let Ok(grid) = Grid::from_toml_str(&text) else {
+        eprintln!("grid slice does not parse");
+        return;
+    };
+    let out = std::env::temp_dir().join(format!("aerobat-lmi-split-{}.csv", std::process::id()));
+    let mut g = c.benchmark_group("grid_split_slice");
+    g.sample_size(10);
+    g.throughput(criterion::Throughput::Elements(grid.len()));
+    for split in [true, false] {
+        let opts = SweepOptions {
+            threads: 2,
+            split,
+            ..SweepOptions::default()
+        };
+        let name = if split { "split" } else { "one_sdp_per_point" };
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let _ = std::fs::remove_file(&out);
+                run_sweep(&grid, &out, &opts, None, &mut |_| {})
+            })
+        });
+    }
+    g.finish();
+    let _ = std::fs::remove_file(&out);
+}
+
 criterion_group!(
     benches,
     bench_certificate,
     bench_subproblem,
-    bench_grid_slice
+    bench_grid_slice,
+    bench_split_slice
 );
 criterion_main!(benches);

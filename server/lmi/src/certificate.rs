@@ -230,6 +230,7 @@ pub(crate) fn certify_data(data: &Data, k_p: [f64; 3], settings: &CertifySetting
         b_s: None,
         rho1_min: margins.inertia_kg_m2 * SCALE,
         rho3_min: margins.rate_kg_m2_s * SCALE,
+        drop_axis: None,
     };
     let ratio = match settings.objective {
         CertificateObjective::MaxDecay => Ratio { w1: 0.0, w3: 1.0 },

@@ -64,6 +64,10 @@ pub(crate) struct Formulation<'a> {
     /// Scaled strict lower bound on `ρ3` (strictness of (2.41)–(2.43), and
     /// the optional guaranteed-decay floor of (3.8)).
     pub rho3_min: f64,
+    /// Leave out every entry of this axis: the relaxation of the sweep's
+    /// component split (see `optimizer::split_axis`). `None` in every
+    /// certificate.
+    pub drop_axis: Option<usize>,
 }
 
 /// Weights of the denominator of `ρ2 / (w1 ρ1 + w3 ρ3)`.
@@ -166,6 +170,21 @@ impl Formulation<'_> {
     pub(crate) fn build(&self, form: Form) -> Program {
         let d = self.data;
         let mut p = Program::new(self.n_vars());
+        // the 3×3 blocks lose row/column `a`, the coupling block `a` and `3 + a`
+        let dropped: Vec<usize> = self.drop_axis.into_iter().collect();
+        let dropped6: Vec<usize> = self
+            .drop_axis
+            .into_iter()
+            .flat_map(|a| [a, 3 + a])
+            .collect();
+        let lmi = |p: &mut Program, mut m: SymAffine| {
+            if m.dim() == 6 {
+                m.drop_indices(&dropped6);
+            } else {
+                m.drop_indices(&dropped);
+            }
+            p.add_lmi(&m);
+        };
         // τ ≥ 0, or τ = 1.
         match form {
             Form::Homogeneous(r) => {
@@ -191,7 +210,7 @@ impl Formulation<'_> {
             let mut m = SymAffine::new(3);
             m.add_sym_var(0, P_BASE, 0.5, &d.mask);
             m.add_identity_var(R1, -1.0);
-            p.add_lmi(&m);
+            lmi(&mut p, m);
             p.add_ge0(0.0, &[(TAU, 0.5 * d.j_min()), (R1, -1.0)]);
             p.add_ge0(0.0, &[(R1, 1.0), (TAU, -self.rho1_min)]);
         }
@@ -199,17 +218,17 @@ impl Formulation<'_> {
         let mut m = SymAffine::new(3);
         m.add_sym_var(0, P_BASE, -0.5, &d.mask);
         m.add_identity_var(R2, 1.0);
-        p.add_lmi(&m);
+        lmi(&mut p, m);
         p.add_ge0(0.0, &[(R2, 1.0), (TAU, -0.5 * d.j_max())]);
         // Coupling (2.37), with (2.43) folded in.
-        p.add_lmi(&self.coupling(true));
+        lmi(&mut p, self.coupling(true));
         // (2.41), (2.42) with the ρ3 epigraph (2.61).
         let mut m = SymAffine::new(3);
         self.a_e_block(&mut m, Some(d.omega_lo));
-        p.add_lmi(&m);
+        lmi(&mut p, m);
         let mut m = SymAffine::new(3);
         self.a_e_block(&mut m, None);
-        p.add_lmi(&m);
+        lmi(&mut p, m);
         p.add_ge0(0.0, &[(R3, 1.0), (TAU, -self.rho3_min)]);
         // (3.8): ρ2 − b_s ρ1 ≤ 0.
         if let Some(b_s) = self.b_s {
@@ -259,6 +278,7 @@ pub(crate) fn margin_program(
         b_s: None,
         rho1_min: 0.0,
         rho3_min: 0.0,
+        drop_axis: None,
     };
     let t = R1;
     let mut p = Program::new(BZ_BASE + 6);

@@ -307,6 +307,17 @@ impl Grid {
         }
     }
 
+    /// Index step between two points that differ only by one step of
+    /// `k_I,axis` (see [`Grid::coords`] for the order).
+    pub fn k_i_stride(&self, axis: usize) -> u64 {
+        let (nk, nl, ng) = (
+            self.k_i.len() as u64,
+            self.lambda.len() as u64,
+            self.gamma.len() as u64,
+        );
+        ng * nl * nk.pow(2 - axis.min(2) as u32)
+    }
+
     /// The gains of point `index`.
     pub fn point(&self, index: u64) -> GainPoint {
         let c = self.coords(index);

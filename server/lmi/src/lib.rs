@@ -43,7 +43,8 @@ pub use merge::{
 };
 pub use model::{CertificateInput, SCALE, flip_jacobian, flip_jacobian_sym};
 pub use optimizer::{
-    GainPoint, Method, Plant, PointStatus, SubproblemSettings, SubproblemSolution, solve_subproblem,
+    GainPoint, Method, Plant, PointStatus, SplitGroup, SubproblemSettings, SubproblemSolution,
+    solve_subproblem, split_axis,
 };
 pub use parquet_out::{
     ColumnData, ColumnKind, csv_to_parquet, read_parquet, write_parquet, write_table,

@@ -27,8 +27,11 @@
 
 use crate::certificate::{Rhos, read_candidate};
 use crate::error::{LmiError, LmiResult};
-use crate::formulation::{Form, Formulation, KpMode, OmegaMode, R1, R2, R3, Ratio};
+use crate::formulation::{
+    BE_BASE, Form, Formulation, KpMode, OmegaMode, P_BASE, R1, R2, R3, Ratio, TAU,
+};
 use crate::model::{Data, SCALE, arr3};
+use crate::sdp::sym_var;
 use crate::verify::{Margins, Verification, check};
 use serde::{Deserialize, Serialize};
 
@@ -344,50 +347,14 @@ pub fn solve_subproblem(
             0,
         ));
     }
-    let cap = settings.k_p_cap(point.k_i);
-    let k_p = if settings.k_p_free {
-        KpMode::Free {
-            lo: settings.k_p_min.map(|k| k * SCALE),
-            hi: settings.k_p_max.map(|k| k * SCALE),
-            e_omega: settings.e_omega_max_rad_s,
-            torque_cap: [0, 1, 2].map(|i| {
-                (settings.tau_max_n_m[i] - settings.e_alpha_max_rad_s2 * point.k_i[i]) * SCALE
-            }),
-        }
-    } else {
-        KpMode::Fixed(cap.map(|k| k * SCALE))
-    };
-    let omega = if settings.omega_free {
-        OmegaMode::Free {
-            lo: settings.omega_max_lo_rad_s,
-            hi: settings.omega_max_hi_rad_s,
-        }
-    } else {
-        OmegaMode::Fixed
-    };
-    let f = Formulation {
-        data: &data,
-        k_p,
-        omega,
-        // a hair inside b_s and above the ρ3 floor (1e-4 relative: the
-        // coupling repair of `verify::check` takes up to ~1e-5 of ρ3 off),
-        // so the verified values still meet them
-        b_s: Some(settings.b_s * (1.0 - 1e-7)),
-        rho1_min: settings.margins.inertia_kg_m2 * SCALE,
-        rho3_min: settings
-            .margins
-            .rate_kg_m2_s
-            .max(settings.rho3_min_kg_m2_s * (1.0 + 1e-4))
-            * SCALE,
-    };
+    let f = subproblem_formulation(&data, point, settings, None);
     let ratio = Ratio {
         w1: 1.0,
         w3: settings.gamma0_s,
     };
     match method {
         Method::CharnesCooper => {
-            let prog = f.build(Form::Homogeneous(ratio));
-            let out = prog.solve();
+            let out = f.build(Form::Homogeneous(ratio)).solve();
             if out.infeasible() {
                 return Ok(SubproblemSolution::empty(PointStatus::Infeasible, None, 1));
             }
@@ -471,6 +438,236 @@ pub fn solve_subproblem(
                 )),
             }
         }
+    }
+}
+
+/// The axis the sweep splits off, if sub-problem (3.8) allows it exactly
+/// (see [`SplitGroup`]): an axis that is a component of its own in
+/// `Data::mask` (for a flip about a body axis, that axis), with the
+/// production method (one Charnes–Cooper SDP, `k_P` at its cap, `ω_max`
+/// fixed). `None` for an oblique flip axis (one component), the bisection
+/// oracle and the free-`k_P`/free-`ω_max` variants.
+pub fn split_axis(plant: &Plant, settings: &SubproblemSettings, method: Method) -> Option<usize> {
+    if method != Method::CharnesCooper || settings.k_p_free || settings.omega_free {
+        return None;
+    }
+    // the pattern depends on J and the axis only; the gains here are placeholders
+    let data = Data::new(
+        plant.inertia_kg_m2,
+        plant.flip_axis,
+        [1e-5; 3],
+        1.0,
+        1.0,
+        plant.omega_min_rad_s,
+        settings.omega_max_hi_rad_s,
+    )
+    .ok()?;
+    (0..3).find(|&a| (0..3).all(|b| b == a || !data.mask[a][b]) && data.s[a][a] == 0.0)
+}
+
+/// The points of a grid that differ only in `k_I,a` of the split axis `a`
+/// ([`split_axis`]), solved from one shared SDP — exactly.
+///
+/// With `J`, `K_P`, `K_I` diagonal and the unknowns restricted to the block
+/// pattern of `Data::mask`, every LMI of (3.8) splits into axis `a`'s part
+/// and the other axes' part; the two share only `ρ1, ρ2, ρ3` (and `τ`). Axis
+/// `a`'s part is, with `p = (P_z)_aa` and `e = (B_e)_aa`: `2ρ1 ≤ p ≤ 2ρ2`
+/// ((2.59), (2.60)), `e ≤ k_P,a + λk_I,a − ρ3` ((2.41), (2.42): `D_f` has a
+/// zero diagonal) and the 2×2 block `[[λp − ρ3, −½(p c_a + γj_a)], [·, e]] ⪰ 0`
+/// of (2.37) with (2.43) folded in. The other part does not involve `k_I,a`.
+///
+/// The *relaxation* — (3.8) without axis `a`'s part — is solved once per
+/// group. Its optimum `ρ*` bounds the optimum of every point of the group
+/// from below, so wherever axis `a`'s part can be met at `ρ*` the two optima
+/// coincide; that test is closed-form: `e` at its largest value, the
+/// determinant of the 2×2 block is a concave quadratic in `p`, maximised on
+/// `[max(2ρ1, ρ3/λ), 2ρ2]` (as the pre-screen's diagonal test). The completed
+/// point goes through the same independent re-verification as any other
+/// (`finish`). A relaxation with no solution proves every point of the group
+/// infeasible. Any other case (axis `a`'s part fails at `ρ*`, the check
+/// fails, the solver stops) falls back to the point's own SDP.
+///
+/// The optimum `f0` is the one of the point's own SDP within the solver's
+/// tolerance; the split of a nearly flat optimum between `ρ2` and `ρ3` may
+/// differ from the one the point's own SDP lands on (docs/lmi.md).
+#[derive(Debug)]
+pub struct SplitGroup<'a> {
+    plant: &'a Plant,
+    settings: &'a SubproblemSettings,
+    axis: usize,
+    relaxed: Option<Relaxed>,
+}
+
+#[derive(Debug)]
+enum Relaxed {
+    Infeasible,
+    Unsolved,
+    /// The solution vector (homogenised).
+    Solved(Vec<f64>),
+}
+
+impl<'a> SplitGroup<'a> {
+    /// An empty group for split axis `axis` (from [`split_axis`]).
+    pub fn new(plant: &'a Plant, settings: &'a SubproblemSettings, axis: usize) -> Self {
+        Self {
+            plant,
+            settings,
+            axis,
+            relaxed: None,
+        }
+    }
+
+    /// Solves one point of the group: the same outcome as
+    /// `solve_subproblem(plant, point, settings, Method::CharnesCooper)`.
+    pub fn solve(&mut self, point: &GainPoint) -> LmiResult<SubproblemSolution> {
+        let (plant, settings) = (self.plant, self.settings);
+        settings.validate()?;
+        let data = Data::new(
+            plant.inertia_kg_m2,
+            plant.flip_axis,
+            point.k_i,
+            point.lambda_per_s,
+            point.gamma_per_s,
+            plant.omega_min_rad_s,
+            settings.omega_max_hi_rad_s,
+        )?;
+        if let (false, Err(why)) = (settings.no_prescreen, settings.prescreen(plant, point)) {
+            return Ok(SubproblemSolution::empty(
+                PointStatus::Screened,
+                Some(why),
+                0,
+            ));
+        }
+        let mut solves = 0;
+        let ratio = Ratio {
+            w1: 1.0,
+            w3: settings.gamma0_s,
+        };
+        let relaxed = self.relaxed.get_or_insert_with(|| {
+            solves = 1;
+            let f = subproblem_formulation(&data, point, settings, Some(self.axis));
+            let out = f.build(Form::Homogeneous(ratio)).solve();
+            if out.infeasible() {
+                Relaxed::Infeasible
+            } else if out.solved() {
+                Relaxed::Solved(out.x)
+            } else {
+                Relaxed::Unsolved
+            }
+        });
+        match relaxed {
+            Relaxed::Infeasible => {
+                return Ok(SubproblemSolution::empty(
+                    PointStatus::Infeasible,
+                    None,
+                    solves,
+                ));
+            }
+            Relaxed::Solved(x) => {
+                let f = subproblem_formulation(&data, point, settings, None);
+                if let Some(sol) = complete_axis(&f, settings, x, self.axis, solves)
+                    && sol.status == PointStatus::Optimal
+                {
+                    return Ok(sol);
+                }
+            }
+            Relaxed::Unsolved => {}
+        }
+        let mut sol = solve_subproblem(plant, point, settings, Method::CharnesCooper)?;
+        sol.sdp_solves += solves;
+        Ok(sol)
+    }
+}
+
+/// Fills axis `a`'s entries into a solution `x` of the relaxation (see
+/// [`SplitGroup`]) and verifies the result; `None` when axis `a`'s part
+/// cannot be met at the relaxation's `ρ`s.
+fn complete_axis(
+    f: &Formulation<'_>,
+    settings: &SubproblemSettings,
+    x: &[f64],
+    a: usize,
+    solves: u32,
+) -> Option<SubproblemSolution> {
+    let tau = x[TAU];
+    if !(tau.is_finite() && tau > 0.0) {
+        return None;
+    }
+    let (r1, r2, r3) = (x[R1] / tau, x[R2] / tau, x[R3] / tau);
+    let KpMode::Fixed(k_p) = &f.k_p else {
+        return None;
+    };
+    let d = f.data;
+    let l = d.lambda;
+    // (2.41), (2.42) on axis a: B_e,aa ≤ k_P,a + λk_I,a − ρ3, taken with equality
+    let e = k_p[a] + l * d.k_i[a] - r3;
+    let (c, k_inv) = (d.c[a], d.k_inv[a]);
+    let (lo, hi) = ((2.0 * r1).max(r3 / l), 2.0 * r2);
+    if !(e >= 0.0 && lo <= hi) {
+        return None;
+    }
+    // determinant of the 2×2 block of (2.37) on axis a, concave in p
+    let q = |p: f64| (l * p - r3) * e - 0.25 * (p * c + k_inv).powi(2);
+    let p = if c > 0.0 {
+        ((2.0 * l * e / c - k_inv) / c).clamp(lo, hi)
+    } else {
+        hi
+    };
+    // `is_nan` too: a NaN determinant fails the test
+    let det = q(p);
+    if det.is_nan() || det <= 0.0 {
+        return None;
+    }
+    let mut x = x.to_vec();
+    x[sym_var(P_BASE, a, a)] = p * tau;
+    x[sym_var(BE_BASE, a, a)] = e * tau;
+    Some(finish(f, settings, &x, true, solves))
+}
+
+/// The formulation of sub-problem (3.8) at one point, in scaled units;
+/// `drop_axis` leaves that axis out (the relaxation of [`SplitGroup`]).
+fn subproblem_formulation<'a>(
+    data: &'a Data,
+    point: &GainPoint,
+    settings: &SubproblemSettings,
+    drop_axis: Option<usize>,
+) -> Formulation<'a> {
+    let cap = settings.k_p_cap(point.k_i);
+    let k_p = if settings.k_p_free {
+        KpMode::Free {
+            lo: settings.k_p_min.map(|k| k * SCALE),
+            hi: settings.k_p_max.map(|k| k * SCALE),
+            e_omega: settings.e_omega_max_rad_s,
+            torque_cap: [0, 1, 2].map(|i| {
+                (settings.tau_max_n_m[i] - settings.e_alpha_max_rad_s2 * point.k_i[i]) * SCALE
+            }),
+        }
+    } else {
+        KpMode::Fixed(cap.map(|k| k * SCALE))
+    };
+    let omega = if settings.omega_free {
+        OmegaMode::Free {
+            lo: settings.omega_max_lo_rad_s,
+            hi: settings.omega_max_hi_rad_s,
+        }
+    } else {
+        OmegaMode::Fixed
+    };
+    Formulation {
+        data,
+        k_p,
+        omega,
+        // a hair inside b_s and above the ρ3 floor (1e-4 relative: the
+        // coupling repair of `verify::check` takes up to ~1e-5 of ρ3 off),
+        // so the verified values still meet them
+        b_s: Some(settings.b_s * (1.0 - 1e-7)),
+        rho1_min: settings.margins.inertia_kg_m2 * SCALE,
+        rho3_min: settings
+            .margins
+            .rate_kg_m2_s
+            .max(settings.rho3_min_kg_m2_s * (1.0 + 1e-4))
+            * SCALE,
+        drop_axis,
     }
 }
 

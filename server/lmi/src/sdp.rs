@@ -89,6 +89,26 @@ impl SymAffine {
             self.add_var(i, i, var, coef);
         }
     }
+
+    /// Removes every entry in the rows and columns `drop` (the principal
+    /// submatrix on the other indices stays). [`Program::add_lmi`] adds no
+    /// cone for an index left without entries, so the LMI becomes the one of
+    /// that submatrix.
+    pub(crate) fn drop_indices(&mut self, drop: &[usize]) {
+        let mut rc = vec![(0, 0); tri(self.n)];
+        for c in 0..self.n {
+            for r in 0..=c {
+                rc[svec_index(r, c)] = (r, c);
+            }
+        }
+        let gone = |idx: usize| drop.contains(&rc[idx].0) || drop.contains(&rc[idx].1);
+        for (idx, v) in self.constant.iter_mut().enumerate() {
+            if gone(idx) {
+                *v = 0.0;
+            }
+        }
+        self.terms.retain(|t| !gone(t.0));
+    }
 }
 
 /// Variable index of entry `(r, c)` of a symmetric 3×3 matrix variable whose
@@ -259,6 +279,14 @@ impl Program {
             seen[root] = true;
             let members: Vec<usize> = (0..n).filter(|&k| roots[k] == root).collect();
             let k = members.len();
+            // an index without any entry (dropped, see `SymAffine::drop_indices`)
+            // is a component of its own with nothing to constrain
+            let empty = k == 1
+                && m.constant[svec_index(i, i)] == 0.0
+                && !m.terms.iter().any(|t| rc[t.0] == (i, i));
+            if empty {
+                continue;
+            }
             let mut pos = vec![usize::MAX; n];
             for (p, &g) in members.iter().enumerate() {
                 pos[g] = p;

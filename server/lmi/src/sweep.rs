@@ -23,7 +23,9 @@
 
 use crate::error::{LmiError, LmiResult};
 use crate::grid::Grid;
-use crate::optimizer::{GainPoint, Method, PointStatus, SubproblemSolution, solve_subproblem};
+use crate::optimizer::{
+    GainPoint, Method, PointStatus, SplitGroup, SubproblemSolution, solve_subproblem, split_axis,
+};
 use serde::{Deserialize, Serialize};
 use std::fs::{File, OpenOptions};
 use std::io::{BufWriter, Read, Write};
@@ -161,6 +163,10 @@ pub struct SweepOptions<'a> {
     /// Set to stop early: workers take no new points, what is done is kept,
     /// the file is left unsorted for a later resume.
     pub cancel: Option<&'a AtomicBool>,
+    /// Solve the points that differ only in the split axis' `k_I` from one
+    /// shared SDP where the plant allows it (`optimizer::SplitGroup`; the
+    /// default). `false` gives every point its own SDP.
+    pub split: bool,
 }
 
 impl Default for SweepOptions<'_> {
@@ -173,6 +179,7 @@ impl Default for SweepOptions<'_> {
             shard: Shard::ALL,
             progress_every: Duration::from_millis(500),
             cancel: None,
+            split: true,
         }
     }
 }
@@ -645,43 +652,47 @@ pub fn run_sweep(
         writeln!(w, "{header}\n{columns}").map_err(io_err(out))?;
         w.flush().map_err(io_err(out))?;
     }
-    let pending: Vec<u64> = (0..total_points)
-        .filter(|&i| shard.contains(i) && !done[i as usize])
-        .collect();
-    let total = shard.size(total_points);
-    let cursor = AtomicUsize::new(0);
-    // rows travel in batches of one chunk of points: one hand-over (and at
-    // most one wake-up of the writer) per chunk, not per row
-    const CHUNK: usize = 8;
-    let (tx, rx) = mpsc::sync_channel::<Vec<SweepRow>>(4096 / CHUNK);
     let settings = &grid.file.subproblem;
     let plant = &grid.file.plant;
+    let split = if opts.split {
+        split_axis(plant, settings, opts.method)
+    } else {
+        None
+    };
+    let (pending, units) = work_units(grid, split, |i| shard.contains(i) && !done[i as usize]);
+    let total = shard.size(total_points);
+    let cursor = AtomicUsize::new(0);
+    // rows travel in batches of one work unit: one hand-over (and at most
+    // one wake-up of the writer) per unit, not per row
+    let (tx, rx) = mpsc::sync_channel::<Vec<SweepRow>>(512);
     let stop = |c: Option<&AtomicBool>| c.is_some_and(|c| c.load(Ordering::Relaxed));
     let mut computed = 0u64;
     let mut new_rows = Vec::new();
     let mut write_result: LmiResult<()> = Ok(());
     std::thread::scope(|s| {
-        for _ in 0..opts.threads.min(pending.len().max(1)) {
+        for _ in 0..opts.threads.min(units.len().max(1)) {
             let tx = tx.clone();
-            let (pending, cursor) = (&pending, &cursor);
+            let (pending, units, cursor) = (&pending, &units, &cursor);
             s.spawn(move || {
                 loop {
                     if stop(opts.cancel) {
                         return;
                     }
-                    let k = cursor.fetch_add(CHUNK, Ordering::Relaxed);
-                    if k >= pending.len() {
+                    let k = cursor.fetch_add(1, Ordering::Relaxed);
+                    let Some(unit) = units.get(k) else {
                         return;
-                    }
-                    let chunk = &pending[k..(k + CHUNK).min(pending.len())];
+                    };
+                    let chunk = &pending[unit.clone()];
+                    let mut group = split.map(|a| SplitGroup::new(plant, settings, a));
                     let mut batch = Vec::with_capacity(chunk.len());
                     for &index in chunk {
                         let point = grid.point(index);
                         // one bad point (a panic in the solver or the hook)
                         // must not end a million-point sweep: it gets a
                         // `solver_failed` row, or empty hook columns
-                        let solved = catch_unwind(AssertUnwindSafe(|| {
-                            solve_subproblem(plant, &point, settings, opts.method)
+                        let solved = catch_unwind(AssertUnwindSafe(|| match group.as_mut() {
+                            Some(g) => g.solve(&point),
+                            None => solve_subproblem(plant, &point, settings, opts.method),
                         }));
                         let sol = match solved {
                             Ok(Ok(s)) => s,
@@ -791,6 +802,42 @@ pub fn run_sweep(
         path: out.to_path_buf(),
         parquet_path: complete.then(|| parquet_path(out)),
     })
+}
+
+/// The points still to do, in the order the workers take them, and the
+/// work units (ranges of that list) they take one at a time. With a split
+/// axis `a` a unit is the points that differ only in `k_I,a` (one
+/// `SplitGroup`); without, chunks of 8 points in index order.
+fn work_units(
+    grid: &Grid,
+    split: Option<usize>,
+    todo: impl Fn(u64) -> bool,
+) -> (Vec<u64>, Vec<std::ops::Range<usize>>) {
+    const CHUNK: usize = 8;
+    let total = grid.len();
+    let mut pending = Vec::new();
+    let mut units = Vec::new();
+    match split {
+        Some(a) => {
+            let (stride, n) = (grid.k_i_stride(a), grid.k_i.len() as u64);
+            for base in (0..total).filter(|&i| grid.coords(i).k_i[a] == 0) {
+                let start = pending.len();
+                pending.extend((0..n).map(|j| base + j * stride).filter(|&i| todo(i)));
+                if pending.len() > start {
+                    units.push(start..pending.len());
+                }
+            }
+        }
+        None => {
+            pending.extend((0..total).filter(|&i| todo(i)));
+            units.extend(
+                (0..pending.len())
+                    .step_by(CHUNK)
+                    .map(|k| k..(k + CHUNK).min(pending.len())),
+            );
+        }
+    }
+    (pending, units)
 }
 
 fn failed_solution() -> SubproblemSolution {

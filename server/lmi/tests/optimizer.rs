@@ -6,7 +6,8 @@
 )]
 
 use aerobat_lmi::{
-    GainPoint, Margins, Method, Plant, PointStatus, SubproblemSettings, solve_subproblem,
+    GainPoint, Margins, Method, Plant, PointStatus, SplitGroup, SubproblemSettings,
+    solve_subproblem, split_axis,
 };
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -188,4 +189,74 @@ fn prescreen_is_safe_on_table_3_1_samples() {
         checked += 1;
         assert!(checked < 5000, "too few diagonal-screened points found");
     }
+}
+
+/// The sweep's component split (`SplitGroup`): the points of Table 3.1 that
+/// differ only in `k_I,1` share one relaxation. Every point gets the status
+/// and the optimum `f0` of its own SDP (within the solver's tolerance), and
+/// most groups need far fewer SDPs than points.
+#[test]
+fn split_groups_give_each_point_its_own_optimum() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/grids/table-3-1.toml");
+    let g = aerobat_lmi::Grid::from_path(&path).unwrap();
+    let (plant, s) = (&g.file.plant, &g.file.subproblem);
+    assert_eq!(split_axis(plant, s, Method::CharnesCooper), Some(0));
+    let mut rng = ChaCha8Rng::seed_from_u64(18);
+    let (mut groups, mut points, mut own_sdps, mut split_sdps, mut optimal) = (0, 0, 0, 0, 0);
+    while groups < 12 {
+        let base = g.point(rng.random_range(0..g.k_i_stride(0)));
+        // groups where some points reach the SDP
+        let members: Vec<GainPoint> = g
+            .k_i
+            .iter()
+            .map(|&k1| GainPoint {
+                k_i: [k1, base.k_i[1], base.k_i[2]],
+                ..base
+            })
+            .collect();
+        if members.iter().all(|p| s.prescreen(plant, p).is_err()) {
+            continue;
+        }
+        groups += 1;
+        let mut group = SplitGroup::new(plant, s, 0);
+        for pt in &members {
+            let split = group.solve(pt).unwrap();
+            let own = solve_subproblem(plant, pt, s, Method::CharnesCooper).unwrap();
+            assert_eq!(split.status, own.status, "{pt:?}: {split:?} vs {own:?}");
+            if own.status == PointStatus::Optimal {
+                optimal += 1;
+                let (a, b) = (split.f0.unwrap(), own.f0.unwrap());
+                assert!((a - b).abs() <= 1e-6 * b, "{pt:?}: split {a} vs own {b}");
+                let v = split.verification.as_ref().unwrap();
+                assert!(v.passed, "{v:?}");
+            }
+            points += 1;
+            own_sdps += own.sdp_solves;
+            split_sdps += split.sdp_solves;
+        }
+    }
+    eprintln!("{points} points, {optimal} optimal: {own_sdps} own SDPs, {split_sdps} split");
+    assert!(optimal >= 40, "only {optimal} optimal points sampled");
+    // on Table 3.1 axis 1 binds at the relaxation's optimum for about half
+    // the points (they fall back to their own SDP): ≈ 0.64 of the SDPs
+    assert!(
+        4 * split_sdps < 3 * own_sdps,
+        "the split saved little: {split_sdps} SDPs against {own_sdps}"
+    );
+}
+
+#[test]
+fn only_a_body_axis_flip_with_the_production_method_splits() {
+    let s = settings();
+    let cc = Method::CharnesCooper;
+    assert_eq!(split_axis(&plant([1.0, 0.0, 0.0]), &s, cc), Some(0));
+    assert_eq!(split_axis(&plant([0.0, 1.0, 0.0]), &s, cc), Some(1));
+    assert_eq!(split_axis(&plant([0.0, 0.0, 1.0]), &s, cc), Some(2));
+    assert_eq!(split_axis(&plant([1.0, 1.0, 0.0]), &s, cc), None);
+    assert_eq!(split_axis(&plant([1.0, 1.0, 1.0]), &s, cc), None);
+    assert_eq!(split_axis(&plant([1.0, 0.0, 0.0]), &s, BISECT), None);
+    let mut free = s.clone();
+    free.k_p_free = true;
+    assert_eq!(split_axis(&plant([1.0, 0.0, 0.0]), &free, cc), None);
 }

@@ -520,3 +520,33 @@ fn a_sweep_file_with_the_legacy_column_names_resumes() {
         Err(LmiError::ResumeMismatch { .. })
     ));
 }
+
+/// The sweep's component split (the default) against one SDP per point on
+/// the small grid: the same statuses and counts, the same `f0` within the
+/// solver's tolerance, and the split is deterministic across thread counts.
+#[test]
+fn split_sweep_matches_one_sdp_per_point() {
+    let g = small_grid();
+    let run = |split: bool, threads: usize, name: &str| {
+        let out = tmp(name);
+        let o = SweepOptions {
+            split,
+            ..opts(threads)
+        };
+        let s = run_sweep(&g, &out, &o, None, &mut |_| {}).unwrap();
+        assert!(s.complete);
+        (s, read_sweep(&out).unwrap().2)
+    };
+    let (s_own, own) = run(false, 2, "own.csv");
+    let (s_split, split) = run(true, 2, "split.csv");
+    let (_, split1) = run(true, 1, "split1.csv");
+    assert_eq!(split, split1, "split sweep depends on the thread count");
+    assert_eq!(s_own.counts, s_split.counts);
+    assert!(s_own.counts.optimal > 10, "{:?}", s_own.counts);
+    for (a, b) in own.iter().zip(&split) {
+        assert_eq!((a.index, a.status), (b.index, b.status));
+        if let (Some(x), Some(y)) = (a.f0, b.f0) {
+            assert!((x - y).abs() <= 1e-6 * x, "point {}: {x} vs {y}", a.index);
+        }
+    }
+}
