@@ -45,6 +45,7 @@ const table: BakeOff = {
   kind: 'simulation',
   maneuver: 'cobra',
   plant: 'rotor',
+  rho_window: 'maneuver',
   seeds: [1, 2],
   results: [
     { controller: 'linear', runs: 2, rho_rad: stats(0.2), rho_rms: stats(0.3), theta_max_deg: stats(2), altitude_lost_m: stats(2), crashes: 0, rho_change_pct: 0 },

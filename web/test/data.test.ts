@@ -5,11 +5,11 @@ import { STEPS, logFloor, sliderToValue, tidy, valueToSlider } from '../src/ui/s
 import { absJoints, axisId, dragSegment, handlesFor, speedColumn } from '../src/views/profile';
 import { matchField } from '../src/ui/fields';
 import { fullGains, gainValue, setGain } from '../src/views/gains';
-import { METRIC_ROWS, metricChange, showMetric } from '../src/views/results';
+import { METRIC_ROWS, metricChange, metricLabel, showMetric } from '../src/views/results';
 import { parsePresetFile } from '../src/views/presets';
 import { lapseWindow } from '../src/views/view3d';
 import { quatToThree, toThree } from '../src/three/coords';
-import type { ControllerInfo, Metrics, ProfileSegment, RunConfig } from '../src/api/types';
+import type { ControllerInfo, Metrics, ProfileSegment, RunConfig, SettingsCatalog } from '../src/api/types';
 
 describe('table shaping', () => {
   it('merges tables on the union of x with gaps', () => {
@@ -184,6 +184,17 @@ describe('metrics', () => {
     expect(metricChange(crash, m(1), m(1, true))).toEqual({ text: 'now crashes', cls: 'worse' });
     expect(showMetric(true)).toBe('yes');
     expect(showMetric(null)).toBe('never');
+  });
+  it('names the ρ window in the ρ rows, with the catalogue label', () => {
+    const setting = { name: 'rho_window', label: 'ρ window', unit: '', type: 'choice', doc: '', equation: '', len: 1, default: 'maneuver',
+      options: [{ value: 'maneuver', label: 'maneuver', doc: '' }, { value: 'maneuver_dr1', label: 'maneuver + DR-1', doc: '' }] };
+    const cat = { sections: [{ key: 'metrics', label: 'Figures of merit', settings: [setting] }] } as unknown as SettingsCatalog;
+    const run = { ...m(1), rho_window: 'maneuver_dr1' } as Metrics;
+    expect(metricLabel(rho, run, cat)).toBe('ρ = ∫|e_ω| dt (2.75), over maneuver + DR-1');
+    expect(metricLabel(rho, { ...run, rho_window: 'maneuver' }, cat)).toBe('ρ = ∫|e_ω| dt (2.75), over maneuver');
+    // Without the catalogue the window's value itself.
+    expect(metricLabel(rho, run, null)).toBe('ρ = ∫|e_ω| dt (2.75), over maneuver_dr1');
+    expect(metricLabel(crash, run, cat)).toBe(crash.label);
   });
 });
 

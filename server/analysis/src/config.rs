@@ -145,6 +145,15 @@ mod tests {
         assert_eq!(load(doc).expect_err("same error").field, e.field);
 
         let mut doc: Value = serde_json::from_str(TRIPLE_FLIP).expect("JSON");
+        doc["metrics"]["rho_window"] = json!("dr1");
+        let e = parse(doc).expect_err("not a window");
+        assert_eq!(e.field, "metrics.rho_window");
+        assert!(
+            e.allowed.contains("maneuver") && e.allowed.contains("maneuver_dr1"),
+            "{e}"
+        );
+
+        let mut doc: Value = serde_json::from_str(TRIPLE_FLIP).expect("JSON");
         doc["bogus"] = json!(1);
         assert_eq!(parse(doc).expect_err("unknown").field, "bogus");
 

@@ -4,12 +4,13 @@
 //! simulation) is written next to ρ_bound (3.2) (a bound), as the seed's
 //! Figs. 3.1–3.2.
 //!
+//! ρ_sim integrates over the flown configuration's `metrics.rho_window`
+//! (the maneuver by default, or the maneuver and DR-1), as a full run does.
 //! The flight flown for ρ_sim ends [`SWEEP_SETTLE_S`] after the maneuver
-//! (unless `full_settle`): ρ_sim (2.75) integrates |e_ω| over the aerobatic
-//! phases only (maneuver and DR1), which end before the settle, and the
+//! (unless `full_settle`): either window ends before the settle, and the
 //! simulation is causal, so ρ_sim is bit-for-bit the same as with the
-//! preset's settle (tested) while the flight is about 2.4× shorter;
-//! `crashed` then covers the flight up to that point.
+//! preset's settle (tested for both windows) while the flight is about
+//! 2.4× shorter; `crashed` then covers the flight up to that point.
 
 use aerobat_lmi::{GainPoint, PointHook, SubproblemSolution};
 use aerobat_sim::control::{ControllerConfig, LinearGains};
@@ -77,6 +78,7 @@ impl PointHook for SimulateHook {
 mod tests {
     use super::*;
     use aerobat_lmi::{Grid, Method, solve_subproblem};
+    use aerobat_sim::RhoWindow;
     use std::path::PathBuf;
 
     fn grid() -> Grid {
@@ -95,13 +97,22 @@ mod tests {
         cfg
     }
 
-    /// ρ_sim (2.75) integrates only the aerobatic phases, which end before
-    /// the settle: cutting the settle leaves it bit for bit the same.
+    /// ρ (2.75) integrates over a window that ends before the settle
+    /// (either window): cutting the settle leaves it bit for bit the same
+    /// as a full run under the same window.
     #[test]
     fn the_short_settle_leaves_rho_sim_unchanged() {
+        for window in [RhoWindow::Maneuver, RhoWindow::ManeuverDr1] {
+            short_settle_under(window);
+        }
+    }
+
+    fn short_settle_under(window: RhoWindow) {
         let g = grid();
-        let short = SimulateHook::new(flip3(), false);
-        let full = SimulateHook::new(flip3(), true);
+        let mut base = flip3();
+        base.metrics.rho_window = window;
+        let short = SimulateHook::new(base.clone(), false);
+        let full = SimulateHook::new(base, true);
         assert_eq!(short.base.flight.settle_s, SWEEP_SETTLE_S);
         assert_eq!(full.base.flight.settle_s, 3.5);
         let mut checked = 0;
@@ -117,6 +128,7 @@ mod tests {
             let Some(kp) = sol.k_p else { continue };
             let a = simulate(&short.config_for(&point, kp)).expect("flies");
             let b = simulate(&full.config_for(&point, kp)).expect("flies");
+            assert_eq!(a.metrics.rho_window, window);
             assert_eq!(a.metrics.rho_rad.to_bits(), b.metrics.rho_rad.to_bits());
             assert!(a.metrics.duration_s < b.metrics.duration_s - 2.9);
             assert_eq!(

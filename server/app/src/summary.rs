@@ -20,17 +20,22 @@ pub fn table(cfg: &RunConfig, run: &Run) -> String {
         cfg.sensors.mode,
         cfg.seed
     ));
-    s.push_str(&format!("{:<28}{:>14}\n", "metric", "value"));
-    let row = |s: &mut String, k: &str, v: String| s.push_str(&format!("{k:<28}{v:>14}\n"));
-    row(&mut s, "rho (2.75) [rad]", format!("{:.4}", m.rho_rad));
+    s.push_str(&format!("{:<44}{:>14}\n", "metric", "value"));
+    let row = |s: &mut String, k: &str, v: String| s.push_str(&format!("{k:<44}{v:>14}\n"));
+    let window = m.rho_window.label();
     row(
         &mut s,
-        "RMS rho (4.49) [rad/s^0.5]",
+        &format!("rho (2.75), {window} [rad]"),
+        format!("{:.4}", m.rho_rad),
+    );
+    row(
+        &mut s,
+        &format!("RMS rho (4.49), {window} [rad/s^0.5]"),
         format!("{:.4}", m.rho_rms),
     );
     row(
         &mut s,
-        "rho discrete (4.48) [rad]",
+        &format!("rho discrete (4.48), {window} [rad]"),
         format!("{:.4}", m.rho_discrete_rad),
     );
     row(
@@ -61,7 +66,7 @@ pub fn table(cfg: &RunConfig, run: &Run) -> String {
     let sat: f64 = m.motor_saturated_s.iter().sum();
     row(&mut s, "motor saturation [s, sum]", format!("{sat:.3}"));
     if m.maneuvers.len() > 1 {
-        s.push_str("per maneuver: rho [rad]\n");
+        s.push_str(&format!("per maneuver: rho (2.75), {window} [rad]\n"));
         for x in &m.maneuvers {
             s.push_str(&format!("  #{:<3} {:.4}\n", x.index + 1, x.rho_rad));
         }

@@ -25,8 +25,8 @@ fn simulate_prints_the_summary_table() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = String::from_utf8(o.stdout).unwrap();
     for key in [
-        "rho (2.75)",
-        "RMS rho (4.49)",
+        "rho (2.75), maneuver [rad]",
+        "RMS rho (4.49), maneuver",
         "Theta max",
         "altitude lost",
         "crash",
@@ -60,6 +60,7 @@ fn json_summary_and_overrides() {
     assert_eq!(v["plant"], "ideal");
     assert_eq!(v["seed"], 7);
     assert!(v["metrics"]["rho_rad"].as_f64().unwrap() < 0.03);
+    assert_eq!(v["metrics"]["rho_window"], "maneuver");
     assert_eq!(v["metrics"]["crashed"], false);
 }
 
@@ -274,6 +275,7 @@ fn compare_prints_the_bakeoff_table() {
     assert_eq!(v["kind"], "simulation");
     assert_eq!(v["results"].as_array().unwrap().len(), 2);
     assert_eq!(v["seeds"], serde_json::json!([1, 2]));
+    assert_eq!(v["rho_window"], "maneuver");
 }
 
 #[test]

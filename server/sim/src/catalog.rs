@@ -7,6 +7,7 @@
 use serde::Serialize;
 
 use crate::actuator::ActuatorConfig;
+use crate::analysis::MetricsSettings;
 use crate::config::{FlightPlan, RunConfig, SimSettings};
 use crate::maneuver::SubRotation;
 use crate::plant::PlantConfig;
@@ -104,6 +105,7 @@ pub fn settings_catalog(v: &Vehicle) -> SettingsCatalog {
             section("sensors", "Sensors", &SensorConfig::default()),
             section("flight", "Flight plan", &FlightPlan::default()),
             section("sim", "Loop rates", &SimSettings::default()),
+            section("metrics", "Figures of merit", &MetricsSettings::default()),
         ],
         actuators,
         run: describe_value(
@@ -140,6 +142,7 @@ mod tests {
             ("sensors", serde_json::to_value(SensorConfig::default())),
             ("flight", serde_json::to_value(FlightPlan::default())),
             ("sim", serde_json::to_value(SimSettings::default())),
+            ("metrics", serde_json::to_value(MetricsSettings::default())),
         ];
         for (key, value) in defaults {
             let value = value.expect("serialisable");
@@ -174,6 +177,7 @@ mod tests {
                 "sensors",
                 "flight",
                 "sim",
+                "metrics",
                 "controller",
                 "regular",
             ],
@@ -284,5 +288,36 @@ mod tests {
         let e = p.validate().expect_err("zero lag");
         assert_eq!(e.field, "actuator.a_per_s[1]");
         assert_eq!(e.allowed, "greater than 0 and at most 10000 1/s");
+    }
+
+    /// The ρ window is a described choice: the catalogue states its
+    /// options and the seed's window as the default, and a run
+    /// configuration naming another is refused naming the field and the
+    /// allowed values.
+    #[test]
+    fn the_rho_window_is_a_described_choice() {
+        let v = builtin("crazyflie2").expect("shipped");
+        let cat = settings_catalog(&v);
+        let m = cat
+            .sections
+            .iter()
+            .find(|s| s.key == "metrics")
+            .expect("listed");
+        let w = &m.settings[0];
+        assert_eq!(w.setting.name, "rho_window");
+        assert_eq!(w.default, "maneuver");
+        assert_eq!(w.setting.allowed(), "one of maneuver, maneuver_dr1");
+        let e = w
+            .setting
+            .check(&serde_json::json!("dr1"))
+            .expect_err("not an option");
+        assert_eq!(e.allowed, "one of maneuver, maneuver_dr1");
+        let doc = serde_json::json!({
+            "vehicle": "crazyflie2",
+            "maneuver": {"name": "m", "segments": [SubRotation::default()]},
+            "metrics": {"rho_window": "dr1"}
+        });
+        let e = RunConfig::from_value(doc).expect_err("not an option");
+        assert!(e.allowed.contains("maneuver_dr1"), "{e}");
     }
 }

@@ -5,6 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::analysis::MetricsSettings;
 use crate::control::{ControllerConfig, LinearGains, RegularGains};
 use crate::error::{FieldError, FieldResult, check_positive};
 use crate::maneuver::Maneuver;
@@ -206,6 +207,9 @@ pub struct RunConfig {
     pub regular: Option<RegularGains>,
     #[serde(default)]
     pub sim: SimSettings,
+    /// How the figures of merit are defined (the ρ window).
+    #[serde(default)]
+    pub metrics: MetricsSettings,
 }
 
 fn d_schema() -> u32 {
@@ -286,6 +290,7 @@ impl RunConfig {
             .unwrap_or_else(|| RegularGains::for_vehicle(&vehicle, self.plant.gravity_m_s2));
         regular.validate().map_err(|e| e.within("regular"))?;
         validate(&self.sim).map_err(|e| e.within("sim"))?;
+        validate(&self.metrics).map_err(|e| e.within("metrics"))?;
         let physics_hz = 1.0 / self.plant.physics_dt_s;
         let div = |field: &str, hz: f64| -> FieldResult<u64> {
             check_positive(field, hz, physics_hz, "Hz")?;

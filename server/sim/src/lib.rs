@@ -33,7 +33,7 @@ pub mod simulation;
 pub mod vehicle;
 
 pub use actuator::ActuatorConfig;
-pub use analysis::{ManeuverMetrics, Metrics};
+pub use analysis::{ManeuverMetrics, Metrics, MetricsSettings, RhoWindow};
 pub use config::{
     CONFIG_SCHEMA_VERSION, FlightPlan, MAX_CONSECUTIVE, MAX_SIM_TIME_S, MAX_STEPS, ResolvedConfig,
     RunConfig, SimSettings, VehicleSpec,

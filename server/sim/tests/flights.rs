@@ -57,11 +57,17 @@ fn every_shipped_maneuver_is_tracked_on_the_nominal_model() {
             m.e_omega_max_rad_s
         );
         // The maneuver ends upright: thrust axis within 5° of vertical at the end of DR-1.
+        let dr1_end = run
+            .phases
+            .iter()
+            .find(|p| p.phase == aerobat_sim::Phase::Dr1)
+            .unwrap()
+            .end_s;
         let k = run
             .telemetry
             .t_s
             .iter()
-            .position(|t| *t >= m.maneuvers[0].tf_s)
+            .position(|t| *t >= dr1_end)
             .unwrap();
         let q: Vec<f64> = (0..4)
             .map(|i| run.telemetry.q_world_from_body[i][k])
@@ -182,6 +188,62 @@ fn discrete_and_continuous_pfm_agree() {
     // Cauchy–Schwarz: ρ ≤ √T · RMS ρ over the window.
     let w = &m.maneuvers[0];
     assert!(m.rho_rad <= (w.tf_s - w.t0_s).sqrt() * m.rho_rms + 1e-9);
+}
+
+/// ρ (2.75) and RMS ρ (4.49) of each maneuver, recomputed from the
+/// telemetry at the physics rate by the trapezoid rule over the window's
+/// phase spans: the maneuver by default (t0, tf of (2.75)), the maneuver
+/// and DR-1 with `rho_window: "maneuver_dr1"`; per maneuver of a series.
+#[test]
+fn rho_integrates_over_the_chosen_window() {
+    use aerobat_sim::{Phase, RhoWindow};
+    let mut cfg = preset("triple-flip");
+    assert_eq!(cfg.metrics.rho_window, RhoWindow::Maneuver);
+    cfg.flight.consecutive = 2;
+    cfg.flight.settle_s = 1.5;
+    cfg.sim.telemetry_rate_hz = 1.0 / cfg.plant.physics_dt_s;
+    let mut rhos = Vec::new();
+    for window in [RhoWindow::Maneuver, RhoWindow::ManeuverDr1] {
+        cfg.metrics.rho_window = window;
+        let run = simulate(&cfg).unwrap();
+        assert_eq!(run.exit, ExitStatus::Completed);
+        assert_eq!(run.metrics.rho_window, window);
+        let tel = &run.telemetry;
+        let last = if window == RhoWindow::Maneuver {
+            Phase::Maneuver
+        } else {
+            Phase::Dr1
+        };
+        for m in &run.metrics.maneuvers {
+            let span = |p: Phase| {
+                run.phases
+                    .iter()
+                    .find(|s| s.phase == p && s.maneuver_index == m.index)
+                    .unwrap()
+            };
+            let (t0, tf) = (span(Phase::Maneuver).start_s, span(last).end_s);
+            assert!((m.t0_s - t0).abs() < 1e-12 && (m.tf_s - tf).abs() < 1e-12);
+            let (mut rho, mut sq) = (0.0, 0.0);
+            for k in 1..tel.len() {
+                if tel.t_s[k] > t0 + 1e-12 && tel.t_s[k] < tf + 1e-12 {
+                    let (a, b) = (tel.e_omega_norm_rad_s[k - 1], tel.e_omega_norm_rad_s[k]);
+                    let dt = tel.t_s[k] - tel.t_s[k - 1];
+                    rho += 0.5 * (a + b) * dt;
+                    sq += 0.5 * (a * a + b * b) * dt;
+                }
+            }
+            assert!(
+                (m.rho_rad - rho).abs() < 1e-9 * rho,
+                "{window:?} #{}: {} vs {rho}",
+                m.index,
+                m.rho_rad
+            );
+            assert!((m.rho_rms - sq.sqrt()).abs() < 1e-9 * sq.sqrt());
+        }
+        rhos.push(run.metrics.rho_rad);
+    }
+    // DR-1 adds a positive part (the error does not vanish at the maneuver's end).
+    assert!(rhos[0] < rhos[1], "{rhos:?}");
 }
 
 #[test]

@@ -21,7 +21,7 @@ export type Maneuver = Schemas['Maneuver'];
  * state/patch.ts, the bake-off's controller list): held as JSON objects, since
  * a partial controller or actuator is an edit in progress; the server checks
  * them against the same settings. */
-type EditedByName = 'plant' | 'sensors' | 'flight' | 'controller' | 'regular' | 'sim';
+type EditedByName = 'plant' | 'sensors' | 'flight' | 'controller' | 'regular' | 'sim' | 'metrics';
 /** A preset's content (server/sim/src/config.rs `RunConfig`): the generated
  * type, with the members edited by name as JSON objects. */
 export type RunConfig = Omit<Schemas['RunConfig'], EditedByName> & { [K in EditedByName]?: JsonObject };
@@ -82,7 +82,7 @@ export type Setting = Schemas['SettingInfo'] & {
 };
 export type SettingsSection = Omit<Schemas['Section'], 'key' | 'settings'> & {
   /** The RunConfig member the settings live in (the schema says `string`). */
-  key: 'plant' | 'sensors' | 'flight' | 'sim';
+  key: 'plant' | 'sensors' | 'flight' | 'sim' | 'metrics';
   settings: Setting[];
 };
 /** One kind `plant.actuator` takes, with its parameters. */

@@ -137,7 +137,7 @@ export function withComponent(s: Setting, value: Json | undefined, i: number, x:
   return reshape(s, out);
 }
 
-type Section = 'plant' | 'sensors' | 'flight' | 'sim';
+type Section = 'plant' | 'sensors' | 'flight' | 'sim' | 'metrics';
 
 /** The configuration's value of section setting `name` (undefined when it leaves it out). */
 export function readSetting(config: RunConfig, section: Section, name: string): Json | undefined {
@@ -152,6 +152,13 @@ export function writeSetting(config: RunConfig, section: Section, name: string, 
 /** The settings of a section of the catalogue (the actuator kind is edited with its parameters). */
 export function sectionSettings(cat: SettingsCatalog, key: Section): Setting[] {
   return cat.sections.find((s) => s.key === key)?.settings.filter((s) => !(key === 'plant' && s.name === 'actuator')) ?? [];
+}
+
+/** The catalogue's label of option `value` of section setting `name` (the value itself when the catalogue has none). */
+export function optionLabel(cat: SettingsCatalog | null, section: Section, name: string, value: string): string {
+  const s = cat?.sections.find((x) => x.key === section)?.settings.find((x) => x.name === name);
+  const options = s && s.type === 'choice' ? s.options : [];
+  return options.find((o) => o.value === value)?.label ?? value;
 }
 
 /** The actuator kind setting of the plant section (its options and default). */

@@ -94,8 +94,10 @@ export function metricValue(p: SweepPoint, m: Metric): number | null {
   return v != null && Number.isFinite(v) ? v : null;
 }
 
-export function metricLabel(m: Metric): string {
-  return m === 'bound' ? 'ρ_bound (bound, (3.2)), rad per rad/s' : 'ρ_sim (simulation, (2.75)), rad';
+/** The label of a metric; ρ_sim names the ρ window it integrates over when known (the flown configuration's `metrics.rho_window`). */
+export function metricLabel(m: Metric, window?: string): string {
+  if (m === 'bound') return 'ρ_bound (bound, (3.2)), rad per rad/s';
+  return `ρ_sim (simulation, (2.75)${window ? ` over ${window}` : ''}), rad`;
 }
 
 export interface Extent {

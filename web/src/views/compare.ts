@@ -7,11 +7,11 @@ import { fromFullRun } from '../plots/data';
 import { palette } from '../plots/defs';
 import { diffConfigs, showValue } from '../state/diff';
 import { clone } from '../state/patch';
-import { runSetting } from '../state/settings';
+import { optionLabel, runSetting } from '../state/settings';
 import { permalink } from '../state/codec';
 import { fill, h } from '../ui/dom';
 import { OnScreen } from '../ui/visible';
-import { METRIC_ROWS, showMetric } from './results';
+import { METRIC_ROWS, metricLabel, showMetric } from './results';
 import { BakeoffJob, bakeoffRows, buildRequest, type JobState } from '../state/bakeoff';
 import type { CompareLimits, JsonObject } from '../api/types';
 
@@ -143,7 +143,15 @@ export class ComparePanel {
             h(
               'tr',
               {},
-              ['controller', 'ρ (2.75), rad', 'Δρ vs first', 'RMS ρ (4.49)', 'Θ max, deg', 'altitude lost, m', 'crashes'].map((c) => h('th', { scope: 'col' }, c)),
+              [
+                'controller',
+                `ρ (2.75) over ${optionLabel(this.app.settings, 'metrics', 'rho_window', t.rho_window)}, rad`,
+                'Δρ vs first',
+                `RMS ρ (4.49) over ${optionLabel(this.app.settings, 'metrics', 'rho_window', t.rho_window)}`,
+                'Θ max, deg',
+                'altitude lost, m',
+                'crashes',
+              ].map((c) => h('th', { scope: 'col' }, c)),
             ),
           ),
           h(
@@ -192,9 +200,15 @@ export class ComparePanel {
       h(
         'tr',
         { 'data-metric': r.key },
-        h('th', { scope: 'row' }, `${r.label}${r.unit ? ` (${r.unit})` : ''}`),
+        h('th', { scope: 'row' }, `${cur ? metricLabel(r, cur, app.settings) : r.label}${r.unit ? ` (${r.unit})` : ''}`),
         h('td.num', {}, cur ? showMetric(r.get(cur)) : '–'),
-        app.pins.map((p) => h('td.num', {}, showMetric(r.get(p.run.metrics)))),
+        app.pins.map((p) => {
+          const m = p.run.metrics;
+          // a pinned run over another ρ window says so next to its figure
+          const w = m.rho_window;
+          const other = r.windowed && w && w !== cur?.rho_window;
+          return h('td.num', {}, showMetric(r.get(m)), other ? ` (over ${optionLabel(app.settings, 'metrics', 'rho_window', w)})` : '');
+        }),
       ),
     );
     const diffs = app.pins.map((p) => {

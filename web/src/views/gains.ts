@@ -255,7 +255,7 @@ export class GainsPanel extends Panel {
     );
   }
 
-  private sectionFields(c: RunConfig, cat: SettingsCatalog, key: 'plant' | 'sensors' | 'flight' | 'sim'): HTMLElement[] {
+  private sectionFields(c: RunConfig, cat: SettingsCatalog, key: 'plant' | 'sensors' | 'flight' | 'sim' | 'metrics'): HTMLElement[] {
     return sectionSettings(cat, key).map((s) =>
       this.fieldsOf(
         s,
@@ -333,6 +333,7 @@ export class GainsPanel extends Panel {
       h('fieldset', { 'data-section': 'sensors' }, h('legend', {}, this.sectionLabel(cat, 'sensors')), this.sectionFields(c, cat, 'sensors'), seed),
       h('fieldset', { 'data-section': 'flight' }, h('legend', {}, this.sectionLabel(cat, 'flight')), this.sectionFields(c, cat, 'flight')),
       h('fieldset', { 'data-section': 'sim' }, h('legend', {}, this.sectionLabel(cat, 'sim')), this.sectionFields(c, cat, 'sim')),
+      h('fieldset', { 'data-section': 'metrics' }, h('legend', {}, this.sectionLabel(cat, 'metrics')), this.sectionFields(c, cat, 'metrics')),
     );
   }
 }

@@ -2,12 +2,13 @@
 // the plot grid (current run, previous run as a ghost, pinned runs).
 
 import type { App, Pin } from '../app';
-import type { CompactRun, Metrics } from '../api/types';
+import type { CompactRun, Metrics, SettingsCatalog } from '../api/types';
 import { Chart, type ChartSpec, type SeriesStyle } from '../plots/chart';
 import { PLOTS, palette, type PlotDef, type Palette } from '../plots/defs';
 import type { CertifyReport } from '../api/certify';
 import { alignTables, column, flagSpans, minMaxIndices, phaseBands, pick, type Table } from '../plots/data';
 import { fmtNum } from '../state/diff';
+import { optionLabel } from '../state/settings';
 import { fill, h, setText } from '../ui/dom';
 
 export interface MetricRow {
@@ -17,13 +18,15 @@ export interface MetricRow {
   get(m: Metrics): number | boolean | null;
   /** Lower is better (for colouring the change). */
   lowerBetter: boolean;
+  /** The figure integrates over the run's ρ window (`metrics.rho_window`), which its label states. */
+  windowed?: boolean;
 }
 
 const DEG = 180 / Math.PI;
 
 export const METRIC_ROWS: MetricRow[] = [
-  { key: 'rho', label: 'ρ = ∫|e_ω| dt (2.75)', unit: 'rad', get: (m) => m.rho_rad, lowerBetter: true },
-  { key: 'rho_rms', label: 'RMS ρ (4.49)', unit: 'rad/√s', get: (m) => m.rho_rms, lowerBetter: true },
+  { key: 'rho', label: 'ρ = ∫|e_ω| dt (2.75)', unit: 'rad', get: (m) => m.rho_rad, lowerBetter: true, windowed: true },
+  { key: 'rho_rms', label: 'RMS ρ (4.49)', unit: 'rad/√s', get: (m) => m.rho_rms, lowerBetter: true, windowed: true },
   { key: 'theta_max', label: 'Θ max (2.70)', unit: 'deg', get: (m) => m.theta_max_rad * DEG, lowerBetter: true },
   { key: 'e_max', label: 'max |e_ω|', unit: 'rad/s', get: (m) => m.e_omega_max_rad_s, lowerBetter: true },
   { key: 'alt_lost', label: 'altitude lost', unit: 'm', get: (m) => m.altitude_lost_m, lowerBetter: true },
@@ -44,6 +47,12 @@ export const METRIC_ROWS: MetricRow[] = [
   },
   { key: 'crash', label: 'crash', unit: '', get: (m) => m.crashed, lowerBetter: true },
 ];
+
+/** A metric row's label for a run: the ρ rows name the window they integrate over (its label from GET /api/settings). */
+export function metricLabel(row: MetricRow, m: Metrics, cat: SettingsCatalog | null): string {
+  const w = m.rho_window;
+  return row.windowed && w ? `${row.label}, over ${optionLabel(cat, 'metrics', 'rho_window', w)}` : row.label;
+}
 
 export function showMetric(v: number | boolean | null): string {
   if (v === null) return 'never';
@@ -282,7 +291,7 @@ export class ResultsView {
   }
 
   /** The metrics table, built once; each run updates its cells in place (no relayout of the panel). */
-  private metricCells: { value: HTMLElement; delta: HTMLElement }[] = [];
+  private metricCells: { head: HTMLElement; value: HTMLElement; delta: HTMLElement }[] = [];
   private metricCaption: HTMLElement | null = null;
   private warnList: HTMLElement | null = null;
   private warnText = '';
@@ -293,10 +302,11 @@ export class ResultsView {
     if (!this.metricCaption || !this.warnList) {
       this.metricCells = [];
       const rows = METRIC_ROWS.map((r) => {
+        const head = h('th', { scope: 'row' }, r.label);
         const value = h('td.num', {});
         const delta = h('td.delta.none', {});
-        this.metricCells.push({ value, delta });
-        return h('tr', { 'data-metric': r.key }, h('th', { scope: 'row' }, r.label), value, h('td.unit', {}, r.unit), delta);
+        this.metricCells.push({ head, value, delta });
+        return h('tr', { 'data-metric': r.key }, head, value, h('td.unit', {}, r.unit), delta);
       });
       this.metricCaption = h('caption', {});
       this.warnList = h('ul.warnings', { 'aria-label': 'warnings from the run' });
@@ -316,6 +326,7 @@ export class ResultsView {
       const cells = this.metricCells[i];
       if (!cells) return;
       const ch = metricChange(r, prev, m);
+      setText(cells.head, metricLabel(r, m, this.app.settings));
       setText(cells.value, showMetric(r.get(m)));
       const judged = ch.cls === 'better' || ch.cls === 'worse';
       const cls = `delta ${ch.cls || 'none'}`;

@@ -26,6 +26,7 @@ import {
   type TopView,
 } from '../state/sweep';
 import { h, nextId } from '../ui/dom';
+import { asText, optionLabel, sectionSettings } from '../state/settings';
 
 const BOUND_COLOR = '#E69F00';
 const SIM_COLOR = '#0072B2';
@@ -45,6 +46,8 @@ export class SweepPanel {
   private progressOut: HTMLOutputElement;
   private bar: HTMLProgressElement;
   private msg: HTMLElement;
+  /** The ρ window of the configuration the current job flies (its catalogue label), when this page started it. */
+  private simWindow: string | undefined;
   private links: HTMLElement;
   private summaryEl: HTMLElement;
   private pointEl: HTMLElement;
@@ -167,6 +170,11 @@ export class SweepPanel {
     this.startBtn.disabled = true;
     try {
       const simulate = this.simBox.checked;
+      const cfg = this.app.store.config;
+      const cat = this.app.settings;
+      const byDefault = cat ? sectionSettings(cat, 'metrics').find((x) => x.name === 'rho_window')?.default : undefined;
+      const window = asText(cfg.metrics?.rho_window ?? byDefault);
+      this.simWindow = simulate ? optionLabel(cat, 'metrics', 'rho_window', window) : undefined;
       const job = await sweepsApi.create({
         grid: this.gridSel.value,
         shard: this.shardSel.value,
@@ -329,8 +337,8 @@ export class SweepPanel {
     }
     const e = v.value;
     this.legendBar.textContent = e
-      ? `colour: ${metricLabel(m)} from ${e.min.toPrecision(3)} (purple) to ${e.max.toPrecision(3)} (yellow); the square marks the best point (smallest f0); ${v.points.length} points`
-      : `colour: ${metricLabel(m)} — no values`;
+      ? `colour: ${metricLabel(m, this.simWindow)} from ${e.min.toPrecision(3)} (purple) to ${e.max.toPrecision(3)} (yellow); the square marks the best point (smallest f0); ${v.points.length} points`
+      : `colour: ${metricLabel(m, this.simWindow)} — no values`;
   }
 
   /** Where point `index` is drawn in the top view, in CSS pixels from the canvas's corner (for tests). */

@@ -92,11 +92,15 @@ pub fn format_table(t: &BakeOff) -> String {
         t.seeds.last().copied().unwrap_or(0)
     );
     s.push_str(&format!(
+        "rho and RMS rho over the window: {}\n",
+        t.rho_window.label()
+    ));
+    s.push_str(&format!(
         "{:<13}{:>36}{:>8}{:>36}{:>32}{:>30}{:>9}\n",
         "controller",
-        "rho (2.75) [rad]",
+        format!("rho (2.75), {} [rad]", t.rho_window.label()),
         "Δρ %",
-        "RMS rho (4.49)",
+        format!("RMS rho (4.49), {}", t.rho_window.label()),
         "Theta max [deg]",
         "altitude lost [m]",
         "crashes"

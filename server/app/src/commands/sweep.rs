@@ -230,9 +230,14 @@ fn sweep(a: &SweepRunArgs) -> Result<(), CliError> {
         "plant": a.flight.plant.to_possible_value().map(|v| v.get_name().to_string()),
         "simulate": a.flight.simulate,
         "full_settle": a.flight.full_settle,
+        "rho_window": flown.as_ref().map(|(_, _, base)| base.metrics.rho_window),
     });
     let hook = match flown {
         Some((_, _, base)) if a.flight.simulate => {
+            eprintln!(
+                "rho_sim_rad: rho (2.75) over the window {} (simulation)",
+                base.metrics.rho_window.label()
+            );
             Some(SimulateHook::new(base, a.flight.full_settle))
         }
         _ => None,

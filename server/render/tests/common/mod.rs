@@ -26,6 +26,7 @@ fn empty_run(n: usize) -> Run {
         phases: Vec::new(),
         metrics: Metrics {
             kind: "simulation".into(),
+            rho_window: aerobat_sim::RhoWindow::Maneuver,
             maneuvers: Vec::new(),
             rho_rad: 0.0,
             rho_rms: 0.0,

@@ -4,6 +4,7 @@
 
 use serde::Serialize;
 
+use super::RhoWindow;
 use crate::config::RunConfig;
 use crate::control::ControllerConfig;
 use crate::error::{FieldError, FieldResult};
@@ -47,7 +48,7 @@ impl Stats {
 pub struct ControllerResult {
     pub controller: String,
     pub runs: u32,
-    /// ρ (2.75) averaged over the maneuvers of each run, rad.
+    /// ρ (2.75) over the table's window, averaged over the maneuvers of each run, rad.
     pub rho_rad: Stats,
     /// RMS form (4.49).
     pub rho_rms: Stats,
@@ -67,6 +68,8 @@ pub struct BakeOff {
     pub kind: &'static str,
     pub maneuver: String,
     pub plant: String,
+    /// The window ρ and RMS ρ integrate over (`metrics.rho_window`).
+    pub rho_window: RhoWindow,
     pub seeds: Vec<u64>,
     pub results: Vec<ControllerResult>,
 }
@@ -127,6 +130,7 @@ pub fn bake_off(
         kind: "simulation",
         maneuver: base.maneuver.name.clone(),
         plant: base.plant.actuator.short_name().to_string(),
+        rho_window: base.metrics.rho_window,
         seeds,
         results,
     })

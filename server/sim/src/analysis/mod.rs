@@ -11,4 +11,4 @@ pub use excitation::{
     AxisExcitation, PeFigures, excitation_of_run, pe_figures, pe_from_internals,
     symmetric_eigenvalues,
 };
-pub use metrics::{ManeuverMetrics, Metrics, SETTLE_DEFINITION};
+pub use metrics::{ManeuverMetrics, Metrics, MetricsSettings, RhoWindow, SETTLE_DEFINITION};

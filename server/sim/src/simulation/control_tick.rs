@@ -134,7 +134,7 @@ impl Flight<'_> {
         let phase = self.phases.phase;
         let idx = self.phases.idx;
         if phase.is_aerobatic() {
-            self.metrics.add_discrete_pfm(idx, now.e, self.tc);
+            self.metrics.add_discrete_pfm(idx, now.t, now.e, self.tc);
         }
         self.flip.update(phase.is_aerobatic(), now.q);
         if phase == Phase::Dr2 {

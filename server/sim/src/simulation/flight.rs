@@ -151,7 +151,7 @@ impl<'a> Flight<'a> {
             phases: PhaseLog::new(&schedule),
             flip: FlipAngle::new(),
             ideal: IdealFrame::new(),
-            metrics: MetricsLog::new(&schedule, z0),
+            metrics: MetricsLog::new(&schedule, z0, cfg.metrics.rho_window),
             tc: r.control_div as f64 * dt,
             f_max: v.max_thrust_n(g),
             ideal_sensors: cfg.sensors.mode == SensorMode::Ideal,

@@ -5,7 +5,7 @@
 //!
 //! [`SETTLE_DEFINITION`]: crate::analysis::SETTLE_DEFINITION
 
-use crate::analysis::{ManeuverMetrics, Metrics};
+use crate::analysis::{ManeuverMetrics, Metrics, RhoWindow};
 use crate::maneuver::{Phase, Schedule};
 use crate::math::{Quat, Vec3, norm};
 
@@ -24,6 +24,7 @@ pub(super) struct SettleSample {
 /// Per-maneuver and whole-run accumulators.
 #[derive(Debug, Clone)]
 pub(super) struct MetricsLog {
+    rho_window: RhoWindow,
     per: Vec<ManeuverMetrics>,
     start_alt: Vec<f64>,
     rho_sq: Vec<f64>,
@@ -36,8 +37,9 @@ pub(super) struct MetricsLog {
 }
 
 impl MetricsLog {
-    /// Empty figures for every maneuver of `schedule`, starting at altitude `z0`.
-    pub(super) fn new(schedule: &Schedule, z0: f64) -> MetricsLog {
+    /// Empty figures for every maneuver of `schedule`, starting at altitude
+    /// `z0`, ρ over `rho_window` of each maneuver.
+    pub(super) fn new(schedule: &Schedule, z0: f64, rho_window: RhoWindow) -> MetricsLog {
         let per = schedule
             .maneuvers
             .iter()
@@ -45,7 +47,7 @@ impl MetricsLog {
             .map(|(i, m)| ManeuverMetrics {
                 index: i as u32,
                 t0_s: m.maneuver_start,
-                tf_s: m.dr1_end,
+                tf_s: rho_window.end_s(m),
                 rho_rad: 0.0,
                 rho_discrete_rad: 0.0,
                 rho_rms: 0.0,
@@ -57,6 +59,7 @@ impl MetricsLog {
             })
             .collect();
         MetricsLog {
+            rho_window,
             per,
             start_alt: vec![z0; schedule.maneuvers.len()],
             rho_sq: vec![0.0; schedule.maneuvers.len()],
@@ -87,9 +90,14 @@ impl MetricsLog {
         }
     }
 
-    /// Discrete PFM (4.48) on control samples, with the true |e_ω| `e`.
-    pub(super) fn add_discrete_pfm(&mut self, idx: usize, e: f64, tc: f64) {
-        self.per[idx].rho_discrete_rad += e * tc;
+    /// Discrete PFM (4.48) on the control sample at `t` of maneuver `idx`
+    /// in the aerobatic phases, with the true |e_ω| `e`: Σ_k |e_ω(k)| T_c
+    /// over the samples t0 ≤ t_k < tf of the ρ window.
+    pub(super) fn add_discrete_pfm(&mut self, idx: usize, t: f64, e: f64, tc: f64) {
+        let m = &mut self.per[idx];
+        if t < m.tf_s - 1e-12 {
+            m.rho_discrete_rad += e * tc;
+        }
     }
 
     /// Settling back to hover in DR-2 of maneuver `idx`
@@ -113,9 +121,10 @@ impl MetricsLog {
         }
     }
 
-    /// The continuous figures at every physics step `dt`: ρ by the trapezoid
-    /// rule and the peaks inside the window of maneuver `idx` (`in_window`),
-    /// the altitudes after its start.
+    /// The continuous figures at every physics step `dt`: ρ (2.75) and the
+    /// square integral of (4.49) by the trapezoid rule over the ρ window
+    /// `[t0_s, tf_s]` of maneuver `idx`, the peaks over its aerobatic phases
+    /// (`in_window`), the altitudes after its start.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     pub(super) fn add_step(
@@ -132,7 +141,7 @@ impl MetricsLog {
     ) {
         if in_window {
             let m = &mut self.per[idx];
-            if t > m.t0_s + 1e-12 {
+            if t > m.t0_s + 1e-12 && t < m.tf_s + 1e-12 {
                 m.rho_rad += 0.5 * (e + self.prev_e) * dt;
                 self.rho_sq[idx] += 0.5 * (e * e + self.prev_e * self.prev_e) * dt;
             }
@@ -167,6 +176,13 @@ impl MetricsLog {
             }
             m.altitude_lost_m = (self.start_alt[i] - m.min_altitude_m).max(0.0);
         }
-        Metrics::summarise(self.per, crashed, self.sat_time, self.min_alt, t_end)
+        Metrics::summarise(
+            self.rho_window,
+            self.per,
+            crashed,
+            self.sat_time,
+            self.min_alt,
+            t_end,
+        )
     }
 }

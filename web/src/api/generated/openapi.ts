@@ -811,6 +811,8 @@ export interface components {
             maneuver: string;
             plant: string;
             results: components["schemas"]["ControllerResult"][];
+            /** @description The window ρ and RMS ρ integrate over (`metrics.rho_window`). */
+            rho_window: components["schemas"]["RhoWindow"];
             seeds: number[];
         };
         /** @description The best point of a sweep (smallest `f0`, ties to the smallest index). */
@@ -1549,7 +1551,7 @@ export interface components {
              * @description Change of mean ρ against the first controller of the list, %.
              */
             rho_change_pct: number;
-            /** @description ρ (2.75) averaged over the maneuvers of each run, rad. */
+            /** @description ρ (2.75) over the table's window, averaged over the maneuvers of each run, rad. */
             rho_rad: components["schemas"]["Stats"];
             /** @description RMS form (4.49). */
             rho_rms: components["schemas"]["Stats"];
@@ -2260,9 +2262,10 @@ export interface components {
             segments: components["schemas"]["SubRotation"][];
         };
         /**
-         * @description Figures of one maneuver of a run. The evaluation window `[t0_s, tf_s]`
-         *     is the maneuver phase plus DR-1: the span where the aerobatic controller
-         *     tracks ω_d (ω_d = 0 in DR-1).
+         * @description Figures of one maneuver of a run. ρ and its forms integrate over the
+         *     window `[t0_s, tf_s]` ([`RhoWindow`]: the maneuver by default, or the
+         *     maneuver and DR-1); the peaks |e_ω| and Θ are taken over the aerobatic
+         *     phases (maneuver and DR-1) whatever the window.
          */
         ManeuverMetrics: {
             /**
@@ -2273,7 +2276,7 @@ export interface components {
             altitude_lost_m: number;
             /**
              * Format: double
-             * @description max |e_ω|₂ over the window, rad/s.
+             * @description max |e_ω|₂ over the maneuver and DR-1, rad/s.
              */
             e_omega_max_rad_s: number;
             /** Format: int32 */
@@ -2307,17 +2310,18 @@ export interface components {
             settle_time_s?: number | null;
             /**
              * Format: double
-             * @description Start of the maneuver phase, s.
+             * @description Start of the maneuver phase, s: the start of the ρ window.
              */
             t0_s: number;
             /**
              * Format: double
-             * @description End of DR-1, s.
+             * @description End of the ρ window, s: the end of the maneuver, or of DR-1 with
+             *     `rho_window: "maneuver_dr1"`.
              */
             tf_s: number;
             /**
              * Format: double
-             * @description max Θ over the window (2.70), rad.
+             * @description max Θ over the maneuver and DR-1 (2.70), rad.
              */
             theta_max_rad: number;
         };
@@ -2379,10 +2383,24 @@ export interface components {
              */
             rho_rms: number;
             /**
+             * @description The window ρ and its forms integrate over (`metrics.rho_window` of
+             *     the configuration). A run written before the field existed was
+             *     integrated over the maneuver and DR-1, and reads so.
+             */
+            rho_window?: components["schemas"]["RhoWindow"];
+            /**
              * Format: double
              * @description Largest Θ of any maneuver, rad.
              */
             theta_max_rad: number;
+        };
+        /** @description How the figures of merit are defined (`metrics` of a run configuration). */
+        MetricsSettings: {
+            /**
+             * @description The window of ρ (2.75), (4.48) and (4.49), per maneuver; default the
+             *     maneuver itself.
+             */
+            rho_window?: components["schemas"]["RhoWindow"];
         };
         /** @description Gains of (5.36), the filters and the RLS. */
         ModularGains: {
@@ -3040,6 +3058,12 @@ export interface components {
              */
             rho3: number;
         };
+        /**
+         * @description The window ρ (2.75), its discrete form (4.48) and RMS form (4.49)
+         *     integrate over, per maneuver.
+         * @enum {string}
+         */
+        RhoWindow: "maneuver" | "maneuver_dr1";
         /** @description The result of one simulation run. */
         Run: {
             crash?: null | components["schemas"]["Crash"];
@@ -3063,6 +3087,8 @@ export interface components {
             description?: string;
             flight?: components["schemas"]["FlightPlan"];
             maneuver: components["schemas"]["Maneuver"];
+            /** @description How the figures of merit are defined (the ρ window). */
+            metrics?: components["schemas"]["MetricsSettings"];
             plant?: components["schemas"]["PlantConfig"];
             regular?: null | components["schemas"]["RegularGains"];
             /** Format: int32 */
