@@ -102,14 +102,15 @@ fn exports_csv_with_units_and_json_run() {
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     }
     let text = std::fs::read_to_string(&csv).unwrap();
-    let header = text.lines().next().unwrap();
+    assert!(text.lines().nth(1).unwrap().contains("zero-order hold"));
+    let header = text.lines().find(|l| !l.starts_with('#')).unwrap();
     assert!(
         header.contains("t_s") && header.contains("omega_b1_rad_s") && header.contains("pos_n3_m")
     );
     let run: aerobat_sim::Run =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(run.kind, "simulation");
-    assert_eq!(run.telemetry.len() + 1, text.lines().count());
+    assert_eq!(run.telemetry.len() + 3, text.lines().count());
 }
 
 #[test]

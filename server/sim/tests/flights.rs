@@ -261,10 +261,16 @@ fn telemetry_is_rectangular_and_csv_names_carry_units() {
     let mut csv = Vec::new();
     tel.write_csv(&mut csv).unwrap();
     let text = String::from_utf8(csv).unwrap();
-    let header = text.lines().next().unwrap();
+    let comments: Vec<&str> = text.lines().take_while(|l| l.starts_with('#')).collect();
+    assert_eq!(comments.len(), 2);
+    assert!(
+        comments[1].contains("zero-order hold")
+            && comments[1].contains("[t_s, t_s + one physics step)")
+    );
+    let header = text.lines().nth(2).unwrap();
     assert!(header.starts_with("t_s,pos_n1_m"));
     assert!(header.contains("omega_b1_rad_s") && header.contains("tau_applied_b1_nm"));
-    assert_eq!(text.lines().count(), n + 1);
+    assert_eq!(text.lines().count(), n + 3);
     assert_eq!(run.kind, "simulation");
     assert_eq!(run.metrics.kind, "simulation");
 }

@@ -235,8 +235,14 @@ impl<'a> Flight<'a> {
     }
 
     /// One telemetry sample, and the controller's internal signals in the
-    /// aerobatic phases.
+    /// aerobatic phases. Zero-order hold: the sample at t_k holds the state
+    /// at t_k and the commanded and applied thrust and torque held over
+    /// [t_k, t_k+1) — on a control tick the wrench of the input just set,
+    /// not the one [`Flight::begin_step`] read for the sensors.
     pub(super) fn record_telemetry(&mut self, now: &Now) {
+        if now.control_tick {
+            self.applied = self.plant.applied(&self.state, &self.cmd);
+        }
         let phase = self.phases.phase;
         let rec = &mut self.record;
         rec.tel.push_sample(

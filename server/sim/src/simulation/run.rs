@@ -15,6 +15,11 @@ use crate::sensing::SensorReading;
 /// Version of the [`Run`] JSON schema. Bump on any breaking change.
 pub const RUN_SCHEMA_VERSION: u32 = 1;
 
+/// The telemetry's time convention, as the CSV export's header states it.
+pub const HOLD_CONVENTION: &str = "zero-order hold: the state columns are at t_s; the commanded and applied thrust \
+and torque, the rotor thrusts and the clipping flags are the inputs held over [t_s, t_s + one physics step) \
+(with the lag and rotor-level truths, the applied values at t_s, which then evolve through the step)";
+
 /// One telemetry column: a name (with its unit in the name), the unit alone,
 /// and a description. The CSV header is `name`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -26,7 +31,10 @@ pub struct ColumnInfo {
 
 /// Time series sampled at the telemetry rate, column-oriented: every vector
 /// has the same length (`t_s.len()`). Frames: `_world` is the inertial frame
-/// N (n3 up), `_body` the body frame B.
+/// N (n3 up), `_body` the body frame B. Zero-order hold ([`HOLD_CONVENTION`]):
+/// the sample at t_k holds the state at t_k and the inputs (commanded and
+/// applied thrust and torque, rotor thrusts and clipping) held over
+/// [t_k, t_k+1).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Telemetry {
@@ -174,8 +182,15 @@ impl Telemetry {
         out.push(f64::from(self.phase[k]));
     }
 
-    /// Writes the whole table as CSV (header with units in the names).
+    /// Writes the whole table as CSV: two comment lines (`#`: what the
+    /// numbers are and [`HOLD_CONVENTION`]), then the header with units in
+    /// the names.
     pub fn write_csv<W: std::io::Write>(&self, mut w: W) -> std::io::Result<()> {
+        writeln!(
+            w,
+            "# aerobat telemetry: simulation results, SI units in the column names"
+        )?;
+        writeln!(w, "# {HOLD_CONVENTION}")?;
         let cols = Self::columns();
         let header: Vec<&str> = cols.iter().map(|c| c.name).collect();
         writeln!(w, "{}", header.join(","))?;
