@@ -25,8 +25,8 @@ fn simulate_prints_the_summary_table() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = String::from_utf8(o.stdout).unwrap();
     for key in [
-        "rho (2.75)",
-        "RMS rho (4.49)",
+        "rho (2.75), maneuver [rad]",
+        "RMS rho (4.49), maneuver",
         "Theta max",
         "altitude lost",
         "crash",
@@ -60,6 +60,7 @@ fn json_summary_and_overrides() {
     assert_eq!(v["plant"], "ideal");
     assert_eq!(v["seed"], 7);
     assert!(v["metrics"]["rho_rad"].as_f64().unwrap() < 0.03);
+    assert_eq!(v["metrics"]["rho_window"], "maneuver");
     assert_eq!(v["metrics"]["crashed"], false);
 }
 
@@ -101,14 +102,15 @@ fn exports_csv_with_units_and_json_run() {
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     }
     let text = std::fs::read_to_string(&csv).unwrap();
-    let header = text.lines().next().unwrap();
+    assert!(text.lines().nth(1).unwrap().contains("zero-order hold"));
+    let header = text.lines().find(|l| !l.starts_with('#')).unwrap();
     assert!(
         header.contains("t_s") && header.contains("omega_b1_rad_s") && header.contains("pos_n3_m")
     );
     let run: aerobat_sim::Run =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(run.kind, "simulation");
-    assert_eq!(run.telemetry.len() + 1, text.lines().count());
+    assert_eq!(run.telemetry.len() + 3, text.lines().count());
 }
 
 #[test]
@@ -274,6 +276,7 @@ fn compare_prints_the_bakeoff_table() {
     assert_eq!(v["kind"], "simulation");
     assert_eq!(v["results"].as_array().unwrap().len(), 2);
     assert_eq!(v["seeds"], serde_json::json!([1, 2]));
+    assert_eq!(v["rho_window"], "maneuver");
 }
 
 #[test]
