@@ -732,6 +732,11 @@ const scenarios = [
       await page.waitForFunction(() => /table-3-1 \(980,837 points\)/.test(document.querySelector('select[data-field="sweep.grid"]')?.textContent ?? ''), null, { timeout: 10000 });
       await page.selectOption('select[data-field="sweep.shard"]', '1/2000');
       assert(await page.isChecked('section[aria-label="Gain sweep"] input[type=checkbox]'), 'simulate is on by default');
+      // the page's configuration (triple-flip, Crazyflie 2.0) is not Table 3.1's maneuver: the server refuses it, naming the field
+      await page.click('#sweep-start');
+      await page.waitForFunction(() => /field grid\.(plant|vehicle|subproblem|bounds)\./.test(document.querySelector('#sweep-msg')?.textContent ?? ''), null, { timeout: 20000 });
+      // forced, it runs and the summary says so
+      await page.check('input[data-field="sweep.force_plant_mismatch"]');
       // record every progress text the page shows
       await page.evaluate(() => {
         const w = /** @type {any} */ (window);
@@ -747,6 +752,9 @@ const scenarios = [
       assert(/491 \/ 491 points \(100\.0 %\) · done/.test(text), `progress reached done (${text})`);
       const texts = /** @type {string[]} */ (await page.evaluate(() => /** @type {any} */ (window).__sweepTexts));
       figures.push(`sweep 1/2000 of Table 3.1 with ρ_sim from the page: ${wall.toFixed(1)} s, ${texts.length} progress updates shown`);
+      await page.waitForFunction(() => /^FORCED: /.test(document.querySelector('#sweep-plant-check')?.textContent ?? ''), null, { timeout: 20000 });
+      assert((await page.locator('#sweep-assumptions tbody tr').count()) >= 10, 'the assumptions are listed');
+      assert(/Spearman ρ between ρ_bound \(bound\) and rho_sim_rad \(simulation, rotor plant\)/.test((await page.locator('#sweep-summary').textContent()) ?? ''), 'the rank correlation is shown');
       assert(texts.some((t) => /points\/s · ETA/.test(t)) || texts.length >= 1, `progress shown before done (${texts.join(' / ')})`);
       // the plots: top view points and the 3D clouds of both series
       await page.waitForFunction(() => Number(document.querySelector('#sweep-plots')?.getAttribute('data-points') ?? '0') > 0, null, { timeout: 20000 });

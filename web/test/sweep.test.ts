@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import {
   applyEvent,
   applyGains,
+  chapter3Lines,
   describePoint,
   extent,
   fmtDuration,
@@ -143,5 +144,47 @@ describe('loading a grid point', () => {
     expect(d).toContain('ρ_sim = 0.2200 rad (simulation)');
     expect(d).toContain('γ = 220 1/s (certificate)');
     expect(describePoint(pt(1, 1, 1, 0.1, null))).toContain('not simulated');
+  });
+});
+
+describe('chapter3Lines', () => {
+  const summary = {
+    total: 8,
+    rows: 8,
+    resumed: 0,
+    computed: 8,
+    complete: true,
+    counts: { optimal: 6, screened: 2, infeasible: 0, not_verified: 0, solver_failed: 0 },
+    prescreen_pass_rate: 0.75,
+    elapsed_s: 1,
+    best: { row: { index: 3, f0: 0.69183 }, on_edge: ['k_i_1=min'] },
+    chapter3: {
+      assumptions: [{ field: 'subproblem.gamma0_s', symbol: 'γ0', value: '1e-2', unit: 's', source: 'not in the seed; why' }],
+      edge: { on_edge: ['k_i_1=min'], extensions: [], message: 'The best point is on the grid edge (k_i_1=min).' },
+      rank_correlations: [{ column: 'rho_sim_rad', plant: 'rotor', n: 6, crashed: 1, spearman: 0.51234 }],
+      plant_check: { maneuver: 'flip3-b2', mismatches: [{ field: 'plant.flip_axis', grid: '[1, 0, 0]', maneuver: '[0, 1, 0]' }], forced: true, message: 'does not match: plant.flip_axis' },
+      extension: null,
+    },
+  } as unknown as import('../src/state/sweep').SweepSummary;
+
+  it('shows the server’s messages, values and sources as sent', () => {
+    const c = chapter3Lines(summary);
+    expect(c.best).toContain('0.6918');
+    expect(c.best).toContain("on the grid's edge (k_i_1=min)");
+    expect(c.edge).toBe('The best point is on the grid edge (k_i_1=min).');
+    expect(c.plant).toMatch(/^FORCED: does not match: plant\.flip_axis/);
+    expect(c.correlations[0]).toContain('rotor plant');
+    expect(c.correlations[0]).toContain('0.512');
+    expect(c.correlations[0]).toContain('6 optimal points (1 crashed)');
+    expect(c.assumptions).toEqual([['subproblem.gamma0_s', 'γ0', '1e-2 s', 'not in the seed; why']]);
+    expect(c.extension).toEqual([]);
+  });
+
+  it('says when the best point is interior and nothing was checked', () => {
+    const s = { ...summary, best: { row: { index: 3, f0: 0.5 }, on_edge: [] }, chapter3: { ...summary.chapter3, edge: null, plant_check: null } };
+    const c = chapter3Lines(s as typeof summary);
+    expect(c.best).toContain('inside the grid');
+    expect(c.edge).toBeNull();
+    expect(c.plant).toContain('not checked');
   });
 });

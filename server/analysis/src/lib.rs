@@ -9,7 +9,9 @@
 //!   its bounds (2.63), (2.72), (3.2) for the linear controller, the hull
 //!   checks (4.26)–(4.27) and (5.40) for the adaptive designs;
 //! - [`sweep`]: the simulate hook of a gain sweep (ρ_sim (2.75) next to
-//!   ρ_bound (3.2));
+//!   ρ_bound (3.2)) and the check of a maneuver against a grid's `[plant]`;
+//! - [`bounds_flight`]: the bounds (2.63), (2.72) against a flight of the
+//!   full simulator;
 //! - [`compact`]: a run downsampled for plots and the live socket;
 //! - [`excitation`]: the persistent-excitation figures (4.50)–(4.52) of a run;
 //! - [`region`]: certified-region maps over two parameters of a configuration.
@@ -21,6 +23,7 @@
 //! both lives here, and the binary (`aerobat`) keeps only its front ends.
 //! No I/O beyond what a sweep hook's simulation does: no files, no async.
 
+pub mod bounds_flight;
 pub mod certificates;
 pub mod compact;
 pub mod config;

@@ -11,19 +11,29 @@
 //! preset's settle (tested) while the flight is about 2.4× shorter;
 //! `crashed` then covers the flight up to that point.
 
-use aerobat_lmi::{GainPoint, PointHook, SubproblemSolution};
+use aerobat_lmi::{
+    GainPoint, Grid, PlantCheck, PlantMismatch, PointHook, SubproblemSolution, SweepSummary,
+};
 use aerobat_sim::control::{ControllerConfig, LinearGains};
-use aerobat_sim::{RunConfig, simulate};
+use aerobat_sim::{ActuatorConfig, FieldResult, RunConfig, simulate};
 
 /// Settle flown after the maneuver for ρ_sim, s (when the preset's is longer).
 pub const SWEEP_SETTLE_S: f64 = 0.5;
 
+/// The plant the certificates model: the rigid body with the commanded
+/// torque applied as it is (the ideal actuator), flown for the
+/// `rho_sim_nominal_rad` column.
+pub const NOMINAL_PLANT: &str = "ideal";
+
 /// Flies each solved grid point: ρ_sim (2.75) of the maneuver with the
 /// point's gains (`K_P`, `K_I`, `λ` of (2.12)); columns `rho_sim_rad` and
-/// `crashed`.
+/// `crashed` (the chosen plant) and, with [`SimulateHook::with_nominal`],
+/// `rho_sim_nominal_rad` and `crashed_nominal` (the same flight on the
+/// nominal plant, [`NOMINAL_PLANT`]).
 #[derive(Debug, Clone)]
 pub struct SimulateHook {
     base: RunConfig,
+    nominal: Option<RunConfig>,
 }
 
 impl SimulateHook {
@@ -34,24 +44,58 @@ impl SimulateHook {
         if !full_settle && base.flight.consecutive <= 1 {
             base.flight.settle_s = base.flight.settle_s.min(SWEEP_SETTLE_S);
         }
-        Self { base }
+        Self {
+            base,
+            nominal: None,
+        }
+    }
+
+    /// Also flies every point on the nominal plant (the ideal actuator,
+    /// everything else as `base`): columns `rho_sim_nominal_rad`,
+    /// `crashed_nominal`.
+    pub fn with_nominal(mut self) -> Self {
+        let mut n = self.base.clone();
+        n.plant.actuator = ActuatorConfig::Ideal;
+        self.nominal = Some(n);
+        self
     }
 
     /// The configuration flown for the point (gains put in).
     pub fn config_for(&self, point: &GainPoint, k_p: [f64; 3]) -> RunConfig {
-        let mut cfg = self.base.clone();
-        cfg.controller = Some(ControllerConfig::Linear(LinearGains {
-            k_p,
-            k_i: point.k_i,
-            lambda_per_s: point.lambda_per_s,
-        }));
-        cfg
+        with_gains(&self.base, point, k_p)
+    }
+}
+
+fn with_gains(base: &RunConfig, point: &GainPoint, k_p: [f64; 3]) -> RunConfig {
+    let mut cfg = base.clone();
+    cfg.controller = Some(ControllerConfig::Linear(LinearGains {
+        k_p,
+        k_i: point.k_i,
+        lambda_per_s: point.lambda_per_s,
+    }));
+    cfg
+}
+
+fn fly(cfg: &RunConfig) -> [String; 2] {
+    match simulate(cfg) {
+        Ok(run) => [
+            format!("{}", run.metrics.rho_rad),
+            format!("{}", run.metrics.crashed),
+        ],
+        Err(e) => [String::new(), format!("error: {}", e.field)],
     }
 }
 
 impl PointHook for SimulateHook {
     fn columns(&self) -> Vec<String> {
-        vec!["rho_sim_rad".into(), "crashed".into()]
+        let mut c = vec!["rho_sim_rad".to_string(), "crashed".to_string()];
+        if self.nominal.is_some() {
+            c.extend([
+                "rho_sim_nominal_rad".to_string(),
+                "crashed_nominal".to_string(),
+            ]);
+        }
+        c
     }
 
     fn evaluate(
@@ -60,17 +104,137 @@ impl PointHook for SimulateHook {
         point: &GainPoint,
         solution: &SubproblemSolution,
     ) -> Vec<String> {
+        let n = self.columns().len();
         let Some(kp) = solution.k_p else {
-            return vec![String::new(), String::new()];
+            return vec![String::new(); n];
         };
-        match simulate(&self.config_for(point, kp)) {
-            Ok(run) => vec![
-                format!("{}", run.metrics.rho_rad),
-                format!("{}", run.metrics.crashed),
-            ],
-            Err(e) => vec![String::new(), format!("error: {}", e.field)],
+        let mut out = fly(&self.config_for(point, kp)).to_vec();
+        if let Some(nominal) = &self.nominal {
+            out.extend(fly(&with_gains(nominal, point, kp)));
+        }
+        out
+    }
+}
+
+/// Names the plant of each rank correlation of `summary` (its
+/// `rho_sim_rad` column was flown on `plant`, `rho_sim_nominal_rad` on
+/// [`NOMINAL_PLANT`]).
+pub fn label_plants(summary: &mut SweepSummary, plant: &str) {
+    for r in &mut summary.chapter3.rank_correlations {
+        r.plant = match r.column.as_str() {
+            "rho_sim_rad" => Some(plant.to_string()),
+            "rho_sim_nominal_rad" => Some(format!("{NOMINAL_PLANT} (nominal)")),
+            _ => None,
+        };
+    }
+}
+
+fn close(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * a.abs().max(b.abs())
+}
+
+fn vec_text(v: [f64; 3]) -> String {
+    format!("[{:e}, {:e}, {:e}]", v[0], v[1], v[2])
+}
+
+fn unit(v: [f64; 3]) -> [f64; 3] {
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    if n > 0.0 { v.map(|x| x / n) } else { v }
+}
+
+/// Relative tolerance of the horizon check: the grid writes `t_f − t0`
+/// rounded (Table 3.1: 0.8378 s for 0.837758 s).
+pub const HORIZON_REL_TOL: f64 = 1e-3;
+/// Relative tolerance of the inertia, mass and `ω_max` checks.
+pub const PLANT_REL_TOL: f64 = 1e-6;
+
+/// Whether `cfg`'s maneuver (vehicle, flip axis, `ω_max`, horizon) is the one
+/// the grid certifies: its `[plant]` inertia and flip axis, `[vehicle]`
+/// mass, `u_ω` (`subproblem.omega_max_hi_rad_s`) and `bounds.horizon_s`
+/// (the duration of one maneuver, (2.6)–(2.9)). `forced` records that the
+/// caller runs anyway.
+pub fn check_plant(
+    grid: &Grid,
+    cfg: &RunConfig,
+    maneuver: &str,
+    forced: bool,
+) -> FieldResult<PlantCheck> {
+    let f = &grid.file;
+    let vehicle = cfg.vehicle.resolve()?;
+    let plan = cfg.maneuver.plan()?;
+    let mut m = Vec::new();
+    let mut push = |field: &str, grid: String, maneuver: String| {
+        m.push(PlantMismatch {
+            field: field.into(),
+            grid,
+            maneuver,
+        })
+    };
+    let j = f.plant.inertia_kg_m2;
+    if (0..3).any(|i| !close(j[i], vehicle.inertia_kg_m2[i], PLANT_REL_TOL)) {
+        push(
+            "plant.inertia_kg_m2",
+            vec_text(j),
+            format!("{} ({})", vec_text(vehicle.inertia_kg_m2), vehicle.id),
+        );
+    }
+    if let Some(v) = &f.vehicle
+        && !close(v.mass_kg, vehicle.mass_kg, PLANT_REL_TOL)
+    {
+        push(
+            "vehicle.mass_kg",
+            format!("{:e}", v.mass_kg),
+            format!("{:e} ({})", vehicle.mass_kg, vehicle.id),
+        );
+    }
+    let axis = unit(f.plant.flip_axis);
+    for (i, s) in plan.segments.iter().enumerate() {
+        let a = unit(s.axis);
+        if (0..3).any(|k| (a[k] - axis[k]).abs() > 1e-9) {
+            push(
+                "plant.flip_axis",
+                vec_text(axis),
+                format!("{} (segments[{i}])", vec_text(a)),
+            );
+        }
+        let w = s.profile.omega_max;
+        if !close(w, f.subproblem.omega_max_hi_rad_s, PLANT_REL_TOL) {
+            push(
+                "subproblem.omega_max_hi_rad_s",
+                format!("{:e}", f.subproblem.omega_max_hi_rad_s),
+                format!("{w:e} (segments[{i}].omega_max_rad_s)"),
+            );
         }
     }
+    if !close(plan.duration_s, f.bounds.horizon_s, HORIZON_REL_TOL) {
+        push(
+            "bounds.horizon_s",
+            format!("{:e}", f.bounds.horizon_s),
+            format!("{:e} (the maneuver's duration)", plan.duration_s),
+        );
+    }
+    let message = if m.is_empty() {
+        format!("the maneuver {maneuver} matches the grid's [plant], u_ω and horizon")
+    } else {
+        format!(
+            "the maneuver {maneuver} does not match the grid: {}{}",
+            m.iter()
+                .map(|x| format!("{} (grid {}, maneuver {})", x.field, x.grid, x.maneuver))
+                .collect::<Vec<_>>()
+                .join("; "),
+            if forced {
+                " — run anyway (forced): ρ_sim is not the flight the certificates are for"
+            } else {
+                ""
+            }
+        )
+    };
+    Ok(PlantCheck {
+        maneuver: maneuver.into(),
+        mismatches: m,
+        forced,
+        message,
+    })
 }
 
 #[cfg(test)]

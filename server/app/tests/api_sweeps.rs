@@ -136,6 +136,23 @@ async fn a_small_user_grid_runs_streams_progress_and_downloads_agree() {
     assert_eq!(last["type"], "done", "{last}");
     assert_eq!(last["progress"]["done"], 1962);
     assert!(last["summary"]["best"]["row"]["f0"].as_f64().unwrap() > 0.0);
+    // the Chapter 3 part: assumptions, the plant check, ρ_bound–ρ_sim ranks
+    let ch3 = &last["summary"]["chapter3"];
+    assert!(ch3["assumptions"].as_array().unwrap().len() >= 10, "{ch3}");
+    assert_eq!(ch3["plant_check"]["mismatches"], json!([]), "{ch3}");
+    assert_eq!(ch3["plant_check"]["forced"], false);
+    assert_eq!(ch3["rank_correlations"][0]["plant"], "rotor");
+    assert_eq!(
+        ch3["rank_correlations"][0]["n"],
+        last["summary"]["counts"]["optimal"]
+    );
+    assert_eq!(
+        ch3["edge"].is_null(),
+        last["summary"]["best"]["on_edge"]
+            .as_array()
+            .unwrap()
+            .is_empty()
+    );
     let progress: Vec<&Value> = msgs.iter().filter(|m| m["type"] == "progress").collect();
     assert!(
         !progress.is_empty(),
@@ -361,6 +378,37 @@ async fn bad_requests_name_the_field() {
         e["field"], "maneuver.maneuver.segments[0].omega_max_rad_s",
         "{e}"
     );
+    // a maneuver that is not the grid's: refused naming the field
+    let e = error_of(
+        &post(json!({"grid": "table-3-1", "shard": "1/100", "simulate": true, "maneuver": "flip3-45"}))
+            .await,
+        422,
+    );
+    assert_eq!(e["field"], "grid.plant.flip_axis", "{e}");
+    assert!(
+        e["allowed"]
+            .as_str()
+            .unwrap()
+            .contains("force_plant_mismatch"),
+        "{e}"
+    );
+    // extensions beyond the limit, or of a shard; the nominal plant without flights
+    let e = error_of(
+        &post(json!({"grid": small_grid_toml(), "extend_until_interior": 99})).await,
+        422,
+    );
+    assert_eq!(e["field"], "extend_until_interior");
+    assert!(e["allowed"].as_str().unwrap().contains("1 to 8"), "{e}");
+    let e = error_of(
+        &post(json!({"grid": small_grid_toml(), "shard": "1/2", "extend_until_interior": 2})).await,
+        422,
+    );
+    assert_eq!(e["field"], "extend_until_interior");
+    let e = error_of(
+        &post(json!({"grid": small_grid_toml(), "also_nominal": true})).await,
+        422,
+    );
+    assert_eq!(e["field"], "also_nominal");
     // malformed JSON, unknown job
     let a = call(&app, "POST", "/api/sweeps", Some(b"{"), &[]).await;
     error_of(&a, 400);

@@ -319,12 +319,39 @@ fn sweep_writes_csv_and_parquet_with_rho_sim_and_resumes() {
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["total"], 8);
     assert!(v["complete"].as_bool().unwrap());
-    assert_eq!(v["best"]["row"]["index"], 0);
-    assert_eq!(v["best"]["on_edge"][0], "k_i_1=min");
     let csv = dir.join("out/sweep.csv");
     let (_, cols, rows) = aerobat_lmi::read_sweep(&csv).unwrap();
     assert_eq!(&cols[cols.len() - 2..], ["rho_sim_rad", "crashed"]);
-    let best = rows.iter().find(|r| r.index == 0).unwrap();
+    // the best point minimises f0 over the file (no index is pinned), and
+    // the summary says whether it is on an edge
+    let optimal: Vec<_> = rows
+        .iter()
+        .filter(|r| r.status == aerobat_lmi::PointStatus::Optimal)
+        .collect();
+    let min_f0 = optimal
+        .iter()
+        .filter_map(|r| r.f0)
+        .fold(f64::INFINITY, f64::min);
+    assert_eq!(v["best"]["row"]["f0"].as_f64(), Some(min_f0));
+    let best_index = v["best"]["row"]["index"].as_u64().unwrap();
+    let best = rows.iter().find(|r| r.index == best_index).unwrap();
+    assert_eq!(best.f0, Some(min_f0));
+    let ch3 = &v["chapter3"];
+    let on_edge = v["best"]["on_edge"].as_array().unwrap();
+    assert_eq!(ch3["edge"].is_null(), on_edge.is_empty(), "{ch3}");
+    if !on_edge.is_empty() {
+        assert!(ch3["edge"]["message"].as_str().unwrap().contains("edge"));
+    }
+    assert!(ch3["assumptions"].as_array().unwrap().len() >= 10);
+    // the rank correlation of ρ_bound and ρ_sim over the optimal points
+    let rc = &ch3["rank_correlations"][0];
+    assert_eq!(rc["column"], "rho_sim_rad");
+    assert_eq!(rc["plant"], "rotor");
+    assert_eq!(rc["n"].as_u64(), Some(optimal.len() as u64));
+    // the maneuver matches the grid: checked, nothing forced
+    assert_eq!(ch3["plant_check"]["mismatches"], serde_json::json!([]));
+    assert_eq!(ch3["plant_check"]["forced"], false);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("Chapter 3 summary"));
     let rho_sim: f64 = best.extra[0].parse().unwrap();
     assert!(rho_sim > 0.0 && rho_sim < 10.0, "{rho_sim}");
     let (_, _, pq) = aerobat_lmi::read_parquet(&dir.join("out/sweep.parquet")).unwrap();
@@ -354,6 +381,35 @@ fn sweep_writes_csv_and_parquet_with_rho_sim_and_resumes() {
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--grid"));
+    // a maneuver about another axis than the grid's [plant]: refused, the
+    // field named; forced, it runs and the summary says so
+    let other = |extra: &[&str]| {
+        aerobat()
+            .args(["sweep", "--grid"])
+            .arg(&grid)
+            .args(["--maneuver", "assets/presets/flip3-45.json", "--out"])
+            .arg(dir.join("other"))
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let o = other(&[]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("plant.flip_axis"), "{err}");
+    assert!(err.contains("--force-plant-mismatch"), "{err}");
+    let o = other(&["--force-plant-mismatch"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let pc = &v["chapter3"]["plant_check"];
+    assert_eq!(pc["forced"], true);
+    assert_eq!(pc["mismatches"][0]["field"], "plant.flip_axis");
+    assert!(pc["message"].as_str().unwrap().contains("forced"), "{pc}");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("(FORCED)"));
+    // more extensions than allowed: refused with the allowed range
+    let o = other(&["--force-plant-mismatch", "--extend-until-interior", "99"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("1 to 8"));
 }
 
 /// A reader that goes away (`aerobat simulate | head -c 0`) ends the output

@@ -11,8 +11,10 @@
 
 mod backstepping;
 mod certificate;
+mod chapter3;
 mod diagnosis;
 mod error;
+mod extend;
 mod formulation;
 mod grid;
 mod merge;
@@ -32,8 +34,14 @@ pub use certificate::{
     Bounds, BoundsQuery, Certificate, CertificateObjective, CertifySettings, Rhos, certify,
     verify_certificate,
 };
+pub use chapter3::{
+    Assumption, AxisExtension, Chapter3, EdgeAdvice, ExtensionReport, ExtensionStep,
+    MAX_EXTENDED_POINTS, MAX_EXTENSIONS, PlantCheck, PlantMismatch, RankCorrelation, assumptions,
+    average_ranks, edge_advice, extend_axis, extended_grid, rank_correlations, spearman,
+};
 pub use diagnosis::{BlockMargin, Diagnosis, diagnose};
 pub use error::{LmiError, LmiResult};
+pub use extend::{ExtendLimits, extension_path, run_sweep_extending};
 pub use grid::{
     Axis, BoundsSettings, Grid, GridAxes, GridCoords, GridFile, MAX_AXIS_POINTS, VehicleInfo,
 };

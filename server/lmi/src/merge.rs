@@ -202,6 +202,9 @@ pub struct MergeSummary {
     pub csv: PathBuf,
     /// The merged Parquet file.
     pub parquet: PathBuf,
+    /// Assumptions, grid edge, rank correlations ([`crate::Chapter3`]).
+    #[serde(default)]
+    pub chapter3: crate::Chapter3,
 }
 
 /// Whether `name` is a shard manifest's file name (`sweep.json` or
@@ -413,6 +416,7 @@ pub fn merge_shards_of(dirs: &[PathBuf], out: &Path, within: Shard) -> LmiResult
     let parquet = parquet_path(&csv);
     crate::parquet_out::write_parquet(&parquet, &header, &first.columns, &rows)?;
     let (counts, pass, best) = summarize(&grid, &rows);
+    let chapter3 = crate::chapter3::analyse(&grid, &first.columns, &rows, best.as_ref());
     let f = &grid.file;
     let summary = MergeSummary {
         grid: f.name.clone(),
@@ -432,6 +436,7 @@ pub fn merge_shards_of(dirs: &[PathBuf], out: &Path, within: Shard) -> LmiResult
         },
         csv,
         parquet,
+        chapter3,
     };
     let path = out.join("summary.json");
     let text = serde_json::to_vec_pretty(&summary).map_err(json_err(&path))?;

@@ -74,12 +74,12 @@ enum Kind {
 }
 
 /// The Parquet type of a hook column, by name: the simulate hook's
-/// `rho_sim_rad` (ρ_sim (2.75), rad) is a DOUBLE and `crashed` a BOOLEAN;
-/// other hook columns stay text.
+/// `rho_sim_rad` and `rho_sim_nominal_rad` (ρ_sim (2.75), rad) are DOUBLE,
+/// `crashed` and `crashed_nominal` BOOLEAN; other hook columns stay text.
 fn hook_kind(name: &str) -> Kind {
     match name {
-        "rho_sim_rad" => Kind::HookDouble,
-        "crashed" => Kind::HookBool,
+        "rho_sim_rad" | "rho_sim_nominal_rad" => Kind::HookDouble,
+        "crashed" | "crashed_nominal" => Kind::HookBool,
         _ => Kind::Text,
     }
 }

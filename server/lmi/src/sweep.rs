@@ -21,6 +21,7 @@
 //!
 //! [`SubproblemSettings::prescreen`]: crate::SubproblemSettings::prescreen
 
+use crate::chapter3::Chapter3;
 use crate::error::{LmiError, LmiResult};
 use crate::grid::Grid;
 use crate::optimizer::{GainPoint, Method, PointStatus, SubproblemSolution, solve_subproblem};
@@ -295,6 +296,10 @@ pub struct SweepSummary {
     #[serde(default)]
     #[cfg_attr(feature = "openapi", schema(value_type = Option<String>))]
     pub parquet_path: Option<PathBuf>,
+    /// What the result rests on and how far to trust it: assumptions, grid
+    /// edge, ρ_bound–ρ_sim rank correlation, plant check, extensions.
+    #[serde(default)]
+    pub chapter3: Chapter3,
 }
 
 fn is_unnamed(p: &Path) -> bool {
@@ -350,7 +355,7 @@ pub(crate) fn header_line(grid: &Grid, shard: Shard) -> String {
     )
 }
 
-fn columns_line(hook: Option<&dyn PointHook>) -> String {
+pub(crate) fn columns_line(hook: Option<&dyn PointHook>) -> String {
     let mut cols: Vec<String> = COLUMNS.iter().map(|c| c.to_string()).collect();
     if let Some(h) = hook {
         cols.extend(h.columns().into_iter().map(|c| clean(&c)));
@@ -778,6 +783,8 @@ pub fn run_sweep(
         crate::parquet_out::write_parquet(&parquet_path(out), &header, &cols, &rows)?;
     }
     let (counts, pass, best) = summarize(grid, &rows);
+    let cols: Vec<String> = columns.split(',').map(str::to_string).collect();
+    let chapter3 = crate::chapter3::analyse(grid, &cols, &rows, best.as_ref());
     Ok(SweepSummary {
         total,
         rows: rows.len() as u64,
@@ -790,6 +797,7 @@ pub fn run_sweep(
         elapsed_s: t0.elapsed().as_secs_f64(),
         path: out.to_path_buf(),
         parquet_path: complete.then(|| parquet_path(out)),
+        chapter3,
     })
 }
 

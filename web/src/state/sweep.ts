@@ -240,3 +240,50 @@ export function shardSize(total: number, shard: string): number {
   if (!(n >= 1 && i >= 1 && i <= n)) return 0;
   return Math.floor(total / n) + (total % n > i - 1 ? 1 : 0);
 }
+
+export type SweepSummary = Schemas['SweepSummary'];
+export type Chapter3 = Schemas['Chapter3'];
+
+/** The Chapter 3 part of a finished job's summary, as lines of text built
+ *  from the server's fields only (messages, values, units and sources are
+ *  the server's; the web adds no figure of its own). */
+export interface Chapter3Lines {
+  /** The best point and the grid edge it sits on (the server's message), or that it is interior. */
+  best: string;
+  /** The grid-edge message, when the best point is on an edge. */
+  edge: string | null;
+  /** What --extend-until-interior did, one line per grid swept. */
+  extension: string[];
+  /** The maneuver check against the grid's [plant]. */
+  plant: string;
+  /** Spearman's ρ between ρ_bound (a bound) and ρ_sim (a simulation), per plant. */
+  correlations: string[];
+  /** The constants the seed does not give: [field, symbol, value unit, source]. */
+  assumptions: [string, string, string, string][];
+}
+
+export function chapter3Lines(s: SweepSummary): Chapter3Lines {
+  const c = s.chapter3;
+  const b = s.best;
+  const best = b
+    ? `Best point (smallest f0 = ${b.row.f0?.toPrecision(4) ?? '—'}, a bound): grid point ${b.row.index}, ${b.on_edge.length ? `on the grid's edge (${b.on_edge.join(', ')})` : 'inside the grid'}. ${s.counts.optimal} optimal, ${s.counts.screened} screened, ${s.counts.infeasible} infeasible.`
+    : 'No feasible point in this part of the grid.';
+  const x = c.extension;
+  const extension = x
+    ? [
+        `Extended until interior (at most ${x.max_extensions} extensions, ${x.max_points.toLocaleString('en-US')} points): ${x.stopped}.`,
+        ...x.steps.map(
+          (st) =>
+            `Step ${st.step}: ${st.points.toLocaleString('en-US')} points (${st.computed.toLocaleString('en-US')} solved), ${st.axes.length ? st.axes.join('; ') : 'the grid as given'}; best ${st.best_index ?? '—'}, f0 = ${st.best_f0?.toPrecision(4) ?? '—'}${st.on_edge.length ? `, on ${st.on_edge.join(', ')}` : ', interior'}.`,
+        ),
+      ]
+    : [];
+  const p = c.plant_check;
+  const plant = p ? `${p.forced && p.mismatches.length ? 'FORCED: ' : ''}${p.message}.` : 'Maneuver not checked against the grid (no maneuver flown).';
+  const correlations = c.rank_correlations.map(
+    (r) =>
+      `Spearman ρ between ρ_bound (bound) and ${r.column} (simulation${r.plant ? `, ${r.plant} plant` : ''}) over ${r.n.toLocaleString('en-US')} optimal points (${r.crashed} crashed): ${r.spearman == null ? 'undefined' : r.spearman.toFixed(3)}.`,
+  );
+  const assumptions = c.assumptions.map((a): [string, string, string, string] => [a.field, a.symbol, `${a.value}${a.unit ? ` ${a.unit}` : ''}`, a.source]);
+  return { best, edge: c.edge?.message ?? null, extension, plant, correlations, assumptions };
+}

@@ -13,6 +13,7 @@ import {
   SHARDS,
   applyEvent,
   applyGains,
+  chapter3Lines,
   describePoint,
   isFinal,
   metricLabel,
@@ -23,6 +24,7 @@ import {
   type Metric,
   type SweepJob,
   type SweepPoint,
+  type SweepSummary,
   type TopView,
 } from '../state/sweep';
 import { h, nextId } from '../ui/dom';
@@ -40,6 +42,8 @@ export class SweepPanel {
   private gridSel: HTMLSelectElement;
   private shardSel: HTMLSelectElement;
   private simBox: HTMLInputElement;
+  private nominalBox: HTMLInputElement;
+  private forceBox: HTMLInputElement;
   private startBtn: HTMLButtonElement;
   private cancelBtn: HTMLButtonElement;
   private progressOut: HTMLOutputElement;
@@ -68,6 +72,10 @@ export class SweepPanel {
     this.gridSel = h('select', { id: gid, 'data-field': 'sweep.grid' }, h('option', { value: 'table-3-1' }, 'table-3-1'));
     this.shardSel = h('select', { id: sid, 'data-field': 'sweep.shard' }, SHARDS.map((s) => h('option', { value: s.value }, s.label)));
     this.simBox = h('input', { id: simId, type: 'checkbox', checked: true });
+    const nomId = nextId('sweep-nominal');
+    const forceId = nextId('sweep-force');
+    this.nominalBox = h('input', { id: nomId, type: 'checkbox', 'data-field': 'sweep.also_nominal' });
+    this.forceBox = h('input', { id: forceId, type: 'checkbox', 'data-field': 'sweep.force_plant_mismatch' });
     this.startBtn = h('button', { type: 'button', id: 'sweep-start' }, 'Start sweep');
     this.cancelBtn = h('button', { type: 'button', id: 'sweep-cancel', disabled: true }, 'Cancel');
     this.progressOut = h('output', { id: 'sweep-progress', 'aria-live': 'polite' }, 'No sweep yet.');
@@ -87,6 +95,8 @@ export class SweepPanel {
       h('label', { for: sid }, 'part of the grid'),
       this.shardSel,
       h('div.row', {}, this.simBox, h('label', { for: simId }, 'fly every solution (ρ_sim, rotor plant)')),
+      h('div.row', {}, this.nominalBox, h('label', { for: nomId }, 'also fly the nominal plant (ideal actuator)')),
+      h('div.row', {}, this.forceBox, h('label', { for: forceId }, "run although the maneuver does not match the grid's plant")),
       h('p.hint', { id: 'sweep-size' }),
       h('div.row', {}, this.startBtn, this.cancelBtn),
       this.bar,
@@ -171,7 +181,8 @@ export class SweepPanel {
         grid: this.gridSel.value,
         shard: this.shardSel.value,
         simulate,
-        ...(simulate ? { maneuver: this.app.store.config, plant: 'rotor' } : {}),
+        ...(simulate ? { maneuver: this.app.store.config, plant: 'rotor', also_nominal: this.nominalBox.checked } : {}),
+        ...(this.forceBox.checked ? { force_plant_mismatch: true } : {}),
       });
       this.setJob(job);
     } catch (e) {
@@ -236,6 +247,31 @@ export class SweepPanel {
     if (j.error) this.msg.textContent = `The sweep failed: ${j.error}`;
   }
 
+  /** The summary as the server sends it: best point, grid edge, extensions,
+   *  plant check, rank correlations and the assumptions list. */
+  private renderSummary(s: SweepSummary | null): void {
+    if (!s) {
+      this.summaryEl.replaceChildren();
+      return;
+    }
+    const c = chapter3Lines(s);
+    const table = h(
+      'table.assumptions',
+      { id: 'sweep-assumptions' },
+      h('caption', {}, 'Assumptions: constants the seed does not give'),
+      h('thead', {}, h('tr', {}, ['field', 'symbol', 'value', 'source'].map((t) => h('th', { scope: 'col' }, t)))),
+      h('tbody', {}, c.assumptions.map((row) => h('tr', {}, row.map((cell) => h('td', {}, cell))))),
+    );
+    this.summaryEl.replaceChildren(
+      h('p', { id: 'sweep-best' }, c.best),
+      ...(c.edge ? [h('p.notice', { id: 'sweep-edge', role: 'note' }, c.edge)] : []),
+      ...c.extension.map((l) => h('p.extension', {}, l)),
+      h('p', { id: 'sweep-plant-check' }, c.plant),
+      ...c.correlations.map((l) => h('p.spearman', {}, l)),
+      table,
+    );
+  }
+
   private async finish(): Promise<void> {
     const j = this.job;
     if (!j) return;
@@ -244,13 +280,7 @@ export class SweepPanel {
       h('a', { href: sweepsApi.csvUrl(j.id), download: `sweep-${j.id}.csv`, id: 'sweep-csv' }, 'results.csv'),
       h('a', { href: sweepsApi.parquetUrl(j.id), download: `sweep-${j.id}.parquet`, id: 'sweep-parquet' }, 'results.parquet'),
     );
-    const s = j.summary as { counts?: Record<string, number>; best?: { row: { index: number; f0: number }; on_edge: string[] }; prescreen_pass_rate?: number } | null;
-    if (s?.best) {
-      const edge = s.best.on_edge.length ? `on the grid's edge (${s.best.on_edge.join(', ')}): the optimum may lie outside the grid` : 'inside the grid';
-      this.summaryEl.textContent = `Best point (smallest f0 = ${s.best.row.f0.toPrecision(4)}, a bound): grid point ${s.best.row.index}, ${edge}. ${s.counts?.optimal ?? 0} optimal, ${s.counts?.screened ?? 0} screened, ${s.counts?.infeasible ?? 0} infeasible.`;
-    } else {
-      this.summaryEl.textContent = s ? 'No feasible point in this part of the grid.' : '';
-    }
+    this.renderSummary(j.summary ?? null);
     try {
       const p = await sweepsApi.points(j.id, 4000);
       this.points = p.points;

@@ -25,10 +25,10 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use aerobat_analysis::sweep::SimulateHook;
+use aerobat_analysis::sweep::{SimulateHook, check_plant, label_plants};
 use aerobat_lmi::{
-    Grid, PointHook, Shard, ShardManifest, SweepOptions, merge_shards_of, run_sweep, shard_csv,
-    shard_from_env, write_manifest,
+    ExtendLimits, Grid, PointHook, Shard, ShardManifest, SweepOptions, merge_shards_of, run_sweep,
+    run_sweep_extending, shard_csv, shard_from_env, write_manifest,
 };
 use clap::ValueEnum;
 
@@ -77,6 +77,21 @@ pub struct SweepRunArgs {
     pub shard_count: Option<u64>,
     #[command(flatten)]
     pub flight: FlightArgs,
+    /// With `--simulate`: fly every solution on the nominal plant (the ideal
+    /// actuator) too (columns `rho_sim_nominal_rad`, `crashed_nominal`), for
+    /// the rank correlation of ρ_bound and ρ_sim on both plants.
+    #[arg(long)]
+    pub also_nominal: bool,
+    /// While the best point sits on a grid edge, grow the grid by one value
+    /// along that axis and sweep again, at most N times (1 to 8, default 4;
+    /// grids up to 3,000,000 points); the whole grid only (`--shard 1/1`).
+    /// Grid k goes to DIR/sweep-ext-k.csv.
+    #[arg(long, value_name = "N", num_args = 0..=1, default_missing_value = "4")]
+    pub extend_until_interior: Option<u32>,
+    /// Run although the maneuver (vehicle, flip axis, ω_max, horizon) does
+    /// not match the grid's `[plant]`; the summary says so.
+    #[arg(long)]
+    pub force_plant_mismatch: bool,
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
@@ -199,6 +214,30 @@ fn sweep(a: &SweepRunArgs) -> Result<(), CliError> {
             "--threads: {threads} is not allowed (allowed: 1 to 256)"
         )));
     }
+    let extend = match a.extend_until_interior {
+        Some(n) => {
+            let l = ExtendLimits::new(n)
+                .map_err(|e| CliError::Input(format!("--extend-until-interior: {e}")))?;
+            if shard != Shard::ALL {
+                return Err(CliError::Input(
+                    "--extend-until-interior works on the whole grid only (--shard 1/1)".into(),
+                ));
+            }
+            Some(l)
+        }
+        None => None,
+    };
+    if a.also_nominal && !a.flight.simulate {
+        return Err(CliError::Input(
+            "--also-nominal goes with --simulate".into(),
+        ));
+    }
+    let plant_name = a
+        .flight
+        .plant
+        .to_possible_value()
+        .map(|v| v.get_name().to_string())
+        .unwrap_or_default();
     let flown = match &a.maneuver {
         Some(maneuver) => {
             let mut base = load_config(maneuver)?;
@@ -220,6 +259,20 @@ fn sweep(a: &SweepRunArgs) -> Result<(), CliError> {
         }
         None => None,
     };
+    let plant_check = match &flown {
+        Some((m, _, base)) => {
+            let name = m.display().to_string();
+            let check = check_plant(&grid, base, &name, a.force_plant_mismatch)?;
+            if !check.mismatches.is_empty() && !a.force_plant_mismatch {
+                return Err(CliError::Input(format!(
+                    "--maneuver: {} (give a maneuver that matches, or --force-plant-mismatch)",
+                    check.message
+                )));
+            }
+            Some(check)
+        }
+        None => None,
+    };
     std::fs::create_dir_all(out_dir)
         .map_err(|e| CliError::Failure(format!("--out {}: {e}", out_dir.display())))?;
     let out = shard_csv(out_dir, shard);
@@ -230,10 +283,12 @@ fn sweep(a: &SweepRunArgs) -> Result<(), CliError> {
         "plant": a.flight.plant.to_possible_value().map(|v| v.get_name().to_string()),
         "simulate": a.flight.simulate,
         "full_settle": a.flight.full_settle,
+        "also_nominal": a.also_nominal,
     });
     let hook = match flown {
         Some((_, _, base)) if a.flight.simulate => {
-            Some(SimulateHook::new(base, a.flight.full_settle))
+            let h = SimulateHook::new(base, a.flight.full_settle);
+            Some(if a.also_nominal { h.with_nominal() } else { h })
         }
         _ => None,
     };
@@ -256,13 +311,19 @@ fn sweep(a: &SweepRunArgs) -> Result<(), CliError> {
             p.done, p.total, p.resumed, p.rate_per_s, p.eta_s
         );
     };
-    let summary = run_sweep(&grid, &out, &opts, hook_ref, &mut report)
-        .map_err(|e| CliError::Failure(e.to_string()))?;
+    let mut summary = match extend {
+        Some(l) => run_sweep_extending(&grid, &out, &opts, hook_ref, &mut report, l),
+        None => run_sweep(&grid, &out, &opts, hook_ref, &mut report),
+    }
+    .map_err(|e| CliError::Failure(e.to_string()))?;
+    summary.chapter3.plant_check = plant_check;
+    label_plants(&mut summary, &plant_name);
+    eprint!("{}", summary.chapter3.text());
     outln!(
         "{}",
         serde_json::to_string_pretty(&summary).map_err(|e| CliError::Failure(e.to_string()))?
     );
-    eprintln!("wrote {}", out.display());
+    eprintln!("wrote {}", summary.path.display());
     Ok(())
 }
 

@@ -39,7 +39,8 @@ use std::time::Duration;
 
 use aerobat_analysis::sweep::SimulateHook;
 use aerobat_lmi::{
-    Grid, PointHook, Progress, Shard, SweepOptions, SweepRow, SweepSummary, run_sweep,
+    ExtendLimits, Grid, PointHook, Progress, Shard, SweepOptions, SweepRow, SweepSummary,
+    run_sweep, run_sweep_extending,
 };
 use aerobat_sim::RunConfig;
 use serde::{Deserialize, Serialize};
@@ -191,6 +192,39 @@ pub struct JobSpec {
     /// The plant `simulate` flies (its name; absent in older jobs).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub plant: Option<String>,
+    /// `simulate` also flies the nominal plant (absent in older jobs).
+    #[serde(default)]
+    pub also_nominal: bool,
+    /// Most extensions of `extend_until_interior` (absent: none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub extend_until_interior: Option<u32>,
+    /// The maneuver checked against the grid's `[plant]` at creation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub plant_check: Option<aerobat_lmi::PlantCheck>,
+}
+
+impl JobSpec {
+    /// The simulate hook of the job (none without `simulate`).
+    fn hook(&self) -> Option<SimulateHook> {
+        match (&self.config, self.simulate) {
+            (Some(cfg), true) => {
+                let h = SimulateHook::new(cfg.clone(), false);
+                Some(if self.also_nominal {
+                    h.with_nominal()
+                } else {
+                    h
+                })
+            }
+            _ => None,
+        }
+    }
+
+    /// The Chapter 3 fields only the job knows: the plant check and the
+    /// plants the ρ_sim columns were flown on.
+    fn complete_summary(&self, summary: &mut SweepSummary) {
+        summary.chapter3.plant_check = self.plant_check.clone();
+        aerobat_analysis::sweep::label_plants(summary, self.plant.as_deref().unwrap_or("rotor"));
+    }
 }
 
 /// One job.
@@ -557,10 +591,7 @@ fn execute(job: &Job, threads: usize) {
         s.status = JobStatus::Running;
         s.started_at = Some(now());
     });
-    let hook = match (&job.spec.config, job.spec.simulate) {
-        (Some(cfg), true) => Some(SimulateHook::new(cfg.clone(), false)),
-        _ => None,
-    };
+    let hook = job.spec.hook();
     let opts = SweepOptions {
         threads,
         shard: job.shard,
@@ -573,17 +604,17 @@ fn execute(job: &Job, threads: usize) {
         job.state.send_modify(|s| s.progress = p);
     };
     let out = job.csv_path();
-    let result = run_sweep(
-        &job.grid,
-        &out,
-        &opts,
-        hook.as_ref().map(|h| h as &dyn PointHook),
-        &mut report,
-    );
+    let hook_ref = hook.as_ref().map(|h| h as &dyn PointHook);
+    let result = match job.spec.extend_until_interior.map(ExtendLimits::new) {
+        Some(Ok(l)) => run_sweep_extending(&job.grid, &out, &opts, hook_ref, &mut report, l),
+        Some(Err(e)) => Err(e),
+        None => run_sweep(&job.grid, &out, &opts, hook_ref, &mut report),
+    };
     job.update_state(|s| {
         s.finished_at = Some(now());
         match result {
-            Ok(summary) => {
+            Ok(mut summary) => {
+                job.spec.complete_summary(&mut summary);
                 s.status = if summary.complete {
                     JobStatus::Done
                 } else {
@@ -637,8 +668,8 @@ fn shard_rows(dir: &Path) -> u64 {
 /// the job's CSV (what the results pages offer, as for an in-process job).
 fn keep_partial(job: &Job) -> Option<u64> {
     let mut columns: Vec<String> = aerobat_lmi::COLUMNS.iter().map(|c| c.to_string()).collect();
-    if let (Some(cfg), true) = (&job.spec.config, job.spec.simulate) {
-        columns.extend(SimulateHook::new(cfg.clone(), false).columns());
+    if let Some(h) = job.spec.hook() {
+        columns.extend(h.columns());
     }
     match aerobat_lmi::join_partial(
         &job.grid,
@@ -718,7 +749,7 @@ fn job_summary(summary: SweepSummary) -> Option<Value> {
 fn merged_summary(job: &Job, elapsed_s: f64) -> anyhow::Result<Option<Value>> {
     let m: aerobat_lmi::MergeSummary =
         serde_json::from_slice(&std::fs::read(job.dir.join("summary.json"))?)?;
-    Ok(job_summary(SweepSummary {
+    let mut summary = SweepSummary {
         total: m.points,
         rows: m.points,
         resumed: 0,
@@ -730,7 +761,10 @@ fn merged_summary(job: &Job, elapsed_s: f64) -> anyhow::Result<Option<Value>> {
         elapsed_s,
         path: PathBuf::new(),
         parquet_path: None,
-    }))
+        chapter3: m.chapter3,
+    };
+    job.spec.complete_summary(&mut summary);
+    Ok(job_summary(summary))
 }
 
 /// Runs one job on Slurm and follows it to its end (on a blocking thread).

@@ -66,6 +66,17 @@ pub struct SweepRequest {
     pub plant: Option<String>,
     /// Part of the grid, `i/n` (1-based, interleaved; default `1/1`).
     pub shard: Option<String>,
+    /// With `simulate`: fly every point on the nominal plant (the ideal
+    /// actuator) too, for the ρ_bound–ρ_sim rank correlation on both plants
+    /// (default false).
+    pub also_nominal: Option<bool>,
+    /// While the best point sits on a grid edge, grow the grid along that
+    /// axis and sweep again, at most this many times (1 to 8; grids up to
+    /// 3,000,000 points; whole grids only, in-process backend only).
+    pub extend_until_interior: Option<u32>,
+    /// Run although the maneuver does not match the grid's `[plant]`
+    /// (vehicle, flip axis, ω_max, horizon); the summary says so (default false).
+    pub force_plant_mismatch: Option<bool>,
 }
 
 /// A sweep job as the API shows it.
@@ -230,6 +241,75 @@ pub async fn create_sweep(
     } else {
         None
     };
+    let also_nominal = req.also_nominal.unwrap_or(false);
+    if also_nominal && !simulate {
+        return Err(ApiError::field(
+            "also_nominal",
+            "true",
+            "false unless simulate is true",
+        ));
+    }
+    let slurm = matches!(
+        s.sweeps.limits().backend,
+        crate::server::sweeps::SweepBackend::Slurm(_)
+    );
+    if also_nominal && slurm {
+        return Err(ApiError::field(
+            "also_nominal",
+            "true",
+            "false with the Slurm sweep backend (in-process only)",
+        ));
+    }
+    if let Some(n) = req.extend_until_interior {
+        aerobat_lmi::ExtendLimits::new(n).map_err(|_| {
+            ApiError::field(
+                "extend_until_interior",
+                n,
+                format!("1 to {} extensions", aerobat_lmi::MAX_EXTENSIONS),
+            )
+        })?;
+        if shard != Shard::ALL {
+            return Err(ApiError::field(
+                "extend_until_interior",
+                n,
+                "only with shard 1/1 (the whole grid)",
+            ));
+        }
+        if slurm {
+            return Err(ApiError::field(
+                "extend_until_interior",
+                n,
+                "only with the in-process sweep backend",
+            ));
+        }
+    }
+    let force = req.force_plant_mismatch.unwrap_or(false);
+    let plant_check = match &config {
+        Some(cfg) => {
+            let name = match &req.maneuver {
+                Some(Value::String(id)) => id.clone(),
+                Some(_) => "(the given RunConfig)".to_string(),
+                None => "flip3-b1".to_string(),
+            };
+            let check = aerobat_analysis::sweep::check_plant(&grid, cfg, &name, force)
+                .map_err(|e| e.within("maneuver"))?;
+            if let Some(m) = check.mismatches.first()
+                && !force
+            {
+                return Err(ApiError::Invalid(FieldError::new(
+                    format!("grid.{}", m.field),
+                    &m.maneuver,
+                    format!(
+                        "the maneuver's value must match the grid's {} ({}), or set \
+                         force_plant_mismatch: true",
+                        m.grid, check.message
+                    ),
+                )));
+            }
+            Some(check)
+        }
+        None => None,
+    };
     let spec = JobSpec {
         grid_name: grid.file.name.clone(),
         grid_toml,
@@ -238,6 +318,9 @@ pub async fn create_sweep(
         config,
         points,
         plant: simulate.then_some(plant),
+        also_nominal,
+        extend_until_interior: req.extend_until_interior,
+        plant_check,
     };
     let jobs = s.sweeps.clone();
     let job = jobs.create(spec, grid, shard)?;
