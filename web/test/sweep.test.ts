@@ -182,7 +182,7 @@ describe('chapter3Lines', () => {
 
   it('says when the best point is interior and nothing was checked', () => {
     const s = { ...summary, best: { row: { index: 3, f0: 0.5 }, on_edge: [] }, chapter3: { ...summary.chapter3, edge: null, plant_check: null } };
-    const c = chapter3Lines(s as typeof summary);
+    const c = chapter3Lines(s as unknown as typeof summary);
     expect(c.best).toContain('inside the grid');
     expect(c.edge).toBeNull();
     expect(c.plant).toContain('not checked');

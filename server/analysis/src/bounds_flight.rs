@@ -68,6 +68,13 @@ pub struct BoundFlight {
     pub worst_envelope_at_s: f64,
     /// Samples with `|e_ω|` above the envelope.
     pub envelope_exceeded: usize,
+    /// Largest `|e_ω|` of the same flight without the kick, rad/s: the
+    /// error the sampled loop makes from `e_ω(t0) ≈ 0` (its floor).
+    pub floor_rad_s: f64,
+    /// Largest `|e_ω(t)|` over the envelope plus that floor.
+    pub worst_floored_ratio: f64,
+    /// Samples with `|e_ω|` above the envelope plus the floor.
+    pub floored_exceeded: usize,
     /// Largest `Θ(t)` over the (2.72) bound.
     pub worst_attitude_ratio: f64,
     /// Samples with `Θ` above (2.72).
@@ -101,16 +108,11 @@ pub fn certified_rhos(
     Ok(if cert.certified { cert.rhos } else { None })
 }
 
-/// Flies `cfg` (one maneuver; its plant and sensors as given, telemetry at
-/// the control rate is forced) with `gains` and a kick of `delta_omega_rad_s`
-/// (the angular-velocity change asked of the first control period), and
-/// compares the telemetry with the bounds of `rhos`.
-pub fn fly_against_bounds(
+fn flight(
     cfg: &RunConfig,
     gains: &LinearGains,
-    rhos: &Rhos,
     delta_omega_rad_s: [f64; 3],
-) -> FieldResult<BoundFlight> {
+) -> FieldResult<(aerobat_sim::Run, f64)> {
     let mut cfg = cfg.clone();
     cfg.sim.telemetry_rate_hz = cfg.sim.control_rate_hz;
     cfg.flight.consecutive = 1;
@@ -122,14 +124,40 @@ pub fn fly_against_bounds(
         kick_n_m: [0, 1, 2].map(|i| j[i] * delta_omega_rad_s[i] / tc),
         fresh: false,
     };
-    let run = simulate_with(&r, Box::new(ctrl))?;
-    let span = run
-        .phases
+    Ok((simulate_with(&r, Box::new(ctrl))?, tc))
+}
+
+fn maneuver_span(run: &aerobat_sim::Run) -> FieldResult<aerobat_sim::PhaseSpan> {
+    run.phases
         .iter()
         .find(|p| p.phase == Phase::Maneuver)
-        .ok_or_else(|| {
-            FieldError::new("maneuver", "(run)", "a flight that reaches the maneuver")
-        })?;
+        .copied()
+        .ok_or_else(|| FieldError::new("maneuver", "(run)", "a flight that reaches the maneuver"))
+}
+
+/// Flies `cfg` (one maneuver; its plant, sensors and rates as given, the
+/// telemetry at the control rate) with `gains` and a kick of
+/// `delta_omega_rad_s` (the angular-velocity change asked of the first
+/// control period), and compares the telemetry with the bounds of `rhos`;
+/// the same flight without the kick gives the sampled loop's floor.
+pub fn fly_against_bounds(
+    cfg: &RunConfig,
+    gains: &LinearGains,
+    rhos: &Rhos,
+    delta_omega_rad_s: [f64; 3],
+) -> FieldResult<BoundFlight> {
+    let (quiet, _) = flight(cfg, gains, [0.0; 3])?;
+    let qs = maneuver_span(&quiet)?;
+    let floor = quiet
+        .telemetry
+        .t_s
+        .iter()
+        .zip(&quiet.telemetry.e_omega_norm_rad_s)
+        .filter(|(t, _)| **t >= qs.start_s && **t <= qs.end_s + 1e-9)
+        .map(|(_, e)| *e)
+        .fold(0.0, f64::max);
+    let (run, tc) = flight(cfg, gains, delta_omega_rad_s)?;
+    let span = maneuver_span(&run)?;
     let tel = &run.telemetry;
     let t1 = span.start_s + tc;
     let k1 = tel
@@ -150,11 +178,15 @@ pub fn fly_against_bounds(
         worst_envelope_ratio: 0.0,
         worst_envelope_at_s: 0.0,
         envelope_exceeded: 0,
+        floor_rad_s: floor,
+        worst_floored_ratio: 0.0,
+        floored_exceeded: 0,
         worst_attitude_ratio: 0.0,
         attitude_exceeded: 0,
         crashed: run.metrics.crashed,
     };
-    for k in k1..tel.len() {
+    // from the sample after t1 (at t1 the bounds hold by construction)
+    for k in k1 + 1..tel.len() {
         let t = tel.t_s[k];
         if t > span.end_s + 1e-9 {
             break;
@@ -167,6 +199,9 @@ pub fn fly_against_bounds(
             out.worst_envelope_at_s = dt;
         }
         out.envelope_exceeded += usize::from(ratio > 1.0);
+        let floored = tel.e_omega_norm_rad_s[k] / (env + floor);
+        out.worst_floored_ratio = out.worst_floored_ratio.max(floored);
+        out.floored_exceeded += usize::from(floored > 1.0);
         let th = rhos.attitude_bound_rad(th0, e0, dt);
         let ratio = tel.attitude_error_rad[k] / th;
         out.worst_attitude_ratio = out.worst_attitude_ratio.max(ratio);

@@ -215,7 +215,8 @@ pub fn assumptions(grid: &Grid) -> Vec<Assumption> {
                 v.arm_moment_m,
                 v.maneuver_thrust_fraction,
                 one(t),
-                if s.tau_max_n_m.iter().all(|x| (x - t).abs() <= 1e-6 * t) {
+                // the file writes τ_max rounded (5.144e-3 for 5.143775e-3)
+                if s.tau_max_n_m.iter().all(|x| (x - t).abs() <= 1e-4 * t) {
                     ""
                 } else {
                     " (this grid's τ_max differs from it)"

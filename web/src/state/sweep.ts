@@ -263,7 +263,7 @@ export interface Chapter3Lines {
 }
 
 export function chapter3Lines(s: SweepSummary): Chapter3Lines {
-  const c = s.chapter3;
+  const c: Chapter3 = s.chapter3 ?? { assumptions: [] };
   const b = s.best;
   const best = b
     ? `Best point (smallest f0 = ${b.row.f0?.toPrecision(4) ?? '—'}, a bound): grid point ${b.row.index}, ${b.on_edge.length ? `on the grid's edge (${b.on_edge.join(', ')})` : 'inside the grid'}. ${s.counts.optimal} optimal, ${s.counts.screened} screened, ${s.counts.infeasible} infeasible.`
@@ -280,7 +280,7 @@ export function chapter3Lines(s: SweepSummary): Chapter3Lines {
     : [];
   const p = c.plant_check;
   const plant = p ? `${p.forced && p.mismatches.length ? 'FORCED: ' : ''}${p.message}.` : 'Maneuver not checked against the grid (no maneuver flown).';
-  const correlations = c.rank_correlations.map(
+  const correlations = (c.rank_correlations ?? []).map(
     (r) =>
       `Spearman ρ between ρ_bound (bound) and ${r.column} (simulation${r.plant ? `, ${r.plant} plant` : ''}) over ${r.n.toLocaleString('en-US')} optimal points (${r.crashed} crashed): ${r.spearman == null ? 'undefined' : r.spearman.toFixed(3)}.`,
   );

@@ -685,6 +685,22 @@ export interface components {
             torque_scale: number;
         };
         /**
+         * @description One constant (or modelling choice) of the optimisation that the seed does
+         *     not give, with where its value comes from.
+         */
+        Assumption: {
+            /** @description Grid-file key, e.g. `subproblem.gamma0_s`. */
+            field: string;
+            /** @description Source or reasoning; quantities derived from other values say so. */
+            source: string;
+            /** @description The seed's symbol, e.g. `γ0`. */
+            symbol: string;
+            /** @description Unit of `value` (empty for ratios and choices). */
+            unit: string;
+            /** @description The value in this grid (numbers as written, components joined by `, `). */
+            value: string;
+        };
+        /**
          * @description Where a backstepping or adaptive design runs.
          * @enum {string}
          */
@@ -732,6 +748,18 @@ export interface components {
             /** Format: double */
             t0_s: number;
             windows: number;
+        };
+        /** @description One axis the grid should grow along. */
+        AxisExtension: {
+            /** @description Grid-file key of the axis: `grid.k_i`, `grid.lambda_per_s` or `grid.gamma_per_s`. */
+            axis: string;
+            /** @description First and last value of the axis now. */
+            current: number[];
+            /** @description `down` (below the first value) or `up` (above the last). */
+            direction: string;
+            suggested?: null | components["schemas"]["Axis"];
+            /** @description `suggested` as a grid-file line, e.g. `k_i = { start = 4e-6, … }`. */
+            suggested_text: string;
         };
         /**
          * @description Spacing of an axis's nodes.
@@ -1011,6 +1039,16 @@ export interface components {
              * @description `Θ(t0)`, rad (0 to π, default 0).
              */
             theta0_rad?: number | null;
+        };
+        /** @description The Chapter 3 part of a sweep summary. */
+        Chapter3: {
+            /** @description Constants and choices the seed does not give ([`assumptions`]). */
+            assumptions: components["schemas"]["Assumption"][];
+            edge?: null | components["schemas"]["EdgeAdvice"];
+            extension?: null | components["schemas"]["ExtensionReport"];
+            plant_check?: null | components["schemas"]["PlantCheck"];
+            /** @description ρ_bound vs ρ_sim, per flown plant (empty without ρ_sim columns). */
+            rank_correlations?: components["schemas"]["RankCorrelation"][];
         };
         /** @description Body of `POST /api/maneuvers/check`. */
         CheckRequest: {
@@ -1602,6 +1640,15 @@ export interface components {
          * @enum {string}
          */
         Differentiator: "levant" | "filtered" | "levant2";
+        /** @description The best point sits on a grid edge: the optimum may lie outside the grid. */
+        EdgeAdvice: {
+            /** @description The axes to extend. */
+            extensions: components["schemas"]["AxisExtension"][];
+            /** @description One sentence for a reader. */
+            message: string;
+            /** @description The edges, as [`BestPoint::on_edge`]. */
+            on_edge: string[];
+        };
         /** @description Sampled bounds over the maneuver window, on the run's time axis. */
         Envelope: {
             /** @description (2.72), chained across sub-rotations, rad. */
@@ -1661,6 +1708,59 @@ export interface components {
             description?: string;
             forked_from?: null | components["schemas"]["ForkRef"];
             title: string;
+        };
+        /** @description What `--extend-until-interior` did. */
+        ExtensionReport: {
+            /** @description The last grid's best point is interior. */
+            interior: boolean;
+            /**
+             * Format: int32
+             * @description Most extensions allowed in this run.
+             */
+            max_extensions: number;
+            /**
+             * Format: int64
+             * @description Most points an extended grid may have.
+             */
+            max_points: number;
+            /** @description Every grid swept, the given one first. */
+            steps: components["schemas"]["ExtensionStep"][];
+            /** @description Why it stopped. */
+            stopped: string;
+        };
+        /** @description One grid of an `--extend-until-interior` run. */
+        ExtensionStep: {
+            /** @description The axes of this grid that differ from the file's, as grid-file lines. */
+            axes: string[];
+            /**
+             * Format: double
+             * @description Its `f0` (3.4).
+             */
+            best_f0?: number | null;
+            /**
+             * Format: int64
+             * @description The best point's `(k_I, λ, γ)` and `f0` (none when nothing is optimal).
+             */
+            best_index?: number | null;
+            /**
+             * Format: int64
+             * @description Points solved in this step (the others were carried over).
+             */
+            computed: number;
+            /** @description The CSV of this grid (file name). */
+            file: string;
+            /** @description Its edges. */
+            on_edge: string[];
+            /**
+             * Format: int64
+             * @description Points of this grid.
+             */
+            points: number;
+            /**
+             * Format: int32
+             * @description 0 for the grid as given, then 1, 2, ….
+             */
+            step: number;
         };
         /** @description One check. */
         FeasibilityCheck: {
@@ -2519,6 +2619,17 @@ export interface components {
              */
             omega_min_rad_s?: number;
         };
+        /** @description Whether the maneuver flown for ρ_sim is the one the grid certifies. */
+        PlantCheck: {
+            /** @description The run went ahead although they differ (`--force-plant-mismatch`). */
+            forced: boolean;
+            /** @description The maneuver checked (file or preset name). */
+            maneuver: string;
+            /** @description One sentence for a reader. */
+            message: string;
+            /** @description Fields that differ (empty: it matches). */
+            mismatches: components["schemas"]["PlantMismatch"][];
+        };
         /** @description Physical settings of the truth plant. */
         PlantConfig: {
             actuator?: components["schemas"]["ActuatorConfig"];
@@ -2539,6 +2650,18 @@ export interface components {
              * @description Touching the ground faster than this is a crash, m/s.
              */
             touchdown_speed_m_s?: number;
+        };
+        /**
+         * @description One field of the grid's `[plant]` (or bound settings) that the flown
+         *     maneuver does not match.
+         */
+        PlantMismatch: {
+            /** @description Grid-file key, e.g. `plant.flip_axis`. */
+            field: string;
+            /** @description The grid's value. */
+            grid: string;
+            /** @description The maneuver's value. */
+            maneuver: string;
         };
         /** @description The gains of a plotted sweep point. */
         PlotGains: {
@@ -2712,6 +2835,32 @@ export interface components {
                 number,
                 number
             ];
+        };
+        /**
+         * @description Spearman's rank correlation between `rho_bound_rad` and one ρ_sim column
+         *     over the optimal rows with a finite value in both.
+         */
+        RankCorrelation: {
+            /** @description The ρ_sim column (a simulation), e.g. `rho_sim_rad`. */
+            column: string;
+            /**
+             * Format: int64
+             * @description Of those, flights that crashed (`crashed` column `true`).
+             */
+            crashed?: number;
+            /**
+             * Format: int64
+             * @description Rows used.
+             */
+            n: number;
+            /** @description The plant that column was flown on (set by the caller that flew it). */
+            plant?: string | null;
+            /**
+             * Format: double
+             * @description Spearman's ρ (ties get average ranks); `None` with fewer than two
+             *     rows or a constant column.
+             */
+            spearman?: number | null;
         };
         /** @description One axis of a computed map. */
         RegionAxis: {
@@ -3456,6 +3605,24 @@ export interface components {
         /** @description Body of `POST /api/sweeps`. */
         SweepRequest: {
             /**
+             * @description With `simulate`: fly every point on the nominal plant (the ideal
+             *     actuator) too, for the ρ_bound–ρ_sim rank correlation on both plants
+             *     (default false).
+             */
+            also_nominal?: boolean | null;
+            /**
+             * Format: int32
+             * @description While the best point sits on a grid edge, grow the grid along that
+             *     axis and sweep again, at most this many times (1 to 8; grids up to
+             *     3,000,000 points; whole grids only, in-process backend only).
+             */
+            extend_until_interior?: number | null;
+            /**
+             * @description Run although the maneuver does not match the grid's `[plant]`
+             *     (vehicle, flip axis, ω_max, horizon); the summary says so (default false).
+             */
+            force_plant_mismatch?: boolean | null;
+            /**
              * @description A shipped grid name (`table-3-1`), grid TOML text, or the grid as a
              *     JSON object with the TOML schema of docs/lmi.md.
              */
@@ -3529,6 +3696,11 @@ export interface components {
         /** @description What [`run_sweep`] did. */
         SweepSummary: {
             best?: null | components["schemas"]["BestPoint"];
+            /**
+             * @description What the result rests on and how far to trust it: assumptions, grid
+             *     edge, ρ_bound–ρ_sim rank correlation, plant check, extensions.
+             */
+            chapter3?: components["schemas"]["Chapter3"];
             /** @description All points of the shard have a row (and the file is sorted). */
             complete: boolean;
             /**
