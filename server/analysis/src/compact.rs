@@ -28,6 +28,9 @@ pub struct CompactRun {
     pub metrics: Metrics,
     pub phases: Vec<PhaseSpan>,
     pub warnings: Vec<String>,
+    /// The truth's deviations from the nominal vehicle (absent: none).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub truth: Vec<aerobat_sim::plant::TruthDeviation>,
     pub telemetry_rate_hz: f64,
     /// Samples of the full run (before downsampling).
     pub samples_full: usize,
@@ -329,6 +332,7 @@ pub fn compact(run: &Run, max_points: usize) -> CompactRun {
         metrics: run.metrics.clone(),
         phases: run.phases.clone(),
         warnings: run.warnings.clone(),
+        truth: run.truth.clone(),
         telemetry_rate_hz: run.telemetry_rate_hz,
         samples_full: tel.len(),
         samples: idx.len(),

@@ -2,10 +2,12 @@
 //! a full triple-flip process (hover, climb, maneuver, DR-1, DR-2; about
 //! 1.5 s of simulated time) on the rotor-level plant with real sensors,
 //! 500 Hz control and 2 kHz physics — target: median ≤ 1 ms on one core —
-//! and raw plant steps per second for each actuator model.
+//! and raw plant steps per second for each actuator model. The same process
+//! with every model-error effect of the `truth` section on — target (issue
+//! 14): median ≤ 1.5 ms on one core.
 
 use aerobat_sim::actuator::{ActuatorConfig, ActuatorInput};
-use aerobat_sim::plant::{Plant, PlantConfig};
+use aerobat_sim::plant::{Plant, PlantConfig, TruthConfig};
 use aerobat_sim::{RunConfig, simulate};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -18,6 +20,26 @@ fn triple_flip() -> RunConfig {
     cfg
 }
 
+/// `cfg` flying a truth with every model-error effect on (values inside the
+/// Crazyflie-typical set, assets/uncertainty/crazyflie-typical.toml).
+fn full_truth(cfg: &RunConfig) -> RunConfig {
+    let mut full = cfg.clone();
+    full.truth = TruthConfig {
+        inertia_scale: [1.2, 1.2, 1.05],
+        inertia_products_kg_m2: [0.83e-6, 0.72e-6, 1.8e-6],
+        mass_scale: 1.03,
+        com_offset_m: [0.001, -0.001, 0.0005],
+        thrust_coefficient_scale: [1.03, 0.97, 1.01, 0.99],
+        motor_time_constant_scale: [1.1, 0.95, 1.0, 1.05],
+        battery_sag_fraction: 0.12,
+        rotor_drag_kg_per_rad: 9.1785e-7,
+        edgewise_inflow: true,
+        rotor_gyroscopic: true,
+        body_drag_area_m2: 5e-4,
+    };
+    full
+}
+
 fn bench_run(c: &mut Criterion) {
     let cfg = triple_flip();
     let r = cfg.resolve().expect("valid");
@@ -26,6 +48,19 @@ fn bench_run(c: &mut Criterion) {
     g.throughput(Throughput::Elements(1));
     g.bench_function(format!("rotor_real_sensors_{simulated:.2}s"), |b| {
         b.iter(|| simulate(black_box(&cfg)).expect("runs"))
+    });
+    // Issue 14's target: the same process with every truth effect on,
+    // median ≤ 1.5 ms on one core.
+    let full = full_truth(&cfg);
+    g.bench_function("rotor_real_sensors_full_truth", |b| {
+        b.iter(|| simulate(black_box(&full)).expect("runs"))
+    });
+    let mut flip3 = RunConfig::from_json(include_str!("../../../assets/presets/flip3-b1.json"))
+        .expect("preset parses");
+    flip3.flight.settle_s = 0.16;
+    let flip3 = full_truth(&flip3);
+    g.bench_function("flip3_b1_full_truth", |b| {
+        b.iter(|| simulate(black_box(&flip3)).expect("runs"))
     });
     let mut ideal = cfg.clone();
     ideal.plant.actuator = ActuatorConfig::Ideal;

@@ -9,7 +9,7 @@ use serde::Serialize;
 use crate::actuator::ActuatorConfig;
 use crate::config::{FlightPlan, RunConfig, SimSettings};
 use crate::maneuver::SubRotation;
-use crate::plant::PlantConfig;
+use crate::plant::{PlantConfig, TruthConfig};
 use crate::sensing::SensorConfig;
 use crate::settings::{Described, SettingInfo, describe, describe_value};
 use crate::vehicle::{Vehicle, VehicleFile};
@@ -104,6 +104,11 @@ pub fn settings_catalog(v: &Vehicle) -> SettingsCatalog {
             section("sensors", "Sensors", &SensorConfig::default()),
             section("flight", "Flight plan", &FlightPlan::default()),
             section("sim", "Loop rates", &SimSettings::default()),
+            section(
+                "truth",
+                "Model error (truth vs nominal)",
+                &TruthConfig::default(),
+            ),
         ],
         actuators,
         run: describe_value(
@@ -140,6 +145,7 @@ mod tests {
             ("sensors", serde_json::to_value(SensorConfig::default())),
             ("flight", serde_json::to_value(FlightPlan::default())),
             ("sim", serde_json::to_value(SimSettings::default())),
+            ("truth", serde_json::to_value(TruthConfig::default())),
         ];
         for (key, value) in defaults {
             let value = value.expect("serialisable");
@@ -174,6 +180,7 @@ mod tests {
                 "sensors",
                 "flight",
                 "sim",
+                "truth",
                 "controller",
                 "regular",
             ],

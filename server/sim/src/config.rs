@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use crate::control::{ControllerConfig, LinearGains, RegularGains};
 use crate::error::{FieldError, FieldResult, check_positive};
 use crate::maneuver::Maneuver;
-use crate::plant::PlantConfig;
+use crate::plant::{Plant, PlantConfig, TruthConfig};
 use crate::sensing::SensorConfig;
 use crate::settings::{Described, Setting, check_object, validate};
 use crate::vehicle::{Vehicle, VehicleFile, builtin};
@@ -189,6 +189,10 @@ pub struct RunConfig {
     pub vehicle: VehicleSpec,
     #[serde(default)]
     pub plant: PlantConfig,
+    /// How the truth the plant flies differs from the nominal vehicle (model
+    /// error); absent: the truth is the nominal vehicle.
+    #[serde(default, skip_serializing_if = "TruthConfig::is_nominal")]
+    pub truth: TruthConfig,
     #[serde(default)]
     pub sensors: SensorConfig,
     /// Seed of every random number in the run.
@@ -272,6 +276,9 @@ impl RunConfig {
         check_object(Self::SETTINGS, &serde_json::json!({ "seed": self.seed }))?;
         let vehicle = self.vehicle.resolve()?;
         self.plant.validate().map_err(|e| e.within("plant"))?;
+        // The truth's own ranges, then what depends on the vehicle (the
+        // inertia tensor, each motor's damping): building the plant checks both.
+        Plant::with_truth(&vehicle, &self.plant, &self.truth)?;
         self.sensors.validate().map_err(|e| e.within("sensors"))?;
         self.maneuver.plan().map_err(|e| e.within("maneuver"))?;
         self.flight.validate().map_err(|e| e.within("flight"))?;

@@ -39,6 +39,7 @@ fn empty_run(n: usize) -> Run {
             duration_s: 0.0,
         },
         warnings: Vec::new(),
+        truth: Vec::new(),
         internals: None,
     }
 }

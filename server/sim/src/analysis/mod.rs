@@ -1,10 +1,12 @@
 //! Figures computed from runs: the per-maneuver and whole-run metrics
 //! (MODEL.md §4), persistent excitation of the adaptive controllers'
-//! regressors, and the bake-off of several controllers over seeds.
+//! regressors, and the bake-off of several controllers over seeds or over
+//! truth vehicles drawn from an uncertainty set (Monte Carlo).
 
 mod bakeoff;
 mod excitation;
 mod metrics;
+mod monte_carlo;
 
 pub use bakeoff::{BakeOff, ControllerResult, MAX_RUNS, Stats, bake_off};
 pub use excitation::{
@@ -12,3 +14,7 @@ pub use excitation::{
     symmetric_eigenvalues,
 };
 pub use metrics::{ManeuverMetrics, Metrics, SETTLE_DEFINITION};
+pub use monte_carlo::{
+    MAX_DRAWS, MAX_FLIGHTS, MonteCarlo, MonteCarloResult, Quantiles, check_draws, monte_carlo,
+    quantile,
+};

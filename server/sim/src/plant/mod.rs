@@ -6,10 +6,16 @@
 mod rigid_body;
 mod rk4;
 mod state;
+mod truth;
+mod uncertainty;
 
-pub use rigid_body::RigidBody;
+pub use rigid_body::{BodyTruth, RigidBody};
 pub(crate) use state::ACT;
 pub use state::{PlantState, STATE_LEN};
+pub use truth::{ROTOR_ONLY, TruthConfig, TruthDeviation};
+pub use uncertainty::{
+    Components, Spread, UncertaintySet, builtin_uncertainty, builtin_uncertainty_ids,
+};
 
 use serde::{Deserialize, Serialize};
 
@@ -119,22 +125,36 @@ pub struct Plant {
 }
 
 impl Plant {
+    /// The plant flying the nominal vehicle `v` (no model error).
     pub fn new(v: &Vehicle, cfg: &PlantConfig) -> FieldResult<Plant> {
+        Plant::with_truth(v, cfg, &TruthConfig::default())
+    }
+
+    /// The plant flying the truth `truth` of nominal vehicle `v`: the body
+    /// and the rotor-level actuator carry the model error, the mixer (the
+    /// control side's allocator) stays nominal. Errors name the field
+    /// inside `truth` (or `plant`).
+    pub fn with_truth(v: &Vehicle, cfg: &PlantConfig, truth: &TruthConfig) -> FieldResult<Plant> {
         cfg.validate()?;
+        truth.validate().map_err(|e| e.within("truth"))?;
         let mixer = Mixer {
             arm_m: v.moment_arm_m(),
             km_m: v.drag_torque_ratio_m,
             max_rotor_thrust_n: v.max_rotor_thrust_n(cfg.gravity_m_s2),
         };
-        let actuator = Actuator::new(
+        let mut actuator = Actuator::new(
             &cfg.actuator,
             v,
             cfg.gravity_m_s2,
             cfg.air_density_kg_m3,
             &mixer,
         )?;
+        if let Actuator::Rotor(r) = &mut actuator {
+            (r.apply_truth(truth, v, cfg.gravity_m_s2)).map_err(|e| e.within("truth"))?;
+        }
         Ok(Plant {
-            body: RigidBody::new(v, cfg.gravity_m_s2),
+            body: RigidBody::with_truth(v, cfg.gravity_m_s2, cfg.air_density_kg_m3, truth)
+                .map_err(|e| e.within("truth"))?,
             actuator,
             mixer,
             dt: cfg.physics_dt_s,

@@ -17,7 +17,7 @@ use crate::control::{Controller, HoldTarget, RegularController};
 use crate::error::FieldResult;
 use crate::maneuver::{ManeuverPlan, Reference, Schedule, check_feasibility};
 use crate::math::{Quat, Vec3, norm, sub};
-use crate::plant::{Plant, PlantState};
+use crate::plant::{Plant, PlantState, TruthDeviation};
 use crate::sensing::{Estimator, SensedTruth, SensorMode, SensorReading, Sensors, StateEstimate};
 
 /// The truth at the start of one physics step and what it ticks.
@@ -98,6 +98,8 @@ pub(super) struct Flight<'a> {
     pub(super) metrics: MetricsLog,
     pub(super) record: Recorder,
     pub(super) warnings: Vec<String>,
+    /// The truth's deviations from the nominal vehicle (empty: none).
+    pub(super) truth: Vec<TruthDeviation>,
     pub(super) crash: Option<Crash>,
 }
 
@@ -108,15 +110,23 @@ impl<'a> Flight<'a> {
         let cfg = &r.config;
         let v = &r.vehicle;
         let plan = cfg.maneuver.plan()?;
-        let mut plant = Plant::new(v, &cfg.plant)?;
+        let mut plant = Plant::with_truth(v, &cfg.plant, &cfg.truth)?;
         let g = cfg.plant.gravity_m_s2;
         let dt = cfg.plant.physics_dt_s;
         let schedule = Schedule::new(r, &plan);
         let n_steps = (schedule.end_s / dt).round() as u64;
         let z0 = cfg.flight.start_altitude_m;
         let report = check_feasibility(&plan, v, g, &cfg.flight);
+        let truth = cfg.truth.deviations(plant.rotors().is_some())?;
         let warnings = (report.checks.iter().filter(|c| !c.ok))
             .map(|c| format!("feasibility ({}): {}", c.check, c.message))
+            .chain(truth.iter().filter(|d| !d.applied).map(|d| {
+                format!(
+                    "truth.{} acts on the rotor-level truth only; ignored with the {} actuator",
+                    d.setting,
+                    cfg.plant.actuator.short_name()
+                )
+            }))
             .collect();
         let state = plant.hover_state([0.0, 0.0, z0]);
         let rng = Pcg64Mcg::seed_from_u64(cfg.seed);
@@ -167,6 +177,7 @@ impl<'a> Flight<'a> {
             cmd,
             record,
             warnings,
+            truth,
             crash: None,
         })
     }
@@ -191,7 +202,7 @@ impl<'a> Flight<'a> {
                 specific_force_body_m_s2: [
                     0.0,
                     0.0,
-                    self.applied.thrust_n / self.r.vehicle.mass_kg,
+                    self.applied.thrust_n / self.plant.body.mass_kg,
                 ],
                 altitude_m: pos[2],
                 horizontal_m: [pos[0], pos[1]],
@@ -336,6 +347,7 @@ impl<'a> Flight<'a> {
             phases,
             metrics,
             warnings,
+            truth: self.truth,
             internals: self.record.internals,
         }
     }

@@ -248,6 +248,10 @@ pub struct Run {
     pub metrics: Metrics,
     /// Non-fatal findings (feasibility warnings, saturation, estimator resets).
     pub warnings: Vec<String>,
+    /// How the truth flown differs from the nominal vehicle the controllers
+    /// were built from, setting by setting (absent: no model error).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub truth: Vec<crate::plant::TruthDeviation>,
     /// The aerobatic controller's internal signals (estimates, filtered
     /// torques, ε) at the telemetry rate during the aerobatic phases; absent
     /// for controllers that expose none.

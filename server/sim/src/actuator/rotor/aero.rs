@@ -41,6 +41,10 @@ use crate::math::Vec3;
 use crate::vehicle::Vehicle;
 use wide::{CmpGe, CmpGt, CmpLt, f64x4};
 
+/// Newton steps of the edgewise inflow solve (quadratic convergence from
+/// the axial solution: six steps reach round-off at flight speeds).
+const EDGEWISE_NEWTON_STEPS: usize = 6;
+
 const LEISHMAN: [f64; 5] = [1.15, -1.125, -1.372, -1.718, -0.655];
 
 /// Constants of one rotor type, derived from the vehicle and the air density.
@@ -159,6 +163,47 @@ impl RotorAero {
         };
         let lambda = lc + li;
         let cq = lambda * ct + self.profile_cq;
+        let load = RotorLoad {
+            thrust_per_omega2: self.rho_a_r2 * ct,
+            torque_per_omega2: self.rho_a_r2_r * cq,
+            induced_velocity_m_s: li * tip,
+        };
+        (load, li)
+    }
+
+    /// [`RotorAero::load`] with the edgewise term of (4.7)–(4.10): in climb
+    /// and hover (λ_c ≥ 0) the induced inflow solves
+    /// C_T = 2 λ_i √((λ_c + λ_i)² + μ²), μ = V_edge/(ΩR), with the
+    /// blade-element C_T = (σa/4)(2θ₀/3 − λ_c − λ_i) (the blade element's own
+    /// μ² terms are left out). The residual is convex and increasing in λ_i
+    /// and the axial solution lies at or above the root, so Newton's method
+    /// from it converges monotonically. Descent (λ_c < 0) keeps the axial
+    /// vortex-ring fit of [`RotorAero::load`].
+    pub fn load_edgewise(
+        &self,
+        omega: f64,
+        v_climb: f64,
+        v_edge: f64,
+        lambda_i_guess: f64,
+    ) -> (RotorLoad, f64) {
+        let (axial, li0) = self.load(omega, v_climb, lambda_i_guess);
+        let tip = omega * self.radius_m;
+        let lc = v_climb / tip;
+        if omega < 1.0 || !(lc >= 0.0) || v_edge == 0.0 || !v_edge.is_finite() {
+            return (axial, li0);
+        }
+        let mu = v_edge / tip;
+        let a = self.half_sigma_a_over_2;
+        let mut li = li0;
+        for _ in 0..EDGEWISE_NEWTON_STEPS {
+            let l = lc + li;
+            let r = (l * l + mu * mu).sqrt();
+            let g = 2.0 * li * r - a * (self.two_theta0_over_3 - l);
+            let dg = 2.0 * r + 2.0 * li * l / r.max(1e-300) + a;
+            li = (li - g / dg).max(0.0);
+        }
+        let ct = self.blade_ct(lc + li).max(0.0);
+        let cq = (lc + li) * ct + self.profile_cq;
         let load = RotorLoad {
             thrust_per_omega2: self.rho_a_r2 * ct,
             torque_per_omega2: self.rho_a_r2_r * cq,
@@ -477,5 +522,30 @@ mod tests {
         assert!(
             (up.thrust_per_omega2 - down.thrust_per_omega2).abs() < 1e-3 * up.thrust_per_omega2
         );
+    }
+
+    #[test]
+    fn edgewise_inflow_obeys_the_momentum_relation_and_adds_lift() {
+        let (a, v) = aero();
+        let omega = 2300.0;
+        let area = std::f64::consts::PI * v.rotor_radius_m.powi(2);
+        let (hover, _) = a.load(omega, 0.0, 0.0);
+        let (same, _) = a.load_edgewise(omega, 0.0, 0.0, 0.0);
+        assert_eq!(hover, same);
+        let mut last = hover.thrust_per_omega2;
+        for (vc, ve) in [(0.0, 0.5), (0.0, 1.0), (0.0, 3.0), (0.0, 8.0), (1.0, 2.0)] {
+            let (l, _) = a.load_edgewise(omega, vc, ve, 0.0);
+            let t = l.thrust_per_omega2 * omega * omega;
+            let vi = l.induced_velocity_m_s;
+            // (4.7)–(4.10): T = 2ρA v_i √((V sinα + v_i)² + (V cosα)²).
+            let mt = 2.0 * 1.225 * area * vi * ((vc + vi).powi(2) + ve * ve).sqrt();
+            assert!((t - mt).abs() < 1e-9 * t, "{vc} {ve}: {t} vs {mt}");
+            if vc == 0.0 {
+                // Translational lift: edgewise flow lowers v_i, thrust rises.
+                assert!(l.thrust_per_omega2 > last, "{ve}");
+                assert!(vi < hover.induced_velocity_m_s);
+                last = l.thrust_per_omega2;
+            }
+        }
     }
 }

@@ -6,6 +6,14 @@
 //!
 //! The coefficients T/Ω² and Q/Ω² are recomputed every [`LOAD_EVERY`] physics
 //! steps and held in between; Ω itself is integrated by RK4 at every step.
+//!
+//! Model error ([`TruthConfig`], [`Rotors::apply_truth`]): per-rotor k_f and
+//! motor time constant, battery sag (the effective speed command scales
+//! with the voltage ratio 1 − s·ΣT/T_max, held with the coefficients), rotor
+//! drag (the H-force −k_h Ω_i v_edge,i at each hub, edgewise velocity held
+//! with the coefficients), the edgewise inflow of (4.7)–(4.10) and the
+//! rotors' gyroscopic torque −ω × (J_r Σ σ_i Ω_i b3) with σ_i = −s_i the
+//! spin direction about b3. The allocator's speed commands stay nominal.
 
 mod aero;
 mod motor;
@@ -16,7 +24,7 @@ pub use motor::MotorModel;
 use super::{ActuatorInput, ActuatorModel, AppliedWrench};
 use crate::error::{FieldError, FieldResult};
 use crate::math::Vec3;
-use crate::plant::{ACT, PlantState, RigidBody, STATE_LEN};
+use crate::plant::{ACT, PlantState, RigidBody, STATE_LEN, TruthConfig};
 use crate::vehicle::{Mixer, Vehicle, YAW_SIGN};
 use wide::f64x4;
 
@@ -26,7 +34,8 @@ pub const LOAD_EVERY: u32 = 2;
 /// Motor constants of (4.12) laid out for the inner loop ([`MotorModel`]).
 #[derive(Debug, Clone, Copy, Default)]
 struct MotorFast {
-    damping: f64,
+    /// B_eff per motor (one lane per rotor).
+    damping: f64x4,
     hover_torque_per_omega2: f64,
     rotor_inertia: f64,
     inv_rotor_inertia: f64,
@@ -41,9 +50,10 @@ pub struct RotorCmd {
 }
 
 impl RotorCmd {
+    /// `volt_ratio` scales the commands (battery sag; exactly 1 without).
     #[inline(always)]
-    fn new(m: &MotorFast, u: &ActuatorInput) -> RotorCmd {
-        let omega = f64x4::new(u.rotor_speed_cmd_rad_s);
+    fn new(m: &MotorFast, u: &ActuatorInput, volt_ratio: f64) -> RotorCmd {
+        let omega = f64x4::new(u.rotor_speed_cmd_rad_s) * f64x4::splat(volt_ratio);
         RotorCmd {
             omega,
             hold_torque: f64x4::splat(m.hover_torque_per_omega2) * omega * omega,
@@ -66,6 +76,50 @@ pub struct Rotors {
     torque_coef: f64x4,
     lambda_i: [f64; 4],
     steps_since_loads: u32,
+    /// Model error of the rotor truth (none by default).
+    truth: RotorTruth,
+}
+
+/// The rotor truth's model error and what it holds between load samples.
+#[derive(Debug, Clone)]
+struct RotorTruth {
+    /// Per-rotor k_f scale (thrust and drag moment).
+    kf_scale: f64x4,
+    /// Battery sag at full collective thrust (fraction of the voltage).
+    sag: f64,
+    /// Nominal maximum collective thrust, N (the sag's reference).
+    max_thrust_n: f64,
+    /// Voltage ratio held over the current step (1 without sag).
+    volt_ratio: f64,
+    /// Rotor drag k_h, kg/rad.
+    drag_kg_per_rad: f64,
+    /// Edgewise hub velocity (b1, b2) held over the current step, m/s.
+    edge_vel: [[f64; 2]; 4],
+    edgewise: bool,
+    gyroscopic: bool,
+}
+
+impl Default for RotorTruth {
+    fn default() -> Self {
+        RotorTruth {
+            kf_scale: f64x4::splat(1.0),
+            sag: 0.0,
+            max_thrust_n: 1.0,
+            volt_ratio: 1.0,
+            drag_kg_per_rad: 0.0,
+            edge_vel: [[0.0; 2]; 4],
+            edgewise: false,
+            gyroscopic: false,
+        }
+    }
+}
+
+impl RotorTruth {
+    /// Whether the body sees forces or torques beyond the seed's rotor model.
+    #[inline(always)]
+    fn acts_on_body(&self) -> bool {
+        self.gyroscopic || self.drag_kg_per_rad != 0.0
+    }
 }
 
 impl Rotors {
@@ -87,7 +141,7 @@ impl Rotors {
         Ok(Rotors {
             aero: RotorAero::new(v, air_density_kg_m3),
             motor_fast: MotorFast {
-                damping: motor.damping,
+                damping: f64x4::splat(motor.damping),
                 hover_torque_per_omega2: motor.hover_torque_per_omega2,
                 rotor_inertia: motor.rotor_inertia_kg_m2,
                 inv_rotor_inertia: 1.0 / motor.rotor_inertia_kg_m2,
@@ -99,7 +153,56 @@ impl Rotors {
             torque_coef: f64x4::splat(0.0),
             lambda_i: [0.0; 4],
             steps_since_loads: 0,
+            truth: RotorTruth::default(),
         })
+    }
+
+    /// Applies the rotor-level model error of `t` (validated) on vehicle `v`:
+    /// an error naming `motor_time_constant_scale[i]` when motor i would
+    /// have no positive damping.
+    pub fn apply_truth(
+        &mut self,
+        t: &TruthConfig,
+        v: &Vehicle,
+        gravity_m_s2: f64,
+    ) -> FieldResult<()> {
+        let kf = v.thrust_coefficient_n_per_rad2_s2;
+        let hover_t = v.weight_n(gravity_m_s2) / 4.0;
+        let omega_h = (hover_t / kf).sqrt();
+        let q_h = v.drag_torque_ratio_m * hover_t;
+        let mut damping = [0.0; 4];
+        for (i, s) in t.motor_time_constant_scale.iter().enumerate() {
+            if *s == 1.0 {
+                damping[i] = self.motor.damping;
+                continue;
+            }
+            let b = v.rotor_inertia_kg_m2 / (v.motor_time_constant_s * s) - 2.0 * q_h / omega_h;
+            if b <= 0.0 {
+                return Err(FieldError::new(
+                    format!("motor_time_constant_scale[{i}]"),
+                    s,
+                    "small enough that the motor's damping stays positive (rotor_inertia/(scale*motor_time_constant) > 2*Q_hover/Omega_hover)",
+                ));
+            }
+            damping[i] = b;
+        }
+        self.motor_fast.damping = f64x4::new(damping);
+        self.truth = RotorTruth {
+            kf_scale: f64x4::new(t.thrust_coefficient_scale),
+            sag: t.battery_sag_fraction,
+            max_thrust_n: v.max_thrust_n(gravity_m_s2),
+            volt_ratio: 1.0,
+            drag_kg_per_rad: t.rotor_drag_kg_per_rad,
+            edge_vel: [[0.0; 2]; 4],
+            edgewise: t.edgewise_inflow,
+            gyroscopic: t.rotor_gyroscopic,
+        };
+        Ok(())
+    }
+
+    /// The battery's voltage ratio held over the current step (1 without sag).
+    pub fn volt_ratio(&self) -> f64 {
+        self.truth.volt_ratio
     }
 
     /// Rotor speed that gives thrust `t` in hover, rad/s.
@@ -127,11 +230,40 @@ impl Rotors {
     fn refresh_loads(&mut self, s: &PlantState) {
         let q = s.q_world_from_body();
         let vb = q.rotate_inv(s.vel_world_m_s());
-        let vc = hub_climb_velocities(vb, s.omega_body_rad_s(), &self.hubs);
-        let l = self.aero.loads4(s.rotor_speed_rad_s(), vc, self.lambda_i);
+        let w = s.omega_body_rad_s();
+        let vc = hub_climb_velocities(vb, w, &self.hubs);
+        let omega = s.rotor_speed_rad_s();
+        let tr = &mut self.truth;
+        if tr.edgewise || tr.drag_kg_per_rad != 0.0 {
+            // In-plane hub velocity: (R^T v + ω × p_i) along b1, b2 (p_i in the rotor plane).
+            for (e, p) in tr.edge_vel.iter_mut().zip(&self.hubs) {
+                *e = [vb[0] - w[2] * p[1], vb[1] + w[2] * p[0]];
+            }
+        }
+        let l = if tr.edgewise {
+            let mut l = RotorLoads4::default();
+            for i in 0..4 {
+                let [ex, ey] = tr.edge_vel[i];
+                let edge = (ex * ex + ey * ey).sqrt();
+                let (r, li) = self
+                    .aero
+                    .load_edgewise(omega[i], vc[i], edge, self.lambda_i[i]);
+                l.thrust_per_omega2[i] = r.thrust_per_omega2;
+                l.torque_per_omega2[i] = r.torque_per_omega2;
+                l.lambda_i[i] = li;
+            }
+            l
+        } else {
+            self.aero.loads4(omega, vc, self.lambda_i)
+        };
         self.lambda_i = l.lambda_i;
-        self.thrust_coef = f64x4::new(l.thrust_per_omega2);
-        self.torque_coef = f64x4::new(l.torque_per_omega2);
+        self.thrust_coef = f64x4::new(l.thrust_per_omega2) * tr.kf_scale;
+        self.torque_coef = f64x4::new(l.torque_per_omega2) * tr.kf_scale;
+        if tr.sag != 0.0 {
+            let w4 = f64x4::new(omega);
+            let total: f64 = (self.thrust_coef * w4 * w4).to_array().iter().sum();
+            tr.volt_ratio = (1.0 - tr.sag * total / tr.max_thrust_n).max(0.0);
+        }
     }
 
     /// The rotor-level wrench and rotor accelerations at state `x`, one lane
@@ -140,7 +272,7 @@ impl Rotors {
     /// τ_M = max(0, B_eff (Ω_c − Ω) + Q_h(Ω_c)) ([`MotorModel`]), and the
     /// reactions on the body.
     #[inline(always)]
-    fn wrench(&self, x: &[f64; STATE_LEN], cmd: &RotorCmd) -> (AppliedWrench, [f64; 4]) {
+    fn wrench(&self, x: &[f64; STATE_LEN], cmd: &RotorCmd) -> (AppliedWrench, [f64; 4], [f64; 2]) {
         let k = f64x4::splat;
         let m = &self.motor_fast;
         // Ω ≥ 0 is enforced after every step; stages stay within O(h) of it.
@@ -149,7 +281,7 @@ impl Rotors {
         let t = self.thrust_coef * w2;
         let q = self.torque_coef * w2;
         // The drive cannot brake: max(0, ·) (x > 0 ? x : 0, one maxpd).
-        let drive = (k(m.damping) * (cmd.omega - w) + cmd.hold_torque).fast_max(k(0.0));
+        let drive = (m.damping * (cmd.omega - w) + cmd.hold_torque).fast_max(k(0.0));
         let wdot = (drive - q) * k(m.inv_rotor_inertia);
         // Reaction of rotor i on the body about b3, (4.12).
         let reaction = (f64x4::new(YAW_SIGN) * (q + k(m.rotor_inertia) * wdot)).to_array();
@@ -160,11 +292,15 @@ impl Rotors {
         let t = t.to_array();
         // X layout (crate::vehicle::Mixer): τ1 = d(−T1 − T2 + T3 + T4), τ2 = d(−T1 + T2 + T3 − T4).
         let d = self.arm_m;
-        let tau = [
+        let mut tau = [
             d * (-t[0] - t[1] + t[2] + t[3]),
             d * (-t[0] + t[1] + t[2] - t[3]),
             yaw,
         ];
+        let mut in_plane = [0.0; 2];
+        if self.truth.acts_on_body() {
+            in_plane = self.truth_terms(x, &mut tau);
+        }
         (
             AppliedWrench {
                 thrust_n: t[0] + t[1] + t[2] + t[3],
@@ -172,7 +308,48 @@ impl Rotors {
                 rotor_thrust_n: t,
             },
             wdot.to_array(),
+            in_plane,
         )
+    }
+
+    /// The rotor truth's extra terms at state `x`: adds the rotors'
+    /// gyroscopic torque −ω × (J_r Σ σ_i Ω_i b3) and the H-forces' moment
+    /// about the rotor plane's centre to `tau`; returns the H-forces' sum
+    /// (b1, b2), N.
+    #[inline(always)]
+    fn truth_terms(&self, x: &[f64; STATE_LEN], tau: &mut Vec3) -> [f64; 2] {
+        let w = [x[10], x[11], x[12]];
+        let omega = [x[ACT], x[ACT + 1], x[ACT + 2], x[ACT + 3]];
+        if self.truth.gyroscopic {
+            // σ_i = −YAW_SIGN_i: rotors whose drag reacts along +b3 spin about −b3.
+            let mut h = 0.0;
+            for i in 0..4 {
+                h -= YAW_SIGN[i] * omega[i];
+            }
+            let h = self.motor_fast.rotor_inertia * h;
+            // −ω × (0, 0, h) = (−ω2 h, ω1 h, 0).
+            tau[0] -= w[1] * h;
+            tau[1] += w[0] * h;
+        }
+        let mut f = [0.0; 2];
+        let k = self.truth.drag_kg_per_rad;
+        if k != 0.0 {
+            for i in 0..4 {
+                let [ex, ey] = self.truth.edge_vel[i];
+                let (fx, fy) = (-k * omega[i] * ex, -k * omega[i] * ey);
+                let p = self.hubs[i];
+                tau[2] += p[0] * fy - p[1] * fx;
+                f[0] += fx;
+                f[1] += fy;
+            }
+        }
+        f
+    }
+
+    /// The in-plane rotor force (H-forces, b1 and b2) at state `x` with the
+    /// input `u`, N (zero without rotor drag).
+    pub fn in_plane_force_n(&self, x: &[f64; STATE_LEN], u: &ActuatorInput) -> [f64; 2] {
+        self.wrench(x, &self.command(u)).2
     }
 }
 
@@ -183,7 +360,7 @@ impl ActuatorModel for Rotors {
     /// RK4 stages.
     #[inline(always)]
     fn command(&self, u: &ActuatorInput) -> RotorCmd {
-        RotorCmd::new(&self.motor_fast, u)
+        RotorCmd::new(&self.motor_fast, u, self.truth.volt_ratio)
     }
 
     /// ẋ: the body (2.1)–(2.3) driven by the four rotors, and the motor
@@ -196,13 +373,17 @@ impl ActuatorModel for Rotors {
         cmd: &RotorCmd,
         d: &mut [f64; STATE_LEN],
     ) {
-        let (wr, rotor_dot) = self.wrench(x, cmd);
-        body.derivative(x, wr.thrust_n, wr.torque_nm, d);
+        let (wr, rotor_dot, [hx, hy]) = self.wrench(x, cmd);
+        if self.truth.acts_on_body() {
+            body.derivative_with_force(x, [hx, hy, wr.thrust_n], wr.torque_nm, d);
+        } else {
+            body.derivative(x, wr.thrust_n, wr.torque_nm, d);
+        }
         d[ACT..ACT + 4].copy_from_slice(&rotor_dot);
     }
 
     fn applied(&self, x: &[f64; STATE_LEN], u: &ActuatorInput, _mixer: &Mixer) -> AppliedWrench {
-        self.wrench(x, &RotorCmd::new(&self.motor_fast, u)).0
+        self.wrench(x, &self.command(u)).0
     }
 
     /// Every rotor at the hover speed of `rotor_thrust_n`, and the loads at
