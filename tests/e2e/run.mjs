@@ -498,6 +498,24 @@ const scenarios = [
       await page.click('#run-bakeoff');
       const err = (await page.locator('#bakeoff-error').textContent({ timeout: 5000 })) ?? '';
       assert(/runs/.test(err) && /1 to 20/.test(err), `bad runs refused (${err})`);
+      // Monte Carlo: the same two controllers on 2 truth vehicles drawn from the shipped set.
+      await page.fill('#bake-runs', '2');
+      await page.dispatchEvent('#bake-runs', 'change');
+      await page.fill('#bake-randomize', '2');
+      await page.dispatchEvent('#bake-randomize', 'change');
+      await page.click('#run-bakeoff');
+      await page.waitForSelector('#montecarlo-table', { timeout: 60000 });
+      const mcRows = await page.locator('#montecarlo-table tbody tr').evaluateAll((tr) => tr.map((r) => /** @type {HTMLElement} */ (r).dataset.controller).join(','));
+      assert(mcRows === 'linear,adaptive', `Monte Carlo rows (${mcRows})`);
+      const mcCap = (await page.locator('#montecarlo-table caption').textContent()) ?? '';
+      assert(/simulation/.test(mcCap) && /2 truth vehicles/.test(mcCap), `Monte Carlo labelled simulation with its draws (${mcCap})`);
+      const dots = await page.locator('#montecarlo-plot circle').count();
+      assert(dots >= 1 && dots <= 4, `one dot per flight that did not crash (${dots})`);
+      await page.fill('#bake-randomize', '999');
+      await page.dispatchEvent('#bake-randomize', 'change');
+      await page.click('#run-bakeoff');
+      const mcErr = (await page.locator('#bakeoff-error').textContent({ timeout: 5000 })) ?? '';
+      assert(/randomize/.test(mcErr) && /1 to 200/.test(mcErr), `too many truth vehicles refused (${mcErr})`);
       assert(problems.length === 0, `console: ${problems.join(' | ')}`);
       await ctx.close();
     },

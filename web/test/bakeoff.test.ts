@@ -1,10 +1,19 @@
 import { describe, expect, it } from 'vitest';
-import { BakeoffJob, bakeoffRows, buildRequest as build, statCell, type JobState } from '../src/state/bakeoff';
+import { BakeoffJob, bakeoffRows, buildRequest as build, distributionPlot, isMonteCarlo, monteCarloRows, statCell, type JobState } from '../src/state/bakeoff';
 import { flipAxis, internalPlots, internalTable } from '../src/plots/internals';
-import type { BakeOff, CompareLimits, RunConfig, RunInternals } from '../src/api/types';
+import type { BakeOff, CompareAnswer, CompareLimits, MonteCarlo, RunConfig, RunInternals } from '../src/api/types';
 
 /** As GET /api/settings `compare` answers (server/app/src/server/routes/compare.rs). */
-const limits: CompareLimits = { max_runs: 20, max_controllers: 6, max_simulated_s: 1200, plants: ['ideal', 'lti', 'ltv4', 'ltv5', 'rotor'], sensors: ['ideal', 'real'] };
+const limits: CompareLimits = {
+  max_runs: 20,
+  max_controllers: 6,
+  max_simulated_s: 1200,
+  plants: ['ideal', 'lti', 'ltv4', 'ltv5', 'rotor'],
+  sensors: ['ideal', 'real'],
+  max_randomize: 200,
+  max_flights: 6000,
+  uncertainty_sets: ['crazyflie-typical'],
+};
 const MAX_RUNS = limits.max_runs;
 const buildRequest = (c: RunConfig, o: Parameters<typeof build>[1]) => build(c, o, limits);
 
@@ -60,7 +69,7 @@ describe('bake-off job and table', () => {
     let t = 0;
     const built = buildRequest(config, opts);
     let release: (b: BakeOff) => void = () => {};
-    const slow = new Promise<BakeOff>((r) => (release = r));
+    const slow = new Promise<CompareAnswer>((r) => (release = r));
     const first = job.start(built, () => slow, () => (t += 100));
     await job.start(built, () => Promise.resolve(table), () => (t += 100));
     expect(job.state.phase).toBe('done');
@@ -122,5 +131,61 @@ describe('live messages when the controller kind changes', () => {
     const m = nextMessage(3, next, next2, 2000);
     expect(m.kind).toBe('patch');
     expect(m.msg?.type === 'patch' ? m.msg.patch : null).toEqual({ controller: { p0: 1e6 } });
+  });
+});
+
+describe('Monte Carlo bake-off', () => {
+  it('asks for N truth vehicles from a shipped set, checked against the limits first', () => {
+    const b = buildRequest(config, { ...opts, randomize: 50 });
+    expect(b.ok).toBe(true);
+    if (!b.ok) return;
+    expect(b.request).toMatchObject({ randomize: 50, uncertainty: 'crazyflie-typical', seed: 1 });
+    expect(b.simulations).toBe(100);
+    const plain = buildRequest(config, { ...opts, randomize: 0 });
+    expect(plain.ok && 'randomize' in plain.request).toBe(false);
+    const over = buildRequest(config, { ...opts, randomize: 201 });
+    expect(over).toMatchObject({ ok: false, field: 'randomize' });
+    expect(!over.ok && over.message).toContain('1 to 200');
+    expect(buildRequest(config, { ...opts, randomize: 2.5 })).toMatchObject({ ok: false, field: 'randomize' });
+    expect(build(config, { ...opts, randomize: 200 }, { ...limits, max_flights: 300 })).toMatchObject({ ok: false, field: 'randomize' });
+    expect(buildRequest(config, { ...opts, randomize: 3, uncertainty: 'mars' })).toMatchObject({ ok: false, field: 'uncertainty' });
+  });
+
+  const q = (p50: number) => ({ mean: p50 + 0.001, p5: p50 - 0.01, p50, p95: p50 + 0.02 });
+  const mc: MonteCarlo = {
+    kind: 'simulation',
+    maneuver: 'flip',
+    plant: 'rotor',
+    uncertainty: 'Crazyflie 2.x, typical',
+    seed: 1,
+    draws: 3,
+    truths: [],
+    results: [
+      { controller: 'linear', flights: 3, crashes: 1, crash_rate: 1 / 3, rho_rad: q(0.2), rho_samples_rad: [0.19, null, 0.22] },
+      { controller: 'lyapunov', flights: 3, crashes: 0, crash_rate: 0, rho_rad: q(0.1), rho_samples_rad: [0.09, 0.1, 0.12] },
+      { controller: 'geometric', flights: 3, crashes: 3, crash_rate: 1, rho_rad: null, rho_samples_rad: [null, null, null] },
+    ],
+  };
+
+  it('tells the answers apart and formats the rows', () => {
+    expect(isMonteCarlo(mc)).toBe(true);
+    expect(isMonteCarlo(table)).toBe(false);
+    const rows = monteCarloRows(mc);
+    expect(rows.map((r) => r.best)).toEqual([false, true, false]);
+    expect(rows[0]).toMatchObject({ p50: '0.2000', p5: '0.1900', p95: '0.2200', crashes: '1/3 (33 %)' });
+    expect(rows[2]).toMatchObject({ mean: '–', p50: '–', crashes: '3/3 (100 %)' });
+  });
+
+  it('places every flight on one shared ρ axis', () => {
+    const g = distributionPlot(mc, 640);
+    expect(g.domain).toEqual([0.09, 0.22]);
+    expect(g.strips.map((s) => s.dots.length)).toEqual([2, 3, 0]);
+    const x = (v: number) => g.left + ((v - 0.09) / (0.22 - 0.09)) * (640 - g.left - g.right);
+    expect(g.strips[1]!.dots[0]!.x).toBeCloseTo(g.left, 9);
+    expect(g.strips[0]!.dots[1]!.x).toBeCloseTo(640 - g.right, 9);
+    expect(g.strips[0]!.p50).toBeCloseTo(x(0.2), 9);
+    expect(g.strips[2]!.p50).toBeUndefined();
+    expect(g.strips[0]!.y).toBeLessThan(g.strips[1]!.y);
+    expect(g.ticks[0]!.label).toBe('0.0900');
   });
 });

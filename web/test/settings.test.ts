@@ -59,7 +59,7 @@ const cat: SettingsCatalog = {
     ] },
     { kind: 'rotor', label: 'rotor level', doc: '', settings: [] },
   ],
-  compare: { max_runs: 20, max_controllers: 6, max_simulated_s: 1200, plants: ['ideal', 'lti', 'ltv4', 'rotor'], sensors: ['ideal', 'real'] },
+  compare: { max_runs: 20, max_controllers: 6, max_simulated_s: 1200, plants: ['ideal', 'lti', 'ltv4', 'rotor'], sensors: ['ideal', 'real'], max_randomize: 200, max_flights: 6000, uncertainty_sets: ['crazyflie-typical'] },
   vehicle: [],
   run: [{ name: 'seed', label: 'random seed', unit: '', type: 'integer', doc: '', equation: '', len: 1, default: 0, min: 0, max: 2 ** 53 }],
   sub_rotation: [

@@ -84,6 +84,36 @@ async fn compare_answers_the_bake_off_table() {
 }
 
 #[tokio::test]
+async fn compare_randomize_answers_the_monte_carlo_table() {
+    let app = test_app().await;
+    let body = json!({"config": quick_config(), "controllers": ["linear", "lyapunov"],
+                      "randomize": 3, "seed": 4, "plant": "rotor", "sensors": "real"});
+    let a = call_json(&app, "POST", "/api/compare", &body, &[]).await;
+    assert_eq!(a.status, 200, "{}", String::from_utf8_lossy(&a.body));
+    let v = a.json();
+    assert_eq!(v["kind"], "simulation");
+    assert_eq!(v["draws"], 3);
+    assert_eq!(v["uncertainty"], "Crazyflie 2.x, typical");
+    // The library's table for the same request: same seed, same draws, same figures.
+    let mut cfg = aerobat_sim::RunConfig::from_value(quick_config()).unwrap();
+    cfg.sensors.mode = aerobat_sim::sensing::SensorMode::Real;
+    let veh = cfg.vehicle.resolve().unwrap();
+    cfg.plant.actuator = aerobat_sim::ActuatorConfig::default_named("rotor", &veh).unwrap();
+    let ctrls: Vec<_> = ["linear", "lyapunov"]
+        .iter()
+        .map(|k| aerobat_sim::control::ControllerConfig::default_named(k, &veh).unwrap())
+        .collect();
+    let set = aerobat_sim::plant::builtin_uncertainty("crazyflie-typical").unwrap();
+    let want = aerobat_sim::analysis::monte_carlo(&cfg, &ctrls, &set, 3, 4).unwrap();
+    let want: Value = serde_json::from_str(&serde_json::to_string(&want).unwrap()).unwrap();
+    assert_eq!(v, want);
+    let again = call_json(&app, "POST", "/api/compare", &body, &[])
+        .await
+        .json();
+    assert_eq!(v, again, "same seed, same table");
+}
+
+#[tokio::test]
 async fn compare_errors_name_the_field() {
     let app = test_app().await;
     let ok = |extra: Value| {
@@ -125,6 +155,25 @@ async fn compare_errors_name_the_field() {
         (ok(json!({"sensors": "perfect"})), 422, "sensors"),
         (ok(json!({"seed": -1})), 422, "seed"),
         (ok(json!({"surprise": 1})), 422, "surprise"),
+        (ok(json!({"randomize": 0})), 422, "randomize"),
+        (ok(json!({"randomize": 201})), 422, "randomize"),
+        (
+            ok(json!({"uncertainty": "crazyflie-typical"})),
+            422,
+            "uncertainty",
+        ),
+        (
+            ok(json!({"randomize": 2, "uncertainty": "nowhere"})),
+            422,
+            "uncertainty",
+        ),
+        (
+            ok(
+                json!({"randomize": 2, "uncertainty": {"title": "t", "parameters": {"mass_scale": {"distribution": "uniform", "low": 0.1, "high": 1.0, "unit": "", "source": "s"}}}}),
+            ),
+            422,
+            "uncertainty.parameters.mass_scale.low",
+        ),
         (
             ok(json!({"config": {"schema_version": 1}})),
             422,

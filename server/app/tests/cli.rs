@@ -276,6 +276,59 @@ fn compare_prints_the_bakeoff_table() {
     assert_eq!(v["seeds"], serde_json::json!([1, 2]));
 }
 
+fn monte_carlo(args: &[&str]) -> std::process::Output {
+    let mut all = vec![
+        "compare",
+        "--maneuver",
+        "assets/presets/flip1-b1.json",
+        "--controllers",
+        "linear,lyapunov",
+        "--summary",
+        "json",
+    ];
+    all.extend_from_slice(args);
+    aerobat().args(&all).output().unwrap()
+}
+
+#[test]
+fn compare_randomize_is_reproducible_and_refuses_bad_n() {
+    let a = monte_carlo(&["--randomize", "3", "--seed", "5"]);
+    assert!(a.status.success(), "{}", String::from_utf8_lossy(&a.stderr));
+    let b = monte_carlo(&[
+        "--randomize",
+        "3",
+        "--seed",
+        "5",
+        "--uncertainty",
+        "crazyflie-typical",
+    ]);
+    assert!(b.status.success(), "{}", String::from_utf8_lossy(&b.stderr));
+    // Same seed, same set: the same table, byte for byte.
+    assert_eq!(a.stdout, b.stdout);
+    let v: serde_json::Value = serde_json::from_slice(&a.stdout).unwrap();
+    assert_eq!(v["kind"], "simulation");
+    assert_eq!(v["draws"], 3);
+    assert_eq!(v["truths"].as_array().unwrap().len(), 3);
+    for r in v["results"].as_array().unwrap() {
+        assert_eq!(r["flights"], 3);
+        assert_eq!(r["rho_samples_rad"].as_array().unwrap().len(), 3);
+    }
+    let c = monte_carlo(&["--randomize", "3", "--seed", "6"]);
+    assert_ne!(a.stdout, c.stdout, "another seed draws other truths");
+    for n in ["0", "1001"] {
+        let o = monte_carlo(&["--randomize", n]);
+        assert_eq!(o.status.code(), Some(2));
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            err.contains("randomize") && err.contains("1 to 1000"),
+            "{err}"
+        );
+    }
+    let o = monte_carlo(&["--randomize", "2", "--uncertainty", "no/such/file.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--uncertainty"));
+}
+
 #[test]
 fn sweep_writes_csv_and_parquet_with_rho_sim_and_resumes() {
     let text = std::fs::read_to_string(concat!(

@@ -262,9 +262,12 @@ fn battery_sag_lowers_the_max_thrust_as_modelled() {
     // a few 1e-4 of the thrust, the same fraction with and without sag.)
     let full = steady_thrust(0.0);
     assert!((full - t_max).abs() < 1e-3 * t_max, "{full} vs {t_max}");
+    let w = v.weight_n(g) / t_max;
     for sag in [0.1_f64, 0.25] {
-        // Ω = r Ω_max with r = 1 − s T/T_max and T = T_max r²: s r² + r − 1 = 0.
-        let r = (-1.0 + (1.0 + 4.0 * sag).sqrt()) / (2.0 * sag);
+        // Ω = r Ω_max with r = 1 − s (T − W)/(T_max − W) and T = T_max r²:
+        // a r² + r − (1 + a w) = 0, a = s/(1 − w), w = W/T_max.
+        let a = sag / (1.0 - w);
+        let r = (-1.0 + (1.0 + 4.0 * a * (1.0 + a * w)).sqrt()) / (2.0 * a);
         let got = steady_thrust(sag) / full;
         assert!((got - r * r).abs() < 2e-4, "sag {sag}: {got} vs {}", r * r);
     }
@@ -397,5 +400,47 @@ fn a_run_lists_its_truth_and_the_default_truth_is_the_nominal_run() {
         run.warnings
             .iter()
             .any(|w| w.contains("truth.rotor_gyroscopic"))
+    );
+}
+
+#[test]
+fn monte_carlo_is_reproducible_and_flies_the_drawn_truths() {
+    use aerobat_sim::analysis::monte_carlo;
+    use aerobat_sim::control::ControllerConfig;
+    use aerobat_sim::plant::builtin_uncertainty;
+    let mut cfg = RunConfig::from_json(include_str!("../../../assets/presets/flip1-b1.json"))
+        .expect("preset");
+    cfg.flight.settle_s = 0.3;
+    let v = cf2();
+    let ctrls: Vec<_> = ["linear", "lyapunov"]
+        .iter()
+        .map(|k| ControllerConfig::default_named(k, &v).expect("kind"))
+        .collect();
+    let set = builtin_uncertainty("crazyflie-typical").expect("shipped");
+    let a = monte_carlo(&cfg, &ctrls, &set, 4, 11).expect("runs");
+    let b = monte_carlo(&cfg, &ctrls, &set, 4, 11).expect("runs");
+    assert_eq!(a, b, "same seed, same table");
+    assert_eq!(a.truths.len(), 4);
+    assert!(a.truths.windows(2).all(|w| w[0] != w[1]));
+    // Draw k is flown as a plain run with that truth and sensor seed 11 + k.
+    let mut one = cfg.clone();
+    one.truth = a.truths[2].clone();
+    one.seed = 13;
+    one.controller = Some(ctrls[1].clone());
+    let run = simulate(&one).expect("runs");
+    let want = (!run.metrics.crashed).then_some(run.metrics.rho_rad);
+    assert_eq!(a.results[1].rho_samples_rad[2], want);
+    for r in &a.results {
+        assert_eq!(r.flights, 4);
+        assert_eq!(
+            r.crashes as usize,
+            r.rho_samples_rad.iter().filter(|x| x.is_none()).count()
+        );
+    }
+    let c = monte_carlo(&cfg, &ctrls, &set, 4, 12).expect("runs");
+    assert_ne!(a.truths, c.truths);
+    assert_eq!(
+        monte_carlo(&cfg, &ctrls, &set, 0, 11).unwrap_err().field,
+        "randomize"
     );
 }

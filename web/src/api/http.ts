@@ -3,7 +3,7 @@
 
 import type {
   ApiErrorBody,
-  BakeOff,
+  CompareAnswer,
   CompareRequest,
   ControllerInfo,
   FullRun,
@@ -79,7 +79,7 @@ export const api = {
     }),
   simulate: (config: RunConfig, maxPoints = 2000) =>
     request<FullRun>('POST', '/api/simulate', { config, max_points: maxPoints }),
-  compare: (req: CompareRequest) => request<BakeOff>('POST', '/api/compare', req),
+  compare: (req: CompareRequest) => request<CompareAnswer>('POST', '/api/compare', req),
   getPreset: (id: string) => request<Preset>('GET', `/api/presets/${encodeURIComponent(id)}`),
   listPresets: (q: string, limit = 20) =>
     request<{ items: Omit<Preset, 'config'>[]; total: number }>('GET', `/api/presets?q=${encodeURIComponent(q)}&limit=${limit}&offset=0`),

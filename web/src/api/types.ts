@@ -21,7 +21,7 @@ export type Maneuver = Schemas['Maneuver'];
  * state/patch.ts, the bake-off's controller list): held as JSON objects, since
  * a partial controller or actuator is an edit in progress; the server checks
  * them against the same settings. */
-type EditedByName = 'plant' | 'sensors' | 'flight' | 'controller' | 'regular' | 'sim';
+type EditedByName = 'plant' | 'sensors' | 'flight' | 'controller' | 'regular' | 'sim' | 'truth';
 /** A preset's content (server/sim/src/config.rs `RunConfig`): the generated
  * type, with the members edited by name as JSON objects. */
 export type RunConfig = Omit<Schemas['RunConfig'], EditedByName> & { [K in EditedByName]?: JsonObject };
@@ -59,8 +59,17 @@ export type Telemetry = Schemas['Telemetry'];
 export type Stats = Schemas['Stats'];
 /** One controller's row of the bake-off (server/sim/src/bakeoff.rs). */
 export type BakeOffResult = Schemas['ControllerResult'];
-/** POST /api/compare's answer; `kind` is always "simulation". */
+/** POST /api/compare's answer without `randomize`; `kind` is always "simulation". */
 export type BakeOff = Schemas['BakeOff'];
+/** mean, p5, p50, p95 of one figure over the Monte Carlo flights. */
+export type Quantiles = Schemas['Quantiles'];
+/** POST /api/compare's answer with `randomize`: truth vehicles drawn from an uncertainty set (simulation). */
+export type MonteCarlo = Schemas['MonteCarlo'];
+export type MonteCarloResult = Schemas['MonteCarloResult'];
+/** Either answer of POST /api/compare. */
+export type CompareAnswer = BakeOff | MonteCarlo;
+/** One truth setting that differs from the nominal vehicle, as a run lists it. */
+export type TruthDeviation = Schemas['TruthDeviation'];
 /** POST /api/compare's body. */
 export type CompareRequest = Omit<Schemas['CompareRequest'], 'config' | 'controllers'> & {
   config: RunConfig;
@@ -82,7 +91,7 @@ export type Setting = Schemas['SettingInfo'] & {
 };
 export type SettingsSection = Omit<Schemas['Section'], 'key' | 'settings'> & {
   /** The RunConfig member the settings live in (the schema says `string`). */
-  key: 'plant' | 'sensors' | 'flight' | 'sim';
+  key: 'plant' | 'sensors' | 'flight' | 'sim' | 'truth';
   settings: Setting[];
 };
 /** One kind `plant.actuator` takes, with its parameters. */

@@ -54,6 +54,7 @@ export function fromFullRun(run: FullRun): CompactRun {
     metrics: run.metrics,
     phases: run.phases,
     warnings: run.warnings,
+    ...(run.truth?.length ? { truth: run.truth } : {}),
     telemetry_rate_hz: run.telemetry_rate_hz,
     samples_full: t.t_s.length,
     samples: t.t_s.length,

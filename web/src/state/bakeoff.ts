@@ -1,8 +1,10 @@
 // The compare view's bake-off (POST /api/compare): request building with the
 // server's limits (GET /api/settings `compare`) checked first, a small job state machine for the progress
-// indication, and the table's cells. Every figure is a simulation.
+// indication, and the table's cells; with `randomize` the Monte Carlo table
+// over truth vehicles drawn from an uncertainty set, and the geometry of its
+// distribution plot. Every figure is a simulation.
 
-import type { BakeOff, BakeOffResult, CompareLimits, CompareRequest, JsonObject, RunConfig, Stats } from '../api/types';
+import type { BakeOff, BakeOffResult, CompareAnswer, CompareLimits, CompareRequest, JsonObject, MonteCarlo, Quantiles, RunConfig, Stats } from '../api/types';
 import { fmtNum } from './diff';
 
 export interface BakeoffOptions {
@@ -12,6 +14,10 @@ export interface BakeoffOptions {
   seed: number;
   plant: string;
   sensors: string;
+  /** Monte Carlo: truth vehicles drawn from `uncertainty` (0 or absent: the seeded bake-off). */
+  randomize?: number;
+  /** A shipped uncertainty-set id (`compare.uncertainty_sets` of GET /api/settings). */
+  uncertainty?: string;
 }
 
 /** A request, or the field at fault with the allowed range (as the server would say). */
@@ -40,6 +46,24 @@ export function buildRequest(config: RunConfig, o: BakeoffOptions, limits: Compa
     return { ok: false, field: 'sensors', message: `sensors: ${o.sensors} is not allowed (allowed: ${orList(limits.sensors)})` };
   }
   const controllers: (string | JsonObject)[] = o.controllers.map((c) => (c === 'current' && config.controller ? config.controller : c === 'current' ? 'linear' : c));
+  const n = o.randomize ?? 0;
+  if (n !== 0) {
+    if (!Number.isInteger(n) || n < 0 || n > limits.max_randomize) {
+      return { ok: false, field: 'randomize', message: `randomize: ${n} is not allowed (allowed: 0 for the seeded bake-off, or 1 to ${limits.max_randomize} truth vehicles)` };
+    }
+    if (n * controllers.length > limits.max_flights) {
+      return { ok: false, field: 'randomize', message: `randomize: ${n} truth vehicles × ${controllers.length} controllers is too many (allowed: at most ${limits.max_flights} flights)` };
+    }
+    const set = o.uncertainty ?? limits.uncertainty_sets[0];
+    if (set === undefined || !limits.uncertainty_sets.includes(set)) {
+      return { ok: false, field: 'uncertainty', message: `uncertainty: ${set ?? '(none)'} is not allowed (allowed: ${orList(limits.uncertainty_sets)})` };
+    }
+    return {
+      ok: true,
+      request: { config, controllers, runs: o.runs, seed: o.seed, plant: o.plant, sensors: o.sensors, randomize: n, uncertainty: set },
+      simulations: n * controllers.length,
+    };
+  }
   return {
     ok: true,
     request: { config, controllers, runs: o.runs, seed: o.seed, plant: o.plant, sensors: o.sensors },
@@ -47,10 +71,15 @@ export function buildRequest(config: RunConfig, o: BakeoffOptions, limits: Compa
   };
 }
 
+/** Whether the answer is the Monte Carlo table (the request had `randomize`). */
+export function isMonteCarlo(t: CompareAnswer): t is MonteCarlo {
+  return 'draws' in t;
+}
+
 export type JobState =
   | { phase: 'idle' }
   | { phase: 'running'; simulations: number; startedMs: number }
-  | { phase: 'done'; table: BakeOff; elapsedMs: number }
+  | { phase: 'done'; table: CompareAnswer; elapsedMs: number }
   | { phase: 'error'; message: string; field?: string };
 
 /** One bake-off at a time; a newer start makes an older answer stale (dropped). */
@@ -59,7 +88,7 @@ export class BakeoffJob {
   private generation = 0;
   onChange: ((s: JobState) => void) | null = null;
 
-  async start(built: Built, send: (r: CompareRequest) => Promise<BakeOff>, now: () => number = () => performance.now()): Promise<void> {
+  async start(built: Built, send: (r: CompareRequest) => Promise<CompareAnswer>, now: () => number = () => performance.now()): Promise<void> {
     if (!built.ok) {
       this.set({ phase: 'error', message: built.message, field: built.field });
       return;
@@ -113,4 +142,96 @@ export function bakeoffRows(t: BakeOff): BakeoffRow[] {
     crashes: `${r.crashes}/${r.runs}`,
     best: r.rho_rad.mean === best,
   }));
+}
+
+export interface MonteCarloRow {
+  controller: string;
+  mean: string;
+  p5: string;
+  p50: string;
+  p95: string;
+  crashes: string;
+  /** Lowest median ρ of the table. */
+  best: boolean;
+}
+
+function q(x: Quantiles | null | undefined, k: keyof Quantiles): string {
+  return x ? x[k].toFixed(4) : '–';
+}
+
+/** The Monte Carlo table's cells: ρ (2.75) over the flights that did not crash, and the crash rate. */
+export function monteCarloRows(t: MonteCarlo): MonteCarloRow[] {
+  const medians = t.results.map((r) => r.rho_rad?.p50 ?? Infinity);
+  const best = Math.min(...medians);
+  return t.results.map((r, i) => ({
+    controller: r.controller,
+    mean: q(r.rho_rad, 'mean'),
+    p5: q(r.rho_rad, 'p5'),
+    p50: q(r.rho_rad, 'p50'),
+    p95: q(r.rho_rad, 'p95'),
+    crashes: `${r.crashes}/${r.flights} (${(100 * r.crash_rate).toFixed(0)} %)`,
+    best: Number.isFinite(best) && medians[i] === best,
+  }));
+}
+
+/** One controller's strip of the distribution plot: a dot per flight that did not crash, the p5–p95 bar and the median. */
+export interface DistributionStrip {
+  controller: string;
+  /** Row centre, px. */
+  y: number;
+  dots: { x: number; y: number }[];
+  /** p5, p50, p95 as x, px (absent when every flight crashed). */
+  p5?: number;
+  p50?: number;
+  p95?: number;
+  crashes: number;
+}
+
+export interface DistributionPlot {
+  width: number;
+  height: number;
+  /** The ρ axis, rad: [min, max] mapped onto [left, width − right]. */
+  domain: [number, number];
+  left: number;
+  right: number;
+  ticks: { x: number; label: string }[];
+  strips: DistributionStrip[];
+}
+
+/**
+ * The geometry of the distribution plot: one row per controller, ρ of each
+ * flight on a shared linear axis (the samples come from the server; nothing
+ * is computed here but positions). Dots within a row are spread over a few
+ * lanes by their draw index so that equal values stay visible.
+ */
+export function distributionPlot(t: MonteCarlo, width: number, rowHeight = 28): DistributionPlot {
+  const left = 110;
+  const right = 16;
+  const all = t.results.flatMap((r) => r.rho_samples_rad.filter((x): x is number => typeof x === 'number'));
+  let lo = all.length ? Math.min(...all) : 0;
+  let hi = all.length ? Math.max(...all) : 1;
+  if (hi - lo < 1e-12) {
+    const pad = Math.max(Math.abs(hi) * 0.05, 1e-3);
+    lo -= pad;
+    hi += pad;
+  }
+  const span = width - left - right;
+  const xOf = (v: number) => left + ((v - lo) / (hi - lo)) * span;
+  const top = 8;
+  const strips = t.results.map((r, i) => {
+    const y = top + rowHeight * (i + 0.5);
+    const dots = r.rho_samples_rad.flatMap((v, k) => (typeof v === 'number' ? [{ x: xOf(v), y: y + ((k % 5) - 2) * (rowHeight / 12) }] : []));
+    const s: DistributionStrip = { controller: r.controller, y, dots, crashes: r.crashes };
+    if (r.rho_rad) {
+      s.p5 = xOf(r.rho_rad.p5);
+      s.p50 = xOf(r.rho_rad.p50);
+      s.p95 = xOf(r.rho_rad.p95);
+    }
+    return s;
+  });
+  const ticks = [0, 0.25, 0.5, 0.75, 1].map((f) => {
+    const v = lo + f * (hi - lo);
+    return { x: xOf(v), label: v.toPrecision(3) };
+  });
+  return { width, height: top + rowHeight * t.results.length + 22, domain: [lo, hi], left, right, ticks, strips };
 }

@@ -137,7 +137,7 @@ export function withComponent(s: Setting, value: Json | undefined, i: number, x:
   return reshape(s, out);
 }
 
-type Section = 'plant' | 'sensors' | 'flight' | 'sim';
+type Section = 'plant' | 'sensors' | 'flight' | 'sim' | 'truth';
 
 /** The configuration's value of section setting `name` (undefined when it leaves it out). */
 export function readSetting(config: RunConfig, section: Section, name: string): Json | undefined {

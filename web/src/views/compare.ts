@@ -12,8 +12,8 @@ import { permalink } from '../state/codec';
 import { fill, h } from '../ui/dom';
 import { OnScreen } from '../ui/visible';
 import { METRIC_ROWS, showMetric } from './results';
-import { BakeoffJob, bakeoffRows, buildRequest, type JobState } from '../state/bakeoff';
-import type { CompareLimits, JsonObject } from '../api/types';
+import { BakeoffJob, bakeoffRows, buildRequest, distributionPlot, isMonteCarlo, monteCarloRows, type JobState } from '../state/bakeoff';
+import type { BakeOff, CompareLimits, JsonObject, MonteCarlo } from '../api/types';
 
 export class ComparePanel {
   readonly el: HTMLElement;
@@ -27,6 +27,9 @@ export class ComparePanel {
   private seed = 1;
   private plant = '';
   private sensors = '';
+  /** Monte Carlo truth vehicles (0: the seeded bake-off on the editor's truth). */
+  private randomize = 0;
+  private uncertainty = '';
   private screen: OnScreen;
   /** A run arrived while the panel was off screen. */
   private stale = false;
@@ -71,6 +74,7 @@ export class ComparePanel {
     if (!this.plant) this.plant = typeof actuator === 'string' && limits.plants.includes(actuator) ? actuator : 'rotor';
     const mode = cfg.sensors?.mode;
     if (!this.sensors) this.sensors = typeof mode === 'string' && limits.sensors.includes(mode) ? mode : 'real';
+    if (!this.uncertainty) this.uncertainty = limits.uncertainty_sets[0] ?? '';
     const boxes = kinds.map((k) => {
       const box = h('input', { type: 'checkbox', id: `bake-ctrl-${k}`, value: k, checked: this.chosen.has(k) });
       box.addEventListener('change', () => {
@@ -105,6 +109,12 @@ export class ComparePanel {
         sel('bake-plant', 'plant', limits.plants, this.plant, (v) => (this.plant = v)),
         sel('bake-sensors', 'sensors', limits.sensors, this.sensors, (v) => (this.sensors = v)),
       ),
+      h(
+        'div.row',
+        { title: 'Monte Carlo: every controller flies the same truth vehicles, drawn from the uncertainty set with the first seed (model error against the nominal vehicle the controllers are built from)' },
+        num('bake-randomize', `truth vehicles (Monte Carlo; 0 = off, 1–${limits.max_randomize})`, this.randomize, 0, limits.max_randomize, (v) => (this.randomize = v)),
+        sel('bake-uncertainty', 'uncertainty set', limits.uncertainty_sets, this.uncertainty, (v) => (this.uncertainty = v)),
+      ),
       h('div.row', {}, h('button', { type: 'button', id: 'run-bakeoff', disabled: this.job.state.phase === 'running', onclick: () => void this.runBakeoff(kinds, current, limits) }, 'Run bake-off on this maneuver')),
     );
   }
@@ -112,7 +122,11 @@ export class ComparePanel {
   private async runBakeoff(kinds: string[], current: string, limits: CompareLimits): Promise<void> {
     const config = clone(this.app.store.config);
     const controllers = kinds.filter((k) => this.chosen.has(k)).map((k) => (k === current ? 'current' : k));
-    const built = buildRequest(config, { controllers, runs: this.runs, seed: this.seed, plant: this.plant, sensors: this.sensors }, limits);
+    const built = buildRequest(
+      config,
+      { controllers, runs: this.runs, seed: this.seed, plant: this.plant, sensors: this.sensors, randomize: this.randomize, uncertainty: this.uncertainty },
+      limits,
+    );
     await this.job.start(built, (r) => api.compare(r));
   }
 
@@ -128,44 +142,112 @@ export class ComparePanel {
       );
     } else if (s.phase === 'error') {
       fill(this.bakeOut, h('p.err', { id: 'bakeoff-error', role: 'alert' }, s.field ? h('code', {}, s.field) : null, s.field ? ': ' : '', s.message));
+    } else if (isMonteCarlo(s.table)) {
+      fill(this.bakeOut, ...this.monteCarloTable(s.table, s.elapsedMs));
     } else {
-      const t = s.table;
-      const rows = bakeoffRows(t);
-      fill(
-        this.bakeOut,
-        h(
-          'table.compare-table.bakeoff-table',
-          { id: 'bakeoff-table' },
-          h('caption', {}, `Bake-off (${t.kind}): ${t.maneuver} on the ${t.plant} plant, seeds ${t.seeds[0]}–${t.seeds.at(-1)}; mean ± std [min, max]; ${fmtMs(s.elapsedMs)}`),
+      this.bakeoffTable(s.table, s.elapsedMs);
+    }
+  }
+
+  /** The Monte Carlo table and the plot of its distributions. */
+  private monteCarloTable(t: MonteCarlo, elapsedMs: number): HTMLElement[] {
+    const rows = monteCarloRows(t);
+    const table = h(
+      'table.compare-table.bakeoff-table.montecarlo-table',
+      { id: 'montecarlo-table' },
+      h(
+        'caption',
+        {},
+        `Monte Carlo (${t.kind} on model truths): ${t.maneuver} on the ${t.plant} plant, ${t.draws} truth vehicles drawn from “${t.uncertainty}” with seed ${t.seed}; ρ over the flights that did not crash; ${fmtMs(elapsedMs)}`,
+      ),
+      h('thead', {}, h('tr', {}, ['controller', 'mean ρ, rad', 'p5', 'p50', 'p95', 'crashes'].map((c) => h('th', { scope: 'col' }, c)))),
+      h(
+        'tbody',
+        {},
+        rows.map((r) =>
           h(
-            'thead',
+            'tr',
+            { 'data-controller': r.controller, 'data-best': r.best ? 'true' : null },
+            h('th', { scope: 'row' }, r.controller),
+            h('td.num', {}, r.mean),
+            h('td.num', {}, r.p5),
+            h('td.num', {}, r.p50),
+            h('td.num', {}, r.p95),
+            h('td.num', {}, r.crashes),
+          ),
+        ),
+      ),
+    );
+    return [table, this.distributionSvg(t)];
+  }
+
+  /** ρ of every flight per controller: dots, the p5–p95 bar and the median (simulation). */
+  private distributionSvg(t: MonteCarlo): HTMLElement {
+    const NS = 'http://www.w3.org/2000/svg';
+    const g = distributionPlot(t, 640);
+    const el = (name: string, attrs: Record<string, string | number>, text?: string): SVGElement => {
+      const e = document.createElementNS(NS, name);
+      for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
+      if (text !== undefined) e.textContent = text;
+      return e;
+    };
+    const svg = el('svg', { viewBox: `0 0 ${g.width} ${g.height}`, width: g.width, height: g.height, role: 'img', id: 'montecarlo-plot', 'aria-label': 'Distribution of ρ per controller over the truth vehicles (simulation)' });
+    const axisY = g.height - 18;
+    svg.append(el('line', { x1: g.left, x2: g.width - g.right, y1: axisY, y2: axisY, class: 'axis' }));
+    for (const tk of g.ticks) {
+      svg.append(el('line', { x1: tk.x, x2: tk.x, y1: axisY, y2: axisY + 4, class: 'axis' }));
+      svg.append(el('text', { x: tk.x, y: axisY + 14, 'text-anchor': 'middle', class: 'tick' }, tk.label));
+    }
+    svg.append(el('text', { x: g.width - g.right, y: 10, 'text-anchor': 'end', class: 'tick' }, 'ρ (2.75), rad — simulation'));
+    for (const s of g.strips) {
+      const row = el('g', { 'data-controller': s.controller });
+      row.append(el('text', { x: g.left - 8, y: s.y + 4, 'text-anchor': 'end', class: 'tick' }, s.crashes ? `${s.controller} (${s.crashes} crashed)` : s.controller));
+      if (s.p5 !== undefined && s.p95 !== undefined && s.p50 !== undefined) {
+        row.append(el('line', { x1: s.p5, x2: s.p95, y1: s.y, y2: s.y, class: 'mc-range', 'stroke-width': 6, 'stroke-opacity': 0.3, stroke: 'currentColor' }));
+        row.append(el('line', { x1: s.p50, x2: s.p50, y1: s.y - 9, y2: s.y + 9, class: 'mc-median', 'stroke-width': 2, stroke: 'currentColor' }));
+      }
+      for (const d of s.dots) row.append(el('circle', { cx: d.x.toFixed(1), cy: d.y.toFixed(1), r: 2, class: 'mc-dot', fill: 'currentColor', 'fill-opacity': 0.6 }));
+      svg.append(row);
+    }
+    return h('figure.montecarlo-plot', {}, svg, h('figcaption', {}, 'Each dot is one flight on one drawn truth vehicle; the bar spans p5–p95, the tick is the median.'));
+  }
+
+  private bakeoffTable(t: BakeOff, elapsedMs: number): void {
+    const rows = bakeoffRows(t);
+    fill(
+      this.bakeOut,
+      h(
+        'table.compare-table.bakeoff-table',
+        { id: 'bakeoff-table' },
+        h('caption', {}, `Bake-off (${t.kind}): ${t.maneuver} on the ${t.plant} plant, seeds ${t.seeds[0]}–${t.seeds.at(-1)}; mean ± std [min, max]; ${fmtMs(elapsedMs)}`),
+        h(
+          'thead',
+          {},
+          h(
+            'tr',
             {},
+            ['controller', 'ρ (2.75), rad', 'Δρ vs first', 'RMS ρ (4.49)', 'Θ max, deg', 'altitude lost, m', 'crashes'].map((c) => h('th', { scope: 'col' }, c)),
+          ),
+        ),
+        h(
+          'tbody',
+          {},
+          rows.map((r) =>
             h(
               'tr',
-              {},
-              ['controller', 'ρ (2.75), rad', 'Δρ vs first', 'RMS ρ (4.49)', 'Θ max, deg', 'altitude lost, m', 'crashes'].map((c) => h('th', { scope: 'col' }, c)),
-            ),
-          ),
-          h(
-            'tbody',
-            {},
-            rows.map((r) =>
-              h(
-                'tr',
-                { 'data-controller': r.controller, 'data-best': r.best ? 'true' : null },
-                h('th', { scope: 'row' }, r.controller),
-                h('td.num', {}, r.rho),
-                h('td.num', {}, r.change),
-                h('td.num', {}, r.rms),
-                h('td.num', {}, r.theta),
-                h('td.num', {}, r.lost),
-                h('td.num', {}, r.crashes),
-              ),
+              { 'data-controller': r.controller, 'data-best': r.best ? 'true' : null },
+              h('th', { scope: 'row' }, r.controller),
+              h('td.num', {}, r.rho),
+              h('td.num', {}, r.change),
+              h('td.num', {}, r.rms),
+              h('td.num', {}, r.theta),
+              h('td.num', {}, r.lost),
+              h('td.num', {}, r.crashes),
             ),
           ),
         ),
-      );
-    }
+      ),
+    );
   }
 
   render(): void {

@@ -255,7 +255,7 @@ export class GainsPanel extends Panel {
     );
   }
 
-  private sectionFields(c: RunConfig, cat: SettingsCatalog, key: 'plant' | 'sensors' | 'flight' | 'sim'): HTMLElement[] {
+  private sectionFields(c: RunConfig, cat: SettingsCatalog, key: 'plant' | 'sensors' | 'flight' | 'sim' | 'truth'): HTMLElement[] {
     return sectionSettings(cat, key).map((s) =>
       this.fieldsOf(
         s,
@@ -333,6 +333,12 @@ export class GainsPanel extends Panel {
       h('fieldset', { 'data-section': 'sensors' }, h('legend', {}, this.sectionLabel(cat, 'sensors')), this.sectionFields(c, cat, 'sensors'), seed),
       h('fieldset', { 'data-section': 'flight' }, h('legend', {}, this.sectionLabel(cat, 'flight')), this.sectionFields(c, cat, 'flight')),
       h('fieldset', { 'data-section': 'sim' }, h('legend', {}, this.sectionLabel(cat, 'sim')), this.sectionFields(c, cat, 'sim')),
+      h(
+        'fieldset',
+        { 'data-section': 'truth', title: 'How the truth the plant flies differs from the nominal vehicle the controllers and certificates are built from; the defaults are no model error' },
+        h('legend', {}, this.sectionLabel(cat, 'truth')),
+        this.sectionFields(c, cat, 'truth'),
+      ),
     );
   }
 }

@@ -330,10 +330,22 @@ export class ResultsView {
     });
     const exit = run.exit === 'completed' ? 'completed' : run.exit === 'crashed' ? `crashed at t = ${fmtNum(run.crash?.t_s ?? NaN)} s` : 'diverged';
     setText(this.metricCaption, `Run (simulation): ${exit}; ${fmtNum(m.duration_s)} s simulated`);
-    const warnText = run.warnings.join('\n');
+    // The truth's deviations from the nominal vehicle (the run's `truth`), then the warnings.
+    const truth = run.truth ?? [];
+    const warnText = JSON.stringify([truth, run.warnings]);
     if (warnText !== this.warnText) {
       this.warnText = warnText;
-      fill(this.warnList, ...run.warnings.map((w) => h('li', {}, w)));
+      fill(
+        this.warnList,
+        ...truth.map((d) =>
+          h(
+            'li.truth',
+            { 'data-truth': d.setting },
+            `truth ≠ nominal: ${d.label} = ${JSON.stringify(d.value)}${d.unit ? ` ${d.unit}` : ''} (nominal ${JSON.stringify(d.nominal)})${d.applied ? '' : ' — ignored by this actuator model'}`,
+          ),
+        ),
+        ...run.warnings.map((w) => h('li', {}, w)),
+      );
     }
   }
 

@@ -1,11 +1,15 @@
 //! `aerobat compare --maneuver <preset> --controllers linear,backstepping,... --runs 10 --seed 1`:
 //! the controller bake-off ([`aerobat_sim::analysis::bake_off`]) as a table or JSON.
+//! With `--randomize N [--uncertainty FILE]` the Monte Carlo bake-off
+//! ([`aerobat_sim::analysis::monte_carlo`]): N truth vehicles drawn from the
+//! uncertainty set with `--seed`, every controller flying the same N.
 //! Every figure is a simulation.
 
 use std::path::PathBuf;
 
-use aerobat_sim::analysis::{BakeOff, Stats, bake_off};
+use aerobat_sim::analysis::{BakeOff, MonteCarlo, Quantiles, Stats, bake_off, monte_carlo};
 use aerobat_sim::control::ControllerConfig;
+use aerobat_sim::plant::{UncertaintySet, builtin_uncertainty, builtin_uncertainty_ids};
 
 use super::simulate::SimulateArgs;
 use super::{CliError, PlantArg, SensorsArg, SummaryArg, apply_overrides, load_config};
@@ -32,6 +36,31 @@ pub struct CompareArgs {
     pub consecutive: Option<u32>,
     #[arg(long, value_enum, default_value = "table")]
     pub summary: SummaryArg,
+    /// Monte Carlo: fly every controller on N truth vehicles drawn from the
+    /// uncertainty set (1 to 1000; at most 6000 flights in all); replaces --runs.
+    #[arg(long, value_name = "N")]
+    pub randomize: Option<u32>,
+    /// The uncertainty set of --randomize: a TOML file or a shipped id
+    /// (default crazyflie-typical, assets/uncertainty/).
+    #[arg(long, value_name = "FILE", requires = "randomize")]
+    pub uncertainty: Option<PathBuf>,
+}
+
+/// The uncertainty set named on the command line: a file, else a shipped id.
+fn uncertainty_set(arg: Option<&PathBuf>) -> Result<UncertaintySet, CliError> {
+    let Some(path) = arg else {
+        return Ok(builtin_uncertainty("crazyflie-typical")?);
+    };
+    if !path.exists()
+        && let Some(id) = path.to_str()
+        && builtin_uncertainty_ids().contains(&id)
+    {
+        return Ok(builtin_uncertainty(id)?);
+    }
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| CliError::Input(format!("--uncertainty {}: {e}", path.display())))?;
+    UncertaintySet::from_toml(&text)
+        .map_err(|e| CliError::Input(format!("--uncertainty {}: {e}", path.display())))
 }
 
 pub fn run(a: &CompareArgs) -> Result<(), CliError> {
@@ -58,6 +87,22 @@ pub fn run(a: &CompareArgs) -> Result<(), CliError> {
         let c = ControllerConfig::default_named(kind, &vehicle)
             .map_err(|e| CliError::Input(format!("--controllers: {e}")))?;
         controllers.push(c);
+    }
+    if let Some(n) = a.randomize {
+        let set = uncertainty_set(a.uncertainty.as_ref())?;
+        aerobat_sim::analysis::check_draws(n, controllers.len(), "randomize")
+            .map_err(|e| CliError::Input(format!("--{e}")))?;
+        let table = monte_carlo(&cfg, &controllers, &set, n, a.seed)
+            .map_err(|e| CliError::Input(format!("--{e}")))?;
+        match a.summary {
+            SummaryArg::Json => outln!(
+                "{}",
+                serde_json::to_string_pretty(&table)
+                    .map_err(|e| CliError::Failure(e.to_string()))?
+            ),
+            SummaryArg::Table => out!("{}", format_monte_carlo(&table)),
+        }
+        return Ok(());
     }
     let table = bake_off(&cfg, &controllers, a.runs, a.seed)
         .map_err(|e| CliError::Input(format!("--{e}")))?;
@@ -111,6 +156,44 @@ pub fn format_table(t: &BakeOff) -> String {
             cell(&r.theta_max_deg, 2),
             cell(&r.altitude_lost_m, 3),
             format!("{}/{}", r.crashes, r.runs)
+        ));
+    }
+    s
+}
+
+fn quantile_cells(q: &Option<Quantiles>) -> String {
+    match q {
+        Some(q) => format!(
+            "{:>10.4}{:>10.4}{:>10.4}{:>10.4}",
+            q.mean, q.p5, q.p50, q.p95
+        ),
+        None => format!("{:>40}", "(every flight crashed)"),
+    }
+}
+
+/// The Monte Carlo bake-off as a plain-text table.
+pub fn format_monte_carlo(t: &MonteCarlo) -> String {
+    let mut s = format!(
+        "Monte Carlo bake-off: {} on the {} plant, {} truth vehicles drawn from \"{}\" with seed {} \
+         (simulation on model truths; rho over the flights that did not crash)\n",
+        t.maneuver, t.plant, t.draws, t.uncertainty, t.seed
+    );
+    s.push_str(&format!(
+        "{:<13}{:>10}{:>10}{:>10}{:>10}{:>16}\n",
+        "controller", "mean rho", "p5", "p50", "p95", "crashes"
+    ));
+    s.push_str(&format!("{:<13}{:>40}\n", "", "rho (2.75) [rad]"));
+    for r in &t.results {
+        s.push_str(&format!(
+            "{:<13}{}{:>16}\n",
+            r.controller,
+            quantile_cells(&r.rho_rad),
+            format!(
+                "{}/{} ({:.0} %)",
+                r.crashes,
+                r.flights,
+                100.0 * r.crash_rate
+            )
         ));
     }
     s

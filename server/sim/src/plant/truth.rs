@@ -46,7 +46,8 @@ pub struct TruthConfig {
     /// Per-motor time constant as a multiple of the vehicle's.
     #[serde(default = "ones4")]
     pub motor_time_constant_scale: [f64; 4],
-    /// Fraction of the battery voltage lost at full collective thrust.
+    /// Fraction of the battery voltage lost from the hover draw to full
+    /// collective thrust.
     #[serde(default)]
     pub battery_sag_fraction: f64,
     /// Rotor drag (H-force) coefficient k_h: F_i = −k_h Ω_i v_edge,i, kg/rad.
@@ -141,8 +142,8 @@ impl Described for TruthConfig {
         )
         .doc("per-motor time constant as a multiple of the vehicle's (rotor truth only)")
         .eq("(4.12)"),
-        Setting::real("battery_sag_fraction", "battery sag at full thrust", "", 0.0, 0.5)
-            .doc("fraction of the battery voltage lost at full collective thrust, linear in the thrust drawn; the effective speed command and the reachable speed scale with the voltage (rotor truth only)")
+        Setting::real("battery_sag_fraction", "battery sag, hover to full thrust", "", 0.0, 0.5)
+            .doc("fraction of the battery voltage lost from the hover draw (where the nominal drive holds its command) to full collective thrust, linear in the thrust drawn; the effective speed command and the reachable speed scale with the voltage (rotor truth only)")
             .eq("(4.12)"),
         Setting::real("rotor_drag_kg_per_rad", "rotor drag (H-force) k_h", "kg/rad", 0.0, 1e-5)
             .doc("in-plane force −k_h Ω_i v_edge,i at each hub against its edgewise velocity (rotor truth only)"),
@@ -235,10 +236,8 @@ pub struct TruthDeviation {
     pub label: String,
     pub unit: String,
     /// The truth's value.
-    #[cfg_attr(feature = "openapi", schema(value_type = Object))]
     pub value: serde_json::Value,
     /// The value with no model error.
-    #[cfg_attr(feature = "openapi", schema(value_type = Object))]
     pub nominal: serde_json::Value,
     /// False for a rotor-level setting on a truth without rotors (ignored).
     pub applied: bool,

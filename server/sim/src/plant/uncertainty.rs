@@ -90,7 +90,6 @@ pub enum Spread {
     },
     /// One value (a number, numbers or a flag).
     Fixed {
-        #[cfg_attr(feature = "openapi", schema(value_type = Object))]
         value: Value,
         unit: String,
         source: String,
@@ -281,50 +280,44 @@ fn draw_setting<R: Rng>(s: &Setting, spread: &Spread, rng: &mut R) -> FieldResul
     };
     let mut out = Vec::with_capacity(n);
     for i in 0..n {
-        let x = match spread {
+        out.push(match spread {
             Spread::Uniform { low, high, .. } => {
                 let (l, h) = (low.at(i), high.at(i));
                 if h > l { rng.random_range(l..=h) } else { l }
             }
-            Spread::Normal { mean, std, .. } => {
-                let (m, sd) = (mean.at(i), std.at(i));
-                if sd == 0.0 {
-                    m
-                } else {
-                    let d = Normal::new(m, sd)
-                        .map_err(|e| FieldError::new(component("std", n, i), sd, e.to_string()))?;
-                    let mut tries = 0;
-                    loop {
-                        let x = d.sample(rng);
-                        if (min..=max).contains(&x) {
-                            break x;
-                        }
-                        tries += 1;
-                        if tries >= MAX_REDRAWS {
-                            return Err(FieldError::new(
-                                component("mean", n, i),
-                                m,
-                                format!(
-                                    "a normal whose draws fall inside {min}..={max} (none in {MAX_REDRAWS} draws)"
-                                ),
-                            ));
-                        }
-                    }
-                }
-            }
-            Spread::Fixed { .. } => unreachable!("returned above"),
-        };
-        out.push(x);
+            Spread::Normal { mean, std, .. } => draw_normal(mean.at(i), std.at(i), min, max, rng)
+                .map_err(|e| FieldError {
+                field: component(&e.field, n, i),
+                ..e
+            })?,
+            Spread::Fixed { value, .. } => return Ok(value.clone()),
+        });
     }
-    Ok(
-        if s.components() == 1
-            && matches!(s.kind, SettingKind::Real { shape, .. } if shape.is_empty())
-        {
-            Value::from(out[0])
-        } else {
-            Value::from(out)
-        },
-    )
+    let scalar = matches!(s.kind, SettingKind::Real { shape, .. } if shape.is_empty());
+    Ok(if scalar {
+        Value::from(out[0])
+    } else {
+        Value::from(out)
+    })
+}
+
+/// A normal draw inside [min, max], redrawn until it falls there.
+fn draw_normal<R: Rng>(m: f64, sd: f64, min: f64, max: f64, rng: &mut R) -> FieldResult<f64> {
+    if sd == 0.0 {
+        return Ok(m);
+    }
+    let d = Normal::new(m, sd).map_err(|e| FieldError::new("std", sd, e.to_string()))?;
+    for _ in 0..MAX_REDRAWS {
+        let x = d.sample(rng);
+        if (min..=max).contains(&x) {
+            return Ok(x);
+        }
+    }
+    Err(FieldError::new(
+        "mean",
+        m,
+        format!("a normal whose draws fall inside {min}..={max} (none in {MAX_REDRAWS} draws)"),
+    ))
 }
 
 #[cfg(test)]

@@ -1091,12 +1091,29 @@ export interface components {
             samples_full: number;
             /** Format: double */
             telemetry_rate_hz: number;
+            /** @description The truth's deviations from the nominal vehicle (absent: none). */
+            truth?: components["schemas"]["TruthDeviation"][];
             warnings: string[];
         };
+        /**
+         * @description The answer of `POST /api/compare`: the bake-off table, or the Monte
+         *     Carlo table when `randomize` was given. Both are simulations.
+         */
+        CompareAnswer: components["schemas"]["BakeOff"] | components["schemas"]["MonteCarlo"];
         /** @description The bake-off's request limits (`POST /api/compare`). */
         CompareLimits: {
             /** @description Most controllers in one request. */
             max_controllers: number;
+            /**
+             * Format: int64
+             * @description Most flights (`randomize` × controllers) in one Monte Carlo bake-off.
+             */
+            max_flights: number;
+            /**
+             * Format: int32
+             * @description Most truth vehicles (`randomize`) in one Monte Carlo bake-off.
+             */
+            max_randomize: number;
             /**
              * Format: int32
              * @description Most runs (seeds) per controller.
@@ -1111,6 +1128,8 @@ export interface components {
             plants: string[];
             /** @description The sensor modes. */
             sensors: string[];
+            /** @description The shipped uncertainty sets `uncertainty` may name (the first is the default). */
+            uncertainty_sets: string[];
         };
         /** @description Body of `POST /api/compare`. */
         CompareRequest: {
@@ -1126,6 +1145,13 @@ export interface components {
             plant?: string | null;
             /**
              * Format: int32
+             * @description Monte Carlo: the number of truth vehicles drawn from `uncertainty`,
+             *     1 to 200 (and at most 1200 simulated seconds in all); replaces `runs`.
+             *     Absent: the seeded bake-off on the configuration's own truth.
+             */
+            randomize?: number | null;
+            /**
+             * Format: int32
              * @description Runs per controller, 1 to 20 (default 10).
              */
             runs?: number | null;
@@ -1136,6 +1162,12 @@ export interface components {
             seed?: number | null;
             /** @description `ideal` or `real` sensors (default: the configuration's). */
             sensors?: string | null;
+            /**
+             * @description The uncertainty set of `randomize`: a shipped id (default
+             *     `"crazyflie-typical"`) or a whole set (the JSON form of an
+             *     `assets/uncertainty/*.toml` file).
+             */
+            uncertainty?: unknown;
         };
         /**
          * @description A controller of the bake-off: a kind (`"linear"`, `"adaptive"`, … with
@@ -2483,6 +2515,47 @@ export interface components {
              */
             torque_scale: number;
         };
+        /** @description The Monte Carlo table. */
+        MonteCarlo: {
+            /** Format: int32 */
+            draws: number;
+            /** @description Always `"simulation"`: model truths drawn from an uncertainty set. */
+            kind: string;
+            maneuver: string;
+            plant: string;
+            results: components["schemas"]["MonteCarloResult"][];
+            /**
+             * Format: int64
+             * @description Seed of the truth draws; draw k flies with sensor seed `seed + k`.
+             */
+            seed: number;
+            /** @description The truths drawn, in order. */
+            truths: components["schemas"]["TruthConfig"][];
+            /** @description Title of the uncertainty set drawn from. */
+            uncertainty: string;
+        };
+        /** @description One controller over the N truths. */
+        MonteCarloResult: {
+            controller: string;
+            /**
+             * Format: double
+             * @description crashes / flights.
+             */
+            crash_rate: number;
+            /**
+             * Format: int32
+             * @description Flights that ended on the ground.
+             */
+            crashes: number;
+            /** Format: int32 */
+            flights: number;
+            rho_rad?: null | components["schemas"]["Quantiles"];
+            /**
+             * @description ρ of every flight in draw order, rad (`null` for a crashed one): the
+             *     distribution the plots show.
+             */
+            rho_samples_rad: (number | null)[];
+        };
         /** @description The allowed and default number of nodes per axis. */
         NodeRange: {
             default: number;
@@ -2696,6 +2769,17 @@ export interface components {
          * @enum {string}
          */
         Projection: "box" | "superellipsoid";
+        /** @description Mean and percentiles of one figure over a sample. */
+        Quantiles: {
+            /** Format: double */
+            mean: number;
+            /** Format: double */
+            p5: number;
+            /** Format: double */
+            p50: number;
+            /** Format: double */
+            p95: number;
+        };
         /** @description A scalar with its unit and where it comes from. */
         Quantity: {
             source: string;
@@ -3054,6 +3138,11 @@ export interface components {
             telemetry: components["schemas"]["Telemetry"];
             /** Format: double */
             telemetry_rate_hz: number;
+            /**
+             * @description How the truth flown differs from the nominal vehicle the controllers
+             *     were built from, setting by setting (absent: no model error).
+             */
+            truth?: components["schemas"]["TruthDeviation"][];
             /** @description Non-fatal findings (feasibility warnings, saturation, estimator resets). */
             warnings: string[];
         };
@@ -3076,6 +3165,11 @@ export interface components {
             sim?: components["schemas"]["SimSettings"];
             /** @description Title shown in the library. */
             title?: string;
+            /**
+             * @description How the truth the plant flies differs from the nominal vehicle (model
+             *     error); absent: the truth is the nominal vehicle.
+             */
+            truth?: components["schemas"]["TruthConfig"];
             vehicle: components["schemas"]["VehicleSpec"];
         };
         /** @description The settings of one part of a run configuration (`plant`, `sensors`…). */
@@ -3636,6 +3730,74 @@ export interface components {
             /** @description Velocity of the centre of mass in N, m/s. */
             vel_world_m_s: number[][];
         };
+        /** @description How the truth differs from the nominal vehicle. */
+        TruthConfig: {
+            /**
+             * Format: double
+             * @description Fraction of the battery voltage lost at full collective thrust.
+             */
+            battery_sag_fraction?: number;
+            /**
+             * Format: double
+             * @description Body drag area C_D·A: F = −½ ρ C_D A |v| v, m².
+             */
+            body_drag_area_m2?: number;
+            /** @description Centre of mass relative to the rotor plane's centre, body frame, m. */
+            com_offset_m?: [
+                number,
+                number,
+                number
+            ];
+            /** @description The edgewise (V cos α)² term of the induced-velocity relation (4.7)–(4.10). */
+            edgewise_inflow?: boolean;
+            /**
+             * @description Off-diagonal entries [J12, J13, J23] of the truth inertia tensor,
+             *     kg·m² (the nominal vehicle is principal-axis).
+             */
+            inertia_products_kg_m2?: [
+                number,
+                number,
+                number
+            ];
+            /** @description Truth principal moments as multiples of the nominal J (per axis). */
+            inertia_scale?: [
+                number,
+                number,
+                number
+            ];
+            /**
+             * Format: double
+             * @description Truth mass as a multiple of the nominal mass.
+             */
+            mass_scale?: number;
+            /** @description Per-motor time constant as a multiple of the vehicle's. */
+            motor_time_constant_scale?: number[];
+            /**
+             * Format: double
+             * @description Rotor drag (H-force) coefficient k_h: F_i = −k_h Ω_i v_edge,i, kg/rad.
+             */
+            rotor_drag_kg_per_rad?: number;
+            /** @description The rotors' gyroscopic torque −ω × Σ h_i on the body. */
+            rotor_gyroscopic?: boolean;
+            /** @description Per-rotor thrust (and drag-moment) coefficient as a multiple of k_f. */
+            thrust_coefficient_scale?: number[];
+        };
+        /**
+         * @description One truth setting that differs from the nominal vehicle, as a run
+         *     reports it.
+         */
+        TruthDeviation: {
+            /** @description False for a rotor-level setting on a truth without rotors (ignored). */
+            applied: boolean;
+            label: string;
+            /** @description The value with no model error. */
+            nominal: unknown;
+            /** @description The setting's name in the `truth` section. */
+            setting: string;
+            unit: string;
+            /** @description The truth's value. */
+            value: unknown;
+        };
         /** @description Figures derived at the default gravity (9.8 m/s²). */
         VehicleDerived: {
             /** Format: double */
@@ -3822,13 +3984,13 @@ export interface operations {
             };
         };
         responses: {
-            /** @description The bake-off table `BakeOff` (kind "simulation") */
+            /** @description The bake-off table `BakeOff`, or `MonteCarlo` with `randomize` (kind "simulation") */
             200: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["BakeOff"];
+                    "application/json": components["schemas"]["CompareAnswer"];
                 };
             };
             400: {

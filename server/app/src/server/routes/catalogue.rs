@@ -160,6 +160,12 @@ pub struct CompareLimits {
     pub plants: Vec<&'static str>,
     /// The sensor modes.
     pub sensors: Vec<&'static str>,
+    /// Most truth vehicles (`randomize`) in one Monte Carlo bake-off.
+    pub max_randomize: u32,
+    /// Most flights (`randomize` × controllers) in one Monte Carlo bake-off.
+    pub max_flights: u64,
+    /// The shipped uncertainty sets `uncertainty` may name (the first is the default).
+    pub uncertainty_sets: Vec<&'static str>,
 }
 
 /// `GET /api/settings`: every run setting outside the controllers' gains.
@@ -190,6 +196,9 @@ pub async fn settings(ApiQuery(q): ApiQuery<SettingsQuery>) -> ApiResult<Json<Se
                 .map(|k| k.value)
                 .collect(),
             sensors: vec!["ideal", "real"],
+            max_randomize: super::compare::MAX_RANDOMIZE,
+            max_flights: aerobat_sim::analysis::MAX_FLIGHTS,
+            uncertainty_sets: aerobat_sim::plant::builtin_uncertainty_ids(),
         },
     }))
 }

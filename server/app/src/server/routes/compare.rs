@@ -3,15 +3,19 @@
 //! for seeds `seed .. seed + runs` on the chosen plant and sensors. The whole
 //! bake-off runs on one thread of the server's bounded blocking pool (one
 //! admitted run), so it counts against the same per-client and total limits
-//! as `POST /api/simulate`. Every figure in the answer is a simulation.
+//! as `POST /api/simulate`. With `randomize: N` it is the Monte Carlo
+//! bake-off ([`aerobat_sim::analysis::monte_carlo`]): N truth vehicles drawn
+//! from an uncertainty set with `seed`, every controller flying the same N.
+//! Every figure in the answer is a simulation.
 
 use aerobat_sim::ActuatorConfig;
-use aerobat_sim::analysis::{BakeOff, bake_off};
+use aerobat_sim::analysis::{BakeOff, MonteCarlo, bake_off, monte_carlo};
 use aerobat_sim::control::ControllerConfig;
+use aerobat_sim::plant::{UncertaintySet, builtin_uncertainty};
 use aerobat_sim::sensing::SensorMode;
 use axum::Json;
 use axum::extract::State;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
@@ -27,6 +31,9 @@ pub const MAX_RUNS: u32 = 20;
 pub const MAX_CONTROLLERS: usize = 6;
 /// Most simulated seconds in one bake-off (runs × controllers × run length).
 pub const MAX_SIMULATED_S: f64 = 1200.0;
+/// Most truth vehicles in one Monte Carlo request (also bound by
+/// [`MAX_SIMULATED_S`] and [`aerobat_sim::analysis::MAX_FLIGHTS`]).
+pub const MAX_RANDOMIZE: u32 = 200;
 
 pub fn router() -> OpenApiRouter<AppState> {
     OpenApiRouter::new().routes(routes!(compare))
@@ -52,31 +59,78 @@ pub struct CompareRequest {
     pub plant: Option<String>,
     /// `ideal` or `real` sensors (default: the configuration's).
     pub sensors: Option<String>,
+    /// Monte Carlo: the number of truth vehicles drawn from `uncertainty`,
+    /// 1 to 200 (and at most 1200 simulated seconds in all); replaces `runs`.
+    /// Absent: the seeded bake-off on the configuration's own truth.
+    pub randomize: Option<u32>,
+    /// The uncertainty set of `randomize`: a shipped id (default
+    /// `"crazyflie-typical"`) or a whole set (the JSON form of an
+    /// `assets/uncertainty/*.toml` file).
+    pub uncertainty: Option<Value>,
+}
+
+/// The answer of `POST /api/compare`: the bake-off table, or the Monte
+/// Carlo table when `randomize` was given. Both are simulations.
+#[derive(Debug, Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum CompareAnswer {
+    BakeOff(BakeOff),
+    MonteCarlo(MonteCarlo),
+}
+
+/// What a validated request runs.
+struct Job {
+    cfg: aerobat_sim::RunConfig,
+    controllers: Vec<ControllerConfig>,
+    runs: u32,
+    seed: u64,
+    monte_carlo: Option<(UncertaintySet, u32)>,
 }
 
 /// Runs the bake-off; answers the table (simulation).
 #[utoipa::path(post, path = "/api/compare", tag = "simulation", request_body = CompareRequest,
-    responses((status = 200, description = "The bake-off table `BakeOff` (kind \"simulation\")", body = BakeOff),
+    responses((status = 200, description = "The bake-off table `BakeOff`, or `MonteCarlo` with `randomize` (kind \"simulation\")", body = CompareAnswer),
               (status = 400, body = ErrorBody), (status = 413, body = ErrorBody),
               (status = 422, body = ErrorBody), (status = 429, body = ErrorBody)))]
 pub async fn compare(
     State(s): State<AppState>,
     client: ClientAddr,
     ApiJson(req): ApiJson<CompareRequest>,
-) -> ApiResult<Json<BakeOff>> {
-    let (cfg, controllers, runs, seed) = validate(req)?;
+) -> ApiResult<Json<CompareAnswer>> {
+    let job = validate(req)?;
     let ticket = s.runs.admit(client.0)?;
-    let table = s
-        .runs
-        .run(ticket, move || bake_off(&cfg, &controllers, runs, seed))
-        .await??;
+    let table =
+        s.runs
+            .run(ticket, move || match &job.monte_carlo {
+                Some((set, n)) => monte_carlo(&job.cfg, &job.controllers, set, *n, job.seed)
+                    .map(CompareAnswer::MonteCarlo),
+                None => bake_off(&job.cfg, &job.controllers, job.runs, job.seed)
+                    .map(CompareAnswer::BakeOff),
+            })
+            .await??;
     Ok(Json(table))
 }
 
+/// The uncertainty set of a request: a shipped id or an inline set.
+fn uncertainty_of(v: Option<Value>) -> Result<UncertaintySet, ApiError> {
+    match v {
+        None => Ok(builtin_uncertainty("crazyflie-typical")?),
+        Some(Value::String(id)) => Ok(builtin_uncertainty(&id)?),
+        Some(v @ Value::Object(_)) => {
+            let set: UncertaintySet = from_value(v).map_err(|e| nest(e, "uncertainty"))?;
+            set.validate().map_err(|e| e.within("uncertainty"))?;
+            Ok(set)
+        }
+        Some(other) => Err(ApiError::field(
+            "uncertainty",
+            other,
+            "a shipped uncertainty-set id or an uncertainty set object",
+        )),
+    }
+}
+
 /// Checks every field before any simulation starts; errors name the field.
-fn validate(
-    req: CompareRequest,
-) -> Result<(aerobat_sim::RunConfig, Vec<ControllerConfig>, u32, u64), ApiError> {
+fn validate(req: CompareRequest) -> Result<Job, ApiError> {
     // Parsed once; the request's plant and sensors replace the configuration's
     // before the one resolve below.
     let mut cfg = parse_unresolved(req.config, "config")?;
@@ -84,6 +138,26 @@ fn validate(
     if !(1..=MAX_RUNS).contains(&runs) {
         return Err(ApiError::field("runs", runs, format!("1 to {MAX_RUNS}")));
     }
+    if let Some(n) = req.randomize
+        && !(1..=MAX_RANDOMIZE).contains(&n)
+    {
+        return Err(ApiError::field(
+            "randomize",
+            n,
+            format!("1 to {MAX_RANDOMIZE}"),
+        ));
+    }
+    if req.randomize.is_none() && req.uncertainty.is_some() {
+        return Err(ApiError::field(
+            "uncertainty",
+            "(given)",
+            "only together with randomize",
+        ));
+    }
+    let monte_carlo = match req.randomize {
+        Some(n) => Some((uncertainty_of(req.uncertainty.clone())?, n)),
+        None => None,
+    };
     if req.controllers.is_empty() || req.controllers.len() > MAX_CONTROLLERS {
         return Err(ApiError::field(
             "controllers",
@@ -145,19 +219,37 @@ fn validate(
         controllers.push(c);
     }
     let per_run = resolved.duration_s().map_err(|e| e.within("config"))?;
-    let total = per_run * f64::from(runs) * controllers.len() as f64;
+    let (field, count, cap) = match &monte_carlo {
+        Some((_, n)) => ("randomize", *n, MAX_RANDOMIZE),
+        None => ("runs", runs, MAX_RUNS),
+    };
+    if let Some((_, n)) = &monte_carlo {
+        aerobat_sim::analysis::check_draws(*n, controllers.len(), "randomize")?;
+    }
+    let total = per_run * f64::from(count) * controllers.len() as f64;
     if total > MAX_SIMULATED_S {
         return Err(ApiError::field(
-            "runs",
-            runs,
+            field,
+            count,
             format!(
-                "at most {} runs per controller for {} controllers of {per_run:.2} s each ({MAX_SIMULATED_S} s simulated in all)",
+                "at most {} {} per controller for {} controllers of {per_run:.2} s each ({MAX_SIMULATED_S} s simulated in all)",
                 ((MAX_SIMULATED_S / (per_run * controllers.len() as f64)).floor() as u32)
-                    .clamp(1, MAX_RUNS),
+                    .clamp(1, cap),
+                if monte_carlo.is_some() {
+                    "truth vehicles"
+                } else {
+                    "runs"
+                },
                 controllers.len()
             ),
         ));
     }
     let seed = req.seed.unwrap_or(cfg.seed);
-    Ok((cfg, controllers, runs, seed))
+    Ok(Job {
+        cfg,
+        controllers,
+        runs,
+        seed,
+        monte_carlo,
+    })
 }

@@ -9,7 +9,9 @@
 //!
 //! Model error ([`TruthConfig`], [`Rotors::apply_truth`]): per-rotor k_f and
 //! motor time constant, battery sag (the effective speed command scales
-//! with the voltage ratio 1 − s·ΣT/T_max, held with the coefficients), rotor
+//! with the voltage ratio 1 − s (ΣT − W)/(T_max − W), counted from the hover
+//! draw W at which the nominal drive holds its command (`motor.rs`), held
+//! with the coefficients), rotor
 //! drag (the H-force −k_h Ω_i v_edge,i at each hub, edgewise velocity held
 //! with the coefficients), the edgewise inflow of (4.7)–(4.10) and the
 //! rotors' gyroscopic torque −ω × (J_r Σ σ_i Ω_i b3) with σ_i = −s_i the
@@ -85,9 +87,11 @@ pub struct Rotors {
 struct RotorTruth {
     /// Per-rotor k_f scale (thrust and drag moment).
     kf_scale: f64x4,
-    /// Battery sag at full collective thrust (fraction of the voltage).
+    /// Battery sag from the hover draw to full collective thrust (fraction of the voltage).
     sag: f64,
-    /// Nominal maximum collective thrust, N (the sag's reference).
+    /// Nominal weight W, N: the draw at which the drive holds its command.
+    hover_thrust_n: f64,
+    /// Nominal maximum collective thrust, N.
     max_thrust_n: f64,
     /// Voltage ratio held over the current step (1 without sag).
     volt_ratio: f64,
@@ -104,6 +108,7 @@ impl Default for RotorTruth {
         RotorTruth {
             kf_scale: f64x4::splat(1.0),
             sag: 0.0,
+            hover_thrust_n: 0.0,
             max_thrust_n: 1.0,
             volt_ratio: 1.0,
             drag_kg_per_rad: 0.0,
@@ -190,6 +195,7 @@ impl Rotors {
         self.truth = RotorTruth {
             kf_scale: f64x4::new(t.thrust_coefficient_scale),
             sag: t.battery_sag_fraction,
+            hover_thrust_n: v.weight_n(gravity_m_s2),
             max_thrust_n: v.max_thrust_n(gravity_m_s2),
             volt_ratio: 1.0,
             drag_kg_per_rad: t.rotor_drag_kg_per_rad,
@@ -262,7 +268,8 @@ impl Rotors {
         if tr.sag != 0.0 {
             let w4 = f64x4::new(omega);
             let total: f64 = (self.thrust_coef * w4 * w4).to_array().iter().sum();
-            tr.volt_ratio = (1.0 - tr.sag * total / tr.max_thrust_n).max(0.0);
+            let span = tr.max_thrust_n - tr.hover_thrust_n;
+            tr.volt_ratio = (1.0 - tr.sag * (total - tr.hover_thrust_n) / span).max(0.0);
         }
     }
 
