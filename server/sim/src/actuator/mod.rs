@@ -83,6 +83,10 @@ macro_rules! for_model {
 pub(crate) use for_model;
 
 /// The actuator model of a run, one variant per model.
+// One value per plant, never moved in the step loop: the rotor model's
+// inline size (its model-error state included) costs nothing there, and a
+// box would put a pointer chase in every derivative.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub enum Actuator {
     Ideal(Ideal),

@@ -189,7 +189,7 @@ impl RotorAero {
         let (axial, li0) = self.load(omega, v_climb, lambda_i_guess);
         let tip = omega * self.radius_m;
         let lc = v_climb / tip;
-        if omega < 1.0 || !(lc >= 0.0) || v_edge == 0.0 || !v_edge.is_finite() {
+        if omega < 1.0 || lc.is_nan() || lc < 0.0 || v_edge == 0.0 || !v_edge.is_finite() {
             return (axial, li0);
         }
         let mu = v_edge / tip;
