@@ -282,16 +282,20 @@ mod tests {
         let e = t.validate().unwrap_err();
         assert_eq!(e.field, "thrust_coefficient_scale[2]");
         assert!(e.allowed.contains("1.5"), "{e:?}");
-        let mut t = TruthConfig::default();
-        t.mass_scale = 0.1;
+        let t = TruthConfig {
+            mass_scale: 0.1,
+            ..Default::default()
+        };
         assert_eq!(t.validate().unwrap_err().field, "mass_scale");
     }
 
     #[test]
     fn inertia_must_stay_positive_definite() {
         let v = builtin("crazyflie2").unwrap();
-        let mut t = TruthConfig::default();
-        t.inertia_products_kg_m2 = [0.83e-6, 0.72e-6, 1.80e-6];
+        let mut t = TruthConfig {
+            inertia_products_kg_m2: [0.83e-6, 0.72e-6, 1.80e-6],
+            ..Default::default()
+        };
         let j = t.inertia(&v).unwrap();
         let ji = inv3(&j);
         for r in 0..3 {
@@ -306,9 +310,11 @@ mod tests {
 
     #[test]
     fn deviations_mark_rotor_settings_ignored_without_rotors() {
-        let mut t = TruthConfig::default();
-        t.mass_scale = 1.1;
-        t.rotor_gyroscopic = true;
+        let t = TruthConfig {
+            mass_scale: 1.1,
+            rotor_gyroscopic: true,
+            ..Default::default()
+        };
         let d = t.deviations(false).unwrap();
         assert_eq!(d.len(), 2);
         assert!(d.iter().any(|x| x.setting == "mass_scale" && x.applied));
