@@ -10,7 +10,7 @@ use crate::actuator::ActuatorConfig;
 use crate::analysis::MetricsSettings;
 use crate::config::{FlightPlan, RunConfig, SimSettings};
 use crate::maneuver::SubRotation;
-use crate::plant::PlantConfig;
+use crate::plant::{PlantConfig, TruthConfig};
 use crate::sensing::SensorConfig;
 use crate::settings::{Described, SettingInfo, describe, describe_value};
 use crate::vehicle::{Vehicle, VehicleFile};
@@ -106,6 +106,11 @@ pub fn settings_catalog(v: &Vehicle) -> SettingsCatalog {
             section("flight", "Flight plan", &FlightPlan::default()),
             section("sim", "Loop rates", &SimSettings::default()),
             section("metrics", "Figures of merit", &MetricsSettings::default()),
+            section(
+                "truth",
+                "Model error (truth vs nominal)",
+                &TruthConfig::default(),
+            ),
         ],
         actuators,
         run: describe_value(
@@ -143,6 +148,7 @@ mod tests {
             ("flight", serde_json::to_value(FlightPlan::default())),
             ("sim", serde_json::to_value(SimSettings::default())),
             ("metrics", serde_json::to_value(MetricsSettings::default())),
+            ("truth", serde_json::to_value(TruthConfig::default())),
         ];
         for (key, value) in defaults {
             let value = value.expect("serialisable");
@@ -178,6 +184,7 @@ mod tests {
                 "flight",
                 "sim",
                 "metrics",
+                "truth",
                 "controller",
                 "regular",
             ],
