@@ -3887,7 +3887,10 @@ export interface components {
         /**
          * @description Time series sampled at the telemetry rate, column-oriented: every vector
          *     has the same length (`t_s.len()`). Frames: `_world` is the inertial frame
-         *     N (n3 up), `_body` the body frame B.
+         *     N (n3 up), `_body` the body frame B. Zero-order hold ([`HOLD_CONVENTION`]):
+         *     the sample at t_k holds the state at t_k and the inputs (commanded and
+         *     applied thrust and torque, rotor thrusts and clipping) held over
+         *     [t_k, t_k+1).
          */
         Telemetry: {
             /** @description Attitude error angle Θ to the ideal frame (2.64)–(2.70), rad (zero outside maneuvers). */
@@ -3932,7 +3935,8 @@ export interface components {
         TruthConfig: {
             /**
              * Format: double
-             * @description Fraction of the battery voltage lost at full collective thrust.
+             * @description Fraction of the battery voltage lost from the hover draw to full
+             *     collective thrust.
              */
             battery_sag_fraction?: number;
             /**
