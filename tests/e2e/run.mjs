@@ -818,7 +818,8 @@ const scenarios = [
       await page.click('#tab-sweep');
       await settle(page);
       await golden(page, 'sweep-1280x720');
-      assert(problems.length === 0, `console: ${problems.join(' | ')}`);
+      // the refused start (422, the plant check) is the one expected console error
+      assert(problems.filter((p) => !/status of 422/.test(p)).length === 0, `console: ${problems.join(' | ')}`);
       if (noise.length) figures.push(`console: ${noise.length} Chromium GPU read-back notices ignored in the sweep test`);
       await ctx.close();
     },
