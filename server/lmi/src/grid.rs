@@ -348,6 +348,32 @@ impl Grid {
         out
     }
 
+    /// [`Grid::edges`] of point `index`, each with the index of its inward
+    /// neighbour along that axis (one step off the edge).
+    pub fn edges_inward(&self, index: u64) -> Vec<(String, u64)> {
+        let c = self.coords(index);
+        let ng = self.gamma.len() as u64;
+        let mut out = Vec::new();
+        let mut side = |name: &str, i: usize, n: usize, stride: u64| {
+            if n > 1 && i == 0 {
+                out.push((format!("{name}=min"), index + stride));
+            } else if n > 1 && i + 1 == n {
+                out.push((format!("{name}=max"), index - stride));
+            }
+        };
+        for (k, &i) in c.k_i.iter().enumerate() {
+            side(
+                ["k_i_1", "k_i_2", "k_i_3"][k],
+                i,
+                self.k_i.len(),
+                self.k_i_stride(k),
+            );
+        }
+        side("lambda_per_s", c.lambda, self.lambda.len(), ng);
+        side("gamma_per_s", c.gamma, self.gamma.len(), 1);
+        out
+    }
+
     /// The bound query of the grid's bound settings (`Θ(t0) = 0`).
     pub fn bounds_query(&self) -> BoundsQuery {
         BoundsQuery {

@@ -267,8 +267,10 @@ pub struct StatusCounts {
 pub struct BestPoint {
     /// Its row.
     pub row: SweepRow,
-    /// Axes on which it sits at the first or last grid value, e.g.
-    /// `["lambda_per_s=max"]`: the optimum may lie outside the grid.
+    /// Axes on which it sits at the first or last grid value and `f0` still
+    /// falls towards that edge (the inward neighbour is worse by more than
+    /// 1e-9 relative), e.g. `["lambda_per_s=max"]`: the optimum may lie
+    /// outside the grid. A plateau along an axis is not an edge.
     pub on_edge: Vec<String>,
 }
 
@@ -594,9 +596,27 @@ pub(crate) fn summarize(grid: &Grid, rows: &[SweepRow]) -> (StatusCounts, f64, O
     } else {
         0.0
     };
-    let best = best.map(|r| BestPoint {
-        row: r.clone(),
-        on_edge: grid.edges(r.index),
+    // An edge counts only where `f0` still falls towards it: where the inward
+    // neighbour is as good (within 1e-9 relative, e.g. a plateau along an axis
+    // that does not bind), the edge is only where the tie-break to the
+    // smallest index lands, not a sign that the optimum lies outside the grid.
+    let f0_of = |index: u64| {
+        rows.iter()
+            .find(|r| r.index == index && r.status == PointStatus::Optimal)
+            .and_then(|r| r.f0)
+    };
+    let best = best.map(|r| {
+        let f = r.f0.unwrap_or(f64::INFINITY);
+        let on_edge = grid
+            .edges_inward(r.index)
+            .into_iter()
+            .filter(|(_, inward)| f0_of(*inward).is_none_or(|g| g > f * (1.0 + 1e-9)))
+            .map(|(name, _)| name)
+            .collect();
+        BestPoint {
+            row: r.clone(),
+            on_edge,
+        }
     });
     (c, pass, best)
 }

@@ -10,8 +10,9 @@
 )]
 
 use aerobat_lmi::{
-    Axis, ExtendLimits, Grid, LmiError, MAX_EXTENSIONS, PointStatus, Shard, SweepOptions,
-    assumptions, average_ranks, extend_axis, read_sweep, run_sweep, run_sweep_extending, spearman,
+    Axis, ExtendLimits, GainPoint, Grid, LmiError, MAX_EXTENSIONS, PointStatus, Shard,
+    SweepOptions, assumptions, average_ranks, extend_axis, read_sweep, run_sweep,
+    run_sweep_extending, spearman,
 };
 use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
@@ -135,7 +136,7 @@ fn assumptions_list_every_constant_the_seed_does_not_give() {
         .iter()
         .find(|a| a.field == "subproblem.tau_max_n_m")
         .unwrap();
-    assert!(t.source.contains("5.144"), "{}", t.source);
+    assert!(t.source.contains("5.1437"), "{}", t.source);
     assert!(!t.source.contains("differs"), "{}", t.source);
     // u_kP = 5e-3 is above every torque cap of Table 3.1: it binds nowhere
     let k = list
@@ -182,7 +183,8 @@ fn axes_extend_by_one_value_in_the_asked_direction() {
 
 /// The best point of a sweep minimises f0 over the rows of its file, and its
 /// `on_edge` are exactly the axes on which its gains are the first or last
-/// value.
+/// value and f0 still falls towards that edge (the inward neighbour is not
+/// as good within 1e-9 relative).
 fn check_best_is_the_minimum(grid: &Grid, path: &Path, s: &aerobat_lmi::SweepSummary) {
     let (_, _, rows) = read_sweep(path).unwrap();
     assert_eq!(rows.len() as u64, grid.len());
@@ -196,21 +198,48 @@ fn check_best_is_the_minimum(grid: &Grid, path: &Path, s: &aerobat_lmi::SweepSum
     let row = rows.iter().find(|r| r.index == best.row.index).unwrap();
     assert_eq!(row, &best.row);
     let p = grid.point(best.row.index);
+    // f0 of the optimal row at a point, found by its gains
+    let f0_at = |q: &GainPoint| {
+        rows.iter()
+            .find(|r| r.point == *q && r.status == PointStatus::Optimal)
+            .and_then(|r| r.f0)
+    };
+    let falls = |q: GainPoint| f0_at(&q).is_none_or(|g| g > min * (1.0 + 1e-9));
     let mut edges = Vec::new();
     for (k, name) in ["k_i_1", "k_i_2", "k_i_3"].iter().enumerate() {
+        let n = grid.k_i.len();
+        let mut q = p;
         if p.k_i[k] == grid.k_i[0] {
-            edges.push(format!("{name}=min"));
-        } else if p.k_i[k] == *grid.k_i.last().unwrap() {
-            edges.push(format!("{name}=max"));
+            q.k_i[k] = grid.k_i[1];
+            if falls(q) {
+                edges.push(format!("{name}=min"));
+            }
+        } else if p.k_i[k] == grid.k_i[n - 1] {
+            q.k_i[k] = grid.k_i[n - 2];
+            if falls(q) {
+                edges.push(format!("{name}=max"));
+            }
         }
     }
-    for (name, v, axis) in [
-        ("lambda_per_s", p.lambda_per_s, &grid.lambda),
-        ("gamma_per_s", p.gamma_per_s, &grid.gamma),
+    for (name, v, axis, lambda) in [
+        ("lambda_per_s", p.lambda_per_s, &grid.lambda, true),
+        ("gamma_per_s", p.gamma_per_s, &grid.gamma, false),
     ] {
-        if axis.len() > 1 && v == axis[0] {
-            edges.push(format!("{name}=min"));
-        } else if axis.len() > 1 && v == *axis.last().unwrap() {
+        let n = axis.len();
+        let moved = |x: f64| {
+            let mut q = p;
+            if lambda {
+                q.lambda_per_s = x;
+            } else {
+                q.gamma_per_s = x;
+            }
+            q
+        };
+        if n > 1 && v == axis[0] {
+            if falls(moved(axis[1])) {
+                edges.push(format!("{name}=min"));
+            }
+        } else if n > 1 && v == axis[n - 1] && falls(moved(axis[n - 2])) {
             edges.push(format!("{name}=max"));
         }
     }
