@@ -846,8 +846,10 @@ export interface components {
         /** @description The best point of a sweep (smallest `f0`, ties to the smallest index). */
         BestPoint: {
             /**
-             * @description Axes on which it sits at the first or last grid value, e.g.
-             *     `["lambda_per_s=max"]`: the optimum may lie outside the grid.
+             * @description Axes on which it sits at the first or last grid value and `f0` still
+             *     falls towards that edge (the inward neighbour is worse by more than
+             *     1e-9 relative), e.g. `["lambda_per_s=max"]`: the optimum may lie
+             *     outside the grid. A plateau along an axis is not an edge.
              */
             on_edge: string[];
             /** @description Its row. */
