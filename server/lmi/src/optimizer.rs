@@ -323,13 +323,13 @@ impl SubproblemSolution {
     }
 }
 
-/// Solves sub-problem (3.8) for one grid point.
-pub fn solve_subproblem(
+/// Checks the settings, builds the point's data and runs the pre-screen:
+/// the data, or the `screened` solution.
+fn prepare(
     plant: &Plant,
     point: &GainPoint,
     settings: &SubproblemSettings,
-    method: Method,
-) -> LmiResult<SubproblemSolution> {
+) -> LmiResult<Result<Data, SubproblemSolution>> {
     settings.validate()?;
     let data = Data::new(
         plant.inertia_kg_m2,
@@ -341,12 +341,26 @@ pub fn solve_subproblem(
         settings.omega_max_hi_rad_s,
     )?;
     if let (false, Err(why)) = (settings.no_prescreen, settings.prescreen(plant, point)) {
-        return Ok(SubproblemSolution::empty(
+        return Ok(Err(SubproblemSolution::empty(
             PointStatus::Screened,
             Some(why),
             0,
-        ));
+        )));
     }
+    Ok(Ok(data))
+}
+
+/// Solves sub-problem (3.8) for one grid point.
+pub fn solve_subproblem(
+    plant: &Plant,
+    point: &GainPoint,
+    settings: &SubproblemSettings,
+    method: Method,
+) -> LmiResult<SubproblemSolution> {
+    let data = match prepare(plant, point, settings)? {
+        Ok(data) => data,
+        Err(screened) => return Ok(screened),
+    };
     let f = subproblem_formulation(&data, point, settings, None);
     let ratio = Ratio {
         w1: 1.0,
@@ -521,23 +535,10 @@ impl<'a> SplitGroup<'a> {
     /// `solve_subproblem(plant, point, settings, Method::CharnesCooper)`.
     pub fn solve(&mut self, point: &GainPoint) -> LmiResult<SubproblemSolution> {
         let (plant, settings) = (self.plant, self.settings);
-        settings.validate()?;
-        let data = Data::new(
-            plant.inertia_kg_m2,
-            plant.flip_axis,
-            point.k_i,
-            point.lambda_per_s,
-            point.gamma_per_s,
-            plant.omega_min_rad_s,
-            settings.omega_max_hi_rad_s,
-        )?;
-        if let (false, Err(why)) = (settings.no_prescreen, settings.prescreen(plant, point)) {
-            return Ok(SubproblemSolution::empty(
-                PointStatus::Screened,
-                Some(why),
-                0,
-            ));
-        }
+        let data = match prepare(plant, point, settings)? {
+            Ok(data) => data,
+            Err(screened) => return Ok(screened),
+        };
         let mut solves = 0;
         let ratio = Ratio {
             w1: 1.0,
