@@ -502,6 +502,24 @@ const scenarios = [
       await page.click('#run-bakeoff');
       const err = (await page.locator('#bakeoff-error').textContent({ timeout: 5000 })) ?? '';
       assert(/runs/.test(err) && /1 to 20/.test(err), `bad runs refused (${err})`);
+      // Monte Carlo: the same two controllers on 2 truth vehicles drawn from the shipped set.
+      await page.fill('#bake-runs', '2');
+      await page.dispatchEvent('#bake-runs', 'change');
+      await page.fill('#bake-randomize', '2');
+      await page.dispatchEvent('#bake-randomize', 'change');
+      await page.click('#run-bakeoff');
+      await page.waitForSelector('#montecarlo-table', { timeout: 60000 });
+      const mcRows = await page.locator('#montecarlo-table tbody tr').evaluateAll((tr) => tr.map((r) => /** @type {HTMLElement} */ (r).dataset.controller).join(','));
+      assert(mcRows === 'linear,adaptive', `Monte Carlo rows (${mcRows})`);
+      const mcCap = (await page.locator('#montecarlo-table caption').textContent()) ?? '';
+      assert(/simulation/.test(mcCap) && /2 truth vehicles/.test(mcCap), `Monte Carlo labelled simulation with its draws (${mcCap})`);
+      const dots = await page.locator('#montecarlo-plot circle').count();
+      assert(dots >= 1 && dots <= 4, `one dot per flight that did not crash (${dots})`);
+      await page.fill('#bake-randomize', '999');
+      await page.dispatchEvent('#bake-randomize', 'change');
+      await page.click('#run-bakeoff');
+      const mcErr = (await page.locator('#bakeoff-error').textContent({ timeout: 5000 })) ?? '';
+      assert(/randomize/.test(mcErr) && /1 to 200/.test(mcErr), `too many truth vehicles refused (${mcErr})`);
       assert(problems.length === 0, `console: ${problems.join(' | ')}`);
       await ctx.close();
     },
@@ -759,6 +777,11 @@ const scenarios = [
       await page.waitForFunction(() => /table-3-1 \(980,837 points\)/.test(document.querySelector('select[data-field="sweep.grid"]')?.textContent ?? ''), null, { timeout: 10000 });
       await page.selectOption('select[data-field="sweep.shard"]', '1/2000');
       assert(await page.isChecked('section[aria-label="Gain sweep"] input[type=checkbox]'), 'simulate is on by default');
+      // the page's configuration (triple-flip, Crazyflie 2.0) is not Table 3.1's maneuver: the server refuses it, naming the field
+      await page.click('#sweep-start');
+      await page.waitForFunction(() => /field grid\.(plant|vehicle|subproblem|bounds)\./.test(document.querySelector('#sweep-msg')?.textContent ?? ''), null, { timeout: 20000 });
+      // forced, it runs and the summary says so
+      await page.check('input[data-field="sweep.force_plant_mismatch"]');
       // record every progress text the page shows
       await page.evaluate(() => {
         const w = /** @type {any} */ (window);
@@ -774,6 +797,9 @@ const scenarios = [
       assert(/491 \/ 491 points \(100\.0 %\) · done/.test(text), `progress reached done (${text})`);
       const texts = /** @type {string[]} */ (await page.evaluate(() => /** @type {any} */ (window).__sweepTexts));
       figures.push(`sweep 1/2000 of Table 3.1 with ρ_sim from the page: ${wall.toFixed(1)} s, ${texts.length} progress updates shown`);
+      await page.waitForFunction(() => /^FORCED: /.test(document.querySelector('#sweep-plant-check')?.textContent ?? ''), null, { timeout: 20000 });
+      assert((await page.locator('#sweep-assumptions tbody tr').count()) >= 10, 'the assumptions are listed');
+      assert(/Spearman ρ between ρ_bound \(bound\) and rho_sim_rad \(simulation, rotor plant\)/.test((await page.locator('#sweep-summary').textContent()) ?? ''), 'the rank correlation is shown');
       assert(texts.some((t) => /points\/s · ETA/.test(t)) || texts.length >= 1, `progress shown before done (${texts.join(' / ')})`);
       // the plots: top view points and the 3D clouds of both series
       await page.waitForFunction(() => Number(document.querySelector('#sweep-plots')?.getAttribute('data-points') ?? '0') > 0, null, { timeout: 20000 });
@@ -819,7 +845,8 @@ const scenarios = [
       await page.click('#tab-sweep');
       await settle(page);
       await golden(page, 'sweep-1280x720');
-      assert(problems.length === 0, `console: ${problems.join(' | ')}`);
+      // the refused start (422, the plant check) is the one expected console error
+      assert(problems.filter((p) => !/status of 422/.test(p)).length === 0, `console: ${problems.join(' | ')}`);
       if (noise.length) figures.push(`console: ${noise.length} Chromium GPU read-back notices ignored in the sweep test`);
       await ctx.close();
     },

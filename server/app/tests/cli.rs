@@ -25,8 +25,8 @@ fn simulate_prints_the_summary_table() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = String::from_utf8(o.stdout).unwrap();
     for key in [
-        "rho (2.75)",
-        "RMS rho (4.49)",
+        "rho (2.75), maneuver [rad]",
+        "RMS rho (4.49), maneuver",
         "Theta max",
         "altitude lost",
         "crash",
@@ -60,6 +60,7 @@ fn json_summary_and_overrides() {
     assert_eq!(v["plant"], "ideal");
     assert_eq!(v["seed"], 7);
     assert!(v["metrics"]["rho_rad"].as_f64().unwrap() < 0.03);
+    assert_eq!(v["metrics"]["rho_window"], "maneuver");
     assert_eq!(v["metrics"]["crashed"], false);
 }
 
@@ -101,14 +102,15 @@ fn exports_csv_with_units_and_json_run() {
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     }
     let text = std::fs::read_to_string(&csv).unwrap();
-    let header = text.lines().next().unwrap();
+    assert!(text.lines().nth(1).unwrap().contains("zero-order hold"));
+    let header = text.lines().find(|l| !l.starts_with('#')).unwrap();
     assert!(
         header.contains("t_s") && header.contains("omega_b1_rad_s") && header.contains("pos_n3_m")
     );
     let run: aerobat_sim::Run =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(run.kind, "simulation");
-    assert_eq!(run.telemetry.len() + 1, text.lines().count());
+    assert_eq!(run.telemetry.len() + 3, text.lines().count());
 }
 
 #[test]
@@ -298,6 +300,60 @@ fn compare_prints_the_bakeoff_table() {
         table.contains("linear default: tuned by the docs/adaptive.md §8 method"),
         "{table}"
     );
+    assert_eq!(v["rho_window"], "maneuver");
+}
+
+fn monte_carlo(args: &[&str]) -> std::process::Output {
+    let mut all = vec![
+        "compare",
+        "--maneuver",
+        "assets/presets/flip1-b1.json",
+        "--controllers",
+        "linear,lyapunov",
+        "--summary",
+        "json",
+    ];
+    all.extend_from_slice(args);
+    aerobat().args(&all).output().unwrap()
+}
+
+#[test]
+fn compare_randomize_is_reproducible_and_refuses_bad_n() {
+    let a = monte_carlo(&["--randomize", "3", "--seed", "5"]);
+    assert!(a.status.success(), "{}", String::from_utf8_lossy(&a.stderr));
+    let b = monte_carlo(&[
+        "--randomize",
+        "3",
+        "--seed",
+        "5",
+        "--uncertainty",
+        "crazyflie-typical",
+    ]);
+    assert!(b.status.success(), "{}", String::from_utf8_lossy(&b.stderr));
+    // Same seed, same set: the same table, byte for byte.
+    assert_eq!(a.stdout, b.stdout);
+    let v: serde_json::Value = serde_json::from_slice(&a.stdout).unwrap();
+    assert_eq!(v["kind"], "simulation");
+    assert_eq!(v["draws"], 3);
+    assert_eq!(v["truths"].as_array().unwrap().len(), 3);
+    for r in v["results"].as_array().unwrap() {
+        assert_eq!(r["flights"], 3);
+        assert_eq!(r["rho_samples_rad"].as_array().unwrap().len(), 3);
+    }
+    let c = monte_carlo(&["--randomize", "3", "--seed", "6"]);
+    assert_ne!(a.stdout, c.stdout, "another seed draws other truths");
+    for n in ["0", "1001"] {
+        let o = monte_carlo(&["--randomize", n]);
+        assert_eq!(o.status.code(), Some(2));
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            err.contains("randomize") && err.contains("1 to 1000"),
+            "{err}"
+        );
+    }
+    let o = monte_carlo(&["--randomize", "2", "--uncertainty", "no/such/file.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--uncertainty"));
 }
 
 #[test]
@@ -343,12 +399,39 @@ fn sweep_writes_csv_and_parquet_with_rho_sim_and_resumes() {
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["total"], 8);
     assert!(v["complete"].as_bool().unwrap());
-    assert_eq!(v["best"]["row"]["index"], 0);
-    assert_eq!(v["best"]["on_edge"][0], "k_i_1=min");
     let csv = dir.join("out/sweep.csv");
     let (_, cols, rows) = aerobat_lmi::read_sweep(&csv).unwrap();
     assert_eq!(&cols[cols.len() - 2..], ["rho_sim_rad", "crashed"]);
-    let best = rows.iter().find(|r| r.index == 0).unwrap();
+    // the best point minimises f0 over the file (no index is pinned), and
+    // the summary says whether it is on an edge
+    let optimal: Vec<_> = rows
+        .iter()
+        .filter(|r| r.status == aerobat_lmi::PointStatus::Optimal)
+        .collect();
+    let min_f0 = optimal
+        .iter()
+        .filter_map(|r| r.f0)
+        .fold(f64::INFINITY, f64::min);
+    assert_eq!(v["best"]["row"]["f0"].as_f64(), Some(min_f0));
+    let best_index = v["best"]["row"]["index"].as_u64().unwrap();
+    let best = rows.iter().find(|r| r.index == best_index).unwrap();
+    assert_eq!(best.f0, Some(min_f0));
+    let ch3 = &v["chapter3"];
+    let on_edge = v["best"]["on_edge"].as_array().unwrap();
+    assert_eq!(ch3["edge"].is_null(), on_edge.is_empty(), "{ch3}");
+    if !on_edge.is_empty() {
+        assert!(ch3["edge"]["message"].as_str().unwrap().contains("edge"));
+    }
+    assert!(ch3["assumptions"].as_array().unwrap().len() >= 10);
+    // the rank correlation of ρ_bound and ρ_sim over the optimal points
+    let rc = &ch3["rank_correlations"][0];
+    assert_eq!(rc["column"], "rho_sim_rad");
+    assert_eq!(rc["plant"], "rotor");
+    assert_eq!(rc["n"].as_u64(), Some(optimal.len() as u64));
+    // the maneuver matches the grid: checked, nothing forced
+    assert_eq!(ch3["plant_check"]["mismatches"], serde_json::json!([]));
+    assert_eq!(ch3["plant_check"]["forced"], false);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("Chapter 3 summary"));
     let rho_sim: f64 = best.extra[0].parse().unwrap();
     assert!(rho_sim > 0.0 && rho_sim < 10.0, "{rho_sim}");
     let (_, _, pq) = aerobat_lmi::read_parquet(&dir.join("out/sweep.parquet")).unwrap();
@@ -378,6 +461,35 @@ fn sweep_writes_csv_and_parquet_with_rho_sim_and_resumes() {
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--grid"));
+    // a maneuver about another axis than the grid's [plant]: refused, the
+    // field named; forced, it runs and the summary says so
+    let other = |extra: &[&str]| {
+        aerobat()
+            .args(["sweep", "--grid"])
+            .arg(&grid)
+            .args(["--maneuver", "assets/presets/flip3-45.json", "--out"])
+            .arg(dir.join("other"))
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let o = other(&[]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("plant.flip_axis"), "{err}");
+    assert!(err.contains("--force-plant-mismatch"), "{err}");
+    let o = other(&["--force-plant-mismatch"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let pc = &v["chapter3"]["plant_check"];
+    assert_eq!(pc["forced"], true);
+    assert_eq!(pc["mismatches"][0]["field"], "plant.flip_axis");
+    assert!(pc["message"].as_str().unwrap().contains("forced"), "{pc}");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("(FORCED)"));
+    // more extensions than allowed: refused with the allowed range
+    let o = other(&["--force-plant-mismatch", "--extend-until-interior", "99"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("1 to 8"));
 }
 
 /// A reader that goes away (`aerobat simulate | head -c 0`) ends the output

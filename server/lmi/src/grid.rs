@@ -307,6 +307,17 @@ impl Grid {
         }
     }
 
+    /// Index step between two points that differ only by one step of
+    /// `k_I,axis` (see [`Grid::coords`] for the order).
+    pub fn k_i_stride(&self, axis: usize) -> u64 {
+        let (nk, nl, ng) = (
+            self.k_i.len() as u64,
+            self.lambda.len() as u64,
+            self.gamma.len() as u64,
+        );
+        ng * nl * nk.pow(2 - axis.min(2) as u32)
+    }
+
     /// The gains of point `index`.
     pub fn point(&self, index: u64) -> GainPoint {
         let c = self.coords(index);
@@ -334,6 +345,32 @@ impl Grid {
         }
         side("lambda_per_s", c.lambda, self.lambda.len());
         side("gamma_per_s", c.gamma, self.gamma.len());
+        out
+    }
+
+    /// [`Grid::edges`] of point `index`, each with the index of its inward
+    /// neighbour along that axis (one step off the edge).
+    pub fn edges_inward(&self, index: u64) -> Vec<(String, u64)> {
+        let c = self.coords(index);
+        let ng = self.gamma.len() as u64;
+        let mut out = Vec::new();
+        let mut side = |name: &str, i: usize, n: usize, stride: u64| {
+            if n > 1 && i == 0 {
+                out.push((format!("{name}=min"), index + stride));
+            } else if n > 1 && i + 1 == n {
+                out.push((format!("{name}=max"), index - stride));
+            }
+        };
+        for (k, &i) in c.k_i.iter().enumerate() {
+            side(
+                ["k_i_1", "k_i_2", "k_i_3"][k],
+                i,
+                self.k_i.len(),
+                self.k_i_stride(k),
+            );
+        }
+        side("lambda_per_s", c.lambda, self.lambda.len(), ng);
+        side("gamma_per_s", c.gamma, self.gamma.len(), 1);
         out
     }
 

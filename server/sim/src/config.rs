@@ -5,10 +5,11 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::analysis::MetricsSettings;
 use crate::control::{ControllerConfig, LinearGains, RegularGains};
 use crate::error::{FieldError, FieldResult, check_positive};
 use crate::maneuver::Maneuver;
-use crate::plant::PlantConfig;
+use crate::plant::{Plant, PlantConfig, TruthConfig};
 use crate::sensing::SensorConfig;
 use crate::settings::{Described, Setting, check_object, validate};
 use crate::vehicle::{Vehicle, VehicleFile, builtin};
@@ -189,6 +190,10 @@ pub struct RunConfig {
     pub vehicle: VehicleSpec,
     #[serde(default)]
     pub plant: PlantConfig,
+    /// How the truth the plant flies differs from the nominal vehicle (model
+    /// error); absent: the truth is the nominal vehicle.
+    #[serde(default, skip_serializing_if = "TruthConfig::is_nominal")]
+    pub truth: TruthConfig,
     #[serde(default)]
     pub sensors: SensorConfig,
     /// Seed of every random number in the run.
@@ -206,6 +211,9 @@ pub struct RunConfig {
     pub regular: Option<RegularGains>,
     #[serde(default)]
     pub sim: SimSettings,
+    /// How the figures of merit are defined (the ρ window).
+    #[serde(default)]
+    pub metrics: MetricsSettings,
 }
 
 fn d_schema() -> u32 {
@@ -272,6 +280,9 @@ impl RunConfig {
         check_object(Self::SETTINGS, &serde_json::json!({ "seed": self.seed }))?;
         let vehicle = self.vehicle.resolve()?;
         self.plant.validate().map_err(|e| e.within("plant"))?;
+        // The truth's own ranges, then what depends on the vehicle (the
+        // inertia tensor, each motor's damping): building the plant checks both.
+        Plant::with_truth(&vehicle, &self.plant, &self.truth)?;
         self.sensors.validate().map_err(|e| e.within("sensors"))?;
         self.maneuver.plan().map_err(|e| e.within("maneuver"))?;
         self.flight.validate().map_err(|e| e.within("flight"))?;
@@ -286,6 +297,7 @@ impl RunConfig {
             .unwrap_or_else(|| RegularGains::for_vehicle(&vehicle, self.plant.gravity_m_s2));
         regular.validate().map_err(|e| e.within("regular"))?;
         validate(&self.sim).map_err(|e| e.within("sim"))?;
+        validate(&self.metrics).map_err(|e| e.within("metrics"))?;
         let physics_hz = 1.0 / self.plant.physics_dt_s;
         let div = |field: &str, hz: f64| -> FieldResult<u64> {
             check_positive(field, hz, physics_hz, "Hz")?;

@@ -342,23 +342,6 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
-    "/api/reproduce": {
-        parameters: {
-            query?: never;
-            header?: never;
-            path?: never;
-            cookie?: never;
-        };
-        /** The reproduction report, computed now. */
-        get: operations["get_reproduction"];
-        put?: never;
-        post?: never;
-        delete?: never;
-        options?: never;
-        head?: never;
-        patch?: never;
-        trace?: never;
-    };
     "/api/settings": {
         parameters: {
             query?: never;
@@ -702,6 +685,22 @@ export interface components {
             torque_scale: number;
         };
         /**
+         * @description One constant (or modelling choice) of the optimisation that the seed does
+         *     not give, with where its value comes from.
+         */
+        Assumption: {
+            /** @description Grid-file key, e.g. `subproblem.gamma0_s`. */
+            field: string;
+            /** @description Source or reasoning; quantities derived from other values say so. */
+            source: string;
+            /** @description The seed's symbol, e.g. `γ0`. */
+            symbol: string;
+            /** @description Unit of `value` (empty for ratios and choices). */
+            unit: string;
+            /** @description The value in this grid (numbers as written, components joined by `, `). */
+            value: string;
+        };
+        /**
          * @description Where a backstepping or adaptive design runs.
          * @enum {string}
          */
@@ -749,6 +748,18 @@ export interface components {
             /** Format: double */
             t0_s: number;
             windows: number;
+        };
+        /** @description One axis the grid should grow along. */
+        AxisExtension: {
+            /** @description Grid-file key of the axis: `grid.k_i`, `grid.lambda_per_s` or `grid.gamma_per_s`. */
+            axis: string;
+            /** @description First and last value of the axis now. */
+            current: number[];
+            /** @description `down` (below the first value) or `up` (above the last). */
+            direction: string;
+            suggested?: null | components["schemas"]["Axis"];
+            /** @description `suggested` as a grid-file line, e.g. `k_i = { start = 4e-6, … }`. */
+            suggested_text: string;
         };
         /**
          * @description Spacing of an axis's nodes.
@@ -828,13 +839,17 @@ export interface components {
             maneuver: string;
             plant: string;
             results: components["schemas"]["ControllerResult"][];
+            /** @description The window ρ and RMS ρ integrate over (`metrics.rho_window`). */
+            rho_window: components["schemas"]["RhoWindow"];
             seeds: number[];
         };
         /** @description The best point of a sweep (smallest `f0`, ties to the smallest index). */
         BestPoint: {
             /**
-             * @description Axes on which it sits at the first or last grid value, e.g.
-             *     `["lambda_per_s=max"]`: the optimum may lie outside the grid.
+             * @description Axes on which it sits at the first or last grid value and `f0` still
+             *     falls towards that edge (the inward neighbour is worse by more than
+             *     1e-9 relative), e.g. `["lambda_per_s=max"]`: the optimum may lie
+             *     outside the grid. A plateau along an axis is not an edge.
              */
             on_edge: string[];
             /** @description Its row. */
@@ -1029,6 +1044,16 @@ export interface components {
              */
             theta0_rad?: number | null;
         };
+        /** @description The Chapter 3 part of a sweep summary. */
+        Chapter3: {
+            /** @description Constants and choices the seed does not give ([`assumptions`]). */
+            assumptions: components["schemas"]["Assumption"][];
+            edge?: null | components["schemas"]["EdgeAdvice"];
+            extension?: null | components["schemas"]["ExtensionReport"];
+            plant_check?: null | components["schemas"]["PlantCheck"];
+            /** @description ρ_bound vs ρ_sim, per flown plant (empty without ρ_sim columns). */
+            rank_correlations?: components["schemas"]["RankCorrelation"][];
+        };
         /** @description Body of `POST /api/maneuvers/check`. */
         CheckRequest: {
             flight?: null | components["schemas"]["FlightPlan"];
@@ -1108,12 +1133,29 @@ export interface components {
             samples_full: number;
             /** Format: double */
             telemetry_rate_hz: number;
+            /** @description The truth's deviations from the nominal vehicle (absent: none). */
+            truth?: components["schemas"]["TruthDeviation"][];
             warnings: string[];
         };
+        /**
+         * @description The answer of `POST /api/compare`: the bake-off table, or the Monte
+         *     Carlo table when `randomize` was given. Both are simulations.
+         */
+        CompareAnswer: components["schemas"]["BakeOff"] | components["schemas"]["MonteCarlo"];
         /** @description The bake-off's request limits (`POST /api/compare`). */
         CompareLimits: {
             /** @description Most controllers in one request. */
             max_controllers: number;
+            /**
+             * Format: int64
+             * @description Most flights (`randomize` × controllers) in one Monte Carlo bake-off.
+             */
+            max_flights: number;
+            /**
+             * Format: int32
+             * @description Most truth vehicles (`randomize`) in one Monte Carlo bake-off.
+             */
+            max_randomize: number;
             /**
              * Format: int32
              * @description Most runs (seeds) per controller.
@@ -1128,6 +1170,8 @@ export interface components {
             plants: string[];
             /** @description The sensor modes. */
             sensors: string[];
+            /** @description The shipped uncertainty sets `uncertainty` may name (the first is the default). */
+            uncertainty_sets: string[];
         };
         /** @description Body of `POST /api/compare`. */
         CompareRequest: {
@@ -1135,14 +1179,19 @@ export interface components {
             config: components["schemas"]["RunConfig"];
             /**
              * @description 1 to 6 controllers: a kind (`"linear"`, `"adaptive"`, … with the
-             *     vehicle's default gains), `kind:set` for a named gain set
-             *     (`"linear:seed-style"`, `"geometric:formula"`; `GET /api/controllers`
-             *     lists them) or a whole controller configuration
+             *     vehicle's default gains) or a whole controller configuration
              *     (`{"kind": "linear", "k_p": [...], ...}`). The first is the reference of `rho_change_pct`.
              */
             controllers: components["schemas"]["ControllerChoice"][];
             /** @description Actuator truth model: `ideal`, `lti`, `ltv4`, `ltv5` or `rotor` (default: the configuration's). */
             plant?: string | null;
+            /**
+             * Format: int32
+             * @description Monte Carlo: the number of truth vehicles drawn from `uncertainty`,
+             *     1 to 200 (and at most 1200 simulated seconds in all); replaces `runs`.
+             *     Absent: the seeded bake-off on the configuration's own truth.
+             */
+            randomize?: number | null;
             /**
              * Format: int32
              * @description Runs per controller, 1 to 20 (default 10).
@@ -1155,6 +1204,12 @@ export interface components {
             seed?: number | null;
             /** @description `ideal` or `real` sensors (default: the configuration's). */
             sensors?: string | null;
+            /**
+             * @description The uncertainty set of `randomize`: a shipped id (default
+             *     `"crazyflie-typical"`) or a whole set (the JSON form of an
+             *     `assets/uncertainty/*.toml` file).
+             */
+            uncertainty?: unknown;
         };
         /**
          * @description A controller of the bake-off: a kind (`"linear"`, `"adaptive"`, … with
@@ -1542,11 +1597,6 @@ export interface components {
         /** @description One controller of the catalogue. */
         ControllerInfo: {
             equation: string;
-            /**
-             * @description The named gain sets of this kind, the default first, each with how
-             *     its numbers were found (empty for the regular-flight PIDs).
-             */
-            gain_sets: components["schemas"]["GainSet"][];
             /** @description The numeric gains (sliders). */
             gains: components["schemas"]["GainSpec"][];
             kind: string;
@@ -1569,18 +1619,11 @@ export interface components {
              */
             crashes: number;
             /**
-             * @description The gain set flown: `"default"`, a named set (`"seed-style"`,
-             *     `"formula"`) or `"custom"` (control/gain_sets.rs).
-             */
-            gains: string;
-            /** @description Where those gains come from (tuned by which method, seed-style, formula). */
-            gains_source: string;
-            /**
              * Format: double
              * @description Change of mean ρ against the first controller of the list, %.
              */
             rho_change_pct: number;
-            /** @description ρ (2.75) averaged over the maneuvers of each run, rad. */
+            /** @description ρ (2.75) over the table's window, averaged over the maneuvers of each run, rad. */
             rho_rad: components["schemas"]["Stats"];
             /** @description RMS form (4.49). */
             rho_rms: components["schemas"]["Stats"];
@@ -1633,6 +1676,15 @@ export interface components {
          * @enum {string}
          */
         Differentiator: "levant" | "filtered" | "levant2";
+        /** @description The best point sits on a grid edge: the optimum may lie outside the grid. */
+        EdgeAdvice: {
+            /** @description The axes to extend. */
+            extensions: components["schemas"]["AxisExtension"][];
+            /** @description One sentence for a reader. */
+            message: string;
+            /** @description The edges, as [`BestPoint::on_edge`]. */
+            on_edge: string[];
+        };
         /** @description Sampled bounds over the maneuver window, on the run's time axis. */
         Envelope: {
             /** @description (2.72), chained across sub-rotations, rad. */
@@ -1692,6 +1744,59 @@ export interface components {
             description?: string;
             forked_from?: null | components["schemas"]["ForkRef"];
             title: string;
+        };
+        /** @description What `--extend-until-interior` did. */
+        ExtensionReport: {
+            /** @description The last grid's best point is interior. */
+            interior: boolean;
+            /**
+             * Format: int32
+             * @description Most extensions allowed in this run.
+             */
+            max_extensions: number;
+            /**
+             * Format: int64
+             * @description Most points an extended grid may have.
+             */
+            max_points: number;
+            /** @description Every grid swept, the given one first. */
+            steps: components["schemas"]["ExtensionStep"][];
+            /** @description Why it stopped. */
+            stopped: string;
+        };
+        /** @description One grid of an `--extend-until-interior` run. */
+        ExtensionStep: {
+            /** @description The axes of this grid that differ from the file's, as grid-file lines. */
+            axes: string[];
+            /**
+             * Format: double
+             * @description Its `f0` (3.4).
+             */
+            best_f0?: number | null;
+            /**
+             * Format: int64
+             * @description The best point's `(k_I, λ, γ)` and `f0` (none when nothing is optimal).
+             */
+            best_index?: number | null;
+            /**
+             * Format: int64
+             * @description Points solved in this step (the others were carried over).
+             */
+            computed: number;
+            /** @description The CSV of this grid (file name). */
+            file: string;
+            /** @description Its edges. */
+            on_edge: string[];
+            /**
+             * Format: int64
+             * @description Points of this grid.
+             */
+            points: number;
+            /**
+             * Format: int32
+             * @description 0 for the grid as given, then 1, 2, ….
+             */
+            step: number;
         };
         /** @description One check. */
         FeasibilityCheck: {
@@ -1839,17 +1944,6 @@ export interface components {
              * @description `λ`, 1/s.
              */
             lambda_per_s: number;
-        };
-        /** @description One named set of gains of one controller kind. */
-        GainSet: {
-            /** @description The whole controller configuration for the vehicle asked about. */
-            config: components["schemas"]["ControllerConfig"];
-            /** @description The controller kind. */
-            kind: string;
-            /** @description `"default"` or the set's own name (`"seed-style"`, `"formula"`). */
-            name: string;
-            /** @description How the numbers were found, one sentence. */
-            source: string;
         };
         /** @description One numeric gain (scalar or per-axis vector) with its unit and allowed range. */
         GainSpec: {
@@ -2302,9 +2396,10 @@ export interface components {
             segments: components["schemas"]["SubRotation"][];
         };
         /**
-         * @description Figures of one maneuver of a run. The evaluation window `[t0_s, tf_s]`
-         *     is the maneuver phase plus DR-1: the span where the aerobatic controller
-         *     tracks ω_d (ω_d = 0 in DR-1).
+         * @description Figures of one maneuver of a run. ρ and its forms integrate over the
+         *     window `[t0_s, tf_s]` ([`RhoWindow`]: the maneuver by default, or the
+         *     maneuver and DR-1); the peaks |e_ω| and Θ are taken over the aerobatic
+         *     phases (maneuver and DR-1) whatever the window.
          */
         ManeuverMetrics: {
             /**
@@ -2315,7 +2410,7 @@ export interface components {
             altitude_lost_m: number;
             /**
              * Format: double
-             * @description max |e_ω|₂ over the window, rad/s.
+             * @description max |e_ω|₂ over the maneuver and DR-1, rad/s.
              */
             e_omega_max_rad_s: number;
             /** Format: int32 */
@@ -2349,17 +2444,18 @@ export interface components {
             settle_time_s?: number | null;
             /**
              * Format: double
-             * @description Start of the maneuver phase, s.
+             * @description Start of the maneuver phase, s: the start of the ρ window.
              */
             t0_s: number;
             /**
              * Format: double
-             * @description End of DR-1, s.
+             * @description End of the ρ window, s: the end of the maneuver, or of DR-1 with
+             *     `rho_window: "maneuver_dr1"`.
              */
             tf_s: number;
             /**
              * Format: double
-             * @description max Θ over the window (2.70), rad.
+             * @description max Θ over the maneuver and DR-1 (2.70), rad.
              */
             theta_max_rad: number;
         };
@@ -2421,10 +2517,24 @@ export interface components {
              */
             rho_rms: number;
             /**
+             * @description The window ρ and its forms integrate over (`metrics.rho_window` of
+             *     the configuration). A run written before the field existed was
+             *     integrated over the maneuver and DR-1, and reads so.
+             */
+            rho_window?: components["schemas"]["RhoWindow"];
+            /**
              * Format: double
              * @description Largest Θ of any maneuver, rad.
              */
             theta_max_rad: number;
+        };
+        /** @description How the figures of merit are defined (`metrics` of a run configuration). */
+        MetricsSettings: {
+            /**
+             * @description The window of ρ (2.75), (4.48) and (4.49), per maneuver; default the
+             *     maneuver itself.
+             */
+            rho_window?: components["schemas"]["RhoWindow"];
         };
         /** @description Gains of (5.36), the filters and the RLS. */
         ModularGains: {
@@ -2525,17 +2635,53 @@ export interface components {
              */
             torque_scale: number;
         };
+        /** @description The Monte Carlo table. */
+        MonteCarlo: {
+            /** Format: int32 */
+            draws: number;
+            /** @description Always `"simulation"`: model truths drawn from an uncertainty set. */
+            kind: string;
+            maneuver: string;
+            plant: string;
+            results: components["schemas"]["MonteCarloResult"][];
+            /**
+             * Format: int64
+             * @description Seed of the truth draws; draw k flies with sensor seed `seed + k`.
+             */
+            seed: number;
+            /** @description The truths drawn, in order. */
+            truths: components["schemas"]["TruthConfig"][];
+            /** @description Title of the uncertainty set drawn from. */
+            uncertainty: string;
+        };
+        /** @description One controller over the N truths. */
+        MonteCarloResult: {
+            controller: string;
+            /**
+             * Format: double
+             * @description crashes / flights.
+             */
+            crash_rate: number;
+            /**
+             * Format: int32
+             * @description Flights that ended on the ground.
+             */
+            crashes: number;
+            /** Format: int32 */
+            flights: number;
+            rho_rad?: null | components["schemas"]["Quantiles"];
+            /**
+             * @description ρ of every flight in draw order, rad (`null` for a crashed one): the
+             *     distribution the plots show.
+             */
+            rho_samples_rad: (number | null)[];
+        };
         /** @description The allowed and default number of nodes per axis. */
         NodeRange: {
             default: number;
             max: number;
             min: number;
         };
-        /**
-         * @description Whether the seed's ordering holds in ours.
-         * @enum {string}
-         */
-        Ordering: "holds" | "fails" | "reference" | "undecided";
         /**
          * @description One flight phase.
          * @enum {string}
@@ -2566,6 +2712,17 @@ export interface components {
              */
             omega_min_rad_s?: number;
         };
+        /** @description Whether the maneuver flown for ρ_sim is the one the grid certifies. */
+        PlantCheck: {
+            /** @description The run went ahead although they differ (`--force-plant-mismatch`). */
+            forced: boolean;
+            /** @description The maneuver checked (file or preset name). */
+            maneuver: string;
+            /** @description One sentence for a reader. */
+            message: string;
+            /** @description Fields that differ (empty: it matches). */
+            mismatches: components["schemas"]["PlantMismatch"][];
+        };
         /** @description Physical settings of the truth plant. */
         PlantConfig: {
             actuator?: components["schemas"]["ActuatorConfig"];
@@ -2586,6 +2743,18 @@ export interface components {
              * @description Touching the ground faster than this is a crash, m/s.
              */
             touchdown_speed_m_s?: number;
+        };
+        /**
+         * @description One field of the grid's `[plant]` (or bound settings) that the flown
+         *     maneuver does not match.
+         */
+        PlantMismatch: {
+            /** @description Grid-file key, e.g. `plant.flip_axis`. */
+            field: string;
+            /** @description The grid's value. */
+            grid: string;
+            /** @description The maneuver's value. */
+            maneuver: string;
         };
         /** @description The gains of a plotted sweep point. */
         PlotGains: {
@@ -2743,6 +2912,17 @@ export interface components {
          * @enum {string}
          */
         Projection: "box" | "superellipsoid";
+        /** @description Mean and percentiles of one figure over a sample. */
+        Quantiles: {
+            /** Format: double */
+            mean: number;
+            /** Format: double */
+            p5: number;
+            /** Format: double */
+            p50: number;
+            /** Format: double */
+            p95: number;
+        };
         /** @description A scalar with its unit and where it comes from. */
         Quantity: {
             source: string;
@@ -2759,6 +2939,32 @@ export interface components {
                 number,
                 number
             ];
+        };
+        /**
+         * @description Spearman's rank correlation between `rho_bound_rad` and one ρ_sim column
+         *     over the optimal rows with a finite value in both.
+         */
+        RankCorrelation: {
+            /** @description The ρ_sim column (a simulation), e.g. `rho_sim_rad`. */
+            column: string;
+            /**
+             * Format: int64
+             * @description Of those, flights that crashed (`crashed` column `true`).
+             */
+            crashed?: number;
+            /**
+             * Format: int64
+             * @description Rows used.
+             */
+            n: number;
+            /** @description The plant that column was flown on (set by the caller that flew it). */
+            plant?: string | null;
+            /**
+             * Format: double
+             * @description Spearman's ρ (ties get average ranks); `None` with fewer than two
+             *     rows or a constant column.
+             */
+            spearman?: number | null;
         };
         /** @description One axis of a computed map. */
         RegionAxis: {
@@ -3062,55 +3268,6 @@ export interface components {
              */
             vehicle_scale?: number | null;
         };
-        /** @description The reproduction report's request limits (`GET /api/reproduce`). */
-        ReproduceLimits: {
-            /**
-             * Format: int32
-             * @description Seeds per stochastic figure when the request names none.
-             */
-            default_runs: number;
-            /**
-             * Format: int32
-             * @description Most seeds per stochastic figure.
-             */
-            max_runs: number;
-        };
-        /** @description The whole report. */
-        Reproduction: {
-            /** @description The definitions ours uses (ρ window, plants), one sentence each. */
-            definitions: string[];
-            rows: components["schemas"]["ReproductionRow"][];
-            /**
-             * Format: int32
-             * @description Seeds per stochastic figure (1..=runs).
-             */
-            runs: number;
-        };
-        /** @description One row of the report. */
-        ReproductionRow: {
-            /** @description How ours was computed (maneuver, vehicle, plant, sensors, gains, seeds). */
-            conditions: string;
-            id: string;
-            model_ref: string;
-            ordering: components["schemas"]["Ordering"];
-            /** @description What was ordered against what (the reference figure, the sign, the claim). */
-            ordering_basis: string;
-            /** Format: double */
-            ours?: number | null;
-            /** @description `"simulation"` or `"model input"`. */
-            ours_kind: string;
-            quantity: string;
-            /**
-             * Format: double
-             * @description ours / seed's.
-             */
-            ratio?: number | null;
-            /** Format: double */
-            seed?: number | null;
-            /** @description `"flight experiment"`, `"simulation"` or `"vehicle data"`. */
-            seed_kind: string;
-            unit: string;
-        };
         /** @description One entry of a preset's history. */
         RevisionEntry: {
             created_at: string;
@@ -3136,6 +3293,12 @@ export interface components {
              */
             rho3: number;
         };
+        /**
+         * @description The window ρ (2.75), its discrete form (4.48) and RMS form (4.49)
+         *     integrate over, per maneuver.
+         * @enum {string}
+         */
+        RhoWindow: "maneuver" | "maneuver_dr1";
         /** @description The result of one simulation run. */
         Run: {
             crash?: null | components["schemas"]["Crash"];
@@ -3150,6 +3313,11 @@ export interface components {
             telemetry: components["schemas"]["Telemetry"];
             /** Format: double */
             telemetry_rate_hz: number;
+            /**
+             * @description How the truth flown differs from the nominal vehicle the controllers
+             *     were built from, setting by setting (absent: no model error).
+             */
+            truth?: components["schemas"]["TruthDeviation"][];
             /** @description Non-fatal findings (feasibility warnings, saturation, estimator resets). */
             warnings: string[];
         };
@@ -3159,6 +3327,8 @@ export interface components {
             description?: string;
             flight?: components["schemas"]["FlightPlan"];
             maneuver: components["schemas"]["Maneuver"];
+            /** @description How the figures of merit are defined (the ρ window). */
+            metrics?: components["schemas"]["MetricsSettings"];
             plant?: components["schemas"]["PlantConfig"];
             regular?: null | components["schemas"]["RegularGains"];
             /** Format: int32 */
@@ -3172,6 +3342,11 @@ export interface components {
             sim?: components["schemas"]["SimSettings"];
             /** @description Title shown in the library. */
             title?: string;
+            /**
+             * @description How the truth the plant flies differs from the nominal vehicle (model
+             *     error); absent: the truth is the nominal vehicle.
+             */
+            truth?: components["schemas"]["TruthConfig"];
             vehicle: components["schemas"]["VehicleSpec"];
         };
         /** @description The settings of one part of a run configuration (`plant`, `sensors`…). */
@@ -3348,7 +3523,6 @@ export interface components {
         /** @description `GET /api/settings`: every run setting outside the controllers' gains. */
         SettingsBody: components["schemas"]["SettingsCatalog"] & {
             compare: components["schemas"]["CompareLimits"];
-            reproduce: components["schemas"]["ReproduceLimits"];
         };
         /** @description Every run setting outside the controllers. */
         SettingsCatalog: {
@@ -3553,6 +3727,24 @@ export interface components {
         /** @description Body of `POST /api/sweeps`. */
         SweepRequest: {
             /**
+             * @description With `simulate`: fly every point on the nominal plant (the ideal
+             *     actuator) too, for the ρ_bound–ρ_sim rank correlation on both plants
+             *     (default false).
+             */
+            also_nominal?: boolean | null;
+            /**
+             * Format: int32
+             * @description While the best point sits on a grid edge, grow the grid along that
+             *     axis and sweep again, at most this many times (1 to 8; grids up to
+             *     3,000,000 points; whole grids only, in-process backend only).
+             */
+            extend_until_interior?: number | null;
+            /**
+             * @description Run although the maneuver does not match the grid's `[plant]`
+             *     (vehicle, flip axis, ω_max, horizon); the summary says so (default false).
+             */
+            force_plant_mismatch?: boolean | null;
+            /**
              * @description A shipped grid name (`table-3-1`), grid TOML text, or the grid as a
              *     JSON object with the TOML schema of docs/lmi.md.
              */
@@ -3626,6 +3818,11 @@ export interface components {
         /** @description What [`run_sweep`] did. */
         SweepSummary: {
             best?: null | components["schemas"]["BestPoint"];
+            /**
+             * @description What the result rests on and how far to trust it: assumptions, grid
+             *     edge, ρ_bound–ρ_sim rank correlation, plant check, extensions.
+             */
+            chapter3?: components["schemas"]["Chapter3"];
             /** @description All points of the shard have a row (and the file is sorted). */
             complete: boolean;
             /**
@@ -3692,7 +3889,10 @@ export interface components {
         /**
          * @description Time series sampled at the telemetry rate, column-oriented: every vector
          *     has the same length (`t_s.len()`). Frames: `_world` is the inertial frame
-         *     N (n3 up), `_body` the body frame B.
+         *     N (n3 up), `_body` the body frame B. Zero-order hold ([`HOLD_CONVENTION`]):
+         *     the sample at t_k holds the state at t_k and the inputs (commanded and
+         *     applied thrust and torque, rotor thrusts and clipping) held over
+         *     [t_k, t_k+1).
          */
         Telemetry: {
             /** @description Attitude error angle Θ to the ideal frame (2.64)–(2.70), rad (zero outside maneuvers). */
@@ -3732,6 +3932,75 @@ export interface components {
             torque_cmd_body_nm: number[][];
             /** @description Velocity of the centre of mass in N, m/s. */
             vel_world_m_s: number[][];
+        };
+        /** @description How the truth differs from the nominal vehicle. */
+        TruthConfig: {
+            /**
+             * Format: double
+             * @description Fraction of the battery voltage lost from the hover draw to full
+             *     collective thrust.
+             */
+            battery_sag_fraction?: number;
+            /**
+             * Format: double
+             * @description Body drag area C_D·A: F = −½ ρ C_D A |v| v, m².
+             */
+            body_drag_area_m2?: number;
+            /** @description Centre of mass relative to the rotor plane's centre, body frame, m. */
+            com_offset_m?: [
+                number,
+                number,
+                number
+            ];
+            /** @description The edgewise (V cos α)² term of the induced-velocity relation (4.7)–(4.10). */
+            edgewise_inflow?: boolean;
+            /**
+             * @description Off-diagonal entries [J12, J13, J23] of the truth inertia tensor,
+             *     kg·m² (the nominal vehicle is principal-axis).
+             */
+            inertia_products_kg_m2?: [
+                number,
+                number,
+                number
+            ];
+            /** @description Truth principal moments as multiples of the nominal J (per axis). */
+            inertia_scale?: [
+                number,
+                number,
+                number
+            ];
+            /**
+             * Format: double
+             * @description Truth mass as a multiple of the nominal mass.
+             */
+            mass_scale?: number;
+            /** @description Per-motor time constant as a multiple of the vehicle's. */
+            motor_time_constant_scale?: number[];
+            /**
+             * Format: double
+             * @description Rotor drag (H-force) coefficient k_h: F_i = −k_h Ω_i v_edge,i, kg/rad.
+             */
+            rotor_drag_kg_per_rad?: number;
+            /** @description The rotors' gyroscopic torque −ω × Σ h_i on the body. */
+            rotor_gyroscopic?: boolean;
+            /** @description Per-rotor thrust (and drag-moment) coefficient as a multiple of k_f. */
+            thrust_coefficient_scale?: number[];
+        };
+        /**
+         * @description One truth setting that differs from the nominal vehicle, as a run
+         *     reports it.
+         */
+        TruthDeviation: {
+            /** @description False for a rotor-level setting on a truth without rotors (ignored). */
+            applied: boolean;
+            label: string;
+            /** @description The value with no model error. */
+            nominal: unknown;
+            /** @description The setting's name in the `truth` section. */
+            setting: string;
+            unit: string;
+            /** @description The truth's value. */
+            value: unknown;
         };
         /** @description Figures derived at the default gravity (9.8 m/s²). */
         VehicleDerived: {
@@ -3919,13 +4188,13 @@ export interface operations {
             };
         };
         responses: {
-            /** @description The bake-off table `BakeOff` (kind "simulation"); each row names its gain set and where it comes from */
+            /** @description The bake-off table `BakeOff`, or `MonteCarlo` with `randomize` (kind "simulation") */
             200: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["BakeOff"];
+                    "application/json": components["schemas"]["CompareAnswer"];
                 };
             };
             400: {
@@ -4863,53 +5132,6 @@ export interface operations {
             };
             /** @description No GPU adapter (the message names the driver packages) or the renderer is busy */
             503: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["ErrorBody"];
-                };
-            };
-        };
-    };
-    get_reproduction: {
-        parameters: {
-            query?: {
-                /** @description Seeds (1..=runs) per stochastic figure, 1 to 20 (default 3). */
-                runs?: number;
-            };
-            header?: never;
-            path?: never;
-            cookie?: never;
-        };
-        requestBody?: never;
-        responses: {
-            /** @description Every MODEL.md §6 figure next to ours (simulations) with the ratio and whether the ordering holds */
-            200: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["Reproduction"];
-                };
-            };
-            400: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["ErrorBody"];
-                };
-            };
-            422: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["ErrorBody"];
-                };
-            };
-            429: {
                 headers: {
                     [name: string]: unknown;
                 };
