@@ -10,11 +10,11 @@ mod figures;
 mod ours;
 
 pub use figures::{Check, SEED_FIGURES_TOML, SeedFigure, parse_figures, seed_figures};
-pub use ours::{Ours, compute, missing, spearman};
+pub use ours::{Ours, compute, missing};
 
 use serde::Serialize;
 
-use aerobat_sim::{FieldError, FieldResult};
+use aerobat_sim::{FieldError, FieldResult, RhoWindow};
 
 /// Most seeds per stochastic figure in one report.
 pub const MAX_RUNS: u32 = 20;
@@ -187,7 +187,14 @@ pub fn rows(
 /// The definitions every "ours" uses.
 pub fn definitions() -> Vec<String> {
     vec![
-        "ρ (2.75) integrates |e_ω|₂ at the physics step over each maneuver's window; (4.48) is its sum over the control samples, (4.49) the RMS form. The window is the simulator's: maneuver start to the end of DR-1 (docs/simulator.md, Metrics), longer than the seed's t0..tf of the maneuver alone by DR-1, where ω_d = 0.".into(),
+        format!(
+            "ρ (2.75) integrates |e_ω|₂ at the physics step over each maneuver's window; (4.48) is its sum over the control samples, (4.49) the RMS form. The window is `metrics.rho_window` = \"{}\" in every run: {} (docs/simulator.md, Metrics).",
+            RhoWindow::default().value(),
+            RhoWindow::CHOICES
+                .iter()
+                .find(|c| c.value == RhoWindow::default().value())
+                .map_or("", |c| c.doc)
+        ),
         "The seed's flight experiments are set against the rotor plant (aerodynamics (4.13), motors (4.12)) with real sensors, mean over seeds 1–runs; its simulations against the nominal model (ideal actuator, ideal sensors).".into(),
         "Controllers fly their catalogue defaults (control/gain_sets.rs) unless a row names another set; every row's conditions name the set.".into(),
         "The seed's single flights (Figs. 4.6, 5.1–5.3) are set against our means over seeds; the ratio is ours / seed's.".into(),

@@ -6,10 +6,10 @@
 
 use std::collections::HashMap;
 
-use aerobat_lmi::{Grid, Method, solve_subproblem};
+use aerobat_lmi::{Grid, Method, solve_subproblem, spearman};
 use aerobat_sim::control::{ControllerConfig, LinearGains, choose, provenance};
 use aerobat_sim::{
-    ActuatorConfig, FieldError, FieldResult, Metrics, RunConfig, SensorMode, simulate,
+    ActuatorConfig, FieldError, FieldResult, Metrics, RhoWindow, RunConfig, SensorMode, simulate,
 };
 
 use super::figures::SeedFigure;
@@ -40,7 +40,17 @@ fn preset(name: &str) -> FieldResult<RunConfig> {
         "flip3-45" => include_str!("../../../../assets/presets/flip3-45.json"),
         other => return Err(FieldError::new("preset", other, "a shipped preset")),
     };
-    crate::config::parse_text(text).map_err(|e| FieldError::new("preset", name, e.to_string()))
+    let cfg = crate::config::parse_text(text)
+        .map_err(|e| FieldError::new("preset", name, e.to_string()))?;
+    // The definitions state one window for every row.
+    if cfg.metrics.rho_window != RhoWindow::default() {
+        return Err(FieldError::new(
+            "preset",
+            name,
+            format!("metrics.rho_window \"{}\"", RhoWindow::default().value()),
+        ));
+    }
+    Ok(cfg)
 }
 
 /// `cfg` on the `plant` truth model with `sensors`.
@@ -74,43 +84,6 @@ fn gains_label(c: &ControllerConfig, cfg: &RunConfig) -> String {
         Ok(v) => format!("{} ({} gains)", c.kind(), provenance(c, &v).0),
         Err(_) => c.kind().to_string(),
     }
-}
-
-/// Average ranks (ties share the mean rank), 1-based.
-fn ranks(x: &[f64]) -> Vec<f64> {
-    let mut idx: Vec<usize> = (0..x.len()).collect();
-    idx.sort_by(|&a, &b| x[a].total_cmp(&x[b]));
-    let mut r = vec![0.0; x.len()];
-    let mut i = 0;
-    while i < idx.len() {
-        let mut j = i;
-        while j + 1 < idx.len() && x[idx[j + 1]] == x[idx[i]] {
-            j += 1;
-        }
-        let avg = (i + j) as f64 / 2.0 + 1.0;
-        for &k in &idx[i..=j] {
-            r[k] = avg;
-        }
-        i = j + 1;
-    }
-    r
-}
-
-/// Spearman's rank correlation of two samples of the same length (≥ 2);
-/// `None` when either is constant.
-pub fn spearman(a: &[f64], b: &[f64]) -> Option<f64> {
-    if a.len() != b.len() || a.len() < 2 {
-        return None;
-    }
-    let (ra, rb) = (ranks(a), ranks(b));
-    let (ma, mb) = (mean(ra.iter().copied()), mean(rb.iter().copied()));
-    let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
-    for (x, y) in ra.iter().zip(&rb) {
-        sab += (x - ma) * (y - mb);
-        saa += (x - ma) * (x - ma);
-        sbb += (y - mb) * (y - mb);
-    }
-    (saa > 0.0 && sbb > 0.0).then(|| sab / (saa * sbb).sqrt())
 }
 
 fn sim(value: f64, conditions: String) -> Ours {
@@ -381,20 +354,4 @@ pub fn missing<'a>(figs: &'a [SeedFigure], ours: &HashMap<String, Ours>) -> Vec<
         .filter(|f| !ours.contains_key(&f.id))
         .map(|f| f.id.as_str())
         .collect()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn spearman_matches_hand_values() {
-        assert_eq!(spearman(&[1.0, 2.0, 3.0], &[10.0, 20.0, 30.0]), Some(1.0));
-        assert_eq!(spearman(&[1.0, 2.0, 3.0], &[3.0, 2.0, 1.0]), Some(-1.0));
-        // ranks [1, 2, 3, 4] vs [2, 1, 4, 3]: 1 − 6·4/(4·15) = 0.6
-        let s = spearman(&[1.0, 2.0, 3.0, 4.0], &[2.0, 1.0, 4.0, 3.0]).expect("defined");
-        assert!((s - 0.6).abs() < 1e-12, "{s}");
-        assert_eq!(spearman(&[1.0, 1.0], &[1.0, 2.0]), None);
-        assert_eq!(ranks(&[5.0, 1.0, 5.0]), vec![2.5, 1.0, 2.5]);
-    }
 }

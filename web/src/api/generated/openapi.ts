@@ -342,6 +342,23 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/reproduce": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** The reproduction report, computed now. */
+        get: operations["get_reproduction"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/settings": {
         parameters: {
             query?: never;
@@ -1179,7 +1196,9 @@ export interface components {
             config: components["schemas"]["RunConfig"];
             /**
              * @description 1 to 6 controllers: a kind (`"linear"`, `"adaptive"`, … with the
-             *     vehicle's default gains) or a whole controller configuration
+             *     vehicle's default gains), `kind:set` for a named gain set
+             *     (`"linear:seed-style"`, `"geometric:formula"`; `GET /api/controllers`
+             *     lists them) or a whole controller configuration
              *     (`{"kind": "linear", "k_p": [...], ...}`). The first is the reference of `rho_change_pct`.
              */
             controllers: components["schemas"]["ControllerChoice"][];
@@ -1597,6 +1616,11 @@ export interface components {
         /** @description One controller of the catalogue. */
         ControllerInfo: {
             equation: string;
+            /**
+             * @description The named gain sets of this kind, the default first, each with how
+             *     its numbers were found (empty for the regular-flight PIDs).
+             */
+            gain_sets: components["schemas"]["GainSet"][];
             /** @description The numeric gains (sliders). */
             gains: components["schemas"]["GainSpec"][];
             kind: string;
@@ -1618,6 +1642,13 @@ export interface components {
              * @description Runs that ended on the ground.
              */
             crashes: number;
+            /**
+             * @description The gain set flown: `"default"`, a named set (`"seed-style"`,
+             *     `"formula"`) or `"custom"` (control/gain_sets.rs).
+             */
+            gains: string;
+            /** @description Where those gains come from (tuned by which method, seed-style, formula). */
+            gains_source: string;
             /**
              * Format: double
              * @description Change of mean ρ against the first controller of the list, %.
@@ -1944,6 +1975,17 @@ export interface components {
              * @description `λ`, 1/s.
              */
             lambda_per_s: number;
+        };
+        /** @description One named set of gains of one controller kind. */
+        GainSet: {
+            /** @description The whole controller configuration for the vehicle asked about. */
+            config: components["schemas"]["ControllerConfig"];
+            /** @description The controller kind. */
+            kind: string;
+            /** @description `"default"` or the set's own name (`"seed-style"`, `"formula"`). */
+            name: string;
+            /** @description How the numbers were found, one sentence. */
+            source: string;
         };
         /** @description One numeric gain (scalar or per-axis vector) with its unit and allowed range. */
         GainSpec: {
@@ -2683,6 +2725,11 @@ export interface components {
             min: number;
         };
         /**
+         * @description Whether the seed's ordering holds in ours.
+         * @enum {string}
+         */
+        Ordering: "holds" | "fails" | "reference" | "undecided";
+        /**
          * @description One flight phase.
          * @enum {string}
          */
@@ -3268,6 +3315,55 @@ export interface components {
              */
             vehicle_scale?: number | null;
         };
+        /** @description The reproduction report's request limits (`GET /api/reproduce`). */
+        ReproduceLimits: {
+            /**
+             * Format: int32
+             * @description Seeds per stochastic figure when the request names none.
+             */
+            default_runs: number;
+            /**
+             * Format: int32
+             * @description Most seeds per stochastic figure.
+             */
+            max_runs: number;
+        };
+        /** @description The whole report. */
+        Reproduction: {
+            /** @description The definitions ours uses (ρ window, plants), one sentence each. */
+            definitions: string[];
+            rows: components["schemas"]["ReproductionRow"][];
+            /**
+             * Format: int32
+             * @description Seeds per stochastic figure (1..=runs).
+             */
+            runs: number;
+        };
+        /** @description One row of the report. */
+        ReproductionRow: {
+            /** @description How ours was computed (maneuver, vehicle, plant, sensors, gains, seeds). */
+            conditions: string;
+            id: string;
+            model_ref: string;
+            ordering: components["schemas"]["Ordering"];
+            /** @description What was ordered against what (the reference figure, the sign, the claim). */
+            ordering_basis: string;
+            /** Format: double */
+            ours?: number | null;
+            /** @description `"simulation"` or `"model input"`. */
+            ours_kind: string;
+            quantity: string;
+            /**
+             * Format: double
+             * @description ours / seed's.
+             */
+            ratio?: number | null;
+            /** Format: double */
+            seed?: number | null;
+            /** @description `"flight experiment"`, `"simulation"` or `"vehicle data"`. */
+            seed_kind: string;
+            unit: string;
+        };
         /** @description One entry of a preset's history. */
         RevisionEntry: {
             created_at: string;
@@ -3523,6 +3619,7 @@ export interface components {
         /** @description `GET /api/settings`: every run setting outside the controllers' gains. */
         SettingsBody: components["schemas"]["SettingsCatalog"] & {
             compare: components["schemas"]["CompareLimits"];
+            reproduce: components["schemas"]["ReproduceLimits"];
         };
         /** @description Every run setting outside the controllers. */
         SettingsCatalog: {
@@ -4188,7 +4285,7 @@ export interface operations {
             };
         };
         responses: {
-            /** @description The bake-off table `BakeOff`, or `MonteCarlo` with `randomize` (kind "simulation") */
+            /** @description The bake-off table `BakeOff` (each row names its gain set and where it comes from), or `MonteCarlo` with `randomize` (kind "simulation") */
             200: {
                 headers: {
                     [name: string]: unknown;
@@ -5132,6 +5229,53 @@ export interface operations {
             };
             /** @description No GPU adapter (the message names the driver packages) or the renderer is busy */
             503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    get_reproduction: {
+        parameters: {
+            query?: {
+                /** @description Seeds (1..=runs) per stochastic figure, 1 to 20 (default 3). */
+                runs?: number;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Every MODEL.md §6 figure next to ours (simulations) with the ratio and whether the ordering holds */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Reproduction"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            429: {
                 headers: {
                     [name: string]: unknown;
                 };
