@@ -55,8 +55,13 @@ async fn fields_list_the_certificate_gains_with_units_and_ranges() {
         .find(|f| f["field"] == "controller.lambda_per_s")
         .unwrap();
     assert_eq!(lambda["unit"], "1/s");
-    assert_eq!(lambda["value"], 120.0);
-    assert!(lambda["max"].as_f64().unwrap() > 120.0);
+    // The preset flies the catalogue's default linear gains.
+    let vehicle = aerobat_sim::vehicle::builtin("crazyflie2").unwrap();
+    let linear = aerobat_sim::control::ControllerConfig::default_named("linear", &vehicle).unwrap();
+    let default_lambda = serde_json::to_value(&linear).unwrap()["lambda_per_s"].clone();
+    assert!(default_lambda.as_f64().is_some(), "{default_lambda}");
+    assert_eq!(lambda["value"], default_lambda);
+    assert!(lambda["max"].as_f64().unwrap() > default_lambda.as_f64().unwrap());
     assert!(fields.iter().any(|f| f["field"] == "controller.k_i[2]"));
     assert!(
         fields
