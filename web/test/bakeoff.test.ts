@@ -160,14 +160,15 @@ describe('Monte Carlo bake-off', () => {
     kind: 'simulation',
     maneuver: 'flip',
     plant: 'rotor',
+    rho_window: 'maneuver',
     uncertainty: 'Crazyflie 2.x, typical',
     seed: 1,
     draws: 3,
     truths: [],
     results: [
-      { controller: 'linear', flights: 3, crashes: 1, crash_rate: 1 / 3, rho_rad: q(0.2), rho_samples_rad: [0.19, null, 0.22] },
-      { controller: 'lyapunov', flights: 3, crashes: 0, crash_rate: 0, rho_rad: q(0.1), rho_samples_rad: [0.09, 0.1, 0.12] },
-      { controller: 'geometric', flights: 3, crashes: 3, crash_rate: 1, rho_rad: null, rho_samples_rad: [null, null, null] },
+      { controller: 'linear', gains: 'seed-style', gains_source: 'hand-picked', flights: 3, crashes: 1, crash_rate: 1 / 3, rho_rad: q(0.2), rho_samples_rad: [0.19, null, 0.22] },
+      { controller: 'lyapunov', gains: 'default', gains_source: 'tuned', flights: 3, crashes: 0, crash_rate: 0, rho_rad: q(0.1), rho_samples_rad: [0.09, 0.1, 0.12] },
+      { controller: 'geometric', gains: 'formula', gains_source: 'formula', flights: 3, crashes: 3, crash_rate: 1, rho_rad: null, rho_samples_rad: [null, null, null] },
     ],
   };
 
@@ -176,7 +177,7 @@ describe('Monte Carlo bake-off', () => {
     expect(isMonteCarlo(table)).toBe(false);
     const rows = monteCarloRows(mc);
     expect(rows.map((r) => r.best)).toEqual([false, true, false]);
-    expect(rows[0]).toMatchObject({ p50: '0.2000', p5: '0.1900', p95: '0.2200', crashes: '1/3 (33 %)' });
+    expect(rows[0]).toMatchObject({ gains: 'seed-style', gainsSource: 'hand-picked', p50: '0.2000', p5: '0.1900', p95: '0.2200', crashes: '1/3 (33 %)' });
     expect(rows[2]).toMatchObject({ mean: '–', p50: '–', crashes: '3/3 (100 %)' });
   });
 

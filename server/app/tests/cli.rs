@@ -336,7 +336,10 @@ fn compare_randomize_is_reproducible_and_refuses_bad_n() {
     assert_eq!(v["kind"], "simulation");
     assert_eq!(v["draws"], 3);
     assert_eq!(v["truths"].as_array().unwrap().len(), 3);
+    assert_eq!(v["rho_window"], "maneuver");
     for r in v["results"].as_array().unwrap() {
+        assert_eq!(r["gains"], "default");
+        assert!(r["gains_source"].as_str().unwrap().contains("§8"), "{r}");
         assert_eq!(r["flights"], 3);
         assert_eq!(r["rho_samples_rad"].as_array().unwrap().len(), 3);
     }

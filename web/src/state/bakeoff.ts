@@ -151,6 +151,8 @@ export function bakeoffRows(t: BakeOff): BakeoffRow[] {
 
 export interface MonteCarloRow {
   controller: string;
+  gains: string;
+  gainsSource: string;
   mean: string;
   p5: string;
   p50: string;
@@ -170,6 +172,8 @@ export function monteCarloRows(t: MonteCarlo): MonteCarloRow[] {
   const best = Math.min(...medians);
   return t.results.map((r, i) => ({
     controller: r.controller,
+    gains: r.gains,
+    gainsSource: r.gains_source,
     mean: q(r.rho_rad, 'mean'),
     p5: q(r.rho_rad, 'p5'),
     p50: q(r.rho_rad, 'p50'),

@@ -164,7 +164,7 @@ export class ComparePanel {
         {},
         `Monte Carlo (${t.kind} on model truths): ${t.maneuver} on the ${t.plant} plant, ${t.draws} truth vehicles drawn from “${t.uncertainty}” with seed ${t.seed}; ρ over the flights that did not crash; ${fmtMs(elapsedMs)}`,
       ),
-      h('thead', {}, h('tr', {}, ['controller', 'mean ρ, rad', 'p5', 'p50', 'p95', 'crashes'].map((c) => h('th', { scope: 'col' }, c)))),
+      h('thead', {}, h('tr', {}, ['controller', 'gains', `mean ρ (2.75) over ${optionLabel(this.app.settings, 'metrics', 'rho_window', t.rho_window)}, rad`, 'p5', 'p50', 'p95', 'crashes'].map((c) => h('th', { scope: 'col' }, c)))),
       h(
         'tbody',
         {},
@@ -173,6 +173,7 @@ export class ComparePanel {
             'tr',
             { 'data-controller': r.controller, 'data-best': r.best ? 'true' : null },
             h('th', { scope: 'row' }, r.controller),
+            h('td.gains', { title: r.gainsSource }, r.gains),
             h('td.num', {}, r.mean),
             h('td.num', {}, r.p5),
             h('td.num', {}, r.p50),

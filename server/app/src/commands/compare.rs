@@ -166,16 +166,24 @@ pub fn format_table(t: &BakeOff) -> String {
             format!("{}/{}", r.crashes, r.runs)
         ));
     }
-    s.push_str("gains:\n");
+    s.push_str(&gain_sources(t.results.iter().map(|r| {
+        (
+            r.controller.as_str(),
+            r.gains.as_str(),
+            r.gains_source.as_str(),
+        )
+    })));
+    s
+}
+
+/// "gains:" and one line per distinct (controller, gain set): where its gains come from.
+fn gain_sources<'a>(rows: impl Iterator<Item = (&'a str, &'a str, &'a str)>) -> String {
+    let mut s = String::from("gains:\n");
     let mut seen = Vec::new();
-    for r in &t.results {
-        let key = (r.controller.as_str(), r.gains.as_str());
-        if !seen.contains(&key) {
-            seen.push(key);
-            s.push_str(&format!(
-                "  {} {}: {}\n",
-                r.controller, r.gains, r.gains_source
-            ));
+    for (controller, gains, source) in rows {
+        if !seen.contains(&(controller, gains)) {
+            seen.push((controller, gains));
+            s.push_str(&format!("  {controller} {gains}: {source}\n"));
         }
     }
     s
@@ -199,14 +207,19 @@ pub fn format_monte_carlo(t: &MonteCarlo) -> String {
         t.maneuver, t.plant, t.draws, t.uncertainty, t.seed
     );
     s.push_str(&format!(
-        "{:<13}{:>10}{:>10}{:>10}{:>10}{:>16}\n",
-        "controller", "mean rho", "p5", "p50", "p95", "crashes"
+        "{:<13}{:<12}{:>10}{:>10}{:>10}{:>10}{:>16}\n",
+        "controller", "gains", "mean rho", "p5", "p50", "p95", "crashes"
     ));
-    s.push_str(&format!("{:<13}{:>40}\n", "", "rho (2.75) [rad]"));
+    s.push_str(&format!(
+        "{:<25}{:>40}\n",
+        "",
+        format!("rho (2.75), {} [rad]", t.rho_window.label())
+    ));
     for r in &t.results {
         s.push_str(&format!(
-            "{:<13}{}{:>16}\n",
+            "{:<13}{:<12}{}{:>16}\n",
             r.controller,
+            r.gains,
             quantile_cells(&r.rho_rad),
             format!(
                 "{}/{} ({:.0} %)",
@@ -216,5 +229,12 @@ pub fn format_monte_carlo(t: &MonteCarlo) -> String {
             )
         ));
     }
+    s.push_str(&gain_sources(t.results.iter().map(|r| {
+        (
+            r.controller.as_str(),
+            r.gains.as_str(),
+            r.gains_source.as_str(),
+        )
+    })));
     s
 }

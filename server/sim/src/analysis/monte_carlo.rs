@@ -9,8 +9,9 @@ use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 use serde::Serialize;
 
+use super::RhoWindow;
 use crate::config::RunConfig;
-use crate::control::ControllerConfig;
+use crate::control::{ControllerConfig, provenance};
 use crate::error::{FieldError, FieldResult};
 use crate::plant::{TruthConfig, UncertaintySet};
 use crate::simulation::simulate;
@@ -63,6 +64,10 @@ impl Quantiles {
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct MonteCarloResult {
     pub controller: String,
+    /// The gain set flown, as the bake-off's `gains` (control/gain_sets.rs).
+    pub gains: String,
+    /// Where those gains come from, as the bake-off's `gains_source`.
+    pub gains_source: String,
     pub flights: u32,
     /// Flights that ended on the ground.
     pub crashes: u32,
@@ -83,6 +88,8 @@ pub struct MonteCarlo {
     pub kind: &'static str,
     pub maneuver: String,
     pub plant: String,
+    /// The window ρ integrates over (`metrics.rho_window`).
+    pub rho_window: RhoWindow,
     /// Title of the uncertainty set drawn from.
     pub uncertainty: String,
     /// Seed of the truth draws; draw k flies with sensor seed `seed + k`.
@@ -135,8 +142,10 @@ pub fn monte_carlo(
         .map(|_| set.draw(&mut rng))
         .collect::<FieldResult<Vec<_>>>()
         .map_err(|e| e.within("uncertainty"))?;
+    let vehicle = base.vehicle.resolve()?;
     let mut results = Vec::with_capacity(controllers.len());
     for c in controllers {
+        let (gains, gains_source) = provenance(c, &vehicle);
         let mut samples = Vec::with_capacity(truths.len());
         for (k, t) in truths.iter().enumerate() {
             let mut cfg = base.clone();
@@ -152,6 +161,8 @@ pub fn monte_carlo(
         let crashes = (samples.len() - flown.len()) as u32;
         results.push(MonteCarloResult {
             controller: c.kind().to_string(),
+            gains,
+            gains_source,
             flights: draws,
             crashes,
             crash_rate: f64::from(crashes) / f64::from(draws),
@@ -163,6 +174,7 @@ pub fn monte_carlo(
         kind: "simulation",
         maneuver: base.maneuver.name.clone(),
         plant: base.plant.actuator.short_name().to_string(),
+        rho_window: base.metrics.rho_window,
         uncertainty: set.title.clone(),
         seed,
         draws,
