@@ -2686,6 +2686,8 @@ export interface components {
             maneuver: string;
             plant: string;
             results: components["schemas"]["MonteCarloResult"][];
+            /** @description The window ρ integrates over (`metrics.rho_window`). */
+            rho_window: components["schemas"]["RhoWindow"];
             /**
              * Format: int64
              * @description Seed of the truth draws; draw k flies with sensor seed `seed + k`.
@@ -2711,6 +2713,10 @@ export interface components {
             crashes: number;
             /** Format: int32 */
             flights: number;
+            /** @description The gain set flown, as the bake-off's `gains` (control/gain_sets.rs). */
+            gains: string;
+            /** @description Where those gains come from, as the bake-off's `gains_source`. */
+            gains_source: string;
             rho_rad?: null | components["schemas"]["Quantiles"];
             /**
              * @description ρ of every flight in draw order, rad (`null` for a crashed one): the
