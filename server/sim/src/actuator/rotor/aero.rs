@@ -39,7 +39,7 @@
 
 use crate::math::Vec3;
 use crate::vehicle::Vehicle;
-use wide::{CmpGe, CmpGt, CmpLt, f64x4};
+use wide::{CmpGe, CmpGt, CmpLt, CmpNe, f64x4};
 
 /// Newton steps of the edgewise inflow solve (quadratic convergence from
 /// the axial solution: six steps reach round-off at flight speeds).
@@ -257,6 +257,57 @@ impl RotorAero {
         }
     }
 
+    /// [`RotorAero::load_edgewise`] for the four rotors at once: the axial
+    /// loads of [`RotorAero::loads4`], then the Newton steps of the edgewise
+    /// relation (4.7)–(4.10) in `f64x4` lanes for the rotors in climb or
+    /// hover with a finite, non-zero edgewise speed `v_edge` (m/s); the
+    /// other rotors keep their axial loads. The same arithmetic in the same
+    /// order as the scalar form (bit-identical results, tested): the solve is
+    /// a chain of square roots and divisions, and four lanes share each one.
+    #[inline]
+    pub fn loads4_edgewise(
+        &self,
+        omega: [f64; 4],
+        v_climb: [f64; 4],
+        v_edge: [f64; 4],
+        lambda_i_guess: [f64; 4],
+    ) -> RotorLoads4 {
+        let axial = self.loads4(omega, v_climb, lambda_i_guess);
+        let k = f64x4::splat;
+        let zero = k(0.0);
+        let w = f64x4::new(omega);
+        let tip = w * k(self.radius_m);
+        let lc = f64x4::new(v_climb) / tip;
+        let ve = f64x4::new(v_edge);
+        // `load_edgewise` keeps the axial loads for Ω < 1, λ_c < 0 or NaN,
+        // and a zero or non-finite edgewise speed.
+        let solve = !w.cmp_lt(k(1.0)) & lc.cmp_ge(zero) & ve.cmp_ne(zero) & ve.is_finite();
+        if solve.none() {
+            return axial;
+        }
+        let mu = ve / tip;
+        let a = k(self.half_sigma_a_over_2);
+        let t23 = k(self.two_theta0_over_3);
+        let mut li = f64x4::new(axial.lambda_i);
+        for _ in 0..EDGEWISE_NEWTON_STEPS {
+            let l = lc + li;
+            let r = (l * l + mu * mu).sqrt();
+            let g = k(2.0) * li * r - a * (t23 - l);
+            let dg = k(2.0) * r + k(2.0) * li * l / r.fast_max(k(1e-300)) + a;
+            li = (li - g / dg).fast_max(zero);
+        }
+        let lambda = lc + li;
+        let ct = (a * (t23 - lambda)).fast_max(zero);
+        let cq = lambda * ct + k(self.profile_cq);
+        let keep =
+            |solved: f64x4, axial: [f64; 4]| solve.blend(solved, f64x4::new(axial)).to_array();
+        RotorLoads4 {
+            thrust_per_omega2: keep(k(self.rho_a_r2) * ct, axial.thrust_per_omega2),
+            torque_per_omega2: keep(k(self.rho_a_r2_r) * cq, axial.torque_per_omega2),
+            lambda_i: keep(li, axial.lambda_i),
+        }
+    }
+
     /// The descent lanes of [`RotorAero::loads4`]: two passes of the
     /// vortex-ring fit from the warm start `g`; lanes outside `descent` keep
     /// the climb solution (`ct_up`, `li_up`).
@@ -441,6 +492,59 @@ mod tests {
                         && same(l4.torque_per_omega2[i], l.torque_per_omega2)
                         && same(l4.lambda_i[i], li),
                     "omega {w}, v {v}, guess {g}: {l4:?} lane {i} vs {l:?}, {li}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn four_rotor_edgewise_solve_is_bit_identical_to_the_scalar_one() {
+        let (a, _) = aero();
+        let omegas = [0.0, 0.5, 1.0, 3.0, 500.0, 2000.0, 2600.0, f64::NAN];
+        let climbs = [-8.0, -0.1, -0.0, 0.0, 1e-12, 0.5, 3.0, 20.0, f64::NAN];
+        let edges = [
+            0.0,
+            -0.0,
+            1e-300,
+            1e-9,
+            0.3,
+            2.0,
+            8.0,
+            40.0,
+            -1.5,
+            f64::INFINITY,
+            f64::NAN,
+        ];
+        let guesses = [0.0, 0.02, 0.3];
+        let mut cases = Vec::new();
+        for &w in &omegas {
+            for &v in &climbs {
+                for &e in &edges {
+                    for &g in &guesses {
+                        cases.push((w, v, e, g));
+                    }
+                }
+            }
+        }
+        // Every case in every lane, next to different neighbours (some
+        // groups with no lane to solve, most with a mix).
+        for (k, chunk) in cases.windows(4).enumerate() {
+            let mut lanes = [chunk[0], chunk[1], chunk[2], chunk[3]];
+            lanes.rotate_left(k % 4);
+            let l4 = a.loads4_edgewise(
+                lanes.map(|c| c.0),
+                lanes.map(|c| c.1),
+                lanes.map(|c| c.2),
+                lanes.map(|c| c.3),
+            );
+            for i in 0..4 {
+                let (w, v, e, g) = lanes[i];
+                let (l, li) = a.load_edgewise(w, v, e, g);
+                assert!(
+                    same(l4.thrust_per_omega2[i], l.thrust_per_omega2)
+                        && same(l4.torque_per_omega2[i], l.torque_per_omega2)
+                        && same(l4.lambda_i[i], li),
+                    "omega {w}, v {v}, edge {e}, guess {g}: {l4:?} lane {i} vs {l:?}, {li}"
                 );
             }
         }

@@ -71,6 +71,9 @@ pub struct Rotors {
     motor: MotorModel,
     motor_fast: MotorFast,
     hubs: [Vec3; 4],
+    /// The hubs' b1 and b2 coordinates, one lane per rotor, m.
+    hub_x: f64x4,
+    hub_y: f64x4,
     /// Moment arm d of the X layout, m.
     arm_m: f64,
     /// Per-rotor T/Ω² and Q/Ω² held over the current step, one lane per rotor.
@@ -97,8 +100,10 @@ struct RotorTruth {
     volt_ratio: f64,
     /// Rotor drag k_h, kg/rad.
     drag_kg_per_rad: f64,
-    /// Edgewise hub velocity (b1, b2) held over the current step, m/s.
-    edge_vel: [[f64; 2]; 4],
+    /// Edgewise hub velocity along b1 and along b2 held over the current
+    /// step, one lane per rotor, m/s.
+    edge_x: f64x4,
+    edge_y: f64x4,
     edgewise: bool,
     gyroscopic: bool,
 }
@@ -112,7 +117,8 @@ impl Default for RotorTruth {
             max_thrust_n: 1.0,
             volt_ratio: 1.0,
             drag_kg_per_rad: 0.0,
-            edge_vel: [[0.0; 2]; 4],
+            edge_x: f64x4::splat(0.0),
+            edge_y: f64x4::splat(0.0),
             edgewise: false,
             gyroscopic: false,
         }
@@ -143,6 +149,7 @@ impl Rotors {
                 "large enough that the motor's damping is positive: rotor_inertia/motor_time_constant > 2*Q_hover/Omega_hover",
             ));
         };
+        let hubs = mixer.hub_positions();
         Ok(Rotors {
             aero: RotorAero::new(v, air_density_kg_m3),
             motor_fast: MotorFast {
@@ -152,7 +159,9 @@ impl Rotors {
                 inv_rotor_inertia: 1.0 / motor.rotor_inertia_kg_m2,
             },
             motor,
-            hubs: mixer.hub_positions(),
+            hubs,
+            hub_x: f64x4::new(hubs.map(|p| p[0])),
+            hub_y: f64x4::new(hubs.map(|p| p[1])),
             arm_m: mixer.arm_m,
             thrust_coef: f64x4::splat(0.0),
             torque_coef: f64x4::splat(0.0),
@@ -199,7 +208,8 @@ impl Rotors {
             max_thrust_n: v.max_thrust_n(gravity_m_s2),
             volt_ratio: 1.0,
             drag_kg_per_rad: t.rotor_drag_kg_per_rad,
-            edge_vel: [[0.0; 2]; 4],
+            edge_x: f64x4::splat(0.0),
+            edge_y: f64x4::splat(0.0),
             edgewise: t.edgewise_inflow,
             gyroscopic: t.rotor_gyroscopic,
         };
@@ -242,23 +252,14 @@ impl Rotors {
         let tr = &mut self.truth;
         if tr.edgewise || tr.drag_kg_per_rad != 0.0 {
             // In-plane hub velocity: (R^T v + ω × p_i) along b1, b2 (p_i in the rotor plane).
-            for (e, p) in tr.edge_vel.iter_mut().zip(&self.hubs) {
-                *e = [vb[0] - w[2] * p[1], vb[1] + w[2] * p[0]];
-            }
+            let k = f64x4::splat;
+            tr.edge_x = k(vb[0]) - k(w[2]) * self.hub_y;
+            tr.edge_y = k(vb[1]) + k(w[2]) * self.hub_x;
         }
         let l = if tr.edgewise {
-            let mut l = RotorLoads4::default();
-            for i in 0..4 {
-                let [ex, ey] = tr.edge_vel[i];
-                let edge = (ex * ex + ey * ey).sqrt();
-                let (r, li) = self
-                    .aero
-                    .load_edgewise(omega[i], vc[i], edge, self.lambda_i[i]);
-                l.thrust_per_omega2[i] = r.thrust_per_omega2;
-                l.torque_per_omega2[i] = r.torque_per_omega2;
-                l.lambda_i[i] = li;
-            }
-            l
+            let edge = (tr.edge_x * tr.edge_x + tr.edge_y * tr.edge_y).sqrt();
+            self.aero
+                .loads4_edgewise(omega, vc, edge.to_array(), self.lambda_i)
         } else {
             self.aero.loads4(omega, vc, self.lambda_i)
         };
@@ -306,7 +307,7 @@ impl Rotors {
         ];
         let mut in_plane = [0.0; 2];
         if self.truth.acts_on_body() {
-            in_plane = self.truth_terms(x, &mut tau);
+            in_plane = self.truth_terms(x, w, &mut tau);
         }
         (
             AppliedWrench {
@@ -324,7 +325,7 @@ impl Rotors {
     /// about the rotor plane's centre to `tau`; returns the H-forces' sum
     /// (b1, b2), N.
     #[inline(always)]
-    fn truth_terms(&self, x: &[f64; STATE_LEN], tau: &mut Vec3) -> [f64; 2] {
+    fn truth_terms(&self, x: &[f64; STATE_LEN], omega4: f64x4, tau: &mut Vec3) -> [f64; 2] {
         let w = [x[10], x[11], x[12]];
         let omega = [x[ACT], x[ACT + 1], x[ACT + 2], x[ACT + 3]];
         if self.truth.gyroscopic {
@@ -341,13 +342,16 @@ impl Rotors {
         let mut f = [0.0; 2];
         let k = self.truth.drag_kg_per_rad;
         if k != 0.0 {
+            // F_i = −k_h Ω_i v_edge,i in lanes; the sums in rotor order.
+            let kw = f64x4::splat(-k) * omega4;
+            let fx = kw * self.truth.edge_x;
+            let fy = kw * self.truth.edge_y;
+            let m = (self.hub_x * fy - self.hub_y * fx).to_array();
+            let (fx, fy) = (fx.to_array(), fy.to_array());
             for i in 0..4 {
-                let [ex, ey] = self.truth.edge_vel[i];
-                let (fx, fy) = (-k * omega[i] * ex, -k * omega[i] * ey);
-                let p = self.hubs[i];
-                tau[2] += p[0] * fy - p[1] * fx;
-                f[0] += fx;
-                f[1] += fy;
+                tau[2] += m[i];
+                f[0] += fx[i];
+                f[1] += fy[i];
             }
         }
         f
