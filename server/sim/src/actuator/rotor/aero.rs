@@ -79,6 +79,25 @@ pub struct RotorLoads4 {
     pub lambda_i: [f64; 4],
 }
 
+/// [`RotorLoads4`] in lanes, inside the solves.
+#[derive(Debug, Clone, Copy)]
+struct Lanes4 {
+    thrust_per_omega2: f64x4,
+    torque_per_omega2: f64x4,
+    lambda_i: f64x4,
+}
+
+impl Lanes4 {
+    #[inline(always)]
+    fn to_loads(self) -> RotorLoads4 {
+        RotorLoads4 {
+            thrust_per_omega2: self.thrust_per_omega2.to_array(),
+            torque_per_omega2: self.torque_per_omega2.to_array(),
+            lambda_i: self.lambda_i.to_array(),
+        }
+    }
+}
+
 /// Aerodynamic state of a rotor at one inflow.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct RotorLoad {
@@ -226,13 +245,19 @@ impl RotorAero {
         v_climb: [f64; 4],
         lambda_i_guess: [f64; 4],
     ) -> RotorLoads4 {
+        let w = f64x4::new(omega);
+        let lc = f64x4::new(v_climb) / (w * f64x4::splat(self.radius_m));
+        self.axial4(w, lc, f64x4::new(lambda_i_guess)).to_loads()
+    }
+
+    /// [`RotorAero::loads4`] in lanes, from the rotor speeds `w` and the
+    /// climb inflow ratios `lc` = V/(ΩR) (shared with the edgewise solve).
+    #[inline(always)]
+    fn axial4(&self, w: f64x4, lc: f64x4, g: f64x4) -> Lanes4 {
         let k = f64x4::splat;
         let zero = k(0.0);
         let a = k(self.half_sigma_a_over_2);
         let t23 = k(self.two_theta0_over_3);
-        let w = f64x4::new(omega);
-        let g = f64x4::new(lambda_i_guess);
-        let lc = f64x4::new(v_climb) / (w * k(self.radius_m));
         // Climb and hover: 2λ_i² + (2λ_c + A)λ_i + A(λ_c − 2θ₀/3) = 0.
         // (`fast_max(x, 0)` is x > 0 ? x : 0, what `f64::max(x, 0.0)` gives.)
         let b = k(2.0) * lc + a;
@@ -250,10 +275,10 @@ impl RotorAero {
         let cq = (lc + li) * ct + k(self.profile_cq);
         // A stopped rotor (Ω < 1 rad/s) carries no load and keeps its guess.
         let stopped = w.cmp_lt(k(1.0));
-        RotorLoads4 {
-            thrust_per_omega2: stopped.blend(zero, k(self.rho_a_r2) * ct).to_array(),
-            torque_per_omega2: stopped.blend(zero, k(self.rho_a_r2_r) * cq).to_array(),
-            lambda_i: stopped.blend(g, li).to_array(),
+        Lanes4 {
+            thrust_per_omega2: stopped.blend(zero, k(self.rho_a_r2) * ct),
+            torque_per_omega2: stopped.blend(zero, k(self.rho_a_r2_r) * cq),
+            lambda_i: stopped.blend(g, li),
         }
     }
 
@@ -272,23 +297,23 @@ impl RotorAero {
         v_edge: [f64; 4],
         lambda_i_guess: [f64; 4],
     ) -> RotorLoads4 {
-        let axial = self.loads4(omega, v_climb, lambda_i_guess);
         let k = f64x4::splat;
         let zero = k(0.0);
         let w = f64x4::new(omega);
         let tip = w * k(self.radius_m);
         let lc = f64x4::new(v_climb) / tip;
+        let axial = self.axial4(w, lc, f64x4::new(lambda_i_guess));
         let ve = f64x4::new(v_edge);
         // `load_edgewise` keeps the axial loads for Ω < 1, λ_c < 0 or NaN,
         // and a zero or non-finite edgewise speed.
         let solve = !w.cmp_lt(k(1.0)) & lc.cmp_ge(zero) & ve.cmp_ne(zero) & ve.is_finite();
         if solve.none() {
-            return axial;
+            return axial.to_loads();
         }
         let mu = ve / tip;
         let a = k(self.half_sigma_a_over_2);
         let t23 = k(self.two_theta0_over_3);
-        let mut li = f64x4::new(axial.lambda_i);
+        let mut li = axial.lambda_i;
         for _ in 0..EDGEWISE_NEWTON_STEPS {
             let l = lc + li;
             let r = (l * l + mu * mu).sqrt();
@@ -299,8 +324,7 @@ impl RotorAero {
         let lambda = lc + li;
         let ct = (a * (t23 - lambda)).fast_max(zero);
         let cq = lambda * ct + k(self.profile_cq);
-        let keep =
-            |solved: f64x4, axial: [f64; 4]| solve.blend(solved, f64x4::new(axial)).to_array();
+        let keep = |solved: f64x4, axial: f64x4| solve.blend(solved, axial).to_array();
         RotorLoads4 {
             thrust_per_omega2: keep(k(self.rho_a_r2) * ct, axial.thrust_per_omega2),
             torque_per_omega2: keep(k(self.rho_a_r2_r) * cq, axial.torque_per_omega2),
