@@ -3,8 +3,11 @@
 //! 1.5 s of simulated time) on the rotor-level plant with real sensors,
 //! 500 Hz control and 2 kHz physics — target: median ≤ 1 ms on one core —
 //! and raw plant steps per second for each actuator model. The same process
-//! with every model-error effect of the `truth` section on — target (issue
-//! 14): median ≤ 1.5 ms on one core.
+//! with every model-error effect of the `truth` section on
+//! (`triple_flip_process/rotor_real_sensors_full_truth` and
+//! `triple_flip_process/flip3_b1_full_truth`) — target (issue 14): median
+//! ≤ 1.5 ms on one core; `plant_steps/rotor_full_truth` times the plant step
+//! of that truth.
 
 use aerobat_sim::actuator::{ActuatorConfig, ActuatorInput};
 use aerobat_sim::plant::{Plant, PlantConfig, TruthConfig};
@@ -20,11 +23,17 @@ fn triple_flip() -> RunConfig {
     cfg
 }
 
-/// `cfg` flying a truth with every model-error effect on (values inside the
-/// Crazyflie-typical set, assets/uncertainty/crazyflie-typical.toml).
+/// `cfg` flying a truth with every model-error effect on.
 fn full_truth(cfg: &RunConfig) -> RunConfig {
     let mut full = cfg.clone();
-    full.truth = TruthConfig {
+    full.truth = full_truth_config();
+    full
+}
+
+/// Every model-error effect on (values inside the Crazyflie-typical set,
+/// assets/uncertainty/crazyflie-typical.toml).
+fn full_truth_config() -> TruthConfig {
+    TruthConfig {
         inertia_scale: [1.2, 1.2, 1.05],
         inertia_products_kg_m2: [0.83e-6, 0.72e-6, 1.8e-6],
         mass_scale: 1.03,
@@ -36,8 +45,7 @@ fn full_truth(cfg: &RunConfig) -> RunConfig {
         edgewise_inflow: true,
         rotor_gyroscopic: true,
         body_drag_area_m2: 5e-4,
-    };
-    full
+    }
 }
 
 fn bench_run(c: &mut Criterion) {
@@ -75,17 +83,22 @@ fn bench_steps(c: &mut Criterion) {
     let mut g = c.benchmark_group("plant_steps");
     const N: u64 = 1000;
     g.throughput(Throughput::Elements(N));
-    for name in ["ideal", "lti", "ltv4", "ltv5", "rotor"] {
-        let act = ActuatorConfig::default_named(name, &v).expect("known");
-        let mut plant = Plant::new(
-            &v,
-            &PlantConfig {
-                actuator: act,
-                ..Default::default()
-            },
-        )
-        .expect("valid");
-        let s0 = plant.hover_state([0.0, 0.0, 10.0]);
+    let plants = ["ideal", "lti", "ltv4", "ltv5", "rotor"]
+        .map(|name| (name, name, TruthConfig::default()))
+        .into_iter()
+        .chain([("rotor_full_truth", "rotor", full_truth_config())]);
+    for (name, kind, truth) in plants {
+        let act = ActuatorConfig::default_named(kind, &v).expect("known");
+        let cfg = PlantConfig {
+            actuator: act,
+            ..Default::default()
+        };
+        let mut plant = Plant::with_truth(&v, &cfg, &truth).expect("valid");
+        let mut s0 = plant.hover_state([0.0, 0.0, 10.0]);
+        if !truth.is_nominal() {
+            // Moving forward: edgewise inflow, H-force and body drag at work.
+            s0.0[3] = 1.0;
+        }
         let w = s0.rotor_speed_rad_s();
         let u = ActuatorInput {
             thrust_n: 0.27,
