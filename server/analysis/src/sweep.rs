@@ -52,11 +52,14 @@ impl SimulateHook {
     }
 
     /// Also flies every point on the nominal plant (the ideal actuator,
-    /// everything else as `base`): columns `rho_sim_nominal_rad`,
+    /// unsaturated, everything else as `base`): columns `rho_sim_nominal_rad`,
     /// `crashed_nominal`.
     pub fn with_nominal(mut self) -> Self {
         let mut n = self.base.clone();
         n.plant.actuator = ActuatorConfig::Ideal;
+        // The certificates' model applies the commanded torque as it is,
+        // without the rotors' limits.
+        n.plant.saturate = false;
         self.nominal = Some(n);
         self
     }

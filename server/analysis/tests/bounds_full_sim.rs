@@ -10,9 +10,9 @@
 //! fast-decaying gains (decay ≳ 6 1/s at 500 Hz, ≳ 15 1/s at 10 kHz): it
 //! falls below the error the sampled feed-forward makes.
 //!
-//! The ideal truth applies the commanded torque unsaturated here (the kick
-//! asks for more than the rotors give); a plant that saturates is not the
-//! loop the certificate is for.
+//! The ideal truth applies the commanded torque unsaturated here
+//! (`plant.saturate: false`: the kick asks for more than the rotors give); a
+//! plant that saturates is not the loop the certificate is for.
 
 #![allow(
     clippy::unwrap_used,
@@ -28,6 +28,9 @@ use rand_chacha::ChaCha8Rng;
 fn preset(text: &str) -> RunConfig {
     let mut cfg = aerobat_analysis::config::parse_text(text).unwrap();
     cfg.plant.actuator = ActuatorConfig::Ideal;
+    // The certificate's loop: the commanded torque acts as it is, without the
+    // rotors' limits (the kick asks for more than they give).
+    cfg.plant.saturate = false;
     cfg.sensors.mode = SensorMode::Ideal;
     cfg.flight.settle_s = 0.2;
     // the controller sampled at the physics rate, 10 kHz: the certificate is

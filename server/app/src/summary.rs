@@ -9,7 +9,7 @@ pub fn table(cfg: &RunConfig, run: &Run) -> String {
     let m = &run.metrics;
     let mut s = String::new();
     s.push_str(&format!(
-        "{} — {} maneuver(s), plant {}, sensors {:?}, seed {} (simulation)\n",
+        "{} — {} maneuver(s), plant {}{}, sensors {:?}, seed {} (simulation)\n",
         if cfg.title.is_empty() {
             &cfg.maneuver.name
         } else {
@@ -17,6 +17,11 @@ pub fn table(cfg: &RunConfig, run: &Run) -> String {
         },
         m.maneuvers.len(),
         cfg.plant.actuator.short_name(),
+        if cfg.plant.saturate {
+            ""
+        } else {
+            " (unsaturated)"
+        },
         cfg.sensors.mode,
         cfg.seed
     ));
@@ -65,6 +70,9 @@ pub fn table(cfg: &RunConfig, run: &Run) -> String {
     );
     let sat: f64 = m.motor_saturated_s.iter().sum();
     row(&mut s, "motor saturation [s, sum]", format!("{sat:.3}"));
+    for (axis, t) in ["f", "tau1", "tau2", "tau3"].iter().zip(m.axis_saturated_s) {
+        row(&mut s, &format!("axis saturation {axis} [s]"), format!("{t:.3}"));
+    }
     if m.maneuvers.len() > 1 {
         s.push_str(&format!("per maneuver: rho (2.75), {window} [rad]\n"));
         for x in &m.maneuvers {
@@ -83,6 +91,7 @@ pub fn json(cfg: &RunConfig, run: &Run) -> Value {
         "kind": "simulation",
         "title": cfg.title,
         "plant": cfg.plant.actuator.short_name(),
+        "saturate": cfg.plant.saturate,
         "sensors": cfg.sensors.mode,
         "seed": cfg.seed,
         "exit": run.exit,

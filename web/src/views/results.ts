@@ -45,6 +45,16 @@ export const METRIC_ROWS: MetricRow[] = [
     get: (m) => m.motor_saturated_s.reduce((a, b) => a + b, 0),
     lowerBetter: true,
   },
+  // Time each axis of the applied wrench missed the command (rotor limits), as Metrics.axis_saturated_s.
+  ...(['f', 'τ1', 'τ2', 'τ3'] as const).map(
+    (axis, i): MetricRow => ({
+      key: `sat_axis_${i}`,
+      label: `axis saturation ${axis}`,
+      unit: 's',
+      get: (m) => m.axis_saturated_s[i] ?? 0,
+      lowerBetter: true,
+    }),
+  ),
   { key: 'crash', label: 'crash', unit: '', get: (m) => m.crashed, lowerBetter: true },
 ];
 

@@ -37,6 +37,7 @@ fn empty_run(n: usize) -> Run {
             min_altitude_m: 0.0,
             crashed: false,
             motor_saturated_s: [0.0; 4],
+            axis_saturated_s: [0.0; 4],
             duration_s: 0.0,
         },
         warnings: Vec::new(),

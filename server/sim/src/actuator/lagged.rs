@@ -1,8 +1,11 @@
 //! What the three lag models (LTI, LTV-4, LTV-5) share: τ̇ = −a τ + b u per
 //! axis, their states are the torque τ acting on the body, the thrust acts
-//! as commanded. Each model gives its coefficients a and b ([`LagRates`]).
+//! at once. The input u and the thrust are the command, or — when the plant
+//! saturates (`plant.saturate`, the default) — the wrench the clipped rotor
+//! thrusts deliver ([`super::driving_wrench`]). Each model gives its
+//! coefficients a and b ([`LagRates`]).
 
-use super::{ActuatorInput, ActuatorModel, AppliedWrench};
+use super::{ActuatorInput, ActuatorModel, AppliedWrench, driving_wrench};
 use crate::math::Vec3;
 use crate::plant::{ACT, RigidBody, STATE_LEN};
 use crate::vehicle::Mixer;
@@ -14,9 +17,23 @@ pub trait LagRates {
     fn rates(&self, u: &ActuatorInput, omega: Vec3, omega_dot: Vec3) -> (Vec3, Vec3);
 }
 
-/// A lag model with the coefficients `R`.
+/// A lag model with the coefficients `rates`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Lagged<R>(pub R);
+pub struct Lagged<R> {
+    pub rates: R,
+    /// The rotors' limits on the lag's input and the thrust; `None`: the
+    /// command drives the lag unsaturated (`plant.saturate: false`).
+    pub limits: Option<Mixer>,
+}
+
+/// One step's input of a lag model: the control side's input (for the
+/// coefficients) and the thrust (N) and lag input u (N·m) it drives.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LagInput {
+    pub input: ActuatorInput,
+    pub thrust_n: f64,
+    pub u_nm: Vec3,
+}
 
 /// The lagged torque τ at state `x`, N·m.
 #[inline(always)]
@@ -25,11 +42,16 @@ fn torque(x: &[f64; STATE_LEN]) -> Vec3 {
 }
 
 impl<R: LagRates> ActuatorModel for Lagged<R> {
-    type Command = ActuatorInput;
+    type Command = LagInput;
 
     #[inline(always)]
-    fn command(&self, u: &ActuatorInput) -> ActuatorInput {
-        *u
+    fn command(&self, u: &ActuatorInput) -> LagInput {
+        let (thrust_n, u_nm) = driving_wrench(u, self.limits.as_ref());
+        LagInput {
+            input: *u,
+            thrust_n,
+            u_nm,
+        }
     }
 
     /// ẋ: the body driven by the lagged torque, and τ̇ = −a τ + b u.
@@ -38,25 +60,26 @@ impl<R: LagRates> ActuatorModel for Lagged<R> {
         &self,
         body: &RigidBody,
         x: &[f64; STATE_LEN],
-        u: &ActuatorInput,
+        c: &LagInput,
         d: &mut [f64; STATE_LEN],
     ) {
         let w = [x[10], x[11], x[12]];
-        let wdot = body.derivative(x, u.thrust_n, torque(x), d);
-        let (a, b) = self.0.rates(u, w, wdot);
+        let wdot = body.derivative(x, c.thrust_n, torque(x), d);
+        let (a, b) = self.rates.rates(&c.input, w, wdot);
         for i in 0..3 {
-            d[ACT + i] = -a[i] * x[ACT + i] + b[i] * u.torque_nm[i];
+            d[ACT + i] = -a[i] * x[ACT + i] + b[i] * c.u_nm[i];
         }
     }
 
-    /// The commanded thrust and the lagged torque, split over the rotors
+    /// The driving thrust and the lagged torque, split over the rotors
     /// without clipping (for the telemetry).
     fn applied(&self, x: &[f64; STATE_LEN], u: &ActuatorInput, mixer: &Mixer) -> AppliedWrench {
         let torque_nm = torque(x);
+        let thrust_n = self.command(u).thrust_n;
         AppliedWrench {
-            thrust_n: u.thrust_n,
+            thrust_n,
             torque_nm,
-            rotor_thrust_n: mixer.unclipped(u.thrust_n, torque_nm),
+            rotor_thrust_n: mixer.unclipped(thrust_n, torque_nm),
         }
     }
 }

@@ -1,5 +1,6 @@
 //! The LTI lag (MODEL.md §1, (4.15)): τ̇ = −A τ + B u with A = diag(a_i),
-//! B = diag(b_i), a_i, b_i > 0. Its states are the lagged torque τ.
+//! B = diag(b_i), a_i, b_i > 0. Its states are the lagged torque τ; u is
+//! the command or the wrench the rotors deliver of it ([`super::Lagged`]).
 
 use super::{ActuatorInput, LagRates};
 use crate::math::Vec3;

@@ -4,6 +4,12 @@
 //! (5.4)–(5.7), and the rotor-level [`Rotors`] (Chapter 4.1.3), one file
 //! each. Controllers never read the truth's parameters.
 //!
+//! Saturation: the rotor-level truth flies the clipped allocation of the
+//! command. The other truths are driven by the wrench that allocation
+//! delivers ([`driving_wrench`], `Mixer::wrench` of the thrusts clipped to
+//! [0, T_max]), unless `plant.saturate: false` lets the command act
+//! unsaturated (theory demos).
+//!
 //! Every model implements [`ActuatorModel`]; the plant's RK4 is generic
 //! over it (static dispatch), and [`Actuator`] holds the model of a run and
 //! picks it once per step.
@@ -18,7 +24,7 @@ mod rotor;
 
 pub use config::ActuatorConfig;
 pub use ideal::Ideal;
-pub use lagged::{LagRates, Lagged};
+pub use lagged::{LagInput, LagRates, Lagged};
 pub use lti::Lti;
 pub use ltv4::Ltv4;
 pub use ltv5::Ltv5;
@@ -98,42 +104,55 @@ pub enum Actuator {
 
 impl Actuator {
     /// The model `cfg` (validated by [`crate::plant::PlantConfig::validate`])
-    /// for vehicle `v` with the X-layout `mixer`.
+    /// for vehicle `v` with the X-layout `mixer`; `saturate`: the non-rotor
+    /// truths are limited to what the clipped rotor thrusts deliver (the
+    /// rotor-level truth always is).
     pub fn new(
         cfg: &ActuatorConfig,
         v: &Vehicle,
         gravity_m_s2: f64,
         air_density_kg_m3: f64,
         mixer: &Mixer,
+        saturate: bool,
     ) -> FieldResult<Actuator> {
+        let limits = saturate.then_some(*mixer);
         Ok(match cfg {
-            ActuatorConfig::Ideal => Actuator::Ideal(Ideal),
-            ActuatorConfig::Lti { a_per_s, b_per_s } => Actuator::Lti(Lagged(Lti {
-                a_per_s: *a_per_s,
-                b_per_s: *b_per_s,
-            })),
+            ActuatorConfig::Ideal => Actuator::Ideal(Ideal { limits }),
+            ActuatorConfig::Lti { a_per_s, b_per_s } => Actuator::Lti(Lagged {
+                rates: Lti {
+                    a_per_s: *a_per_s,
+                    b_per_s: *b_per_s,
+                },
+                limits,
+            }),
             ActuatorConfig::Ltv4 {
                 theta,
                 a_min_per_s,
                 b_min_per_s,
-            } => Actuator::Ltv4(Lagged(Ltv4 {
-                theta: *theta,
-                a_min_per_s: *a_min_per_s,
-                b_min_per_s: *b_min_per_s,
-            })),
+            } => Actuator::Ltv4(Lagged {
+                rates: Ltv4 {
+                    theta: *theta,
+                    a_min_per_s: *a_min_per_s,
+                    b_min_per_s: *b_min_per_s,
+                },
+                limits,
+            }),
             ActuatorConfig::Ltv5 {
                 theta,
                 eps1,
                 eps2,
                 a_min_per_s,
                 b_min_per_s,
-            } => Actuator::Ltv5(Lagged(Ltv5 {
-                theta: *theta,
-                eps1: *eps1,
-                eps2: *eps2,
-                a_min_per_s: *a_min_per_s,
-                b_min_per_s: *b_min_per_s,
-            })),
+            } => Actuator::Ltv5(Lagged {
+                rates: Ltv5 {
+                    theta: *theta,
+                    eps1: *eps1,
+                    eps2: *eps2,
+                    a_min_per_s: *a_min_per_s,
+                    b_min_per_s: *b_min_per_s,
+                },
+                limits,
+            }),
             ActuatorConfig::Rotor => {
                 Actuator::Rotor(Rotors::new(v, gravity_m_s2, air_density_kg_m3, mixer)?)
             }
@@ -145,6 +164,19 @@ impl Actuator {
         match self {
             Actuator::Rotor(r) => Some(r),
             _ => None,
+        }
+    }
+
+    /// Whether the wrench acting on the body is limited to what the clipped
+    /// rotor thrusts deliver: always for the rotor-level truth, for the
+    /// others when the plant saturates.
+    pub fn saturates(&self) -> bool {
+        match self {
+            Actuator::Ideal(a) => a.limits.is_some(),
+            Actuator::Lti(a) => a.limits.is_some(),
+            Actuator::Ltv4(a) => a.limits.is_some(),
+            Actuator::Ltv5(a) => a.limits.is_some(),
+            Actuator::Rotor(_) => true,
         }
     }
 
@@ -160,6 +192,9 @@ impl Actuator {
 }
 
 /// What the plant receives from the control side for one physics step.
+/// The thrust and torque are the controller's command as it issued it;
+/// what acts on the body is the truth's ([`AppliedWrench`]), limited by the
+/// rotors when the plant saturates ([`driving_wrench`]).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ActuatorInput {
     /// Commanded collective thrust, N.
@@ -174,6 +209,18 @@ pub struct ActuatorInput {
     pub omega_d_dot: Vec3,
     /// Flip axis a_f (for the LTV-5 truth).
     pub axis: Vec3,
+}
+
+/// The wrench (thrust N, torque N·m) that drives a truth without rotors
+/// for the input `u`: the command as it is, or with `limits` the wrench
+/// `Mixer::wrench` of its allocation clipped to [0, T_max] — what four
+/// rotors can deliver (MODEL.md §1, "Mixing").
+#[inline(always)]
+pub fn driving_wrench(u: &ActuatorInput, limits: Option<&Mixer>) -> (f64, Vec3) {
+    match limits {
+        Some(m) => m.delivered(&m.allocate(u.thrust_n, u.torque_nm)),
+        None => (u.thrust_n, u.torque_nm),
+    }
 }
 
 /// Forces and torques acting on the body at one state.

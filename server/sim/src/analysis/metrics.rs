@@ -121,6 +121,12 @@ pub const SETTLE_DEFINITION: &str = "settled: |altitude - hover target| < 0.1 m,
 tilt < 5 deg and |omega| < 0.5 rad/s, all held for 0.25 s; the settle time is measured from the start of DR-2 \
 to the start of that 0.25 s window";
 
+/// How the per-axis saturation time is defined.
+pub const AXIS_SATURATION_DEFINITION: &str = "an axis (f, tau1, tau2, tau3) is saturated on a control tick \
+when the wrench of the allocation clipped to [0, T_max] differs from the command on that axis by more than \
+1e-9 of max(|command|, the axis's authority: 4 T_max, 2 d T_max, 2 d T_max, 2 k_m T_max) and the truth \
+is limited by the rotors (plant.saturate, always with the rotor-level truth)";
+
 /// The window of a stored run that names none: the one every run used
 /// before `metrics.rho_window` existed.
 fn legacy_rho_window() -> RhoWindow {
@@ -156,6 +162,14 @@ pub struct Metrics {
     pub crashed: bool,
     /// Time each rotor's command was clipped by the allocator, s.
     pub motor_saturated_s: [f64; 4],
+    /// Time each axis [f, τ1, τ2, τ3] of the wrench acting on the body
+    /// missed the command because of the rotor limits, s: the control
+    /// ticks on which the clipped allocation's wrench differs from the
+    /// command on that axis ([`AXIS_SATURATION_DEFINITION`]). All zero
+    /// with `plant.saturate: false`. A run written before the field existed
+    /// reads zeros.
+    #[serde(default)]
+    pub axis_saturated_s: [f64; 4],
     /// Simulated time, s.
     pub duration_s: f64,
 }
@@ -167,6 +181,7 @@ impl Metrics {
         maneuvers: Vec<ManeuverMetrics>,
         crashed: bool,
         motor_saturated_s: [f64; 4],
+        axis_saturated_s: [f64; 4],
         min_altitude_m: f64,
         duration_s: f64,
     ) -> Metrics {
@@ -185,6 +200,7 @@ impl Metrics {
             min_altitude_m,
             crashed,
             motor_saturated_s,
+            axis_saturated_s,
             duration_s,
             maneuvers,
         }

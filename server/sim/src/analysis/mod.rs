@@ -13,7 +13,9 @@ pub use excitation::{
     AxisExcitation, PeFigures, excitation_of_run, pe_figures, pe_from_internals,
     symmetric_eigenvalues,
 };
-pub use metrics::{ManeuverMetrics, Metrics, MetricsSettings, RhoWindow, SETTLE_DEFINITION};
+pub use metrics::{
+    AXIS_SATURATION_DEFINITION, ManeuverMetrics, Metrics, MetricsSettings, RhoWindow, SETTLE_DEFINITION,
+};
 pub use monte_carlo::{
     MAX_DRAWS, MAX_FLIGHTS, MonteCarlo, MonteCarloResult, Quantiles, check_draws, monte_carlo,
     quantile,

@@ -180,6 +180,9 @@ mod tests {
             &PlantConfig {
                 actuator: ActuatorConfig::Ideal,
                 gravity_m_s2: 0.0,
+                // The paper's analysis: the moment acts as computed. (With
+                // g = 0 the rotors' T_max, a thrust-to-weight figure, is 0.)
+                saturate: false,
                 ..Default::default()
             },
         )
@@ -232,6 +235,9 @@ mod tests {
             &PlantConfig {
                 actuator: ActuatorConfig::Ideal,
                 gravity_m_s2: 0.0,
+                // The paper's analysis: the moment acts as computed. (With
+                // g = 0 the rotors' T_max, a thrust-to-weight figure, is 0.)
+                saturate: false,
                 ..Default::default()
             },
         )

@@ -20,7 +20,7 @@ pub use uncertainty::{
 use serde::{Deserialize, Serialize};
 
 use crate::actuator::{Actuator, ActuatorConfig, ActuatorInput, AppliedWrench, Rotors, for_model};
-use crate::error::FieldResult;
+use crate::error::{FieldError, FieldResult};
 use crate::math::Vec3;
 use crate::settings::{Described, Setting};
 use crate::vehicle::{Mixer, Vehicle};
@@ -43,6 +43,13 @@ pub struct PlantConfig {
     /// Touching the ground faster than this is a crash, m/s.
     #[serde(default = "default_touchdown")]
     pub touchdown_speed_m_s: f64,
+    /// The wrench acting on the body is what the four rotors can deliver:
+    /// the ideal and lag truths are driven by the wrench of the allocation
+    /// clipped to [0, T_max] (MODEL.md §1, "Mixing"). `false` lets them
+    /// apply the command unsaturated (theory demos); the rotor-level truth
+    /// always saturates and refuses `false`.
+    #[serde(default = "default_saturate")]
+    pub saturate: bool,
 }
 
 fn default_actuator() -> ActuatorConfig {
@@ -60,6 +67,9 @@ fn default_dt() -> f64 {
 fn default_touchdown() -> f64 {
     1.0
 }
+fn default_saturate() -> bool {
+    true
+}
 
 impl Default for PlantConfig {
     fn default() -> Self {
@@ -69,6 +79,7 @@ impl Default for PlantConfig {
             air_density_kg_m3: default_air_density(),
             physics_dt_s: default_dt(),
             touchdown_speed_m_s: default_touchdown(),
+            saturate: default_saturate(),
         }
     }
 }
@@ -94,11 +105,27 @@ impl Described for PlantConfig {
         )
         .exclusive_min()
         .doc("touching the ground faster than this is a crash"),
+        Setting::flag("saturate", "rotor limits on the truth").doc(
+            "the thrust and torque acting on the body are what the four rotors can deliver \
+             (the allocation clipped to [0, T_max]); off, the ideal and lag truths apply the \
+             command unsaturated (theory demos); the rotor-level truth always saturates",
+        ),
     ];
 
-    /// The actuator is a tagged object, checked by its own kind's settings.
+    /// The actuator is a tagged object, checked by its own kind's settings;
+    /// the rotor-level truth's limits are physical, so it refuses
+    /// `saturate: false`.
     fn check_relations(&self) -> FieldResult<()> {
-        self.actuator.validate().map_err(|e| e.within("actuator"))
+        self.actuator.validate().map_err(|e| e.within("actuator"))?;
+        if !self.saturate && self.actuator == ActuatorConfig::Rotor {
+            return Err(FieldError::new(
+                "saturate",
+                false,
+                "true with the rotor-level actuator (its rotor limits are physical); \
+                 false only with the ideal, lti, ltv4 or ltv5 actuator",
+            ));
+        }
+        Ok(())
     }
 }
 
@@ -148,6 +175,7 @@ impl Plant {
             cfg.gravity_m_s2,
             cfg.air_density_kg_m3,
             &mixer,
+            cfg.saturate,
         )?;
         if let Actuator::Rotor(r) = &mut actuator {
             (r.apply_truth(truth, v, cfg.gravity_m_s2)).map_err(|e| e.within("truth"))?;
@@ -165,6 +193,13 @@ impl Plant {
     /// The rotor-level actuator model, when it is the truth.
     pub fn rotors(&self) -> Option<&Rotors> {
         self.actuator.rotors()
+    }
+
+    /// Whether the wrench acting on the body is limited to what the
+    /// clipped rotor thrusts deliver ([`PlantConfig::saturate`]; always
+    /// with the rotor-level truth).
+    pub fn saturates(&self) -> bool {
+        self.actuator.saturates()
     }
 
     /// Initial state: at rest at `pos`, level, actuators in equilibrium with

@@ -111,11 +111,21 @@ impl Flight<'_> {
     }
 
     /// Allocates the commands to the rotors (clipping, saturation) and sets
-    /// the plant's input held until the next tick.
+    /// the plant's input held until the next tick: the command itself (the
+    /// truth limits it to what the rotors deliver when the plant
+    /// saturates). An axis is saturated on this tick when the clipped
+    /// allocation's wrench misses the command on it
+    /// ([`crate::vehicle::AXIS_SATURATION_RTOL`]) and the plant saturates.
     fn allocate(&mut self, thrust: f64, torque: Vec3) {
-        let alloc = self.plant.mixer.allocate(thrust, torque);
+        let mixer = &self.plant.mixer;
+        let alloc = mixer.allocate(thrust, torque);
         self.saturated = alloc.saturated;
-        self.metrics.add_saturation(&self.saturated, self.tc);
+        let axes = if self.plant.saturates() && alloc.saturated.contains(&true) {
+            mixer.saturated_axes(thrust, torque, mixer.delivered(&alloc))
+        } else {
+            [false; 4]
+        };
+        self.metrics.add_saturation(&self.saturated, &axes, self.tc);
         let cmd = &mut self.cmd;
         cmd.thrust_n = thrust;
         cmd.torque_nm = torque;

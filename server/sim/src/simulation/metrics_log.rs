@@ -1,7 +1,7 @@
 //! The run's metrics as they accumulate (MODEL.md §4): the performance
 //! figure ρ (4.48) continuous and discrete, its RMS, the peak |e_ω| and Θ,
 //! altitudes, settling back to hover ([`SETTLE_DEFINITION`]), and the time
-//! each motor and the gyro spent saturated.
+//! each motor, each axis of the wrench and the gyro spent saturated.
 //!
 //! [`SETTLE_DEFINITION`]: crate::analysis::SETTLE_DEFINITION
 
@@ -33,6 +33,7 @@ pub(super) struct MetricsLog {
     settle_since: Option<f64>,
     min_alt: f64,
     sat_time: [f64; 4],
+    axis_sat_time: [f64; 4],
     pub(super) gyro_clip_time: f64,
 }
 
@@ -67,6 +68,7 @@ impl MetricsLog {
             settle_since: None,
             min_alt: z0,
             sat_time: [0.0; 4],
+            axis_sat_time: [0.0; 4],
             gyro_clip_time: 0.0,
         }
     }
@@ -81,11 +83,15 @@ impl MetricsLog {
         self.settle_since = None;
     }
 
-    /// One control period `tc` with these motors saturated.
-    pub(super) fn add_saturation(&mut self, saturated: &[bool; 4], tc: f64) {
+    /// One control period `tc` with these motors and these axes
+    /// [f, τ1, τ2, τ3] saturated.
+    pub(super) fn add_saturation(&mut self, motors: &[bool; 4], axes: &[bool; 4], tc: f64) {
         for i in 0..4 {
-            if saturated[i] {
+            if motors[i] {
                 self.sat_time[i] += tc;
+            }
+            if axes[i] {
+                self.axis_sat_time[i] += tc;
             }
         }
     }
@@ -181,6 +187,7 @@ impl MetricsLog {
             self.per,
             crashed,
             self.sat_time,
+            self.axis_sat_time,
             self.min_alt,
             t_end,
         )

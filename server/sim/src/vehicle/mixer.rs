@@ -1,6 +1,7 @@
 //! X-quadrotor geometry and the allocator (MODEL.md §1, "Mixing"):
 //! [f, τ1, τ2, τ3]ᵀ = M [T1..T4]ᵀ, and its inverse with clipping of each
-//! rotor thrust to [0, T_max].
+//! rotor thrust to [0, T_max]; the wrench the clipped thrusts deliver and
+//! which of its axes differ from the command ([`AXIS_SATURATION_RTOL`]).
 //!
 //! Body frame: b1 forward, b2 left, b3 up. Rotors at 45° from the axes,
 //! at distance `l` from the centre, moment arm d = l/√2 about b1 and b2:
@@ -15,6 +16,13 @@ use crate::math::Vec3;
 pub const ROTOR_XY: [[f64; 2]; 4] = [[1.0, -1.0], [-1.0, -1.0], [-1.0, 1.0], [1.0, 1.0]];
 /// Sign of each rotor's drag-moment reaction on the body about b3.
 pub const YAW_SIGN: [f64; 4] = [1.0, -1.0, 1.0, -1.0];
+
+/// Relative tolerance of [`Mixer::saturated_axes`]: an axis (f, τ1, τ2, τ3)
+/// is saturated when the delivered value differs from the commanded one by
+/// more than this fraction of max(|commanded|, the axis's authority
+/// [`Mixer::axis_authority`]) — far above the rounding of M⁻¹ then M
+/// (~1e-16), far below any clipping that matters.
+pub const AXIS_SATURATION_RTOL: f64 = 1e-9;
 
 /// The X-layout mixing matrix and its exact inverse.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -81,6 +89,30 @@ impl Mixer {
         }
         out
     }
+
+    /// The wrench M T_clipped that the clipped allocation `alloc` of a
+    /// command delivers: what four rotors limited to [0, T_max] can apply.
+    pub fn delivered(&self, alloc: &Allocation) -> (f64, Vec3) {
+        self.wrench(alloc.thrust_n)
+    }
+
+    /// The largest magnitude the four rotors can give each axis
+    /// [f, τ1, τ2, τ3]: 4 T_max, 2 d T_max, 2 d T_max, 2 k_m T_max.
+    pub fn axis_authority(&self) -> [f64; 4] {
+        let t = self.max_rotor_thrust_n;
+        [4.0 * t, 2.0 * self.arm_m * t, 2.0 * self.arm_m * t, 2.0 * self.km_m * t]
+    }
+
+    /// Which axes [f, τ1, τ2, τ3] of the command (`f`, `tau`) the wrench
+    /// `delivered` misses ([`AXIS_SATURATION_RTOL`]).
+    pub fn saturated_axes(&self, f: f64, tau: Vec3, delivered: (f64, Vec3)) -> [bool; 4] {
+        let cmd = [f, tau[0], tau[1], tau[2]];
+        let got = [delivered.0, delivered.1[0], delivered.1[1], delivered.1[2]];
+        let auth = self.axis_authority();
+        std::array::from_fn(|i| {
+            (got[i] - cmd[i]).abs() > AXIS_SATURATION_RTOL * cmd[i].abs().max(auth[i])
+        })
+    }
 }
 
 #[cfg(test)]
@@ -113,5 +145,50 @@ mod tests {
         let a = m.allocate(0.2, [0.01, 0.0, 0.0]);
         assert!(a.saturated.iter().any(|s| *s));
         assert!(a.thrust_n.iter().all(|t| (0.0..=0.1).contains(t)));
+    }
+
+    fn mixer() -> Mixer {
+        Mixer {
+            arm_m: 0.0325,
+            km_m: 0.006,
+            max_rotor_thrust_n: 0.15,
+        }
+    }
+
+    #[test]
+    fn a_feasible_command_is_delivered_on_every_axis() {
+        let m = mixer();
+        let (f, tau) = (0.3, [1e-3, -2e-3, 5e-4]);
+        let a = m.allocate(f, tau);
+        assert!(a.saturated.iter().all(|s| !s));
+        let d = m.delivered(&a);
+        assert_eq!(m.saturated_axes(f, tau, d), [false; 4]);
+    }
+
+    /// At f = 2 T_max a roll torque beyond 2 d T_max drives rotors 1, 2 to
+    /// 0 and rotors 3, 4 to T_max: the thrust, pitch and yaw are still
+    /// delivered, only τ1 is capped at its authority.
+    #[test]
+    fn an_infeasible_roll_saturates_only_roll() {
+        let m = mixer();
+        let tmax = m.max_rotor_thrust_n;
+        let (f, tau) = (2.0 * tmax, [0.05, 0.0, 0.0]);
+        let a = m.allocate(f, tau);
+        assert_eq!(a.thrust_n, [0.0, 0.0, tmax, tmax]);
+        let d = m.delivered(&a);
+        assert!((d.1[0] - m.axis_authority()[1]).abs() < 1e-15);
+        assert_eq!(m.saturated_axes(f, tau, d), [false, true, false, false]);
+    }
+
+    /// More thrust than 4 T_max with no torque: every rotor at T_max, only
+    /// the thrust axis misses.
+    #[test]
+    fn too_much_thrust_saturates_only_thrust() {
+        let m = mixer();
+        let (f, tau) = (1.0, [0.0; 3]);
+        let a = m.allocate(f, tau);
+        let d = m.delivered(&a);
+        assert_eq!(d.0, 4.0 * m.max_rotor_thrust_n);
+        assert_eq!(m.saturated_axes(f, tau, d), [true, false, false, false]);
     }
 }

@@ -5,7 +5,7 @@
 mod mixer;
 mod parameters;
 
-pub use mixer::{Allocation, Mixer, ROTOR_XY, YAW_SIGN};
+pub use mixer::{AXIS_SATURATION_RTOL, Allocation, Mixer, ROTOR_XY, YAW_SIGN};
 pub use parameters::{
     Quantity, Quantity3, Vehicle, VehicleFile, builtin, builtin_file, builtin_ids,
 };
