@@ -185,6 +185,13 @@ describe('metrics', () => {
     expect(showMetric(true)).toBe('yes');
     expect(showMetric(null)).toBe('never');
   });
+  it('shows the time saturated per axis, one row per axis of Metrics.axis_saturated_s', () => {
+    const run = { ...m(1), axis_saturated_s: [0.5, 0.25, 0, 0.125] } as Metrics;
+    const rows = [0, 1, 2, 3].map((i) => METRIC_ROWS.find((r) => r.key === `sat_axis_${i}`)!);
+    expect(rows.map((r) => r.get(run))).toEqual([0.5, 0.25, 0, 0.125]);
+    expect(rows.map((r) => r.unit)).toEqual(['s', 's', 's', 's']);
+    expect(metricChange(rows[1]!, run, { ...run, axis_saturated_s: [0.5, 0.5, 0, 0.125] }).cls).toBe('worse');
+  });
   it('names the ρ window in the ρ rows, with the catalogue label', () => {
     const setting = { name: 'rho_window', label: 'ρ window', unit: '', type: 'choice', doc: '', equation: '', len: 1, default: 'maneuver',
       options: [{ value: 'maneuver', label: 'maneuver', doc: '' }, { value: 'maneuver_dr1', label: 'maneuver + DR-1', doc: '' }] };

@@ -71,7 +71,11 @@ pub fn table(cfg: &RunConfig, run: &Run) -> String {
     let sat: f64 = m.motor_saturated_s.iter().sum();
     row(&mut s, "motor saturation [s, sum]", format!("{sat:.3}"));
     for (axis, t) in ["f", "tau1", "tau2", "tau3"].iter().zip(m.axis_saturated_s) {
-        row(&mut s, &format!("axis saturation {axis} [s]"), format!("{t:.3}"));
+        row(
+            &mut s,
+            &format!("axis saturation {axis} [s]"),
+            format!("{t:.3}"),
+        );
     }
     if m.maneuvers.len() > 1 {
         s.push_str(&format!("per maneuver: rho (2.75), {window} [rad]\n"));

@@ -68,6 +68,10 @@ fn fly<C: Controller>(
         &v,
         &PlantConfig {
             actuator: act,
+            // The seed's LTV plant (5.4): the lag's input is the command,
+            // without the rotors' limits (the thrust is held at 0 here, so a
+            // saturating truth would deliver no torque at all).
+            saturate: false,
             ..Default::default()
         },
     )

@@ -101,11 +101,18 @@ fn the_ideal_truth_applies_what_the_clipped_rotors_deliver() {
         // The recorded rotor thrusts are the clipped allocation.
         for r in 0..4 {
             let t = tel.rotor_thrust_n[r][k];
-            assert!(t >= -1e-12 && t <= m.max_rotor_thrust_n * (1.0 + 1e-12), "rotor {r}: {t}");
+            assert!(
+                t >= -1e-12 && t <= m.max_rotor_thrust_n * (1.0 + 1e-12),
+                "rotor {r}: {t}"
+            );
         }
     }
     assert!(missed > 0, "the command was feasible throughout: no test");
     let axes = run.metrics.axis_saturated_s;
+    println!(
+        "hard flip, saturating ideal truth: axis_saturated_s {axes:?}, motor_saturated_s {:?}, ρ {:.4} rad",
+        run.metrics.motor_saturated_s, run.metrics.rho_rad
+    );
     // A flip about b1 runs out of roll torque first.
     assert!(axes[1] > 0.0, "{axes:?}");
     assert!(axes[1] >= axes[2] && axes[1] >= axes[3], "{axes:?}");
@@ -174,7 +181,11 @@ fn the_lag_truths_converge_to_the_clipped_wrench() {
             // Mid thrust, three times the roll authority and some yaw.
             let u = ActuatorInput {
                 thrust_n: 2.0 * tmax,
-                torque_nm: [3.0 * m.axis_authority()[1], 0.0, 0.2 * m.axis_authority()[3]],
+                torque_nm: [
+                    3.0 * m.axis_authority()[1],
+                    0.0,
+                    0.2 * m.axis_authority()[3],
+                ],
                 ..Default::default()
             };
             let (f_del, tau_del) = m.delivered(&m.allocate(u.thrust_n, u.torque_nm));
@@ -238,7 +249,13 @@ fn saturate_is_on_unless_a_configuration_turns_it_off() {
     let text = include_str!("../../../assets/presets/triple-flip.json");
     assert!(!text.contains("saturate"));
     assert!(RunConfig::from_json(text).unwrap().plant.saturate);
-    let with = |v: &str| text.replacen("\"plant\": {", &format!("\"plant\": {{\"saturate\": {v},"), 1);
+    let with = |v: &str| {
+        text.replacen(
+            "\"plant\": {",
+            &format!("\"plant\": {{\"saturate\": {v},"),
+            1,
+        )
+    };
     assert!(!RunConfig::from_json(&with("false")).unwrap().plant.saturate);
     assert!(RunConfig::from_json(&with("true")).unwrap().plant.saturate);
     let e = RunConfig::from_json(&with("\"no\"")).unwrap_err();

@@ -45,13 +45,14 @@ export const METRIC_ROWS: MetricRow[] = [
     get: (m) => m.motor_saturated_s.reduce((a, b) => a + b, 0),
     lowerBetter: true,
   },
-  // Time each axis of the applied wrench missed the command (rotor limits), as Metrics.axis_saturated_s.
+  // Time each axis of the applied wrench missed the command (rotor limits), Metrics.axis_saturated_s; the
+  // server always sends it (a run stored before the figure existed reads zeros there).
   ...(['f', 'τ1', 'τ2', 'τ3'] as const).map(
     (axis, i): MetricRow => ({
       key: `sat_axis_${i}`,
       label: `axis saturation ${axis}`,
       unit: 's',
-      get: (m) => m.axis_saturated_s[i] ?? 0,
+      get: (m) => m.axis_saturated_s?.[i] ?? 0,
       lowerBetter: true,
     }),
   ),

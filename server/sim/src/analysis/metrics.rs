@@ -206,3 +206,14 @@ impl Metrics {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_axis_saturation_definition_states_the_tolerance_in_use() {
+        let tol = format!("{:e}", crate::vehicle::AXIS_SATURATION_RTOL);
+        assert!(AXIS_SATURATION_DEFINITION.contains(&tol), "{tol}");
+    }
+}

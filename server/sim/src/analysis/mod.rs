@@ -14,7 +14,8 @@ pub use excitation::{
     symmetric_eigenvalues,
 };
 pub use metrics::{
-    AXIS_SATURATION_DEFINITION, ManeuverMetrics, Metrics, MetricsSettings, RhoWindow, SETTLE_DEFINITION,
+    AXIS_SATURATION_DEFINITION, ManeuverMetrics, Metrics, MetricsSettings, RhoWindow,
+    SETTLE_DEFINITION,
 };
 pub use monte_carlo::{
     MAX_DRAWS, MAX_FLIGHTS, MonteCarlo, MonteCarloResult, Quantiles, check_draws, monte_carlo,

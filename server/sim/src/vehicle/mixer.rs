@@ -100,7 +100,12 @@ impl Mixer {
     /// [f, τ1, τ2, τ3]: 4 T_max, 2 d T_max, 2 d T_max, 2 k_m T_max.
     pub fn axis_authority(&self) -> [f64; 4] {
         let t = self.max_rotor_thrust_n;
-        [4.0 * t, 2.0 * self.arm_m * t, 2.0 * self.arm_m * t, 2.0 * self.km_m * t]
+        [
+            4.0 * t,
+            2.0 * self.arm_m * t,
+            2.0 * self.arm_m * t,
+            2.0 * self.km_m * t,
+        ]
     }
 
     /// Which axes [f, τ1, τ2, τ3] of the command (`f`, `tau`) the wrench
@@ -178,6 +183,25 @@ mod tests {
         let d = m.delivered(&a);
         assert!((d.1[0] - m.axis_authority()[1]).abs() < 1e-15);
         assert_eq!(m.saturated_axes(f, tau, d), [false, true, false, false]);
+    }
+
+    /// Commands drawn (seeded) inside the rotors' reach: every rotor's
+    /// allocation within [0, T_max], none clipped, no axis reported
+    /// saturated — the tolerance sits above the rounding of M⁻¹ then M.
+    #[test]
+    fn no_feasible_command_is_reported_saturated() {
+        use rand::{Rng, SeedableRng};
+        let m = mixer();
+        let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(7);
+        let tmax = m.max_rotor_thrust_n;
+        for _ in 0..10_000 {
+            // Rotor thrusts strictly inside [0, T_max], and their wrench.
+            let t: [f64; 4] = std::array::from_fn(|_| rng.random_range(1e-6..1.0 - 1e-6) * tmax);
+            let (f, tau) = m.wrench(t);
+            let a = m.allocate(f, tau);
+            assert_eq!(a.saturated, [false; 4], "{t:?}");
+            assert_eq!(m.saturated_axes(f, tau, m.delivered(&a)), [false; 4]);
+        }
     }
 
     /// More thrust than 4 T_max with no torque: every rotor at T_max, only

@@ -2480,6 +2480,15 @@ export interface components {
              * @description Largest altitude lost in any maneuver, m.
              */
             altitude_lost_m: number;
+            /**
+             * @description Time each axis [f, τ1, τ2, τ3] of the wrench acting on the body
+             *     missed the command because of the rotor limits, s: the control
+             *     ticks on which the clipped allocation's wrench differs from the
+             *     command on that axis ([`AXIS_SATURATION_DEFINITION`]). All zero
+             *     with `plant.saturate: false`. A run written before the field existed
+             *     reads zeros.
+             */
+            axis_saturated_s?: number[];
             crashed: boolean;
             /**
              * Format: double
@@ -2738,6 +2747,14 @@ export interface components {
              * @description RK4 step, s (default 0.5 ms).
              */
             physics_dt_s?: number;
+            /**
+             * @description The wrench acting on the body is what the four rotors can deliver:
+             *     the ideal and lag truths are driven by the wrench of the allocation
+             *     clipped to [0, T_max] (MODEL.md §1, "Mixing"). `false` lets them
+             *     apply the command unsaturated (theory demos); the rotor-level truth
+             *     always saturates and refuses `false`.
+             */
+            saturate?: boolean;
             /**
              * Format: double
              * @description Touching the ground faster than this is a crash, m/s.
