@@ -194,6 +194,9 @@ mod tests {
             &PlantConfig {
                 actuator: ActuatorConfig::Ideal,
                 gravity_m_s2: 0.0,
+                // The paper's analysis: the moment acts as computed. (With
+                // g = 0 the rotors' T_max, a thrust-to-weight figure, is 0.)
+                saturate: false,
                 ..Default::default()
             },
         )
@@ -246,6 +249,9 @@ mod tests {
             &PlantConfig {
                 actuator: ActuatorConfig::Ideal,
                 gravity_m_s2: 0.0,
+                // The paper's analysis: the moment acts as computed. (With
+                // g = 0 the rotors' T_max, a thrust-to-weight figure, is 0.)
+                saturate: false,
                 ..Default::default()
             },
         )
