@@ -2,8 +2,8 @@
 //! them: each configuration (one JSON object per line of the input file, a
 //! full `controller` of a run config) is flown on the rotor plant with real
 //! sensors on the triple flip, the cobra and the mixed flip, and screened on
-//! the LTV-4 and LTV-5 plants (triple flip, ideal sensors, no crash and
-//! ρ < 0.5 rad). One JSON line per configuration goes to stdout, in the
+//! the LTV-4 and LTV-5 plants (triple flip, ideal sensors, unsaturated
+//! (`plant.saturate: false`, the theory's plants), no crash and ρ < 0.5 rad). One JSON line per configuration goes to stdout, in the
 //! input's order:
 //! `{"i": .., "rho": [triple, cobra, mixed], "mean": .., "admissible": .., "ltv": [ltv4, ltv5]}`.
 //!
@@ -116,6 +116,10 @@ fn main() -> Result<(), String> {
         let v = cfg.vehicle.resolve().map_err(|e| format!("{e:?}"))?;
         cfg.plant.actuator = ActuatorConfig::default_named(p, &v).map_err(|e| format!("{e:?}"))?;
         cfg.sensors.mode = SensorMode::Ideal;
+        // The screen is the theory's: the Chapter 4–5 lag plants driven by the
+        // command unsaturated, as `observer_based_designs_fly_the_ltv_plants`
+        // flies them; the rotor plant above carries the rotor limits.
+        cfg.plant.saturate = false;
         ltv.push(cfg);
     }
     let results = std::sync::Mutex::new(vec![None; configs.len()]);

@@ -153,12 +153,12 @@ impl AdaptiveGains {
     pub fn default_for(inertia: Vec3, motor_time_constant_s: f64) -> AdaptiveGains {
         let a = 1.0 / motor_time_constant_s;
         AdaptiveGains {
-            k1: inertia.map(|j| 125.0 * j),
-            k2: inertia.map(|j| 7_200.0 * j),
+            k1: inertia.map(|j| 80.0 * j),
+            k2: inertia.map(|j| 1_800.0 * j),
             lambda_per_s: 120.0,
             q2_inv: inertia.map(|j| 100_000.0 * j),
-            // 80 s⁻¹ on b3, as for backstepping (docs/adaptive.md §6).
-            k3: [40.0, 40.0, 80.0],
+            // 80 s⁻¹ on every axis; b3's is not exercised by the grid (docs/adaptive.md §6).
+            k3: [80.0; 3],
             eta: 160.0,
             alpha: 1.0,
             beta: 10.0,

@@ -84,7 +84,8 @@ impl BacksteppingGains {
     /// end (started at K1 ∈ {200, 320, 500} J, K2 ∈ {7200, 14400, 30000} J,
     /// Q2⁻¹ ∈ {1000, 3200, 10000} J, K3 ∈ {80, 200, 400} s⁻¹; λ = 120 s⁻¹ as
     /// the linear controller's) on the rotor plant with real sensors, triple
-    /// flip, cobra and mixed flip, flip axis only: K1 = 80 J, K2 = 1800 J,
+    /// flip, cobra and mixed flip, flip axis only, ρ over the seed's window
+    /// (the maneuver): K1 = 80 J, K2 = 900 J,
     /// Q2⁻¹ = 10⁵ J, K3 = 80 s⁻¹. The nominal lag is the vehicle's motor time
     /// constant. A large Q2⁻¹ makes −B⁻¹Q2⁻¹e_ω of (4.28) the dominant rate
     /// feedback, which does not pass through the model torque τ̂; a small K1
@@ -94,7 +95,7 @@ impl BacksteppingGains {
         let a = 1.0 / motor_time_constant_s;
         BacksteppingGains {
             k1: inertia.map(|j| 80.0 * j),
-            k2: inertia.map(|j| 1_800.0 * j),
+            k2: inertia.map(|j| 900.0 * j),
             lambda_per_s: 120.0,
             q2_inv: inertia.map(|j| 100_000.0 * j),
             // K3 on b3 is not exercised by the grid (flip axis only, no flip

@@ -194,7 +194,7 @@ impl LyapunovGains {
             q2_inv: inertia.map(|j| 30_000.0 * j),
             // 80 s⁻¹ on b3, as for backstepping (docs/adaptive.md §6).
             k3: [200.0, 200.0, 80.0],
-            gamma_a: [2e3, 2e3 / 400.0, 2e3 / 250_000.0],
+            gamma_a: [6e3, 6e3 / 400.0, 6e3 / 250_000.0],
             gamma_b: [2e5, 2e5 / 400.0, 2e5 / 250_000.0],
             a_initial: a,
             b_initial: a,

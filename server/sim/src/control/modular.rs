@@ -171,7 +171,7 @@ impl ModularGains {
     pub fn default_for(inertia: Vec3, motor_time_constant_s: f64) -> ModularGains {
         let a = 1.0 / motor_time_constant_s;
         ModularGains {
-            k1: inertia.map(|j| 80.0 * j),
+            k1: inertia.map(|j| 125.0 * j),
             k2: inertia.map(|j| 1_800.0 * j),
             lambda_per_s: 120.0,
             q2_inv: inertia.map(|j| 30_000.0 * j),
