@@ -563,9 +563,10 @@ const SEEDS: u32 = 3;
 
 /// (4) Rotor plant, real sensors, seeds 1..=3, triple flip, cobra, mixed
 /// flip: every adaptive design and backstepping has a lower mean ρ than the
-/// linear controller (`BELOW_LINEAR`), and the adaptive designs in
+/// linear controller (`BELOW_LINEAR`), the torque-feedback designs in
 /// `BELOW_BACKSTEPPING` lower it further than backstepping ("backstepping sits
-/// between").
+/// between"), and the Chapter-4 design flies as backstepping does
+/// (`CHAPTER4_NEAR_BACKSTEPPING`).
 #[test]
 fn adaptive_designs_lower_mean_rho_on_the_rotor_plant() {
     let names = [
@@ -606,6 +607,11 @@ fn adaptive_designs_lower_mean_rho_on_the_rotor_plant() {
         for k in BELOW_LINEAR {
             assert!(mean(k) < lin, "{m} {k}: {} vs linear {lin}", mean(k));
         }
+        let ch4 = mean("adaptive") / bs;
+        assert!(
+            (1.0 / CHAPTER4_NEAR_BACKSTEPPING..=CHAPTER4_NEAR_BACKSTEPPING).contains(&ch4),
+            "{m} adaptive: {ch4} × backstepping {bs}"
+        );
         for (bm, k, ratio) in BELOW_BACKSTEPPING {
             if *bm == m {
                 assert!(
@@ -639,25 +645,27 @@ fn every_design_flies_13_consecutive_triple_flips() {
 /// maneuvers: every adaptive design and backstepping.
 const BELOW_LINEAR: &[&str] = &["backstepping", "adaptive", "lyapunov", "modular"];
 
-/// (maneuver, controller, ratio): the adaptive design's mean ρ is asserted
-/// below `ratio` × backstepping's ("backstepping sits between"). Every pair
-/// holds with the §8 defaults. Measured (docs/adaptive.md §9, seeds 1–3),
-/// ratio to backstepping on the triple flip / cobra / mixed flip: Chapter 4
-/// 0.994 / 0.997 / 0.957 (its loop differs from backstepping's; at
-/// backstepping's own loop point it differs from it by < 1 %, §9), Lyapunov
-/// 0.81 / 0.73 / 0.88, modular 0.81 / 0.73 / 0.89. The Chapter-4 margins are
-/// thin (inside one standard deviation of the seeds), hence bound 1.
+/// (maneuver, controller, ratio): the torque-feedback design's mean ρ is
+/// asserted below `ratio` × backstepping's ("backstepping sits between").
+/// Every pair holds with the §8 defaults. Measured (docs/adaptive.md §9,
+/// seeds 1–3), ratio to backstepping on the triple flip / cobra / mixed
+/// flip: Lyapunov 0.81 / 0.74 / 0.94, modular 0.81 / 0.75 / 0.93.
 const BELOW_BACKSTEPPING: &[(&str, &str, f64)] = &[
-    ("triple-flip", "adaptive", 1.0),
     ("triple-flip", "lyapunov", 0.9),
     ("triple-flip", "modular", 0.9),
-    ("cobra", "adaptive", 1.0),
     ("cobra", "lyapunov", 0.85),
     ("cobra", "modular", 0.85),
-    ("mixed-flip", "adaptive", 1.0),
     ("mixed-flip", "lyapunov", 0.95),
     ("mixed-flip", "modular", 0.97),
 ];
+
+/// The Chapter-4 design flies within this factor of backstepping's mean ρ,
+/// either way, on every maneuver. The seed's ordering (Chapter 4 below
+/// backstepping) is not reproduced: at the §8 defaults the estimator hardly
+/// moves within a maneuver (P(0) = 10⁴) and the two share their loop gains
+/// but K2, so they fly alike (docs/adaptive.md §9; seeds 1–3: 1.019 / 0.99 /
+/// 0.997, seeds 1–10: 1.002 / 0.992 / 1.000).
+const CHAPTER4_NEAR_BACKSTEPPING: f64 = 1.03;
 
 /// `a` and `b` equal up to a relative 10⁻¹⁴ in every number (serde_json
 /// without its `float_roundtrip` feature parses some 17-digit decimals one

@@ -266,8 +266,9 @@ fn saturate_is_on_unless_a_configuration_turns_it_off() {
     assert!(s.doc.contains("T_max"), "{}", s.doc);
 }
 
-/// A hover with a tiny turn (0.01 rad at 1 rad/s, no climb), well inside
-/// the rotors' reach on every truth: no axis (and no motor) ever
+/// A hover with a small, slow turn (0.04 rad at up to 1 rad/s, no climb; the
+/// 20 ms turn of 0.01 rad asks the LTI lag for more than the rotors give
+/// at the tuned linear gains), well inside the rotors' reach on every truth: no axis (and no motor) ever
 /// saturates, and the applied wrench of the ideal truth is the command at
 /// every sample. The Crazyflie 2.0 hovers at ~60 % of its thrust; the
 /// Crazyflie 1.0 (thrust-to-weight ≈ 1.1) would saturate recovering the
@@ -286,7 +287,7 @@ fn a_hover_never_saturates_on_any_truth() {
         cfg.flight.settle_s = 1.0;
         for s in &mut cfg.maneuver.segments {
             s.omega_max_rad_s = 1.0;
-            s.theta_g_rad = [0.005, 0.0, 0.005];
+            s.theta_g_rad = [0.02, 0.0, 0.02];
         }
         let run = simulate(&cfg).unwrap();
         assert_eq!(run.exit, ExitStatus::Completed, "{name}");

@@ -35,7 +35,7 @@ fn preset(text: &str, actuator: ActuatorConfig) -> Result<RunConfig, Box<dyn std
     cfg.plant.actuator = actuator;
     // The ideal actuator is the certificate's loop, unsaturated; the rotor
     // plant's limits are physical (it refuses `saturate: false`).
-    cfg.plant.saturate = cfg.plant.actuator != ActuatorConfig::Rotor;
+    cfg.plant.saturate = cfg.plant.actuator == ActuatorConfig::Rotor;
     cfg.sensors.mode = SensorMode::Ideal;
     cfg.flight.settle_s = 0.2;
     Ok(cfg)
