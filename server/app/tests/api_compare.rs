@@ -179,6 +179,19 @@ async fn compare_errors_name_the_field() {
             422,
             "config.vehicle",
         ),
+        // An unsaturated theory plant cannot be flown on the rotor plant.
+        (
+            {
+                let mut cfg = quick_config();
+                cfg["plant"]["actuator"] = json!({"kind": "ideal"});
+                cfg["plant"]["saturate"] = json!(false);
+                let mut b = ok(json!({"plant": "rotor"}));
+                b["config"] = cfg;
+                b
+            },
+            422,
+            "config.plant.saturate",
+        ),
     ];
     for (body, status, field) in cases {
         let a = call_json(&app, "POST", "/api/compare", &body, &[]).await;
