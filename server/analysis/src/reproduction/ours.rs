@@ -8,6 +8,7 @@ use std::collections::HashMap;
 
 use aerobat_lmi::{Grid, Method, solve_subproblem, spearman};
 use aerobat_sim::control::{ControllerConfig, LinearGains, choose, provenance};
+use aerobat_sim::vehicle::Vehicle;
 use aerobat_sim::{
     ActuatorConfig, FieldError, FieldResult, Metrics, RhoWindow, RunConfig, SensorMode, simulate,
 };
@@ -79,11 +80,9 @@ fn mean(x: impl Iterator<Item = f64>) -> f64 {
 }
 
 /// "linear (default: tuned by …)" — the controller and its gain set, short.
-fn gains_label(c: &ControllerConfig, cfg: &RunConfig) -> String {
-    match cfg.vehicle.resolve() {
-        Ok(v) => format!("{} ({} gains)", c.kind(), provenance(c, &v).0),
-        Err(_) => c.kind().to_string(),
-    }
+/// "kind (set gains)": the controller and the gain set it flies on `v`.
+fn gains_label(c: &ControllerConfig, v: &Vehicle) -> String {
+    format!("{} ({} gains)", c.kind(), provenance(c, v).0)
 }
 
 fn sim(value: f64, conditions: String) -> Ours {
@@ -106,7 +105,7 @@ fn six_flips(out: &mut HashMap<String, Ours>) -> FieldResult<()> {
         let cfg = on(preset(p)?, "ideal", SensorMode::Ideal)?;
         let v = cfg.vehicle.resolve()?;
         let c = choose("linear", &v, "controller")?;
-        label = gains_label(&c, &cfg);
+        label = gains_label(&c, &v);
         let m = fly(&cfg, &c, 1)?;
         worst = worst.max(m[0].rho_rad);
         crashes += usize::from(m[0].crashed);
@@ -145,7 +144,7 @@ fn consecutive(out: &mut HashMap<String, Ours>, runs: u32) -> FieldResult<()> {
         let crashed = ms.iter().filter(|m| m.crashed).count();
         let cond = format!(
             "preset flip3-b1 (Crazyflie 1.0) ×{FLIPS} in a row, rotor plant, real sensors, {}, seeds 1–{seeds}; {crashed}/{seeds} runs crashed",
-            gains_label(&c, &cfg)
+            gains_label(&c, &v)
         );
         out.insert(
             format!("ch2.consecutive.{kind}.flips"),
@@ -260,7 +259,7 @@ fn chapters_4_5(out: &mut HashMap<String, Ours>, runs: u32) -> FieldResult<()> {
         let mut by: HashMap<&str, (Vec<Metrics>, String)> = HashMap::new();
         for kind in ["linear", "backstepping", "adaptive", "lyapunov", "modular"] {
             let c = choose(kind, &v, "controller")?;
-            by.insert(kind, (fly(&cfg, &c, runs)?, gains_label(&c, &cfg)));
+            by.insert(kind, (fly(&cfg, &c, runs)?, gains_label(&c, &v)));
         }
         let cond = |kind: &str, what: &str| {
             format!(

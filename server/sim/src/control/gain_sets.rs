@@ -21,9 +21,18 @@ pub const DEFAULT_SET: &str = "default";
 pub const CUSTOM_SET: &str = "custom";
 const CUSTOM_SOURCE: &str = "user-supplied gains (not a catalogue set)";
 
-/// The docs/adaptive.md §8 method, as every tuned default says it.
-const TUNED_SECTION_8: &str = "tuned by the docs/adaptive.md §8 method (rotor plant, real sensors, seed 1; \
-triple flip, cobra, mixed flip; LTV-4/LTV-5 screen), on the Crazyflie 2.0 and scaled by J for other vehicles";
+/// "tuned by the docs/adaptive.md §8 method", the stages named by `$stages`
+/// (empty: all of them), and the conditions every tuned default shares.
+macro_rules! tuned_section_8 {
+    ($stages:literal) => {
+        concat!(
+            "tuned by the docs/adaptive.md §8 method",
+            $stages,
+            " (rotor plant, real sensors, seed 1; triple flip, cobra, mixed flip; LTV-4/LTV-5 screen), \
+             on the Crazyflie 2.0 and scaled by J for other vehicles"
+        )
+    };
+}
 
 /// One named set of gains of one controller kind.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -42,17 +51,9 @@ pub struct GainSet {
 /// How each kind's catalogue default was found.
 pub fn default_source(kind: &str) -> &'static str {
     match kind {
-        "linear" => {
-            "tuned by the docs/adaptive.md §8 method, stage A over K_P, K_I (units of J, every axis) and λ \
-             (rotor plant, real sensors, seed 1; triple flip, cobra, mixed flip; LTV-4/LTV-5 screen), \
-             on the Crazyflie 2.0 and scaled by J for other vehicles"
-        }
-        "geometric" => {
-            "tuned by the docs/adaptive.md §8 method, stage A over k_R, k_Ω (units of J, every axis) \
-             (rotor plant, real sensors, seed 1; triple flip, cobra, mixed flip; LTV-4/LTV-5 screen), \
-             on the Crazyflie 2.0 and scaled by J for other vehicles"
-        }
-        _ => TUNED_SECTION_8,
+        "linear" => tuned_section_8!(", stage A over K_P, K_I (units of J, every axis) and λ"),
+        "geometric" => tuned_section_8!(", stage A over k_R, k_Ω (units of J, every axis)"),
+        _ => tuned_section_8!(""),
     }
 }
 
