@@ -196,5 +196,32 @@ fn bench_controllers(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_run, bench_steps, bench_controllers);
+/// Issue target: a 5 s Bee+ position hold (take-off and hover, the default
+/// controller, motion capture and drive limits) in at most 10 ms on one core.
+fn bench_flapping(c: &mut Criterion) {
+    use aerobat_sim::flapping::{FlapperConfig, simulate_flapper};
+    let cfg: FlapperConfig = serde_json::from_value(serde_json::json!({
+        "vehicle": "beeplus",
+        "plan": {"segments": [
+            {"kind": "takeoff", "altitude_m": 0.1, "duration_s": 0.5},
+            {"kind": "hover", "duration_s": 4.5}
+        ]},
+        "seed": 1
+    }))
+    .expect("bench configuration");
+    let mut g = c.benchmark_group("flapping");
+    g.throughput(Throughput::Elements(1));
+    g.bench_function("beeplus_position_hold_5s", |b| {
+        b.iter(|| simulate_flapper(&cfg).expect("run"))
+    });
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    bench_run,
+    bench_steps,
+    bench_controllers,
+    bench_flapping
+);
 criterion_main!(benches);

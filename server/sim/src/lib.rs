@@ -23,6 +23,7 @@ pub mod catalog;
 mod config;
 pub mod control;
 mod error;
+pub mod flapping;
 pub mod maneuver;
 pub mod math;
 mod migrate;

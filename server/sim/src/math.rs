@@ -213,6 +213,53 @@ impl Quat {
         ]
     }
 
+    /// The unit quaternion of rotation matrix `m` (rows; columns are the
+    /// rotated frame's axes), by Shepperd's method: the largest of the four
+    /// squared components is taken from the diagonal, the others from the
+    /// off-diagonal sums, so no division by a small number. Scalar part ≥ 0.
+    pub fn from_matrix(m: &Mat3) -> Quat {
+        let tr = m[0][0] + m[1][1] + m[2][2];
+        let q = if tr >= m[0][0] && tr >= m[1][1] && tr >= m[2][2] {
+            let s = 2.0 * (1.0 + tr).max(0.0).sqrt();
+            [
+                0.25 * s,
+                (m[2][1] - m[1][2]) / s,
+                (m[0][2] - m[2][0]) / s,
+                (m[1][0] - m[0][1]) / s,
+            ]
+        } else if m[0][0] >= m[1][1] && m[0][0] >= m[2][2] {
+            let s = 2.0 * (1.0 + m[0][0] - m[1][1] - m[2][2]).max(0.0).sqrt();
+            [
+                (m[2][1] - m[1][2]) / s,
+                0.25 * s,
+                (m[0][1] + m[1][0]) / s,
+                (m[0][2] + m[2][0]) / s,
+            ]
+        } else if m[1][1] >= m[2][2] {
+            let s = 2.0 * (1.0 + m[1][1] - m[0][0] - m[2][2]).max(0.0).sqrt();
+            [
+                (m[0][2] - m[2][0]) / s,
+                (m[0][1] + m[1][0]) / s,
+                0.25 * s,
+                (m[1][2] + m[2][1]) / s,
+            ]
+        } else {
+            let s = 2.0 * (1.0 + m[2][2] - m[0][0] - m[1][1]).max(0.0).sqrt();
+            [
+                (m[1][0] - m[0][1]) / s,
+                (m[0][2] + m[2][0]) / s,
+                (m[1][2] + m[2][1]) / s,
+                0.25 * s,
+            ]
+        };
+        let q = Quat(q).normalized();
+        if q.0[0] < 0.0 {
+            Quat(q.0.map(|x| -x))
+        } else {
+            q
+        }
+    }
+
     /// Rotation angle in [0, π] of this unit quaternion.
     #[inline]
     pub fn angle(self) -> f64 {
@@ -224,10 +271,36 @@ impl Quat {
     pub fn euler_zyx(self) -> Vec3 {
         let [w, x, y, z] = self.0;
         let roll = (2.0 * (w * x + y * z)).atan2(1.0 - 2.0 * (x * x + y * y));
-        let sp = (2.0 * (w * y - z * x)).clamp(-1.0, 1.0);
-        let pitch = sp.asin();
-        let yaw = (2.0 * (w * z + x * y)).atan2(1.0 - 2.0 * (y * y + z * z));
-        [roll, pitch, yaw]
+        [roll, self.pitch_zyx(), self.yaw_zyx()]
+    }
+
+    /// The Z-Y-X pitch θ alone (`euler_zyx()[1]`), rad.
+    #[inline]
+    pub fn pitch_zyx(self) -> f64 {
+        let [w, x, y, z] = self.0;
+        (2.0 * (w * y - z * x)).clamp(-1.0, 1.0).asin()
+    }
+
+    /// (cos ψ, sin ψ) of the Z-Y-X yaw without the angle: the first column
+    /// of the rotation matrix projected on n1–n2 and normalised (what
+    /// `yaw_zyx` takes the atan2 of); (1, 0) when b1 is vertical.
+    #[inline]
+    pub fn heading(self) -> (f64, f64) {
+        let [w, x, y, z] = self.0;
+        let (c, s) = (1.0 - 2.0 * (y * y + z * z), 2.0 * (w * z + x * y));
+        let n = (c * c + s * s).sqrt();
+        if n > 1e-12 {
+            (c / n, s / n)
+        } else {
+            (1.0, 0.0)
+        }
+    }
+
+    /// The Z-Y-X yaw ψ alone (`euler_zyx()[2]`), rad.
+    #[inline]
+    pub fn yaw_zyx(self) -> f64 {
+        let [w, x, y, z] = self.0;
+        (2.0 * (w * z + x * y)).atan2(1.0 - 2.0 * (y * y + z * z))
     }
 
     /// Quaternion from Z-Y-X Euler angles.
@@ -282,6 +355,25 @@ mod tests {
         let b = q.rotate(v);
         for i in 0..3 {
             assert!((a[i] - b[i]).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn matrix_round_trip_in_every_branch() {
+        // Rotations near 0, near π about each axis, and a generic one.
+        for (axis, angle) in [
+            ([0.3, -0.5, 0.8], 0.2),
+            ([1.0, 0.0, 0.0], 3.1),
+            ([0.0, 1.0, 0.0], 3.0),
+            ([0.0, 0.0, 1.0], 3.0),
+            ([0.6, 0.0, -0.8], 2.0),
+        ] {
+            let n = norm(axis);
+            let q = Quat::from_axis_angle(scale(axis, 1.0 / n), angle);
+            let back = Quat::from_matrix(&q.to_matrix());
+            for i in 0..4 {
+                assert!((back.0[i] - q.0[i]).abs() < 1e-12, "{q:?} {back:?}");
+            }
         }
     }
 

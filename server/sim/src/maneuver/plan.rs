@@ -298,6 +298,16 @@ impl SubRotation {
         validate(self)?;
         Ok(scale(self.axis, 1.0 / norm(self.axis)))
     }
+
+    /// The validated unit axis and speed profile of this sub-rotation on
+    /// its own (a flapping-wing flip flies one).
+    pub fn plan_segment(&self) -> FieldResult<(Vec3, SpeedProfile)> {
+        let axis = self.validate()?;
+        Ok((
+            axis,
+            SpeedProfile::new(self.theta_g_rad, self.omega_max_rad_s),
+        ))
+    }
 }
 
 impl ManeuverPlan {

@@ -193,25 +193,7 @@ impl VehicleFile {
                 "non-empty, letters, digits, '-' and '_'",
             ));
         }
-        let doc = crate::settings::serialised(self)?;
-        for s in Self::SETTINGS {
-            let Some(q) = doc.get(s.name) else {
-                // Only the optional products of inertia may be missing.
-                continue;
-            };
-            if q["unit"].as_str() != Some(s.unit) {
-                return Err(FieldError::new(
-                    format!("{}.unit", s.name),
-                    format!("{:?}", q["unit"].as_str().unwrap_or_default()),
-                    format!("\"{}\"", s.unit),
-                ));
-            }
-            let value = Setting {
-                name: "value",
-                ..*s
-            };
-            value.check(&q["value"]).map_err(|e| e.within(s.name))?;
-        }
+        check_quantities(self, Self::SETTINGS)?;
         for (i, j) in self.inertia_diag.value.iter().enumerate() {
             if *j >= 100.0 {
                 return Err(FieldError::new(
@@ -258,7 +240,33 @@ impl VehicleFile {
     }
 }
 
-fn field_from_toml_error(msg: &str) -> String {
+/// Checks every quantity of a serialised vehicle file against `settings`:
+/// the unit it states must be exactly the setting's, the value in range.
+/// A quantity the file leaves out (an optional one) is skipped.
+pub(crate) fn check_quantities<T: Serialize>(file: &T, settings: &[Setting]) -> FieldResult<()> {
+    let doc = crate::settings::serialised(file)?;
+    for s in settings {
+        let Some(q) = doc.get(s.name) else {
+            continue;
+        };
+        if q["unit"].as_str() != Some(s.unit) {
+            return Err(FieldError::new(
+                format!("{}.unit", s.name),
+                format!("{:?}", q["unit"].as_str().unwrap_or_default()),
+                format!("\"{}\"", s.unit),
+            ));
+        }
+        let value = Setting {
+            name: "value",
+            ..*s
+        };
+        value.check(&q["value"]).map_err(|e| e.within(s.name))?;
+    }
+    Ok(())
+}
+
+/// The field a toml error message names (for [`FieldError`]s).
+pub(crate) fn field_from_toml_error(msg: &str) -> String {
     // toml's messages look like "unknown field `foo`, expected ..." or "missing field `bar`".
     if let Some(start) = msg.find('`')
         && let Some(len) = msg[start + 1..].find('`')
