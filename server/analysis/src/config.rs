@@ -22,14 +22,37 @@ pub fn parse(mut doc: Value) -> FieldResult<RunConfig> {
 /// JSON text → its [`RunConfig`] ([`parse`]); a syntax error names the line
 /// and column.
 pub fn parse_text(text: &str) -> FieldResult<RunConfig> {
-    let doc: Value = serde_json::from_str(text).map_err(|e| {
+    parse(parse_document(text)?)
+}
+
+/// True when a configuration document flies a flapping-wing robot
+/// (Chapter 6): its `vehicle` is a shipped flapping-wing id or an inline
+/// file with `wings`. Such a document is an
+/// [`aerobat_sim::flapping::FlapperConfig`], parsed by [`parse_flapper`].
+pub fn is_flapper(doc: &Value) -> bool {
+    match doc.get("vehicle") {
+        Some(Value::String(id)) => aerobat_sim::flapping::flapper_ids().contains(&id.as_str()),
+        Some(Value::Object(o)) => o.contains_key("wings"),
+        _ => false,
+    }
+}
+
+/// A flapping-wing configuration document → its
+/// [`aerobat_sim::flapping::FlapperConfig`] (not yet resolved), errors
+/// naming the field path.
+pub fn parse_flapper(doc: Value) -> FieldResult<aerobat_sim::flapping::FlapperConfig> {
+    from_value(doc)
+}
+
+/// JSON text → a document, a syntax error naming the line and column.
+pub fn parse_document(text: &str) -> FieldResult<Value> {
+    serde_json::from_str(text).map_err(|e| {
         FieldError::new(
             "(document)",
             format!("line {} column {}", e.line(), e.column()),
             format!("valid JSON: {e}"),
         )
-    })?;
-    parse(doc)
+    })
 }
 
 /// A configuration document → the resolved configuration: [`parse`], then
@@ -91,6 +114,16 @@ fn data_error(path: &str, msg: &str) -> FieldError {
             format!(
                 "a shipped vehicle id ({}) or a complete vehicle file",
                 aerobat_sim::vehicle::builtin_ids().join(", ")
+            ),
+        );
+    }
+    if msg.contains("untagged enum FlapperSpec") {
+        return FieldError::new(
+            or_document(field),
+            "(neither an id nor a flapping-wing vehicle file)",
+            format!(
+                "a shipped flapping-wing id ({}) or a complete vehicle file with wings",
+                aerobat_sim::flapping::flapper_ids().join(", ")
             ),
         );
     }

@@ -104,3 +104,94 @@ pub fn json(cfg: &RunConfig, run: &Run) -> Value {
         "warnings": run.warnings,
     })
 }
+
+/// A flapping-wing run's summary as a plain-text table.
+pub fn flapper_table(run: &aerobat_sim::flapping::FlapperRun) -> String {
+    let m = &run.metrics;
+    let cfg = &run.config;
+    let mut s = String::new();
+    s.push_str(&format!(
+        "{} — {}, controller {}, physics {} Hz, seed {} (simulation)\n",
+        if cfg.title.is_empty() {
+            "flapping-wing run"
+        } else {
+            &cfg.title
+        },
+        run.vehicle.name,
+        run.controller,
+        run.physics_rate_hz,
+        cfg.seed
+    ));
+    s.push_str(&format!("{:<44}{:>14}\n", "metric", "value"));
+    let row = |s: &mut String, k: &str, v: String| s.push_str(&format!("{k:<44}{v:>14}\n"));
+    row(&mut s, "exit", run.exit.status.clone());
+    row(&mut s, "hold window [s]", format!("{:.2}", m.hold_s));
+    for (i, axis) in ["n1", "n2", "n3 (altitude)"].iter().enumerate() {
+        row(
+            &mut s,
+            &format!("position RMS error {axis} [m]"),
+            format!("{:.4}", m.position_rms_m[i]),
+        );
+    }
+    row(
+        &mut s,
+        "position RMS error |r - r_d| [m]",
+        format!("{:.4}", m.position_rms_norm_m),
+    );
+    row(&mut s, "roll peak [deg]", format!("{:.2}", m.roll_peak_deg));
+    row(
+        &mut s,
+        "pitch peak [deg]",
+        format!("{:.2}", m.pitch_peak_deg),
+    );
+    row(&mut s, "tilt RMS [deg]", format!("{:.2}", m.tilt_rms_deg));
+    row(
+        &mut s,
+        "pitch at the flapping frequency [deg]",
+        format!("{:.2}", m.flapping_pitch_amplitude_deg),
+    );
+    row(
+        &mut s,
+        "drive saturated (any channel) [s]",
+        format!("{:.3}", m.any_saturation_s),
+    );
+    row(&mut s, "yaw drift [deg]", format!("{:.2}", m.yaw_drift_deg));
+    row(
+        &mut s,
+        "max altitude [m]",
+        format!("{:.3}", m.max_altitude_m),
+    );
+    for f in &m.flips {
+        row(
+            &mut s,
+            &format!("flip (segment {}) turned [rad]", f.segment),
+            format!("{:.3} / {:.3}", f.achieved_angle_rad, f.target_angle_rad),
+        );
+        row(&mut s, "flip recovered", f.recovered.to_string());
+    }
+    s.push_str(&format!(
+        "feasibility (estimate): {}\n",
+        run.feasibility
+            .first_failure
+            .as_deref()
+            .unwrap_or("every check passes")
+    ));
+    s.push_str(&format!("{}\n", run.exit.reason));
+    s
+}
+
+/// A flapping-wing run's summary as JSON (every figure a simulation result,
+/// the feasibility an estimate).
+pub fn flapper_json(run: &aerobat_sim::flapping::FlapperRun) -> Value {
+    json!({
+        "kind": "simulation",
+        "title": run.config.title,
+        "vehicle": run.vehicle.id,
+        "controller": run.controller,
+        "physics_rate_hz": run.physics_rate_hz,
+        "seed": run.config.seed,
+        "exit": run.exit,
+        "metrics": run.metrics,
+        "feasibility": run.feasibility,
+    })
+}

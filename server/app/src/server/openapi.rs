@@ -34,6 +34,7 @@ use super::state::AppState;
         (name = "catalogue", description = "Vehicles, shipped presets, controllers"),
         (name = "maneuvers", description = "Feasibility and reference profiles"),
         (name = "simulation", description = "Whole runs"),
+        (name = "flapping", description = "Insect-scale flapping-wing robots (Chapter 6): catalogue, presets and runs (simulations; no certificate applies)"),
         (name = "certificates", description = "Stability certificates and the bounds they imply (bounds, not simulations)"),
         (name = "live", description = "Live re-simulation (WebSocket)"),
         (name = "presets", description = "Shared presets with immutable revisions"),

@@ -93,7 +93,7 @@ fn numbers(v: &Value) -> Vec<f64> {
 }
 
 /// Splits described settings into numeric gains and other options.
-fn entry<T: Described>(
+pub(crate) fn entry<T: Described>(
     kind: &'static str,
     label: &'static str,
     role: &'static str,

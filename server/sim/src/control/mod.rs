@@ -27,6 +27,7 @@ pub use backstepping::{BacksteppingController, BacksteppingGains};
 pub use gain_sets::{
     CUSTOM_SET, DEFAULT_SET, GainSet, choose, default_source, gain_sets, provenance,
 };
+pub(crate) use gains::entry as catalog_entry;
 pub use gains::{ControllerInfo, GainSpec, controller_catalog};
 pub use geometric::{GeometricController, GeometricGains};
 pub use linear::{LinearController, LinearGains};

@@ -105,6 +105,7 @@ pub struct FlapperPlantConfig {
     pub aero_damping: bool,
     /// Constant body torque (manufacturing mis-trim), N·m.
     #[serde(default)]
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub torque_bias_nm: Vec3,
     /// Drive limits on (v_i in [0, v_max], the offset in ±v_o,max).
     #[serde(default = "d_true")]

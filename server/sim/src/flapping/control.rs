@@ -45,14 +45,19 @@ pub enum YawMode {
 #[serde(deny_unknown_fields)]
 pub struct PositionGains {
     /// K1 of (6.8), N·m (per axis).
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k1_nm: Vec3,
     /// K2 of (6.8), N·m·s/rad.
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k2_nm_s: Vec3,
     /// K_p of (6.9), N/m.
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub kp_n_m: Vec3,
     /// K_d of (6.9), N·s/m.
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub kd_n_s_m: Vec3,
     /// K_i of (6.9), N/(m·s).
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub ki_n_m_s: Vec3,
     #[serde(default = "d_yaw")]
     pub yaw: YawMode,
@@ -63,7 +68,9 @@ pub struct PositionGains {
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct AltitudeGains {
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k1_nm: Vec3,
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub k2_nm_s: Vec3,
     /// k_p of (6.16), N/m.
     pub kp_n_m: f64,

@@ -11,6 +11,7 @@
 
 mod actuation;
 mod body;
+mod catalog;
 mod config;
 mod control;
 mod feasibility;
@@ -23,6 +24,7 @@ pub use actuation::{Allocation, Drive, MAX_CHANNELS, WING_XY_SIGN, WING_YAW_SIGN
 pub use body::{
     BODY_STATE_LEN, BodyInput, FlapperBody, FlapperPlantConfig, TetherConfig, ground_contact,
 };
+pub use catalog::{FlapperCatalog, FlapperVehicleInfo, QuantityInfo, SegmentInfo, flapper_catalog};
 pub use config::{
     FLAPPER_SCHEMA_VERSION, FlapperConfig, FlapperSimSettings, FlapperSpec, MIN_STEPS_PER_FLAP,
     ResolvedFlapper,

@@ -58,6 +58,7 @@ pub struct AltitudeStep {
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct PositionStep {
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 2], min_items = 2, max_items = 2))]
     pub delta_m: [f64; 2],
     #[serde(default)]
     pub ramp_s: f64,
@@ -112,6 +113,7 @@ pub enum PlanSegment {
 pub struct FlapperPlan {
     /// Where the robot starts (n3 = 0: on the ground), m.
     #[serde(default)]
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 3], min_items = 3, max_items = 3))]
     pub start_m: Vec3,
     /// The plan's yaw ψ_d (used by the `hold` yaw mode and flips), rad.
     #[serde(default)]

@@ -114,6 +114,7 @@ pub struct FlapperMetrics {
     /// hold window (sampled at the control rate), deg.
     pub flapping_pitch_amplitude_deg: f64,
     /// Time each drive channel spent clipped, s.
+    #[cfg_attr(feature = "openapi", schema(value_type = [f64; 4], min_items = 4, max_items = 4))]
     pub saturation_s: [f64; MAX_CHANNELS],
     /// Time any channel was clipped, s.
     pub any_saturation_s: f64,
@@ -193,6 +194,46 @@ impl FlapperTelemetry {
 
     pub fn is_empty(&self) -> bool {
         self.t_s.is_empty()
+    }
+
+    /// At most `max_points` (≥ 2) samples, evenly spaced in index, the first
+    /// and the last kept: a plotting copy (metrics come from the full run).
+    pub fn downsampled(&self, max_points: usize) -> FlapperTelemetry {
+        let n = self.len();
+        if n <= max_points || max_points < 2 {
+            return self.clone();
+        }
+        let idx: Vec<usize> = (0..max_points)
+            .map(|i| (i * (n - 1) + (max_points - 1) / 2) / (max_points - 1))
+            .collect();
+        let pick = |c: &Vec<f64>| idx.iter().map(|&k| c[k]).collect::<Vec<f64>>();
+        let pick3 = |c: &[Vec<f64>; 3]| [pick(&c[0]), pick(&c[1]), pick(&c[2])];
+        let pick4 = |c: &[Vec<f64>; 4]| [pick(&c[0]), pick(&c[1]), pick(&c[2]), pick(&c[3])];
+        let pick_u8 = |c: &Vec<u8>| idx.iter().map(|&k| c[k]).collect::<Vec<u8>>();
+        FlapperTelemetry {
+            t_s: pick(&self.t_s),
+            pos_world_m: pick3(&self.pos_world_m),
+            pos_ref_m: pick3(&self.pos_ref_m),
+            pos_measured_m: pick3(&self.pos_measured_m),
+            vel_world_m_s: pick3(&self.vel_world_m_s),
+            q_world_from_body: pick4(&self.q_world_from_body),
+            euler_rad: pick3(&self.euler_rad),
+            euler_d_rad: pick3(&self.euler_d_rad),
+            omega_body_rad_s: pick3(&self.omega_body_rad_s),
+            omega_est_rad_s: pick3(&self.omega_est_rad_s),
+            thrust_cmd_n: pick(&self.thrust_cmd_n),
+            thrust_applied_n: pick(&self.thrust_applied_n),
+            torque_cmd_nm: pick3(&self.torque_cmd_nm),
+            torque_applied_nm: pick3(&self.torque_applied_nm),
+            drive_v: pick4(&self.drive_v),
+            drive_clipped: [
+                pick_u8(&self.drive_clipped[0]),
+                pick_u8(&self.drive_clipped[1]),
+                pick_u8(&self.drive_clipped[2]),
+                pick_u8(&self.drive_clipped[3]),
+            ],
+            phase: pick_u8(&self.phase),
+        }
     }
 
     /// CSV column names (units in the names), in [`FlapperTelemetry::row`] order.

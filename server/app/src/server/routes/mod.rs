@@ -4,6 +4,7 @@
 pub mod catalogue;
 pub mod certify;
 pub mod compare;
+pub mod flapping;
 pub mod maneuvers;
 pub mod presets;
 pub mod region;
@@ -26,6 +27,7 @@ pub fn router() -> OpenApiRouter<AppState> {
         .merge(maneuvers::router())
         .merge(simulate::router())
         .merge(compare::router())
+        .merge(flapping::router())
         .merge(certify::router())
         .merge(presets::router())
         .merge(region::router())
