@@ -630,3 +630,77 @@ fn serve_takes_its_configuration_from_the_environment_and_stops_on_sigterm() {
         "ANSI escape codes in a log written to a pipe: {log:?}"
     );
 }
+
+/// A flapping-wing preset (Chapter 6) flies through `aerobat simulate` with
+/// its own summary and exports; quadrotor-only flags and commands refuse it,
+/// naming why.
+#[test]
+fn simulate_flies_a_flapping_wing_preset() {
+    let dir = out_dir();
+    let csv = dir.join("bee.csv");
+    let o = aerobat()
+        .args([
+            "simulate",
+            "--preset",
+            "assets/presets/flapping/beeplus-position-hold.json",
+            "--out",
+        ])
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8(o.stdout).unwrap();
+    for key in [
+        "Bee+ (four wings)",
+        "(simulation)",
+        "position RMS error n1 [m]",
+        "pitch at the flapping frequency [deg]",
+        "feasibility (estimate)",
+        "landed",
+    ] {
+        assert!(text.contains(key), "missing {key:?} in\n{text}");
+    }
+    let table = std::fs::read_to_string(&csv).unwrap();
+    let header = table.lines().nth(1).unwrap();
+    assert!(header.starts_with("t_s,pos_n1_m,") && header.contains("drive1_v"));
+    let o = aerobat()
+        .args([
+            "simulate",
+            "--preset",
+            "assets/presets/flapping/robobee-position-hold.json",
+            "--summary",
+            "json",
+            "--vehicle",
+            "beeplus",
+            "--seed",
+            "3",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["vehicle"], "beeplus");
+    assert_eq!(v["seed"], 3);
+    assert_eq!(v["kind"], "simulation");
+    let o = aerobat()
+        .args([
+            "simulate",
+            "--preset",
+            "assets/presets/flapping/robobee-position-hold.json",
+            "--plant",
+            "ideal",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--plant"));
+    let o = aerobat()
+        .args([
+            "certify",
+            "assets/presets/flapping/robobee-position-hold.json",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("Proposition 2.5 does not apply"));
+}

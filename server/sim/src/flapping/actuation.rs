@@ -46,7 +46,7 @@ pub struct WingMap {
 
 /// A drive with the channels the limits clipped.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Allocation {
+pub struct DriveAllocation {
     /// The drive after the limits, V.
     pub drive: Drive,
     /// True where the limit clipped the channel.
@@ -133,7 +133,7 @@ impl WingMap {
     /// The drive for `u` within the limits: amplitudes in [0, v_max], the
     /// offset in ±v_o,max, each channel clipped on its own (as the drive
     /// electronics do).
-    pub fn allocate(&self, u: [f64; 4]) -> Allocation {
+    pub fn allocate(&self, u: [f64; 4]) -> DriveAllocation {
         let raw = self.unclipped(u);
         let mut drive = [0.0; MAX_CHANNELS];
         let mut clipped = [false; MAX_CHANNELS];
@@ -142,7 +142,7 @@ impl WingMap {
             drive[i] = raw[i].clamp(lo, hi);
             clipped[i] = raw[i] < lo || raw[i] > hi;
         }
-        Allocation { drive, clipped }
+        DriveAllocation { drive, clipped }
     }
 
     /// Largest s ≥ 0 such that the drive for [thrust_n, s·dir] stays within

@@ -52,7 +52,7 @@ pub struct FlapperVehicleInfo {
 /// One kind of flight-plan segment.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-pub struct SegmentInfo {
+pub struct PlanSegmentInfo {
     pub kind: &'static str,
     pub label: &'static str,
     pub settings: Vec<SettingInfo>,
@@ -65,7 +65,7 @@ pub struct FlapperCatalog {
     pub vehicles: Vec<FlapperVehicleInfo>,
     /// `plant`, `plant.tether`, `sensors`, `sim`.
     pub sections: Vec<Section>,
-    pub segments: Vec<SegmentInfo>,
+    pub segments: Vec<PlanSegmentInfo>,
     /// The flip segment's rotation (a sub-rotation of (2.6)–(2.9)).
     pub rotation: Vec<SettingInfo>,
 }
@@ -152,17 +152,17 @@ pub fn flapper_catalog() -> FlapperCatalog {
             section("sim", "Loop rates", &FlapperSimSettings::default()),
         ],
         segments: vec![
-            SegmentInfo {
+            PlanSegmentInfo {
                 kind: "takeoff",
                 label: "take-off",
                 settings: describe(&takeoff),
             },
-            SegmentInfo {
+            PlanSegmentInfo {
                 kind: "hover",
                 label: "hover",
                 settings: describe(&Hover { duration_s: 2.0 }),
             },
-            SegmentInfo {
+            PlanSegmentInfo {
                 kind: "altitude_step",
                 label: "altitude step",
                 settings: describe(&AltitudeStep {
@@ -171,7 +171,7 @@ pub fn flapper_catalog() -> FlapperCatalog {
                     hold_s: 1.5,
                 }),
             },
-            SegmentInfo {
+            PlanSegmentInfo {
                 kind: "position_step",
                 label: "position step",
                 settings: describe(&PositionStep {
@@ -180,7 +180,7 @@ pub fn flapper_catalog() -> FlapperCatalog {
                     hold_s: 1.5,
                 }),
             },
-            SegmentInfo {
+            PlanSegmentInfo {
                 kind: "land",
                 label: "landing",
                 settings: describe(&Land {
@@ -188,7 +188,7 @@ pub fn flapper_catalog() -> FlapperCatalog {
                     idle_s: 0.5,
                 }),
             },
-            SegmentInfo {
+            PlanSegmentInfo {
                 kind: "flip",
                 label: "flip attempt",
                 settings: describe(&Flip {

@@ -20,11 +20,13 @@ mod plan;
 mod run;
 mod vehicle;
 
-pub use actuation::{Allocation, Drive, MAX_CHANNELS, WING_XY_SIGN, WING_YAW_SIGN, WingMap};
+pub use actuation::{Drive, DriveAllocation, MAX_CHANNELS, WING_XY_SIGN, WING_YAW_SIGN, WingMap};
 pub use body::{
     BODY_STATE_LEN, BodyInput, FlapperBody, FlapperPlantConfig, TetherConfig, ground_contact,
 };
-pub use catalog::{FlapperCatalog, FlapperVehicleInfo, QuantityInfo, SegmentInfo, flapper_catalog};
+pub use catalog::{
+    FlapperCatalog, FlapperVehicleInfo, PlanSegmentInfo, QuantityInfo, flapper_catalog,
+};
 pub use config::{
     FLAPPER_SCHEMA_VERSION, FlapperConfig, FlapperSimSettings, FlapperSpec, MIN_STEPS_PER_FLAP,
     ResolvedFlapper,

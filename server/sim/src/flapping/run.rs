@@ -7,7 +7,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use serde::{Deserialize, Serialize};
 
-use super::actuation::{Allocation, MAX_CHANNELS, WingMap};
+use super::actuation::{DriveAllocation, MAX_CHANNELS, WingMap};
 use super::body::{BODY_STATE_LEN, BodyInput, FlapperBody, ground_contact};
 use super::config::{FlapperConfig, ResolvedFlapper};
 use super::control::{Command, FlapperController, level};
@@ -407,7 +407,7 @@ fn run(r: &ResolvedFlapper, cancel: Option<&AtomicBool>) -> Option<FlapperRun> {
     };
     let mut input = BodyInput::default();
     let mut wrench_cmd = [0.0; 4];
-    let mut alloc = Allocation {
+    let mut alloc = DriveAllocation {
         drive: [0.0; MAX_CHANNELS],
         clipped: [false; MAX_CHANNELS],
     };
@@ -491,7 +491,7 @@ fn run(r: &ResolvedFlapper, cancel: Option<&AtomicBool>) -> Option<FlapperRun> {
             alloc = if cfg.plant.saturate {
                 map.allocate(wrench_cmd)
             } else {
-                Allocation {
+                DriveAllocation {
                     drive: map.unclipped(wrench_cmd),
                     clipped: [false; MAX_CHANNELS],
                 }
@@ -743,7 +743,7 @@ fn push_sample(
     omega_est: &Vec3,
     cmd: &[f64; 4],
     input: &BodyInput,
-    alloc: &Allocation,
+    alloc: &DriveAllocation,
     phase: FlapperPhase,
 ) {
     tel.t_s.push(t);
