@@ -115,6 +115,7 @@ fn check(a: &Answer) {
 
 const ENDPOINTS: &[(&str, &str)] = &[
     ("POST", "/api/simulate"),
+    ("POST", "/api/flapping/simulate"),
     ("POST", "/api/maneuvers/check"),
     ("POST", "/api/presets"),
     ("POST", "/api/presets/import"),
@@ -198,6 +199,50 @@ fn mutated_configs_never_5xx() {
         ok > 0,
         "no mutated config was valid: the fuzzing only reached validation"
     );
+}
+
+/// A short flapping-wing configuration (the Bee+ position hold shortened
+/// to a take-off and a hover).
+fn quick_flapper() -> Value {
+    let p = format!(
+        "{}/../../assets/presets/flapping/beeplus-position-hold.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let mut c: Value = serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap();
+    c["plan"]["segments"] = json!([
+        {"kind": "takeoff", "altitude_m": 0.1, "duration_s": 0.3},
+        {"kind": "hover", "duration_s": 0.3},
+        {"kind": "flip", "rotation": {"axis": [1.0, 0.0, 0.0], "theta_g_rad": [2.0, 2.28, 2.0], "omega_max_rad_s": 40.0},
+         "climb_s": 0.1, "climb_thrust_fraction": 1.0, "flip_thrust_fraction": 0.5, "recover_s": 0.3}
+    ]);
+    c
+}
+
+static FLAPPING_OK: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+#[test]
+fn mutated_flapping_configs_never_5xx() {
+    fuzz(
+        128,
+        (any::<prop::sample::Index>(), arb_json()),
+        |app, (which, new)| {
+            Box::pin(async move {
+                let mut c = quick_flapper();
+                let mut ps = Vec::new();
+                paths(&c, Vec::new(), &mut ps);
+                let p = which.get(&ps).clone();
+                set(&mut c, &p, new);
+                let body = json!({"config": c, "max_points": 100});
+                let a = call_json(app, "POST", "/api/flapping/simulate", &body, &[]).await;
+                check(&a);
+                if a.status.as_u16() < 300 {
+                    FLAPPING_OK.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                }
+            })
+        },
+    );
+    let ok = FLAPPING_OK.load(std::sync::atomic::Ordering::Relaxed);
+    assert!(ok > 0, "no mutated flapping-wing config was valid");
 }
 
 #[test]
