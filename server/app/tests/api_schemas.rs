@@ -111,6 +111,7 @@ async fn catalogue_answers_match_their_schemas() {
         "/api/controllers",
         "/api/settings",
         "/api/presets",
+        "/api/flapping",
     ] {
         let schema = answer_schema(&doc, "get", path);
         assert!(schema.is_object(), "{path}: no 200 schema");
@@ -119,6 +120,24 @@ async fn catalogue_answers_match_their_schemas() {
         let errs = schema_errors(&schema_validator(&doc, &schema), &a.json());
         assert!(errs.is_empty(), "{path}: {errs:#?}");
     }
+}
+
+/// Every operation has its own `operationId` (client generators refuse a
+/// document that repeats one, e.g. the two `simulate` handlers).
+#[test]
+fn operation_ids_are_unique() {
+    let doc = document();
+    let mut seen = std::collections::BTreeMap::new();
+    for (path, ops) in doc["paths"].as_object().unwrap() {
+        for (method, op) in ops.as_object().unwrap() {
+            if let Some(id) = op["operationId"].as_str()
+                && let Some(prev) = seen.insert(id.to_string(), format!("{method} {path}"))
+            {
+                panic!("operationId {id} of {method} {path} is also {prev}'s");
+            }
+        }
+    }
+    assert!(seen.len() > 10, "{} operations", seen.len());
 }
 
 #[tokio::test]

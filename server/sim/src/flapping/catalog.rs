@@ -51,7 +51,8 @@ pub struct FlapperVehicleInfo {
 
 /// One kind of flight-plan segment.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+// Named apart from the quadrotor maneuver check's `SegmentInfo` in the OpenAPI document.
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema), schema(as = FlapperSegmentInfo))]
 pub struct SegmentInfo {
     pub kind: &'static str,
     pub label: &'static str,

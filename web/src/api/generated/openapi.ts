@@ -53,6 +53,40 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/flapping": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** The flapping-wing catalogue and presets. */
+        get: operations["flapping_catalogue"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/flapping/simulate": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /** Simulates a flapping-wing configuration. */
+        post: operations["flapping_simulate"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/live": {
         parameters: {
             query?: never;
@@ -700,6 +734,43 @@ export interface components {
              * @description τ_s / J_ii, rad/s².
              */
             torque_scale: number;
+        };
+        /** @description Gains of the altitude-and-attitude controller (6.15)–(6.16) with (6.8). */
+        AltitudeGains: {
+            k1_nm: [
+                number,
+                number,
+                number
+            ];
+            k2_nm_s: [
+                number,
+                number,
+                number
+            ];
+            /**
+             * Format: double
+             * @description k_d of (6.16), N·s/m.
+             */
+            kd_n_s_m: number;
+            /**
+             * Format: double
+             * @description k_i of (6.16), N/(m·s).
+             */
+            ki_n_m_s: number;
+            /**
+             * Format: double
+             * @description k_p of (6.16), N/m.
+             */
+            kp_n_m: number;
+        };
+        /** @description Change the altitude by `delta_m` over `ramp_s`, then hold for `hold_s`. */
+        AltitudeStep: {
+            /** Format: double */
+            delta_m: number;
+            /** Format: double */
+            hold_s: number;
+            /** Format: double */
+            ramp_s?: number;
         };
         /**
          * @description One constant (or modelling choice) of the optimisation that the seed does
@@ -1901,6 +1972,461 @@ export interface components {
             /** @description A `RunConfig`, as for `POST /api/simulate`. */
             config: components["schemas"]["RunConfig"];
         };
+        /** @description Validated flapping-wing vehicle, SI units. */
+        Flapper: {
+            /**
+             * @description Lever arms d1, d2, d3 of (6.4), m. For the two-winged robot d2 is the
+             *     largest fore-aft shift of the centre of lift (at the offset limit).
+             */
+            arms_m: [
+                number,
+                number,
+                number
+            ];
+            /**
+             * Format: double
+             * @description Drive amplitude limit of each wing's actuator, V.
+             */
+            drive_amplitude_max_v: number;
+            /** Format: double */
+            flapping_frequency_hz: number;
+            id: string;
+            /** @description Principal moments of inertia, kg·m². */
+            inertia_kg_m2: [
+                number,
+                number,
+                number
+            ];
+            /**
+             * Format: double
+             * @description k_f = max lift / (wings × drive limit): f_i = k_f v_i (6.4), N/V.
+             */
+            k_f_n_per_v: number;
+            /**
+             * Format: double
+             * @description k_s = k_f tan(stroke-plane inclination): f_s,i = k_s v_i (6.4), N/V.
+             */
+            k_s_n_per_v: number;
+            /** Format: double */
+            mass_kg: number;
+            /**
+             * Format: double
+             * @description Total mean lift at the drive amplitude limit, N.
+             */
+            max_lift_n: number;
+            name: string;
+            /**
+             * Format: double
+             * @description Stroke-offset (DC bias) limit of the two-winged robot's drive, V.
+             */
+            stroke_offset_max_v: number;
+            /**
+             * Format: double
+             * @description Lumped wing drag b_w, N·s/m.
+             */
+            wing_drag_n_s_per_m: number;
+            /**
+             * Format: double
+             * @description Height of the wing forces above the centre of mass, m.
+             */
+            wing_height_m: number;
+            /** Format: int32 */
+            wings: number;
+            /** Format: double */
+            wingspan_m: number;
+            /**
+             * Format: double
+             * @description Yaw damping (flapping counter-torque), N·m·s/rad.
+             */
+            yaw_damping_nm_s: number;
+        };
+        /** @description Everything a flapping-wing run can set. */
+        FlapperCatalog: {
+            /** @description The flip segment's rotation (a sub-rotation of (2.6)–(2.9)). */
+            rotation: components["schemas"]["SettingInfo"][];
+            /** @description `plant`, `plant.tether`, `sensors`, `sim`. */
+            sections: components["schemas"]["Section"][];
+            segments: components["schemas"]["FlapperSegmentInfo"][];
+            vehicles: components["schemas"]["FlapperVehicleInfo"][];
+        };
+        /** @description A complete, reproducible flapping-wing run configuration. */
+        FlapperConfig: {
+            controller?: null | components["schemas"]["FlapperControllerConfig"];
+            description?: string;
+            plan: components["schemas"]["FlapperPlan"];
+            plant?: components["schemas"]["FlapperPlantConfig"];
+            /** Format: int32 */
+            schema_version?: number;
+            /**
+             * Format: int64
+             * @description Seed of every random number in the run.
+             */
+            seed?: number;
+            sensors?: components["schemas"]["MocapConfig"];
+            sim?: components["schemas"]["FlapperSimSettings"];
+            title?: string;
+            vehicle: components["schemas"]["FlapperSpec"];
+        };
+        /** @description A flapping-wing controller as written in a configuration. */
+        FlapperControllerConfig: {
+            /** @description K1 of (6.8), N·m (per axis). */
+            k1_nm: [
+                number,
+                number,
+                number
+            ];
+            /** @description K2 of (6.8), N·m·s/rad. */
+            k2_nm_s: [
+                number,
+                number,
+                number
+            ];
+            /** @description K_d of (6.9), N·s/m. */
+            kd_n_s_m: [
+                number,
+                number,
+                number
+            ];
+            /** @description K_i of (6.9), N/(m·s). */
+            ki_n_m_s: [
+                number,
+                number,
+                number
+            ];
+            /** @enum {string} */
+            kind: "position";
+            /** @description K_p of (6.9), N/m. */
+            kp_n_m: [
+                number,
+                number,
+                number
+            ];
+            yaw?: components["schemas"]["YawMode"];
+        } | {
+            k1_nm: [
+                number,
+                number,
+                number
+            ];
+            k2_nm_s: [
+                number,
+                number,
+                number
+            ];
+            /**
+             * Format: double
+             * @description k_d of (6.16), N·s/m.
+             */
+            kd_n_s_m: number;
+            /**
+             * Format: double
+             * @description k_i of (6.16), N/(m·s).
+             */
+            ki_n_m_s: number;
+            /** @enum {string} */
+            kind: "altitude";
+            /**
+             * Format: double
+             * @description k_p of (6.16), N/m.
+             */
+            kp_n_m: number;
+        };
+        /** @description How the run ended. */
+        FlapperExit: {
+            reason: string;
+            /** @description `completed`, `landed`, `crashed` or `diverged`. */
+            status: string;
+            /** Format: double */
+            t_s: number;
+        };
+        /** @description All checks of one plan. */
+        FlapperFeasibility: {
+            checks: components["schemas"]["FeasibilityCheck"][];
+            feasible: boolean;
+            /** @description The message of the first failing check, in flight order. */
+            first_failure?: string | null;
+            /** @description Always `"estimate"`: closed-form models, not a simulation. */
+            kind: string;
+        };
+        /** @description A flapping-wing vehicle file as written (TOML or JSON). */
+        FlapperFile: {
+            actuator_mass: components["schemas"]["Quantity"];
+            drive_amplitude_max: components["schemas"]["Quantity"];
+            flapping_frequency: components["schemas"]["Quantity"];
+            id: string;
+            inertia_diag: components["schemas"]["Quantity3"];
+            mass: components["schemas"]["Quantity"];
+            max_lift: components["schemas"]["Quantity"];
+            name: string;
+            pitch_arm: components["schemas"]["Quantity"];
+            roll_arm: components["schemas"]["Quantity"];
+            stroke_offset_max: components["schemas"]["Quantity"];
+            stroke_plane_inclination: components["schemas"]["Quantity"];
+            wing_area: components["schemas"]["Quantity"];
+            wing_drag: components["schemas"]["Quantity"];
+            wing_height: components["schemas"]["Quantity"];
+            /**
+             * Format: int32
+             * @description 2 (RoboBee: left and right wing) or 4 (Bee+: X layout).
+             */
+            wings: number;
+            wingspan: components["schemas"]["Quantity"];
+            yaw_arm: components["schemas"]["Quantity"];
+            yaw_damping: components["schemas"]["Quantity"];
+        };
+        /** @description Metrics of a flapping-wing run (simulation results). */
+        FlapperMetrics: {
+            /** Format: double */
+            airborne_s: number;
+            /**
+             * Format: double
+             * @description Time any channel was clipped, s.
+             */
+            any_saturation_s: number;
+            /**
+             * Format: double
+             * @description Amplitude of the pitch component at the flapping frequency over the
+             *     hold window (sampled at the control rate), deg.
+             */
+            flapping_pitch_amplitude_deg: number;
+            flips: components["schemas"]["FlipOutcome"][];
+            /**
+             * Format: double
+             * @description Airborne time in hold phases (hover and steps), the window of the
+             *     error and attitude figures below, s.
+             */
+            hold_s: number;
+            landed: boolean;
+            /** Format: double */
+            max_altitude_m: number;
+            /** Format: double */
+            pitch_peak_deg: number;
+            /** @description Largest |r_i − r_d,i| over the hold window, m. */
+            position_max_error_m: number[];
+            /** @description RMS of r − r_d per axis over the hold window (true position), m. */
+            position_rms_m: number[];
+            /**
+             * Format: double
+             * @description RMS of |r − r_d| over the hold window, m.
+             */
+            position_rms_norm_m: number;
+            /**
+             * Format: double
+             * @description Largest |roll| and |pitch| over the hold window, deg.
+             */
+            roll_peak_deg: number;
+            /** @description Time each drive channel spent clipped, s. */
+            saturation_s: [
+                number,
+                number,
+                number,
+                number
+            ];
+            /**
+             * Format: double
+             * @description RMS tilt of b3 from n3 over the hold window, deg.
+             */
+            tilt_rms_deg: number;
+            /**
+             * Format: double
+             * @description Downward speed at the last touchdown, m/s.
+             */
+            touchdown_speed_m_s?: number | null;
+            /**
+             * Format: double
+             * @description Yaw change while airborne (unwrapped), deg.
+             */
+            yaw_drift_deg: number;
+        };
+        /**
+         * @description Flight-phase codes of the telemetry.
+         * @enum {string}
+         */
+        FlapperPhase: "takeoff" | "hover" | "altitude_step" | "position_step" | "land" | "climb" | "flip" | "recover" | "landed";
+        /** @description A flight plan. */
+        FlapperPlan: {
+            segments: components["schemas"]["PlanSegment"][];
+            /** @description Where the robot starts (n3 = 0: on the ground), m. */
+            start_m?: [
+                number,
+                number,
+                number
+            ];
+            /**
+             * Format: double
+             * @description The plan's yaw ψ_d (used by the `hold` yaw mode and flips), rad.
+             */
+            yaw_rad?: number;
+        };
+        /** @description The flapping-wing plant's settings. */
+        FlapperPlantConfig: {
+            /** @description Wing drag and yaw damping on (the seed's model (6.1)–(6.3) has none). */
+            aero_damping?: boolean;
+            /**
+             * Format: double
+             * @description Pitch oscillation amplitude of a free body at the flapping frequency, deg.
+             */
+            body_oscillation_deg?: number;
+            /** Format: double */
+            gravity_m_s2?: number;
+            /** @description Drive limits on (v_i in [0, v_max], the offset in ±v_o,max). */
+            saturate?: boolean;
+            tether?: components["schemas"]["TetherConfig"];
+            /** @description Constant body torque (manufacturing mis-trim), N·m. */
+            torque_bias_nm?: [
+                number,
+                number,
+                number
+            ];
+        };
+        /** @description One shipped flapping-wing preset. */
+        FlapperPreset: {
+            config: components["schemas"]["FlapperConfig"];
+            description: string;
+            id: string;
+            title: string;
+        };
+        /** @description The output of one flapping-wing simulation. */
+        FlapperRun: {
+            /** @description Names of the drive channels in use. */
+            channels: string[];
+            config: components["schemas"]["FlapperConfig"];
+            controller: string;
+            exit: components["schemas"]["FlapperExit"];
+            feasibility: components["schemas"]["FlapperFeasibility"];
+            /** @description Always `"simulation"`. */
+            kind: string;
+            metrics: components["schemas"]["FlapperMetrics"];
+            phases: components["schemas"]["FlapperSpan"][];
+            /**
+             * Format: double
+             * @description The physics (RK4) rate the run used, Hz.
+             */
+            physics_rate_hz: number;
+            /** Format: int32 */
+            schema_version: number;
+            telemetry: components["schemas"]["FlapperTelemetry"];
+            vehicle: components["schemas"]["Flapper"];
+        };
+        /** @description One kind of flight-plan segment. */
+        FlapperSegmentInfo: {
+            kind: string;
+            label: string;
+            settings: components["schemas"]["SettingInfo"][];
+        };
+        /** @description Loop rates of a flapping-wing run. */
+        FlapperSimSettings: {
+            /**
+             * Format: double
+             * @description Controller rate, Hz (the seed: 2 kHz); divides the physics rate.
+             */
+            control_rate_hz?: number;
+            /**
+             * Format: double
+             * @description RK4 rate, Hz: at least 20 steps per flapping cycle; 0 picks the
+             *     smallest multiple of the control rate that gives 20 (Bee+ at 100 Hz
+             *     and 2 kHz control: 2 kHz; RoboBee at 120 Hz: 4 kHz).
+             */
+            physics_rate_hz?: number;
+            /**
+             * Format: double
+             * @description Telemetry rate, Hz; divides the physics rate.
+             */
+            telemetry_rate_hz?: number;
+        };
+        /** @description Body of `POST /api/flapping/simulate`. */
+        FlapperSimulateRequest: {
+            /** @description A `FlapperConfig`. */
+            config: components["schemas"]["FlapperConfig"];
+            /**
+             * @description Downsample the telemetry to at most this many samples (2 to the
+             *     server's limit); the metrics come from the full-rate run.
+             */
+            max_points?: number | null;
+        };
+        /** @description The answer: the run, with the full telemetry's length when downsampled. */
+        FlapperSimulateResponse: components["schemas"]["FlapperRun"] & {
+            /**
+             * @description Samples of the full-rate telemetry (more than `telemetry.t_s` when
+             *     `max_points` downsampled it).
+             */
+            telemetry_samples: number;
+        };
+        /** @description A phase span. */
+        FlapperSpan: {
+            /** Format: double */
+            end_s: number;
+            label: string;
+            phase: components["schemas"]["FlapperPhase"];
+            /** Format: double */
+            start_s: number;
+        };
+        /** @description A flapping-wing robot by shipped id or written out in full. */
+        FlapperSpec: string | components["schemas"]["FlapperFile"];
+        /**
+         * @description Time series at the telemetry rate, column-oriented (all of one length).
+         *     Zero-order hold: the state at t_s, the inputs held over the next step.
+         */
+        FlapperTelemetry: {
+            /** @description 1 where the drive limit clipped the channel. */
+            drive_clipped: number[][];
+            /** @description Drive of each channel ([`FlapperRun::channels`]), V. */
+            drive_v: number[][];
+            /** @description Z-Y-X Euler angles of the desired attitude q_d, rad. */
+            euler_d_rad: number[][];
+            /** @description Z-Y-X Euler angles [roll, pitch, yaw] of the true attitude, rad. */
+            euler_rad: number[][];
+            /** @description True ω in B, rad/s. */
+            omega_body_rad_s: number[][];
+            /** @description ω̂ from the filter (6.14), rad/s. */
+            omega_est_rad_s: number[][];
+            /** @description [`FlapperPhase::code`]. */
+            phase: number[];
+            /** @description Position as the motion capture gave it to the controller, m. */
+            pos_measured_m: number[][];
+            /** @description Reference r_d of (6.9), m. */
+            pos_ref_m: number[][];
+            /** @description True position in N, m. */
+            pos_world_m: number[][];
+            /** @description Attitude quaternion (body to world), scalar first. */
+            q_world_from_body: number[][];
+            t_s: number[];
+            thrust_applied_n: number[];
+            thrust_cmd_n: number[];
+            torque_applied_nm: number[][];
+            torque_cmd_nm: number[][];
+            vel_world_m_s: number[][];
+        };
+        /** @description One shipped robot. */
+        FlapperVehicleInfo: {
+            /** @description Names of the drive channels (telemetry `drive_v` order). */
+            channels: string[];
+            /** @description The controllers with their defaults for this robot. */
+            controllers: components["schemas"]["ControllerInfo"][];
+            id: string;
+            /**
+             * Format: double
+             * @description Derived constants: k_f and k_s of (6.4), N/V; weight, N; most lift
+             *     over weight; physics rate the defaults use, Hz.
+             */
+            k_f_n_per_v: number;
+            /** Format: double */
+            k_s_n_per_v: number;
+            /** Format: double */
+            lift_to_weight: number;
+            name: string;
+            quantities: components["schemas"]["QuantityInfo"][];
+            /** Format: double */
+            weight_n: number;
+            /** Format: int32 */
+            wings: number;
+        };
+        /** @description The answer of `GET /api/flapping`. */
+        FlappingCatalogue: components["schemas"]["FlapperCatalog"] & {
+            /** @description Why no certificate is offered for these controllers. */
+            certificate: string;
+            presets: components["schemas"]["FlapperPreset"][];
+        };
         /** @description The phase schedule (MODEL.md §2.4). */
         FlightPlan: {
             /**
@@ -1938,6 +2464,46 @@ export interface components {
              * @description Hover altitude at the start, and the altitude DR-2 returns to, m.
              */
             start_altitude_m?: number;
+        };
+        /**
+         * @description A flip attempt: climb with a set thrust (level attitude), rotate by the
+         *     speed profile with a set thrust, then recover to the point held before.
+         */
+        Flip: {
+            /** Format: double */
+            climb_s: number;
+            /** Format: double */
+            climb_thrust_fraction: number;
+            /** Format: double */
+            flip_thrust_fraction: number;
+            /** Format: double */
+            recover_s: number;
+            rotation: components["schemas"]["SubRotation"];
+        };
+        /** @description One flip attempt's outcome. */
+        FlipOutcome: {
+            /**
+             * Format: double
+             * @description ∫ ω·a_f dt over the rotation, rad.
+             */
+            achieved_angle_rad: number;
+            /**
+             * Format: double
+             * @description Lowest altitude from the climb to the end of the recovery, m.
+             */
+            lowest_altitude_m: number;
+            /**
+             * @description Airborne at the end of the recovery, within 5 cm of the held point and
+             *     tilted less than 15°.
+             */
+            recovered: boolean;
+            /** @description Plan segment of the flip. */
+            segment: number;
+            /**
+             * Format: double
+             * @description The profile's total angle, rad.
+             */
+            target_angle_rad: number;
         };
         /** @description Body of `POST /api/presets/{id}/fork`. */
         ForkBody: {
@@ -2090,6 +2656,11 @@ export interface components {
             status: string;
             version: string;
         };
+        /** @description Hold the current point. */
+        Hover: {
+            /** Format: double */
+            duration_s: number;
+        };
         /** @description Result of a hull check. */
         HullCheck: {
             /**
@@ -2156,6 +2727,16 @@ export interface components {
          * @enum {string}
          */
         JobStatus: "queued" | "running" | "done" | "cancelled" | "failed";
+        /** @description Descend to the ground over `duration_s`; the wings stop at touchdown. */
+        Land: {
+            /** Format: double */
+            duration_s: number;
+            /**
+             * Format: double
+             * @description Time after the descent for the robot to settle, s.
+             */
+            idle_s?: number;
+        };
         /** @description Which parts of the scene to draw. All on by default. */
         Layers: {
             /**
@@ -2587,6 +3168,41 @@ export interface components {
              */
             rho_window?: components["schemas"]["RhoWindow"];
         };
+        /** @description Motion-capture and estimation settings. */
+        MocapConfig: {
+            /**
+             * Format: double
+             * @description Attitude noise per sample and axis (small rotation), rad.
+             */
+            attitude_noise_rad?: number;
+            /** @description Perfect sensing: the true pose and rates, no latency (analysis runs). */
+            ideal?: boolean;
+            /**
+             * Format: double
+             * @description From the pose to the controller's sample, s.
+             */
+            latency_s?: number;
+            /**
+             * Format: double
+             * @description μ of the angular-velocity filter (6.14), rad/s.
+             */
+            mu_rad_s?: number;
+            /**
+             * Format: double
+             * @description μ of the velocity filter (the same form on the position), rad/s.
+             */
+            mu_velocity_rad_s?: number;
+            /**
+             * Format: double
+             * @description Position noise per sample and axis, m.
+             */
+            position_noise_m?: number;
+            /**
+             * Format: double
+             * @description Sample rate of the motion capture, Hz.
+             */
+            rate_hz?: number;
+        };
         /** @description Gains of (5.36), the filters and the RLS. */
         ModularGains: {
             /** Format: double */
@@ -2762,6 +3378,62 @@ export interface components {
             /** Format: double */
             start_s: number;
         };
+        /** @description One segment of a plan. */
+        PlanSegment: {
+            /** Format: double */
+            altitude_m: number;
+            /** Format: double */
+            duration_s: number;
+            /** @enum {string} */
+            kind: "takeoff";
+        } | {
+            /** Format: double */
+            duration_s: number;
+            /** @enum {string} */
+            kind: "hover";
+        } | {
+            /** Format: double */
+            delta_m: number;
+            /** Format: double */
+            hold_s: number;
+            /** @enum {string} */
+            kind: "altitude_step";
+            /** Format: double */
+            ramp_s?: number;
+        } | {
+            delta_m: [
+                number,
+                number
+            ];
+            /** Format: double */
+            hold_s: number;
+            /** @enum {string} */
+            kind: "position_step";
+            /** Format: double */
+            ramp_s?: number;
+        } | {
+            /** Format: double */
+            duration_s: number;
+            /**
+             * Format: double
+             * @description Time after the descent for the robot to settle, s.
+             */
+            idle_s?: number;
+            /** @enum {string} */
+            kind: "land";
+        } | {
+            /** Format: double */
+            climb_s: number;
+            /** Format: double */
+            climb_thrust_fraction: number;
+            /** Format: double */
+            flip_thrust_fraction: number;
+            /** @enum {string} */
+            kind: "flip";
+            /** Format: double */
+            recover_s: number;
+            rotation: components["schemas"]["SubRotation"];
+        };
         /** @description The vehicle and maneuver a sweep is for. */
         Plant: {
             /** @description Body-fixed flip axis (normalised here). */
@@ -2910,6 +3582,51 @@ export interface components {
          * @enum {string}
          */
         PointStatus: "optimal" | "screened" | "infeasible" | "not_verified" | "solver_failed";
+        /** @description Gains of the attitude law (6.8) shared by both controllers. */
+        PositionGains: {
+            /** @description K1 of (6.8), N·m (per axis). */
+            k1_nm: [
+                number,
+                number,
+                number
+            ];
+            /** @description K2 of (6.8), N·m·s/rad. */
+            k2_nm_s: [
+                number,
+                number,
+                number
+            ];
+            /** @description K_d of (6.9), N·s/m. */
+            kd_n_s_m: [
+                number,
+                number,
+                number
+            ];
+            /** @description K_i of (6.9), N/(m·s). */
+            ki_n_m_s: [
+                number,
+                number,
+                number
+            ];
+            /** @description K_p of (6.9), N/m. */
+            kp_n_m: [
+                number,
+                number,
+                number
+            ];
+            yaw?: components["schemas"]["YawMode"];
+        };
+        /** @description Move in the n1–n2 plane by `delta_m` over `ramp_s`, then hold for `hold_s`. */
+        PositionStep: {
+            delta_m: [
+                number,
+                number
+            ];
+            /** Format: double */
+            hold_s: number;
+            /** Format: double */
+            ramp_s?: number;
+        };
         /** @description A preset at one revision. */
         Preset: {
             /** @description The `RunConfig`, migrated to the current schema. */
@@ -3009,6 +3726,14 @@ export interface components {
                 number,
                 number
             ];
+        };
+        /** @description One quantity of a vehicle file, with its value and source. */
+        QuantityInfo: components["schemas"]["SettingInfo"] & {
+            /**
+             * @description Where the value comes from (the seed, a cited paper, "estimate",
+             *     "assumed").
+             */
+            source: string;
         };
         /**
          * @description Spearman's rank correlation between `rho_bound_rad` and one ρ_sim column
@@ -4006,6 +4731,13 @@ export interface components {
             status: components["schemas"]["JobStatus"];
             summary?: null | components["schemas"]["SweepSummary"];
         };
+        /** @description Rise from the ground (or the current point) to an altitude. */
+        Takeoff: {
+            /** Format: double */
+            altitude_m: number;
+            /** Format: double */
+            duration_s: number;
+        };
         /**
          * @description Time series sampled at the telemetry rate, column-oriented: every vector
          *     has the same length (`t_s.len()`). Frames: `_world` is the inertial frame
@@ -4052,6 +4784,23 @@ export interface components {
             torque_cmd_body_nm: number[][];
             /** @description Velocity of the centre of mass in N, m/s. */
             vel_world_m_s: number[][];
+        };
+        /**
+         * @description The optional tether of the seed's experiments (Fig. 6.8: "the cable
+         *     tethered to the robot provides the power and control signals").
+         */
+        TetherConfig: {
+            enabled?: boolean;
+            /**
+             * Format: double
+             * @description Lateral stiffness towards the anchor, N/m.
+             */
+            lateral_stiffness_n_m?: number;
+            /**
+             * Format: double
+             * @description Mass per length of the cable, kg/m.
+             */
+            mass_per_length_kg_m?: number;
         };
         /** @description How the truth differs from the nominal vehicle. */
         TruthConfig: {
@@ -4230,6 +4979,11 @@ export interface components {
              */
             omega_rad_s: number;
         };
+        /**
+         * @description How the desired yaw ψ_d is chosen.
+         * @enum {string}
+         */
+        YawMode: "measured" | "hold";
     };
     responses: never;
     parameters: never;
@@ -4382,6 +5136,82 @@ export interface operations {
                 };
             };
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+        };
+    };
+    flapping_catalogue: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Robots, settings, controllers, plan segments and presets */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["FlappingCatalogue"];
+                };
+            };
+        };
+    };
+    flapping_simulate: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["FlapperSimulateRequest"];
+            };
+        };
+        responses: {
+            /** @description The `FlapperRun` */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["FlapperSimulateResponse"];
+                };
+            };
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorBody"];
+                };
+            };
+            429: {
                 headers: {
                     [name: string]: unknown;
                 };

@@ -89,7 +89,7 @@ struct FlappingCatalogue {
 pub const NO_CERTIFICATE: &str = "Proposition 2.5 does not apply: its certificate is for the quadrotor's linear aerobatic controller (2.12); the Chapter 6 attitude and position controllers have no stability certificate in the seed";
 
 /// The flapping-wing catalogue and presets.
-#[utoipa::path(get, path = "/api/flapping", tag = "flapping",
+#[utoipa::path(get, path = "/api/flapping", operation_id = "flapping_catalogue", tag = "flapping",
     responses((status = 200, description = "Robots, settings, controllers, plan segments and presets", body = FlappingCatalogue)))]
 pub async fn catalogue() -> impl IntoResponse {
     axum::Json(FlappingCatalogue {
@@ -122,7 +122,7 @@ struct FlapperSimulateResponse<'a> {
 }
 
 /// Simulates a flapping-wing configuration.
-#[utoipa::path(post, path = "/api/flapping/simulate", tag = "flapping", request_body = FlapperSimulateRequest,
+#[utoipa::path(post, path = "/api/flapping/simulate", operation_id = "flapping_simulate", tag = "flapping", request_body = FlapperSimulateRequest,
     responses((status = 200, description = "The `FlapperRun`", body = FlapperSimulateResponse),
               (status = 400, body = ErrorBody), (status = 413, body = ErrorBody),
               (status = 422, body = ErrorBody), (status = 429, body = ErrorBody)))]
