@@ -178,7 +178,8 @@ export function alignTables(tables: Table[]): Aligned {
 }
 
 export interface Band {
-  phase: PhaseName;
+  /** A phase name (the quadrotor's `PhaseName`, or a flapping-wing run's phase). */
+  phase: string;
   label: string;
   start: number;
   end: number;
