@@ -8,6 +8,7 @@ import { ChartGroup } from './plots/chart';
 import { jsonEqual } from './state/patch';
 import { postCertify, type CertifyReport } from './api/certify';
 import { CertifyClient, initialFromRun, type BoundsFrom } from './state/certify';
+import type { FlapperVehicleInfo } from './api/flapping';
 
 type Handler<T> = (v: T) => void;
 
@@ -71,6 +72,8 @@ export class App {
   /** GET /api/settings for the configuration's vehicle (null until it has answered). */
   settings: SettingsCatalog | null = null;
   vehicles: VehicleInfo[] = [];
+  /** The flapping-wing robots of GET /api/flapping (the vehicle field offers them; they open the flapping-wing view). */
+  flappers: FlapperVehicleInfo[] = [];
   library: LibraryPreset[] = [];
   /** The saved preset the editor was loaded from (for fork and the permalink). */
   preset: { id: string; revision: number; title: string; description: string } | null = null;

@@ -19,6 +19,8 @@ import { SweepPanel } from './views/sweep';
 import { RegionPanel } from './views/region';
 import { ReproducePanel } from './views/reproduce';
 import { delayedBusy } from './ui/busy';
+import { bootFlapping } from './views/flapping';
+import { flappingApi } from './api/flapping';
 
 declare global {
   interface Window {
@@ -41,9 +43,15 @@ async function boot(): Promise<void> {
   const root = document.getElementById('app')!;
   root.replaceChildren(h('p.loading', { role: 'status' }, 'Loading the preset library…'));
   const route = parseRoute(location.pathname);
-  let library, vehicles;
+  if (route.kind === 'flapping') {
+    await bootFlapping(root, route, prefersDark());
+    document.documentElement.dataset.theme = prefersDark() ? 'dark' : 'light';
+    return;
+  }
+  let library, vehicles, flapping;
   try {
-    [library, vehicles] = await Promise.all([api.library(), api.vehicles()]);
+    // The flapping-wing robots join the vehicle field's choices (it opens their view); without them the editor still works.
+    [library, vehicles, flapping] = await Promise.all([api.library(), api.vehicles(), flappingApi.catalogue().catch(() => null)]);
   } catch (e) {
     fatal(root, `The server did not answer: ${toApiError(e).message}`);
     return;
@@ -68,9 +76,13 @@ async function boot(): Promise<void> {
     fatal(root, 'The preset library is empty.');
     return;
   }
+  // `/?vehicle=<id>` (the flapping-wing view's vehicle picker): the default preset on that quadrotor.
+  const askedVehicle = new URLSearchParams(location.search).get('vehicle');
+  if (route.kind === 'home' && askedVehicle && vehicles.some((v) => v.id === askedVehicle)) initial = { ...initial, vehicle: askedVehicle };
   const app = new App(initial, prefersDark());
   app.library = library;
   app.vehicles = vehicles;
+  app.flappers = flapping?.vehicles ?? [];
   app.preset = preset;
   document.documentElement.dataset.theme = app.dark ? 'dark' : 'light';
 

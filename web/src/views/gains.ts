@@ -8,6 +8,8 @@ import type { ControllerInfo, GainSpec, Json, JsonObject, RunConfig, Setting, Se
 import { flagField, numberField, selectField } from '../ui/fields';
 import { h, nextId } from '../ui/dom';
 import { Panel } from './panel';
+import { parseChoice } from '../state/flapping';
+import { routePath } from '../state/codec';
 import { CertBadge } from './certbadge';
 import {
   AXIS,
@@ -275,7 +277,10 @@ export class GainsPanel extends Panel {
     const cat = this.app.settings;
     if (!cat) return h('p.hint', {}, 'Loading the settings catalogue…');
     const vid = typeof c.vehicle === 'string' ? c.vehicle : 'inline';
-    const vehicles = this.app.vehicles.map((v) => ({ value: v.id, label: v.name }));
+    const vehicles = [
+      ...this.app.vehicles.map((v) => ({ value: v.id, label: v.name })),
+      ...this.app.flappers.map((v) => ({ value: `flapping:${v.id}`, label: `${v.name} (flapping-wing robot: opens its view)` })),
+    ];
     if (vid === 'inline') vehicles.push({ value: 'inline', label: '(inline vehicle file)' });
     const kind = actuatorKind(c, cat);
     const kindSetting = actuatorSetting(cat);
@@ -324,7 +329,9 @@ export class GainsPanel extends Panel {
         { 'data-section': 'plant' },
         h('legend', {}, `Vehicle and ${this.sectionLabel(cat, 'plant').toLowerCase()}`),
         selectField('vehicle', 'vehicle', vehicles, vid, (v) => {
-          if (v !== 'inline') this.app.store.update((d) => (d.vehicle = v), { label: 'vehicle' });
+          const flapper = parseChoice(v);
+          if (flapper?.family === 'flapping') location.assign(routePath({ kind: 'flapping', robot: flapper.id }));
+          else if (v !== 'inline') this.app.store.update((d) => (d.vehicle = v), { label: 'vehicle' });
         }),
         actuator,
         params.length ? h('div.actuator-params', { 'data-actuator': kind, title: info?.doc ?? null }, params) : null,
