@@ -1071,6 +1071,120 @@ const scenarios = [
       await second.ctx.close();
     },
   },
+  {
+    name: 'flapping-wing robots: pick Bee+, position hold, plots, 3D robot, a gain edit re-runs, a bad value names its field',
+    async fn({ browser, url }) {
+      const { ctx, page, problems, noise } = await open(browser, url);
+      // The quadrotor editor's vehicle field offers the flapping-wing robots of GET /api/flapping.
+      const cat = await (await fetch(`${url}/api/flapping`)).json();
+      const vehicles = await (await fetch(`${url}/api/vehicles`)).json();
+      const field = page.locator('select[data-field="vehicle"]').first();
+      const offered = await field.evaluate((el) => [...(/** @type {HTMLSelectElement} */ (el)).options].map((o) => o.value));
+      for (const v of cat.vehicles) assert(offered.includes(`flapping:${v.id}`), `vehicle field offers ${v.id} (${offered.join(',')})`);
+      await field.selectOption('flapping:beeplus');
+      await page.waitForURL(/\/flapping\/robot\/beeplus$/, { timeout: 15000 });
+      const waitRun = (/** @type {number} */ n) => page.waitForFunction((k) => (window.aerobatFlapping?.runs ?? 0) > k, n, { timeout: 30000 });
+      await waitRun(0);
+      // The flapping-wing view's own picker: every quadrotor and both robots.
+      const pick = await page.locator('.picker select option').evaluateAll((os) => os.map((o) => /** @type {HTMLOptionElement} */ (o).value));
+      assert(pick.length === vehicles.length + cat.vehicles.length, `picker lists ${pick.length} vehicles (${pick.join(',')})`);
+      assert(pick.includes('flapping:robobee') && pick.includes('flapping:beeplus'), 'picker offers RoboBee and Bee+');
+      const presetButtons = await page.locator('#flap-presets button[data-preset]').count();
+      assert(presetButtons === cat.presets.length, `${presetButtons} presets listed of ${cat.presets.length}`);
+      // Position hold.
+      let runs = await page.evaluate(() => window.aerobatFlapping?.runs ?? 0);
+      await page.click('#flap-presets button[data-preset="beeplus-position-hold"]');
+      await page.waitForFunction(() => window.aerobatFlapping?.run?.config.title === 'Bee+: position control', null, { timeout: 30000 });
+      assert(new URL(page.url()).pathname === '/flapping/beeplus-position-hold', `shareable URL (${page.url()})`);
+      await page.waitForFunction(() => document.querySelectorAll('#flap-plots .uplot').length >= 6, null, { timeout: 10000 });
+      const legends = await page.locator('[data-plot="drive"] .u-legend .u-series').allTextContents();
+      for (const ch of ['wing 1', 'wing 2', 'wing 3', 'wing 4']) assert(legends.some((l) => l.includes(ch)), `drive plot names ${ch} (${legends.join('|')})`);
+      const posLegend = (await page.locator('[data-plot="pos_n1"] .u-legend').textContent()) ?? '';
+      assert(/reference/.test(posLegend), `n1 plot shows its reference (${posLegend})`);
+      const drawn = await page.evaluate(() => {
+        const r = window.aerobatFlapping?.run;
+        return r ? { n: r.telemetry.t_s.length, total: r.telemetry_samples } : null;
+      });
+      assert(drawn !== null && drawn.n > 100 && drawn.n <= 2000 && drawn.total >= drawn.n, `telemetry downsampled by max_points (${JSON.stringify(drawn)})`);
+      // Labels: simulation, estimate (closed-form), the certificate sentence.
+      assert(/simulation/.test((await page.locator('#flap-metrics caption').textContent()) ?? ''), 'metrics labelled simulation');
+      assert(/estimate \(closed-form\)/.test((await page.locator('#flap-feasibility caption').textContent()) ?? ''), 'feasibility labelled estimate (closed-form)');
+      const certText = (await page.locator('#flap-cert').textContent()) ?? '';
+      assert(certText.includes(cat.certificate), `certificate area shows the API's sentence (${certText})`);
+      const rms = (await page.locator('tr[data-metric="rms_norm"] td.num').textContent()) ?? '';
+      const expected = await page.evaluate(() => (window.aerobatFlapping?.run?.metrics.position_rms_norm_m ?? NaN) * 1e3);
+      assert(Math.abs(Number(rms) - expected) <= 1e-3 * Math.abs(expected) + 1e-9, `RMS error shown from the run (${rms} vs ${expected})`);
+      // Quantities with units and sources; assumptions and estimates tagged.
+      const assumed = await page.locator('#flap-quantities tr[data-source="assumed"] .tag').count();
+      const estimate = await page.locator('#flap-quantities tr[data-source="estimate"] .tag').count();
+      assert(assumed > 0 && estimate > 0, `assumed (${assumed}) and estimated (${estimate}) quantities tagged`);
+      const massUnit = await page.locator('#flap-quantities tr[data-quantity="mass"] td').nth(1).textContent();
+      assert(massUnit === 'kg', `mass unit from the catalogue (${massUnit})`);
+      // 3D: the four-winged robot, the canvas not blank, the scale stated.
+      await page.waitForSelector('#flap-3d canvas', { timeout: 15000 });
+      await page.locator('#flap-3d').scrollIntoViewIfNeeded();
+      await page.waitForTimeout(300);
+      const three = await page.evaluate(() => {
+        const c = /** @type {HTMLCanvasElement} */ (document.querySelector('#flap-3d canvas'));
+        const off = document.createElement('canvas');
+        off.width = c.width;
+        off.height = c.height;
+        const g = /** @type {CanvasRenderingContext2D} */ (off.getContext('2d'));
+        g.drawImage(c, 0, 0);
+        const d = g.getImageData(0, 0, off.width, off.height).data;
+        const seen = new Set();
+        let changed = 0;
+        for (let i = 0; i < d.length; i += 4) {
+          seen.add(`${d[i] >> 4},${d[i + 1] >> 4},${d[i + 2] >> 4}`);
+          if (Math.abs(d[i] - d[0]) + Math.abs(d[i + 1] - d[1]) + Math.abs(d[i + 2] - d[2]) > 30) changed++;
+        }
+        return { colours: seen.size, changed, w: c.width, h: c.height };
+      });
+      assert(three.w > 100 && three.colours > 4 && three.changed > 200, `3D canvas drawn (${JSON.stringify(three)})`);
+      const scaleNote = (await page.locator('#flap-3d-scale').textContent()) ?? '';
+      assert(/drawn \d+(\.\d+)?× its size/.test(scaleNote), `3D scale stated (${scaleNote})`);
+      await golden(page, 'flapping-canvas-3d', page.locator('#flap-3d'));
+      // A gain edit re-runs.
+      const before = await page.evaluate(() => JSON.stringify(window.aerobatFlapping?.run?.metrics));
+      runs = await page.evaluate(() => window.aerobatFlapping?.runs ?? 0);
+      const kp = page.locator('input[data-field="controller.kp_n_m[0]"]');
+      const kp0 = Number(await kp.inputValue());
+      await kp.fill(String(Number((kp0 * 3).toPrecision(4))));
+      await kp.dispatchEvent('change');
+      await waitRun(runs);
+      await page.waitForFunction((b) => JSON.stringify(window.aerobatFlapping?.run?.metrics) !== b, before, { timeout: 30000 });
+      const sent = await page.evaluate(() => window.aerobatFlapping?.run?.config.controller);
+      assert(Math.abs(Number(/** @type {any} */ (sent)?.kp_n_m?.[0]) - kp0 * 3) <= 1e-3 * kp0 * 3, `the re-run flew the edited K_p (${JSON.stringify(sent)})`);
+      // A bad value: the server's message at the field, then fixed.
+      const dur = page.locator('input[data-field="plan.segments[1].duration_s"]');
+      const dur0 = await dur.inputValue();
+      await dur.fill('-1');
+      await dur.dispatchEvent('change');
+      await page.waitForSelector('#flap-error:not([hidden])', { timeout: 15000 });
+      const banner = (await page.locator('#flap-error').textContent()) ?? '';
+      assert(banner.includes('plan.segments[1].duration_s'), `banner names the field (${banner})`);
+      const invalid = await dur.getAttribute('aria-invalid');
+      const fieldMsg = await dur.evaluate((el) => el.closest('.field')?.querySelector('output.err')?.textContent ?? '');
+      assert(invalid === 'true' && (fieldMsg ?? '').length > 0, `field marked invalid with the message (${invalid}, ${fieldMsg})`);
+      runs = await page.evaluate(() => window.aerobatFlapping?.runs ?? 0);
+      await dur.fill(dur0);
+      await dur.dispatchEvent('change');
+      await waitRun(runs);
+      assert(await page.locator('#flap-error').isHidden(), 'banner cleared after the fix');
+      assert((await dur.getAttribute('aria-invalid')) === null, 'field error cleared');
+      // Chromium logs the refused request (HTTP 422) on the console: expected here, once; anything else is a problem.
+      const refused = problems.filter((m) => /status of 422/.test(m));
+      assert(refused.length === 1, `one refused request logged (${refused.length})`);
+      problems.splice(problems.indexOf(refused[0]), 1);
+      // The link reloads the same preset.
+      await page.reload();
+      await page.waitForFunction(() => window.aerobatFlapping?.run?.config.title === 'Bee+: position control', null, { timeout: 30000 });
+      figures.push(`flapping-wing view: Bee+ position hold, ${drawn.n} of ${drawn.total} telemetry samples drawn; 3D canvas ${three.colours} colour bins`);
+      assert(problems.length === 0, `console: ${problems.join(' | ')}`);
+      if (noise.length) figures.push(`console: ${noise.length} Chromium GPU read-back notices ignored in the flapping-wing test`);
+      await ctx.close();
+    },
+  },
 ];
 
 /** Live re-simulations per second the socket sustains for the triple flip without a browser (one in flight). */
