@@ -215,8 +215,10 @@ describe('plots', () => {
   it('plots positions in mm and angles in degrees against their references', () => {
     const plots = flapperPlots(run);
     const n2 = plots.find((p) => p.id === 'pos_n2')!;
-    expect(n2.series.map((s) => s.label)).toEqual(['n2 (true)', 'n2 reference', 'n2 measured']);
-    expect(n2.data[1]![2]).toBeCloseTo((0.2 + 1) * 1e3);
+    expect(n2.series.map((s) => s.label)).toEqual(['n2 measured', 'n2 (true)', 'n2 reference']);
+    // The fixture's columns are t + component index: measured, true and reference are the same numbers here.
+    expect(n2.data[2]![2]).toBeCloseTo((0.2 + 1) * 1e3);
+    expect(n2.data[1]).toEqual(n2.data[2]);
     const e = plots.find((p) => p.id === 'euler')!;
     expect(e.series.map((s) => s.label)).toEqual(['roll', 'roll desired', 'pitch', 'pitch desired', 'yaw', 'yaw desired']);
     expect(e.data[3]![1]).toBeCloseTo(((0.1 + 1) * 180) / Math.PI);

@@ -222,9 +222,12 @@ export function moveSegment(c: FlapperConfig, i: number, d: number): void {
 
 const DEG = 180 / Math.PI;
 
+/** Colour index of a measured (motion-capture) series: the palette's translucent grey. */
+export const MEASURED = 4;
+
 export interface FlapSeries {
   label: string;
-  /** Index into the palette's series colours (0, 1, 2… per line; -1: the reference, dashed). */
+  /** Index into the palette's series colours (0…3 per line; -1: the reference; MEASURED: a measurement). */
   color: number;
   dash?: boolean;
 }
@@ -253,12 +256,13 @@ export function flapperPlots(run: FlapperRun): FlapPlot[] {
     id: `pos_${ax}`,
     title: `position ${ax} (motion capture and truth)`,
     unit: 'mm',
+    // Drawn in this order: the (noisy) motion capture under the truth, the reference on top.
     series: [
+      { label: `${ax} measured`, color: MEASURED },
       { label: `${ax} (true)`, color: k },
       { label: `${ax} reference`, color: -1, dash: true },
-      { label: `${ax} measured`, color: 3 },
     ],
-    data: [t, scaled(tm.pos_world_m[k], 1e3), scaled(tm.pos_ref_m[k], 1e3), scaled(tm.pos_measured_m[k], 1e3)],
+    data: [t, scaled(tm.pos_measured_m[k], 1e3), scaled(tm.pos_world_m[k], 1e3), scaled(tm.pos_ref_m[k], 1e3)],
   }));
   plots.push({
     id: 'euler',

@@ -163,7 +163,7 @@ export class FlapperScene {
     const c = box.getCenter(new THREE.Vector3());
     const r = Math.max(0.06, box.getSize(new THREE.Vector3()).length());
     this.controls.target.copy(c);
-    this.camera.position.set(c.x + r * 1.1, c.y + r * 0.7, c.z + r * 1.7);
+    this.camera.position.set(c.x + r * 1.2, c.y + r * 0.6, c.z + r * 1.9);
     this.dirty = true;
   }
 

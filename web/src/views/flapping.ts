@@ -75,7 +75,7 @@ function bandColors(): Record<FlapperPhase, string> {
 }
 
 function seriesColor(p: Palette, k: number): string {
-  return k < 0 ? p.ref : ([p.b1, p.b2, p.b3, p.r4][k] ?? p.r1);
+  return k < 0 ? p.ref : ([p.b1, p.b2, p.b3, p.r4, p.ghost][k] ?? p.r1);
 }
 
 /** The choices of the vehicle picker as select options (flapping robots marked as such). */
@@ -118,6 +118,8 @@ export class FlappingView {
   private busyEl = h('span.busy', { id: 'busy', 'aria-hidden': 'true' });
   private rate = h('span.rate', { id: 'rate' });
   private picker: HTMLElement;
+  /** Frame the 3D camera on the next run's trajectory (a preset was loaded). */
+  private reframe = false;
 
   constructor(cat: FlappingCatalogue, quads: VehicleInfo[], config: FlapperConfig, presetId: string | null, dark: boolean) {
     this.cat = cat;
@@ -267,6 +269,7 @@ export class FlappingView {
     if (!p) return;
     this.presetId = id;
     this.config = structuredClone(p.config);
+    this.reframe = true;
     history.replaceState(null, '', routePath({ kind: 'flapping', preset: id }));
     const sel = this.picker.querySelector('select');
     if (sel) sel.value = `flapping:${flapperId(this.config)}`;
@@ -539,6 +542,10 @@ export class FlappingView {
       wingspan_m: run.vehicle.wingspan_m,
       wing_height_m: run.vehicle.wing_height_m,
     });
+    if (this.reframe) {
+      this.reframe = false;
+      this.scene.frame();
+    }
     this.applyTime(false);
   }
 
