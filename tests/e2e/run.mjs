@@ -1141,7 +1141,10 @@ const scenarios = [
         return { colours: seen.size, changed, w: c.width, h: c.height };
       });
       assert(three.w > 100 && three.colours > 4 && three.changed > 200, `3D canvas drawn (${JSON.stringify(three)})`);
+      const model = await page.evaluate(() => window.aerobatFlapping?.scene?.model);
+      assert(model?.wings === 4 && model.scale > 1, `the 3D robot has four wings, magnified (${JSON.stringify(model)})`);
       const scaleNote = (await page.locator('#flap-3d-scale').textContent()) ?? '';
+      assert(scaleNote.includes(`${model.scale}×`), `the stated scale is the drawn one (${scaleNote}, ${model.scale})`);
       assert(/drawn \d+(\.\d+)?× its size/.test(scaleNote), `3D scale stated (${scaleNote})`);
       await golden(page, 'flapping-canvas-3d', page.locator('#flap-3d'));
       // A gain edit re-runs.
@@ -1179,6 +1182,12 @@ const scenarios = [
       // The link reloads the same preset.
       await page.reload();
       await page.waitForFunction(() => window.aerobatFlapping?.run?.config.title === 'Bee+: position control', null, { timeout: 30000 });
+      // RoboBee: two wings in 3D, three drive channels named by the API.
+      await page.click('#flap-presets button[data-preset="robobee-position-hold"]');
+      await page.waitForFunction(() => window.aerobatFlapping?.run?.vehicle.id === 'robobee' && window.aerobatFlapping?.scene?.model?.wings === 2, null, { timeout: 30000 });
+      const rbLegend = await page.locator('[data-plot="drive"] .u-legend .u-series').allTextContents();
+      const rbChannels = cat.vehicles.find((/** @type {any} */ v) => v.id === 'robobee').channels;
+      for (const ch of rbChannels) assert(rbLegend.some((l) => l.includes(ch)), `RoboBee drive plot names ${ch} (${rbLegend.join('|')})`);
       figures.push(`flapping-wing view: Bee+ position hold, ${drawn.n} of ${drawn.total} telemetry samples drawn; 3D canvas ${three.colours} colour bins`);
       assert(problems.length === 0, `console: ${problems.join(' | ')}`);
       if (noise.length) figures.push(`console: ${noise.length} Chromium GPU read-back notices ignored in the flapping-wing test`);

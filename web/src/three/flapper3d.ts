@@ -53,6 +53,7 @@ export function makeFlapper(c: FlapperColors, wings: number, span: number, wingH
   const angles = wings === 2 ? [Math.PI / 2, -Math.PI / 2] : Array.from({ length: wings }, (_, i) => Math.PI / 4 + (i * 2 * Math.PI) / wings);
   for (const a of angles) {
     const w = new THREE.Mesh(plate, wingMat);
+    w.name = 'wing';
     w.rotation.y = a;
     w.position.y = wingHeight;
     g.add(w);
@@ -151,6 +152,12 @@ export class FlapperScene {
       this.frame();
     }
     this.dirty = true;
+  }
+
+  /** The robot drawn (its name and wing plates), for the tests. */
+  get model(): { name: string; wings: number; scale: number } | null {
+    if (!this.robot) return null;
+    return { name: this.robot.name, wings: this.robot.children.filter((c) => c.name === 'wing').length, scale: this.robot.scale.x };
   }
 
   /** Points the camera at the trajectory's box. */
