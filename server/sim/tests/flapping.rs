@@ -167,8 +167,9 @@ fn beeplus_position_control_converges() {
 }
 
 /// Beyond the seed: the feasibility check passes for the shipped flip and
-/// the simulation recovers; a much faster flip fails the angular
-/// acceleration check first and does not recover.
+/// the simulation follows it and recovers; a much faster flip fails the
+/// angular acceleration check first and the body falls far behind its
+/// profile; a climb at full lift fails the climb-authority check first.
 #[test]
 fn beeplus_flip_attempt_is_honest() {
     let run = fly("beeplus-flip-attempt");
@@ -179,6 +180,45 @@ fn beeplus_flip_attempt_is_honest() {
     );
     let f = &run.metrics.flips[0];
     assert!(f.recovered, "{f:?}");
+    // The feasibility report's altitude estimate (point mass, closed form)
+    // against a simulation under its assumptions: no flapping oscillation
+    // and ideal sensing, so that the drive delivers the set thrust. (With
+    // the 5° oscillation the attitude loop's torque takes drive headroom
+    // and the climb falls short of the estimate: the estimate is an upper
+    // bound on the climb, the simulation is the outcome.)
+    let ideal = simulate_flapper(&with(
+        "beeplus-flip-attempt",
+        serde_json::json!({"plant": {"body_oscillation_deg": 0.0}, "sensors": {"ideal": true}}),
+    ))
+    .unwrap();
+    let alt = ideal
+        .feasibility
+        .checks
+        .iter()
+        .find(|c| c.check == "altitude")
+        .unwrap();
+    let flip = ideal.phases.iter().find(|p| p.label == "flip").unwrap();
+    let climb = ideal.phases.iter().find(|p| p.label == "climb").unwrap();
+    let tel = &ideal.telemetry;
+    let z_at = |t: f64| tel.pos_world_m[2][tel.t_s.iter().rposition(|s| *s <= t).unwrap()];
+    let sim_change = z_at(flip.end_s) - z_at(climb.start_s);
+    let est_change: f64 = alt
+        .message
+        .split("rotation ")
+        .nth(1)
+        .unwrap()
+        .split(' ')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    eprintln!(
+        "altitude change over climb and flip: estimate {est_change} m, simulation {sim_change} m"
+    );
+    assert!(
+        (est_change - sim_change).abs() < 0.05 * sim_change.abs(),
+        "{est_change} vs {sim_change}"
+    );
     assert!(
         (f.achieved_angle_rad / f.target_angle_rad - 1.0).abs() < 0.1,
         "{f:?}"
@@ -189,7 +229,7 @@ fn beeplus_flip_attempt_is_honest() {
             { "kind": "takeoff", "altitude_m": 0.5, "duration_s": 1.0 },
             { "kind": "hover", "duration_s": 1.0 },
             { "kind": "flip", "rotation": {"axis": [1.0, 0.0, 0.0], "theta_g_rad": [0.5, 5.28, 0.5], "omega_max_rad_s": 120.0},
-              "climb_s": 0.3, "climb_thrust_fraction": 1.0, "flip_thrust_fraction": 0.5, "recover_s": 2.0 }
+              "climb_s": 0.3, "climb_thrust_fraction": 0.9, "flip_thrust_fraction": 0.5, "recover_s": 2.0 }
         ]}}),
     ))
     .unwrap();
@@ -199,7 +239,11 @@ fn beeplus_flip_attempt_is_honest() {
         "{:?}",
         fast.feasibility
     );
-    assert!(!fast.metrics.flips[0].recovered || fast.exit.status == "crashed");
+    // The drive cannot follow the profile: the body turns through much
+    // less than the profile's 2π while it runs (it may still right itself
+    // in the recovery).
+    let f = &fast.metrics.flips[0];
+    assert!(f.achieved_angle_rad < 0.8 * f.target_angle_rad, "{f:?}");
 }
 
 /// RoboBee has no yaw torque: a yaw torque bias b against the damping c

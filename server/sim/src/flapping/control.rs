@@ -145,7 +145,7 @@ impl Described for AltitudeGains {
 }
 
 /// Tuned closed-loop design, in units of each robot's J and m (so both
-/// robots get the same poles): attitude ω_n = 60 rad/s, ζ = 0.5 on the
+/// robots get the same poles): attitude ω_n = 50 rad/s, ζ = 0.6 on the
 /// small-angle model τ ≈ −(K1/2) θ − K2 ω (K1 = 2ω_n² J, K2 = 2ζω_n J);
 /// position ω_n = 12 rad/s, ζ = 0.6 (K_p = ω_n² m, K_d = 2ζω_n m), no
 /// integral. Picked by `flapping-tune` (tools/src/bin/flapping-tune.rs;
@@ -153,7 +153,7 @@ impl Described for AltitudeGains {
 /// position RMS over the shipped presets that fly these defaults (both
 /// position holds and the flip attempt, which must recover) at 4 and 6 ms
 /// of motion-capture latency.
-pub const TUNED_ATTITUDE_K1_PER_J: f64 = 7200.0;
+pub const TUNED_ATTITUDE_K1_PER_J: f64 = 5000.0;
 pub const TUNED_ATTITUDE_K2_PER_J: f64 = 60.0;
 pub const TUNED_POSITION_KP_PER_M: f64 = 144.0;
 pub const TUNED_POSITION_KD_PER_M: f64 = 14.4;

@@ -1,10 +1,10 @@
 //! Feasibility of a flight plan on a flapping-wing robot, from closed-form
 //! models (each check's message says which), not a simulation: lift against
 //! weight (and the tether's), yaw authority where the plan asks for yaw
-//! feedback, and for each flip the climb thrust, the angular acceleration
-//! against the drive's torque authority at the flip thrust, the altitude
-//! left after the rotation and the attitude lag of the motion-capture
-//! estimate. `first_failure` names what fails first in the order of the
+//! feedback, and for each flip the climb thrust, the torque authority left
+//! at it, the angular acceleration against the drive's torque authority at
+//! the flip thrust, the altitude left after the rotation and the attitude
+//! lag of the motion-capture estimate. `first_failure` names what fails first in the order of the
 //! flight.
 
 use serde::Serialize;
@@ -128,6 +128,28 @@ pub fn check_flapper(
                 ),
             ));
         }
+        // The climb holds the attitude too: at the climb thrust the drive must
+        // keep some torque authority about b1 and b2 (at full lift it has none,
+        // and each channel's clipping then takes lift and torque alike).
+        if climb_s > 0.0 {
+            let authority = map
+                .torque_authority(climb_f, 0)
+                .min(map.torque_authority(climb_f, 1));
+            checks.push(check(
+                "climb_authority",
+                seg,
+                authority > 0.0,
+                authority,
+                map.torque_authority(v.weight_n(g), 0)
+                    .min(map.torque_authority(v.weight_n(g), 1)),
+                "N*m",
+                format!(
+                    "roll and pitch torque authority left at the climb thrust: {authority:.2e} N·m (at hover {:.2e} N·m); none at full lift",
+                    map.torque_authority(v.weight_n(g), 0)
+                        .min(map.torque_authority(v.weight_n(g), 1))
+                ),
+            ));
+        }
         let flip_f = r.thrust_fraction * max_thrust;
         let need = hadamard(v.inertia_kg_m2, r.axis);
         let s = map.torque_scale_limit(flip_f, need);
@@ -150,9 +172,17 @@ pub fn check_flapper(
                 }
             ),
         ));
-        // Vertical motion: climb at (f_c/m − g) from rest, then the thrust
-        // turns with the rotation (horizontal axis: vertical part f cos θ).
+        // Vertical motion: climb at (f_c/m − g) from rest, level (the wing
+        // drag acts on in-plane velocity only), then the thrust turns with the
+        // rotation: vertical part f (b3·n3), and the wing drag on the in-plane
+        // part of the climb rate, −(b_w/m)(1 − (b3·n3)²) ż when the plant's
+        // damping is on.
         let m = v.mass_kg;
+        let drag = if plant.aero_damping {
+            v.wing_drag_n_s_per_m
+        } else {
+            0.0
+        };
         let a_c = climb_f / m - g;
         let mut z = 0.5 * a_c * climb_s * climb_s;
         let mut w = a_c * climb_s;
@@ -165,7 +195,7 @@ pub fn check_flapper(
             let t = (i as f64 + 0.5) * dt;
             let c = rotation_angle(plan, r.start_s + t).cos();
             let vertical = c + (1.0 - c) * a3 * a3;
-            w += (flip_f * vertical / m - g) * dt;
+            w += (flip_f * vertical / m - g - drag / m * (1.0 - vertical * vertical) * w) * dt;
             z += w * dt;
             lowest = lowest.min(z);
         }
@@ -179,7 +209,7 @@ pub fn check_flapper(
             start_alt,
             "m",
             format!(
-                "estimated altitude change over the climb and rotation {:+.3} m from {:.3} m: lowest {:.3} m (point mass, thrust along the rotating b3, no drag)",
+                "estimated altitude change over the climb and rotation {:+.3} m from {:.3} m: lowest {:.3} m (point mass, thrust along the rotating b3, wing drag on the in-plane climb rate)",
                 z, start_alt, min_alt
             ),
         ));
