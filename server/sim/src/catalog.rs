@@ -54,7 +54,8 @@ pub struct SettingsCatalog {
     pub sub_rotation: Vec<SettingInfo>,
 }
 
-fn section<T: Described>(key: &'static str, label: &'static str, d: &T) -> Section {
+/// The described settings of `d` as a catalogue section.
+pub(crate) fn section<T: Described>(key: &'static str, label: &'static str, d: &T) -> Section {
     Section {
         key,
         label,

@@ -130,24 +130,7 @@ fn run_flapper(a: &SimulateArgs, doc: serde_json::Value) -> Result<(), CliError>
     let run = simulate_flapper_resolved(&resolved, None)
         .ok_or_else(|| CliError::Failure("the run was cancelled".into()))?;
     if let Some(out) = &a.out {
-        let ext = out.extension().and_then(|e| e.to_str()).unwrap_or("");
-        let file = std::fs::File::create(out)
-            .map_err(|e| CliError::Failure(format!("--out {}: {e}", out.display())))?;
-        let w = std::io::BufWriter::new(file);
-        match ext {
-            "json" => {
-                serde_json::to_writer(w, &run).map_err(|e| CliError::Failure(e.to_string()))?
-            }
-            "csv" => run
-                .telemetry
-                .write_csv(w)
-                .map_err(|e| CliError::Failure(e.to_string()))?,
-            other => {
-                return Err(CliError::Input(format!(
-                    "--out: extension {other:?} is not allowed (allowed: .json, .csv)"
-                )));
-            }
-        }
+        write_out(out, &run, |w| run.telemetry.write_csv(w))?;
     }
     match a.summary {
         SummaryArg::Table => out!("{}", summary::flapper_table(&run)),
@@ -158,6 +141,25 @@ fn run_flapper(a: &SimulateArgs, doc: serde_json::Value) -> Result<(), CliError>
         ),
     }
     Ok(())
+}
+
+/// `--out`: the whole run as JSON (`.json`) or its telemetry as CSV (`.csv`).
+fn write_out<R: serde::Serialize>(
+    out: &Path,
+    run: &R,
+    csv: impl FnOnce(std::io::BufWriter<std::fs::File>) -> std::io::Result<()>,
+) -> Result<(), CliError> {
+    let ext = out.extension().and_then(|e| e.to_str()).unwrap_or("");
+    let file = std::fs::File::create(out)
+        .map_err(|e| CliError::Failure(format!("--out {}: {e}", out.display())))?;
+    let w = std::io::BufWriter::new(file);
+    match ext {
+        "json" => serde_json::to_writer(w, run).map_err(|e| CliError::Failure(e.to_string())),
+        "csv" => csv(w).map_err(|e| CliError::Failure(e.to_string())),
+        other => Err(CliError::Input(format!(
+            "--out: extension {other:?} is not allowed (allowed: .json, .csv)"
+        ))),
+    }
 }
 
 pub fn run(a: &SimulateArgs) -> Result<(), CliError> {
@@ -174,24 +176,7 @@ pub fn run(a: &SimulateArgs) -> Result<(), CliError> {
     let resolved = cfg.resolve()?;
     let run = simulate_resolved(&resolved)?;
     if let Some(out) = &a.out {
-        let ext = out.extension().and_then(|e| e.to_str()).unwrap_or("");
-        let file = std::fs::File::create(out)
-            .map_err(|e| CliError::Failure(format!("--out {}: {e}", out.display())))?;
-        let w = std::io::BufWriter::new(file);
-        match ext {
-            "json" => {
-                serde_json::to_writer(w, &run).map_err(|e| CliError::Failure(e.to_string()))?
-            }
-            "csv" => run
-                .telemetry
-                .write_csv(w)
-                .map_err(|e| CliError::Failure(e.to_string()))?,
-            other => {
-                return Err(CliError::Input(format!(
-                    "--out: extension {other:?} is not allowed (allowed: .json, .csv)"
-                )));
-            }
-        }
+        write_out(out, &run, |w| run.telemetry.write_csv(w))?;
     }
     match a.summary {
         SummaryArg::Table => out!("{}", summary::table(&cfg, &run)),

@@ -13,10 +13,10 @@ use super::control::FlapperControllerConfig;
 use super::mocap::MocapConfig;
 use super::plan::{AltitudeStep, Flip, Hover, Land, PositionStep, Takeoff};
 use super::vehicle::{FlapperFile, flapper_file, flapper_ids};
-use crate::catalog::Section;
+use crate::catalog::{Section, section};
 use crate::control::{ControllerInfo, catalog_entry};
 use crate::maneuver::SubRotation;
-use crate::settings::{Described, SettingInfo, describe, describe_value};
+use crate::settings::{SettingInfo, describe, describe_value};
 
 /// One quantity of a vehicle file, with its value and source.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -69,14 +69,6 @@ pub struct FlapperCatalog {
     pub segments: Vec<PlanSegmentInfo>,
     /// The flip segment's rotation (a sub-rotation of (2.6)–(2.9)).
     pub rotation: Vec<SettingInfo>,
-}
-
-fn section<T: Described>(key: &'static str, label: &'static str, d: &T) -> Section {
-    Section {
-        key,
-        label,
-        settings: describe(d),
-    }
 }
 
 fn quantities(file: &FlapperFile) -> Vec<QuantityInfo> {

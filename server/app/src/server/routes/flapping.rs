@@ -19,6 +19,7 @@ use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 
+use super::simulate::check_size;
 use crate::server::error::{ApiError, ApiResult, ErrorBody};
 use crate::server::extract::{ApiJson, ClientAddr};
 use crate::server::state::AppState;
@@ -134,31 +135,13 @@ pub async fn simulate(
     let cfg =
         aerobat_analysis::config::parse_flapper(req.config).map_err(|e| e.within("config"))?;
     let resolved = cfg.resolve().map_err(|e| e.within("config"))?;
-    let max = s.limits.max_points;
-    if let Some(m) = req.max_points
-        && !(2..=max).contains(&m)
-    {
-        return Err(ApiError::field("max_points", m, format!("2 to {max}")));
-    }
-    let rate_hz = resolved.config.sim.telemetry_rate_hz;
-    let duration = resolved.timeline.duration_s;
-    let samples = duration * rate_hz;
-    let limit = s.limits.telemetry_samples;
-    if req.max_points.is_none() && samples > limit as f64 {
-        return Err(ApiError::TooLarge {
-            message: format!(
-                "the run would have {samples:.0} telemetry samples (at most {limit}): lower the telemetry rate or set max_points"
-            ),
-            field: Some(aerobat_sim::FieldError::new(
-                "config.sim.telemetry_rate_hz",
-                rate_hz,
-                format!(
-                    "at most {:.3} Hz for {duration:.2} s of flight, or set max_points",
-                    limit as f64 / duration
-                ),
-            )),
-        });
-    }
+    check_size(
+        &s.limits,
+        req.max_points,
+        resolved.timeline.duration_s,
+        resolved.config.sim.telemetry_rate_hz,
+        "config.sim.telemetry_rate_hz",
+    )?;
     let ticket = s.runs.admit(client.0)?;
     let max_points = req.max_points;
     let body = s

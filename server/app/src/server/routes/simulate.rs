@@ -50,6 +50,42 @@ struct SimulateResponse<'a> {
     excitation: Vec<AxisExcitation>,
 }
 
+/// The size limits of a run's answer: `max_points` in 2 to the server's
+/// limit, and without it at most the server's telemetry samples for
+/// `duration_s` at `rate_hz` (413 naming `rate_field`).
+pub(crate) fn check_size(
+    limits: &crate::server::Limits,
+    max_points: Option<usize>,
+    duration: f64,
+    rate_hz: f64,
+    rate_field: &str,
+) -> ApiResult<()> {
+    let max = limits.max_points;
+    if let Some(m) = max_points
+        && !(2..=max).contains(&m)
+    {
+        return Err(ApiError::field("max_points", m, format!("2 to {max}")));
+    }
+    let samples = duration * rate_hz;
+    let limit = limits.telemetry_samples;
+    if max_points.is_none() && samples > limit as f64 {
+        return Err(ApiError::TooLarge {
+            message: format!(
+                "the run would have {samples:.0} telemetry samples (at most {limit}): lower the telemetry rate or set max_points"
+            ),
+            field: Some(aerobat_sim::FieldError::new(
+                rate_field,
+                rate_hz,
+                format!(
+                    "at most {:.3} Hz for {duration:.2} s of flight, or set max_points",
+                    limit as f64 / duration
+                ),
+            )),
+        });
+    }
+    Ok(())
+}
+
 /// Simulates a configuration; answers the `Run` (gzip when accepted).
 #[utoipa::path(post, path = "/api/simulate", tag = "simulation", request_body = SimulateRequest,
     responses((status = 200, description = "The `Run`", body = SimulateResponse),
@@ -74,30 +110,14 @@ pub async fn simulate(
         }
     })?;
     let rate_hz = resolved.config.sim.telemetry_rate_hz;
-    let max = s.limits.max_points;
-    if let Some(m) = req.max_points
-        && !(2..=max).contains(&m)
-    {
-        return Err(ApiError::field("max_points", m, format!("2 to {max}")));
-    }
     let duration = resolved.duration_s()?;
-    let samples = duration * rate_hz;
-    let limit = s.limits.telemetry_samples;
-    if req.max_points.is_none() && samples > limit as f64 {
-        return Err(ApiError::TooLarge {
-            message: format!(
-                "the run would have {samples:.0} telemetry samples (at most {limit}): lower the telemetry rate or set max_points"
-            ),
-            field: Some(aerobat_sim::FieldError::new(
-                "telemetry_rate_hz",
-                rate_hz,
-                format!(
-                    "at most {:.3} Hz for {duration:.2} s of flight, or set max_points",
-                    limit as f64 / duration
-                ),
-            )),
-        });
-    }
+    check_size(
+        &s.limits,
+        req.max_points,
+        duration,
+        rate_hz,
+        "telemetry_rate_hz",
+    )?;
     let t0 = req.pe_t0_s.unwrap_or(PE_T0_S);
     if !(0.01..=10.0).contains(&t0) {
         return Err(ApiError::field("pe_t0_s", t0, "0.01 to 10 s"));
